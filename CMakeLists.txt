@@ -1,0 +1,93 @@
+cmake_minimum_required(VERSION 3.20)
+project(bendrt VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# --- dependencies (the design card's table) --------------------------------
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc optflow shape quality ximgproc)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
+find_library(FFTW3F_THREADS_LIB fftw3f_threads REQUIRED)
+find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
+find_library(LIBSVM_LIB svm REQUIRED)
+find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# --- core math & sampling (shared by renderer and materials) ---------------
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS renderer/core/*.cpp)
+add_library(bendrt_core STATIC ${CORE_SOURCES})
+target_include_directories(bendrt_core PUBLIC ${CMAKE_SOURCE_DIR})
+
+# --- editops: pure functions over texture stacks; links neither renderer nor materials
+file(GLOB EDITOPS_SOURCES CONFIGURE_DEPENDS editops/*.cpp)
+add_library(bendrt_editops STATIC ${EDITOPS_SOURCES})
+target_include_directories(bendrt_editops PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(bendrt_editops PUBLIC Eigen3::Eigen PkgConfig::FFTW3F ${FFTW3F_THREADS_LIB})
+
+# --- materials: BSDFs, textures, measured-data classes ----------------------
+file(GLOB_RECURSE MATERIALS_SOURCES CONFIGURE_DEPENDS materials/*.cpp)
+add_library(bendrt_materials STATIC ${MATERIALS_SOURCES})
+target_link_libraries(bendrt_materials PUBLIC bendrt_core OpenImageIO::OpenImageIO TBB::tbb)
+
+# --- renderer: scene, geometry, Embree, lights, cameras, film, integrators --
+file(GLOB_RECURSE RENDERER_SOURCES CONFIGURE_DEPENDS
+     renderer/scene/*.cpp renderer/shapes/*.cpp renderer/accel/*.cpp renderer/lights/*.cpp
+     renderer/cameras/*.cpp renderer/film/*.cpp renderer/samplers/*.cpp
+     renderer/integrators/*.cpp renderer/render/*.cpp)
+add_library(bendrt_renderer STATIC ${RENDERER_SOURCES})
+target_link_libraries(bendrt_renderer PUBLIC bendrt_core bendrt_materials bendrt_editops
+    embree TBB::tbb OpenImageIO::OpenImageIO OpenEXR::OpenEXR TinyGLTF::TinyGLTF
+    nlohmann_json::nlohmann_json ${OpenCV_LIBS} ${LIBSVM_LIB})
+target_include_directories(bendrt_renderer PUBLIC ${STB_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR})
+
+# The default demo scene is embedded in the binary so `bendrt render` works anywhere.
+file(READ ${CMAKE_SOURCE_DIR}/scenes/demo.pbrt DEMO_SCENE_TEXT)
+configure_file(renderer/cli/embedded_scene.h.in ${CMAKE_BINARY_DIR}/generated/embedded_scene.h @ONLY)
+
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS renderer/cli/*.cpp)
+add_executable(bendrt ${CLI_SOURCES})
+target_include_directories(bendrt PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(bendrt PRIVATE BENDRT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(bendrt PRIVATE bendrt_renderer CLI11::CLI11)
+
+# --- tests ------------------------------------------------------------------
+enable_testing()
+file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+add_executable(bendrt_tests ${TEST_SOURCES})
+target_link_libraries(bendrt_tests PRIVATE bendrt_renderer GTest::gtest GTest::gtest_main)
+target_compile_definitions(bendrt_tests PRIVATE
+    BENDRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    BENDRT_BINARY="$<TARGET_FILE:bendrt>"
+    BENDRT_TESTDATA_DIR="${CMAKE_SOURCE_DIR}/.cache")
+add_dependencies(bendrt_tests bendrt)
+include(GoogleTest)
+gtest_discover_tests(bendrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# --- benchmarks ---------------------------------------------------------------
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+add_executable(bendrt_bench ${BENCH_SOURCES})
+target_link_libraries(bendrt_bench PRIVATE bendrt_renderer benchmark::benchmark)
+target_compile_definitions(bendrt_bench PRIVATE BENDRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,0 +1,30 @@
+// Lambertian reflection R/pi with cosine-weighted sampling.
+#pragma once
+#include "materials/bxdf.h"
+#include "renderer/core/sampling.h"
+
+namespace bendrt {
+
+class DiffuseBxDF final : public BxDF {
+  public:
+    explicit DiffuseBxDF(const RGB &R) : R_(R) {}
+    RGB f(const Vector3f &wo, const Vector3f &wi) const override {
+        return SameHemisphere(wo, wi) ? R_ * InvPi : RGB(0.f);
+    }
+    std::optional<BSDFSample> Sample_f(const Vector3f &wo, float, const Point2f &u) const override {
+        Vector3f wi = SampleCosineHemisphere(u);
+        if (wo.z < 0) wi.z = -wi.z;
+        float pdf = CosineHemispherePDF(std::abs(wi.z));
+        if (pdf == 0) return std::nullopt;
+        return BSDFSample{R_ * InvPi, wi, pdf};
+    }
+    float PDF(const Vector3f &wo, const Vector3f &wi) const override {
+        return SameHemisphere(wo, wi) ? CosineHemispherePDF(std::abs(wi.z)) : 0.f;
+    }
+    std::string ToString() const override;
+
+  private:
+    RGB R_;
+};
+
+}  // namespace bendrt

@@ -1,0 +1,31 @@
+// Material "diffuse": Lambertian reflection.
+// | parameter   | type                | default | meaning                        |
+// |-------------|---------------------|---------|--------------------------------|
+// | reflectance | spectrum texture/rgb | 0.5    | albedo, each channel in [0, 1] |
+#include "materials/bxdfs/diffuse_bxdf.h"
+#include "materials/material_registry.h"
+
+namespace bendrt {
+
+namespace {
+class DiffuseMaterial final : public Material {
+  public:
+    explicit DiffuseMaterial(std::shared_ptr<const Texture> reflectance) : reflectance_(std::move(reflectance)) {}
+    const BxDF *GetBxDF(const MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
+        RGB r = reflectance_->Evaluate(ctx.tex);
+        r = RGB(std::clamp(r.r, 0.f, 1.f), std::clamp(r.g, 0.f, 1.f), std::clamp(r.b, 0.f, 1.f));
+        return scratch.Alloc<DiffuseBxDF>(r);
+    }
+    std::string ToString() const override { return "diffuse reflectance=" + reflectance_->ToString(); }
+
+  private:
+    std::shared_ptr<const Texture> reflectance_;
+};
+}  // namespace
+
+std::shared_ptr<Material> CreateDiffuseMaterial(const MaterialCreateContext &ctx) {
+    return std::make_shared<DiffuseMaterial>(
+        GetSpectrumTexture(ctx.params, "reflectance", RGB(0.5f), ctx.textures, true));
+}
+
+}  // namespace bendrt

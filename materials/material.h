@@ -1,0 +1,35 @@
+// Material: turns textures at a surface point into a BxDF. Materials are created from the
+// scene's parameter dictionary by the registry (material_registry.h); each plugin's file
+// opens with its parameter table.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "materials/bxdf.h"
+#include "materials/textures/texture.h"
+#include "renderer/core/scratch_buffer.h"
+
+namespace bendrt {
+
+struct MaterialEvalContext {
+    TextureEvalContext tex;
+    Vector3f wo;  // render space, towards the viewer
+};
+
+class Material {
+  public:
+    virtual ~Material() = default;
+    // The BxDF at this point, allocated in `scratch`; nullptr means "no surface" (an
+    // interface that rays pass through).
+    virtual const BxDF *GetBxDF(const MaterialEvalContext &ctx, ScratchBuffer &scratch) const = 0;
+    virtual std::string ToString() const = 0;
+};
+
+struct MaterialCreateContext {
+    const ParameterDictionary &params;
+    const FileLoc &loc;
+    const NamedTextures &textures;
+    const std::string &searchDirectory;
+};
+
+}  // namespace bendrt

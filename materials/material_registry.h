@@ -1,0 +1,20 @@
+// The material types, one table: name -> Create. A new material is one file plus one row.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "materials/material.h"
+
+namespace bendrt {
+
+// Creates a material of `type`; unknown types, bad and unused parameters are UserErrors.
+std::shared_ptr<Material> CreateMaterial(const std::string &type, const MaterialCreateContext &ctx);
+std::vector<std::string> RegisteredMaterials();
+
+std::shared_ptr<Material> CreateDiffuseMaterial(const MaterialCreateContext &ctx);
+std::shared_ptr<Material> CreateConductorMaterial(const MaterialCreateContext &ctx);
+std::shared_ptr<Material> CreateDielectricMaterial(const MaterialCreateContext &ctx);
+std::shared_ptr<Material> CreateInterfaceMaterial(const MaterialCreateContext &ctx);
+
+}  // namespace bendrt

@@ -1,0 +1,40 @@
+// A float RGB(A) image in memory, read through OpenImageIO, with pixel (0,0) at the top
+// left. Shared by image textures and environment lights; loads are cached by path+encoding.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "renderer/core/color.h"
+
+namespace bendrt {
+
+enum class ColorEncoding { Linear, SRGB, Gamma };
+
+class Image {
+  public:
+    Image(int width, int height, int channels) : w_(width), h_(height), c_(channels),
+        data_(size_t(width) * height * channels, 0.f) {}
+    int Width() const { return w_; }
+    int Height() const { return h_; }
+    int Channels() const { return c_; }
+    float *Data() { return data_.data(); }
+    const float *Data() const { return data_.data(); }
+    float GetChannel(int x, int y, int c) const { return data_[(size_t(y) * w_ + x) * c_ + c]; }
+    // RGB of a texel; 1- and 2-channel images are grey.
+    RGB GetRGB(int x, int y) const {
+        const float *p = &data_[(size_t(y) * w_ + x) * c_];
+        return c_ >= 3 ? RGB(p[0], p[1], p[2]) : RGB(p[0]);
+    }
+
+  private:
+    int w_, h_, c_;
+    std::vector<float> data_;
+};
+
+// Reads an image and converts it to linear values: 8-bit files decode with `encoding`
+// (sRGB or gamma), float files are taken as stored. Throws UserError naming the file.
+std::shared_ptr<const Image> ReadImageCached(const std::string &path, ColorEncoding encoding,
+                                             float gamma = 2.2f);
+
+}  // namespace bendrt

@@ -1,0 +1,107 @@
+// Texture "imagemap": an image file through OpenImageIO, bilinearly filtered.
+//   string filename             (required)  image path, relative to the scene file
+//   string encoding  "sRGB" for 8-bit files, "linear" for float; also "linear", "gamma G"
+//   string wrap      "repeat"   repeat | clamp | black
+//   string filter    "bilinear" point | bilinear (trilinear/ewa accepted, filtered bilinearly)
+//   float  scale     1          multiplies the value
+//   bool   invert    false      1 - value
+//   plus the mapping parameters. As in pbrt-v4, t = 0 is the image's bottom row.
+#include <cmath>
+
+#include "materials/textures/image.h"
+#include "materials/textures/texture_registry.h"
+
+namespace bendrt {
+
+namespace {
+enum class Wrap { Repeat, Clamp, Black };
+
+class ImageTexture final : public Texture {
+  public:
+    ImageTexture(TextureMapping2D mapping, std::shared_ptr<const Image> image, Wrap wrap, bool point,
+                 float scale, bool invert, std::string filename)
+        : mapping_(mapping), image_(std::move(image)), wrap_(wrap), point_(point), scale_(scale),
+          invert_(invert), filename_(std::move(filename)) {}
+
+    RGB Evaluate(const TextureEvalContext &ctx) const override {
+        Point2f st = mapping_.Map(ctx);
+        st.y = 1 - st.y;
+        int w = image_->Width(), h = image_->Height();
+        float x = st.x * w - 0.5f, y = st.y * h - 0.5f;
+        RGB v;
+        if (point_) {
+            v = Texel(int(std::floor(x + 0.5f)), int(std::floor(y + 0.5f)));
+        } else {
+            int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+            float fx = x - x0, fy = y - y0;
+            v = (1 - fx) * (1 - fy) * Texel(x0, y0) + fx * (1 - fy) * Texel(x0 + 1, y0) +
+                (1 - fx) * fy * Texel(x0, y0 + 1) + fx * fy * Texel(x0 + 1, y0 + 1);
+        }
+        v *= scale_;
+        return invert_ ? ClampZero(RGB(1.f) - v) : v;
+    }
+    std::string ToString() const override { return "imagemap \"" + filename_ + "\""; }
+
+  private:
+    RGB Texel(int x, int y) const {
+        int w = image_->Width(), h = image_->Height();
+        switch (wrap_) {
+        case Wrap::Repeat:
+            x = ((x % w) + w) % w;
+            y = ((y % h) + h) % h;
+            break;
+        case Wrap::Clamp:
+            x = std::clamp(x, 0, w - 1);
+            y = std::clamp(y, 0, h - 1);
+            break;
+        case Wrap::Black:
+            if (x < 0 || y < 0 || x >= w || y >= h) return RGB(0.f);
+        }
+        return image_->GetRGB(x, y);
+    }
+    TextureMapping2D mapping_;
+    std::shared_ptr<const Image> image_;
+    Wrap wrap_;
+    bool point_;
+    float scale_;
+    bool invert_;
+    std::string filename_;
+};
+}  // namespace
+
+std::shared_ptr<Texture> CreateImageTexture(const TextureCreateContext &ctx) {
+    const auto &p = ctx.params;
+    std::string filename = p.GetOneString("filename", "");
+    if (filename.empty()) throw UserError(ctx.loc, "\"filename\" must be specified for imagemap texture");
+    std::string path = ResolveFilePath(ctx.searchDirectory, filename);
+    std::string enc = p.GetOneString("encoding", "sRGB");
+    ColorEncoding encoding = ColorEncoding::SRGB;
+    float gamma = 2.2f;
+    if (enc == "linear") encoding = ColorEncoding::Linear;
+    else if (enc.rfind("gamma ", 0) == 0) {
+        encoding = ColorEncoding::Gamma;
+        gamma = std::stof(enc.substr(6));
+    } else if (enc != "sRGB") {
+        throw UserError(p.Find("encoding")->loc, "\"" + enc + "\": unknown color encoding");
+    }
+    std::string wrapName = p.GetOneString("wrap", "repeat");
+    Wrap wrap = wrapName == "repeat" ? Wrap::Repeat : wrapName == "clamp" ? Wrap::Clamp : Wrap::Black;
+    if (wrapName != "repeat" && wrapName != "clamp" && wrapName != "black")
+        throw UserError(p.Find("wrap")->loc, "\"" + wrapName + "\": wrap mode unknown");
+    std::string filter = p.GetOneString("filter", "bilinear");
+    if (filter != "point" && filter != "bilinear" && filter != "trilinear" && filter != "ewa" && filter != "EWA")
+        throw UserError(p.Find("filter")->loc, "\"" + filter + "\": unknown filter");
+    p.GetOneFloat("maxanisotropy", 8);
+    float scale = p.GetOneFloat("scale", 1);
+    bool invert = p.GetOneBool("invert", false);
+    auto mapping = TextureMapping2D::Create(p, ctx.renderFromTexture, ctx.loc);
+    std::shared_ptr<const Image> img;
+    try {
+        img = ReadImageCached(path, encoding, gamma);
+    } catch (const UserError &e) {
+        throw UserError(ctx.loc, e.what());
+    }
+    return std::make_shared<ImageTexture>(mapping, img, wrap, filter == "point", scale, invert, filename);
+}
+
+}  // namespace bendrt

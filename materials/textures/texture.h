@@ -1,0 +1,75 @@
+// Textures: functions of a surface point returning linear RGB. Float textures are the same
+// objects, read through EvaluateFloat (the channel average, as pbrt-v4 does for images).
+#pragma once
+#include <map>
+#include <memory>
+#include <string>
+
+#include "renderer/core/color.h"
+#include "renderer/core/paramdict.h"
+#include "renderer/core/transform.h"
+
+namespace bendrt {
+
+struct TextureEvalContext {
+    Point3f p;  // render space
+    Point2f uv;
+};
+
+class Texture {
+  public:
+    virtual ~Texture() = default;
+    virtual RGB Evaluate(const TextureEvalContext &ctx) const = 0;
+    float EvaluateFloat(const TextureEvalContext &ctx) const { return Evaluate(ctx).Average(); }
+    virtual std::string ToString() const = 0;
+};
+
+// pbrt-v4's texture-coordinate mappings: uv (with scale/offset), spherical, cylindrical, planar.
+class TextureMapping2D {
+  public:
+    static TextureMapping2D Create(const ParameterDictionary &params, const Transform &renderFromTexture,
+                                   const FileLoc &loc);
+    Point2f Map(const TextureEvalContext &ctx) const;
+
+  private:
+    enum class Kind { UV, Spherical, Cylindrical, Planar } kind_ = Kind::UV;
+    float su_ = 1, sv_ = 1, du_ = 0, dv_ = 0;
+    Transform textureFromRender_;
+    Vector3f vs_{1, 0, 0}, vt_{0, 1, 0};
+};
+
+struct NamedTextures {
+    std::map<std::string, std::shared_ptr<const Texture>> floats, spectra;
+};
+
+// Everything a texture's Create() may use.
+struct TextureCreateContext {
+    const ParameterDictionary &params;
+    const FileLoc &loc;
+    const Transform &renderFromTexture;
+    const NamedTextures &textures;
+    const std::string &searchDirectory;
+    bool isFloat;
+};
+
+// Looks up a material/texture parameter that may be a value or a texture reference:
+// "texture name" (must exist in the right namespace), "rgb"/"spectrum" or "float" values, or
+// the default. Returns nullptr when absent and no default is given.
+std::shared_ptr<const Texture> GetSpectrumTexture(const ParameterDictionary &params, const std::string &name,
+                                                  std::optional<RGB> def, const NamedTextures &textures,
+                                                  bool albedo);
+std::shared_ptr<const Texture> GetFloatTexture(const ParameterDictionary &params, const std::string &name,
+                                               std::optional<float> def, const NamedTextures &textures);
+
+class ConstantTexture final : public Texture {
+  public:
+    explicit ConstantTexture(const RGB &value) : value_(value) {}
+    RGB Evaluate(const TextureEvalContext &) const override { return value_; }
+    std::string ToString() const override;
+    static std::shared_ptr<Texture> Create(const TextureCreateContext &ctx);
+
+  private:
+    RGB value_;
+};
+
+}  // namespace bendrt

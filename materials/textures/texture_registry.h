@@ -1,0 +1,19 @@
+// The texture classes, one table: name -> Create. A new class is one file plus one row.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "materials/textures/texture.h"
+#include "renderer/core/file_path.h"
+
+namespace bendrt {
+
+std::shared_ptr<Texture> CreateTexture(const std::string &type, const TextureCreateContext &ctx);
+bool IsRegisteredTexture(const std::string &type);
+
+// Factories of the built-in classes (defined in their own files).
+std::shared_ptr<Texture> CreateScaleTexture(const TextureCreateContext &ctx);
+std::shared_ptr<Texture> CreateCheckerboardTexture(const TextureCreateContext &ctx);
+std::shared_ptr<Texture> CreateImageTexture(const TextureCreateContext &ctx);
+
+}  // namespace bendrt

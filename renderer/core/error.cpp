@@ -1,0 +1,62 @@
+#include "renderer/core/error.h"
+
+#include <deque>
+#include <iostream>
+#include <mutex>
+#include <unordered_set>
+
+namespace bendrt {
+
+namespace {
+std::mutex &Mutex() {
+    static std::mutex m;
+    return m;
+}
+DiagnosticSink &Sink() {
+    static DiagnosticSink sink;
+    return sink;
+}
+void Emit(const std::string &line) {
+    std::lock_guard<std::mutex> lock(Mutex());
+    if (Sink())
+        Sink()(line);
+    else
+        std::cerr << line << std::endl;
+}
+std::string JoinLines(const std::vector<std::string> &v) {
+    std::string s;
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? "\n" : "") + v[i];
+    return s;
+}
+}  // namespace
+
+std::string FileLoc::ToString() const {
+    return std::string(filename) + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+std::string_view InternFilename(const std::string &name) {
+    static std::mutex m;
+    static std::unordered_set<std::string> names;
+    std::lock_guard<std::mutex> lock(m);
+    return *names.insert(name).first;
+}
+
+void SetDiagnosticSink(DiagnosticSink sink) {
+    std::lock_guard<std::mutex> lock(Mutex());
+    Sink() = std::move(sink);
+}
+
+void Warning(const FileLoc *loc, const std::string &message) {
+    Emit("Warning: " + (loc ? loc->ToString() + ": " : std::string()) + message);
+}
+void Warning(const std::string &message) { Warning(nullptr, message); }
+void ReportError(const std::string &formatted) { Emit("Error: " + formatted); }
+
+UserError::UserError(std::vector<std::string> messages)
+    : std::runtime_error(JoinLines(messages)), messages_(std::move(messages)) {}
+UserError::UserError(const FileLoc &loc, const std::string &message)
+    : UserError(std::vector<std::string>{loc.ToString() + ": " + message}) {}
+UserError::UserError(const std::string &message)
+    : UserError(std::vector<std::string>{message}) {}
+
+}  // namespace bendrt

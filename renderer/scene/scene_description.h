@@ -1,0 +1,70 @@
+// What a scene file says, resolved into entities with transforms and locations but not yet
+// turned into render objects (pbrt-v4's BasicScene entities). The loader creates objects.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "renderer/core/transform.h"
+#include "renderer/core/paramdict.h"
+
+namespace bendrt {
+
+struct SceneEntity {
+    std::string type;  // e.g. "perspective", "diffuse", "sphere"
+    ParameterDictionary params;
+    FileLoc loc;
+};
+
+struct CameraEntity : SceneEntity {
+    Transform cameraFromWorld;
+};
+
+struct TransformedEntity : SceneEntity {
+    Transform renderFromObject;
+};
+
+struct TextureEntity : TransformedEntity {
+    std::string name;
+    bool isFloat = false;  // "float" vs "spectrum" texture
+};
+
+struct MaterialRef {
+    int index = -1;     // into SceneDescription::materials, or
+    std::string named;  // a named material
+};
+
+struct ShapeEntity : TransformedEntity {
+    bool reverseOrientation = false;
+    MaterialRef material;
+    int areaLight = -1;  // into SceneDescription::areaLights
+};
+
+struct InstanceDefinition {
+    std::string name;
+    FileLoc loc;
+    std::vector<ShapeEntity> shapes;
+};
+
+struct InstanceUse {
+    std::string name;
+    FileLoc loc;
+    Transform renderFromInstance;
+};
+
+struct SceneDescription {
+    std::string filename;         // the scene named on the command line
+    std::string searchDirectory;  // where relative file parameters resolve
+    CameraEntity camera;
+    SceneEntity film, sampler, filter, integrator;
+    std::vector<SceneEntity> materials;  // anonymous `Material` directives
+    std::map<std::string, SceneEntity> namedMaterials;
+    std::vector<TextureEntity> textures;  // in file order
+    std::vector<TransformedEntity> lights;
+    std::vector<SceneEntity> areaLights;
+    std::vector<ShapeEntity> shapes;
+    std::map<std::string, InstanceDefinition> instances;
+    std::vector<InstanceUse> instanceUses;
+};
+
+}  // namespace bendrt
