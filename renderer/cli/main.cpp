@@ -1,1 +1,53 @@
-int main(){}
+// bendrt: a pbrt-v4-compatible path tracer for measured, editable materials.
+#include <iostream>
+
+#include "renderer/cli/commands.h"
+#include "renderer/core/error.h"
+
+namespace bendrt {
+
+int ReportUserError(const std::exception &e) {
+    if (auto *u = dynamic_cast<const UserError *>(&e)) {
+        for (const auto &m : u->Messages()) ReportError(m);
+    } else {
+        ReportError(e.what());
+    }
+    return 1;
+}
+
+}  // namespace bendrt
+
+int main(int argc, char **argv) {
+    using namespace bendrt;
+    const CommandRegistrar commands[] = {AddRenderCommand};
+
+    CLI::App app{"bendrt " BENDRT_VERSION " - a pbrt-v4-compatible path tracer for measured, editable materials"};
+    app.set_version_flag("--version", "bendrt " BENDRT_VERSION);
+    app.require_subcommand(0, 1);
+    int exitCode = 0;
+    for (auto add : commands) add(app, &exitCode);
+    CLI::App *help = app.add_subcommand("help", "Show help for bendrt or one of its subcommands");
+    std::string helpTopic;
+    help->add_option("command", helpTopic, "subcommand to describe");
+    help->callback([&] {
+        if (helpTopic.empty()) {
+            std::cout << app.help();
+            return;
+        }
+        try {
+            std::cout << app.get_subcommand(helpTopic)->help();
+        } catch (const CLI::OptionNotFound &) {
+            std::cerr << "Error: unknown command \"" << helpTopic << "\"\n";
+            exitCode = 1;
+        }
+    });
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError &e) {
+        return app.exit(e);
+    } catch (const std::exception &e) {
+        return ReportUserError(e);
+    }
+    if (argc == 1) std::cout << app.help();
+    return exitCode;
+}

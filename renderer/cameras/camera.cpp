@@ -1,0 +1,89 @@
+#include "renderer/cameras/camera.h"
+
+#include <sstream>
+
+#include "renderer/core/sampling.h"
+
+namespace bendrt {
+
+Camera::Camera(const Transform &worldFromCamera, Point2i resolution, std::array<float, 4> screenWindow,
+               float lensRadius, float focalDistance)
+    : worldFromCamera_(worldFromCamera), resolution_(resolution), screen_(screenWindow), lensRadius_(lensRadius),
+      focalDistance_(focalDistance) {}
+
+Point2f Camera::RasterToScreen(const Point2f &p) const {
+    float sx = screen_[0] + (p.x / resolution_.x) * (screen_[1] - screen_[0]);
+    float sy = screen_[3] - (p.y / resolution_.y) * (screen_[3] - screen_[2]);
+    return {sx, sy};
+}
+
+PerspectiveCamera::PerspectiveCamera(const Transform &worldFromCamera, Point2i res, std::array<float, 4> screen,
+                                     float fovDeg, float lensRadius, float focalDistance)
+    : Camera(worldFromCamera, res, screen, lensRadius, focalDistance), tanHalfFov_(std::tan(Radians(fovDeg) / 2)) {}
+
+std::optional<Ray> PerspectiveCamera::GenerateRay(const CameraSample &s) const {
+    Point2f sp = RasterToScreen(s.pFilm);
+    Vector3f dir = Normalize(Vector3f(sp.x * tanHalfFov_, sp.y * tanHalfFov_, 1));
+    Point3f o(0, 0, 0);
+    if (lensRadius_ > 0) {
+        Point2f lens = SampleUniformDiskConcentric(s.pLens) * lensRadius_;
+        float ft = focalDistance_ / dir.z;
+        Point3f pFocus = dir * ft;
+        o = Point3f(lens.x, lens.y, 0);
+        dir = Normalize(pFocus - o);
+    }
+    return Ray(worldFromCamera_.ApplyPoint(o), Normalize(worldFromCamera_.ApplyVector(dir)));
+}
+
+std::string PerspectiveCamera::ToString() const {
+    std::ostringstream s;
+    s << "perspective fov=" << Degrees(2 * std::atan(tanHalfFov_)) << " lensradius=" << lensRadius_;
+    return s.str();
+}
+
+std::optional<Ray> OrthographicCamera::GenerateRay(const CameraSample &s) const {
+    Point2f sp = RasterToScreen(s.pFilm);
+    Point3f o(sp.x, sp.y, 0);
+    Vector3f dir(0, 0, 1);
+    if (lensRadius_ > 0) {
+        Point2f lens = SampleUniformDiskConcentric(s.pLens) * lensRadius_;
+        Point3f pFocus = o + dir * focalDistance_;
+        o = Point3f(o.x + lens.x, o.y + lens.y, 0);
+        dir = Normalize(pFocus - o);
+    }
+    return Ray(worldFromCamera_.ApplyPoint(o), Normalize(worldFromCamera_.ApplyVector(dir)));
+}
+
+std::string OrthographicCamera::ToString() const { return "orthographic"; }
+
+std::unique_ptr<Camera> CreateCamera(const std::string &type, const ParameterDictionary &params, const FileLoc &loc,
+                                     const Transform &cameraFromWorld, Point2i res) {
+    if (type != "perspective" && type != "orthographic")
+        throw UserError(loc, "\"" + type + "\": camera type unknown (perspective and orthographic are supported).");
+    float frame = params.GetOneFloat("frameaspectratio", float(res.x) / float(res.y));
+    std::array<float, 4> screen;
+    if (frame > 1) screen = {-frame, frame, -1, 1};
+    else screen = {-1, 1, -1 / frame, 1 / frame};
+    auto sw = params.GetFloatArray("screenwindow");
+    if (!sw.empty()) {
+        if (sw.size() != 4) throw UserError(params.Find("screenwindow")->loc, "\"screenwindow\" needs four values");
+        screen = {sw[0], sw[1], sw[2], sw[3]};
+    }
+    float lensRadius = params.GetOneFloat("lensradius", 0);
+    float focalDistance = params.GetOneFloat("focaldistance", 1e6f);
+    params.GetOneFloat("shutteropen", 0);
+    params.GetOneFloat("shutterclose", 1);
+    Transform worldFromCamera = Inverse(cameraFromWorld);
+    std::unique_ptr<Camera> cam;
+    if (type == "perspective") {
+        float fov = params.GetOneFloat("fov", 90);
+        if (!(fov > 0 && fov < 180)) throw UserError(params.Find("fov")->loc, "\"fov\": must lie in (0, 180) degrees");
+        cam = std::make_unique<PerspectiveCamera>(worldFromCamera, res, screen, fov, lensRadius, focalDistance);
+    } else {
+        cam = std::make_unique<OrthographicCamera>(worldFromCamera, res, screen, lensRadius, focalDistance);
+    }
+    params.ReportUnused();
+    return cam;
+}
+
+}  // namespace bendrt

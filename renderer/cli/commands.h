@@ -1,0 +1,18 @@
+// The bendrt command dispatcher: each subcommand is one file that registers itself on the
+// CLI11 app through one row of the table in main.cpp.
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace bendrt {
+
+// Adds a subcommand to `app`; the callback it sets returns the process exit code through `*exitCode`.
+using CommandRegistrar = void (*)(CLI::App &app, int *exitCode);
+
+void AddRenderCommand(CLI::App &app, int *exitCode);
+
+// Prints every message of a UserError as "Error: ..." and returns exit code 1.
+int ReportUserError(const std::exception &e);
+
+}  // namespace bendrt

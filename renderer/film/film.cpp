@@ -1,0 +1,91 @@
+#include "renderer/film/film.h"
+
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "renderer/core/error.h"
+
+namespace bendrt {
+
+Film::Film(Point2i resolution, const float c[4]) : resolution_(resolution) {
+    bounds_.x0 = int(std::ceil(resolution.x * std::clamp(c[0], 0.f, 1.f)));
+    bounds_.x1 = int(std::ceil(resolution.x * std::clamp(c[1], 0.f, 1.f)));
+    bounds_.y0 = int(std::ceil(resolution.y * std::clamp(c[2], 0.f, 1.f)));
+    bounds_.y1 = int(std::ceil(resolution.y * std::clamp(c[3], 0.f, 1.f)));
+    if (bounds_.Width() <= 0 || bounds_.Height() <= 0) throw UserError("crop window selects no pixels");
+    sum_.assign(bounds_.Area(), RGB(0.f));
+    weightSum_.assign(bounds_.Area(), 0.f);
+}
+
+RGB Film::GetPixel(int x, int y) const {
+    size_t i = size_t(y - bounds_.y0) * bounds_.Width() + (x - bounds_.x0);
+    return weightSum_[i] != 0 ? sum_[i] / weightSum_[i] : RGB(0.f);
+}
+
+void WriteAtomically(const std::string &path, const std::function<void(const std::string &)> &write) {
+    namespace fs = std::filesystem;
+    fs::path p(path);
+    fs::path tmp = p.parent_path() / (".tmp-" + std::to_string(getpid()) + "-" + p.filename().string());
+    try {
+        write(tmp.string());
+        std::error_code ec;
+        fs::rename(tmp, p, ec);
+        if (ec) throw UserError(path + ": cannot write: " + ec.message());
+    } catch (...) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw;
+    }
+}
+
+void Film::WriteEXR(const std::string &path, const std::map<std::string, std::string> &metadata) const {
+    int w = bounds_.Width(), h = bounds_.Height();
+    std::vector<float> pixels(size_t(w) * h * 3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            RGB c = GetPixel(x + bounds_.x0, y + bounds_.y0);
+            for (int k = 0; k < 3; ++k) pixels[(size_t(y) * w + x) * 3 + k] = c[k];
+        }
+    WriteAtomically(path, [&](const std::string &tmp) {
+        auto out = OIIO::ImageOutput::create(path);  // format chosen from the real name
+        if (!out) throw UserError(path + ": cannot write image: " + OIIO::geterror());
+        OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::FLOAT);
+        spec.x = bounds_.x0;
+        spec.y = bounds_.y0;
+        spec.full_x = 0;
+        spec.full_y = 0;
+        spec.full_width = resolution_.x;
+        spec.full_height = resolution_.y;
+        spec.channelnames = {"R", "G", "B"};
+        spec.attribute("compression", "zip");
+        for (const auto &[k, v] : metadata) spec.attribute(k, v);
+        if (!out->open(tmp, spec)) throw UserError(path + ": cannot write image: " + out->geterror());
+        if (!out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close())
+            throw UserError(path + ": cannot write image: " + out->geterror());
+    });
+}
+
+void Film::WritePNG(const std::string &path) const {
+    int w = bounds_.Width(), h = bounds_.Height();
+    std::vector<uint8_t> pixels(size_t(w) * h * 3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            RGB c = GetPixel(x + bounds_.x0, y + bounds_.y0);
+            for (int k = 0; k < 3; ++k) {
+                float v = std::isfinite(c[k]) ? LinearToSRGB(std::clamp(c[k], 0.f, 1.f)) : 0.f;
+                pixels[(size_t(y) * w + x) * 3 + k] = uint8_t(std::clamp(int(v * 255 + 0.5f), 0, 255));
+            }
+        }
+    WriteAtomically(path, [&](const std::string &tmp) {
+        auto out = OIIO::ImageOutput::create(path);
+        if (!out) throw UserError(path + ": cannot write image: " + OIIO::geterror());
+        OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
+        if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) || !out->close())
+            throw UserError(path + ": cannot write image: " + out->geterror());
+    });
+}
+
+}  // namespace bendrt

@@ -1,0 +1,53 @@
+// The RGB film: per-pixel weighted sums over the pixel bounds (the crop window), written
+// as a float EXR (with display/data windows and render metadata) plus an sRGB PNG preview.
+// Files are written to a temporary name and renamed, so a finished name is never partial.
+#pragma once
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "renderer/core/color.h"
+#include "renderer/core/vecmath.h"
+
+namespace bendrt {
+
+struct PixelBounds {
+    int x0, y0, x1, y1;  // [x0, x1) x [y0, y1)
+    int Width() const { return x1 - x0; }
+    int Height() const { return y1 - y0; }
+    size_t Area() const { return size_t(Width()) * Height(); }
+};
+
+class Film {
+  public:
+    // Crop window in NDC [x0, x1, y0, y1] as pbrt: pixels from ceil(res*x0) to ceil(res*x1).
+    Film(Point2i resolution, const float cropWindow[4]);
+    Point2i FullResolution() const { return resolution_; }
+    const PixelBounds &Bounds() const { return bounds_; }
+
+    // Adds one weighted sample to pixel (x, y) (absolute coordinates inside Bounds()).
+    void AddSample(int x, int y, const RGB &L, float weight) {
+        size_t i = size_t(y - bounds_.y0) * bounds_.Width() + (x - bounds_.x0);
+        sum_[i] += L * weight;
+        weightSum_[i] += weight;
+    }
+    RGB GetPixel(int x, int y) const;
+
+    // Writes OUT.exr (float RGB) with string metadata, and if pngPath is non-empty an
+    // sRGB-encoded, clamped 8-bit preview. Throws UserError naming the file on failure.
+    void WriteEXR(const std::string &path, const std::map<std::string, std::string> &metadata) const;
+    void WritePNG(const std::string &path) const;
+
+  private:
+    Point2i resolution_;
+    PixelBounds bounds_;
+    std::vector<RGB> sum_;
+    std::vector<float> weightSum_;
+};
+
+// Writes through a temporary file in the same directory, then renames over `path`.
+// `write` receives the temporary name (which keeps the extension so writers recognise it).
+void WriteAtomically(const std::string &path, const std::function<void(const std::string &)> &write);
+
+}  // namespace bendrt

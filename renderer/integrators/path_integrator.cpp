@@ -1,0 +1,108 @@
+#include "renderer/integrators/path_integrator.h"
+
+#include "renderer/core/sampling.h"
+
+namespace bendrt {
+
+namespace {
+
+RGB SampleLd(const RenderScene &scene, const SurfaceInteraction &si, const BSDF &bsdf, Sampler &sampler,
+             RayCounter &counter) {
+    LightSampleContext ctx{si.p, si.n};
+    float u = sampler.Get1D();
+    Point2f uLight = sampler.Get2D();
+    float pmf;
+    const Light *light = scene.SampleLight(u, &pmf);
+    if (!light || pmf == 0) return RGB(0.f);
+    auto ls = light->SampleLi(ctx, uLight, sampler.Get1D());
+    if (!ls || ls->L.IsBlack() || ls->pdf == 0) return RGB(0.f);
+    RGB f = bsdf.f(si.wo, ls->wi) * AbsDot(ls->wi, si.ns);
+    if (f.IsBlack()) return RGB(0.f);
+    Ray shadow = ls->nLight == Normal3f() ? Ray(OffsetRayOrigin(si.p, si.n, ls->wi), ls->pLight - si.p)
+                                          : si.SpawnRayTo(ls->pLight, ls->nLight);
+    ++counter.shadow;
+    if (scene.Occluded(shadow, 1 - 1e-4f)) return RGB(0.f);
+    float p_l = pmf * ls->pdf;
+    if (light->IsDelta()) return ls->L * f / p_l;
+    float p_b = bsdf.PDF(si.wo, ls->wi);
+    float w_l = PowerHeuristic(1, p_l, 1, p_b);
+    return ls->L * f * (w_l / p_l);
+}
+
+}  // namespace
+
+RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &scratch, RayCounter &counter) {
+    RGB L(0.f), beta(1.f);
+    int depth = 0, skips = 0;
+    bool specularBounce = false;
+    float p_b = 1, etaScale = 1;
+    LightSampleContext prevCtx;
+    const int maxDepth = scene.Integrator().maxDepth;
+
+    while (true) {
+        ++counter.closest;
+        auto si = scene.Intersect(ray);
+        if (!si) {
+            for (const Light *light : scene.InfiniteLights()) {
+                RGB Le = light->Le(ray);
+                if (Le.IsBlack()) continue;
+                if (depth == 0 || specularBounce) {
+                    L += beta * Le;
+                } else {
+                    float p_l = scene.LightPMF(light) * light->PDF_Li(prevCtx, Normalize(ray.d), Point3f(), Normal3f());
+                    L += beta * Le * PowerHeuristic(1, p_b, 1, p_l);
+                }
+            }
+            break;
+        }
+        if (si->areaLight) {
+            RGB Le = si->areaLight->L(si->p, si->n, si->uv, si->wo);
+            if (!Le.IsBlack()) {
+                if (depth == 0 || specularBounce) {
+                    L += beta * Le;
+                } else {
+                    float p_l = scene.LightPMF(si->areaLight) *
+                                si->areaLight->PDF_Li(prevCtx, Normalize(ray.d), si->p, si->n);
+                    L += beta * Le * PowerHeuristic(1, p_b, 1, p_l);
+                }
+            }
+        }
+        const BxDF *bxdf = nullptr;
+        if (si->material) {
+            MaterialEvalContext mctx{TextureEvalContext{si->p, si->uv}, si->wo};
+            bxdf = si->material->GetBxDF(mctx, scratch);
+        }
+        if (!bxdf) {
+            // "interface" material: continue straight through without a vertex.
+            if (++skips > 256) break;
+            ray = si->SpawnRay(ray.d);
+            continue;
+        }
+        if (depth++ == maxDepth) break;
+        Frame frame = Frame::FromNormalTangent(si->ns, si->dpdu);
+        BSDF bsdf(frame, bxdf);
+        if (!bsdf.IsSpecular()) L += beta * SampleLd(scene, *si, bsdf, sampler, counter);
+
+        float uc = sampler.Get1D();
+        Point2f u = sampler.Get2D();
+        auto bs = bsdf.Sample_f(si->wo, uc, u);
+        if (!bs) break;
+        beta *= bs->f * (AbsDot(bs->wi, si->ns) / bs->pdf);
+        p_b = bs->pdf;
+        specularBounce = bs->specular;
+        if (bs->transmission) etaScale *= Sqr(bs->eta);
+        prevCtx = LightSampleContext{si->p, si->n};
+        ray = si->SpawnRay(bs->wi);
+
+        RGB rrBeta = beta * etaScale;
+        if (rrBeta.MaxComponent() < 1 && depth > 1) {
+            float q = std::max(0.f, 1 - rrBeta.MaxComponent());
+            if (sampler.Get1D() < q) break;
+            beta /= 1 - q;
+        }
+        if (beta.IsBlack()) break;
+    }
+    return L;
+}
+
+}  // namespace bendrt

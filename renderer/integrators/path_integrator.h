@@ -1,0 +1,20 @@
+// Unidirectional path tracing with next-event estimation and multiple importance sampling
+// (power heuristic), following pbrt-v4's PathIntegrator: maxdepth bounds the number of
+// scattering vertices, emission found by BSDF sampling is MIS-weighted against light
+// sampling, Russian roulette after depth 1 on beta * etaScale.
+#pragma once
+#include <cstdint>
+
+#include "renderer/core/scratch_buffer.h"
+#include "renderer/render/render_scene.h"
+
+namespace bendrt {
+
+struct RayCounter {
+    uint64_t closest = 0, shadow = 0;
+};
+
+// Radiance along `ray`; consumes sampler dimensions in a fixed order per vertex.
+RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &scratch, RayCounter &counter);
+
+}  // namespace bendrt

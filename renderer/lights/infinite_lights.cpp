@@ -1,0 +1,149 @@
+#include "renderer/lights/infinite_lights.h"
+
+#include <sstream>
+
+#include "renderer/core/sampling.h"
+
+namespace bendrt {
+
+std::optional<LightLiSample> UniformInfiniteLight::SampleLi(const LightSampleContext &ctx, const Point2f &u,
+                                                            float) const {
+    Vector3f wi = SampleUniformSphere(u);
+    return LightLiSample{L_, wi, UniformSpherePDF(), ctx.p + wi * (2 * std::max(radius_, 1.f) + Length(ctx.p - center_)),
+                         Normal3f()};
+}
+
+float UniformInfiniteLight::PDF_Li(const LightSampleContext &, const Vector3f &, const Point3f &,
+                                   const Normal3f &) const {
+    return UniformSpherePDF();
+}
+
+std::string UniformInfiniteLight::ToString() const {
+    std::ostringstream s;
+    s << "infinite L=[" << L_.r << " " << L_.g << " " << L_.b << "]";
+    return s.str();
+}
+
+// Clarberg's equal-area mapping between the square and the sphere, as in pbrt-v4.
+Vector3f EqualAreaSquareToSphere(const Point2f &p) {
+    float u = 2 * p.x - 1, v = 2 * p.y - 1;
+    float up = std::abs(u), vp = std::abs(v);
+    float signedDistance = 1 - (up + vp);
+    float d = std::abs(signedDistance);
+    float r = 1 - d;
+    float phi = (r == 0 ? 1 : (vp - up) / r + 1) * Pi / 4;
+    float z = std::copysign(1 - Sqr(r), signedDistance);
+    float cosPhi = std::copysign(std::cos(phi), u);
+    float sinPhi = std::copysign(std::sin(phi), v);
+    return {cosPhi * r * SafeSqrt(2 - Sqr(r)), sinPhi * r * SafeSqrt(2 - Sqr(r)), z};
+}
+
+Point2f EqualAreaSphereToSquare(const Vector3f &d) {
+    float x = std::abs(d.x), y = std::abs(d.y), z = std::abs(d.z);
+    float r = SafeSqrt(1 - z);
+    float a = std::max(x, y), b = std::min(x, y);
+    b = a == 0 ? 0 : b / a;
+    float phi = std::atan(b) * 2 / Pi;
+    if (x < y) phi = 1 - phi;
+    float v = phi * r;
+    float u = r - v;
+    if (d.z < 0) {
+        std::swap(u, v);
+        u = 1 - u;
+        v = 1 - v;
+    }
+    u = std::copysign(u, d.x);
+    v = std::copysign(v, d.y);
+    return {0.5f * (u + 1), 0.5f * (v + 1)};
+}
+
+ImageInfiniteLight::ImageInfiniteLight(const Transform &renderFromLight, std::shared_ptr<const Image> image,
+                                       float scale, std::string filename)
+    : Light(LightType::Infinite), renderFromLight_(renderFromLight), lightFromRender_(Inverse(renderFromLight)),
+      image_(std::move(image)), scale_(scale), equalArea_(image_->Width() == image_->Height()),
+      filename_(std::move(filename)) {
+    int w = image_->Width(), h = image_->Height();
+    std::vector<float> f(size_t(w) * h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            Point2f uv((x + 0.5f) / w, (y + 0.5f) / h);
+            // Importance ~ radiance x solid angle per texel; a small floor keeps every
+            // direction reachable so the estimator stays unbiased.
+            float lum = std::max(image_->GetRGB(x, y).Average(), 0.f);
+            f[size_t(y) * w + x] = (lum + 1e-6f) * (equalArea_ ? 1.f : std::sin(Pi * uv.y));
+        }
+    distribution_ = PiecewiseConstant2D(f, w, h);
+}
+
+Point2f ImageInfiniteLight::DirectionToUV(const Vector3f &w) const {
+    if (equalArea_) return EqualAreaSphereToSquare(w);
+    return {SphericalPhi(w) * Inv2Pi, SphericalTheta(w) * InvPi};
+}
+
+Vector3f ImageInfiniteLight::UVToDirection(const Point2f &uv) const {
+    if (equalArea_) return EqualAreaSquareToSphere(uv);
+    float theta = uv.y * Pi, phi = uv.x * 2 * Pi;
+    return SphericalDirection(std::sin(theta), std::cos(theta), phi);
+}
+
+float ImageInfiniteLight::UVToSolidAngle(const Point2f &uv) const {
+    if (equalArea_) return 4 * Pi;
+    return 2 * Pi * Pi * std::sin(Pi * uv.y);
+}
+
+RGB ImageInfiniteLight::Lookup(const Point2f &uv) const {
+    int w = image_->Width(), h = image_->Height();
+    float x = uv.x * w - 0.5f, y = uv.y * h - 0.5f;
+    int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+    float fx = x - x0, fy = y - y0;
+    auto texel = [&](int xi, int yi) {
+        if (equalArea_) {
+            xi = std::clamp(xi, 0, w - 1);
+        } else {
+            xi = ((xi % w) + w) % w;  // longitude wraps
+        }
+        yi = std::clamp(yi, 0, h - 1);
+        return image_->GetRGB(xi, yi);
+    };
+    RGB v = (1 - fx) * (1 - fy) * texel(x0, y0) + fx * (1 - fy) * texel(x0 + 1, y0) +
+            (1 - fx) * fy * texel(x0, y0 + 1) + fx * fy * texel(x0 + 1, y0 + 1);
+    return ClampZero(v) * scale_;
+}
+
+RGB ImageInfiniteLight::Le(const Ray &ray) const {
+    Vector3f wl = Normalize(lightFromRender_.ApplyVector(ray.d));
+    return Lookup(DirectionToUV(wl));
+}
+
+std::optional<LightLiSample> ImageInfiniteLight::SampleLi(const LightSampleContext &ctx, const Point2f &u,
+                                                          float) const {
+    float mapPdf;
+    Point2f uv = distribution_.Sample(u, &mapPdf);
+    if (mapPdf == 0) return std::nullopt;
+    float jac = UVToSolidAngle(uv);
+    if (jac == 0) return std::nullopt;
+    Vector3f wi = Normalize(renderFromLight_.ApplyVector(UVToDirection(uv)));
+    float pdf = mapPdf / jac;
+    Point3f pOut = ctx.p + wi * (2 * std::max(radius_, 1.f) + Length(ctx.p - center_));
+    return LightLiSample{Lookup(uv), wi, pdf, pOut, Normal3f()};
+}
+
+float ImageInfiniteLight::PDF_Li(const LightSampleContext &, const Vector3f &wi, const Point3f &,
+                                 const Normal3f &) const {
+    Vector3f wl = Normalize(lightFromRender_.ApplyVector(wi));
+    Point2f uv = DirectionToUV(wl);
+    float jac = UVToSolidAngle(uv);
+    if (jac == 0) return 0;
+    return distribution_.PDF(uv) / jac;
+}
+
+float ImageInfiniteLight::Power() const {
+    int w = image_->Width(), h = image_->Height();
+    double sum = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            sum += image_->GetRGB(x, y).Average() * UVToSolidAngle(Point2f((x + 0.5f) / w, (y + 0.5f) / h));
+    return float(sum / (double(w) * h)) * scale_ * Pi * Sqr(radius_);
+}
+
+}  // namespace bendrt

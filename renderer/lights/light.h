@@ -1,0 +1,55 @@
+// Light sources. Radiometry in linear RGB: "rgb L/I" values are used as given (pbrt-v4
+// divides out its illuminant, which gives the same numbers), "blackbody" has luminance 1.
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "renderer/core/color.h"
+#include "renderer/core/transform.h"
+#include "renderer/shapes/interaction.h"
+
+namespace bendrt {
+
+enum class LightType { DeltaPosition, DeltaDirection, Area, Infinite };
+
+struct LightSampleContext {
+    Point3f p;
+    Normal3f n;  // zero when not on a surface
+};
+
+struct LightLiSample {
+    RGB L;
+    Vector3f wi;   // unit, towards the light
+    float pdf;     // solid angle (1 for delta lights)
+    Point3f pLight;
+    Normal3f nLight;  // zero for infinite/delta lights
+};
+
+class Light {
+  public:
+    explicit Light(LightType type) : type_(type) {}
+    virtual ~Light() = default;
+    LightType Type() const { return type_; }
+    bool IsDelta() const { return type_ == LightType::DeltaPosition || type_ == LightType::DeltaDirection; }
+
+    // Called once the scene bounds are known (distant and infinite lights need them).
+    virtual void Preprocess(const Bounds3f &sceneBounds) {}
+    virtual std::optional<LightLiSample> SampleLi(const LightSampleContext &ctx, const Point2f &u, float u0) const = 0;
+    // Solid-angle density of SampleLi producing direction wi; for area lights `pOnLight`
+    // and `nOnLight` are where the ray along wi hit the light.
+    virtual float PDF_Li(const LightSampleContext &ctx, const Vector3f &wi, const Point3f &pOnLight,
+                         const Normal3f &nOnLight) const = 0;
+    // Emitted radiance of an area light at a surface point towards w.
+    virtual RGB L(const Point3f &p, const Normal3f &n, const Point2f &uv, const Vector3f &w) const { return RGB(0.f); }
+    // Radiance arriving along an escaped ray (infinite lights).
+    virtual RGB Le(const Ray &ray) const { return RGB(0.f); }
+    // Total emitted power (scalar), for choosing lights in proportion to it.
+    virtual float Power() const = 0;
+    virtual std::string ToString() const = 0;
+
+  private:
+    LightType type_;
+};
+
+}  // namespace bendrt

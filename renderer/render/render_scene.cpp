@@ -1,0 +1,320 @@
+#include "renderer/render/render_scene.h"
+
+#include <sstream>
+
+#include "materials/material_registry.h"
+#include "materials/textures/texture_registry.h"
+#include "renderer/lights/diffuse_area_light.h"
+#include "renderer/lights/infinite_lights.h"
+#include "renderer/lights/point_lights.h"
+#include "renderer/render/shape_factory.h"
+
+namespace bendrt {
+
+namespace {
+// Runs f; a UserError (or any exception, located at `loc`) is collected instead of thrown.
+template <typename F> void Collect(ErrorCollector *errors, const FileLoc &loc, F &&f) {
+    try {
+        f();
+    } catch (const UserError &e) {
+        errors->Add(e);
+    } catch (const std::exception &e) {
+        errors->Add(loc, e.what());
+    }
+}
+}  // namespace
+
+RenderScene::~RenderScene() = default;
+
+RenderScene::RenderScene(const SceneDescription &desc, const RenderOptions &options) : sceneFile_(desc.filename) {
+    ErrorCollector errors;
+    CreateFilmCameraSampler(desc, options, &errors);
+    CreateMaterials(desc, &errors);
+    CreateShapes(desc, &errors);
+    CreateInstances(desc, &errors);
+    CreateLights(desc, &errors);
+    errors.ThrowIfAny();
+    accel_.Commit();
+    Bounds3f bounds;
+    for (const auto &s : shapes_) bounds.Extend(s->Bounds());
+    if (bounds.Empty()) bounds.Extend(Point3f(0, 0, 0));
+    std::vector<float> power;
+    for (const auto &l : lights_) {
+        l->Preprocess(bounds);
+        power.push_back(std::max(l->Power(), 0.f));
+    }
+    // Power can be zero or infinite for degenerate setups; fall back to uniform selection.
+    bool usable = !power.empty();
+    for (float p : power) usable &= std::isfinite(p);
+    if (usable) {
+        float sum = 0;
+        for (float p : power) sum += p;
+        usable = sum > 0;
+    }
+    if (!usable) std::fill(power.begin(), power.end(), 1.f);
+    lightDistribution_ = PiecewiseConstant1D(power);
+    for (size_t i = 0; i < lights_.size(); ++i) lightIndex_[lights_[i].get()] = int(i);
+}
+
+void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const RenderOptions &options,
+                                          ErrorCollector *errors) {
+    const auto &fp = desc.film.params;
+    Collect(errors, desc.film.loc, [&] {
+        if (desc.film.type != "rgb") {
+            if (desc.film.type != "gbuffer" && desc.film.type != "spectral")
+                throw UserError(desc.film.loc, "\"" + desc.film.type + "\": film type unknown.");
+            Warning(&desc.film.loc, "film \"" + desc.film.type + "\" is written as \"rgb\"");
+        }
+        resolution_ = {fp.GetOneInt("xresolution", 1280), fp.GetOneInt("yresolution", 720)};
+        if (resolution_.x <= 0 || resolution_.y <= 0 || resolution_.x > 65536 || resolution_.y > 65536)
+            throw UserError(desc.film.loc, "film resolution must lie in [1, 65536]");
+        auto crop = fp.GetFloatArray("cropwindow");
+        if (!crop.empty()) {
+            if (crop.size() != 4) throw UserError(fp.Find("cropwindow")->loc, "\"cropwindow\" needs four values");
+            crop_ = {std::min(crop[0], crop[1]), std::max(crop[0], crop[1]), std::min(crop[2], crop[3]),
+                     std::max(crop[2], crop[3])};
+        }
+        if (options.crop) crop_ = *options.crop;
+        outputFilename_ = fp.GetOneString("filename", "pbrt.exr");
+        if (!options.output.empty()) outputFilename_ = options.output;
+        integrator_.maxComponentValue = fp.GetOneFloat("maxcomponentvalue", Infinity);
+        std::string sensor = fp.GetOneString("sensor", "cie1931");
+        if (sensor != "cie1931") Warning(&desc.film.loc, "sensor \"" + sensor + "\" is not simulated");
+        float iso = fp.GetOneFloat("iso", 100), exposure = fp.GetOneFloat("exposuretime", 1);
+        if (iso != 100 || exposure != 1) Warning(&desc.film.loc, "\"iso\"/\"exposuretime\" are ignored (imaging ratio 1)");
+        fp.GetOneFloat("whitebalance", 0);
+        fp.GetOneFloat("diagonal", 35);
+        fp.GetOneBool("savefp16", false);
+        fp.ReportUnused();
+    });
+    Collect(errors, desc.camera.loc, [&] {
+        camera_ = CreateCamera(desc.camera.type, desc.camera.params, desc.camera.loc, desc.camera.cameraFromWorld,
+                               resolution_);
+    });
+    Collect(errors, desc.sampler.loc, [&] {
+        sampler_ = CreateSampler(desc.sampler.type, desc.sampler.params, desc.sampler.loc, resolution_, options.spp,
+                                 options.seed);
+    });
+    Collect(errors, desc.filter.loc,
+            [&] { filter_ = CreateFilter(desc.filter.type, desc.filter.params, desc.filter.loc); });
+    Collect(errors, desc.integrator.loc, [&] {
+        const auto &ip = desc.integrator.params;
+        std::string type = desc.integrator.type;
+        if (type == "volpath") {
+            Warning(&desc.integrator.loc, "integrator \"volpath\" is rendered as \"path\" (no participating media)");
+        } else if (type != "path") {
+            throw UserError(desc.integrator.loc, "\"" + type + "\": integrator type unknown (\"path\" is supported).");
+        }
+        integrator_.maxDepth = ip.GetOneInt("maxdepth", 5);
+        if (integrator_.maxDepth < 0) throw UserError(desc.integrator.loc, "\"maxdepth\" must be non-negative");
+        std::string ls = ip.GetOneString("lightsampler", "bvh");
+        if (ls != "bvh" && ls != "power" && ls != "uniform")
+            throw UserError(ip.Find("lightsampler")->loc, "\"" + ls + "\": unknown light sampler");
+        if (ip.GetOneBool("regularize", false)) Warning(&desc.integrator.loc, "\"regularize\" is not implemented");
+        ip.ReportUnused();
+    });
+}
+
+void RenderScene::CreateMaterials(const SceneDescription &desc, ErrorCollector *errors) {
+    for (const auto &t : desc.textures) {
+        Collect(errors, t.loc, [&] {
+            TextureCreateContext ctx{t.params, t.loc, t.renderFromObject, textures_, desc.searchDirectory, t.isFloat};
+            auto tex = CreateTexture(t.type, ctx);
+            (t.isFloat ? textures_.floats : textures_.spectra)[t.name] = tex;
+        });
+    }
+    for (const auto &m : desc.materials) {
+        std::shared_ptr<Material> mat;
+        Collect(errors, m.loc, [&] {
+            mat = CreateMaterial(m.type, MaterialCreateContext{m.params, m.loc, textures_, desc.searchDirectory});
+        });
+        materials_.push_back(mat);
+    }
+    for (const auto &[name, m] : desc.namedMaterials) {
+        Collect(errors, m.loc, [&] {
+            namedMaterials_[name] =
+                CreateMaterial(m.type, MaterialCreateContext{m.params, m.loc, textures_, desc.searchDirectory});
+        });
+    }
+}
+
+const Material *RenderScene::ResolveMaterial(const MaterialRef &ref) const {
+    if (ref.index >= 0) return materials_[ref.index].get();
+    auto it = namedMaterials_.find(ref.named);
+    return it == namedMaterials_.end() ? nullptr : it->second.get();
+}
+
+void RenderScene::CreateShapes(const SceneDescription &desc, ErrorCollector *errors) {
+    for (const auto &e : desc.shapes) {
+        Collect(errors, e.loc, [&] {
+            auto created = bendrt::CreateShapes(e, desc.searchDirectory);
+            for (auto &c : created) {
+                Shape *s = c.shape.get();
+                s->material = ResolveMaterial(e.material);
+                if (c.baseColor) {
+                    std::vector<ParsedParameter> pp(1);
+                    pp[0].type = "rgb";
+                    pp[0].name = "reflectance";
+                    pp[0].loc = e.loc;
+                    for (int k = 0; k < 3; ++k) pp[0].numbers.push_back(std::clamp((*c.baseColor)[k], 0.f, 1.f));
+                    ParameterDictionary params(pp);
+                    auto mat = CreateMaterial("diffuse", MaterialCreateContext{params, e.loc, textures_, desc.searchDirectory});
+                    extraMaterials_.push_back(mat);
+                    s->material = mat.get();
+                }
+                if (e.areaLight >= 0) {
+                    const SceneEntity &al = desc.areaLights[e.areaLight];
+                    if (al.type != "diffuse")
+                        throw UserError(al.loc, "\"" + al.type + "\": area light type unknown.");
+                    RGB L = al.params.GetOneRGB("L", RGB(1.f));
+                    float scale = al.params.GetOneFloat("scale", 1);
+                    bool twoSided = al.params.GetOneBool("twosided", false);
+                    float power = al.params.GetOneFloat("power", -1);
+                    if (power > 0) scale *= power / (Pi * (twoSided ? 2 : 1) * s->Area() * std::max(L.Average(), 1e-9f));
+                    al.params.ReportUnused();
+                    auto light = std::make_unique<DiffuseAreaLight>(s, L * scale, twoSided);
+                    s->areaLight = light.get();
+                    lights_.push_back(std::move(light));
+                }
+                unsigned id = s->AddToEmbree(accel_.Device(), accel_.TopScene());
+                if (topShapes_.size() <= id) topShapes_.resize(id + 1, nullptr);
+                topShapes_[id] = s;
+                shapes_.push_back(std::move(c.shape));
+            }
+        });
+    }
+}
+
+void RenderScene::CreateInstances(const SceneDescription &desc, ErrorCollector *errors) {
+    std::map<std::string, std::pair<RTCScene, std::vector<const Shape *>>> built;
+    for (const auto &use : desc.instanceUses) {
+        Collect(errors, use.loc, [&] {
+            auto def = desc.instances.find(use.name);
+            if (def == desc.instances.end()) throw UserError(use.loc, use.name + ": object instance not defined");
+            auto it = built.find(use.name);
+            if (it == built.end()) {
+                RTCScene child = accel_.NewChildScene();
+                std::vector<const Shape *> byId;
+                for (const auto &e : def->second.shapes) {
+                    for (auto &c : bendrt::CreateShapes(e, desc.searchDirectory)) {
+                        Shape *s = c.shape.get();
+                        s->material = ResolveMaterial(e.material);
+                        unsigned id = s->AddToEmbree(accel_.Device(), child);
+                        if (byId.size() <= id) byId.resize(id + 1, nullptr);
+                        byId[id] = s;
+                        shapes_.push_back(std::move(c.shape));
+                    }
+                }
+                accel_.CommitScene(child);
+                it = built.emplace(use.name, std::make_pair(child, byId)).first;
+            }
+            if (it->second.second.empty()) return;  // an empty definition
+            unsigned id = accel_.AddInstance(it->second.first, use.renderFromInstance);
+            auto inst = std::make_unique<Instance>();
+            inst->shapes = it->second.second;
+            inst->renderFromInstance = use.renderFromInstance;
+            inst->instanceFromRender = Inverse(use.renderFromInstance);
+            if (instancesByGeom_.size() <= id) instancesByGeom_.resize(id + 1);
+            if (topShapes_.size() <= id) topShapes_.resize(id + 1, nullptr);
+            instancesByGeom_[id] = std::move(inst);
+        });
+    }
+}
+
+void RenderScene::CreateLights(const SceneDescription &desc, ErrorCollector *errors) {
+    for (const auto &e : desc.lights) {
+        Collect(errors, e.loc, [&] {
+            const auto &p = e.params;
+            float scale = p.GetOneFloat("scale", 1);
+            float power = p.GetOneFloat("power", -1);
+            const Transform &xf = e.renderFromObject;
+            std::unique_ptr<Light> light;
+            if (e.type == "point") {
+                RGB I = p.GetOneRGB("I", RGB(1.f));
+                if (power > 0) scale *= power / (4 * Pi);
+                Point3f from = p.GetOnePoint3f("from", Point3f(0, 0, 0));
+                light = std::make_unique<PointLight>(xf.ApplyPoint(from), I * scale);
+            } else if (e.type == "spot") {
+                RGB I = p.GetOneRGB("I", RGB(1.f));
+                float cone = p.GetOneFloat("coneangle", 30), delta = p.GetOneFloat("conedelta", 5);
+                Point3f from = p.GetOnePoint3f("from", Point3f(0, 0, 0)), to = p.GetOnePoint3f("to", Point3f(0, 0, 1));
+                if (power > 0) {
+                    float cosEnd = std::cos(Radians(cone)), cosStart = std::cos(Radians(cone - delta));
+                    scale *= power / (2 * Pi * ((1 - cosStart) + (cosStart - cosEnd) / 2));
+                }
+                Point3f pr = xf.ApplyPoint(from);
+                light = std::make_unique<SpotLight>(pr, xf.ApplyPoint(to) - pr, I * scale, cone, delta);
+            } else if (e.type == "distant") {
+                RGB L = p.GetOneRGB("L", RGB(1.f));
+                Point3f from = p.GetOnePoint3f("from", Point3f(0, 0, 0)), to = p.GetOnePoint3f("to", Point3f(0, 0, 1));
+                if (power > 0) scale *= power;  // pbrt-v4: "power" is the illuminance at normal incidence
+                light = std::make_unique<DistantLight>(xf.ApplyVector(from - to), L * scale);
+            } else if (e.type == "infinite") {
+                std::string filename = p.GetOneString("filename", "");
+                if (filename.empty()) {
+                    light = std::make_unique<UniformInfiniteLight>(p.GetOneRGB("L", RGB(1.f)) * scale);
+                } else {
+                    if (p.Find("L")) throw UserError(e.loc, "infinite: give either \"L\" or \"filename\", not both");
+                    std::string path = ResolveFilePath(desc.searchDirectory, filename);
+                    std::shared_ptr<const Image> img;
+                    try {
+                        img = ReadImageCached(path, ColorEncoding::SRGB);
+                    } catch (const UserError &err) {
+                        throw UserError(e.loc, err.what());
+                    }
+                    light = std::make_unique<ImageInfiniteLight>(xf, img, scale, filename);
+                }
+                p.GetOnePoint3f("portal", Point3f());
+            } else {
+                throw UserError(e.loc, "\"" + e.type + "\": light type unknown.");
+            }
+            p.ReportUnused();
+            if (light->Type() == LightType::Infinite) infiniteLights_.push_back(light.get());
+            lights_.push_back(std::move(light));
+        });
+    }
+}
+
+std::optional<SurfaceInteraction> RenderScene::Intersect(const Ray &ray, float tMax) const {
+    RayHit hit;
+    if (!accel_.Intersect(ray, tMax, &hit)) return std::nullopt;
+    if (hit.instID != RTC_INVALID_GEOMETRY_ID) {
+        const Instance &inst = *instancesByGeom_[hit.instID];
+        Ray local(inst.instanceFromRender.ApplyPoint(ray.o), inst.instanceFromRender.ApplyVector(ray.d));
+        SurfaceInteraction si = inst.shapes[hit.geomID]->Interaction(local, hit.t, hit.primID, hit.u, hit.v);
+        const Transform &x = inst.renderFromInstance;
+        si.p = x.ApplyPoint(si.p);
+        si.n = Normalize(x.ApplyNormal(si.n));
+        si.ns = Normalize(x.ApplyNormal(si.ns));
+        si.dpdu = x.ApplyVector(si.dpdu);
+        si.wo = -Normalize(ray.d);
+        return si;
+    }
+    return topShapes_[hit.geomID]->Interaction(ray, hit.t, hit.primID, hit.u, hit.v);
+}
+
+const Light *RenderScene::SampleLight(float u, float *pmf) const {
+    if (lights_.empty()) return nullptr;
+    int i = lightDistribution_.SampleDiscrete(u, pmf);
+    return lights_[i].get();
+}
+
+float RenderScene::LightPMF(const Light *light) const {
+    auto it = lightIndex_.find(light);
+    return it == lightIndex_.end() ? 0.f : lightDistribution_.DiscretePMF(it->second);
+}
+
+std::string RenderScene::ToString() const {
+    std::ostringstream s;
+    s << "camera: " << camera_->ToString() << "\nsampler: " << sampler_->ToString() << "\nfilter: "
+      << filter_->ToString() << "\nfilm: " << resolution_.x << "x" << resolution_.y << " -> " << outputFilename_
+      << "\nintegrator: path maxdepth=" << integrator_.maxDepth << "\n";
+    for (size_t i = 0; i < materials_.size(); ++i)
+        if (materials_[i]) s << "material[" << i << "]: " << materials_[i]->ToString() << "\n";
+    for (const auto &[n, m] : namedMaterials_) s << "material \"" << n << "\": " << m->ToString() << "\n";
+    for (const auto &sh : shapes_) s << "shape: " << sh->ToString() << "\n";
+    for (const auto &l : lights_) s << "light: " << l->ToString() << "\n";
+    return s.str();
+}
+
+}  // namespace bendrt

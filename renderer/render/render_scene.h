@@ -1,0 +1,98 @@
+// Everything a render needs, created from a SceneDescription: camera, sampler, filter,
+// film settings, materials, shapes in Embree, lights with a power-proportional selection
+// distribution, and the integrator settings.
+#pragma once
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "materials/material.h"
+#include "renderer/accel/embree_accel.h"
+#include "renderer/cameras/camera.h"
+#include "renderer/core/distribution.h"
+#include "renderer/film/filter.h"
+#include "renderer/lights/light.h"
+#include "renderer/samplers/sampler.h"
+#include "renderer/scene/scene_description.h"
+#include "renderer/shapes/shape.h"
+
+namespace bendrt {
+
+// Command-line overrides of what the scene file says.
+struct RenderOptions {
+    int spp = 0;      // > 0 overrides pixelsamples
+    int seed = -1;    // >= 0 overrides the sampler seed
+    int threads = 0;  // 0 = all cores
+    std::optional<std::array<float, 4>> crop;  // NDC x0 x1 y0 y1
+    std::string output;  // overrides Film "filename"
+    bool quiet = false;
+};
+
+struct IntegratorSettings {
+    int maxDepth = 5;
+    float maxComponentValue = Infinity;  // film clamp of each sample's RGB
+};
+
+class RenderScene {
+  public:
+    // Creates every object; all errors are collected and thrown as one UserError.
+    RenderScene(const SceneDescription &desc, const RenderOptions &options);
+    ~RenderScene();
+
+    std::optional<SurfaceInteraction> Intersect(const Ray &ray, float tMax = Infinity) const;
+    bool Occluded(const Ray &ray, float tMax) const { return accel_.Occluded(ray, tMax); }
+
+    // Picks a light with probability proportional to its power.
+    const Light *SampleLight(float u, float *pmf) const;
+    float LightPMF(const Light *light) const;
+    const std::vector<const Light *> &InfiniteLights() const { return infiniteLights_; }
+    size_t NumLights() const { return lights_.size(); }
+
+    const Camera &GetCamera() const { return *camera_; }
+    const Sampler &GetSampler() const { return *sampler_; }
+    const Filter &GetFilter() const { return *filter_; }
+    Point2i Resolution() const { return resolution_; }
+    const std::array<float, 4> &CropWindow() const { return crop_; }
+    const std::string &OutputFilename() const { return outputFilename_; }
+    const IntegratorSettings &Integrator() const { return integrator_; }
+    const std::string &SceneFile() const { return sceneFile_; }
+    std::string ToString() const;
+
+  private:
+    struct Instance {
+        std::vector<const Shape *> shapes;  // by child geometry ID
+        Transform renderFromInstance, instanceFromRender;
+    };
+    void CreateFilmCameraSampler(const SceneDescription &desc, const RenderOptions &options, ErrorCollector *errors);
+    void CreateMaterials(const SceneDescription &desc, ErrorCollector *errors);
+    void CreateShapes(const SceneDescription &desc, ErrorCollector *errors);
+    void CreateInstances(const SceneDescription &desc, ErrorCollector *errors);
+    void CreateLights(const SceneDescription &desc, ErrorCollector *errors);
+    const Material *ResolveMaterial(const MaterialRef &ref) const;
+
+    EmbreeAccel accel_;
+    std::unique_ptr<Camera> camera_;
+    std::unique_ptr<Sampler> sampler_;
+    std::unique_ptr<Filter> filter_;
+    Point2i resolution_{1280, 720};
+    std::array<float, 4> crop_{0, 1, 0, 1};
+    std::string outputFilename_ = "pbrt.exr";
+    std::string sceneFile_;
+    IntegratorSettings integrator_;
+
+    NamedTextures textures_;
+    std::vector<std::shared_ptr<Material>> materials_;  // anonymous, by index
+    std::map<std::string, std::shared_ptr<Material>> namedMaterials_;
+    std::vector<std::shared_ptr<Material>> extraMaterials_;  // e.g. glTF base colours
+    std::vector<std::unique_ptr<Shape>> shapes_;
+    std::vector<const Shape *> topShapes_;  // by top-level geometry ID (nullptr: instance)
+    std::vector<std::unique_ptr<Instance>> instancesByGeom_;
+    std::vector<std::unique_ptr<Light>> lights_;
+    std::vector<const Light *> infiniteLights_;
+    PiecewiseConstant1D lightDistribution_;
+    std::map<const Light *, int> lightIndex_;
+};
+
+}  // namespace bendrt

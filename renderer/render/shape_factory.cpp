@@ -1,0 +1,127 @@
+#include "renderer/render/shape_factory.h"
+
+#include "renderer/core/file_path.h"
+#include "renderer/shapes/gltf_reader.h"
+#include "renderer/shapes/ply_reader.h"
+#include "renderer/shapes/sphere.h"
+#include "renderer/shapes/triangle_mesh.h"
+
+namespace bendrt {
+
+namespace {
+
+std::unique_ptr<Shape> MakeMesh(const ShapeEntity &e, MeshData data, const Transform &xf) {
+    try {
+        return std::make_unique<TriangleMesh>(xf, e.reverseOrientation, std::move(data));
+    } catch (const std::invalid_argument &err) {
+        throw UserError(e.loc, e.type + ": " + err.what());
+    }
+}
+
+// pbrt's bilinear patches (vertex order p00 p10 p01 p11): two triangles when planar,
+// otherwise a 16x16 grid approximating the doubly ruled surface.
+MeshData BilinearToTriangles(const std::vector<Point3f> &P, const std::vector<int> &idx, const std::vector<Point2f> &uv,
+                             const std::vector<Normal3f> &N) {
+    MeshData m;
+    for (size_t q = 0; q + 3 < idx.size(); q += 4) {
+        Point3f p[4];
+        Point2f t[4] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
+        Normal3f n[4];
+        for (int k = 0; k < 4; ++k) {
+            p[k] = P.at(idx[q + k]);
+            if (!uv.empty()) t[k] = uv.at(idx[q + k]);
+            if (!N.empty()) n[k] = N.at(idx[q + k]);
+        }
+        Normal3f pn = Cross(p[1] - p[0], p[2] - p[0]);
+        bool planar = std::abs(Dot(p[3] - p[0], Normalize(pn))) < 1e-6f * (Length(p[1] - p[0]) + Length(p[2] - p[0]));
+        int g = planar ? 1 : 16;
+        int base = int(m.p.size());
+        for (int j = 0; j <= g; ++j)
+            for (int i = 0; i <= g; ++i) {
+                float u = float(i) / g, v = float(j) / g;
+                auto bl = [&](auto a, auto b, auto c, auto d) {
+                    return a * ((1 - u) * (1 - v)) + b * (u * (1 - v)) + c * ((1 - u) * v) + d * (u * v);
+                };
+                m.p.push_back(bl(p[0], p[1], p[2], p[3]));
+                m.uv.push_back(bl(t[0], t[1], t[2], t[3]));
+                if (!N.empty()) m.n.push_back(bl(n[0], n[1], n[2], n[3]));
+            }
+        for (int j = 0; j < g; ++j)
+            for (int i = 0; i < g; ++i) {
+                int a = base + j * (g + 1) + i, b = a + 1, c = a + (g + 1), d = c + 1;
+                m.indices.insert(m.indices.end(), {a, b, d, a, d, c});
+            }
+    }
+    return m;
+}
+
+}  // namespace
+
+std::vector<CreatedShape> CreateShapes(const ShapeEntity &e, const std::string &searchDir) {
+    const auto &p = e.params;
+    std::vector<CreatedShape> out;
+    if (const ParsedParameter *a = p.Find("alpha")) {
+        if (a->type == "texture" || p.GetOneFloat("alpha", 1) != 1)
+            Warning(&a->loc, "alpha cut-outs are not supported; the shape is opaque");
+        a->lookedUp = true;
+    }
+    if (e.type == "trianglemesh") {
+        MeshData m;
+        m.p = p.GetPoint3fArray("P");
+        m.indices = p.GetIntArray("indices");
+        if (m.indices.empty() && m.p.size() == 3) m.indices = {0, 1, 2};
+        if (m.indices.empty()) throw UserError(e.loc, "trianglemesh: vertex indices \"indices\" must be provided");
+        m.n = p.GetNormal3fArray("N");
+        m.uv = p.GetPoint2fArray("uv");
+        m.s = p.GetVector3fArray("S");
+        p.GetIntArray("faceIndices");
+        out.push_back({MakeMesh(e, std::move(m), e.renderFromObject), std::nullopt});
+    } else if (e.type == "plymesh") {
+        std::string filename = p.GetOneString("filename", "");
+        if (filename.empty()) throw UserError(e.loc, "plymesh: \"filename\" must be provided");
+        std::string path = ResolveFilePath(searchDir, filename);
+        MeshData m;
+        try {
+            m = ReadPlyMesh(path);
+        } catch (const UserError &err) {
+            throw UserError(e.loc, err.what());
+        }
+        out.push_back({MakeMesh(e, std::move(m), e.renderFromObject), std::nullopt});
+    } else if (e.type == "sphere") {
+        float r = p.GetOneFloat("radius", 1);
+        if (!(r > 0)) throw UserError(p.Find("radius") ? p.Find("radius")->loc : e.loc, "\"radius\": must be positive");
+        float zmin = p.GetOneFloat("zmin", -r), zmax = p.GetOneFloat("zmax", r), phimax = p.GetOneFloat("phimax", 360);
+        out.push_back({std::make_unique<Sphere>(e.renderFromObject, e.reverseOrientation, r, zmin, zmax, phimax),
+                       std::nullopt});
+    } else if (e.type == "bilinearmesh") {
+        auto P = p.GetPoint3fArray("P");
+        auto idx = p.GetIntArray("indices");
+        if (idx.empty() && P.size() == 4) idx = {0, 1, 2, 3};
+        if (idx.empty() || idx.size() % 4) throw UserError(e.loc, "bilinearmesh: \"indices\" must hold 4 per patch");
+        for (int i : idx)
+            if (i < 0 || size_t(i) >= P.size()) throw UserError(e.loc, "bilinearmesh: vertex index " + std::to_string(i) + " out of range");
+        auto uv = p.GetPoint2fArray("uv");
+        auto N = p.GetNormal3fArray("N");
+        if ((!uv.empty() && uv.size() != P.size()) || (!N.empty() && N.size() != P.size()))
+            throw UserError(e.loc, "bilinearmesh: \"uv\"/\"N\" need one value per vertex");
+        out.push_back({MakeMesh(e, BilinearToTriangles(P, idx, uv, N), e.renderFromObject), std::nullopt});
+    } else if (e.type == "gltf") {
+        std::string filename = p.GetOneString("filename", "");
+        if (filename.empty()) throw UserError(e.loc, "gltf: \"filename\" must be provided");
+        std::string path = ResolveFilePath(searchDir, filename);
+        std::vector<GltfPrimitive> prims;
+        try {
+            prims = ReadGltf(path);
+        } catch (const UserError &err) {
+            throw UserError(e.loc, err.what());
+        }
+        for (auto &g : prims)
+            out.push_back({MakeMesh(e, std::move(g.mesh), e.renderFromObject * g.sceneFromNode), g.baseColor});
+    } else {
+        throw UserError(e.loc, e.type + ": shape type unknown.");
+    }
+    p.ReportUnused();
+    return out;
+}
+
+}  // namespace bendrt

@@ -1,0 +1,211 @@
+#include "renderer/samplers/sampler.h"
+
+#include <bit>
+
+namespace bendrt {
+
+int PermutationElement(uint32_t i, uint32_t l, uint32_t p) {
+    uint32_t w = l - 1;
+    w |= w >> 1;
+    w |= w >> 2;
+    w |= w >> 4;
+    w |= w >> 8;
+    w |= w >> 16;
+    do {
+        i ^= p;
+        i *= 0xe170893d;
+        i ^= p >> 16;
+        i ^= (i & w) >> 4;
+        i ^= p >> 8;
+        i *= 0x0929eb3f;
+        i ^= p >> 23;
+        i ^= (i & w) >> 1;
+        i *= 1 | p >> 27;
+        i *= 0x6935fa69;
+        i ^= (i & w) >> 11;
+        i *= 0x74dcb303;
+        i ^= (i & w) >> 2;
+        i *= 0x9e501cc3;
+        i ^= (i & w) >> 2;
+        i *= 0xc860a3df;
+        i &= w;
+        i ^= i >> 5;
+    } while (i >= l);
+    return int((i + p) % l);
+}
+
+static uint32_t ReverseBits32(uint32_t n) {
+    n = (n << 16) | (n >> 16);
+    n = ((n & 0x00ff00ff) << 8) | ((n & 0xff00ff00) >> 8);
+    n = ((n & 0x0f0f0f0f) << 4) | ((n & 0xf0f0f0f0) >> 4);
+    n = ((n & 0x33333333) << 2) | ((n & 0xcccccccc) >> 2);
+    n = ((n & 0x55555555) << 1) | ((n & 0xaaaaaaaa) >> 1);
+    return n;
+}
+
+uint32_t FastOwenScramble(uint32_t v, uint32_t seed) {
+    v = ReverseBits32(v);
+    v ^= v * 0x3d20adea;
+    v += seed;
+    v *= (seed >> 16) | 1;
+    v ^= v * 0x05526c56;
+    v ^= v * 0x53a22864;
+    return ReverseBits32(v);
+}
+
+// --- stratified -----------------------------------------------------------------------
+void StratifiedSampler::StartPixelSample(Point2i p, int sampleIndex, int dimension) {
+    pixel_ = p;
+    sampleIndex_ = sampleIndex;
+    dimension_ = dimension;
+    rng_.SetSequence(Hash(p.x, p.y, seed_), 0);
+    rng_.Advance(sampleIndex * 65536ull + dimension);
+}
+
+float StratifiedSampler::Get1D() {
+    uint64_t hash = Hash(pixel_.x, pixel_.y, dimension_, seed_);
+    int n = SamplesPerPixel();
+    int stratum = PermutationElement(uint32_t(sampleIndex_), uint32_t(n), uint32_t(hash));
+    ++dimension_;
+    float delta = jitter_ ? rng_.Uniform() : 0.5f;
+    return std::min((stratum + delta) / n, OneMinusEpsilon);
+}
+
+Point2f StratifiedSampler::Get2D() {
+    uint64_t hash = Hash(pixel_.x, pixel_.y, dimension_, seed_);
+    int n = SamplesPerPixel();
+    int stratum = PermutationElement(uint32_t(sampleIndex_), uint32_t(n), uint32_t(hash));
+    dimension_ += 2;
+    int x = stratum % xs_, y = stratum / xs_;
+    float dx = jitter_ ? rng_.Uniform() : 0.5f, dy = jitter_ ? rng_.Uniform() : 0.5f;
+    return {std::min((x + dx) / xs_, OneMinusEpsilon), std::min((y + dy) / ys_, OneMinusEpsilon)};
+}
+
+std::string StratifiedSampler::ToString() const {
+    return "stratified " + std::to_string(xs_) + "x" + std::to_string(ys_) + (jitter_ ? " jittered" : "");
+}
+
+// --- zsobol -----------------------------------------------------------------------------
+static uint64_t LeftShift2(uint64_t x) {
+    x &= 0xffffffff;
+    x = (x ^ (x << 16)) & 0x0000ffff0000ffff;
+    x = (x ^ (x << 8)) & 0x00ff00ff00ff00ff;
+    x = (x ^ (x << 4)) & 0x0f0f0f0f0f0f0f0f;
+    x = (x ^ (x << 2)) & 0x3333333333333333;
+    x = (x ^ (x << 1)) & 0x5555555555555555;
+    return x;
+}
+static uint64_t EncodeMorton2(uint32_t x, uint32_t y) { return (LeftShift2(y) << 1) | LeftShift2(x); }
+
+static int Log2Int(uint64_t v) { return v ? 63 - std::countl_zero(v) : 0; }
+
+ZSobolSampler::ZSobolSampler(int spp, Point2i res, int seed) : seed_(seed) {
+    uint64_t sppPow2 = std::bit_ceil(uint64_t(std::max(spp, 1)));
+    log2SPP_ = Log2Int(sppPow2);
+    int res2 = int(std::bit_ceil(uint64_t(std::max(res.x, res.y))));
+    int log4SPP = (log2SPP_ + 1) / 2;
+    nBase4Digits_ = Log2Int(uint64_t(res2)) + log4SPP;
+}
+
+void ZSobolSampler::StartPixelSample(Point2i p, int sampleIndex, int dimension) {
+    dimension_ = dimension;
+    mortonIndex_ = (EncodeMorton2(uint32_t(p.x), uint32_t(p.y)) << log2SPP_) | uint64_t(sampleIndex);
+}
+
+uint64_t ZSobolSampler::SampleIndex() const {
+    static const uint8_t permutations[24][4] = {
+        {0, 1, 2, 3}, {0, 1, 3, 2}, {0, 2, 1, 3}, {0, 2, 3, 1}, {0, 3, 2, 1}, {0, 3, 1, 2},
+        {1, 0, 2, 3}, {1, 0, 3, 2}, {1, 2, 0, 3}, {1, 2, 3, 0}, {1, 3, 2, 0}, {1, 3, 0, 2},
+        {2, 1, 0, 3}, {2, 1, 3, 0}, {2, 0, 1, 3}, {2, 0, 3, 1}, {2, 3, 0, 1}, {2, 3, 1, 0},
+        {3, 1, 2, 0}, {3, 1, 0, 2}, {3, 2, 1, 0}, {3, 2, 0, 1}, {3, 0, 2, 1}, {3, 0, 1, 2}};
+    uint64_t sampleIndex = 0;
+    bool pow2Samples = log2SPP_ & 1;
+    int lastDigit = pow2Samples ? 1 : 0;
+    for (int i = nBase4Digits_ - 1; i >= lastDigit; --i) {
+        int digitShift = 2 * i - (pow2Samples ? 1 : 0);
+        int digit = int((mortonIndex_ >> digitShift) & 3);
+        uint64_t higherDigits = mortonIndex_ >> (digitShift + 2);
+        int p = int((MixBits(higherDigits ^ (0x55555555u * uint64_t(dimension_))) >> 24) % 24);
+        digit = permutations[p][digit];
+        sampleIndex |= uint64_t(digit) << digitShift;
+    }
+    if (pow2Samples) {
+        int digit = int(mortonIndex_ & 1);
+        sampleIndex |= uint64_t(digit ^ (MixBits((mortonIndex_ >> 1) ^ (0x55555555u * uint64_t(dimension_))) & 1));
+    }
+    return sampleIndex;
+}
+
+// The first two Sobol' dimensions: van der Corput (bit reversal) and the Pascal-matrix
+// sequence whose direction numbers satisfy v_i = v_{i-1} ^ (v_{i-1} >> 1).
+static uint32_t SobolDim0(uint64_t a) { return ReverseBits32(uint32_t(a)); }
+static uint32_t SobolDim1(uint64_t a) {
+    uint32_t v = 0x80000000u, r = 0;
+    for (; a; a >>= 1, v ^= v >> 1)
+        if (a & 1) r ^= v;
+    return r;
+}
+
+float ZSobolSampler::Get1D() {
+    uint64_t idx = SampleIndex();
+    uint32_t seed = uint32_t(Hash(dimension_, seed_));
+    ++dimension_;
+    return std::min(FastOwenScramble(SobolDim0(idx), seed) * 0x1p-32f, OneMinusEpsilon);
+}
+
+Point2f ZSobolSampler::Get2D() {
+    uint64_t idx = SampleIndex();
+    uint64_t h = Hash(dimension_, seed_);
+    dimension_ += 2;
+    float x = FastOwenScramble(SobolDim0(idx), uint32_t(h)) * 0x1p-32f;
+    float y = FastOwenScramble(SobolDim1(idx), uint32_t(h >> 32)) * 0x1p-32f;
+    return {std::min(x, OneMinusEpsilon), std::min(y, OneMinusEpsilon)};
+}
+
+std::string ZSobolSampler::ToString() const { return "zsobol spp=" + std::to_string(SamplesPerPixel()); }
+
+// --- factory ---------------------------------------------------------------------------------
+std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterDictionary &params, const FileLoc &loc,
+                                       Point2i resolution, int sppOverride, int seedOverride) {
+    int seed = params.GetOneInt("seed", 0);
+    if (seedOverride >= 0) seed = seedOverride;
+    std::string t = type;
+    if (t == "halton" || t == "sobol" || t == "paddedsobol" || t == "pmj02bn") {
+        Warning(&loc, "sampler \"" + t + "\" is not implemented; using \"zsobol\"");
+        t = "zsobol";
+        params.GetOneString("randomization", "");
+    }
+    std::unique_ptr<Sampler> s;
+    if (t == "independent") {
+        int spp = params.GetOneInt("pixelsamples", 4);
+        if (sppOverride > 0) spp = sppOverride;
+        s = std::make_unique<IndependentSampler>(spp, seed);
+    } else if (t == "stratified") {
+        int xs = params.GetOneInt("xsamples", 4), ys = params.GetOneInt("ysamples", 4);
+        bool jitter = params.GetOneBool("jitter", true);
+        if (sppOverride > 0) {
+            xs = int(std::sqrt(float(sppOverride)));
+            while (sppOverride % xs) --xs;
+            ys = sppOverride / xs;
+        }
+        if (xs < 1 || ys < 1) throw UserError(loc, "stratified sampler: xsamples and ysamples must be positive");
+        s = std::make_unique<StratifiedSampler>(xs, ys, jitter, seed);
+    } else if (t == "zsobol") {
+        int spp = params.GetOneInt("pixelsamples", 16);
+        if (sppOverride > 0) spp = sppOverride;
+        params.GetOneString("randomization", "fastowen");
+        if (spp < 1) throw UserError(loc, "\"pixelsamples\" must be positive");
+        if ((spp & (spp - 1)) != 0) {
+            int rounded = int(std::bit_ceil(uint32_t(spp)));
+            Warning(&loc, "zsobol sampler: " + std::to_string(spp) + " samples rounded up to " + std::to_string(rounded));
+        }
+        s = std::make_unique<ZSobolSampler>(spp, resolution, seed);
+    } else {
+        throw UserError(loc, "\"" + type + "\": sampler type unknown.");
+    }
+    if (s->SamplesPerPixel() < 1) throw UserError(loc, "sampler needs at least one sample per pixel");
+    params.ReportUnused();
+    return s;
+}
+
+}  // namespace bendrt

@@ -1,0 +1,46 @@
+// Rays and the local description of a ray-surface hit.
+#pragma once
+#include "renderer/core/vecmath.h"
+
+namespace bendrt {
+
+class Material;
+class Light;
+
+struct Ray {
+    Point3f o;
+    Vector3f d;
+    Ray() = default;
+    Ray(const Point3f &o, const Vector3f &d) : o(o), d(d) {}
+    Point3f operator()(float t) const { return o + d * t; }
+};
+
+// Moves a ray origin off the surface along the geometric normal, to the side of w, by an
+// amount proportional to the coordinates' magnitude (floating-point error grows with it).
+inline Point3f OffsetRayOrigin(const Point3f &p, const Normal3f &n, const Vector3f &w) {
+    float m = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), 1.f});
+    float eps = m * 0x1p-17f;
+    return Dot(n, w) < 0 ? p - n * eps : p + n * eps;
+}
+
+struct SurfaceInteraction {
+    Point3f p;
+    Normal3f n;      // geometric normal, oriented as pbrt-v4 orients it (emission side)
+    Normal3f ns;     // shading normal (interpolated), on the same side as n
+    Vector3f dpdu;   // shading tangent: interpolated S, or dP/du
+    Point2f uv;
+    Vector3f wo;     // towards the ray origin, unit length
+    const Material *material = nullptr;
+    const Light *areaLight = nullptr;
+
+    Ray SpawnRay(const Vector3f &d) const { return Ray(OffsetRayOrigin(p, n, d), d); }
+    // A ray towards p2 with the segment's far end just short of it: returns the ray whose
+    // d spans the whole segment (t in [0, 1 - shadowEpsilon]).
+    Ray SpawnRayTo(const Point3f &p2, const Normal3f &n2) const {
+        Point3f o = OffsetRayOrigin(p, n, p2 - p);
+        Point3f target = OffsetRayOrigin(p2, n2, o - p2);
+        return Ray(o, target - o);
+    }
+};
+
+}  // namespace bendrt

@@ -1,0 +1,37 @@
+// Shapes: geometry that Embree intersects and that area lights sample.
+#pragma once
+#include <embree3/rtcore.h>
+
+#include <optional>
+#include <string>
+
+#include "renderer/core/transform.h"
+#include "renderer/shapes/interaction.h"
+
+namespace bendrt {
+
+struct ShapeSample {
+    Point3f p;
+    Normal3f n;  // oriented like SurfaceInteraction::n
+    Point2f uv;
+    float pdf;   // per unit area
+};
+
+class Shape {
+  public:
+    virtual ~Shape() = default;
+    // Adds this shape to an Embree scene as one geometry; returns its geometry ID.
+    virtual unsigned AddToEmbree(RTCDevice device, RTCScene scene) const = 0;
+    // Completes a hit (primitive, Embree barycentrics u/v, ray parameter t) into an interaction.
+    virtual SurfaceInteraction Interaction(const Ray &ray, float t, unsigned primID, float u, float v) const = 0;
+    virtual float Area() const = 0;
+    // Samples a point uniformly by area.
+    virtual ShapeSample SampleArea(float u0, const Point2f &u) const = 0;
+    virtual Bounds3f Bounds() const = 0;
+    virtual std::string ToString() const = 0;
+
+    const Material *material = nullptr;
+    const Light *areaLight = nullptr;
+};
+
+}  // namespace bendrt
