@@ -101,7 +101,9 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
         const auto &ip = desc.integrator.params;
         std::string type = desc.integrator.type;
         if (type == "volpath") {
-            Warning(&desc.integrator.loc, "integrator \"volpath\" is rendered as \"path\" (no participating media)");
+            // pbrt-v4's default when the file has no Integrator: no warning for that.
+            if (!desc.integrator.loc.filename.empty())
+                Warning(&desc.integrator.loc, "integrator \"volpath\" is rendered as \"path\" (no participating media)");
         } else if (type != "path") {
             throw UserError(desc.integrator.loc, "\"" + type + "\": integrator type unknown (\"path\" is supported).");
         }

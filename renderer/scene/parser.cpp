@@ -46,15 +46,20 @@ class TokenStream {
         while (!sources_.empty()) {
             auto t = sources_.back().tokenizer->Next();
             if (t) return t;
-            bool wasImport = sources_.back().isImport;
+            // The graphics state of an Import is restored only after the directive that
+            // was being read when the file ended (FlushImportEnds), not in mid-directive.
+            pendingImportEnds_ += sources_.back().isImport;
             sources_.pop_back();
-            if (wasImport && onImportEnd) onImportEnd();
         }
         return std::nullopt;
     }
     const Token *Peek() {
         if (!peeked_) peeked_ = Next();
         return peeked_ ? &*peeked_ : nullptr;
+    }
+    void FlushImportEnds() {
+        for (; pendingImportEnds_ > 0; --pendingImportEnds_)
+            if (onImportEnd) onImportEnd();
     }
     // Error recovery: drop tokens up to the next thing that looks like a directive.
     void SkipToDirective() {
@@ -67,6 +72,7 @@ class TokenStream {
   private:
     std::vector<Source> sources_;
     std::optional<Token> peeked_;
+    int pendingImportEnds_ = 0;
 };
 
 class Parser {
@@ -222,6 +228,7 @@ void Parser::Run(std::unique_ptr<Tokenizer> main) {
             t = tokens_.Next();
             if (!t) break;
             Dispatch(*t);
+            tokens_.FlushImportEnds();
         } catch (const UserError &e) {
             errors_.Add(e);
             try {
@@ -235,7 +242,9 @@ void Parser::Run(std::unique_ptr<Tokenizer> main) {
             else errors_.Add(UserError(e.what()));
             tokens_.SkipToDirective();
         }
+        tokens_.FlushImportEnds();
     }
+    tokens_.FlushImportEnds();
     builder_.EndOfFile(&errors_);
     errors_.ThrowIfAny();
 }

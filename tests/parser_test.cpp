@@ -1,0 +1,254 @@
+// Scene parser: every directive, exact error text with locations (1-based columns).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "tests/test_util.h"
+
+namespace bendrt {
+namespace {
+
+using test::ErrorsOf;
+
+SceneDescription Parse(const std::string &text, const std::string &dir = ".") {
+    return ParseSceneString(text, "t.pbrt", dir);
+}
+
+TEST(Tokenizer, TokensCommentsStringsAndBrackets) {
+    auto t = Tokenizer::FromString("Shape \"sphere\"# comment\n[1 2]\"a\\\"b\"", "x");
+    std::vector<std::string> toks;
+    std::vector<int> cols;
+    while (auto tok = t->Next()) {
+        toks.emplace_back(tok->text);
+        cols.push_back(tok->loc.column);
+    }
+    ASSERT_EQ(toks, (std::vector<std::string>{"Shape", "\"sphere\"", "[", "1", "2", "]", "\"a\\\"b\""}));
+    EXPECT_EQ(cols, (std::vector<int>{1, 7, 1, 2, 4, 5, 6}));
+    Token q{"\"a\\\"b\\n\"", {}};
+    EXPECT_EQ(q.Dequoted(), "a\"b\n");
+}
+
+TEST(Parser, OptionsBlockEntities) {
+    auto s = Parse(R"(
+LookAt 0 0 -5  0 0 0  0 1 0
+Camera "perspective" "float fov" [ 30 ]
+Sampler "independent" "integer pixelsamples" 8
+Integrator "path" "integer maxdepth" [ 3 ]
+PixelFilter "triangle"
+Film "rgb" "integer xresolution" [ 64 ] "integer yresolution" 32 "string filename" "x.exr"
+    "float cropwindow" [0 0.5 0 1]
+WorldBegin
+)");
+    EXPECT_EQ(s.camera.type, "perspective");
+    EXPECT_FLOAT_EQ(s.camera.params.GetOneFloat("fov", 0), 30);
+    EXPECT_EQ(s.sampler.type, "independent");
+    EXPECT_EQ(s.integrator.params.GetOneInt("maxdepth", 0), 3);
+    EXPECT_EQ(s.filter.type, "triangle");
+    EXPECT_EQ(s.film.params.GetOneInt("yresolution", 0), 32);
+    EXPECT_EQ(s.film.params.GetFloatArray("cropwindow").size(), 4u);
+    // LookAt from -5 z towards the origin: the world origin is 5 units ahead on +z.
+    Point3f o = s.camera.cameraFromWorld.ApplyPoint(Point3f(0, 0, 0));
+    EXPECT_NEAR(o.z, 5, 1e-5);
+    Point3f right = s.camera.cameraFromWorld.ApplyPoint(Point3f(1, 0, -5));
+    EXPECT_NEAR(right.x, 1, 1e-5);  // left-handed: world +x is camera +x (image right)
+}
+
+TEST(Parser, DefaultsMatchPbrtV4) {
+    auto s = Parse("WorldBegin\n");
+    EXPECT_EQ(s.camera.type, "perspective");
+    EXPECT_EQ(s.sampler.type, "zsobol");
+    EXPECT_EQ(s.filter.type, "gaussian");
+    EXPECT_EQ(s.integrator.type, "volpath");
+    EXPECT_EQ(s.film.type, "rgb");
+}
+
+TEST(Parser, TransformsComposeLikePbrt) {
+    auto s = Parse(R"(WorldBegin
+Translate 1 2 3
+Scale 2 2 2
+Rotate 90 0 0 1
+Shape "sphere"
+Identity
+ConcatTransform [1 0 0 0  0 1 0 0  0 0 1 0  5 6 7 1]
+Shape "sphere"
+Transform [2 0 0 0  0 2 0 0  0 0 2 0  0 0 0 1]
+CoordinateSystem "mine"
+Identity
+CoordSysTransform "mine"
+Shape "sphere"
+)");
+    ASSERT_EQ(s.shapes.size(), 3u);
+    // CTM = T * S * R applied to (1,0,0): R -> (0,1,0), S -> (0,2,0), T -> (1,4,3).
+    Point3f p = s.shapes[0].renderFromObject.ApplyPoint(Point3f(1, 0, 0));
+    EXPECT_NEAR(p.x, 1, 1e-5);
+    EXPECT_NEAR(p.y, 4, 1e-5);
+    EXPECT_NEAR(p.z, 3, 1e-5);
+    // Column-major 16 numbers: translation in elements 12..14.
+    Point3f q = s.shapes[1].renderFromObject.ApplyPoint(Point3f(0, 0, 0));
+    EXPECT_NEAR(q.x, 5, 1e-5);
+    EXPECT_NEAR(q.z, 7, 1e-5);
+    Point3f r = s.shapes[2].renderFromObject.ApplyPoint(Point3f(1, 1, 1));
+    EXPECT_NEAR(r.y, 2, 1e-5);
+}
+
+TEST(Parser, AttributesMaterialsLightsTexturesAndInstances) {
+    auto s = Parse(R"(WorldBegin
+Texture "checks" "spectrum" "checkerboard" "float uscale" 4
+Texture "r" "float" "constant" "float value" 0.2
+MakeNamedMaterial "red" "string type" "diffuse" "rgb reflectance" [0.5 0 0]
+AttributeBegin
+  AreaLightSource "diffuse" "rgb L" [4 4 4] "bool twosided" true
+  Material "conductor" "texture roughness" "r"
+  ReverseOrientation
+  Translate 0 1 0
+  Shape "sphere" "float radius" 2
+AttributeEnd
+NamedMaterial "red"
+Shape "trianglemesh" "point3 P" [0 0 0 1 0 0 0 1 0]
+LightSource "point" "rgb I" [1 1 1]
+ObjectBegin "thing"
+  Shape "sphere"
+ObjectEnd
+Translate 3 0 0
+ObjectInstance "thing"
+Attribute "shape" "float radius" 7
+Shape "sphere"
+)");
+    ASSERT_EQ(s.textures.size(), 2u);
+    EXPECT_TRUE(s.textures[1].isFloat);
+    ASSERT_EQ(s.shapes.size(), 3u);
+    EXPECT_EQ(s.shapes[0].areaLight, 0);
+    EXPECT_TRUE(s.shapes[0].reverseOrientation);
+    EXPECT_EQ(s.materials[s.shapes[0].material.index].type, "conductor");
+    EXPECT_EQ(s.shapes[1].areaLight, -1);  // AttributeEnd restored the state
+    EXPECT_FALSE(s.shapes[1].reverseOrientation);
+    EXPECT_EQ(s.shapes[1].material.named, "red");
+    EXPECT_FLOAT_EQ(s.shapes[2].params.GetOneFloat("radius", 0), 7);
+    ASSERT_EQ(s.instances.count("thing"), 1u);
+    EXPECT_EQ(s.instances["thing"].shapes.size(), 1u);
+    ASSERT_EQ(s.instanceUses.size(), 1u);
+    EXPECT_NEAR(s.instanceUses[0].renderFromInstance.ApplyPoint(Point3f()).x, 3, 1e-6);
+    EXPECT_EQ(s.lights.size(), 1u);
+    EXPECT_EQ(s.areaLights[0].params.GetOneBool("twosided", false), true);
+}
+
+TEST(Parser, ParameterTypes) {
+    auto s = Parse(R"(WorldBegin
+Shape "x" "integer i" [1 2] "float f" 1.5 "point2 p2" [1 2] "point3 p3" [1 2 3] "vector3 v" [0 0 1]
+  "normal n" [0 1 0] "normal3 n3" [1 0 0] "bool b" true "bool qb" "false" "string s" "hi" "texture t" "tex"
+  "rgb c" [0.1 0.2 0.3] "blackbody bb" 6500 "spectrum sp" [400 0.5 700 0.5] "spectrum named" "metal-Cu-eta"
+)");
+    const auto &p = s.shapes[0].params;
+    EXPECT_EQ(p.GetIntArray("i"), (std::vector<int>{1, 2}));
+    EXPECT_FLOAT_EQ(p.GetOneFloat("f", 0), 1.5f);
+    EXPECT_FLOAT_EQ(p.GetOnePoint2f("p2", {}).y, 2);
+    EXPECT_FLOAT_EQ(p.GetOnePoint3f("p3", {}).z, 3);
+    EXPECT_FLOAT_EQ(p.GetOneVector3f("v", {}).z, 1);
+    EXPECT_FLOAT_EQ(p.GetNormal3fArray("n")[0].y, 1);
+    EXPECT_FLOAT_EQ(p.GetNormal3fArray("n3")[0].x, 1);
+    EXPECT_TRUE(p.GetOneBool("b", false));
+    EXPECT_FALSE(p.GetOneBool("qb", true));
+    EXPECT_EQ(p.GetOneString("s", ""), "hi");
+    EXPECT_EQ(p.GetTexture("t"), "tex");
+    EXPECT_FLOAT_EQ(p.GetOneRGB("c", {}).g, 0.2f);
+    EXPECT_NEAR(p.GetOneRGB("bb", {}).Luminance(), 1, 1e-4);
+    RGB flat = p.GetOneRGB("sp", {});  // a constant spectrum maps to grey
+    EXPECT_NEAR(flat.r, 0.5, 1e-3);
+    EXPECT_NEAR(flat.b, 0.5, 1e-3);
+    EXPECT_NEAR(p.GetOneRGB("named", {}).r, 0.2004, 1e-3);
+    EXPECT_NO_THROW(p.ReportUnused());
+}
+
+TEST(Parser, IncludeIsTextualAndImportDoesNotLeakState) {
+    std::string dir = test::TempDir("include");
+    test::WriteFile(dir + "/inc.pbrt", "Material \"conductor\"\nShape \"sphere\"\n");
+    test::WriteFile(dir + "/imp.pbrt", "Material \"dielectric\"\nTranslate 5 0 0\nShape \"sphere\"\n");
+    auto s = Parse("WorldBegin\nInclude \"inc.pbrt\"\nShape \"sphere\"\nImport \"imp.pbrt\"\nShape \"sphere\"\n", dir);
+    ASSERT_EQ(s.shapes.size(), 4u);
+    EXPECT_EQ(s.materials[s.shapes[1].material.index].type, "conductor");  // Include shares state
+    EXPECT_EQ(s.materials[s.shapes[2].material.index].type, "dielectric");
+    EXPECT_EQ(s.materials[s.shapes[3].material.index].type, "conductor");  // Import does not leak
+    EXPECT_NEAR(s.shapes[3].renderFromObject.ApplyPoint(Point3f()).x, 0, 1e-6);
+}
+
+TEST(ParserErrors, UnknownDirective) {
+    auto e = ErrorsOf([] { Parse("WorldBegin\n  Shpae \"sphere\"\n"); });
+    EXPECT_EQ(e, (std::vector<std::string>{"t.pbrt:2:3: Unknown directive: Shpae"}));
+}
+
+TEST(ParserErrors, MisspeltParameterIsUnusedAtItsLocation) {
+    auto desc = Parse("WorldBegin\nShape \"sphere\" \"float radiuss\" [1]\n");
+    auto e = ErrorsOf([&] { RenderScene scene(desc, RenderOptions{}); });
+    EXPECT_EQ(e, (std::vector<std::string>{"t.pbrt:2:16: \"radiuss\": unused parameter."}));
+}
+
+TEST(ParserErrors, WrongParameterTypes) {
+    EXPECT_EQ(ErrorsOf([] { Parse("WorldBegin\nShape \"sphere\" \"float radius\" \"big\"\n"); }),
+              (std::vector<std::string>{"t.pbrt:2:16: \"radius\": non-numeric values provided for numeric-valued parameter"}));
+    EXPECT_EQ(ErrorsOf([] { Parse("WorldBegin\nShape \"sphere\" \"floot radius\" 1\n"); }),
+              (std::vector<std::string>{"t.pbrt:2:16: \"floot\": unknown parameter type"}));
+    EXPECT_EQ(ErrorsOf([] { Parse("WorldBegin\nShape \"sphere\" \"radius\" 1\n"); }),
+              (std::vector<std::string>{"t.pbrt:2:16: Unable to find parameter name from \"radius\""}));
+    auto desc = Parse("WorldBegin\nShape \"sphere\" \"integer radius\" 1\n");
+    EXPECT_EQ(ErrorsOf([&] { RenderScene scene(desc, RenderOptions{}); }),
+              (std::vector<std::string>{"t.pbrt:2:16: \"radius\": parameter has type \"integer\" but \"float\" is expected"}));
+}
+
+TEST(ParserErrors, MissingIncludeNamesTheDirective) {
+    auto e = ErrorsOf([] { Parse("WorldBegin\nInclude \"nope/missing.pbrt\"\n", "/nonexistent-dir"); });
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0], "t.pbrt:2:1: nope/missing.pbrt: cannot open file");
+}
+
+TEST(ParserErrors, AllErrorsOfAFileInOneRun) {
+    auto e = ErrorsOf([] {
+        Parse("Camera \"perspective\" \"float fov\" \"x\"\nWorldBegin\nShpae\nNamedMaterial \"nope\"\n"
+              "Shape \"sphere\" \"float r\" [1\n");
+    });
+    ASSERT_EQ(e.size(), 4u) << ::testing::PrintToString(e);
+    EXPECT_EQ(e[0], "t.pbrt:1:22: \"fov\": non-numeric values provided for numeric-valued parameter");
+    EXPECT_EQ(e[1], "t.pbrt:3:1: Unknown directive: Shpae");
+    EXPECT_EQ(e[2], "t.pbrt:4:1: nope: no named material defined.");
+    EXPECT_EQ(e[3], "t.pbrt:5:16: premature end of file");
+}
+
+TEST(ParserErrors, BlockAndStructureErrors) {
+    EXPECT_EQ(ErrorsOf([] { Parse("WorldBegin\nWorldEnd\n"); }),
+              (std::vector<std::string>{"t.pbrt:2:1: Unknown directive: WorldEnd"}));
+    EXPECT_EQ(ErrorsOf([] { Parse("WorldBegin\nAttributeBegin\n"); }),
+              (std::vector<std::string>{"t.pbrt:2:1: Missing end to AttributeBegin"}));
+    EXPECT_EQ(ErrorsOf([] { Parse("Shape \"sphere\"\n"); }),
+              (std::vector<std::string>{
+                  "t.pbrt:1:1: Scene description must be inside world block; \"Shape\" not allowed."}));
+    EXPECT_EQ(ErrorsOf([] { Parse("WorldBegin\nCamera \"perspective\"\n"); }),
+              (std::vector<std::string>{
+                  "t.pbrt:2:1: Options cannot be set inside world block; \"Camera\" not allowed."}));
+    EXPECT_EQ(ErrorsOf([] { Parse("WorldBegin\nShape \"sphere\" \"string s\" \"abc\n"); }),
+              (std::vector<std::string>{"t.pbrt:2:27: unterminated string"}));
+    EXPECT_EQ(ErrorsOf([] { Parse("Import \"x.pbrt\"\n"); }),
+              (std::vector<std::string>{"t.pbrt:1:1: Import statement only allowed inside world definition block."}));
+}
+
+TEST(ParserErrors, UnknownShapeAndMaterialTypes) {
+    auto desc = Parse("WorldBegin\nMaterial \"velvet\"\nShape \"spheer\"\n");
+    auto e = ErrorsOf([&] { RenderScene scene(desc, RenderOptions{}); });
+    EXPECT_EQ(e, (std::vector<std::string>{"t.pbrt:2:1: velvet: material type unknown.",
+                                           "t.pbrt:3:1: spheer: shape type unknown."}));
+}
+
+TEST(Parser, EveryProjectSceneParsesAndLoads) {
+    namespace fs = std::filesystem;
+    int n = 0;
+    for (const auto &entry : fs::recursive_directory_iterator(test::SourceDir() + "/scenes")) {
+        if (entry.path().extension() != ".pbrt") continue;
+        SCOPED_TRACE(entry.path().string());
+        test::CaptureDiagnostics quiet;
+        auto desc = ParseSceneFile(entry.path().string());
+        EXPECT_NO_THROW(RenderScene scene(desc, RenderOptions{}));
+        ++n;
+    }
+    EXPECT_GE(n, 3);
+}
+
+}  // namespace
+}  // namespace bendrt

@@ -1,0 +1,79 @@
+#include "tests/test_util.h"
+
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace bendrt::test {
+
+std::string SourceDir() { return BENDRT_SOURCE_DIR; }
+
+std::string TempDir(const std::string &name) {
+    namespace fs = std::filesystem;
+    fs::path p = fs::temp_directory_path() / ("bendrt-test-" + std::to_string(getpid())) / name;
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p.string();
+}
+
+void WriteFile(const std::string &path, const std::string &contents) {
+    std::ofstream out(path, std::ios::binary);
+    out << contents;
+}
+
+RGB RenderedImage::Mean(int x0, int y0, int x1, int y1) const {
+    RGB sum(0.f);
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) sum += pixels[size_t(y) * width + x];
+    return sum / float((x1 - x0) * (y1 - y0));
+}
+
+static RenderedImage Render(const SceneDescription &desc, int threads, int spp) {
+    RenderOptions opt;
+    opt.spp = spp;
+    opt.quiet = true;
+    RenderScene scene(desc, opt);
+    const float crop[4] = {scene.CropWindow()[0], scene.CropWindow()[1], scene.CropWindow()[2], scene.CropWindow()[3]};
+    Film film(scene.Resolution(), crop);
+    RenderedImage img;
+    img.stats = RenderImage(scene, film, threads, true);
+    const PixelBounds &b = film.Bounds();
+    img.width = b.Width();
+    img.height = b.Height();
+    for (int y = b.y0; y < b.y1; ++y)
+        for (int x = b.x0; x < b.x1; ++x) img.pixels.push_back(film.GetPixel(x, y));
+    return img;
+}
+
+RenderedImage RenderSceneText(const std::string &text, int threads, int spp, const std::string &dir) {
+    return Render(ParseSceneString(text, "test.pbrt", dir), threads, spp);
+}
+
+RenderedImage RenderSceneFile(const std::string &path, int threads, int spp) {
+    return Render(ParseSceneFile(path), threads, spp);
+}
+
+static std::string ReadAll(const std::string &path) {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+CommandResult RunBendrt(const std::string &args) {
+    std::string dir = TempDir("cli-run");
+    std::string out = dir + "/stdout", err = dir + "/stderr";
+    std::string cmd = std::string("'") + BENDRT_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
+    int status = std::system(cmd.c_str());
+    CommandResult r;
+    if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
+    else if (WIFSIGNALED(status)) r.exitCode = 128 + WTERMSIG(status);
+    else r.exitCode = -1;
+    r.out = ReadAll(out);
+    r.err = ReadAll(err);
+    return r;
+}
+
+}  // namespace bendrt::test

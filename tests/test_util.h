@@ -1,0 +1,60 @@
+// Shared helpers for bendrt's tests: scenes from strings, captured diagnostics, rendering
+// to memory, and running the bendrt executable end to end.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "renderer/core/error.h"
+#include "renderer/film/film.h"
+#include "renderer/render/render_loop.h"
+#include "renderer/render/render_scene.h"
+#include "renderer/scene/parser.h"
+#include "renderer/scene/tokenizer.h"
+
+namespace bendrt::test {
+
+// Captures every Warning/Error line while alive.
+class CaptureDiagnostics {
+  public:
+    CaptureDiagnostics() {
+        SetDiagnosticSink([this](const std::string &l) { lines.push_back(l); });
+    }
+    ~CaptureDiagnostics() { SetDiagnosticSink(nullptr); }
+    std::vector<std::string> lines;
+};
+
+// The messages of the UserError thrown by f, or {} if it does not throw.
+template <typename F> std::vector<std::string> ErrorsOf(F &&f) {
+    try {
+        f();
+    } catch (const UserError &e) {
+        return e.Messages();
+    }
+    return {};
+}
+
+// A fresh empty directory under the build tree's temp area.
+std::string TempDir(const std::string &name);
+void WriteFile(const std::string &path, const std::string &contents);
+
+struct RenderedImage {
+    int width = 0, height = 0;
+    std::vector<RGB> pixels;
+    RenderStats stats;
+    RGB Mean(int x0, int y0, int x1, int y1) const;
+};
+
+// Parses and renders a scene (text or file) on `threads` threads.
+RenderedImage RenderSceneText(const std::string &text, int threads = 2, int spp = 0, const std::string &dir = ".");
+RenderedImage RenderSceneFile(const std::string &path, int threads = 2, int spp = 0);
+
+struct CommandResult {
+    int exitCode;      // the process's exit status, or 128 + signal
+    std::string out, err;
+};
+// Runs the bendrt binary with the given shell-quoted argument string.
+CommandResult RunBendrt(const std::string &args);
+
+std::string SourceDir();
+
+}  // namespace bendrt::test
