@@ -1,0 +1,171 @@
+// Every BSDF: chi-square test of its sampling against its pdf, sample/pdf/f consistency,
+// energy (albedo <= 1.01), reciprocity where it holds; delta lobes against Fresnel.
+#include <gtest/gtest.h>
+
+#include "materials/bxdfs/conductor_bxdf.h"
+#include "materials/bxdfs/dielectric_bxdf.h"
+#include "materials/bxdfs/diffuse_bxdf.h"
+#include "materials/fresnel.h"
+#include "renderer/core/rng.h"
+#include "tests/chi2.h"
+
+namespace bendrt {
+namespace {
+
+struct BxdfCase {
+    std::string name;
+    std::function<std::unique_ptr<BxDF>()> make;
+    std::vector<Vector3f> wos;
+    bool reciprocal;
+};
+
+Vector3f Dir(float thetaDeg, float phiDeg) {
+    return SphericalDirection(std::sin(Radians(thetaDeg)), std::cos(Radians(thetaDeg)), Radians(phiDeg));
+}
+
+std::vector<BxdfCase> Cases() {
+    using TR = TrowbridgeReitzDistribution;
+    RGB gold_eta(0.143119f, 0.374957f, 1.44248f), gold_k(3.98316f, 2.38572f, 1.60322f);
+    std::vector<Vector3f> up = {Dir(10, 20), Dir(45, 200), Dir(80, 300)};
+    std::vector<Vector3f> both = {Dir(30, 20), Dir(75, 100), Dir(150, 250)};
+    return {
+        {"diffuse", [] { return std::make_unique<DiffuseBxDF>(RGB(0.5f, 0.8f, 1.f)); }, {Dir(10, 20), Dir(60, 90), Dir(120, 10)}, true},
+        {"conductor_iso_0.3", [=] { return std::make_unique<ConductorBxDF>(TR(0.3f, 0.3f), gold_eta, gold_k); }, up, true},
+        {"conductor_aniso_0.1_0.5", [=] { return std::make_unique<ConductorBxDF>(TR(0.1f, 0.5f), gold_eta, gold_k); }, up, true},
+        {"conductor_aniso_0.7_0.2", [=] { return std::make_unique<ConductorBxDF>(TR(0.7f, 0.2f), RGB(1.f), RGB(3.f)); }, up, true},
+        {"dielectric_1.5_0.3", [] { return std::make_unique<DielectricBxDF>(1.5f, TR(0.3f, 0.3f)); }, both, false},
+        {"dielectric_1.33_aniso", [] { return std::make_unique<DielectricBxDF>(1.33f, TR(0.2f, 0.6f)); }, both, false},
+        {"dielectric_0.67_0.5", [] { return std::make_unique<DielectricBxDF>(1 / 1.5f, TR(0.5f, 0.5f)); }, both, false},
+    };
+}
+
+int TotalChi2Tests() {
+    int n = 0;
+    for (const auto &c : Cases()) n += int(c.wos.size());
+    return n;
+}
+
+class BxdfTest : public ::testing::TestWithParam<BxdfCase> {};
+
+TEST_P(BxdfTest, SamplingMatchesPdfChi2) {
+    auto bxdf = GetParam().make();
+    for (const Vector3f &wo : GetParam().wos) {
+        SCOPED_TRACE("wo = (" + std::to_string(wo.x) + ", " + std::to_string(wo.y) + ", " + std::to_string(wo.z) + ")");
+        auto res = test::Chi2Test(
+            [&](float u0, Point2f u) -> std::optional<test::DirectionSample> {
+                auto s = bxdf->Sample_f(wo, u0, u);
+                if (!s || s->pdf == 0) return std::nullopt;
+                return test::DirectionSample{s->wi, s->pdf};
+            },
+            [&](const Vector3f &wi) { return bxdf->PDF(wo, wi); }, 1000000, TotalChi2Tests());
+        EXPECT_TRUE(res.passed) << res.message;
+        EXPECT_LE(res.pdfIntegral, 1.01);
+        EXPECT_GE(res.pdfIntegral, 0.5);  // most mass lies in the sphere (the rest: absorbed/failed samples)
+    }
+}
+
+TEST_P(BxdfTest, SampleAgreesWithPdfAndF) {
+    auto bxdf = GetParam().make();
+    RNG rng(7);
+    for (const Vector3f &wo : GetParam().wos)
+        for (int i = 0; i < 20000; ++i) {
+            auto s = bxdf->Sample_f(wo, rng.Uniform(), {rng.Uniform(), rng.Uniform()});
+            if (!s) continue;
+            float pdf = bxdf->PDF(wo, s->wi);
+            RGB f = bxdf->f(wo, s->wi);
+            ASSERT_NEAR(pdf, s->pdf, 2e-3f * std::max(1.f, s->pdf));
+            for (int c = 0; c < 3; ++c) ASSERT_NEAR(f[c], s->f[c], 2e-3f * std::max(1.f, s->f[c]));
+        }
+}
+
+TEST_P(BxdfTest, AlbedoAtMostOne) {
+    auto bxdf = GetParam().make();
+    RNG rng(11);
+    for (const Vector3f &wo : GetParam().wos) {
+        RGB sum(0.f);
+        const int n = 200000;
+        for (int i = 0; i < n; ++i) {
+            auto s = bxdf->Sample_f(wo, rng.Uniform(), {rng.Uniform(), rng.Uniform()});
+            if (!s || s->pdf == 0) continue;
+            // Radiance crossing an interface is scaled by 1/eta'^2; energy is conserved for
+            // importance (flux), which undoes that factor.
+            float toFlux = s->transmission ? Sqr(s->eta) : 1.f;
+            sum += s->f * (std::abs(s->wi.z) / s->pdf * toFlux);
+        }
+        RGB albedo = sum / float(n);
+        EXPECT_LE(albedo.MaxComponent(), 1.01f) << "wo.z = " << wo.z;
+        EXPECT_GT(albedo.MaxComponent(), 0.05f);
+    }
+}
+
+TEST_P(BxdfTest, ReciprocityWhereItHolds) {
+    if (!GetParam().reciprocal) GTEST_SKIP() << "radiance transmission through an interface is not reciprocal";
+    auto bxdf = GetParam().make();
+    RNG rng(3);
+    for (int i = 0; i < 1000; ++i) {
+        Vector3f a = Dir(89 * rng.Uniform(), 360 * rng.Uniform()), b = Dir(89 * rng.Uniform(), 360 * rng.Uniform());
+        RGB fab = bxdf->f(a, b), fba = bxdf->f(b, a);
+        for (int c = 0; c < 3; ++c) ASSERT_NEAR(fab[c], fba[c], 1e-4f * std::max(1.f, fab[c]));
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllBxdfs, BxdfTest, ::testing::ValuesIn(Cases()),
+                         [](const auto &info) {
+                             std::string n = info.param.name;
+                             for (char &c : n) if (c == '.') c = 'p';
+                             return n;
+                         });
+
+TEST(SmoothBxdfs, ConductorMirrorReflectsFresnel) {
+    RGB eta(0.2f, 0.9f, 1.1f), k(3.9f, 2.4f, 2.1f);
+    ConductorBxDF mirror(TrowbridgeReitzDistribution(0, 0), eta, k);
+    ASSERT_TRUE(mirror.IsSpecular());
+    Vector3f wo = Dir(40, 30);
+    auto s = mirror.Sample_f(wo, 0.5f, {0.3f, 0.6f});
+    ASSERT_TRUE(s);
+    EXPECT_TRUE(s->specular);
+    EXPECT_NEAR(s->wi.x, -wo.x, 1e-6);
+    EXPECT_NEAR(s->wi.z, wo.z, 1e-6);
+    RGB expected = FrComplex(wo.z, eta, k);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(s->f[c] * s->wi.z / s->pdf, expected[c], 1e-5);
+    EXPECT_EQ(mirror.f(wo, s->wi), RGB(0.f));  // delta lobes have no finite value
+}
+
+TEST(SmoothBxdfs, DielectricSplitsByFresnelAndObeysSnell) {
+    const float eta = 1.5f;
+    DielectricBxDF glass(eta, TrowbridgeReitzDistribution(0, 0));
+    Vector3f wo = Dir(50, 10);
+    float R = FrDielectric(wo.z, eta);
+    // Normal incidence: R = ((eta-1)/(eta+1))^2.
+    EXPECT_NEAR(FrDielectric(1, eta), Sqr((eta - 1) / (eta + 1)), 1e-6);
+    auto refl = glass.Sample_f(wo, R * 0.5f, {0.5f, 0.5f});
+    auto refr = glass.Sample_f(wo, R + (1 - R) * 0.5f, {0.5f, 0.5f});
+    ASSERT_TRUE(refl && refr);
+    EXPECT_FALSE(refl->transmission);
+    EXPECT_TRUE(refr->transmission);
+    EXPECT_NEAR(refl->pdf, R, 1e-6);
+    EXPECT_NEAR(refl->f.r * refl->wi.z / refl->pdf, 1, 1e-5);  // weight R/R
+    // Snell: sin(theta_o) = eta sin(theta_t); the transmitted weight is T/eta^2 / T.
+    EXPECT_NEAR(SinTheta(wo), eta * SinTheta(refr->wi), 1e-5);
+    EXPECT_LT(refr->wi.z, 0);
+    EXPECT_NEAR(refr->f.r * std::abs(refr->wi.z) / refr->pdf, 1 / Sqr(eta), 1e-5);
+    // Beyond the critical angle from inside: total internal reflection only.
+    Vector3f inside = Dir(180 - 60, 0);
+    EXPECT_EQ(FrDielectric(inside.z, eta), 1.f);
+}
+
+TEST(Chi2Harness, RejectsAWrongPdf) {
+    // A sampler of the cosine lobe checked against the uniform pdf must fail: the test can fail.
+    auto res = test::Chi2Test(
+        [](float, Point2f u) -> std::optional<test::DirectionSample> {
+            DiffuseBxDF d(RGB(1.f));
+            auto s = d.Sample_f(Vector3f(0, 0, 1), 0, u);
+            return test::DirectionSample{s->wi, s->pdf};
+        },
+        [](const Vector3f &w) { return w.z > 0 ? Inv2Pi : 0.f; }, 200000);
+    EXPECT_FALSE(res.passed);
+    EXPECT_NEAR(test::GammaQ(1, 2), std::exp(-2.0), 1e-12);  // Q(1, x) = e^-x
+}
+
+}  // namespace
+}  // namespace bendrt
