@@ -29,3 +29,22 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
+
+# Test data from Debian packages, extracted (not installed) into .cache/:
+#   assimp-testmodels: real and deliberately malformed glTF files for the loader tests.
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+CACHE="$ROOT/.cache"
+extract_package() {  # extract_package PACKAGE MARKER_PATH
+  local pkg="$1" marker="$2" dest="$CACHE/$1"
+  [ -e "$dest/$marker" ] && return 0
+  local tmp
+  tmp="$(mktemp -d)"
+  if ! (cd "$tmp" && apt-get download "$pkg" >/dev/null 2>&1); then
+    [ "$(id -u)" -eq 0 ] && apt-get update -qq && (cd "$tmp" && apt-get download "$pkg" >/dev/null 2>&1) || {
+      echo "setup: could not download $pkg (tests that need it will fail)" >&2; rm -rf "$tmp"; return 0; }
+  fi
+  rm -rf "$dest" && mkdir -p "$dest"
+  dpkg-deb -x "$tmp"/"$pkg"_*.deb "$dest"
+  rm -rf "$tmp"
+}
+extract_package assimp-testmodels usr/share/assimp/models/glTF2

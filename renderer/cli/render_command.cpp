@@ -95,7 +95,7 @@ void AddRenderCommand(CLI::App &app, int *exitCode) {
     cmd->add_option("--spp", args->options.spp, "samples per pixel (overrides pixelsamples)")->check(CLI::PositiveNumber);
     cmd->add_option("--threads", args->options.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
     cmd->add_option("--seed", args->options.seed, "sampler seed (overrides the Sampler's seed)")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--crop", args->crop, "crop window X0 X1 Y0 Y1 in [0,1] (NDC)")->expected(4);
+    cmd->add_option("--crop", args->crop, "crop window X0 X1 Y0 Y1 in [0,1] (NDC)")->expected(4)->allow_extra_args(false);
     cmd->add_flag("--quiet", args->options.quiet, "no progress bar or summary");
     cmd->add_flag("--print-scene", args->printScene, "print the created scene objects");
     cmd->callback([args, exitCode] { *exitCode = RunRender(*args); });

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "renderer/core/error.h"
+#include "renderer/shapes/gltf_schema.h"
 
 namespace bendrt {
 
@@ -185,6 +186,7 @@ class GltfDecoder {
 }  // namespace
 
 std::vector<GltfPrimitive> ReadGltf(const std::string &path) {
+    ValidateGltfSchema(path);
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(IgnoreImage, nullptr);
     tinygltf::Model model;

@@ -88,6 +88,8 @@ MeshData ReadPlyMesh(const std::string &path) {
     ss << in.rdbuf();
     std::string data = ss.str();
 
+    if (data.compare(0, 4, "ply\n") != 0 && data.compare(0, 5, "ply\r\n") != 0)
+        throw UserError(path + ":1: not a PLY file (missing \"ply\" magic)");
     // Header: text lines up to "end_header".
     std::vector<Element> elements;
     Format format = Format::Ascii;
@@ -152,13 +154,17 @@ MeshData ReadPlyMesh(const std::string &path) {
     }
     if (!haveFormat) headerError("PLY header has no format line");
 
-    // Bound the counts by the bytes available, so a corrupt count cannot allocate gigabytes.
+    // Bound the counts by the bytes available, so a corrupt count cannot allocate gigabytes:
+    // each entry needs at least its scalar sizes (binary) or two characters per value (ASCII).
     size_t remaining = data.size() - pos;
     for (const auto &e : elements) {
-        size_t minBytes = format == Format::Ascii ? 2 : 1;
-        if (e.count > remaining / minBytes + 1)
+        size_t minBytes = 0;
+        for (const auto &p : e.props)
+            minBytes += format == Format::Ascii ? 2 : size_t(TypeSize(p.countType.empty() ? p.type : p.countType));
+        if (minBytes > 0 && e.count > remaining / minBytes)
             throw UserError(path + ": element \"" + e.name + "\" claims " + std::to_string(e.count) +
                             " entries, more than the file can hold");
+        remaining -= std::min(remaining, e.count * minBytes);
     }
 
     MeshData mesh;

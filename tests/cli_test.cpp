@@ -1,0 +1,157 @@
+// End to end through the bendrt executable: bad input gives one clear line per error, a
+// non-zero exit, no crash and no output file; good input writes EXR + PNG with metadata.
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+
+#include "tests/test_util.h"
+
+namespace bendrt {
+namespace {
+
+namespace fs = std::filesystem;
+using test::RunBendrt;
+using test::WriteFile;
+
+const char *kHeader = "Film \"rgb\" \"integer xresolution\" 8 \"integer yresolution\" 8\nSampler \"independent\" \"integer pixelsamples\" 1\nWorldBegin\n";
+
+std::vector<std::string> ErrorLines(const std::string &err) {
+    std::vector<std::string> r;
+    std::istringstream s(err);
+    std::string l;
+    while (std::getline(s, l))
+        if (l.rfind("Error: ", 0) == 0) r.push_back(l);
+    return r;
+}
+
+// Runs `bendrt render` on a scene and checks the failure contract.
+void ExpectCleanFailure(const std::string &scene, const std::string &expectedSubstring, const std::string &dir) {
+    std::string out = dir + "/out.exr";
+    auto r = RunBendrt("render --quiet '" + scene + "' -o '" + out + "'");
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    auto errs = ErrorLines(r.err);
+    ASSERT_EQ(errs.size(), 1u) << r.err;
+    EXPECT_NE(errs[0].find(expectedSubstring), std::string::npos) << errs[0];
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(dir + "/out.png"));
+    for (const auto &e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos);
+}
+
+TEST(Cli, VersionAndHelp) {
+    auto v = RunBendrt("--version");
+    EXPECT_EQ(v.exitCode, 0);
+    EXPECT_NE(v.out.find("bendrt "), std::string::npos);
+    auto h = RunBendrt("help render");
+    EXPECT_EQ(h.exitCode, 0);
+    EXPECT_NE(h.out.find("--spp"), std::string::npos);
+    EXPECT_NE(RunBendrt("nosuchcommand").exitCode, 0);
+}
+
+TEST(Cli, MalformedSceneReportsFileLineColumn) {
+    std::string dir = test::TempDir("cli-malformed");
+    WriteFile(dir + "/s.pbrt", std::string(kHeader) + "Shpae \"sphere\"\n");
+    ExpectCleanFailure(dir + "/s.pbrt", dir + "/s.pbrt:4:1: Unknown directive: Shpae", dir);
+    WriteFile(dir + "/u.pbrt", std::string(kHeader) + "Shape \"sphere\" \"float radiuss\" 2\n");
+    ExpectCleanFailure(dir + "/u.pbrt", dir + "/u.pbrt:4:16: \"radiuss\": unused parameter.", dir);
+}
+
+TEST(Cli, EveryErrorOfAFileInOneRun) {
+    std::string dir = test::TempDir("cli-many");
+    WriteFile(dir + "/s.pbrt", std::string(kHeader) + "Shpae\nShape \"sphere\" \"float r\" 1\nInclude \"gone.pbrt\"\n");
+    auto r = RunBendrt("render --quiet '" + dir + "/s.pbrt' -o '" + dir + "/o.exr'");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(ErrorLines(r.err).size(), 2u) << r.err;  // parse errors; "r" is checked after parsing succeeds
+    EXPECT_FALSE(fs::exists(dir + "/o.exr"));
+}
+
+TEST(Cli, MissingMeshAndMalformedPly) {
+    std::string dir = test::TempDir("cli-ply");
+    WriteFile(dir + "/missing.pbrt", std::string(kHeader) + "Shape \"plymesh\" \"string filename\" \"nope.ply\"\n");
+    ExpectCleanFailure(dir + "/missing.pbrt", "nope.ply: cannot open PLY file", dir);
+    WriteFile(dir + "/bad.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                                "property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                "end_header\n\x01\x02");
+    WriteFile(dir + "/bad.pbrt", std::string(kHeader) + "Shape \"plymesh\" \"string filename\" \"bad.ply\"\n");
+    ExpectCleanFailure(dir + "/bad.pbrt", "bad.ply: element \"vertex\" claims 3 entries, more than the file can hold", dir);
+    WriteFile(dir + "/hdr.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty flot x\nend_header\n");
+    WriteFile(dir + "/hdr.pbrt", std::string(kHeader) + "Shape \"plymesh\" \"string filename\" \"hdr.ply\"\n");
+    ExpectCleanFailure(dir + "/hdr.pbrt", "hdr.ply:4: unknown property type \"flot\"", dir);
+}
+
+std::string AssimpGltfDir() { return std::string(BENDRT_TESTDATA_DIR) + "/assimp-testmodels/usr/share/assimp/models/glTF2"; }
+
+TEST(Cli, MalformedGltfFromAssimpTestModels) {
+    ASSERT_TRUE(fs::exists(AssimpGltfDir())) << "run scripts/setup.sh: it extracts Debian's assimp-testmodels to "
+                                             << AssimpGltfDir();
+    const std::vector<std::string> files = {
+        "IndexOutOfRange/IndexOutOfRange.gltf", "IndexOutOfRange/AllIndicesOutOfRange.gltf",
+        "wrongTypes/badArray.gltf", "wrongTypes/badExtension.gltf", "wrongTypes/badNumber.gltf",
+        "wrongTypes/badObject.gltf", "wrongTypes/badString.gltf", "wrongTypes/badUint.gltf",
+        "MissingBin/BoxTextured.gltf", "BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb",
+        "SchemaFailures/sceneWrongType.gltf", "RecursiveNodes/RecursiveNodes.gltf", "IncorrectVertexArrays/Cube.gltf"};
+    std::string dir = test::TempDir("cli-gltf");
+    for (const auto &f : files) {
+        SCOPED_TRACE(f);
+        std::string path = AssimpGltfDir() + "/" + f;
+        ASSERT_TRUE(fs::exists(path));
+        WriteFile(dir + "/g.pbrt", std::string(kHeader) + "Shape \"gltf\" \"string filename\" \"" + path + "\"\n");
+        ExpectCleanFailure(dir + "/g.pbrt", path + ": ", dir);
+    }
+}
+
+TEST(Cli, RendersEXRAndPNGWithMetadata) {
+    std::string dir = test::TempDir("cli-ok");
+    WriteFile(dir + "/s.pbrt", std::string(kHeader) + "LightSource \"infinite\" \"rgb L\" [0.5 0.5 0.5]\n");
+    auto r = RunBendrt("render --quiet --spp 2 --seed 7 '" + dir + "/s.pbrt' -o '" + dir + "/img/out.exr'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    ASSERT_TRUE(fs::exists(dir + "/img/out.exr"));
+    ASSERT_TRUE(fs::exists(dir + "/img/out.png"));
+    auto in = OIIO::ImageInput::open(dir + "/img/out.exr");
+    ASSERT_TRUE(in);
+    const auto &spec = in->spec();
+    EXPECT_EQ(spec.width, 8);
+    EXPECT_EQ(spec.get_string_attribute("bendrt:spp"), "2");
+    EXPECT_EQ(spec.get_string_attribute("bendrt:seed"), "7");
+    EXPECT_NE(spec.get_string_attribute("bendrt:scene").find("s.pbrt"), std::string::npos);
+    EXPECT_FALSE(spec.get_string_attribute("bendrt:renderTimeSeconds").empty());
+    std::vector<float> px(8 * 8 * 3);
+    ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, px.data()));
+    EXPECT_NEAR(px[0], 0.5f, 1e-6);
+}
+
+TEST(Cli, CropWritesTheDataWindow) {
+    std::string dir = test::TempDir("cli-crop");
+    WriteFile(dir + "/s.pbrt", std::string(kHeader) + "LightSource \"infinite\" \"rgb L\" [1 1 1]\n");
+    auto r = RunBendrt("render --quiet --crop 0.5 1 0 0.25 '" + dir + "/s.pbrt' -o '" + dir + "/c.exr'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto in = OIIO::ImageInput::open(dir + "/c.exr");
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().x, 4);
+    EXPECT_EQ(in->spec().width, 4);
+    EXPECT_EQ(in->spec().height, 2);
+    EXPECT_EQ(in->spec().full_width, 8);
+    EXPECT_NE(RunBendrt("render --quiet --crop 0.5 0.2 0 1 '" + dir + "/s.pbrt'").exitCode, 0);
+}
+
+TEST(Cli, InterruptWritesPartialAndNeverTheFinalName) {
+    std::string dir = test::TempDir("cli-int");
+    std::string scene = test::SourceDir() + "/scenes/cornell.pbrt";
+    auto r = RunBendrt("render --quiet --spp 4096 --threads 1 '" + scene + "' -o '" + dir + "/c.exr' & pid=$!; sleep 1.5; "
+                       "kill -INT $pid; wait $pid; exit $?");
+    EXPECT_EQ(r.exitCode, 130) << r.err;
+    EXPECT_TRUE(fs::exists(dir + "/c.partial.exr"));
+    EXPECT_FALSE(fs::exists(dir + "/c.exr"));
+    EXPECT_FALSE(fs::exists(dir + "/c.png"));
+}
+
+TEST(Cli, EmbeddedDemoSceneRendersWithoutAFile) {
+    std::string dir = test::TempDir("cli-demo");
+    auto r = RunBendrt("render --quiet --spp 1 --crop 0.45 0.55 0.45 0.55 -o '" + dir + "/demo.exr'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir + "/demo.exr"));
+}
+
+}  // namespace
+}  // namespace bendrt

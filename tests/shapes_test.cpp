@@ -1,0 +1,182 @@
+// Geometry: PLY (ASCII, binary LE/BE), glTF import, triangle shading frames and normal
+// orientation, exact spheres, Embree hits and occlusion.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstring>
+#include <filesystem>
+
+#include "renderer/accel/embree_accel.h"
+#include "renderer/shapes/gltf_reader.h"
+#include "renderer/shapes/ply_reader.h"
+#include "renderer/shapes/sphere.h"
+#include "tests/test_util.h"
+
+namespace bendrt {
+namespace {
+
+std::string PlyHeader(const std::string &format) {
+    return "ply\nformat " + format + " 1.0\ncomment test\nelement vertex 4\nproperty float x\nproperty float y\n"
+           "property float z\nproperty float nx\nproperty float ny\nproperty float nz\nproperty float u\nproperty float v\n"
+           "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+}
+
+const float kVerts[4][8] = {{0, 0, 0, 0, 0, 1, 0, 0}, {1, 0, 0, 0, 0, 1, 1, 0}, {1, 1, 0, 0, 0, 1, 1, 1}, {0, 1, 0, 0, 0, 1, 0, 1}};
+
+void CheckQuad(const MeshData &m) {
+    ASSERT_EQ(m.p.size(), 4u);
+    ASSERT_EQ(m.n.size(), 4u);
+    ASSERT_EQ(m.uv.size(), 4u);
+    EXPECT_EQ(m.indices, (std::vector<int>{0, 1, 2, 0, 2, 3}));  // quad -> fan of two triangles
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(m.p[i].x, kVerts[i][0]);
+        EXPECT_EQ(m.p[i].y, kVerts[i][1]);
+        EXPECT_EQ(m.uv[i].y, kVerts[i][7]);
+    }
+}
+
+template <typename T> void Put(std::string &s, T v, bool bigEndian) {
+    char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));
+    if (bigEndian == (std::endian::native == std::endian::little)) std::reverse(b, b + sizeof(T));
+    s.append(b, sizeof(T));
+}
+
+TEST(Ply, AsciiAndBinaryBothEndiannesses) {
+    std::string dir = test::TempDir("ply");
+    std::string ascii = PlyHeader("ascii");
+    for (auto &v : kVerts) {
+        for (float f : v) ascii += std::to_string(f) + " ";
+        ascii += "\n";
+    }
+    ascii += "4 0 1 2 3\n";
+    test::WriteFile(dir + "/a.ply", ascii);
+    CheckQuad(ReadPlyMesh(dir + "/a.ply"));
+    for (bool be : {false, true}) {
+        std::string bin = PlyHeader(be ? "binary_big_endian" : "binary_little_endian");
+        for (auto &v : kVerts)
+            for (float f : v) Put(bin, f, be);
+        Put(bin, uint8_t(4), be);
+        for (int i : {0, 1, 2, 3}) Put(bin, int32_t(i), be);
+        test::WriteFile(dir + "/b.ply", bin);
+        CheckQuad(ReadPlyMesh(dir + "/b.ply"));
+    }
+}
+
+TEST(Ply, MalformedFilesAreCleanErrors) {
+    std::string dir = test::TempDir("plybad");
+    auto err = [&](const std::string &contents) {
+        test::WriteFile(dir + "/x.ply", contents);
+        auto e = test::ErrorsOf([&] { ReadPlyMesh(dir + "/x.ply"); });
+        return e.empty() ? std::string() : e[0];
+    };
+    EXPECT_NE(err("not a ply").find("missing \"ply\" magic"), std::string::npos);
+    EXPECT_NE(err(PlyHeader("ascii") + "0 0 0").find("more than the file can hold"), std::string::npos);
+    std::string truncated = PlyHeader("binary_little_endian");
+    for (auto &v : kVerts)
+        for (float f : v) Put(truncated, f, false);
+    Put(truncated, uint8_t(4), false);
+    Put(truncated, int32_t(0), false);  // three of the four face indices are missing
+    EXPECT_NE(err(truncated).find("unexpected end of file"), std::string::npos) << err(truncated);
+    // A corrupt count must not allocate: rejected against the file size.
+    EXPECT_NE(err("ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\nend_header\n")
+                  .find("more than the file can hold"), std::string::npos);
+    std::string oob = PlyHeader("ascii");
+    for (int i = 0; i < 4; ++i) oob += "0 0 0 0 0 1 0 0\n";
+    oob += "3 0 1 9\n";
+    EXPECT_NE(err(oob).find("vertex index 9"), std::string::npos);
+}
+
+TEST(Gltf, LoadsMeshesTransformsAndBaseColour) {
+    std::string dir = std::string(BENDRT_TESTDATA_DIR) + "/assimp-testmodels/usr/share/assimp/models/glTF2";
+    ASSERT_TRUE(std::filesystem::exists(dir)) << "run scripts/setup.sh";
+    auto box = ReadGltf(dir + "/BoxTextured-glTF/BoxTextured.gltf");
+    ASSERT_EQ(box.size(), 1u);
+    EXPECT_EQ(box[0].mesh.p.size(), 24u);
+    EXPECT_EQ(box[0].mesh.indices.size(), 36u);
+    EXPECT_EQ(box[0].mesh.n.size(), 24u);
+    EXPECT_EQ(box[0].mesh.uv.size(), 24u);
+    // The file's root node rotates the box by -90 degrees about x (a matrix in the file).
+    Vector3f y = box[0].sceneFromNode.ApplyVector(Vector3f(0, 1, 0));
+    EXPECT_NEAR(std::abs(y.z), 1, 1e-5);
+    auto glb = ReadGltf(dir + "/BoxTextured-glTF-Binary/BoxTextured.glb");
+    EXPECT_EQ(glb[0].mesh.indices, box[0].mesh.indices);
+    auto engine = ReadGltf(dir + "/2CylinderEngine-glTF-Binary/2CylinderEngine.glb");
+    EXPECT_GT(engine.size(), 20u);
+}
+
+TEST(TriangleMesh, ShadingFrameFollowsUvAndNormalsDecideOrientation) {
+    MeshData m;
+    m.p = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}};
+    m.uv = {{0, 0}, {1, 0}, {1, 1}};
+    m.indices = {0, 1, 2};
+    TriangleMesh plain(Transform(), false, m);
+    SurfaceInteraction si = plain.Interaction(Ray({1.5f, 0.5f, 1}, {0, 0, -1}), 1, 0, 0.5f, 0.25f);
+    EXPECT_NEAR(si.n.z, 1, 1e-6);  // cross(p0-p2, p1-p2) points +z for counter-clockwise winding
+    EXPECT_NEAR(Normalize(si.dpdu).x, 1, 1e-6);  // dP/du along +x: u grows with x
+    EXPECT_NEAR(si.uv.x, 0.75f, 1e-6);
+    TriangleMesh reversed(Transform(), true, m);
+    EXPECT_NEAR(reversed.Interaction(Ray({1.5f, 0.5f, 1}, {0, 0, -1}), 1, 0, 0.5f, 0.25f).n.z, -1, 1e-6);
+    m.n = {{0, 0, -1}, {0, 0, -1}, {0, 0, -1}};
+    TriangleMesh withN(Transform(), false, m);
+    auto sn = withN.Interaction(Ray({1.5f, 0.5f, 1}, {0, 0, -1}), 1, 0, 0.5f, 0.25f);
+    EXPECT_NEAR(sn.n.z, -1, 1e-6);  // flipped to agree with N
+    EXPECT_NEAR(sn.ns.z, -1, 1e-6);
+    TriangleMesh mirrored(Scale(-1, 1, 1), false, MeshData{m.p, {}, m.uv, {}, m.indices});
+    // A mirroring transform keeps the object-space orientation (+z here), as in pbrt-v4.
+    EXPECT_NEAR(mirrored.Interaction(Ray({-1.5f, 0.5f, 1}, {0, 0, -1}), 1, 0, 0.5f, 0.25f).n.z, 1, 1e-6);
+    EXPECT_NEAR(plain.Area(), 2, 1e-6);
+}
+
+TEST(Sphere, ExactIntersectionThroughEmbree) {
+    EmbreeAccel accel;
+    Sphere s(Translate({0, 0, 5}) * Scale(2, 2, 2), false, 1, -1, 1, 360);
+    Sphere cut(Translate({10, 0, 0}), false, 1, -1, 0, 360);  // lower hemisphere only
+    s.AddToEmbree(accel.Device(), accel.TopScene());
+    cut.AddToEmbree(accel.Device(), accel.TopScene());
+    accel.Commit();
+    RayHit hit;
+    ASSERT_TRUE(accel.Intersect(Ray({0, 0, 0}, {0, 0, 1}), Infinity, &hit));
+    EXPECT_NEAR(hit.t, 3, 1e-6);  // exact: centre 5, radius 2
+    SurfaceInteraction si = s.Interaction(Ray({0, 0, 0}, {0, 0, 1}), hit.t, hit.primID, 0, 0);
+    EXPECT_NEAR(si.n.z, -1, 1e-5);
+    EXPECT_NEAR(si.p.z, 3, 1e-5);
+    EXPECT_NEAR(s.Area(), 4 * Pi * 4, 1e-3);
+    // Grazing offsets of the exact sphere: a ray at distance 1.999 hits, 2.001 misses.
+    EXPECT_TRUE(accel.Intersect(Ray({1.999f, 0, 0}, {0, 0, 1}), Infinity, &hit));
+    EXPECT_FALSE(accel.Intersect(Ray({2.001f, 0, 0}, {0, 0, 1}), Infinity, &hit));
+    // The cut sphere: from above, the ray passes the missing top and hits the inside of the bottom.
+    ASSERT_TRUE(accel.Intersect(Ray({10, 0, 5}, {0, 0, -1}), Infinity, &hit));
+    EXPECT_NEAR(hit.t, 6, 1e-5);
+    EXPECT_TRUE(accel.Occluded(Ray({0, 0, 0}, {0, 0, 10}), 1));
+    EXPECT_FALSE(accel.Occluded(Ray({0, 0, 0}, {0, 0, 10}), 0.2f));
+}
+
+TEST(Instances, InstancedGeometryIsHitWhereTheInstanceTransformPutsIt) {
+    auto desc = ParseSceneString(R"(WorldBegin
+ObjectBegin "ball"
+  Shape "sphere" "float radius" 1
+ObjectEnd
+AttributeBegin
+  Translate 0 0 10
+  ObjectInstance "ball"
+AttributeEnd
+AttributeBegin
+  Translate 0 5 10
+  Scale 2 2 2
+  ObjectInstance "ball"
+AttributeEnd
+)", "inst.pbrt");
+    RenderScene scene(desc, RenderOptions{});
+    auto a = scene.Intersect(Ray({0, 0, 0}, {0, 0, 1}));
+    ASSERT_TRUE(a);
+    EXPECT_NEAR(a->p.z, 9, 1e-4);
+    EXPECT_NEAR(a->n.z, -1, 1e-4);
+    auto b = scene.Intersect(Ray({0, 5, 0}, {0, 0, 1}));
+    ASSERT_TRUE(b);
+    EXPECT_NEAR(b->p.z, 8, 1e-4);
+    EXPECT_FALSE(scene.Intersect(Ray({0, 2.5f, 0}, {0, 0, 1})));
+}
+
+}  // namespace
+}  // namespace bendrt
