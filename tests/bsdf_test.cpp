@@ -16,7 +16,6 @@ struct BxdfCase {
     std::string name;
     std::function<std::unique_ptr<BxDF>()> make;
     std::vector<Vector3f> wos;
-    bool reciprocal;
 };
 
 Vector3f Dir(float thetaDeg, float phiDeg) {
@@ -29,13 +28,13 @@ std::vector<BxdfCase> Cases() {
     std::vector<Vector3f> up = {Dir(10, 20), Dir(45, 200), Dir(80, 300)};
     std::vector<Vector3f> both = {Dir(30, 20), Dir(75, 100), Dir(150, 250)};
     return {
-        {"diffuse", [] { return std::make_unique<DiffuseBxDF>(RGB(0.5f, 0.8f, 1.f)); }, {Dir(10, 20), Dir(60, 90), Dir(120, 10)}, true},
-        {"conductor_iso_0.3", [=] { return std::make_unique<ConductorBxDF>(TR(0.3f, 0.3f), gold_eta, gold_k); }, up, true},
-        {"conductor_aniso_0.1_0.5", [=] { return std::make_unique<ConductorBxDF>(TR(0.1f, 0.5f), gold_eta, gold_k); }, up, true},
-        {"conductor_aniso_0.7_0.2", [=] { return std::make_unique<ConductorBxDF>(TR(0.7f, 0.2f), RGB(1.f), RGB(3.f)); }, up, true},
-        {"dielectric_1.5_0.3", [] { return std::make_unique<DielectricBxDF>(1.5f, TR(0.3f, 0.3f)); }, both, false},
-        {"dielectric_1.33_aniso", [] { return std::make_unique<DielectricBxDF>(1.33f, TR(0.2f, 0.6f)); }, both, false},
-        {"dielectric_0.67_0.5", [] { return std::make_unique<DielectricBxDF>(1 / 1.5f, TR(0.5f, 0.5f)); }, both, false},
+        {"diffuse", [] { return std::make_unique<DiffuseBxDF>(RGB(0.5f, 0.8f, 1.f)); }, {Dir(10, 20), Dir(60, 90), Dir(120, 10)}},
+        {"conductor_iso_0.3", [=] { return std::make_unique<ConductorBxDF>(TR(0.3f, 0.3f), gold_eta, gold_k); }, up},
+        {"conductor_aniso_0.1_0.5", [=] { return std::make_unique<ConductorBxDF>(TR(0.1f, 0.5f), gold_eta, gold_k); }, up},
+        {"conductor_aniso_0.7_0.2", [=] { return std::make_unique<ConductorBxDF>(TR(0.7f, 0.2f), RGB(1.f), RGB(3.f)); }, up},
+        {"dielectric_1.5_0.3", [] { return std::make_unique<DielectricBxDF>(1.5f, TR(0.3f, 0.3f)); }, both},
+        {"dielectric_1.33_aniso", [] { return std::make_unique<DielectricBxDF>(1.33f, TR(0.2f, 0.6f)); }, both},
+        {"dielectric_0.67_0.5", [] { return std::make_unique<DielectricBxDF>(1 / 1.5f, TR(0.5f, 0.5f)); }, both},
     };
 }
 
@@ -99,7 +98,8 @@ TEST_P(BxdfTest, AlbedoAtMostOne) {
 }
 
 TEST_P(BxdfTest, ReciprocityWhereItHolds) {
-    if (!GetParam().reciprocal) GTEST_SKIP() << "radiance transmission through an interface is not reciprocal";
+    // Both directions above the surface: reflection, which is reciprocal for every BSDF here
+    // (radiance transmission through an interface is not: it carries 1/eta'^2).
     auto bxdf = GetParam().make();
     RNG rng(3);
     for (int i = 0; i < 1000; ++i) {

@@ -9,12 +9,14 @@ namespace {
 RGB SampleLd(const RenderScene &scene, const SurfaceInteraction &si, const BSDF &bsdf, Sampler &sampler,
              RayCounter &counter) {
     LightSampleContext ctx{si.p, si.n};
-    float u = sampler.Get1D();
+    // Sample dimensions are drawn in pairs (one Sobol' index computation per pair):
+    // (light choice, point choice on the light) and the 2D position on the light.
+    Point2f uChoice = sampler.Get2D();
     Point2f uLight = sampler.Get2D();
     float pmf;
-    const Light *light = scene.SampleLight(u, &pmf);
+    const Light *light = scene.SampleLight(uChoice.x, &pmf);
     if (!light || pmf == 0) return RGB(0.f);
-    auto ls = light->SampleLi(ctx, uLight, sampler.Get1D());
+    auto ls = light->SampleLi(ctx, uLight, uChoice.y);
     if (!ls || ls->L.IsBlack() || ls->pdf == 0) return RGB(0.f);
     RGB f = bsdf.f(si.wo, ls->wi) * AbsDot(ls->wi, si.ns);
     if (f.IsBlack()) return RGB(0.f);
@@ -83,9 +85,9 @@ RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &s
         BSDF bsdf(frame, bxdf);
         if (!bsdf.IsSpecular()) L += beta * SampleLd(scene, *si, bsdf, sampler, counter);
 
-        float uc = sampler.Get1D();
+        Point2f uLobeAndRoulette = sampler.Get2D();
         Point2f u = sampler.Get2D();
-        auto bs = bsdf.Sample_f(si->wo, uc, u);
+        auto bs = bsdf.Sample_f(si->wo, uLobeAndRoulette.x, u);
         if (!bs) break;
         beta *= bs->f * (AbsDot(bs->wi, si->ns) / bs->pdf);
         p_b = bs->pdf;
@@ -97,7 +99,7 @@ RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &s
         RGB rrBeta = beta * etaScale;
         if (rrBeta.MaxComponent() < 1 && depth > 1) {
             float q = std::max(0.f, 1 - rrBeta.MaxComponent());
-            if (sampler.Get1D() < q) break;
+            if (uLobeAndRoulette.y < q) break;
             beta /= 1 - q;
         }
         if (beta.IsBlack()) break;

@@ -50,6 +50,7 @@ class RenderScene {
     const std::vector<const Light *> &InfiniteLights() const { return infiniteLights_; }
     size_t NumLights() const { return lights_.size(); }
 
+    const EmbreeAccel &Accel() const { return accel_; }
     const Camera &GetCamera() const { return *camera_; }
     const Sampler &GetSampler() const { return *sampler_; }
     const Filter &GetFilter() const { return *filter_; }

@@ -1,5 +1,6 @@
 #include "renderer/samplers/sampler.h"
 
+#include <array>
 #include <bit>
 
 namespace bendrt {
@@ -34,16 +35,15 @@ int PermutationElement(uint32_t i, uint32_t l, uint32_t p) {
     return int((i + p) % l);
 }
 
-static uint32_t ReverseBits32(uint32_t n) {
-    n = (n << 16) | (n >> 16);
-    n = ((n & 0x00ff00ff) << 8) | ((n & 0xff00ff00) >> 8);
+static inline uint32_t ReverseBits32(uint32_t n) {
+    n = __builtin_bswap32(n);
     n = ((n & 0x0f0f0f0f) << 4) | ((n & 0xf0f0f0f0) >> 4);
     n = ((n & 0x33333333) << 2) | ((n & 0xcccccccc) >> 2);
     n = ((n & 0x55555555) << 1) | ((n & 0xaaaaaaaa) >> 1);
     return n;
 }
 
-uint32_t FastOwenScramble(uint32_t v, uint32_t seed) {
+inline uint32_t FastOwenScrambleInline(uint32_t v, uint32_t seed) {
     v = ReverseBits32(v);
     v ^= v * 0x3d20adea;
     v += seed;
@@ -52,6 +52,7 @@ uint32_t FastOwenScramble(uint32_t v, uint32_t seed) {
     v ^= v * 0x53a22864;
     return ReverseBits32(v);
 }
+uint32_t FastOwenScramble(uint32_t v, uint32_t seed) { return FastOwenScrambleInline(v, seed); }
 
 // --- stratified -----------------------------------------------------------------------
 void StratifiedSampler::StartPixelSample(Point2i p, int sampleIndex, int dimension) {
@@ -110,6 +111,12 @@ ZSobolSampler::ZSobolSampler(int spp, Point2i res, int seed) : seed_(seed) {
 void ZSobolSampler::StartPixelSample(Point2i p, int sampleIndex, int dimension) {
     dimension_ = dimension;
     mortonIndex_ = (EncodeMorton2(uint32_t(p.x), uint32_t(p.y)) << log2SPP_) | uint64_t(sampleIndex);
+    bool pow2Samples = log2SPP_ & 1;
+    for (int i = nBase4Digits_ - 1; i >= (pow2Samples ? 1 : 0); --i) {
+        int digitShift = 2 * i - (pow2Samples ? 1 : 0);
+        digits_[i] = uint8_t((mortonIndex_ >> digitShift) & 3);
+        higherDigits_[i] = mortonIndex_ >> (digitShift + 2);
+    }
 }
 
 uint64_t ZSobolSampler::SampleIndex() const {
@@ -123,10 +130,8 @@ uint64_t ZSobolSampler::SampleIndex() const {
     int lastDigit = pow2Samples ? 1 : 0;
     for (int i = nBase4Digits_ - 1; i >= lastDigit; --i) {
         int digitShift = 2 * i - (pow2Samples ? 1 : 0);
-        int digit = int((mortonIndex_ >> digitShift) & 3);
-        uint64_t higherDigits = mortonIndex_ >> (digitShift + 2);
-        int p = int((MixBits(higherDigits ^ (0x55555555u * uint64_t(dimension_))) >> 24) % 24);
-        digit = permutations[p][digit];
+        int p = int((MixBits(higherDigits_[i] ^ (0x55555555u * uint64_t(dimension_))) >> 24) % 24);
+        int digit = permutations[p][digits_[i]];
         sampleIndex |= uint64_t(digit) << digitShift;
     }
     if (pow2Samples) {
@@ -139,10 +144,25 @@ uint64_t ZSobolSampler::SampleIndex() const {
 // The first two Sobol' dimensions: van der Corput (bit reversal) and the Pascal-matrix
 // sequence whose direction numbers satisfy v_i = v_{i-1} ^ (v_{i-1} >> 1).
 static uint32_t SobolDim0(uint64_t a) { return ReverseBits32(uint32_t(a)); }
+// Dimension 1 through a byte-wise table of the XOR of its generator columns.
 static uint32_t SobolDim1(uint64_t a) {
-    uint32_t v = 0x80000000u, r = 0;
-    for (; a; a >>= 1, v ^= v >> 1)
-        if (a & 1) r ^= v;
+    static const auto table = [] {
+        std::array<std::array<uint32_t, 256>, 8> t{};
+        uint32_t col[64];
+        col[0] = 0x80000000u;
+        // Columns past 32 keep the recurrence; their low bits fall off the 32-bit fixed point.
+        for (int i = 1; i < 64; ++i) col[i] = col[i - 1] ^ (col[i - 1] >> 1);
+        for (int byte = 0; byte < 8; ++byte)
+            for (int v = 0; v < 256; ++v) {
+                uint32_t r = 0;
+                for (int bit = 0; bit < 8; ++bit)
+                    if (v & (1 << bit)) r ^= col[byte * 8 + bit];
+                t[byte][v] = r;
+            }
+        return t;
+    }();
+    uint32_t r = 0;
+    for (int byte = 0; a; ++byte, a >>= 8) r ^= table[byte][a & 0xff];
     return r;
 }
 
@@ -150,15 +170,15 @@ float ZSobolSampler::Get1D() {
     uint64_t idx = SampleIndex();
     uint32_t seed = uint32_t(Hash(dimension_, seed_));
     ++dimension_;
-    return std::min(FastOwenScramble(SobolDim0(idx), seed) * 0x1p-32f, OneMinusEpsilon);
+    return std::min(FastOwenScrambleInline(SobolDim0(idx), seed) * 0x1p-32f, OneMinusEpsilon);
 }
 
 Point2f ZSobolSampler::Get2D() {
     uint64_t idx = SampleIndex();
     uint64_t h = Hash(dimension_, seed_);
     dimension_ += 2;
-    float x = FastOwenScramble(SobolDim0(idx), uint32_t(h)) * 0x1p-32f;
-    float y = FastOwenScramble(SobolDim1(idx), uint32_t(h >> 32)) * 0x1p-32f;
+    float x = FastOwenScrambleInline(SobolDim0(idx), uint32_t(h)) * 0x1p-32f;
+    float y = FastOwenScrambleInline(SobolDim1(idx), uint32_t(h >> 32)) * 0x1p-32f;
     return {std::min(x, OneMinusEpsilon), std::min(y, OneMinusEpsilon)};
 }
 

@@ -77,6 +77,10 @@ class ZSobolSampler final : public Sampler {
   private:
     int log2SPP_, nBase4Digits_, seed_;
     uint64_t mortonIndex_ = 0;
+    // Per pixel sample, the base-4 digits of the Morton index and the digits above each
+    // (only the permutation chosen from them depends on the dimension).
+    uint8_t digits_[32];
+    uint64_t higherDigits_[32];
     int dimension_ = 0;
 };
 
