@@ -22,6 +22,8 @@ Vector3f Dir(float thetaDeg, float phiDeg) {
     return SphericalDirection(std::sin(Radians(thetaDeg)), std::cos(Radians(thetaDeg)), Radians(phiDeg));
 }
 
+void PrintTo(const BxdfCase &c, std::ostream *os) { *os << c.name; }
+
 std::vector<BxdfCase> Cases() {
     using TR = TrowbridgeReitzDistribution;
     RGB gold_eta(0.143119f, 0.374957f, 1.44248f), gold_k(3.98316f, 2.38572f, 1.60322f);

@@ -143,7 +143,21 @@ uint64_t ZSobolSampler::SampleIndex() const {
 
 // The first two Sobol' dimensions: van der Corput (bit reversal) and the Pascal-matrix
 // sequence whose direction numbers satisfy v_i = v_{i-1} ^ (v_{i-1} >> 1).
-static uint32_t SobolDim0(uint64_t a) { return ReverseBits32(uint32_t(a)); }
+// Dimension 0 is the van der Corput sequence, ReverseBits32(a); Owen scrambling starts by
+// reversing the bits again, so the two reversals cancel.
+static inline uint32_t OwenScrambledDim0(uint64_t a, uint32_t seed) {
+    uint32_t v = uint32_t(a);
+    v ^= v * 0x3d20adea;
+    v += seed;
+    v *= (seed >> 16) | 1;
+    v ^= v * 0x05526c56;
+    v ^= v * 0x53a22864;
+    return ReverseBits32(v);
+}
+// Per-dimension scrambling seeds (pbrt-v4 hashes (dimension, seed) with MurmurHash).
+static inline uint64_t DimensionSeed(int dimension, int seed) {
+    return MixBits((uint64_t(uint32_t(dimension)) << 32) ^ uint64_t(uint32_t(seed)) ^ 0x9e3779b97f4a7c15ull);
+}
 // Dimension 1 through a byte-wise table of the XOR of its generator columns.
 static uint32_t SobolDim1(uint64_t a) {
     static const auto table = [] {
@@ -168,16 +182,16 @@ static uint32_t SobolDim1(uint64_t a) {
 
 float ZSobolSampler::Get1D() {
     uint64_t idx = SampleIndex();
-    uint32_t seed = uint32_t(Hash(dimension_, seed_));
+    uint32_t seed = uint32_t(DimensionSeed(dimension_, seed_));
     ++dimension_;
-    return std::min(FastOwenScrambleInline(SobolDim0(idx), seed) * 0x1p-32f, OneMinusEpsilon);
+    return std::min(OwenScrambledDim0(idx, seed) * 0x1p-32f, OneMinusEpsilon);
 }
 
 Point2f ZSobolSampler::Get2D() {
     uint64_t idx = SampleIndex();
-    uint64_t h = Hash(dimension_, seed_);
+    uint64_t h = DimensionSeed(dimension_, seed_);
     dimension_ += 2;
-    float x = FastOwenScrambleInline(SobolDim0(idx), uint32_t(h)) * 0x1p-32f;
+    float x = OwenScrambledDim0(idx, uint32_t(h)) * 0x1p-32f;
     float y = FastOwenScrambleInline(SobolDim1(idx), uint32_t(h >> 32)) * 0x1p-32f;
     return {std::min(x, OneMinusEpsilon), std::min(y, OneMinusEpsilon)};
 }
