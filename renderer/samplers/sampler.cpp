@@ -43,14 +43,18 @@ static inline uint32_t ReverseBits32(uint32_t n) {
     return n;
 }
 
-inline uint32_t FastOwenScrambleInline(uint32_t v, uint32_t seed) {
-    v = ReverseBits32(v);
+// Laine-Karras style hashing of a bit-reversed value: with the reversals around it, a
+// nested uniform (Owen) scramble of v.
+static inline uint32_t OwenScrambleReversed(uint32_t v, uint32_t seed) {
     v ^= v * 0x3d20adea;
     v += seed;
     v *= (seed >> 16) | 1;
     v ^= v * 0x05526c56;
     v ^= v * 0x53a22864;
     return ReverseBits32(v);
+}
+inline uint32_t FastOwenScrambleInline(uint32_t v, uint32_t seed) {
+    return OwenScrambleReversed(ReverseBits32(v), seed);
 }
 uint32_t FastOwenScramble(uint32_t v, uint32_t seed) { return FastOwenScrambleInline(v, seed); }
 
@@ -146,13 +150,7 @@ uint64_t ZSobolSampler::SampleIndex() const {
 // Dimension 0 is the van der Corput sequence, ReverseBits32(a); Owen scrambling starts by
 // reversing the bits again, so the two reversals cancel.
 static inline uint32_t OwenScrambledDim0(uint64_t a, uint32_t seed) {
-    uint32_t v = uint32_t(a);
-    v ^= v * 0x3d20adea;
-    v += seed;
-    v *= (seed >> 16) | 1;
-    v ^= v * 0x05526c56;
-    v ^= v * 0x53a22864;
-    return ReverseBits32(v);
+    return OwenScrambleReversed(uint32_t(a), seed);
 }
 // Per-dimension scrambling seeds (pbrt-v4 hashes (dimension, seed) with MurmurHash).
 static inline uint64_t DimensionSeed(int dimension, int seed) {
