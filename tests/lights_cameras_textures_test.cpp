@@ -125,6 +125,16 @@ TEST(Cameras, FovSpansTheShorterAxisAndWorldXIsImageRight) {
     EXPECT_NEAR(o->d.z, 1, 1e-6);
 }
 
+TEST(Cameras, ThinLensRaysMeetOnTheFocalPlane) {
+    Transform camFromWorld = LookAt(Point3f(0, 0, 0), Point3f(0, 0, 1), Vector3f(0, 1, 0));
+    PerspectiveCamera cam(Inverse(camFromWorld), {64, 64}, {-1, 1, -1, 1}, 60, 0.5f, 7);
+    CameraSample a{Point2f(20, 40), Point2f(0.1f, 0.2f)}, b{Point2f(20, 40), Point2f(0.9f, 0.7f)};
+    Ray ra = *cam.GenerateRay(a), rb = *cam.GenerateRay(b);
+    EXPECT_GT(Distance(ra.o, rb.o), 0.1f);  // different points on the lens
+    Point3f pa = ra(7 / ra.d.z), pb = rb(7 / rb.d.z);
+    EXPECT_NEAR(Distance(pa, pb), 0, 1e-4);  // ... one point in focus at z = 7
+}
+
 TEST(Textures, CheckerboardScaleAndImagemap) {
     std::string dir = test::TempDir("tex");
     // A 2x1 sRGB PNG: left texel 128 (linear 0.2158), right 255.

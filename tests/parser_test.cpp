@@ -132,6 +132,22 @@ Shape "sphere"
     EXPECT_EQ(s.areaLights[0].params.GetOneBool("twosided", false), true);
 }
 
+TEST(Parser, CameraCoordinateSystemIsRecorded) {
+    auto s = Parse(R"(LookAt 1 2 3  1 2 10  0 1 0
+Camera "perspective"
+WorldBegin
+CoordSysTransform "camera"
+Shape "sphere"
+)");
+    // The shape sits at the camera: its object origin maps to the eye point.
+    Point3f p = s.shapes[0].renderFromObject.ApplyPoint(Point3f(0, 0, 0));
+    EXPECT_NEAR(p.x, 1, 1e-5);
+    EXPECT_NEAR(p.y, 2, 1e-5);
+    EXPECT_NEAR(p.z, 3, 1e-5);
+    EXPECT_EQ(ErrorsOf([] { Parse("WorldBegin\nCoordSysTransform \"nowhere\"\n"); }),
+              (std::vector<std::string>{"t.pbrt:2:1: Couldn't find named coordinate system \"nowhere\""}));
+}
+
 TEST(Parser, ParameterTypes) {
     auto s = Parse(R"(WorldBegin
 Shape "x" "integer i" [1 2] "float f" 1.5 "point2 p2" [1 2] "point3 p3" [1 2 3] "vector3 v" [0 0 1]

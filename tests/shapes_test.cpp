@@ -105,6 +105,19 @@ TEST(Gltf, LoadsMeshesTransformsAndBaseColour) {
     EXPECT_GT(engine.size(), 20u);
 }
 
+TEST(Gltf, SceneShapeGetsItsBaseColourMaterial) {
+    std::string file = std::string(BENDRT_TESTDATA_DIR) +
+                       "/assimp-testmodels/usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf";
+    auto desc = ParseSceneString("WorldBegin\nTranslate 0 0 5\nShape \"gltf\" \"string filename\" \"" + file + "\"\n",
+                                 "g.pbrt");
+    RenderScene scene(desc, RenderOptions{});
+    auto hit = scene.Intersect(Ray({0, 0, 0}, {0, 0, 1}));
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(hit->p.z, 4.5, 1e-4);  // a unit cube centred at z = 5
+    ASSERT_NE(hit->material, nullptr);
+    EXPECT_NE(hit->material->ToString().find("diffuse"), std::string::npos);
+}
+
 TEST(TriangleMesh, ShadingFrameFollowsUvAndNormalsDecideOrientation) {
     MeshData m;
     m.p = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}};
