@@ -93,6 +93,12 @@ std::vector<CreatedShape> CreateShapes(const ShapeEntity &e, const std::string &
         float zmin = p.GetOneFloat("zmin", -r), zmax = p.GetOneFloat("zmax", r), phimax = p.GetOneFloat("phimax", 360);
         out.push_back({std::make_unique<Sphere>(e.renderFromObject, e.reverseOrientation, r, zmin, zmax, phimax),
                        std::nullopt});
+    } else if (e.type == "disk") {
+        float r = p.GetOneFloat("radius", 1), ri = p.GetOneFloat("innerradius", 0);
+        if (!(r > 0) || ri < 0 || ri >= r) throw UserError(e.loc, "disk: need 0 <= innerradius < radius");
+        out.push_back({std::make_unique<Disk>(e.renderFromObject, e.reverseOrientation, p.GetOneFloat("height", 0), r, ri,
+                                              p.GetOneFloat("phimax", 360)),
+                       std::nullopt});
     } else if (e.type == "bilinearmesh") {
         auto P = p.GetPoint3fArray("P");
         auto idx = p.GetIntArray("indices");

@@ -1,4 +1,4 @@
-// Creates shapes from a `Shape` directive: trianglemesh, plymesh, sphere, bilinearmesh, gltf.
+// Creates shapes from a `Shape` directive: trianglemesh, plymesh, sphere, disk, bilinearmesh, gltf.
 #pragma once
 #include <memory>
 #include <optional>

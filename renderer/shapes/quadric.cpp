@@ -1,0 +1,100 @@
+#include "renderer/shapes/quadric.h"
+
+namespace bendrt {
+
+namespace {
+// Embree passes rays in the space of the scene holding the geometry (render space, or an
+// instance's space); an affine map to object space keeps the ray parameter t.
+void RayToObject(const Transform &objectFromScene, const RTCRay &ray, double o[3], double d[3]) {
+    Point3f po = objectFromScene.ApplyPoint(Point3f(ray.org_x, ray.org_y, ray.org_z));
+    const auto &m = objectFromScene.Matrix().m;
+    double rd[3] = {ray.dir_x, ray.dir_y, ray.dir_z};
+    for (int i = 0; i < 3; ++i) {
+        o[i] = po[i];
+        d[i] = m[i][0] * rd[0] + m[i][1] * rd[1] + m[i][2] * rd[2];
+    }
+}
+
+struct QuadricGeometry {
+    const Quadric *shape;
+    Transform objectFromScene;
+};
+
+void QuadricBounds(const RTCBoundsFunctionArguments *args) {
+    auto *g = static_cast<const QuadricGeometry *>(args->geometryUserPtr);
+    Bounds3f b = g->shape->Bounds();
+    args->bounds_o->lower_x = b.pMin.x; args->bounds_o->lower_y = b.pMin.y; args->bounds_o->lower_z = b.pMin.z;
+    args->bounds_o->upper_x = b.pMax.x; args->bounds_o->upper_y = b.pMax.y; args->bounds_o->upper_z = b.pMax.z;
+}
+
+void QuadricIntersect(const RTCIntersectFunctionNArguments *args) {
+    if (!args->valid[0]) return;
+    auto *g = static_cast<const QuadricGeometry *>(args->geometryUserPtr);
+    RTCRayHit *rh = reinterpret_cast<RTCRayHit *>(args->rayhit);  // N == 1: only rtcIntersect1 is used
+    double o[3], d[3], t;
+    RayToObject(g->objectFromScene, rh->ray, o, d);
+    if (!g->shape->IntersectObject(o, d, rh->ray.tnear, rh->ray.tfar, &t)) return;
+    rh->ray.tfar = float(t);
+    rh->hit.u = rh->hit.v = 0;
+    rh->hit.Ng_x = rh->hit.Ng_y = 0;
+    rh->hit.Ng_z = 1;
+    rh->hit.primID = args->primID;
+    rh->hit.geomID = args->geomID;
+    for (unsigned l = 0; l < RTC_MAX_INSTANCE_LEVEL_COUNT; ++l) rh->hit.instID[l] = args->context->instID[l];
+}
+
+void QuadricOccluded(const RTCOccludedFunctionNArguments *args) {
+    if (!args->valid[0]) return;
+    auto *g = static_cast<const QuadricGeometry *>(args->geometryUserPtr);
+    RTCRay *ray = reinterpret_cast<RTCRay *>(args->ray);
+    double o[3], d[3], t;
+    RayToObject(g->objectFromScene, *ray, o, d);
+    if (g->shape->IntersectObject(o, d, ray->tnear, ray->tfar, &t)) ray->tfar = -Infinity;
+}
+}  // namespace
+
+unsigned Quadric::AddToEmbree(RTCDevice device, RTCScene scene) const {
+    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+    // The user data lives as long as the process: shapes are never rebuilt mid-render.
+    auto *g = new QuadricGeometry{this, objectFromRender_};
+    rtcSetGeometryUserPrimitiveCount(geom, 1);
+    rtcSetGeometryUserData(geom, g);
+    rtcSetGeometryBoundsFunction(geom, QuadricBounds, nullptr);
+    rtcSetGeometryIntersectFunction(geom, QuadricIntersect);
+    rtcSetGeometryOccludedFunction(geom, QuadricOccluded);
+    rtcCommitGeometry(geom);
+    unsigned id = rtcAttachGeometry(scene, geom);
+    rtcReleaseGeometry(geom);
+    return id;
+}
+
+SurfaceInteraction Quadric::Interaction(const Ray &ray, float t, unsigned, float, float) const {
+    Point3f o = objectFromRender_.ApplyPoint(ray.o);
+    Vector3f d = objectFromRender_.ApplyVector(ray.d);
+    SurfaceInteraction si;
+    SurfaceAt(o + d * t, &si);
+    si.wo = -Normalize(ray.d);
+    si.material = material;
+    si.areaLight = areaLight;
+    return si;
+}
+
+void Quadric::ToRender(const Point3f &pObj, const Normal3f &nObj, const Vector3f &dpduObj, const Point2f &uv,
+                       SurfaceInteraction *si) const {
+    Normal3f n = Normalize(renderFromObject_.ApplyNormal(nObj));
+    if (flipNormal_) n = -n;
+    si->p = renderFromObject_.ApplyPoint(pObj);
+    si->n = si->ns = n;
+    si->dpdu = renderFromObject_.ApplyVector(dpduObj);
+    si->uv = uv;
+}
+
+float Quadric::AreaScale() const {
+    const auto &m = renderFromObject_.Matrix().m;
+    double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                 m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    float s = float(std::cbrt(std::abs(det)));
+    return s * s;
+}
+
+}  // namespace bendrt
