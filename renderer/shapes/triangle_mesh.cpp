@@ -73,9 +73,31 @@ unsigned TriangleMesh::AddToEmbree(RTCDevice device, RTCScene scene) const {
     return id;
 }
 
+Normal3f TriangleMesh::OrientedNormal(int tri, float b0, float b1, float b2, Normal3f *ns) const {
+    int v0 = indices_[3 * tri], v1 = indices_[3 * tri + 1], v2 = indices_[3 * tri + 2];
+    Normal3f n = Normalize(Cross(p_[v0] - p_[v2], p_[v1] - p_[v2]));
+    if (!n_.empty()) {
+        Normal3f s = n_[v0] * b0 + n_[v1] * b1 + n_[v2] * b2;
+        s = LengthSquared(s) > 0 ? Normalize(s) : n;
+        if (ns) *ns = s;
+        return FaceForward(n, s);
+    }
+    if (flipNormal_) n = -n;
+    if (ns) *ns = n;
+    return n;
+}
+
+Point2f TriangleMesh::UV(int tri, float b0, float b1, float b2) const {
+    if (uv_.empty()) return Point2f(b1 + b2, b2);  // default uvs (0,0) (1,0) (1,1)
+    return uv_[indices_[3 * tri]] * b0 + uv_[indices_[3 * tri + 1]] * b1 + uv_[indices_[3 * tri + 2]] * b2;
+}
+
 void TriangleMesh::TriangleFrame(int tri, float b0, float b1, float b2, SurfaceInteraction *si) const {
     int v0 = indices_[3 * tri], v1 = indices_[3 * tri + 1], v2 = indices_[3 * tri + 2];
     const Point3f &p0 = p_[v0], &p1 = p_[v1], &p2 = p_[v2];
+    si->n = OrientedNormal(tri, b0, b1, b2, &si->ns);
+    si->uv = UV(tri, b0, b1, b2);
+    // dP/du from the uv parameterisation (pbrt-v4), or any tangent when it is degenerate.
     Point2f uv0(0, 0), uv1(1, 0), uv2(1, 1);
     if (!uv_.empty()) {
         uv0 = uv_[v0];
@@ -88,32 +110,18 @@ void TriangleMesh::TriangleFrame(int tri, float b0, float b1, float b2, SurfaceI
     Vector3f dpdu;
     bool degenerate = std::abs(det) < 1e-9f;
     if (!degenerate) {
-        float invdet = 1 / det;
-        dpdu = (dp02 * duv12.y - dp12 * duv02.y) * invdet;
+        dpdu = (dp02 * duv12.y - dp12 * duv02.y) * (1 / det);
         degenerate = !(LengthSquared(dpdu) > 0) || !IsFinite(dpdu);
     }
-    Normal3f n = Normalize(Cross(dp02, dp12));
     if (degenerate) {
         Vector3f t2;
-        CoordinateSystem(n, &dpdu, &t2);
-    }
-    Normal3f ns = n;
-    if (!n_.empty()) {
-        ns = n_[v0] * b0 + n_[v1] * b1 + n_[v2] * b2;
-        ns = LengthSquared(ns) > 0 ? Normalize(ns) : n;
-        n = FaceForward(n, ns);
-    } else if (flipNormal_) {
-        n = -n;
-        ns = n;
+        CoordinateSystem(si->n, &dpdu, &t2);
     }
     if (!s_.empty()) {
         Vector3f s = s_[v0] * b0 + s_[v1] * b1 + s_[v2] * b2;
         if (LengthSquared(s) > 0) dpdu = s;
     }
-    si->n = n;
-    si->ns = ns;
     si->dpdu = dpdu;
-    si->uv = uv0 * b0 + uv1 * b1 + uv2 * b2;
 }
 
 SurfaceInteraction TriangleMesh::Interaction(const Ray &ray, float t, unsigned primID, float u, float v) const {
@@ -129,14 +137,12 @@ SurfaceInteraction TriangleMesh::Interaction(const Ray &ray, float t, unsigned p
 }
 
 ShapeSample TriangleMesh::SampleArea(float u0, const Point2f &u) const {
-    float pmf;
-    int tri = triangleDistribution_.SampleDiscrete(u0, &pmf);
+    int tri = triangleDistribution_.SampleDiscrete(u0);
     float b[3];
     SampleUniformTriangle(u, b);
-    SurfaceInteraction si;
-    si.p = p_[indices_[3 * tri]] * b[0] + p_[indices_[3 * tri + 1]] * b[1] + p_[indices_[3 * tri + 2]] * b[2];
-    TriangleFrame(tri, b[0], b[1], b[2], &si);
-    return ShapeSample{si.p, si.n, si.uv, area_ > 0 ? 1 / area_ : 0.f};
+    Point3f p = p_[indices_[3 * tri]] * b[0] + p_[indices_[3 * tri + 1]] * b[1] + p_[indices_[3 * tri + 2]] * b[2];
+    return ShapeSample{p, OrientedNormal(tri, b[0], b[1], b[2], nullptr), UV(tri, b[0], b[1], b[2]),
+                       area_ > 0 ? 1 / area_ : 0.f};
 }
 
 Bounds3f TriangleMesh::Bounds() const {

@@ -33,6 +33,9 @@ class TriangleMesh final : public Shape {
 
   private:
     void TriangleFrame(int tri, float b0, float b1, float b2, SurfaceInteraction *si) const;
+    // The geometric normal oriented by pbrt-v4's rules; *ns gets the shading normal.
+    Normal3f OrientedNormal(int tri, float b0, float b1, float b2, Normal3f *ns) const;
+    Point2f UV(int tri, float b0, float b1, float b2) const;
     std::vector<Point3f> p_;
     std::vector<Normal3f> n_;
     std::vector<Point2f> uv_;
