@@ -121,6 +121,19 @@ TEST(Cli, RendersEXRAndPNGWithMetadata) {
     EXPECT_NEAR(px[0], 0.5f, 1e-6);
 }
 
+TEST(Cli, PngOutputNameGetsTheSrgbImageOnly) {
+    std::string dir = test::TempDir("cli-png");
+    WriteFile(dir + "/s.pbrt", std::string(kHeader) + "LightSource \"infinite\" \"rgb L\" [0.5 0.5 0.5]\n");
+    auto r = RunBendrt("render --quiet '" + dir + "/s.pbrt' -o '" + dir + "/x.png'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_FALSE(fs::exists(dir + "/x.exr"));
+    auto in = OIIO::ImageInput::open(dir + "/x.png");
+    ASSERT_TRUE(in);
+    uint8_t px[8 * 8 * 3];
+    ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px));
+    EXPECT_EQ(px[0], 188);  // sRGB encoding of 0.5 is 0.7354 -> 188
+}
+
 TEST(Cli, CropWritesTheDataWindow) {
     std::string dir = test::TempDir("cli-crop");
     WriteFile(dir + "/s.pbrt", std::string(kHeader) + "LightSource \"infinite\" \"rgb L\" [1 1 1]\n");

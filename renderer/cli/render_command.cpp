@@ -71,9 +71,14 @@ int RunRender(RenderArgs &args) {
             std::cerr << "bendrt: interrupted; wrote what was rendered to " << partial << "\n";
             return 130;
         }
-        film.WriteEXR(out, meta);
         std::string ext = std::filesystem::path(out).extension().string();
-        if (ext != ".png") film.WritePNG(WithExtension(out, ".png"));
+        for (char &c : ext) c = char(std::tolower((unsigned char)c));
+        if (ext == ".png" || ext == ".jpg" || ext == ".jpeg") {
+            film.WritePNG(out);  // an 8-bit name gets the sRGB-encoded image, as pbrt writes it
+        } else {
+            film.WriteEXR(out, meta);  // .exr (or another float format OpenImageIO knows)
+            film.WritePNG(WithExtension(out, ".png"));
+        }
         if (stats.nonFiniteSamples > 0)
             Warning(std::to_string(stats.nonFiniteSamples) + " non-finite radiance samples were dropped");
         if (!args.options.quiet)

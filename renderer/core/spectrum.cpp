@@ -92,8 +92,14 @@ std::optional<RGB> NamedSpectrumRGB(const std::string &name) {
         {"fused-silica", RGB(1.4585f)},
     };
     auto it = table.find(name);
-    if (it == table.end()) return std::nullopt;
-    return it->second;
+    if (it != table.end()) return it->second;
+    // Standard illuminants, normalised to luminance 1 like pbrt-v4's light spectra. D65 is
+    // the working space's white point; the others are represented by their correlated
+    // colour temperature as a blackbody (CIE A is defined as one, at 2856 K).
+    if (name == "stdillum-D65") return RGB(1.f);
+    if (name == "stdillum-A") return BlackbodyToRGB(2856);
+    if (name == "stdillum-D50") return BlackbodyToRGB(5003);
+    return std::nullopt;
 }
 
 }  // namespace bendrt
