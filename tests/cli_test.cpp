@@ -4,6 +4,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cstring>
 #include <filesystem>
 
 #include "tests/test_util.h"
@@ -132,6 +133,25 @@ TEST(Cli, PngOutputNameGetsTheSrgbImageOnly) {
     uint8_t px[8 * 8 * 3];
     ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px));
     EXPECT_EQ(px[0], 188);  // sRGB encoding of 0.5 is 0.7354 -> 188
+}
+
+TEST(Cli, SameSeedGivesBitIdenticalExrPixelsWithOneAndTwoThreads) {
+    std::string dir = test::TempDir("cli-det");
+    std::string scene = test::SourceDir() + "/scenes/cornell.pbrt";
+    std::vector<std::vector<float>> images;
+    for (int threads : {1, 2}) {
+        std::string out = dir + "/t" + std::to_string(threads) + ".exr";
+        auto r = RunBendrt("render --quiet --spp 2 --seed 5 --threads " + std::to_string(threads) +
+                           " --crop 0.2 0.5 0.2 0.5 '" + scene + "' -o '" + out + "'");
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        auto in = OIIO::ImageInput::open(out);
+        ASSERT_TRUE(in);
+        std::vector<float> px(size_t(in->spec().width) * in->spec().height * 3);
+        ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, px.data()));
+        images.push_back(px);
+    }
+    ASSERT_EQ(images[0].size(), images[1].size());
+    EXPECT_EQ(std::memcmp(images[0].data(), images[1].data(), images[0].size() * sizeof(float)), 0);
 }
 
 TEST(Cli, CropWritesTheDataWindow) {
