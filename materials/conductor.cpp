@@ -1,14 +1,4 @@
 // Material "conductor": metal, smooth or rough (Trowbridge-Reitz).
-// | parameter       | type                  | default       | meaning                          |
-// |-----------------|-----------------------|---------------|----------------------------------|
-// | eta             | spectrum texture/rgb  | metal-Cu-eta  | real part of the complex IOR     |
-// | k               | spectrum texture/rgb  | metal-Cu-k    | imaginary part (absorption)      |
-// | reflectance     | spectrum texture/rgb  | —             | instead of eta/k: normal-incidence colour (k fitted, eta = 1) |
-// | roughness       | float texture         | 0             | sets uroughness and vroughness   |
-// | uroughness      | float texture         | roughness     | along the tangent dP/du          |
-// | vroughness      | float texture         | roughness     | along the bitangent              |
-// | remaproughness  | bool                  | true          | alpha = sqrt(roughness)          |
-// Named spectra: metal-{Ag,Al,Au,Cu,CuZn}-{eta,k}.
 #include <sstream>
 
 #include "materials/bxdfs/conductor_bxdf.h"
@@ -16,6 +6,25 @@
 #include "renderer/core/spectrum.h"
 
 namespace bendrt {
+
+const char kConductorDoc[] = R"doc(### `conductor`
+Metal: Trowbridge-Reitz (GGX) microfacets with the complex Fresnel term per RGB channel, a
+perfect mirror when the roughness is (effectively) zero. Visible-normal sampling.
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `eta` | spectrum texture, rgb or named spectrum | `metal-Cu-eta` | real part of the complex index of refraction |
+| `k` | spectrum texture, rgb or named spectrum | `metal-Cu-k` | imaginary part (absorption) |
+| `reflectance` | spectrum texture or rgb | — | instead of `eta`/`k`: the colour at normal incidence (eta = 1, k fitted) |
+| `roughness` | float texture or float | 0 | sets both `uroughness` and `vroughness` |
+| `uroughness` | float texture or float | `roughness` | along the tangent dP/du |
+| `vroughness` | float texture or float | `roughness` | along the bitangent |
+| `remaproughness` | bool | true | alpha = sqrt(roughness), as pbrt-v4 |
+
+Named spectra: `metal-{Ag,Al,Au,Cu,CuZn}-{eta,k}`.
+
+    Material "conductor" "spectrum eta" "metal-Au-eta" "spectrum k" "metal-Au-k" "float roughness" 0.05
+)doc";
 
 namespace {
 class ConductorMaterial final : public Material {

@@ -1,19 +1,25 @@
 // Material "dielectric": glass-like interface, smooth or rough.
-// | parameter      | type                   | default | meaning                                   |
-// |----------------|------------------------|---------|-------------------------------------------|
-// | eta            | float or spectrum      | 1.5     | IOR inside/outside (a spectrum is averaged: no dispersion) |
-// | roughness      | float texture          | 0       | sets uroughness and vroughness            |
-// | uroughness     | float texture          | roughness |                                         |
-// | vroughness     | float texture          | roughness |                                         |
-// | remaproughness | bool                   | true    | alpha = sqrt(roughness)                   |
-//
-// Material "interface": no surface; rays pass through (no parameters).
 #include <sstream>
 
 #include "materials/bxdfs/dielectric_bxdf.h"
 #include "materials/material_registry.h"
 
 namespace bendrt {
+
+const char kDielectricDoc[] = R"doc(### `dielectric`
+A glass-like interface: smooth (specular reflection and refraction chosen by Fresnel) or rough
+(Trowbridge-Reitz microfacets, Walter et al. 2007). Transmitted radiance is scaled by 1/η².
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `eta` | float, spectrum or named spectrum | 1.5 | index of refraction inside / outside; a spectrum is averaged (no dispersion) |
+| `roughness` | float texture or float | 0 | sets both `uroughness` and `vroughness` |
+| `uroughness` | float texture or float | `roughness` | along the tangent dP/du |
+| `vroughness` | float texture or float | `roughness` | along the bitangent |
+| `remaproughness` | bool | true | alpha = sqrt(roughness) |
+
+    Material "dielectric" "float eta" 1.5
+)doc";
 
 namespace {
 class DielectricMaterial final : public Material {
@@ -40,11 +46,6 @@ class DielectricMaterial final : public Material {
     bool remap_;
 };
 
-class InterfaceMaterial final : public Material {
-  public:
-    const BxDF *GetBxDF(const MaterialEvalContext &, ScratchBuffer &) const override { return nullptr; }
-    std::string ToString() const override { return "interface"; }
-};
 }  // namespace
 
 std::shared_ptr<Material> CreateDielectricMaterial(const MaterialCreateContext &ctx) {
@@ -60,10 +61,6 @@ std::shared_ptr<Material> CreateDielectricMaterial(const MaterialCreateContext &
     auto vr = GetFloatTexture(p, "vroughness", std::nullopt, ctx.textures);
     bool remap = p.GetOneBool("remaproughness", true);
     return std::make_shared<DielectricMaterial>(eta, ur ? ur : rough, vr ? vr : rough, remap);
-}
-
-std::shared_ptr<Material> CreateInterfaceMaterial(const MaterialCreateContext &) {
-    return std::make_shared<InterfaceMaterial>();
 }
 
 }  // namespace bendrt

@@ -1,11 +1,18 @@
 // Material "diffuse": Lambertian reflection.
-// | parameter   | type                | default | meaning                        |
-// |-------------|---------------------|---------|--------------------------------|
-// | reflectance | spectrum texture/rgb | 0.5    | albedo, each channel in [0, 1] |
 #include "materials/bxdfs/diffuse_bxdf.h"
 #include "materials/material_registry.h"
 
 namespace bendrt {
+
+const char kDiffuseDoc[] = R"doc(### `diffuse`
+Lambertian reflection, R/π.
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `reflectance` | spectrum texture, rgb, spectrum or float | 0.5 | albedo; each channel in [0, 1] |
+
+    Material "diffuse" "rgb reflectance" [ 0.8 0.2 0.1 ]
+)doc";
 
 namespace {
 class DiffuseMaterial final : public Material {

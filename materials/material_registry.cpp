@@ -6,12 +6,13 @@ namespace {
 struct Entry {
     const char *name;
     std::shared_ptr<Material> (*create)(const MaterialCreateContext &);
+    const char *doc;
 };
 const Entry kMaterials[] = {
-    {"diffuse", CreateDiffuseMaterial},
-    {"conductor", CreateConductorMaterial},
-    {"dielectric", CreateDielectricMaterial},
-    {"interface", CreateInterfaceMaterial},
+    {"diffuse", CreateDiffuseMaterial, kDiffuseDoc},
+    {"conductor", CreateConductorMaterial, kConductorDoc},
+    {"dielectric", CreateDielectricMaterial, kDielectricDoc},
+    {"interface", CreateInterfaceMaterial, kInterfaceDoc},
 };
 }  // namespace
 
@@ -19,6 +20,18 @@ std::vector<std::string> RegisteredMaterials() {
     std::vector<std::string> r;
     for (const auto &e : kMaterials) r.push_back(e.name);
     return r;
+}
+
+const char *MaterialDoc(const std::string &type) {
+    for (const auto &e : kMaterials)
+        if (type == e.name) return e.doc;
+    return nullptr;
+}
+
+std::string MaterialReferenceMarkdown() {
+    std::string s;
+    for (const auto &e : kMaterials) s += std::string(s.empty() ? "" : "\n") + e.doc;
+    return s;
 }
 
 std::shared_ptr<Material> CreateMaterial(const std::string &type, const MaterialCreateContext &ctx) {

@@ -1,7 +1,5 @@
 #include "materials/textures/texture.h"
 
-#include <sstream>
-
 namespace bendrt {
 
 TextureMapping2D TextureMapping2D::Create(const ParameterDictionary &params, const Transform &renderFromTexture,
@@ -83,17 +81,6 @@ std::shared_ptr<const Texture> GetFloatTexture(const ParameterDictionary &params
     if (params.Find(name)) return std::make_shared<ConstantTexture>(RGB(params.GetOneFloat(name, 0)));
     if (def) return std::make_shared<ConstantTexture>(RGB(*def));
     return nullptr;
-}
-
-std::string ConstantTexture::ToString() const {
-    std::ostringstream s;
-    s << "constant [" << value_.r << " " << value_.g << " " << value_.b << "]";
-    return s.str();
-}
-
-std::shared_ptr<Texture> ConstantTexture::Create(const TextureCreateContext &ctx) {
-    if (ctx.isFloat) return std::make_shared<ConstantTexture>(RGB(ctx.params.GetOneFloat("value", 1)));
-    return std::make_shared<ConstantTexture>(ctx.params.GetOneRGB("value", RGB(1.f)));
 }
 
 }  // namespace bendrt

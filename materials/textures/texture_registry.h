@@ -2,6 +2,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "materials/textures/texture.h"
 #include "renderer/core/file_path.h"
@@ -10,6 +11,13 @@ namespace bendrt {
 
 std::shared_ptr<Texture> CreateTexture(const std::string &type, const TextureCreateContext &ctx);
 bool IsRegisteredTexture(const std::string &type);
+std::vector<std::string> RegisteredTextures();
+const char *TextureDoc(const std::string &type);
+// Every registered texture class's documentation block: the README's texture reference.
+std::string TextureReferenceMarkdown();
+
+// Documentation blocks; each opens its texture class's file.
+extern const char kConstantTextureDoc[], kScaleTextureDoc[], kCheckerboardTextureDoc[], kImagemapTextureDoc[];
 
 // Factories of the built-in classes (defined in their own files).
 std::shared_ptr<Texture> CreateScaleTexture(const TextureCreateContext &ctx);

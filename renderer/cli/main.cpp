@@ -1,6 +1,8 @@
 // bendrt: a pbrt-v4-compatible path tracer for measured, editable materials.
 #include <iostream>
 
+#include "materials/material_registry.h"
+#include "materials/textures/texture_registry.h"
 #include "renderer/cli/commands.h"
 #include "renderer/core/error.h"
 
@@ -26,12 +28,17 @@ int main(int argc, char **argv) {
     app.require_subcommand(0, 1);
     int exitCode = 0;
     for (auto add : commands) add(app, &exitCode);
-    CLI::App *help = app.add_subcommand("help", "Show help for bendrt or one of its subcommands");
+    CLI::App *help = app.add_subcommand(
+        "help", "Show help for bendrt, a subcommand, or the reference: 'help materials', 'help textures'");
     std::string helpTopic;
-    help->add_option("command", helpTopic, "subcommand to describe");
+    help->add_option("topic", helpTopic, "a subcommand, or materials | textures (markdown reference)");
     help->callback([&] {
         if (helpTopic.empty()) {
             std::cout << app.help();
+            return;
+        }
+        if (helpTopic == "materials" || helpTopic == "textures") {
+            std::cout << (helpTopic == "materials" ? MaterialReferenceMarkdown() : TextureReferenceMarkdown());
             return;
         }
         try {

@@ -1,12 +1,24 @@
-// Texture "checkerboard": alternating tex1/tex2 squares in the mapped (s, t) plane
-// (2D only; pbrt-v4's 3D variant and its antialiasing are not implemented).
-//   texture tex1 (default 1), texture tex2 (default 0), integer dimension (2),
-//   plus the mapping parameters (mapping, uscale, vscale, udelta, vdelta).
+// Texture "checkerboard": alternating squares in the mapped plane.
 #include <cmath>
 
 #include "materials/textures/texture_registry.h"
 
 namespace bendrt {
+
+const char kCheckerboardTextureDoc[] = R"doc(### texture `checkerboard`
+Alternating `tex1`/`tex2` squares over the mapped (s, t) plane; 2D only.
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `tex1` | texture or value | 1 | squares where floor(s) + floor(t) is even |
+| `tex2` | texture or value | 0 | the others |
+| `dimension` | integer | 2 | only 2 is supported |
+
+Mapping parameters (all 2D textures): `mapping` = `uv` (with `uscale`, `vscale`, `udelta`,
+`vdelta`), `spherical`, `cylindrical` or `planar` (with `v1`, `v2`, `udelta`, `vdelta`).
+
+    Texture "checks" "spectrum" "checkerboard" "float uscale" 8 "float vscale" 8 "rgb tex1" [1 1 1] "rgb tex2" [0 0 0]
+)doc";
 
 namespace {
 class CheckerboardTexture final : public Texture {

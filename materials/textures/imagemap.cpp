@@ -1,17 +1,29 @@
-// Texture "imagemap": an image file through OpenImageIO, bilinearly filtered.
-//   string filename             (required)  image path, relative to the scene file
-//   string encoding  "sRGB" for 8-bit files, "linear" for float; also "linear", "gamma G"
-//   string wrap      "repeat"   repeat | clamp | black
-//   string filter    "bilinear" point | bilinear (trilinear/ewa accepted, filtered bilinearly)
-//   float  scale     1          multiplies the value
-//   bool   invert    false      1 - value
-//   plus the mapping parameters. As in pbrt-v4, t = 0 is the image's bottom row.
+// Texture "imagemap": an image file, bilinearly filtered.
 #include <cmath>
 
 #include "materials/textures/image.h"
 #include "materials/textures/texture_registry.h"
 
 namespace bendrt {
+
+const char kImagemapTextureDoc[] = R"doc(### texture `imagemap`
+An image file read through OpenImageIO (PNG, EXR, HDR, TIFF, JPEG, ...), bilinearly filtered.
+As in pbrt-v4, t = 0 is the image's bottom row.
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `filename` | string | (required) | image path, relative to the scene file |
+| `encoding` | string | `sRGB` | `sRGB`, `linear` or `gamma G` for 8/16-bit files; float files are linear |
+| `wrap` | string | `repeat` | `repeat`, `clamp` or `black` |
+| `filter` | string | `bilinear` | `point` or `bilinear` (`trilinear`/`ewa` are filtered bilinearly) |
+| `scale` | float | 1 | multiplies the value |
+| `invert` | bool | false | 1 − value |
+
+Mapping parameters (all 2D textures): `mapping` = `uv` (with `uscale`, `vscale`, `udelta`,
+`vdelta`), `spherical`, `cylindrical` or `planar` (with `v1`, `v2`, `udelta`, `vdelta`).
+
+    Texture "wood" "spectrum" "imagemap" "string filename" "wood.png"
+)doc";
 
 namespace {
 enum class Wrap { Repeat, Clamp, Black };

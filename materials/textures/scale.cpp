@@ -1,11 +1,20 @@
-// Texture "scale": tex * scale, both textures or values.
-//   texture/spectrum|float  tex    (default 1)  the texture to scale
-//   float                   scale  (default 1)  the factor (a float texture or value)
+// Texture "scale": tex * scale.
 #include <sstream>
 
 #include "materials/textures/texture_registry.h"
 
 namespace bendrt {
+
+const char kScaleTextureDoc[] = R"doc(### texture `scale`
+The product of a texture and a factor.
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `tex` | texture (same kind) or value | 1 | the texture to scale |
+| `scale` | float texture or float | 1 | the factor |
+
+    Texture "dim" "spectrum" "scale" "texture tex" "wood" "float scale" 0.5
+)doc";
 
 namespace {
 class ScaleTexture final : public Texture {
