@@ -35,7 +35,7 @@ class ConductorMaterial final : public Material {
         : eta_(std::move(eta)), k_(std::move(k)), reflectance_(std::move(reflectance)), ur_(std::move(ur)),
           vr_(std::move(vr)), remap_(remap) {}
 
-    const BxDF *GetBxDF(const MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
+    const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
         float u = ur_->EvaluateFloat(ctx.tex), v = vr_->EvaluateFloat(ctx.tex);
         if (remap_) {
             u = TrowbridgeReitzDistribution::RoughnessToAlpha(u);

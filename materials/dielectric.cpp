@@ -26,7 +26,7 @@ class DielectricMaterial final : public Material {
   public:
     DielectricMaterial(float eta, std::shared_ptr<const Texture> ur, std::shared_ptr<const Texture> vr, bool remap)
         : eta_(eta), ur_(std::move(ur)), vr_(std::move(vr)), remap_(remap) {}
-    const BxDF *GetBxDF(const MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
+    const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
         float u = ur_->EvaluateFloat(ctx.tex), v = vr_->EvaluateFloat(ctx.tex);
         if (remap_) {
             u = TrowbridgeReitzDistribution::RoughnessToAlpha(u);

@@ -18,7 +18,7 @@ namespace {
 class DiffuseMaterial final : public Material {
   public:
     explicit DiffuseMaterial(std::shared_ptr<const Texture> reflectance) : reflectance_(std::move(reflectance)) {}
-    const BxDF *GetBxDF(const MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
+    const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
         RGB r = reflectance_->Evaluate(ctx.tex);
         r = RGB(std::clamp(r.r, 0.f, 1.f), std::clamp(r.g, 0.f, 1.f), std::clamp(r.b, 0.f, 1.f));
         return scratch.Alloc<DiffuseBxDF>(r);

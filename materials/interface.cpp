@@ -11,7 +11,7 @@ No surface: rays continue straight through without a scattering vertex (pbrt-v4'
 namespace {
 class InterfaceMaterial final : public Material {
   public:
-    const BxDF *GetBxDF(const MaterialEvalContext &, ScratchBuffer &) const override { return nullptr; }
+    const BxDF *GetBxDF(MaterialEvalContext &, ScratchBuffer &) const override { return nullptr; }
     std::string ToString() const override { return "interface"; }
 };
 }  // namespace

@@ -13,15 +13,17 @@ namespace bendrt {
 
 struct MaterialEvalContext {
     TextureEvalContext tex;
-    Vector3f wo;  // render space, towards the viewer
+    Vector3f wo;    // render space, towards the viewer
+    Frame shading;  // in: from the geometry (shading normal, dP/du); a normal map may change it
 };
 
 class Material {
   public:
     virtual ~Material() = default;
-    // The BxDF at this point, allocated in `scratch`; nullptr means "no surface" (an
-    // interface that rays pass through).
-    virtual const BxDF *GetBxDF(const MaterialEvalContext &ctx, ScratchBuffer &scratch) const = 0;
+    // The BxDF at this point, allocated in `scratch`, in the frame ctx.shading (which the
+    // material may perturb, e.g. by a normal map); nullptr means "no surface" (an interface
+    // that rays pass through).
+    virtual const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const = 0;
     virtual std::string ToString() const = 0;
 };
 

@@ -13,6 +13,7 @@ const Entry kMaterials[] = {
     {"conductor", CreateConductorMaterial, kConductorDoc},
     {"dielectric", CreateDielectricMaterial, kDielectricDoc},
     {"interface", CreateInterfaceMaterial, kInterfaceDoc},
+    {"svbrdf", CreateSvbrdfMaterial, kSvbrdfDoc},
 };
 }  // namespace
 

@@ -1,5 +1,7 @@
 #include "materials/textures/texture_registry.h"
 
+#include "materials/textures/svbrdf_texture.h"
+
 
 namespace bendrt {
 
@@ -14,6 +16,7 @@ const Entry kTextures[] = {
     {"scale", CreateScaleTexture, kScaleTextureDoc},
     {"checkerboard", CreateCheckerboardTexture, kCheckerboardTextureDoc},
     {"imagemap", CreateImageTexture, kImagemapTextureDoc},
+    {"svbrdf", CreateSvbrdfTexture, kSvbrdfTextureDoc},
 };
 }  // namespace
 

@@ -17,7 +17,8 @@ const char *TextureDoc(const std::string &type);
 std::string TextureReferenceMarkdown();
 
 // Documentation blocks; each opens its texture class's file.
-extern const char kConstantTextureDoc[], kScaleTextureDoc[], kCheckerboardTextureDoc[], kImagemapTextureDoc[];
+extern const char kConstantTextureDoc[], kScaleTextureDoc[], kCheckerboardTextureDoc[], kImagemapTextureDoc[],
+    kSvbrdfTextureDoc[];
 
 // Factories of the built-in classes (defined in their own files).
 std::shared_ptr<Texture> CreateScaleTexture(const TextureCreateContext &ctx);

@@ -2,6 +2,7 @@
 // named on the command line (pbrt's search directory), falling back to the path as written.
 #pragma once
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace bendrt {
@@ -13,5 +14,10 @@ inline std::string ResolveFilePath(const std::string &searchDir, const std::stri
     if (fs::exists(p)) return p.lexically_normal().string();
     return filename;
 }
+
+// Writes through a temporary file in the same directory, then renames it over `path`, so a
+// finished name is never a partial file. `write` receives the temporary name; on any
+// exception the temporary is removed and the exception propagates.
+void WriteAtomically(const std::string &path, const std::function<void(const std::string &)> &write);
 
 }  // namespace bendrt

@@ -1,12 +1,12 @@
 #include "renderer/film/film.h"
 
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 
 #include "renderer/core/error.h"
+#include "renderer/core/file_path.h"
 
 namespace bendrt {
 
@@ -23,22 +23,6 @@ Film::Film(Point2i resolution, const float c[4]) : resolution_(resolution) {
 RGB Film::GetPixel(int x, int y) const {
     size_t i = size_t(y - bounds_.y0) * bounds_.Width() + (x - bounds_.x0);
     return weightSum_[i] != 0 ? sum_[i] / weightSum_[i] : RGB(0.f);
-}
-
-void WriteAtomically(const std::string &path, const std::function<void(const std::string &)> &write) {
-    namespace fs = std::filesystem;
-    fs::path p(path);
-    fs::path tmp = p.parent_path() / (".tmp-" + std::to_string(getpid()) + "-" + p.filename().string());
-    try {
-        write(tmp.string());
-        std::error_code ec;
-        fs::rename(tmp, p, ec);
-        if (ec) throw UserError(path + ": cannot write: " + ec.message());
-    } catch (...) {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        throw;
-    }
 }
 
 void Film::WriteEXR(const std::string &path, const std::map<std::string, std::string> &metadata) const {

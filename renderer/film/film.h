@@ -2,7 +2,6 @@
 // as a float EXR (with display/data windows and render metadata) plus an sRGB PNG preview.
 // Files are written to a temporary name and renamed, so a finished name is never partial.
 #pragma once
-#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -46,8 +45,5 @@ class Film {
     std::vector<float> weightSum_;
 };
 
-// Writes through a temporary file in the same directory, then renames over `path`.
-// `write` receives the temporary name (which keeps the extension so writers recognise it).
-void WriteAtomically(const std::string &path, const std::function<void(const std::string &)> &write);
 
 }  // namespace bendrt

@@ -18,7 +18,7 @@ RGB SampleLd(const RenderScene &scene, const SurfaceInteraction &si, const BSDF 
     if (!light || pmf == 0) return RGB(0.f);
     auto ls = light->SampleLi(ctx, uLight, uChoice.y);
     if (!ls || ls->L.IsBlack() || ls->pdf == 0) return RGB(0.f);
-    RGB f = bsdf.f(si.wo, ls->wi) * AbsDot(ls->wi, si.ns);
+    RGB f = bsdf.f(si.wo, ls->wi) * AbsDot(ls->wi, bsdf.ShadingFrame().z);
     if (f.IsBlack()) return RGB(0.f);
     Ray shadow = ls->nLight == Normal3f() ? Ray(OffsetRayOrigin(si.p, si.n, ls->wi), ls->pLight - si.p)
                                           : si.SpawnRayTo(ls->pLight, ls->nLight);
@@ -70,10 +70,8 @@ RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &s
             }
         }
         const BxDF *bxdf = nullptr;
-        if (si->material) {
-            MaterialEvalContext mctx{TextureEvalContext{si->p, si->uv}, si->wo};
-            bxdf = si->material->GetBxDF(mctx, scratch);
-        }
+        MaterialEvalContext mctx{TextureEvalContext{si->p, si->uv}, si->wo, Frame::FromNormalTangent(si->ns, si->dpdu)};
+        if (si->material) bxdf = si->material->GetBxDF(mctx, scratch);
         if (!bxdf) {
             // "interface" material: continue straight through without a vertex.
             if (++skips > 256) break;
@@ -81,15 +79,14 @@ RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &s
             continue;
         }
         if (depth++ == maxDepth) break;
-        Frame frame = Frame::FromNormalTangent(si->ns, si->dpdu);
-        BSDF bsdf(frame, bxdf);
+        BSDF bsdf(mctx.shading, bxdf);
         if (!bsdf.IsSpecular()) L += beta * SampleLd(scene, *si, bsdf, sampler, counter);
 
         Point2f uLobeAndRoulette = sampler.Get2D();
         Point2f u = sampler.Get2D();
         auto bs = bsdf.Sample_f(si->wo, uLobeAndRoulette.x, u);
         if (!bs) break;
-        beta *= bs->f * (AbsDot(bs->wi, si->ns) / bs->pdf);
+        beta *= bs->f * (AbsDot(bs->wi, bsdf.ShadingFrame().z) / bs->pdf);
         p_b = bs->pdf;
         specularBounce = bs->specular;
         if (bs->transmission) etaScale *= Sqr(bs->eta);

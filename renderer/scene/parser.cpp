@@ -323,7 +323,7 @@ void Parser::Dispatch(const Token &tok) {
     else if (d == "Import") Include(tok, true);
     else if (d == "MakeNamedMedium") {
         ExpectString(loc);
-        for (const auto &p : ParseParameters().Parameters()) p.lookedUp = true;
+        ParseParameters();  // media are not supported: the parameters are read and dropped
         builder_.MediumDirective("MakeNamedMedium", loc);
     } else if (d == "MediumInterface") {
         ExpectString(loc);

@@ -1,0 +1,61 @@
+// Material "svbrdf": the Ashikhmin-Shirley BRDF driven by an svbrdf texture's maps.
+#include <sstream>
+
+#include "materials/bxdfs/ashikhmin_shirley_bxdf.h"
+#include "materials/material_registry.h"
+#include "materials/textures/svbrdf_texture.h"
+
+namespace bendrt {
+
+const char kSvbrdfDoc[] = R"doc(### `svbrdf`
+The anisotropic Ashikhmin-Shirley BRDF (thesis Eq. 2.6) with its parameters read per texel from an
+`svbrdf` texture: Schlick-Fresnel specular lobe with exponents nu along the tangent dP/du and nv
+along the bitangent, and the coupled diffuse term 28/(23π) Rd (1 − Rs)(1 − (1 − cosθi/2)^5)
+(1 − (1 − cosθo/2)^5). The map's normal (if any) perturbs the shading frame. Importance sampling
+as Ashikhmin & Shirley 2000: the half vector from the anisotropic lobe or a cosine-weighted
+direction, chosen per texel in proportion to the specular share of the reflectance. The surface
+is two-sided.
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `svbrdf` | texture (an `svbrdf` texture) | (required) | the parameter maps |
+
+    Texture "mesh" "spectrum" "svbrdf" "string filename" "mesh.exr"
+    Material "svbrdf" "texture svbrdf" "mesh"
+)doc";
+
+namespace {
+class SvbrdfMaterial final : public Material {
+  public:
+    explicit SvbrdfMaterial(std::shared_ptr<const SvbrdfTexture> maps) : maps_(std::move(maps)) {}
+    const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
+        AsParameters a = maps_->Parameters(ctx.tex);
+        if (maps_->Maps().HasNormalMap()) {
+            // Tangent-space normal: (N.X, N.Y, N.Z) in (tangent, bitangent, normal).
+            Vector3f n = Normalize(ctx.shading.FromLocal(a.N));
+            ctx.shading = Frame::FromNormalTangent(n, ctx.shading.x);
+        }
+        return scratch.Alloc<AshikhminShirleyBxDF>(a.Rd, a.Rs, a.nu, a.nv, a.specularWeight);
+    }
+    std::string ToString() const override { return "svbrdf " + maps_->ToString(); }
+
+  private:
+    std::shared_ptr<const SvbrdfTexture> maps_;
+};
+}  // namespace
+
+std::shared_ptr<Material> CreateSvbrdfMaterial(const MaterialCreateContext &ctx) {
+    std::string name = ctx.params.GetTexture("svbrdf");
+    if (name.empty()) throw UserError(ctx.loc, "svbrdf: \"texture svbrdf\" must name an svbrdf texture");
+    auto it = ctx.textures.spectra.find(name);
+    if (it == ctx.textures.spectra.end())
+        throw UserError(ctx.params.Find("svbrdf")->loc, "\"" + name + "\": couldn't find spectrum texture named \"" +
+                                                            name + "\" for parameter \"svbrdf\"");
+    auto tex = std::dynamic_pointer_cast<const SvbrdfTexture>(it->second);
+    if (!tex)
+        throw UserError(ctx.params.Find("svbrdf")->loc,
+                        "\"svbrdf\": texture \"" + name + "\" is not an svbrdf texture (" + it->second->ToString() + ")");
+    return std::make_shared<SvbrdfMaterial>(tex);
+}
+
+}  // namespace bendrt
