@@ -2,6 +2,7 @@
 // energy (albedo <= 1.01), reciprocity where it holds; delta lobes against Fresnel.
 #include <gtest/gtest.h>
 
+#include "materials/bxdfs/ashikhmin_shirley_bxdf.h"
 #include "materials/bxdfs/conductor_bxdf.h"
 #include "materials/bxdfs/dielectric_bxdf.h"
 #include "materials/bxdfs/diffuse_bxdf.h"
@@ -37,6 +38,12 @@ std::vector<BxdfCase> Cases() {
         {"dielectric_1.5_0.3", [] { return std::make_unique<DielectricBxDF>(1.5f, TR(0.3f, 0.3f)); }, both},
         {"dielectric_1.33_aniso", [] { return std::make_unique<DielectricBxDF>(1.33f, TR(0.2f, 0.6f)); }, both},
         {"dielectric_0.67_0.5", [] { return std::make_unique<DielectricBxDF>(1 / 1.5f, TR(0.5f, 0.5f)); }, both},
+        // Ashikhmin-Shirley: isotropic, strongly anisotropic both ways, sharp; diffuse- and
+        // specular-dominated mixes, R_d = 0 (steel); below-surface wo exercises two-sidedness.
+        {"as_iso_10", [] { return std::make_unique<AshikhminShirleyBxDF>(RGB(0.5f), RGB(0.05f), 10, 10, 0.3f); }, both},
+        {"as_aniso_100_5", [] { return std::make_unique<AshikhminShirleyBxDF>(RGB(0.3f, 0.2f, 0.1f), RGB(0.4f), 100, 5, 0.6f); }, up},
+        {"as_aniso_3_400", [] { return std::make_unique<AshikhminShirleyBxDF>(RGB(0.1f), RGB(0.6f, 0.5f, 0.4f), 3, 400, 0.8f); }, up},
+        {"as_steel_1000_50", [] { return std::make_unique<AshikhminShirleyBxDF>(RGB(0.f), RGB(0.9f), 1000, 50, 0.9f); }, up},
     };
 }
 
