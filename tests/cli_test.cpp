@@ -179,6 +179,28 @@ TEST(Cli, InterruptWritesPartialAndNeverTheFinalName) {
     EXPECT_FALSE(fs::exists(dir + "/c.png"));
 }
 
+TEST(Cli, BsdfPrintsValuePdfAndAlbedo) {
+    std::string dir = test::TempDir("cli-bsdf");
+    WriteFile(dir + "/m.pbrt", "WorldBegin\nMakeNamedMaterial \"white\" \"string type\" \"diffuse\" "
+                               "\"rgb reflectance\" [0.5 0.25 1]\n");
+    std::string base = "bsdf '" + dir + "/m.pbrt' --material white --wo 0 1 1 ";
+    auto f = RunBendrt(base + "--wi 1 0 1");
+    ASSERT_EQ(f.exitCode, 0) << f.err;
+    float r, g, b;
+    ASSERT_EQ(std::sscanf(f.out.c_str(), "%f %f %f", &r, &g, &b), 3) << f.out;
+    EXPECT_NEAR(r, 0.5f / Pi, 1e-6);
+    EXPECT_NEAR(g, 0.25f / Pi, 1e-6);
+    EXPECT_NEAR(b, 1 / Pi, 1e-6);
+    auto pdf = RunBendrt(base + "--wi 0 0 2 --pdf");
+    EXPECT_NEAR(std::stof(pdf.out), 1 / Pi, 1e-6);  // cosine-weighted: cos(0)/pi
+    auto albedo = RunBendrt(base + "--albedo --samples 20000");
+    ASSERT_EQ(std::sscanf(albedo.out.c_str(), "%f %f %f", &r, &g, &b), 3) << albedo.out;
+    EXPECT_NEAR(r, 0.5f, 1e-5);  // cosine sampling of a Lambertian lobe has zero variance
+    auto missing = RunBendrt(base + "--wi 0 0 1 --material nope");
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_NE(missing.err.find("no named material \"nope\" (defined: white)"), std::string::npos) << missing.err;
+}
+
 TEST(Cli, EmbeddedDemoSceneRendersWithoutAFile) {
     std::string dir = test::TempDir("cli-demo");
     auto r = RunBendrt("render --quiet --spp 1 --crop 0.45 0.55 0.45 0.55 -o '" + dir + "/demo.exr'");

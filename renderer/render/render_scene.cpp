@@ -140,6 +140,17 @@ void RenderScene::CreateMaterials(const SceneDescription &desc, ErrorCollector *
     }
 }
 
+const Material *RenderScene::FindNamedMaterial(const std::string &name) const {
+    auto it = namedMaterials_.find(name);
+    return it == namedMaterials_.end() ? nullptr : it->second.get();
+}
+
+std::vector<std::string> RenderScene::NamedMaterials() const {
+    std::vector<std::string> r;
+    for (const auto &[n, m] : namedMaterials_) r.push_back(n);
+    return r;
+}
+
 const Material *RenderScene::ResolveMaterial(const MaterialRef &ref) const {
     if (ref.index >= 0) return materials_[ref.index].get();
     auto it = namedMaterials_.find(ref.named);

@@ -51,6 +51,9 @@ class RenderScene {
     size_t NumLights() const { return lights_.size(); }
 
     const EmbreeAccel &Accel() const { return accel_; }
+    // A material made with MakeNamedMaterial, or nullptr; NamedMaterials() lists the names.
+    const Material *FindNamedMaterial(const std::string &name) const;
+    std::vector<std::string> NamedMaterials() const;
     const Camera &GetCamera() const { return *camera_; }
     const Sampler &GetSampler() const { return *sampler_; }
     const Filter &GetFilter() const { return *filter_; }
