@@ -196,7 +196,7 @@ TEST(Cli, BsdfPrintsValuePdfAndAlbedo) {
     auto albedo = RunBendrt(base + "--albedo --samples 20000");
     ASSERT_EQ(std::sscanf(albedo.out.c_str(), "%f %f %f", &r, &g, &b), 3) << albedo.out;
     EXPECT_NEAR(r, 0.5f, 1e-5);  // cosine sampling of a Lambertian lobe has zero variance
-    auto missing = RunBendrt(base + "--wi 0 0 1 --material nope");
+    auto missing = RunBendrt("bsdf '" + dir + "/m.pbrt' --material nope --wi 0 0 1");
     EXPECT_EQ(missing.exitCode, 1);
     EXPECT_NE(missing.err.find("no named material \"nope\" (defined: white)"), std::string::npos) << missing.err;
 }
