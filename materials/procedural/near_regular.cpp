@@ -1,0 +1,135 @@
+#include <cmath>
+#include <stdexcept>
+
+#include <tbb/parallel_for.h>
+
+#include "materials/procedural/near_regular_pattern.h"
+#include "materials/procedural/value_noise.h"
+
+namespace bendrt {
+
+Vector2f Deformation::Displacement(const Vector2f &x) const {
+    Vector2f d(0, 0);
+    Vector2f r = x - bulgeCenter;
+    float g = std::exp(-(r.x * r.x + r.y * r.y) / (2 * bulgeSigma * bulgeSigma));
+    d = d + r * (bulgeAmplitude * g / bulgeSigma);
+    float s = x.x * foldNormal.x + x.y * foldNormal.y - foldOffset;
+    float step = 0.5f * (1 + std::tanh(s / foldWidth));
+    Vector2f along(-foldNormal.y, foldNormal.x);
+    return d + along * (foldAmplitude * step);
+}
+
+namespace {
+constexpr int kSuper = 8;  // 8 x 8 subsamples per texel for coverage and height
+
+float Frac(float v) { return v - std::floor(v); }
+}  // namespace
+
+MatgenResult GenerateNearRegular(const NearRegularPattern &pattern, const MatgenOptions &o) {
+    if (o.size < 8 || o.size > 8192) throw std::invalid_argument("--size must lie in [8, 8192]");
+    if (!(o.mmPerTexel > 0)) throw std::invalid_argument("--mm-per-texel must be positive");
+    MatgenResult res;
+    if (o.customLattice) {
+        res.a1 = o.a1;
+        res.a2 = o.a2;
+    } else {
+        pattern.DefaultLattice(o.size, &res.a1, &res.a2);
+    }
+    float det = res.a1.x * res.a2.y - res.a1.y * res.a2.x;
+    if (std::abs(det) < 1) throw std::invalid_argument("lattice vectors are (nearly) parallel or shorter than a texel");
+    const float n = float(o.size);
+    Deformation &def = res.deformation;
+    RNG rng(o.seed, 0x9e3779b97f4a7c15ull);
+    def.bulgeCenter = Vector2f(n * (0.3f + 0.4f * rng.Uniform()), n * (0.3f + 0.4f * rng.Uniform()));
+    def.bulgeSigma = n * 0.15f;
+    def.bulgeAmplitude = o.bulge >= 0 ? o.bulge : n / 40;
+    float angle = Pi * (0.2f + 0.6f * rng.Uniform());
+    def.foldNormal = Vector2f(std::cos(angle), std::sin(angle));
+    def.foldOffset = n * (0.4f + 0.2f * rng.Uniform()) * (def.foldNormal.x + def.foldNormal.y);
+    def.foldWidth = n * 0.05f;
+    def.foldAmplitude = o.fold >= 0 ? o.fold : n / 64;
+    res.foreground = pattern.Foreground();
+    res.background = pattern.Background();
+
+    const int w = o.size;
+    const size_t texels = size_t(w) * w;
+    std::vector<float> planes[14];
+    for (auto &p : planes) p.resize(texels);
+    res.mask.resize(texels);
+    std::vector<float> height(texels), swapFrac(texels);
+    // Inverse lattice: cell coordinates (u, v) of a texel-space point.
+    const float i00 = res.a2.y / det, i01 = -res.a2.x / det, i10 = -res.a1.y / det, i11 = res.a1.x / det;
+    // Rows are independent: parallel, and deterministic whatever the thread count.
+    tbb::parallel_for(0, w, [&](int y) {
+        for (int x = 0; x < w; ++x) {
+            int fg = 0, swaps = 0;
+            float h = 0;
+            for (int sy = 0; sy < kSuper; ++sy)
+                for (int sx = 0; sx < kSuper; ++sx) {
+                    Vector2f p(x + (sx + 0.5f) / kSuper, y + (sy + 0.5f) / kSuper);
+                    Vector2f q = p + def.Displacement(p);
+                    float u = Frac(i00 * q.x + i01 * q.y), v = Frac(i10 * q.x + i11 * q.y);
+                    CellSample c = pattern.Sample(u, v);
+                    fg += c.foreground;
+                    swaps += c.swapExponents;
+                    h += c.height;
+                }
+            size_t i = size_t(y) * w + x;
+            res.mask[i] = float(fg) / (kSuper * kSuper);
+            height[i] = h / (kSuper * kSuper) * pattern.ReliefMm();
+            swapFrac[i] = float(swaps) / (kSuper * kSuper);
+        }
+        if (o.progress) o.progress(1);
+    });
+
+    ValueNoise colourNoise(o.seed * 7919u + 1), expNoiseFg(o.seed * 7919u + 2), expNoiseBg(o.seed * 7919u + 3);
+    const float noiseScale = std::max(2.f, std::min(Length(Vector3f(res.a1.x, res.a1.y, 0)),
+                                                    Length(Vector3f(res.a2.x, res.a2.y, 0))) / 4);
+    for (int y = 0; y < w; ++y)
+        for (int x = 0; x < w; ++x) {
+            size_t i = size_t(y) * w + x;
+            float a = res.mask[i];
+            const RegionParams &F = res.foreground, &B = res.background;
+            float cn = o.noise * pattern.ColourNoise() * colourNoise.Fbm(x / noiseScale, y / noiseScale);
+            // Exponent noise per region; a stretch > 1 elongates it along x (anisotropic noise).
+            auto expNoise = [&](const ValueNoise &nz, bool fgRegion) {
+                float s = pattern.NoiseStretch(fgRegion);
+                return o.noise * pattern.ExponentNoise() * nz.Fbm(x / (noiseScale * s), y / noiseScale);
+            };
+            float enF = expNoise(expNoiseFg, true), enB = expNoise(expNoiseBg, false);
+            float nuF = F.nu, nvF = F.nv;
+            float sw = std::min(1.f, swapFrac[i] / std::max(a, 1e-6f));
+            nuF = (1 - sw) * F.nu + sw * F.nv;
+            nvF = (1 - sw) * F.nv + sw * F.nu;
+            float nu = a * nuF * std::exp(enF) + (1 - a) * B.nu * std::exp(enB);
+            float nv = a * nvF * std::exp(enF) + (1 - a) * B.nv * std::exp(enB);
+            for (int c = 0; c < 3; ++c) {
+                float rs = a * F.Rs[c] + (1 - a) * B.Rs[c];
+                float rd = (a * F.Rd[c] + (1 - a) * B.Rd[c]) * (1 + cn);
+                planes[c][i] = std::clamp(rd, 0.f, 1 - rs);
+                planes[3 + c][i] = rs;
+            }
+            planes[6][i] = std::max(nu, 0.f);
+            planes[7][i] = std::max(nv, 0.f);
+        }
+    // Tangent-space normals from the height field (central differences, wrap-around).
+    const float mm = o.mmPerTexel;
+    for (int y = 0; y < w; ++y)
+        for (int x = 0; x < w; ++x) {
+            auto H = [&](int xx, int yy) { return height[size_t((yy + w) % w) * w + (xx + w) % w]; };
+            float dx = (H(x + 1, y) - H(x - 1, y)) / (2 * mm), dy = (H(x, y + 1) - H(x, y - 1)) / (2 * mm);
+            Vector3f nrm = Normalize(Vector3f(-dx, -dy, 1));
+            size_t i = size_t(y) * w + x;
+            planes[8][i] = nrm.x;
+            planes[9][i] = nrm.y;
+            planes[10][i] = nrm.z;
+            planes[11][i] = height[i];
+        }
+    TextureStack stack(w, w, o.mmPerTexel);
+    const char *names[12] = {"Rd.R", "Rd.G", "Rd.B", "Rs.R", "Rs.G", "Rs.B", "nu", "nv", "N.X", "N.Y", "N.Z", "H"};
+    for (int k = 0; k < 12; ++k) stack.AddPlane(names[k], std::move(planes[k]));
+    res.maps = std::make_unique<SvbrdfMaps>(std::move(stack));
+    return res;
+}
+
+}  // namespace bendrt

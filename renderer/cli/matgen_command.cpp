@@ -1,0 +1,132 @@
+// bendrt matgen PATTERN -o OUT.exr [--size N] [--mm-per-texel X] [--seed S]
+//        [--lattice A1X A1Y A2X A2Y] [--bulge TEXELS] [--fold TEXELS] [--noise K] [--quiet]
+// Writes OUT.exr (SVBRDF maps with H and N), OUT.mask.png (foreground coverage) and OUT.json
+// (the true lattice, deformation and region parameters).
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "materials/procedural/near_regular_pattern.h"
+#include "materials/svbrdf_exr.h"
+#include "renderer/cli/commands.h"
+#include "renderer/core/error.h"
+#include "renderer/core/file_path.h"
+#include "renderer/render/progress.h"
+
+namespace bendrt {
+
+namespace {
+
+struct MatgenArgs {
+    std::string pattern, output;
+    MatgenOptions options;
+    std::vector<float> lattice;
+    bool quiet = false;
+};
+
+std::string Stem(const std::string &out) {
+    std::filesystem::path p(out);
+    return (p.parent_path() / p.stem()).string();
+}
+
+nlohmann::json Region(const RegionParams &r) {
+    return {{"Rd", {r.Rd.r, r.Rd.g, r.Rd.b}}, {"Rs", {r.Rs.r, r.Rs.g, r.Rs.b}}, {"nu", r.nu}, {"nv", r.nv}};
+}
+
+int RunMatgen(MatgenArgs &a) {
+    try {
+        auto pattern = CreatePattern(a.pattern);
+        if (!pattern) {
+            std::string names;
+            for (const auto &n : MatgenPatterns()) names += (names.empty() ? "" : ", ") + n;
+            throw UserError("matgen: unknown pattern \"" + a.pattern + "\" (patterns: " + names + ")");
+        }
+        if (std::filesystem::path(a.output).extension() != ".exr") throw UserError("matgen: -o must name an .exr file");
+        if (!a.lattice.empty()) {
+            a.options.customLattice = true;
+            a.options.a1 = Vector2f(a.lattice[0], a.lattice[1]);
+            a.options.a2 = Vector2f(a.lattice[2], a.lattice[3]);
+        }
+        MatgenResult r;
+        {
+            ProgressReporter progress(a.options.size, "matgen " + a.pattern, a.quiet);
+            a.options.progress = [&](int rows) { progress.Update(rows); };
+            try {
+                r = GenerateNearRegular(*pattern, a.options);
+            } catch (const std::invalid_argument &e) {
+                throw UserError(std::string("matgen: ") + e.what());
+            }
+        }
+        std::filesystem::path dir = std::filesystem::path(a.output).parent_path();
+        if (!dir.empty()) std::filesystem::create_directories(dir);
+        std::string stem = Stem(a.output);
+        WriteSvbrdfExr(a.output, *r.maps);
+
+        const int w = a.options.size;
+        std::vector<uint8_t> mask(r.mask.size());
+        for (size_t i = 0; i < mask.size(); ++i) mask[i] = uint8_t(std::lround(r.mask[i] * 255));
+        WriteAtomically(stem + ".mask.png", [&](const std::string &tmp) {
+            auto out = OIIO::ImageOutput::create(stem + ".mask.png");
+            OIIO::ImageSpec spec(w, w, 1, OIIO::TypeDesc::UINT8);
+            if (!out || !out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::UINT8, mask.data()) || !out->close())
+                throw UserError(stem + ".mask.png: cannot write mask");
+        });
+
+        const Deformation &d = r.deformation;
+        nlohmann::json j = {
+            {"pattern", a.pattern},
+            {"size", w},
+            {"mmPerTexel", a.options.mmPerTexel},
+            {"seed", a.options.seed},
+            {"lattice", {{"a1", {r.a1.x, r.a1.y}}, {"a2", {r.a2.x, r.a2.y}}, {"units", "texels"}}},
+            {"deformation",
+             {{"model", "texel x shows the undeformed pattern at x + bulge(x) + fold(x)"},
+              {"bulge", {{"center", {d.bulgeCenter.x, d.bulgeCenter.y}}, {"sigma", d.bulgeSigma},
+                         {"amplitude", d.bulgeAmplitude},
+                         {"formula", "amplitude * exp(-|x-center|^2 / (2 sigma^2)) * (x-center) / sigma"}}},
+              {"fold", {{"normal", {d.foldNormal.x, d.foldNormal.y}}, {"offset", d.foldOffset}, {"width", d.foldWidth},
+                        {"amplitude", d.foldAmplitude},
+                        {"formula", "amplitude * (1 + tanh((x.normal - offset) / width)) / 2 * (-normal.y, normal.x)"}}}}},
+            {"foreground", Region(r.foreground)},
+            {"background", Region(r.background)},
+            {"files", {{"svbrdf", std::filesystem::path(a.output).filename().string()},
+                       {"mask", std::filesystem::path(stem).filename().string() + ".mask.png"}}}};
+        WriteAtomically(stem + ".json", [&](const std::string &tmp) {
+            std::ofstream out(tmp);
+            out << j.dump(2) << "\n";
+            if (!out) throw UserError(stem + ".json: cannot write");
+        });
+        if (!a.quiet)
+            std::cerr << "bendrt: wrote " << a.output << ", " << stem << ".mask.png, " << stem << ".json (" << w << "x" << w
+                      << ", " << a.options.mmPerTexel << " mm/texel)\n";
+        return 0;
+    } catch (const std::exception &e) {
+        return ReportUserError(e);
+    }
+}
+
+}  // namespace
+
+void AddMatgenCommand(CLI::App &app, int *exitCode) {
+    auto a = std::make_shared<MatgenArgs>();
+    CLI::App *cmd = app.add_subcommand("matgen", "Generate a procedural near-regular SVBRDF with ground-truth mask");
+    cmd->add_option("pattern", a->pattern, "mesh | knit | steel | leather | tiles")->required();
+    cmd->add_option("-o,--output", a->output, "output SVBRDF EXR (OUT.mask.png and OUT.json are written beside it)")
+        ->required();
+    cmd->add_option("--size", a->options.size, "width = height in texels (default 256)");
+    cmd->add_option("--mm-per-texel", a->options.mmPerTexel, "physical texel size (default 0.1)");
+    cmd->add_option("--seed", a->options.seed, "noise and deformation seed (default 1)");
+    cmd->add_option("--lattice", a->lattice, "lattice vectors A1X A1Y A2X A2Y in texels (default: the pattern's)")
+        ->expected(4)
+        ->allow_extra_args(false);
+    cmd->add_option("--bulge", a->options.bulge, "bulge amplitude in texels (default size/40; 0 = none)");
+    cmd->add_option("--fold", a->options.fold, "fold amplitude in texels (default size/64; 0 = none)");
+    cmd->add_option("--noise", a->options.noise, "noise scale factor (default 1; 0 = none)");
+    cmd->add_flag("--quiet", a->quiet, "no progress bar or summary");
+    cmd->callback([a, exitCode] { *exitCode = RunMatgen(*a); });
+}
+
+}  // namespace bendrt
