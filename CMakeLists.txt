@@ -35,6 +35,8 @@ find_library(LIBSVM_LIB svm REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Link only the shared libraries a binary really uses (OpenCV alone brings ~200 otherwise).
+add_link_options(-Wl,--as-needed)
 
 # --- core math & sampling (shared by renderer and materials) ---------------
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS renderer/core/*.cpp)

@@ -68,6 +68,9 @@ void WriteSvbrdfExr(const std::string &path, const SvbrdfMaps &maps) {
         for (int c = 0; c < nc; ++c) spec.channelnames.push_back(s.PlaneName(c));
         spec.attribute("mmPerTexel", s.MmPerTexel());
         spec.attribute("compression", "zip");
+        // OpenImageIO stamps the current time unless DateTime is given: data files carry none,
+        // so that the same maps always give the same bytes.
+        spec.attribute("DateTime", "");
         if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close())
             throw UserError(path + ": cannot write EXR: " + out->geterror());
     });
