@@ -75,6 +75,23 @@ target_include_directories(bendrt PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(bendrt PRIVATE BENDRT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(bendrt PRIVATE bendrt_renderer CLI11::CLI11)
 
+# --- scene assets: procedural SVBRDFs (bendrt matgen) and an environment map --------
+set(ASSET_DIR ${CMAKE_SOURCE_DIR}/scenes/assets)
+set(SCENE_ASSETS ${ASSET_DIR}/sky.exr)
+foreach(pattern mesh knit steel leather tiles)
+  add_custom_command(OUTPUT ${ASSET_DIR}/${pattern}.exr
+    COMMAND bendrt matgen ${pattern} --quiet --size 256 --mm-per-texel 0.1 -o ${ASSET_DIR}/${pattern}.exr
+    DEPENDS bendrt COMMENT "matgen ${pattern}")
+  list(APPEND SCENE_ASSETS ${ASSET_DIR}/${pattern}.exr)
+endforeach()
+add_custom_command(OUTPUT ${ASSET_DIR}/sky.exr
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ASSET_DIR}
+  COMMAND ${CMAKE_COMMAND}
+    -DHDR=${CMAKE_SOURCE_DIR}/.cache/blender-data/usr/share/blender/datafiles/studiolights/world/courtyard.exr
+    -DOUT=${ASSET_DIR}/sky.exr -DBENDRT=$<TARGET_FILE:bendrt> -P ${CMAKE_SOURCE_DIR}/scripts/sky_asset.cmake
+  DEPENDS bendrt COMMENT "environment map")
+add_custom_target(scene_assets ALL DEPENDS ${SCENE_ASSETS})
+
 # --- tests ------------------------------------------------------------------
 enable_testing()
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
@@ -84,7 +101,7 @@ target_compile_definitions(bendrt_tests PRIVATE
     BENDRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     BENDRT_BINARY="$<TARGET_FILE:bendrt>"
     BENDRT_TESTDATA_DIR="${CMAKE_SOURCE_DIR}/.cache")
-add_dependencies(bendrt_tests bendrt)
+add_dependencies(bendrt_tests bendrt scene_assets)
 include(GoogleTest)
 gtest_discover_tests(bendrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

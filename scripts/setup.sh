@@ -30,12 +30,12 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-# Test data from Debian packages, extracted (not installed) into .cache/:
+# Test data and scene assets from Debian packages, extracted (not installed) into .cache/:
 #   assimp-testmodels: real and deliberately malformed glTF files for the loader tests.
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 CACHE="$ROOT/.cache"
-extract_package() {  # extract_package PACKAGE MARKER_PATH
-  local pkg="$1" marker="$2" dest="$CACHE/$1"
+extract_package() {  # extract_package PACKAGE MARKER_PATH [SUBDIR_TO_KEEP]
+  local pkg="$1" marker="$2" keep="${3:-}" dest="$CACHE/$1"
   [ -e "$dest/$marker" ] && return 0
   local tmp
   tmp="$(mktemp -d)"
@@ -44,7 +44,15 @@ extract_package() {  # extract_package PACKAGE MARKER_PATH
       echo "setup: could not download $pkg (tests that need it will fail)" >&2; rm -rf "$tmp"; return 0; }
   fi
   rm -rf "$dest" && mkdir -p "$dest"
-  dpkg-deb -x "$tmp"/"$pkg"_*.deb "$dest"
+  if [ -n "$keep" ]; then
+    dpkg-deb -x "$tmp"/"$pkg"_*.deb "$tmp/x"
+    mkdir -p "$dest/$(dirname "$keep")" && mv "$tmp/x/$keep" "$dest/$keep"
+  else
+    dpkg-deb -x "$tmp"/"$pkg"_*.deb "$dest"
+  fi
   rm -rf "$tmp"
 }
 extract_package assimp-testmodels usr/share/assimp/models/glTF2
+#   blender-data: measured HDR environment maps (studio lights), only the world maps kept.
+extract_package blender-data usr/share/blender/datafiles/studiolights/world/courtyard.exr \
+  usr/share/blender/datafiles/studiolights/world
