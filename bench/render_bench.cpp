@@ -111,4 +111,4 @@ BENCHMARK(BM_RenderCornell)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTim
 }  // namespace
 }  // namespace bendrt
 
-BENCHMARK_MAIN();
+

@@ -21,7 +21,7 @@ SvbrdfMaps::SvbrdfMaps(TextureStack stack) : stack_(std::move(stack)) {
 static std::string At(int x, int y) { return " at texel (" + std::to_string(x) + ", " + std::to_string(y) + ")"; }
 
 void SvbrdfMaps::ParametersChanged() {
-    const int w = Width(), h = Height();
+    const int w = Width();
     for (int p = 0; p < stack_.NumPlanes(); ++p) {
         auto plane = stack_.Plane(p);
         for (size_t i = 0; i < plane.size(); ++i)
@@ -57,34 +57,26 @@ void SvbrdfMaps::ParametersChanged() {
     }
     // Lobe selection for sampling: the specular lobe in proportion to its share of the
     // reflectance, kept within [0.1, 0.9] so neither lobe is starved.
-    specularWeight_.resize(stack_.PlaneSize());
-    for (size_t i = 0; i < specularWeight_.size(); ++i) {
+    packed_.resize(stack_.PlaneSize());
+    for (size_t i = 0; i < packed_.size(); ++i) {
+        AsParameters &a = packed_[i];
         float rs = 0, rd = 0;
         for (int c = 0; c < 3; ++c) {
-            float s = stack_.Plane(required_[3 + c])[i];
-            rs += s;
-            rd += stack_.Plane(required_[c])[i] * (1 - s);
+            a.Rd[c] = stack_.Plane(required_[c])[i];
+            a.Rs[c] = stack_.Plane(required_[3 + c])[i];
+            rs += a.Rs[c];
+            rd += a.Rd[c] * (1 - a.Rs[c]);
         }
-        float wgt = rs + rd > 0 ? rs / (rs + rd) : 0.5f;
-        specularWeight_[i] = std::clamp(wgt, 0.1f, 0.9f);
+        a.nu = stack_.Plane(required_[6])[i];
+        a.nv = stack_.Plane(required_[7])[i];
+        a.N = HasNormalMap() ? Normalize(Vector3f(stack_.Plane(normal_[0])[i], stack_.Plane(normal_[1])[i],
+                                                  stack_.Plane(normal_[2])[i]))
+                             : Vector3f(0, 0, 1);
+        a.specularWeight = std::clamp(rs + rd > 0 ? rs / (rs + rd) : 0.5f, 0.1f, 0.9f);
     }
-    (void)h;
 }
 
-AsParameters SvbrdfMaps::Texel(int x, int y) const {
-    size_t i = size_t(y) * Width() + x;
-    AsParameters a;
-    for (int c = 0; c < 3; ++c) {
-        a.Rd[c] = stack_.Plane(required_[c])[i];
-        a.Rs[c] = stack_.Plane(required_[3 + c])[i];
-    }
-    a.nu = stack_.Plane(required_[6])[i];
-    a.nv = stack_.Plane(required_[7])[i];
-    if (HasNormalMap())
-        a.N = Normalize(Vector3f(stack_.Plane(normal_[0])[i], stack_.Plane(normal_[1])[i], stack_.Plane(normal_[2])[i]));
-    a.specularWeight = specularWeight_[i];
-    return a;
-}
+AsParameters SvbrdfMaps::Texel(int x, int y) const { return packed_[size_t(y) * Width() + x]; }
 
 AsParameters SvbrdfMaps::Lookup(Point2f st) const {
     const int w = Width(), h = Height();
@@ -93,19 +85,20 @@ AsParameters SvbrdfMaps::Lookup(Point2f st) const {
     float fx = x - fx0, fy = y - fy0;
     auto wrap = [](long v, int n) { return int(((v % n) + n) % n); };
     int x0 = wrap(long(fx0), w), x1 = wrap(long(fx0) + 1, w), y0 = wrap(long(fy0), h), y1 = wrap(long(fy0) + 1, h);
-    AsParameters t[4] = {Texel(x0, y0), Texel(x1, y0), Texel(x0, y1), Texel(x1, y1)};
+    const AsParameters *t[4] = {&packed_[size_t(y0) * w + x0], &packed_[size_t(y0) * w + x1],
+                                &packed_[size_t(y1) * w + x0], &packed_[size_t(y1) * w + x1]};
     float wt[4] = {(1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy};
     AsParameters a;
     a.Rd = a.Rs = RGB(0.f);
     a.nu = a.nv = a.specularWeight = 0;
     Vector3f n(0, 0, 0);
     for (int k = 0; k < 4; ++k) {
-        a.Rd += t[k].Rd * wt[k];
-        a.Rs += t[k].Rs * wt[k];
-        a.nu += t[k].nu * wt[k];
-        a.nv += t[k].nv * wt[k];
-        a.specularWeight += t[k].specularWeight * wt[k];
-        n += t[k].N * wt[k];
+        a.Rd += t[k]->Rd * wt[k];
+        a.Rs += t[k]->Rs * wt[k];
+        a.nu += t[k]->nu * wt[k];
+        a.nv += t[k]->nv * wt[k];
+        a.specularWeight += t[k]->specularWeight * wt[k];
+        n += t[k]->N * wt[k];
     }
     a.N = LengthSquared(n) > 0 ? Normalize(n) : Vector3f(0, 0, 1);
     return a;

@@ -54,7 +54,9 @@ class SvbrdfMaps {
     int required_[8];
     int normal_[3] = {-1, -1, -1};
     int height_ = -1;
-    std::vector<float> specularWeight_;  // derived: per-texel lobe-selection probability
+    // Derived data, rebuilt by ParametersChanged(): the parameters of each texel packed
+    // together (lookups touch 4 texels, not 4 x 12 planes) with the lobe-selection weight.
+    std::vector<AsParameters> packed_;
 };
 
 }  // namespace bendrt

@@ -146,6 +146,28 @@ TEST(SvbrdfMaps, LookupInterpolatesAndWraps) {
     EXPECT_LT(c.specularWeight, 0.9f);
 }
 
+TEST(SvbrdfMaps, EditsThroughTheStackRebuildTheDerivedData) {
+    SvbrdfMaps maps(MakeStack(4, 2, true));
+    EXPECT_EQ(maps.Stack().Group("Rd").size(), 3u);
+    EXPECT_EQ(maps.Stack().Group("N").size(), 3u);
+    EXPECT_EQ(maps.Stack().Group("nu").size(), 1u);
+    float before = maps.Texel(1, 0).specularWeight;
+    // An edit: halve Rd everywhere; the lookup and the lobe weights follow after the rebuild.
+    for (int p : maps.Stack().Group("Rd"))
+        for (float &v : maps.Stack().Plane(p)) v *= 0.5f;
+    maps.ParametersChanged();
+    EXPECT_NEAR(maps.Texel(1, 0).Rd.r, 0.05f, 1e-6);
+    EXPECT_GT(maps.Texel(1, 0).specularWeight, before);
+    // An edit that breaks the model is refused with the channel named.
+    maps.Stack().Plane(maps.Stack().FindPlane("nv"))[5] = -2;
+    try {
+        maps.ParametersChanged();
+        FAIL() << "negative exponent accepted";
+    } catch (const std::invalid_argument &e) {
+        EXPECT_NE(std::string(e.what()).find("channel \"nv\""), std::string::npos);
+    }
+}
+
 TEST(SvbrdfMaterial, SceneUsesTheMapsPerTexelWithTheImageConvention) {
     std::string dir = test::TempDir("svbrdf-scene");
     WriteSvbrdfExr(dir + "/m.exr", SvbrdfMaps(MakeStack(4, 2, true)));

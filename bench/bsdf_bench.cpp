@@ -1,0 +1,125 @@
+// BSDF throughput and the svbrdf-vs-diffuse render-time ratio:
+//   BM_BsdfEval/<material>/threads     M evaluations of f + pdf per second
+//   BM_BsdfSample/<material>/threads   M Sample_f calls per second
+//   BM_SvbrdfSphereRender/<0|1>        scenes/svbrdf-sphere.pbrt at 16 spp with its svbrdf
+//                                      material (1) or the same scene with diffuse (0)
+#include <benchmark/benchmark.h>
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "materials/bxdfs/ashikhmin_shirley_bxdf.h"
+#include "materials/bxdfs/diffuse_bxdf.h"
+#include "materials/material_registry.h"
+#include "materials/svbrdf_exr.h"
+#include "materials/textures/svbrdf_texture.h"
+#include "renderer/core/rng.h"
+#include "renderer/core/sampling.h"
+#include "renderer/film/film.h"
+#include "renderer/render/render_loop.h"
+#include "renderer/scene/parser.h"
+
+namespace bendrt {
+namespace {
+
+const std::string kScenes = std::string(BENDRT_SOURCE_DIR) + "/scenes";
+
+// The material at a texture position, as the integrator gets it (texture lookup included).
+std::shared_ptr<Material> BenchMaterial(bool svbrdf, NamedTextures *textures) {
+    std::vector<ParsedParameter> pp(1);
+    if (svbrdf) {
+        textures->spectra["m"] = std::make_shared<SvbrdfTexture>(
+            TextureMapping2D(), ReadSvbrdfExrCached(kScenes + "/assets/mesh.exr"), "mesh.exr");
+        pp[0].type = "texture";
+        pp[0].name = "svbrdf";
+        pp[0].strings = {"m"};
+    } else {
+        pp[0].type = "rgb";
+        pp[0].name = "reflectance";
+        pp[0].numbers = {0.5, 0.5, 0.5};
+    }
+    static FileLoc loc;
+    static std::string dir = ".";
+    ParameterDictionary params(pp);
+    return CreateMaterial(svbrdf ? "svbrdf" : "diffuse", MaterialCreateContext{params, loc, *textures, dir});
+}
+
+template <typename F> void RunParallel(benchmark::State &state, int64_t perIteration, F &&work) {
+    tbb::task_arena arena(int(state.range(1)));
+    for (auto _ : state) {
+        arena.execute([&] {
+            tbb::parallel_for(tbb::blocked_range<int64_t>(0, perIteration, 8192), [&](const auto &r) {
+                RNG rng(uint64_t(r.begin()));
+                ScratchBuffer scratch;
+                float sink = 0;
+                for (int64_t i = r.begin(); i != r.end(); ++i) sink += work(rng, scratch);
+                benchmark::DoNotOptimize(sink);
+            });
+        });
+    }
+    state.counters["M/s"] = benchmark::Counter(double(perIteration) * state.iterations() * 1e-6,
+                                               benchmark::Counter::kIsRate);
+}
+
+void BM_BsdfEval(benchmark::State &state) {
+    NamedTextures textures;
+    auto mat = BenchMaterial(state.range(0) == 1, &textures);
+    RunParallel(state, 1 << 20, [&](RNG &rng, ScratchBuffer &scratch) {
+        MaterialEvalContext ctx{TextureEvalContext{Point3f(), Point2f(rng.Uniform(), rng.Uniform())}, Vector3f(0, 0, 1),
+                                Frame()};
+        const BxDF *b = mat->GetBxDF(ctx, scratch);
+        Vector3f wo = SampleCosineHemisphere({rng.Uniform(), rng.Uniform()});
+        Vector3f wi = SampleCosineHemisphere({rng.Uniform(), rng.Uniform()});
+        float v = b->f(wo, wi).g + b->PDF(wo, wi);
+        scratch.Reset();
+        return v;
+    });
+}
+
+void BM_BsdfSample(benchmark::State &state) {
+    NamedTextures textures;
+    auto mat = BenchMaterial(state.range(0) == 1, &textures);
+    RunParallel(state, 1 << 20, [&](RNG &rng, ScratchBuffer &scratch) {
+        MaterialEvalContext ctx{TextureEvalContext{Point3f(), Point2f(rng.Uniform(), rng.Uniform())}, Vector3f(0, 0, 1),
+                                Frame()};
+        const BxDF *b = mat->GetBxDF(ctx, scratch);
+        Vector3f wo = SampleCosineHemisphere({rng.Uniform(), rng.Uniform()});
+        auto s = b->Sample_f(wo, rng.Uniform(), {rng.Uniform(), rng.Uniform()});
+        scratch.Reset();
+        return s ? s->pdf : 0.f;
+    });
+}
+
+void BM_SvbrdfSphereRender(benchmark::State &state) {
+    std::ifstream in(kScenes + "/svbrdf-sphere.pbrt");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    if (state.range(0) == 0) {
+        size_t p = text.find("Material \"svbrdf\" \"texture svbrdf\" \"mesh\"");
+        text.replace(p, std::string("Material \"svbrdf\" \"texture svbrdf\" \"mesh\"").size(),
+                     "Material \"diffuse\" \"texture reflectance\" \"mesh\"");
+    }
+    auto desc = ParseSceneString(text, "svbrdf-sphere.pbrt", kScenes);
+    RenderOptions opt;
+    opt.spp = 16;
+    opt.quiet = true;
+    RenderScene scene(desc, opt);
+    RenderStats stats;
+    for (auto _ : state) {
+        const float crop[4] = {0, 1, 0, 1};
+        Film film(scene.Resolution(), crop);
+        stats = RenderImage(scene, film, 2, true);
+    }
+    state.counters["seconds"] = stats.seconds;
+}
+
+BENCHMARK(BM_BsdfEval)->ArgsProduct({{0, 1}, {1, 2}})->ArgNames({"svbrdf", "threads"})->UseRealTime();
+BENCHMARK(BM_BsdfSample)->ArgsProduct({{0, 1}, {1, 2}})->ArgNames({"svbrdf", "threads"})->UseRealTime();
+BENCHMARK(BM_SvbrdfSphereRender)->Arg(0)->Arg(1)->ArgName("svbrdf")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+}  // namespace
+}  // namespace bendrt
