@@ -1,0 +1,224 @@
+#include "editops/daubechies_wavelet.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace bendrt {
+
+namespace {
+
+// rec_lo of db1..db6, as PyWavelets 1.1 and GSL 2.7 tabulate them (algorithm-notes.md §C.2).
+const std::vector<double> kRecLo[6] = {
+    {0.70710678118654757, 0.70710678118654757},
+    {0.48296291314453416, 0.83651630373780794, 0.22414386804201339, -0.12940952255126037},
+    {0.33267055295008263, 0.80689150931109255, 0.45987750211849154, -0.13501102001025458, -0.085441273882026658,
+     0.035226291885709533},
+    {0.23037781330889651, 0.71484657055291567, 0.63088076792985892, -0.027983769416859854, -0.18703481171909309,
+     0.030841381835560764, 0.032883011666885197, -0.010597401785069032},
+    {0.16010239797419293, 0.60382926979718965, 0.72430852843777294, 0.13842814590132074, -0.24229488706638203,
+     -0.032244869584638375, 0.077571493840045719, -0.0062414902127982744, -0.012580751999081999,
+     0.0033357252854737712},
+    {0.11154074335010947, 0.49462389039845306, 0.75113390802109536, 0.31525035170919763, -0.22626469396543983,
+     -0.12976686756726194, 0.097501605587323043, 0.027522865530305727, -0.03158203931748603,
+     0.00055384220116149613, 0.0047772575109455108, -0.0010773010853084796},
+};
+
+// Half-sample symmetric index into [0, n): ... x1 x0 | x0 x1 ... x(n-1) | x(n-1) x(n-2) ...
+int SymmetricIndex(long i, int n) {
+    long p = 2L * n;
+    i %= p;
+    if (i < 0) i += p;
+    return int(i < n ? i : p - 1 - i);
+}
+
+// One analysis step of a strided signal: n samples in -> lo, hi (each DwtCoeffLength values).
+void Analyze(const double *x, int n, const DaubechiesFilters &f, WaveletBoundary mode, double *lo, double *hi) {
+    const int L = f.Length();
+    const int m = DwtCoeffLength(n, L, mode);
+    if (mode == WaveletBoundary::Symmetric) {
+        for (int k = 0; k < m; ++k) {
+            double a = 0, d = 0;
+            for (int j = 0; j < L; ++j) {
+                double v = x[SymmetricIndex(2L * k + 1 - j, n)];
+                a += f.decLo[j] * v;
+                d += f.decHi[j] * v;
+            }
+            lo[k] = a;
+            hi[k] = d;
+        }
+        return;
+    }
+    // Periodization: an odd signal is extended by its last sample; then circular filtering
+    // aligned as pywt does (offset L/2 - 1).
+    const int M = n + (n & 1);
+    auto at = [&](long i) {
+        i %= M;
+        if (i < 0) i += M;
+        return i < n ? x[i] : x[n - 1];
+    };
+    for (int k = 0; k < m; ++k) {
+        double a = 0, d = 0;
+        for (int j = 0; j < L; ++j) {
+            double v = at(2L * k + L / 2 - j);
+            a += f.decLo[j] * v;
+            d += f.decHi[j] * v;
+        }
+        lo[k] = a;
+        hi[k] = d;
+    }
+}
+
+// The inverse step: m coefficients each -> n samples.
+void Synthesize(const double *lo, const double *hi, int m, int n, const DaubechiesFilters &f, WaveletBoundary mode,
+                double *x) {
+    const int L = f.Length();
+    if (mode == WaveletBoundary::Symmetric) {
+        // Zero-upsample (coefficients at even positions), full convolution with rec_lo/rec_hi,
+        // keep samples [L - 2, L - 2 + n).
+        for (int t = 0; t < n; ++t) {
+            int pos = t + L - 2;
+            double s = 0;
+            for (int j = 0; j < L; ++j) {
+                int u = pos - j;
+                if (u < 0 || (u & 1)) continue;
+                int k = u / 2;
+                if (k >= m) continue;
+                s += f.recLo[j] * lo[k] + f.recHi[j] * hi[k];
+            }
+            x[t] = s;
+        }
+        return;
+    }
+    // Periodization: the analysis is an orthogonal map on the (even) extended signal, so the
+    // inverse is its transpose; an odd signal drops the extension sample.
+    const int M = 2 * m;
+    std::vector<double> full(M, 0.0);
+    for (int k = 0; k < m; ++k)
+        for (int j = 0; j < L; ++j) {
+            long i = (2L * k + L / 2 - j) % M;
+            if (i < 0) i += M;
+            full[i] += f.decLo[j] * lo[k] + f.decHi[j] * hi[k];
+        }
+    for (int t = 0; t < n; ++t) x[t] = full[t];
+}
+
+}  // namespace
+
+DaubechiesFilters DaubechiesFilters::Db(int order) {
+    if (order < 1 || order > 6) throw std::invalid_argument("Daubechies order must be 1..6 (db1..db6)");
+    DaubechiesFilters f;
+    f.order = order;
+    f.recLo = kRecLo[order - 1];
+    const int L = int(f.recLo.size());
+    f.decLo.assign(f.recLo.rbegin(), f.recLo.rend());
+    f.recHi.resize(L);
+    for (int k = 0; k < L; ++k) f.recHi[k] = (k % 2 ? -1.0 : 1.0) * f.decLo[k];
+    f.decHi.assign(f.recHi.rbegin(), f.recHi.rend());
+    return f;
+}
+
+DaubechiesFilters DaubechiesFilters::FromName(const std::string &name) {
+    if (name.size() == 3 && name[0] == 'd' && name[1] == 'b' && name[2] >= '1' && name[2] <= '6')
+        return Db(name[2] - '0');
+    throw std::invalid_argument("\"" + name + "\": unknown wavelet (db1 ... db6)");
+}
+
+WaveletBoundary ParseWaveletBoundary(const std::string &name) {
+    if (name == "periodization") return WaveletBoundary::Periodization;
+    if (name == "symmetric") return WaveletBoundary::Symmetric;
+    throw std::invalid_argument("\"" + name + "\": unknown wavelet boundary (periodization, symmetric)");
+}
+
+int DwtCoeffLength(int n, int L, WaveletBoundary mode) {
+    return mode == WaveletBoundary::Periodization ? (n + 1) / 2 : (n + L - 1) / 2;
+}
+
+int DwtMaxLevel(int n, int L) {
+    if (L < 2 || n < L - 1) return 0;
+    return int(std::floor(std::log2(double(n) / (L - 1))));
+}
+
+WaveletDecomposition Wavedec2(std::span<const float> plane, int rows, int cols, const DaubechiesFilters &f,
+                              WaveletBoundary mode, int levels) {
+    if (levels < 1) throw std::invalid_argument("wavelet decomposition needs at least one level");
+    if (rows <= 0 || cols <= 0 || plane.size() != size_t(rows) * cols)
+        throw std::invalid_argument("wavelet decomposition of an empty or mis-sized plane");
+    WaveletDecomposition d;
+    d.rows = rows;
+    d.cols = cols;
+    std::vector<double> a(plane.begin(), plane.end());
+    int r = rows, c = cols;
+    const int L = f.Length();
+    for (int level = 0; level < levels; ++level) {
+        d.levelInputSize.emplace_back(r, c);
+        int mc = DwtCoeffLength(c, L, mode), mr = DwtCoeffLength(r, L, mode);
+        // Along x (axis 1) for every row: low and high halves.
+        std::vector<double> lo(size_t(r) * mc), hi(size_t(r) * mc);
+        for (int y = 0; y < r; ++y) Analyze(&a[size_t(y) * c], c, f, mode, &lo[size_t(y) * mc], &hi[size_t(y) * mc]);
+        // Along y (axis 0) for every column of both halves.
+        std::vector<double> col(r), outLo(mr), outHi(mr);
+        std::vector<double> ll(size_t(mr) * mc), lh(size_t(mr) * mc), hl(size_t(mr) * mc), hh(size_t(mr) * mc);
+        for (int x = 0; x < mc; ++x) {
+            for (int y = 0; y < r; ++y) col[y] = lo[size_t(y) * mc + x];
+            Analyze(col.data(), r, f, mode, outLo.data(), outHi.data());
+            for (int y = 0; y < mr; ++y) {
+                ll[size_t(y) * mc + x] = outLo[y];
+                lh[size_t(y) * mc + x] = outHi[y];  // low along x, high along y: pywt's cH
+            }
+            for (int y = 0; y < r; ++y) col[y] = hi[size_t(y) * mc + x];
+            Analyze(col.data(), r, f, mode, outLo.data(), outHi.data());
+            for (int y = 0; y < mr; ++y) {
+                hl[size_t(y) * mc + x] = outLo[y];  // high along x, low along y: cV
+                hh[size_t(y) * mc + x] = outHi[y];  // cD
+            }
+        }
+        WaveletDetail det;
+        det.rows = mr;
+        det.cols = mc;
+        det.H.assign(lh.begin(), lh.end());
+        det.V.assign(hl.begin(), hl.end());
+        det.D.assign(hh.begin(), hh.end());
+        d.details.push_back(std::move(det));
+        a = std::move(ll);
+        r = mr;
+        c = mc;
+    }
+    d.approxRows = r;
+    d.approxCols = c;
+    d.approx.assign(a.begin(), a.end());
+    return d;
+}
+
+std::vector<float> Waverec2(const WaveletDecomposition &d, const DaubechiesFilters &f, WaveletBoundary mode) {
+    std::vector<double> a(d.approx.begin(), d.approx.end());
+    for (int level = int(d.details.size()) - 1; level >= 0; --level) {
+        const WaveletDetail &det = d.details[level];
+        auto [r, c] = d.levelInputSize[level];
+        const int mr = det.rows, mc = det.cols;
+        // Inverse along y for each column: (ll, lh) -> lo, (hl, hh) -> hi.
+        std::vector<double> lo(size_t(r) * mc), hi(size_t(r) * mc);
+        std::vector<double> cl(mr), ch(mr), out(r);
+        for (int x = 0; x < mc; ++x) {
+            for (int y = 0; y < mr; ++y) {
+                cl[y] = a[size_t(y) * mc + x];
+                ch[y] = det.H[size_t(y) * mc + x];
+            }
+            Synthesize(cl.data(), ch.data(), mr, r, f, mode, out.data());
+            for (int y = 0; y < r; ++y) lo[size_t(y) * mc + x] = out[y];
+            for (int y = 0; y < mr; ++y) {
+                cl[y] = det.V[size_t(y) * mc + x];
+                ch[y] = det.D[size_t(y) * mc + x];
+            }
+            Synthesize(cl.data(), ch.data(), mr, r, f, mode, out.data());
+            for (int y = 0; y < r; ++y) hi[size_t(y) * mc + x] = out[y];
+        }
+        // Inverse along x for each row.
+        std::vector<double> next(size_t(r) * c);
+        for (int y = 0; y < r; ++y)
+            Synthesize(&lo[size_t(y) * mc], &hi[size_t(y) * mc], mc, c, f, mode, &next[size_t(y) * c]);
+        a = std::move(next);
+    }
+    return std::vector<float>(a.begin(), a.end());
+}
+
+}  // namespace bendrt
