@@ -1,0 +1,121 @@
+#include "editops/fourier_basis.h"
+
+#include <fftw3.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <vector>
+
+namespace bendrt {
+
+namespace {
+
+// FFTW's planner is not thread-safe: plans are made under a lock, once per size, and then
+// executed from any thread with the new-array interface on fftwf_malloc'ed (equally aligned)
+// buffers.
+struct Plans {
+    fftwf_plan forward, inverse;
+};
+
+class PlanCache {
+  public:
+    static PlanCache &Get() {
+        static PlanCache cache;
+        return cache;
+    }
+    Plans For(int rows, int cols) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        auto key = std::make_pair(rows, cols);
+        auto it = plans_.find(key);
+        if (it != plans_.end()) return it->second;
+        int wc = cols / 2 + 1;
+        float *real = fftwf_alloc_real(size_t(rows) * cols);
+        fftwf_complex *spec = fftwf_alloc_complex(size_t(rows) * wc);
+        Plans p;
+        p.forward = fftwf_plan_dft_r2c_2d(rows, cols, real, spec, FFTW_ESTIMATE);
+        p.inverse = fftwf_plan_dft_c2r_2d(rows, cols, spec, real, FFTW_ESTIMATE);
+        fftwf_free(real);
+        fftwf_free(spec);
+        if (!p.forward || !p.inverse) throw std::runtime_error("FFTW could not plan a 2D transform");
+        plans_[key] = p;
+        return p;
+    }
+
+  private:
+    std::mutex mutex_;
+    std::map<std::pair<int, int>, Plans> plans_;
+};
+
+struct Buffers {
+    float *real;
+    fftwf_complex *spec;
+    Buffers(int rows, int cols)
+        : real(fftwf_alloc_real(size_t(rows) * cols)), spec(fftwf_alloc_complex(size_t(rows) * (cols / 2 + 1))) {}
+    ~Buffers() {
+        fftwf_free(real);
+        fftwf_free(spec);
+    }
+};
+
+void Check(std::span<const float> plane, int rows, int cols) {
+    if (rows <= 0 || cols <= 0 || plane.size() != size_t(rows) * cols)
+        throw std::invalid_argument("Fourier transform of an empty or mis-sized plane");
+}
+
+}  // namespace
+
+double BinFrequency(int ky, int kx, int rows, int cols) {
+    double fx = (kx <= cols / 2 ? kx : kx - cols) / double(cols);
+    double fy = (ky <= rows / 2 ? ky : ky - rows) / double(rows);
+    return std::sqrt(fx * fx + fy * fy);
+}
+
+void ApplyRadialGain(std::span<float> plane, int rows, int cols, const std::function<double(double)> &gain) {
+    Check(plane, rows, cols);
+    Plans p = PlanCache::Get().For(rows, cols);
+    Buffers b(rows, cols);
+    std::copy(plane.begin(), plane.end(), b.real);
+    fftwf_execute_dft_r2c(p.forward, b.real, b.spec);
+    // Only the change is transformed back, x + IFFT((g - 1) F): bins with gain 1 contribute
+    // nothing, so an identity edit is exact and the float error scales with what changes.
+    const int wc = cols / 2 + 1;
+    const double norm = 1.0 / (double(rows) * cols);
+    bool changed = false;
+    for (int ky = 0; ky < rows; ++ky)
+        for (int kx = 0; kx < wc; ++kx) {
+            double g = gain(BinFrequency(ky, kx, rows, cols)) - 1;
+            changed |= g != 0;
+            fftwf_complex &c = b.spec[size_t(ky) * wc + kx];
+            c[0] = float(c[0] * g * norm);
+            c[1] = float(c[1] * g * norm);
+        }
+    if (!changed) return;
+    fftwf_execute_dft_c2r(p.inverse, b.spec, b.real);
+    for (size_t i = 0; i < plane.size(); ++i) plane[i] += b.real[i];
+}
+
+double BandEnergy(std::span<const float> plane, int rows, int cols, double lo, double hi) {
+    Check(plane, rows, cols);
+    Plans p = PlanCache::Get().For(rows, cols);
+    Buffers b(rows, cols);
+    std::copy(plane.begin(), plane.end(), b.real);
+    fftwf_execute_dft_r2c(p.forward, b.real, b.spec);
+    const int wc = cols / 2 + 1;
+    double e = 0;
+    for (int ky = 0; ky < rows; ++ky)
+        for (int kx = 0; kx < wc; ++kx) {
+            double nu = BinFrequency(ky, kx, rows, cols);
+            if (!(nu > lo && nu < hi)) continue;
+            const fftwf_complex &c = b.spec[size_t(ky) * wc + kx];
+            // The r2c half spectrum holds each bin once; the columns 1..(cols-1)/2 stand for
+            // their mirror images too.
+            int mult = (kx == 0 || (cols % 2 == 0 && kx == cols / 2)) ? 1 : 2;
+            e += mult * (double(c[0]) * c[0] + double(c[1]) * c[1]);
+        }
+    return e / (double(rows) * cols);
+}
+
+}  // namespace bendrt

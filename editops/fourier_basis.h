@@ -1,0 +1,26 @@
+// The Fourier basis of appearance bending: 2D real-to-complex FFTs of texture planes through
+// FFTW (single precision), plans cached per size and shared by all threads. FFTW is
+// unnormalised; these functions scale the inverse by 1/(rows*cols) so that a round trip is the
+// identity.
+#pragma once
+#include <functional>
+#include <span>
+
+namespace bendrt {
+
+// The frequency of DFT bin (ky, kx) of a rows x cols plane in cycles per texel, by the exact
+// convention of the bend operator: nu = (kx'/cols, ky'/rows) with kx' = kx for kx <= cols/2
+// else kx - cols (the same for ky); returns |nu|.
+double BinFrequency(int ky, int kx, int rows, int cols);
+
+// Multiplies the spectrum of a real rows x cols plane (row-major, in place) by gain(|nu|),
+// |nu| in cycles per texel as BinFrequency. A gain that depends on |nu| only is symmetric
+// (G(-nu) = G(nu)), so the result is real; it is computed through FFTW's r2c/c2r pair as
+// x + IFFT((G - 1) F), so that gain 1 leaves the plane bit-identical.
+void ApplyRadialGain(std::span<float> plane, int rows, int cols, const std::function<double(double)> &gain);
+
+// The power spectrum sum |F|^2 / (rows*cols) of the bins with lo < |nu| < hi (Parseval: over all
+// bins it equals the plane's energy sum x^2).
+double BandEnergy(std::span<const float> plane, int rows, int cols, double lo, double hi);
+
+}  // namespace bendrt
