@@ -1,0 +1,189 @@
+#include "editops/appearance_bending.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "editops/fourier_basis.h"
+
+namespace bendrt {
+
+namespace {
+constexpr double kEps = 1e-5;  // the range transform's and colour model 11's epsilon
+constexpr double kMmPerDegree = 12.211;
+
+const BendPreset kPresets[] = {
+    {"undulate", 0.0467, 0.1874, 2, 0.66},
+    {"thicken", 0.1874, 0.3503, 3, 0.77},
+    {"roughen", 0.5378, 1.2392, 6, 0.31},
+    {"sparkle", 15.14 / kMmPerDegree, 19.42 / kMmPerDegree, 6, 0.0},
+};
+
+const BendPreset *FindPreset(const std::string &name) {
+    for (const auto &p : kPresets)
+        if (name == p.name) return &p;
+    return nullptr;
+}
+
+// Raised-cosine ramp from 0 at log2(edge) - t/2 to 1 at log2(edge) + t/2.
+double Ramp(double nu, double edge, double t) {
+    if (t <= 0) return nu > edge ? 1 : 0;
+    double x = (std::log2(nu) - std::log2(edge)) / t + 0.5;
+    if (x <= 0) return 0;
+    if (x >= 1) return 1;
+    return 0.5 - 0.5 * std::cos(M_PI * x);
+}
+
+// The edited plane (in the range domain) for one plane of values.
+void EditPlane(std::vector<float> &v, int rows, int cols, const BendSettings &s, const ResolvedBend &r) {
+    if (s.basis == BendBasis::Fourier) {
+        const double lo = r.loCpt, hi = r.hiCpt, k = r.gain, t = s.transition;
+        ApplyRadialGain(v, rows, cols, [&](double nu) {
+            if (nu <= 0) return 1.0;
+            double w = t > 0 ? Ramp(nu, lo, t) * (1 - Ramp(nu, hi, t)) : (nu > lo && nu < hi ? 1.0 : 0.0);
+            return 1 + (k - 1) * w;
+        });
+        return;
+    }
+    auto f = DaubechiesFilters::Db(r.waveletOrder);
+    int levels = *std::max_element(r.octaves.begin(), r.octaves.end());
+    auto d = Wavedec2(v, rows, cols, f, s.boundary, levels);
+    for (int j : r.octaves)
+        for (auto *band : {&d.details[j - 1].H, &d.details[j - 1].V, &d.details[j - 1].D})
+            for (float &c : *band) c = float(c * r.gain);
+    v = Waverec2(d, f, s.boundary);
+}
+}  // namespace
+
+std::span<const BendPreset> BendPresets() { return kPresets; }
+
+std::vector<int> OctavesForBand(double lo, double hi, int maxOctave) {
+    std::vector<int> r;
+    double a = std::log2(lo), b = std::log2(hi);  // octave j spans [-(j+1), -j] in log2(cpt)
+    for (int j = 1; j <= maxOctave; ++j) {
+        double o0 = -(j + 1.0), o1 = -double(j);
+        double cover = std::max(0.0, std::min(b, o1) - std::max(a, o0));
+        if (cover > 0.5) r.push_back(j);
+    }
+    if (r.empty()) {
+        int j = int(std::ceil(-(a + b) / 2 - 1));  // the octave holding the log-centre
+        r.push_back(std::clamp(j, 1, maxOctave));
+    }
+    return r;
+}
+
+ResolvedBend ResolveBend(const BendSettings &s, int rows, int cols, float mmPerTexel) {
+    ResolvedBend r;
+    std::ostringstream ex;
+    int forms = !s.preset.empty() + s.cpmm.has_value() + s.cyclesPerTexel.has_value() + !s.octaves.empty();
+    if (forms == 0) throw std::invalid_argument("\"band\": no band given (band, cpmm, cycles_per_texel or octaves)");
+    if (forms > 1) throw std::invalid_argument("\"band\": give exactly one of band, cpmm, cycles_per_texel, octaves");
+    const BendPreset *preset = nullptr;
+    const int maxOctave = std::max(1, int(std::floor(std::log2(double(std::min(rows, cols))))));
+    if (!s.preset.empty()) {
+        preset = FindPreset(s.preset);
+        if (!preset)
+            throw std::invalid_argument("\"band\": unknown preset \"" + s.preset +
+                                        "\" (undulate, thicken, roughen, sparkle)");
+    }
+    if (preset || s.cpmm) {
+        double lo = preset ? preset->loCpmm : s.cpmm->first, hi = preset ? preset->hiCpmm : s.cpmm->second;
+        const char *param = preset ? "band" : "cpmm";
+        if (!(mmPerTexel > 0))
+            throw std::invalid_argument(std::string("\"") + param +
+                                        "\": the texel size is unknown (no mmPerTexel): give cycles_per_texel instead");
+        r.loCpt = lo * mmPerTexel;
+        r.hiCpt = hi * mmPerTexel;
+        ex << (preset ? std::string("preset ") + preset->name : std::string("band")) << ": " << lo << " - " << hi
+           << " cycles/mm x " << mmPerTexel << " mm/texel = " << r.loCpt << " - " << r.hiCpt << " cycles/texel\n";
+        if (!(r.loCpt < r.hiCpt) || r.loCpt <= 0 || r.hiCpt > 0.5)
+            throw std::invalid_argument(std::string("\"") + param + "\": the band " + std::to_string(r.loCpt) + " - " +
+                                        std::to_string(r.hiCpt) + " cycles/texel lies outside (0, 0.5]");
+    } else if (s.cyclesPerTexel) {
+        r.loCpt = s.cyclesPerTexel->first;
+        r.hiCpt = s.cyclesPerTexel->second;
+        if (!(r.loCpt < r.hiCpt) || r.loCpt <= 0 || r.hiCpt > 0.5)
+            throw std::invalid_argument("\"cycles_per_texel\": the band must satisfy 0 < lo < hi <= 0.5");
+        ex << "band: " << r.loCpt << " - " << r.hiCpt << " cycles/texel\n";
+    }
+    if (s.basis == BendBasis::Fourier) {
+        if (!s.octaves.empty()) throw std::invalid_argument("\"octaves\": only for \"string basis\" \"wavelet\"");
+        if (s.fourierGain) throw std::invalid_argument("\"fourier_gain\": only for \"string basis\" \"wavelet\"");
+        r.gain = s.gain;
+        ex << "basis: Fourier, gain " << r.gain << " on lo < |nu| < hi";
+        if (s.transition > 0) ex << " with raised-cosine edges " << s.transition << " octaves wide";
+        ex << "\n";
+    } else {
+        if (!s.octaves.empty()) {
+            for (int j : s.octaves)
+                if (j < 1 || j > maxOctave)
+                    throw std::invalid_argument("\"octaves\": octave " + std::to_string(j) + " outside 1.." +
+                                                std::to_string(maxOctave) + " for a " + std::to_string(rows) + "x" +
+                                                std::to_string(cols) + " plane");
+            r.octaves = s.octaves;
+        } else {
+            r.octaves = OctavesForBand(r.loCpt, r.hiCpt, maxOctave);
+        }
+        r.waveletOrder = s.waveletOrder > 0 ? s.waveletOrder : (preset ? preset->waveletOrder : 6);
+        r.gain = s.gain;
+        if (s.fourierGain) {
+            if (!preset || preset->fourierToWavelet == 0)
+                throw std::invalid_argument("\"fourier_gain\": needs \"string band\" undulate, thicken or roughen");
+            r.gain = 1 + preset->fourierToWavelet * (*s.fourierGain - 1);
+            ex << "gain: Fourier gain " << *s.fourierGain << " -> wavelet gain " << r.gain << " (W-1 = "
+               << preset->fourierToWavelet << " (F-1))\n";
+        }
+        ex << "basis: db" << r.waveletOrder << " wavelet, octaves";
+        for (int j : r.octaves)
+            ex << " " << j << " (" << std::pow(2.0, -(j + 1)) << " - " << std::pow(2.0, -j) << " cycles/texel)";
+        ex << ", gain " << r.gain << " on all three detail sub-bands\n";
+    }
+    ex << "range: " << (s.range == BendRange::Log ? "log (ln(x + 1e-5))" : "linear");
+    r.explanation = ex.str();
+    return r;
+}
+
+void ApplyBend(TextureStack &stack, const std::vector<int> &planes, const BendSettings &s, std::span<const float> mask) {
+    const int rows = stack.Height(), cols = stack.Width();
+    const size_t n = stack.PlaneSize();
+    if (planes.size() != 1 && planes.size() != 3)
+        throw std::invalid_argument("bend: a group of one plane or three (RGB) planes is needed, got " +
+                                    std::to_string(planes.size()));
+    if (!mask.empty() && mask.size() != n)
+        throw std::invalid_argument("bend: the mask is " + std::to_string(mask.size()) + " texels, the texture " +
+                                    std::to_string(n));
+    ResolvedBend r = ResolveBend(s, rows, cols, stack.MmPerTexel());
+    const bool logEncoded = stack.Encoding(planes[0]) == PlaneEncoding::Log;
+    const bool useLog = s.range == BendRange::Log && !logEncoded;
+    // The plane that is edited: the value itself, or the luminance of an RGB triple.
+    std::vector<float> v(n);
+    if (planes.size() == 1) {
+        auto p = stack.Plane(planes[0]);
+        for (size_t i = 0; i < n; ++i) v[i] = p[i];
+    } else {
+        auto R = stack.Plane(planes[0]), G = stack.Plane(planes[1]), B = stack.Plane(planes[2]);
+        for (size_t i = 0; i < n; ++i) v[i] = float(0.299 * R[i] + 0.587 * G[i] + 0.114 * B[i]);
+    }
+    const std::vector<float> original = v;
+    if (useLog)
+        for (float &x : v) x = float(std::log(std::max(double(x), 0.0) + kEps));
+    EditPlane(v, rows, cols, s, r);
+    if (useLog)
+        for (float &x : v) x = float(std::exp(double(x)) - kEps);
+    for (size_t i = 0; i < n; ++i) {
+        float a = mask.empty() ? 1.f : std::clamp(mask[i], 0.f, 1.f);
+        float edited = a * v[i] + (1 - a) * original[i];
+        if (planes.size() == 1) {
+            stack.Plane(planes[0])[i] = edited;
+        } else {
+            // Keep the chroma ratios: every channel scales like Y + eps.
+            double scale = (double(edited) + kEps) / (double(original[i]) + kEps);
+            for (int c = 0; c < 3; ++c) {
+                float &x = stack.Plane(planes[c])[i];
+                x = float(scale * (x + kEps) - kEps);
+            }
+        }
+    }
+}
+
+}  // namespace bendrt

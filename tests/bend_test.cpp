@@ -1,0 +1,178 @@
+// Appearance bending: identity at gain 1 (both bases, both ranges, grey and RGB), exact band
+// removal (Parseval), wavelet octave gains, chroma-preserving RGB edits, masks, band resolution.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "editops/appearance_bending.h"
+#include "editops/fourier_basis.h"
+#include "renderer/core/rng.h"
+
+namespace bendrt {
+namespace {
+
+TextureStack RandomStack(int rows, int cols, int planes, uint64_t seed, float mm = 0.1f) {
+    TextureStack s(cols, rows, mm);
+    RNG rng(seed);
+    const char *names[3] = {"Rd.R", "Rd.G", "Rd.B"};
+    for (int p = 0; p < planes; ++p) {
+        std::vector<float> v(size_t(rows) * cols);
+        for (float &x : v) x = 0.05f + 0.9f * rng.Uniform();
+        s.AddPlane(planes == 1 ? "Y" : names[p], v);
+    }
+    return s;
+}
+
+std::vector<int> All(const TextureStack &s) {
+    std::vector<int> r;
+    for (int i = 0; i < s.NumPlanes(); ++i) r.push_back(i);
+    return r;
+}
+
+TEST(Bend, GainOneIsTheIdentityForBothBasesRangesAndColour) {
+    for (int planes : {1, 3})
+        for (auto basis : {BendBasis::Fourier, BendBasis::Wavelet})
+            for (auto range : {BendRange::Log, BendRange::Linear}) {
+                TextureStack s = RandomStack(40, 56, planes, 9), before = s;
+                BendSettings b;
+                b.basis = basis;
+                b.range = range;
+                b.preset = "thicken";
+                b.gain = 1;
+                ApplyBend(s, All(s), b);
+                for (int p = 0; p < s.NumPlanes(); ++p)
+                    for (size_t i = 0; i < s.PlaneSize(); ++i)
+                        ASSERT_NEAR(s.Plane(p)[i], before.Plane(p)[i], 1e-6f * before.Plane(p)[i])
+                            << planes << " planes, basis " << int(basis) << ", range " << int(range);
+            }
+}
+
+TEST(Bend, FourierZeroGainRemovesExactlyTheBandEnergy) {
+    const int rows = 64, cols = 64;
+    TextureStack s(cols, rows, 0.f);
+    std::vector<float> v(size_t(rows) * cols);
+    // Waves at |nu| = 4/64, 12/64 and 24/64 cycles/texel; the band (0.15, 0.25) holds the middle one.
+    for (int y = 0; y < rows; ++y)
+        for (int x = 0; x < cols; ++x)
+            v[size_t(y) * cols + x] = float(std::cos(2 * M_PI * 4 * x / cols) + 0.5 * std::cos(2 * M_PI * 12 * y / rows) +
+                                            0.25 * std::cos(2 * M_PI * 24 * x / cols));
+    s.AddPlane("Y", v);
+    double inside = BandEnergy(v, rows, cols, 0.15, 0.25), total = BandEnergy(v, rows, cols, -1, 1);
+    ASSERT_GT(inside, 0.1 * total);
+    BendSettings b;
+    b.range = BendRange::Linear;
+    b.cyclesPerTexel = std::make_pair(0.15, 0.25);
+    b.gain = 0;
+    ApplyBend(s, {0}, b);
+    std::vector<float> out(s.Plane(0).begin(), s.Plane(0).end());
+    EXPECT_NEAR(BandEnergy(out, rows, cols, 0.15, 0.25), 0, 1e-6 * total);
+    EXPECT_NEAR(BandEnergy(out, rows, cols, -1, 1), total - inside, 1e-4 * total);
+}
+
+TEST(Bend, WaveletGainScalesExactlyTheSelectedOctaves) {
+    TextureStack s = RandomStack(64, 64, 1, 4, 0.f), before = s;
+    BendSettings b;
+    b.basis = BendBasis::Wavelet;
+    b.waveletOrder = 3;
+    b.range = BendRange::Linear;
+    b.octaves = {2};
+    b.gain = 0;
+    ApplyBend(s, {0}, b);
+    auto f = DaubechiesFilters::Db(3);
+    auto d0 = Wavedec2(before.Plane(0), 64, 64, f, WaveletBoundary::Periodization, 3);
+    auto d1 = Wavedec2(s.Plane(0), 64, 64, f, WaveletBoundary::Periodization, 3);
+    for (int j = 1; j <= 3; ++j)
+        for (size_t i = 0; i < d0.details[j - 1].H.size(); ++i) {
+            float expect = j == 2 ? 0.f : d0.details[j - 1].D[i];
+            ASSERT_NEAR(d1.details[j - 1].D[i], expect, 1e-5f) << "octave " << j;
+        }
+    for (size_t i = 0; i < d0.approx.size(); ++i) ASSERT_NEAR(d1.approx[i], d0.approx[i], 1e-5f);
+}
+
+TEST(Bend, RgbEditsKeepTheChromaRatios) {
+    TextureStack s = RandomStack(32, 32, 3, 2), before = s;
+    BendSettings b;
+    b.cyclesPerTexel = std::make_pair(0.05, 0.3);
+    b.gain = 2;
+    ApplyBend(s, {0, 1, 2}, b);
+    double changed = 0;
+    for (size_t i = 0; i < s.PlaneSize(); ++i) {
+        auto Y = [&](const TextureStack &t) {
+            return 0.299 * t.Plane(0)[i] + 0.587 * t.Plane(1)[i] + 0.114 * t.Plane(2)[i];
+        };
+        double y0 = Y(before), y1 = Y(s);
+        changed += std::abs(y1 - y0);
+        for (int c = 0; c < 3; ++c)
+            ASSERT_NEAR((s.Plane(c)[i] + 1e-5) / (y1 + 1e-5), (before.Plane(c)[i] + 1e-5) / (y0 + 1e-5), 1e-4);
+    }
+    EXPECT_GT(changed / s.PlaneSize(), 0.01);  // the edit did something
+}
+
+TEST(Bend, MaskBlendsPerTexel) {
+    TextureStack full = RandomStack(32, 32, 1, 6), masked = full, before = full;
+    BendSettings b;
+    b.cyclesPerTexel = std::make_pair(0.1, 0.5);
+    b.gain = 0.3;
+    std::vector<float> mask(full.PlaneSize());
+    for (size_t i = 0; i < mask.size(); ++i) mask[i] = (i % 32) < 16 ? 1.f : 0.f;
+    ApplyBend(full, {0}, b);
+    ApplyBend(masked, {0}, b, mask);
+    for (size_t i = 0; i < mask.size(); ++i)
+        ASSERT_FLOAT_EQ(masked.Plane(0)[i], mask[i] == 1 ? full.Plane(0)[i] : before.Plane(0)[i]);
+}
+
+TEST(Bend, BandResolutionAndItsErrors) {
+    // Thesis Table 4.3 at 0.1445 mm/texel (256 texels = 37 mm): disjoint octave sets.
+    std::vector<std::vector<int>> sets;
+    for (const char *p : {"undulate", "thicken", "roughen"}) {
+        BendSettings b;
+        b.basis = BendBasis::Wavelet;
+        b.preset = p;
+        sets.push_back(ResolveBend(b, 256, 256, 0.1445f).octaves);
+    }
+    for (size_t a = 0; a < sets.size(); ++a)
+        for (size_t c = a + 1; c < sets.size(); ++c)
+            for (int j : sets[a]) EXPECT_EQ(std::count(sets[c].begin(), sets[c].end(), j), 0) << "shared octave " << j;
+    EXPECT_EQ(OctavesForBand(0.1, 0.3, 8), std::vector<int>({2}));
+    EXPECT_EQ(OctavesForBand(0.0625, 0.5, 8), std::vector<int>({1, 2, 3}));
+    auto err = [](BendSettings b, float mm = 0.1f) {
+        try {
+            ResolveBend(b, 64, 64, mm);
+        } catch (const std::invalid_argument &e) {
+            return std::string(e.what());
+        }
+        return std::string("(no error)");
+    };
+    BendSettings none;
+    EXPECT_EQ(err(none).rfind("\"band\": no band given", 0), 0u);
+    BendSettings two;
+    two.preset = "roughen";
+    two.cyclesPerTexel = std::make_pair(0.1, 0.2);
+    EXPECT_EQ(err(two).rfind("\"band\": give exactly one", 0), 0u);
+    BendSettings wide;
+    wide.cyclesPerTexel = std::make_pair(0.1, 0.7);
+    EXPECT_EQ(err(wide).rfind("\"cycles_per_texel\"", 0), 0u);
+    BendSettings noMm;
+    noMm.preset = "undulate";
+    EXPECT_NE(err(noMm, 0).find("no mmPerTexel"), std::string::npos);
+    BendSettings unknown;
+    unknown.preset = "wobble";
+    EXPECT_NE(err(unknown).find("unknown preset \"wobble\""), std::string::npos);
+    BendSettings deep;
+    deep.basis = BendBasis::Wavelet;
+    deep.octaves = {9};
+    EXPECT_NE(err(deep).find("\"octaves\": octave 9 outside 1..6"), std::string::npos);
+    BendSettings fg;
+    fg.basis = BendBasis::Wavelet;
+    fg.preset = "sparkle";
+    fg.fourierGain = 2;
+    EXPECT_EQ(err(fg, 0.3f).rfind("\"fourier_gain\"", 0), 0u);
+    BendSettings conv;
+    conv.basis = BendBasis::Wavelet;
+    conv.preset = "roughen";
+    conv.fourierGain = 2;
+    EXPECT_NEAR(ResolveBend(conv, 64, 64, 0.1f).gain, 1.31, 1e-12);  // W - 1 = 0.31 (F - 1)
+}
+
+}  // namespace
+}  // namespace bendrt
