@@ -19,6 +19,11 @@ class SvbrdfTexture final : public Texture {
         return maps_->Lookup(Point2f(st.x, 1 - st.y));
     }
     const SvbrdfMaps &Maps() const { return *maps_; }
+    std::shared_ptr<const SvbrdfMaps> SharedMaps() const { return maps_; }
+    // The same texture (mapping, name) over other maps: how edits replace a texture's data.
+    std::shared_ptr<SvbrdfTexture> WithMaps(std::shared_ptr<const SvbrdfMaps> maps) const {
+        return std::make_shared<SvbrdfTexture>(mapping_, std::move(maps), filename_ + " (edited)");
+    }
     std::string ToString() const override { return "svbrdf \"" + filename_ + "\""; }
 
   private:

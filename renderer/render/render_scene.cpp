@@ -3,6 +3,10 @@
 #include <sstream>
 
 #include "materials/material_registry.h"
+#include "materials/textures/svbrdf_texture.h"
+#include "renderer/core/file_path.h"
+#include "renderer/edits/edit_registry.h"
+#include "renderer/edits/svbrdf_edit.h"
 #include "materials/textures/texture_registry.h"
 #include "renderer/lights/diffuse_area_light.h"
 #include "renderer/lights/infinite_lights.h"
@@ -125,6 +129,7 @@ void RenderScene::CreateMaterials(const SceneDescription &desc, ErrorCollector *
             (t.isFloat ? textures_.floats : textures_.spectra)[t.name] = tex;
         });
     }
+    ApplyEdits(desc, errors);
     for (const auto &m : desc.materials) {
         std::shared_ptr<Material> mat;
         Collect(errors, m.loc, [&] {
@@ -136,6 +141,46 @@ void RenderScene::CreateMaterials(const SceneDescription &desc, ErrorCollector *
         Collect(errors, m.loc, [&] {
             namedMaterials_[name] =
                 CreateMaterial(m.type, MaterialCreateContext{m.params, m.loc, textures_, desc.searchDirectory});
+        });
+    }
+}
+
+// Edit directives, in file order, on the measured textures created so far; the edited data
+// replaces the texture before any material reads it.
+void RenderScene::ApplyEdits(const SceneDescription &desc, ErrorCollector *errors) {
+    for (const auto &e : desc.edits) {
+        Collect(errors, e.loc, [&] {
+            auto it = textures_.spectra.find(e.texture);
+            if (it == textures_.spectra.end())
+                throw UserError(e.loc, "\"" + e.texture + "\": no spectrum texture of that name to edit");
+            auto svbrdf = std::dynamic_pointer_cast<const SvbrdfTexture>(it->second);
+            if (!svbrdf)
+                throw UserError(e.loc, "\"" + e.texture + "\": only measured textures (svbrdf) can be edited, not " +
+                                           it->second->ToString());
+            std::vector<float> mask;
+            std::string maskName = e.params.GetOneString("mask", "");
+            if (!maskName.empty()) {
+                const ParsedParameter *mp = e.params.Find("mask");
+                auto m = std::find_if(desc.masks.begin(), desc.masks.end(),
+                                      [&](const MaskEntity &x) { return x.name == maskName; });
+                if (m == desc.masks.end()) throw UserError(mp->loc, "\"" + maskName + "\": no mask of that name defined");
+                if (m->type != "image")
+                    throw UserError(m->loc, "\"" + m->type + "\": mask type unknown (image)");
+                std::string file = m->params.GetOneString("filename", "");
+                if (file.empty()) throw UserError(m->loc, "image mask: \"filename\" must be given");
+                m->params.ReportUnused();
+                try {
+                    mask = ReadMaskImage(ResolveFilePath(desc.searchDirectory, file), svbrdf->Maps().Width(),
+                                         svbrdf->Maps().Height());
+                } catch (const UserError &err) {
+                    throw UserError(m->loc, err.what());
+                }
+            }
+            auto r = EditSvbrdf(svbrdf->Maps(), e.type, e.params, e.loc, mask);
+            if (r.clampedTexels)
+                Warning(&e.loc, std::to_string(r.clampedTexels) +
+                                    " texels left the Ashikhmin-Shirley domain and were clamped (Rd + Rs <= 1, exponents >= 0)");
+            it->second = svbrdf->WithMaps(r.maps);
         });
     }
 }

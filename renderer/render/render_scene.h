@@ -71,6 +71,7 @@ class RenderScene {
     };
     void CreateFilmCameraSampler(const SceneDescription &desc, const RenderOptions &options, ErrorCollector *errors);
     void CreateMaterials(const SceneDescription &desc, ErrorCollector *errors);
+    void ApplyEdits(const SceneDescription &desc, ErrorCollector *errors);
     void CreateShapes(const SceneDescription &desc, ErrorCollector *errors);
     void CreateInstances(const SceneDescription &desc, ErrorCollector *errors);
     void CreateLights(const SceneDescription &desc, ErrorCollector *errors);

@@ -82,6 +82,14 @@ class Parser {
         tokens_.onImportEnd = [this] { builder_.PopImport(); };
     }
     void Run(std::unique_ptr<Tokenizer> main);
+    // A bare parameter list ("type name" value ...), all of the text; errors as UserError.
+    ParameterDictionary ParameterList(std::unique_ptr<Tokenizer> t) {
+        tokens_.Push(std::move(t), false);
+        ParameterDictionary p = ParseParameters();
+        if (const Token *extra = tokens_.Peek())
+            throw UserError(extra->loc, "\"" + std::string(extra->text) + "\": expected a \"type name\" parameter declaration");
+        return p;
+    }
 
   private:
     Token Expect(const FileLoc &directiveLoc) {
@@ -319,7 +327,11 @@ void Parser::Dispatch(const Token &tok) {
     } else if (d == "ObjectBegin") builder_.ObjectBegin(ExpectString(loc), loc);
     else if (d == "ObjectEnd") builder_.ObjectEnd(loc);
     else if (d == "ObjectInstance") builder_.ObjectInstance(ExpectString(loc), loc);
-    else if (d == "Include") Include(tok, false);
+    else if (d == "Mask" || d == "Edit") {
+        std::string first = ExpectString(loc), type = ExpectString(loc);
+        if (d == "Mask") builder_.Mask(first, type, ParseParameters(), loc);
+        else builder_.Edit(first, type, ParseParameters(), loc);
+    } else if (d == "Include") Include(tok, false);
     else if (d == "Import") Include(tok, true);
     else if (d == "MakeNamedMedium") {
         ExpectString(loc);
@@ -335,6 +347,12 @@ void Parser::Dispatch(const Token &tok) {
 }
 
 }  // namespace
+
+ParameterDictionary ParseParameterList(const std::string &text, const std::string &name) {
+    SceneDescription unused;
+    Parser parser(&unused, ".");
+    return parser.ParameterList(Tokenizer::FromString(text, name));
+}
 
 SceneDescription ParseSceneString(const std::string &text, const std::string &name,
                                   const std::string &searchDir) {

@@ -14,4 +14,8 @@ SceneDescription ParseSceneFile(const std::string &path);
 SceneDescription ParseSceneString(const std::string &text, const std::string &name,
                                   const std::string &searchDir = ".");
 
+// Parses a bare parameter list in scene syntax (e.g. the PARAMS of `bendrt edit`); `name` is
+// used in error locations.
+ParameterDictionary ParseParameterList(const std::string &text, const std::string &name);
+
 }  // namespace bendrt

@@ -250,6 +250,30 @@ void SceneBuilder::Texture(const std::string &name, const std::string &kind, con
     scene_->textures.push_back(std::move(e));
 }
 
+void SceneBuilder::Mask(const std::string &name, const std::string &type, ParameterDictionary params,
+                        const FileLoc &loc) {
+    VerifyWorld("Mask", loc);
+    for (const auto &m : scene_->masks)
+        if (m.name == name) throw UserError(loc, "Redefining mask \"" + name + "\".");
+    MaskEntity e;
+    e.type = type;
+    e.params = std::move(params);
+    e.loc = loc;
+    e.name = name;
+    scene_->masks.push_back(std::move(e));
+}
+
+void SceneBuilder::Edit(const std::string &texture, const std::string &op, ParameterDictionary params,
+                        const FileLoc &loc) {
+    VerifyWorld("Edit", loc);
+    EditEntity e;
+    e.type = op;
+    e.params = std::move(params);
+    e.loc = loc;
+    e.texture = texture;
+    scene_->edits.push_back(std::move(e));
+}
+
 void SceneBuilder::EndOfFile(ErrorCollector *errors) {
     if (currentInstance_) errors->Add(currentInstance_->loc, "Missing end to ObjectBegin");
     for (const auto &[state, loc] : stack_) errors->Add(loc, "Missing end to AttributeBegin");

@@ -60,6 +60,8 @@ class SceneBuilder {
     void Texture(const std::string &name, const std::string &kind, const std::string &type,
                  ParameterDictionary params, const FileLoc &loc);
     void MediumDirective(const std::string &what, const FileLoc &loc);
+    void Mask(const std::string &name, const std::string &type, ParameterDictionary params, const FileLoc &loc);
+    void Edit(const std::string &texture, const std::string &op, ParameterDictionary params, const FileLoc &loc);
 
     // Checks what can only be checked at end of input (open blocks).
     void EndOfFile(ErrorCollector *errors);

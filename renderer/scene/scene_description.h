@@ -52,6 +52,14 @@ struct InstanceUse {
     Transform renderFromInstance;
 };
 
+// `Edit "texture" "op" params` and `Mask "name" "type" params`, in file order.
+struct EditEntity : SceneEntity {
+    std::string texture;
+};
+struct MaskEntity : SceneEntity {
+    std::string name;
+};
+
 struct SceneDescription {
     std::string filename;         // the scene named on the command line
     std::string searchDirectory;  // where relative file parameters resolve
@@ -65,6 +73,8 @@ struct SceneDescription {
     std::vector<ShapeEntity> shapes;
     std::map<std::string, InstanceDefinition> instances;
     std::vector<InstanceUse> instanceUses;
+    std::vector<MaskEntity> masks;
+    std::vector<EditEntity> edits;
 };
 
 }  // namespace bendrt

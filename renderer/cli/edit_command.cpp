@@ -1,0 +1,132 @@
+// bendrt edit IN OUT OP 'PARAMS' [--mask M.png] [--mm-per-texel X] [--explain] [--quiet]
+// Applies an edit operator (bend) to a flat image or to SVBRDF maps, with the parameters in
+// scene syntax, e.g.
+//   bendrt edit in.exr out.exr bend '"string basis" "wavelet" "integer octaves" [2 3] "float gain" 1.5'
+// Images: RGB edits act on luminance (chroma kept), one-channel images directly; 8-bit files are
+// decoded from sRGB and written back encoded. SVBRDF EXRs (Rd.R ... nv channels) are edited in
+// the group named by "string group" (default Rd) and written as SVBRDF EXRs.
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "editops/appearance_bending.h"
+#include "materials/svbrdf_exr.h"
+#include "renderer/cli/commands.h"
+#include "renderer/core/error.h"
+#include "renderer/core/file_path.h"
+#include "renderer/edits/edit_registry.h"
+#include "renderer/edits/svbrdf_edit.h"
+#include "renderer/scene/parser.h"
+
+namespace bendrt {
+
+namespace {
+
+struct EditArgs {
+    std::string in, out, op, params, mask;
+    float mmPerTexel = 0;
+    bool explain = false, quiet = false;
+};
+
+bool IsSvbrdf(const OIIO::ImageSpec &spec) {
+    for (const char *c : SvbrdfMaps::kRequired)
+        if (spec.channelindex(c) < 0) return false;
+    return true;
+}
+
+void Explain(const EditArgs &a, const ParameterDictionary &params, int rows, int cols, float mm) {
+    if (!a.explain || a.op != "bend") return;
+    try {
+        std::cout << ResolveBend(BendSettingsFromParams(params), rows, cols, mm).explanation << "\n";
+    } catch (const std::invalid_argument &) {
+        // the edit itself reports the error with its location
+    }
+}
+
+int RunEdit(const EditArgs &a) {
+    try {
+        if (!IsRegisteredEditOp(a.op)) throw UserError("edit: unknown operator \"" + a.op + "\" (bend)");
+        ParameterDictionary params = ParseParameterList(a.params, "<" + a.op + " parameters>");
+        FileLoc loc{InternFilename("<" + a.op + " parameters>"), 1, 1};
+        auto in = OIIO::ImageInput::open(a.in);
+        if (!in) throw UserError(a.in + ": cannot read image: " + OIIO::geterror());
+        OIIO::ImageSpec spec = in->spec();
+        float mm = a.mmPerTexel > 0 ? a.mmPerTexel : spec.get_float_attribute("mmPerTexel", 0.f);
+        std::vector<float> mask;
+        if (!a.mask.empty()) mask = ReadMaskImage(a.mask, spec.width, spec.height);
+        if (params.Find("mask"))
+            throw UserError(params.Find("mask")->loc, "\"mask\": give the mask image with --mask M.png");
+        std::filesystem::path dir = std::filesystem::path(a.out).parent_path();
+        if (!dir.empty()) std::filesystem::create_directories(dir);
+
+        if (IsSvbrdf(spec)) {
+            in->close();
+            auto maps = ReadSvbrdfExr(a.in);
+            if (a.mmPerTexel > 0) maps->Stack().SetMmPerTexel(a.mmPerTexel);
+            Explain(a, params, maps->Height(), maps->Width(), maps->MmPerTexel());
+            auto r = EditSvbrdf(*maps, a.op, params, loc, mask);
+            if (r.clampedTexels) Warning(std::to_string(r.clampedTexels) + " texels clamped into the model's domain");
+            WriteSvbrdfExr(a.out, *r.maps);
+        } else {
+            if (params.Find("group"))
+                throw UserError(params.Find("group")->loc, "\"group\": only for SVBRDF maps (the image is edited whole)");
+            const int w = spec.width, h = spec.height, nc = spec.nchannels;
+            std::vector<float> px(size_t(w) * h * nc);
+            if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, px.data()))
+                throw UserError(a.in + ": cannot read image: " + in->geterror());
+            bool encoded = spec.format.basetype == OIIO::TypeDesc::UINT8 || spec.format.basetype == OIIO::TypeDesc::UINT16;
+            int colour = nc >= 3 ? 3 : 1;
+            TextureStack stack(w, h, mm);
+            std::vector<int> planes;
+            for (int c = 0; c < colour; ++c) {
+                std::vector<float> plane(size_t(w) * h);
+                for (size_t i = 0; i < plane.size(); ++i) {
+                    float v = px[i * nc + c];
+                    plane[i] = encoded ? SRGBToLinear(v) : v;
+                }
+                planes.push_back(stack.AddPlane("c" + std::to_string(c), std::move(plane)));
+            }
+            Explain(a, params, h, w, mm);
+            ApplyEditOp(a.op, stack, planes, params, loc, mask);
+            std::string ext = std::filesystem::path(a.out).extension().string();
+            bool floatOut = ext == ".exr" || ext == ".hdr" || ext == ".tif" || ext == ".tiff" || ext == ".pfm";
+            for (int c = 0; c < colour; ++c) {
+                auto plane = stack.Plane(planes[c]);
+                for (size_t i = 0; i < plane.size(); ++i)
+                    px[i * nc + c] = floatOut ? plane[i] : LinearToSRGB(std::clamp(plane[i], 0.f, 1.f));
+            }
+            WriteAtomically(a.out, [&](const std::string &tmp) {
+                auto out = OIIO::ImageOutput::create(a.out);
+                if (!out) throw UserError(a.out + ": cannot write: " + OIIO::geterror());
+                OIIO::ImageSpec os(w, h, nc, floatOut ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+                os.channelnames = spec.channelnames;
+                if (mm > 0) os.attribute("mmPerTexel", mm);
+                if (!out->open(tmp, os) || !out->write_image(OIIO::TypeDesc::FLOAT, px.data()) || !out->close())
+                    throw UserError(a.out + ": cannot write: " + out->geterror());
+            });
+        }
+        if (!a.quiet) std::cerr << "bendrt: wrote " << a.out << "\n";
+        return 0;
+    } catch (const std::exception &e) {
+        return ReportUserError(e);
+    }
+}
+
+}  // namespace
+
+void AddEditCommand(CLI::App &app, int *exitCode) {
+    auto a = std::make_shared<EditArgs>();
+    CLI::App *cmd = app.add_subcommand("edit", "Apply an edit operator (bend) to an image or SVBRDF maps");
+    cmd->add_option("input", a->in, "image or SVBRDF EXR")->required();
+    cmd->add_option("output", a->out, "output file")->required();
+    cmd->add_option("op", a->op, "operator: bend")->required();
+    cmd->add_option("params", a->params, "the operator's parameters in scene syntax (one quoted argument)");
+    cmd->add_option("--mask", a->mask, "alpha image: result = alpha * edited + (1 - alpha) * original");
+    cmd->add_option("--mm-per-texel", a->mmPerTexel, "texel size in mm (else the EXR attribute mmPerTexel)");
+    cmd->add_flag("--explain", a->explain, "print how the band was resolved (cycles/texel, octaves, gain)");
+    cmd->add_flag("--quiet", a->quiet, "no summary line");
+    cmd->callback([a, exitCode] { *exitCode = RunEdit(*a); });
+}
+
+}  // namespace bendrt
