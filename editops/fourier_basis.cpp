@@ -60,9 +60,14 @@ struct Buffers {
     }
 };
 
-void Check(std::span<const float> plane, int rows, int cols) {
+// The half spectrum of a plane (FFTW's r2c layout: rows x (cols/2 + 1)) in b.spec.
+Plans Forward(std::span<const float> plane, int rows, int cols, Buffers &b) {
     if (rows <= 0 || cols <= 0 || plane.size() != size_t(rows) * cols)
         throw std::invalid_argument("Fourier transform of an empty or mis-sized plane");
+    Plans p = PlanCache::Get().For(rows, cols);
+    std::copy(plane.begin(), plane.end(), b.real);
+    fftwf_execute_dft_r2c(p.forward, b.real, b.spec);
+    return p;
 }
 
 }  // namespace
@@ -74,11 +79,8 @@ double BinFrequency(int ky, int kx, int rows, int cols) {
 }
 
 void ApplyRadialGain(std::span<float> plane, int rows, int cols, const std::function<double(double)> &gain) {
-    Check(plane, rows, cols);
-    Plans p = PlanCache::Get().For(rows, cols);
     Buffers b(rows, cols);
-    std::copy(plane.begin(), plane.end(), b.real);
-    fftwf_execute_dft_r2c(p.forward, b.real, b.spec);
+    Plans p = Forward(plane, rows, cols, b);
     // Only the change is transformed back, x + IFFT((g - 1) F): bins with gain 1 contribute
     // nothing, so an identity edit is exact and the float error scales with what changes.
     const int wc = cols / 2 + 1;
@@ -98,11 +100,8 @@ void ApplyRadialGain(std::span<float> plane, int rows, int cols, const std::func
 }
 
 double BandEnergy(std::span<const float> plane, int rows, int cols, double lo, double hi) {
-    Check(plane, rows, cols);
-    Plans p = PlanCache::Get().For(rows, cols);
     Buffers b(rows, cols);
-    std::copy(plane.begin(), plane.end(), b.real);
-    fftwf_execute_dft_r2c(p.forward, b.real, b.spec);
+    Forward(plane, rows, cols, b);
     const int wc = cols / 2 + 1;
     double e = 0;
     for (int ky = 0; ky < rows; ++ky)
