@@ -4,6 +4,7 @@
 #include "renderer/core/distribution.h"
 #include "renderer/core/rng.h"
 #include "renderer/core/sampling.h"
+#include "renderer/film/filter.h"
 #include "renderer/samplers/sampler.h"
 #include "tests/chi2.h"
 
@@ -212,6 +213,49 @@ TEST(Samplers, ZSobolIsUniformOverManyPixels) {
             }
     EXPECT_NEAR(sum / n, 0.5, 0.01);
     EXPECT_NEAR(sum2 / n, 1.0 / 3, 0.01);
+}
+
+}  // namespace
+}  // namespace bendrt
+
+namespace bendrt {
+namespace {
+
+// Filter importance sampling: the weighted samples reproduce the filter (normalised), for
+// positive filters and for those with negative lobes (mitchell, sinc).
+TEST(Filters, WeightedSamplesReproduceTheFilter) {
+    for (const char *name : {"box", "triangle", "gaussian", "mitchell", "sinc"}) {
+        ParameterDictionary none;
+        auto f = CreateFilter(name, none, FileLoc{});
+        Vector2f r = f->Radius();
+        // Histogram of weights over an 8 x 8 grid against the filter integrated per cell.
+        const int n = 8, count = 400000;
+        std::vector<double> h(n * n, 0), e(n * n, 0);
+        RNG rng(3);
+        double wsum = 0;
+        for (int i = 0; i < count; ++i) {
+            FilterSample s = f->Sample({rng.Uniform(), rng.Uniform()});
+            ASSERT_LE(std::abs(s.p.x), r.x);
+            ASSERT_LE(std::abs(s.p.y), r.y);
+            int x = std::clamp(int((s.p.x + r.x) / (2 * r.x) * n), 0, n - 1);
+            int y = std::clamp(int((s.p.y + r.y) / (2 * r.y) * n), 0, n - 1);
+            h[y * n + x] += s.weight;
+            wsum += s.weight;
+        }
+        double esum = 0;
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                double sum = 0;
+                for (int j = 0; j < 16; ++j)
+                    for (int i = 0; i < 16; ++i)
+                        sum += f->Evaluate(Point2f(-r.x + 2 * r.x * (x + (i + 0.5f) / 16) / n,
+                                                   -r.y + 2 * r.y * (y + (j + 0.5f) / 16) / n));
+                e[y * n + x] = sum;
+                esum += sum;
+            }
+        for (int i = 0; i < n * n; ++i)
+            EXPECT_NEAR(h[i] / wsum, e[i] / esum, 0.01) << name << " cell " << i;
+    }
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "editops/daubechies_wavelet.h"
@@ -83,8 +84,10 @@ TEST(Daubechies, MatchesPyWaveletsWavedec2) {
         std::vector<float> x = input["values"].get<std::vector<float>>();
         auto f = DaubechiesFilters::FromName(c["wavelet"]);
         auto mode = ParseWaveletBoundary(c["mode"]);
-        std::string what = c["wavelet"].get<std::string>() + " " + c["mode"].get<std::string>() + " " +
-                           c["input"].get<std::string>();
+        std::ostringstream whatStream;  // (not operator+: GCC 12 warns falsely about it here)
+        whatStream << c["wavelet"].get<std::string>() << " " << c["mode"].get<std::string>() << " "
+                   << c["input"].get<std::string>();
+        const std::string what = whatStream.str();
         auto d = Wavedec2(x, rows, cols, f, mode, c["levels"]);
         ASSERT_EQ(d.approxRows, c["approx_shape"][0].get<int>()) << what;
         ASSERT_EQ(d.approxCols, c["approx_shape"][1].get<int>()) << what;

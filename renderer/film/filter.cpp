@@ -72,6 +72,15 @@ float MitchellFilter::Evaluate(const Point2f &p) const {
 }
 std::string MitchellFilter::ToString() const { return RadiusString("mitchell", r_); }
 
+static float Sinc(float x) { return std::abs(x) < 1e-5f ? 1.f : std::sin(Pi * x) / (Pi * x); }
+static float WindowedSinc(float x, float radius, float tau) {
+    return std::abs(x) > radius ? 0.f : Sinc(x) * Sinc(x / tau);
+}
+float LanczosSincFilter::Evaluate(const Point2f &p) const {
+    return WindowedSinc(p.x, r_.x, tau_) * WindowedSinc(p.y, r_.y, tau_);
+}
+std::string LanczosSincFilter::ToString() const { return RadiusString("sinc", r_) + " tau=" + std::to_string(tau_); }
+
 std::unique_ptr<Filter> CreateFilter(const std::string &type, const ParameterDictionary &params, const FileLoc &loc) {
     auto radius = [&](float def) {
         float x = params.GetOneFloat("xradius", def), y = params.GetOneFloat("yradius", def);
@@ -88,9 +97,8 @@ std::unique_ptr<Filter> CreateFilter(const std::string &type, const ParameterDic
         Vector2f r = radius(2.f);
         f = std::make_unique<MitchellFilter>(r, params.GetOneFloat("B", 1.f / 3), params.GetOneFloat("C", 1.f / 3));
     } else if (type == "sinc") {
-        Warning(&loc, "filter \"sinc\" is not implemented; using \"gaussian\"");
-        params.GetOneFloat("tau", 3);
-        f = std::make_unique<GaussianFilter>(radius(4.f), 0.5f);
+        Vector2f r = radius(4.f);
+        f = std::make_unique<LanczosSincFilter>(r, params.GetOneFloat("tau", 3));
     } else {
         throw UserError(loc, "\"" + type + "\": filter type unknown.");
     }

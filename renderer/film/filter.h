@@ -90,6 +90,19 @@ class MitchellFilter final : public TabulatedFilter {
     float b_, c_;
 };
 
+// pbrt-v4's "sinc": a Lanczos-windowed sinc, sinc(x) sinc(x / tau) per axis.
+class LanczosSincFilter final : public TabulatedFilter {
+  public:
+    LanczosSincFilter(Vector2f r, float tau) : r_(r), tau_(tau) { Tabulate(); }
+    float Evaluate(const Point2f &p) const override;
+    Vector2f Radius() const override { return r_; }
+    std::string ToString() const override;
+
+  private:
+    Vector2f r_;
+    float tau_;
+};
+
 std::unique_ptr<Filter> CreateFilter(const std::string &type, const ParameterDictionary &params, const FileLoc &loc);
 
 }  // namespace bendrt
