@@ -15,6 +15,7 @@ void AddBsdfCommand(CLI::App &app, int *exitCode);
 void AddMatgenCommand(CLI::App &app, int *exitCode);
 void AddEnvmapCommand(CLI::App &app, int *exitCode);
 void AddEditCommand(CLI::App &app, int *exitCode);
+void AddBtfCommand(CLI::App &app, int *exitCode);
 
 // Prints every message of a UserError as "Error: ..." and returns exit code 1.
 int ReportUserError(const std::exception &e);
