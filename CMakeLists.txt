@@ -52,7 +52,7 @@ target_link_libraries(bendrt_editops PUBLIC Eigen3::Eigen PkgConfig::FFTW3F ${FF
 # --- materials: BSDFs, textures, measured-data classes ----------------------
 file(GLOB_RECURSE MATERIALS_SOURCES CONFIGURE_DEPENDS materials/*.cpp)
 add_library(bendrt_materials STATIC ${MATERIALS_SOURCES})
-target_link_libraries(bendrt_materials PUBLIC bendrt_core bendrt_editops OpenImageIO::OpenImageIO TBB::tbb Eigen3::Eigen)
+target_link_libraries(bendrt_materials PUBLIC bendrt_core bendrt_editops OpenImageIO::OpenImageIO TBB::tbb Eigen3::Eigen ${OpenCV_LIBS})
 
 # --- renderer: scene, geometry, Embree, lights, cameras, film, integrators --
 file(GLOB_RECURSE RENDERER_SOURCES CONFIGURE_DEPENDS

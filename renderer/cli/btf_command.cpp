@@ -1,9 +1,15 @@
 // bendrt btf info FILE — the header of a UBO2014 BTF file as "key: value" lines:
-// format, width, height, lights, views, color_model, components (k per channel), scalar_bytes,
-// ppmm, cosine_flag (and, for FMF, dynamic_range_reduction and height_map).
+//   format, width, height, lights, views, color_model, components (k per channel),
+//   scalar_bytes, ppmm, cosine_flag (and, for FMF, dynamic_range_reduction and height_map).
+// bendrt btf slice FILE --light L --view V -o OUT.exr [--raw] — one light/view texture.
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
 #include <iostream>
 
+#include "materials/btf/dfmf_btf.h"
 #include "materials/btf/ubo2014_file.h"
+#include "renderer/core/file_path.h"
 #include "renderer/cli/commands.h"
 #include "renderer/core/error.h"
 
@@ -39,6 +45,54 @@ int RunInfo(const std::string &path) {
     }
 }
 
+struct SliceArgs {
+    std::string file, output;
+    int light = 0, view = 0;
+    bool raw = false;
+};
+
+// The decoded texture of one light/view pair: linear RGB (negatives clamped, never the top),
+// row 0 = file row y = 0; with --raw the three stored channels d0, d1, d2 instead.
+int RunSlice(const SliceArgs &a) {
+    try {
+        DfmfBtf btf(ReadBtfFile(a.file));
+        if (a.light < 0 || a.light >= btf.NumLights())
+            throw UserError("--light " + std::to_string(a.light) + ": the file has lights 0.." + std::to_string(btf.NumLights() - 1));
+        if (a.view < 0 || a.view >= btf.NumViews())
+            throw UserError("--view " + std::to_string(a.view) + ": the file has views 0.." + std::to_string(btf.NumViews() - 1));
+        const int w = btf.Width(), h = btf.Height();
+        std::vector<float> px(size_t(w) * h * 3);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                float d[3];
+                if (a.raw) {
+                    btf.Stored(a.light, a.view, x, y, d);
+                } else {
+                    RGB c = btf.Sample(a.light, a.view, x, y);
+                    d[0] = c.r;
+                    d[1] = c.g;
+                    d[2] = c.b;
+                }
+                for (int c = 0; c < 3; ++c) px[(size_t(y) * w + x) * 3 + c] = d[c];
+            }
+        std::filesystem::path dir = std::filesystem::path(a.output).parent_path();
+        if (!dir.empty()) std::filesystem::create_directories(dir);
+        WriteAtomically(a.output, [&](const std::string &tmp) {
+            auto out = OIIO::ImageOutput::create(a.output);
+            if (!out) throw UserError(a.output + ": cannot write: " + OIIO::geterror());
+            OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::FLOAT);
+            if (a.raw) spec.channelnames = {"d0", "d1", "d2"};
+            spec.attribute("DateTime", "");
+            if (btf.MmPerTexel() > 0) spec.attribute("mmPerTexel", btf.MmPerTexel());
+            if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, px.data()) || !out->close())
+                throw UserError(a.output + ": cannot write: " + out->geterror());
+        });
+        return 0;
+    } catch (const std::exception &e) {
+        return ReportUserError(e);
+    }
+}
+
 }  // namespace
 
 void AddBtfCommand(CLI::App &app, int *exitCode) {
@@ -48,6 +102,14 @@ void AddBtfCommand(CLI::App &app, int *exitCode) {
     CLI::App *info = btf->add_subcommand("info", "Print a BTF file's header as key: value lines");
     info->add_option("file", *path, "the .btf file")->required();
     info->callback([path, exitCode] { *exitCode = RunInfo(*path); });
+    auto sa = std::make_shared<SliceArgs>();
+    CLI::App *slice = btf->add_subcommand("slice", "Write the texture of one light/view pair as an EXR");
+    slice->add_option("file", sa->file, "the .btf file")->required();
+    slice->add_option("--light", sa->light, "light index, in file order")->required();
+    slice->add_option("--view", sa->view, "view index, in file order")->required();
+    slice->add_option("-o,--output", sa->output, "output EXR")->required();
+    slice->add_flag("--raw", sa->raw, "the stored channels d0 d1 d2 instead of RGB");
+    slice->callback([sa, exitCode] { *exitCode = RunSlice(*sa); });
 }
 
 }  // namespace bendrt

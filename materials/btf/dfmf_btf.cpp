@@ -1,0 +1,125 @@
+#include "materials/btf/dfmf_btf.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace bendrt {
+
+namespace {
+constexpr float kEps = 1e-5f;
+const char *kGroups[3] = {"Y", "U", "V"};
+}  // namespace
+
+DfmfBtf::DfmfBtf(BtfFile file, bool nearest)
+    : file_(std::move(file)), lights_(file_.lights), views_(file_.views), nearest_(nearest) {
+    if (file_.format == BtfFormat::DFMF && file_.channels.size() != 3)
+        throw std::invalid_argument("DFMF with " + std::to_string(file_.channels.size()) +
+                                    " channels: three are needed to decode colour");
+    if (file_.format == BtfFormat::FMF && file_.meta.channelNames.size() != 3)
+        throw std::invalid_argument("FMF with " + std::to_string(file_.meta.channelNames.size()) +
+                                    " channels: three are needed");
+}
+
+void DfmfBtf::Stored(int l, int v, int x, int y, float d[3]) const {
+    const size_t texel = size_t(y) * file_.width + x;
+    const size_t nL = file_.lights.size();
+    if (file_.format == BtfFormat::DFMF) {
+        for (int c = 0; c < 3; ++c) {
+            const BtfFactors &f = file_.channels[c];
+            const float *u = &f.U[(size_t(v) * nL + l) * f.k], *s = &f.SxV[texel * f.k];
+            float sum = 0;
+            for (uint32_t k = 0; k < f.k; ++k) sum += u[k] * s[k];
+            d[c] = sum;
+        }
+        return;
+    }
+    const BtfFactors &f = file_.fmf;
+    const float *s = &f.SxV[texel * f.k];
+    for (int c = 0; c < 3; ++c) {
+        const float *u = &f.U[((size_t(v) * nL + l) * 3 + c) * f.k];
+        float sum = 0;
+        for (uint32_t k = 0; k < f.k; ++k) sum += u[k] * s[k];
+        d[c] = sum;
+    }
+}
+
+RGB DfmfBtf::Decode(const float d[3]) const {
+    RGB rgb;
+    if (file_.format == BtfFormat::FMF) {
+        for (int c = 0; c < 3; ++c) rgb[c] = file_.dynamicRangeReduction ? std::exp(d[c]) - kEps : d[c];
+    } else if (file_.colorModel == 0) {
+        rgb = RGB(d[0], d[1], d[2]);
+    } else {  // 11: Ylog_UdivY_VdivY (btflib's decoding)
+        float Y = std::exp(d[0]) - kEps;
+        float U = d[1] * (Y + kEps), V = d[2] * (Y + kEps);
+        rgb = RGB(Y + 1.13983f * V, Y - 0.39465f * U - 0.58060f * V, Y + 2.03211f * U);
+    }
+    return ClampZero(rgb);
+}
+
+RGB DfmfBtf::Sample(int l, int v, int x, int y) const {
+    float d[3];
+    Stored(l, v, x, y, d);
+    return Decode(d);
+}
+
+RGB DfmfBtf::Eval(Point2f st, const Vector3f &wi, const Vector3f &wo) const {
+    DirectionWeights L = nearest_ ? lights_.Nearest(wi) : lights_.Barycentric(wi);
+    DirectionWeights V = nearest_ ? views_.Nearest(wo) : views_.Barycentric(wo);
+    const int w = Width(), h = Height();
+    float x = st.x * w - 0.5f, y = st.y * h - 0.5f;
+    float fx0 = std::floor(x), fy0 = std::floor(y);
+    float fx = x - fx0, fy = y - fy0;
+    auto wrap = [](long c, int n) { return int(((c % n) + n) % n); };
+    const int xs[2] = {wrap(long(fx0), w), wrap(long(fx0) + 1, w)}, ys[2] = {wrap(long(fy0), h), wrap(long(fy0) + 1, h)};
+    const float wx[2] = {1 - fx, fx}, wy[2] = {1 - fy, fy};
+    RGB sum(0.f);
+    for (int a = 0; a < 3; ++a) {
+        if (L.weight[a] == 0) continue;
+        for (int b = 0; b < 3; ++b) {
+            float wlv = L.weight[a] * V.weight[b];
+            if (wlv == 0) continue;
+            for (int j = 0; j < 2; ++j)
+                for (int i = 0; i < 2; ++i)
+                    sum += Sample(L.index[a], V.index[b], xs[i], ys[j]) * (wlv * wx[i] * wy[j]);
+        }
+    }
+    return sum;
+}
+
+TextureStack DfmfBtf::EigenTextures() const {
+    TextureStack s(Width(), Height(), MmPerTexel());
+    const size_t n = size_t(Width()) * Height();
+    auto add = [&](const BtfFactors &f, const std::string &group, PlaneEncoding enc) {
+        for (uint32_t k = 0; k < f.k; ++k) {
+            std::vector<float> plane(n);
+            for (size_t t = 0; t < n; ++t) plane[t] = f.SxV[t * f.k + k];
+            s.AddPlane(group + "." + std::to_string(k), std::move(plane), enc);
+        }
+    };
+    if (file_.format == BtfFormat::DFMF) {
+        for (int c = 0; c < 3; ++c)
+            add(file_.channels[c], kGroups[c], c == 0 && file_.colorModel == 11 ? PlaneEncoding::Log : PlaneEncoding::Linear);
+    } else {
+        add(file_.fmf, "RGB", file_.dynamicRangeReduction ? PlaneEncoding::Log : PlaneEncoding::Linear);
+    }
+    return s;
+}
+
+void DfmfBtf::SetEigenTextures(const TextureStack &s) {
+    const size_t n = size_t(Width()) * Height();
+    auto put = [&](BtfFactors &f, const std::string &group) {
+        for (uint32_t k = 0; k < f.k; ++k) {
+            int p = s.FindPlane(group + "." + std::to_string(k));
+            if (p < 0) throw std::invalid_argument("eigen-texture \"" + group + "." + std::to_string(k) + "\" missing");
+            auto plane = s.Plane(p);
+            for (size_t t = 0; t < n; ++t) f.SxV[t * f.k + k] = plane[t];
+        }
+    };
+    if (file_.format == BtfFormat::DFMF)
+        for (int c = 0; c < 3; ++c) put(file_.channels[c], kGroups[c]);
+    else
+        put(file_.fmf, "RGB");
+}
+
+}  // namespace bendrt

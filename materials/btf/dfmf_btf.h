@@ -1,0 +1,53 @@
+// DfmfBtf: a factorised BTF (DFMF, or FMF) ready to evaluate. Per stored channel c the value
+// for light l, view v and texel (x, y) is d_c = sum_k U_c[v nL + l][k] SxV_c[y W + x][k]; colour
+// model 11 decodes (d0, d1, d2) = (ln(Y+eps), U/(Y+eps), V/(Y+eps)) with eps = 1e-5 to linear
+// RGB through BT.601 YUV (btflib's formula; negatives clamped, never the top), model 0 is RGB.
+// FMF files share one spatial basis across channels and may store ln(x + eps).
+// Eval() interpolates over 3 light x 3 view directions (DirectionInterpolator) and bilinearly
+// over texels with wrap. The eigen-textures are exposed as a TextureStack for edit operators:
+// groups Y, U, V (Y log-encoded) holding SxV's components; ParametersChanged() reloads them.
+#pragma once
+#include <memory>
+
+#include "editops/texture_stack.h"
+#include "materials/btf/direction_interpolator.h"
+#include "materials/btf/ubo2014_file.h"
+#include "renderer/core/color.h"
+
+namespace bendrt {
+
+class DfmfBtf {
+  public:
+    // Throws std::invalid_argument for files it cannot evaluate (e.g. not three channels).
+    explicit DfmfBtf(BtfFile file, bool nearest = false);
+
+    int Width() const { return int(file_.width); }
+    int Height() const { return int(file_.height); }
+    int NumLights() const { return int(file_.lights.size()); }
+    int NumViews() const { return int(file_.views.size()); }
+    bool CosineIncluded() const { return file_.meta.cosineFlag != 0; }
+    float MmPerTexel() const { return file_.meta.ppmm > 0 ? 1 / file_.meta.ppmm : 0.f; }
+    const BtfFile &File() const { return file_; }
+
+    // The stored channels d_0..d_2 (DFMF) or RGB (FMF, before the log decode) at a sample.
+    void Stored(int light, int view, int x, int y, float d[3]) const;
+    // Linear RGB at a sample: decoded, negatives clamped to 0.
+    RGB Sample(int light, int view, int x, int y) const;
+    // Interpolated value at texture position st (texels wrap; st in [0,1)^2, row 0 at t = 0) for
+    // local directions wi (towards the light) and wo (towards the viewer), +z up. Zero below
+    // the horizon.
+    RGB Eval(Point2f st, const Vector3f &wi, const Vector3f &wo) const;
+
+    // The eigen-textures as a stack (planes "Y.0".."Y.k", "U.*", "V.*"; one plane per component),
+    // copied out; SetEigenTextures writes an edited stack back.
+    TextureStack EigenTextures() const;
+    void SetEigenTextures(const TextureStack &stack);
+
+  private:
+    RGB Decode(const float d[3]) const;
+    BtfFile file_;
+    DirectionInterpolator lights_, views_;
+    bool nearest_;
+};
+
+}  // namespace bendrt

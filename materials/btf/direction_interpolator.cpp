@@ -1,0 +1,133 @@
+#include "materials/btf/direction_interpolator.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <map>
+#include <stdexcept>
+
+namespace bendrt {
+
+namespace {
+Point2f Parabolic(const Vector3f &w) { return {w.x / (1 + w.z), w.y / (1 + w.z)}; }
+Vector3f Cartesian(const BtfDirection &d) {
+    return {std::sin(d.theta) * std::cos(d.phi), std::sin(d.theta) * std::sin(d.phi), std::cos(d.theta)};
+}
+}  // namespace
+
+DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &dirs) {
+    if (dirs.size() < 3) throw std::invalid_argument("direction interpolation needs at least 3 directions");
+    float maxTheta = 0;
+    std::map<int, int> ringCount;  // theta in 0.1 degrees -> count
+    for (const auto &d : dirs) {
+        directions_.push_back(Cartesian(d));
+        points_.push_back(Parabolic(directions_.back()));
+        maxTheta = std::max(maxTheta, d.theta);
+        ringCount[int(std::lround(d.theta * 1800 / Pi))]++;
+    }
+    numMeasured_ = int(dirs.size());
+    // The virtual ring just below the horizon (z slightly negative: parabolic radius > 1).
+    int n = std::max(10, ringCount.rbegin()->second);
+    const float thetaRing = Radians(91);
+    for (int i = 0; i < n; ++i) {
+        float phi = 2 * Pi * (i + 0.5f) / n;
+        points_.push_back(Parabolic(SphericalDirection(std::sin(thetaRing), std::cos(thetaRing), phi)));
+    }
+    gridExtent_ = 0;
+    for (const auto &p : points_) gridExtent_ = std::max({gridExtent_, std::abs(p.x), std::abs(p.y)});
+    gridExtent_ *= 1.01f;
+    cv::Subdiv2D subdiv(cv::Rect2f(-2 * gridExtent_, -2 * gridExtent_, 4 * gridExtent_, 4 * gridExtent_));
+    std::map<std::pair<float, float>, int> indexOf;
+    for (size_t i = 0; i < points_.size(); ++i) {
+        subdiv.insert(cv::Point2f(points_[i].x, points_[i].y));
+        indexOf[{points_[i].x, points_[i].y}] = int(i);
+    }
+    std::vector<cv::Vec6f> tris;
+    subdiv.getTriangleList(tris);
+    for (const auto &t : tris) {
+        std::array<int, 3> idx;
+        bool ok = true;
+        for (int k = 0; k < 3; ++k) {
+            auto it = indexOf.find({t[2 * k], t[2 * k + 1]});
+            if (it == indexOf.end()) {
+                ok = false;  // a triangle touching Subdiv2D's outer bounding vertices
+                break;
+            }
+            idx[k] = it->second;
+        }
+        if (ok) triangles_.push_back(idx);
+    }
+    grid_.assign(size_t(gridRes_) * gridRes_, -1);
+    for (int gy = 0; gy < gridRes_; ++gy)
+        for (int gx = 0; gx < gridRes_; ++gx) {
+            Point2f c(-gridExtent_ + 2 * gridExtent_ * (gx + 0.5f) / gridRes_,
+                      -gridExtent_ + 2 * gridExtent_ * (gy + 0.5f) / gridRes_);
+            float b[3];
+            for (int t = 0; t < int(triangles_.size()); ++t)
+                if (Weights(t, c, b)) {
+                    grid_[size_t(gy) * gridRes_ + gx] = t;
+                    break;
+                }
+        }
+}
+
+bool DirectionInterpolator::Weights(int tri, Point2f p, float b[3]) const {
+    const Point2f &a = points_[triangles_[tri][0]], &c1 = points_[triangles_[tri][1]], &c2 = points_[triangles_[tri][2]];
+    double det = double(c1.y - c2.y) * (a.x - c2.x) + double(c2.x - c1.x) * (a.y - c2.y);
+    if (det == 0) return false;
+    double l0 = (double(c1.y - c2.y) * (p.x - c2.x) + double(c2.x - c1.x) * (p.y - c2.y)) / det;
+    double l1 = (double(c2.y - a.y) * (p.x - c2.x) + double(a.x - c2.x) * (p.y - c2.y)) / det;
+    double l2 = 1 - l0 - l1;
+    const double eps = -1e-6;
+    if (l0 < eps || l1 < eps || l2 < eps) return false;
+    b[0] = float(std::max(l0, 0.0));
+    b[1] = float(std::max(l1, 0.0));
+    b[2] = float(std::max(l2, 0.0));
+    return true;
+}
+
+DirectionWeights DirectionInterpolator::Barycentric(const Vector3f &w) const {
+    DirectionWeights r;
+    if (w.z <= 0) return r;
+    Point2f p = Parabolic(w);
+    float b[3];
+    int gx = std::clamp(int((p.x + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
+    int gy = std::clamp(int((p.y + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
+    int tri = grid_[size_t(gy) * gridRes_ + gx];
+    if (tri < 0 || !Weights(tri, p, b)) {
+        // Near a cell's triangle boundary: check the triangles of the neighbouring cells, then all.
+        tri = -1;
+        for (int dy = -1; dy <= 1 && tri < 0; ++dy)
+            for (int dx = -1; dx <= 1 && tri < 0; ++dx) {
+                int x = std::clamp(gx + dx, 0, gridRes_ - 1), y = std::clamp(gy + dy, 0, gridRes_ - 1);
+                int t = grid_[size_t(y) * gridRes_ + x];
+                if (t >= 0 && Weights(t, p, b)) tri = t;
+            }
+        for (int t = 0; t < int(triangles_.size()) && tri < 0; ++t)
+            if (Weights(t, p, b)) tri = t;
+        if (tri < 0) return r;
+    }
+    for (int k = 0; k < 3; ++k) {
+        int v = triangles_[tri][k];
+        bool measured = v < numMeasured_;
+        r.index[k] = measured ? v : 0;
+        r.weight[k] = measured ? b[k] : 0.f;  // the virtual ring contributes nothing
+    }
+    return r;
+}
+
+DirectionWeights DirectionInterpolator::Nearest(const Vector3f &w) const {
+    DirectionWeights r;
+    if (w.z <= 0) return r;
+    float best = -2;
+    for (int i = 0; i < numMeasured_; ++i) {
+        float c = Dot(w, directions_[i]);
+        if (c > best) {
+            best = c;
+            r.index[0] = i;
+        }
+    }
+    r.weight[0] = 1;
+    return r;
+}
+
+}  // namespace bendrt

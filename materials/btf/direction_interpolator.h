@@ -1,0 +1,43 @@
+// Barycentric interpolation over a measured direction set (a BTF's light or view list), as the
+// Bonn reference library does it: directions map to parabolic coordinates (x/(1+z), y/(1+z)), a
+// virtual ring of max(10, lowest ring's count) points just below the horizon closes the
+// hemisphere, and OpenCV's Subdiv2D builds the Delaunay triangulation. A query gets the three
+// vertices of its triangle with barycentric weights; weights on the virtual ring are dropped
+// (not renormalised), so values fade to zero between the lowest measured ring (75 degrees for
+// UBO2014) and the horizon. Below the horizon every weight is zero.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "materials/btf/ubo2014_file.h"
+#include "renderer/core/vecmath.h"
+
+namespace bendrt {
+
+struct DirectionWeights {
+    std::array<int, 3> index{0, 0, 0};  // measured direction indices
+    std::array<float, 3> weight{0, 0, 0};
+};
+
+class DirectionInterpolator {
+  public:
+    explicit DirectionInterpolator(const std::vector<BtfDirection> &directions);
+    // w: unit direction in the material's local frame (+z up).
+    DirectionWeights Barycentric(const Vector3f &w) const;
+    // The measured direction nearest to w (weight 1), for "nearest" interpolation.
+    DirectionWeights Nearest(const Vector3f &w) const;
+    size_t NumTriangles() const { return triangles_.size(); }
+
+  private:
+    bool Weights(int tri, Point2f p, float b[3]) const;
+    std::vector<Point2f> points_;        // parabolic coordinates; measured first, then the ring
+    std::vector<Vector3f> directions_;   // measured, Cartesian
+    int numMeasured_ = 0;
+    std::vector<std::array<int, 3>> triangles_;
+    // A grid over [-R, R]^2 naming, per cell, a triangle overlapping its centre (or -1).
+    int gridRes_ = 128;
+    float gridExtent_ = 1.2f;
+    std::vector<int> grid_;
+};
+
+}  // namespace bendrt
