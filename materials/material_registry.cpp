@@ -14,6 +14,7 @@ const Entry kMaterials[] = {
     {"dielectric", CreateDielectricMaterial, kDielectricDoc},
     {"interface", CreateInterfaceMaterial, kInterfaceDoc},
     {"svbrdf", CreateSvbrdfMaterial, kSvbrdfDoc},
+    {"btf", CreateBtfMaterial, kBtfDoc},
 };
 }  // namespace
 

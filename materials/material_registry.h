@@ -17,12 +17,13 @@ const char *MaterialDoc(const std::string &type);
 std::string MaterialReferenceMarkdown();
 
 // Documentation blocks; each opens its material's file.
-extern const char kDiffuseDoc[], kConductorDoc[], kDielectricDoc[], kInterfaceDoc[], kSvbrdfDoc[];
+extern const char kDiffuseDoc[], kConductorDoc[], kDielectricDoc[], kInterfaceDoc[], kSvbrdfDoc[], kBtfDoc[];
 
 std::shared_ptr<Material> CreateDiffuseMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateConductorMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateDielectricMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateInterfaceMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateSvbrdfMaterial(const MaterialCreateContext &ctx);
+std::shared_ptr<Material> CreateBtfMaterial(const MaterialCreateContext &ctx);
 
 }  // namespace bendrt

@@ -2,7 +2,9 @@
 // energy (albedo <= 1.01), reciprocity where it holds; delta lobes against Fresnel.
 #include <gtest/gtest.h>
 
+#include "materials/btf/dome1_sampling.h"
 #include "materials/bxdfs/ashikhmin_shirley_bxdf.h"
+#include "materials/bxdfs/btf_bxdf.h"
 #include "materials/bxdfs/conductor_bxdf.h"
 #include "materials/bxdfs/dielectric_bxdf.h"
 #include "materials/bxdfs/diffuse_bxdf.h"
@@ -17,6 +19,7 @@ struct BxdfCase {
     std::string name;
     std::function<std::unique_ptr<BxDF>()> make;
     std::vector<Vector3f> wos;
+    bool reciprocal = true;  // measured, interpolated data is not exactly reciprocal
 };
 
 Vector3f Dir(float thetaDeg, float phiDeg) {
@@ -24,6 +27,32 @@ Vector3f Dir(float thetaDeg, float phiDeg) {
 }
 
 void PrintTo(const BxdfCase &c, std::ostream *os) { *os << c.name; }
+
+// A measured-looking Lambertian BTF over the Dome 1 sampling: value = (rho/pi) cos(theta_l) with
+// cosine_flag set, so the BSDF is rho/pi up to the angular interpolation.
+const DfmfBtf &LambertianBtf() {
+    static const DfmfBtf btf = [] {
+        BtfFile b;
+        b.views = b.lights = Dome1Directions();
+        b.width = b.height = 2;
+        b.colorModel = 0;
+        b.meta.cosineFlag = 1;
+        const float rho[3] = {0.8f, 0.5f, 0.3f};
+        for (int c = 0; c < 3; ++c) {
+            BtfFactors f;
+            f.scalarSize = 4;
+            f.k = 1;
+            f.rows = 151 * 151;
+            f.cols = 4;
+            f.S = {1};
+            f.SxV.assign(4, 1.f);
+            for (uint32_t r = 0; r < f.rows; ++r) f.U.push_back(rho[c] * InvPi * std::cos(b.lights[r % 151].theta));
+            b.channels.push_back(f);
+        }
+        return DfmfBtf(b);
+    }();
+    return btf;
+}
 
 std::vector<BxdfCase> Cases() {
     using TR = TrowbridgeReitzDistribution;
@@ -44,6 +73,7 @@ std::vector<BxdfCase> Cases() {
         {"as_aniso_100_5", [] { return std::make_unique<AshikhminShirleyBxDF>(RGB(0.3f, 0.2f, 0.1f), RGB(0.4f), 100, 5, 0.6f); }, up},
         {"as_aniso_3_400", [] { return std::make_unique<AshikhminShirleyBxDF>(RGB(0.1f), RGB(0.6f, 0.5f, 0.4f), 3, 400, 0.8f); }, up},
         {"as_steel_1000_50", [] { return std::make_unique<AshikhminShirleyBxDF>(RGB(0.f), RGB(0.9f), 1000, 50, 0.9f); }, up},
+        {"btf_lambertian", [] { return std::make_unique<BtfBxDF>(&LambertianBtf(), Point2f(0.3f, 0.6f)); }, up, false},
     };
 }
 
@@ -107,8 +137,9 @@ TEST_P(BxdfTest, AlbedoAtMostOne) {
 }
 
 TEST_P(BxdfTest, ReciprocityWhereItHolds) {
-    // Both directions above the surface: reflection, which is reciprocal for every BSDF here
-    // (radiance transmission through an interface is not: it carries 1/eta'^2).
+    // Both directions above the surface: reflection, which is reciprocal for every analytic BSDF
+    // here (radiance transmission through an interface is not: it carries 1/eta'^2).
+    if (!GetParam().reciprocal) GTEST_SKIP() << "interpolated measured data is not exactly reciprocal";
     auto bxdf = GetParam().make();
     RNG rng(3);
     for (int i = 0; i < 1000; ++i) {

@@ -1,5 +1,6 @@
 #include "materials/textures/texture_registry.h"
 
+#include "materials/textures/btf_texture.h"
 #include "materials/textures/svbrdf_texture.h"
 
 
@@ -17,6 +18,7 @@ const Entry kTextures[] = {
     {"checkerboard", CreateCheckerboardTexture, kCheckerboardTextureDoc},
     {"imagemap", CreateImageTexture, kImagemapTextureDoc},
     {"svbrdf", CreateSvbrdfTexture, kSvbrdfTextureDoc},
+    {"btf", CreateBtfTexture, kBtfTextureDoc},
 };
 }  // namespace
 

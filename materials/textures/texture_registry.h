@@ -18,7 +18,7 @@ std::string TextureReferenceMarkdown();
 
 // Documentation blocks; each opens its texture class's file.
 extern const char kConstantTextureDoc[], kScaleTextureDoc[], kCheckerboardTextureDoc[], kImagemapTextureDoc[],
-    kSvbrdfTextureDoc[];
+    kSvbrdfTextureDoc[], kBtfTextureDoc[];
 
 // Factories of the built-in classes (defined in their own files).
 std::shared_ptr<Texture> CreateScaleTexture(const TextureCreateContext &ctx);

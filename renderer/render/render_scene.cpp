@@ -6,7 +6,9 @@
 #include "materials/textures/svbrdf_texture.h"
 #include "renderer/core/file_path.h"
 #include "renderer/edits/edit_registry.h"
+#include "renderer/edits/btf_edit.h"
 #include "renderer/edits/svbrdf_edit.h"
+#include "materials/textures/btf_texture.h"
 #include "materials/textures/texture_registry.h"
 #include "renderer/lights/diffuse_area_light.h"
 #include "renderer/lights/infinite_lights.h"
@@ -154,9 +156,12 @@ void RenderScene::ApplyEdits(const SceneDescription &desc, ErrorCollector *error
             if (it == textures_.spectra.end())
                 throw UserError(e.loc, "\"" + e.texture + "\": no spectrum texture of that name to edit");
             auto svbrdf = std::dynamic_pointer_cast<const SvbrdfTexture>(it->second);
-            if (!svbrdf)
-                throw UserError(e.loc, "\"" + e.texture + "\": only measured textures (svbrdf) can be edited, not " +
+            auto btf = std::dynamic_pointer_cast<const BtfTexture>(it->second);
+            if (!svbrdf && !btf)
+                throw UserError(e.loc, "\"" + e.texture + "\": only measured textures (svbrdf, btf) can be edited, not " +
                                            it->second->ToString());
+            const int texW = svbrdf ? svbrdf->Maps().Width() : btf->Btf().Width();
+            const int texH = svbrdf ? svbrdf->Maps().Height() : btf->Btf().Height();
             std::vector<float> mask;
             std::string maskName = e.params.GetOneString("mask", "");
             if (!maskName.empty()) {
@@ -170,11 +175,14 @@ void RenderScene::ApplyEdits(const SceneDescription &desc, ErrorCollector *error
                 if (file.empty()) throw UserError(m->loc, "image mask: \"filename\" must be given");
                 m->params.ReportUnused();
                 try {
-                    mask = ReadMaskImage(ResolveFilePath(desc.searchDirectory, file), svbrdf->Maps().Width(),
-                                         svbrdf->Maps().Height());
+                    mask = ReadMaskImage(ResolveFilePath(desc.searchDirectory, file), texW, texH);
                 } catch (const UserError &err) {
                     throw UserError(m->loc, err.what());
                 }
+            }
+            if (btf) {
+                it->second = btf->WithBtf(EditBtf(btf->Btf(), e.type, e.params, e.loc, mask));
+                return;
             }
             auto r = EditSvbrdf(svbrdf->Maps(), e.type, e.params, e.loc, mask);
             if (r.clampedTexels)

@@ -1,0 +1,24 @@
+// The BSDF of a BTF texel: the interpolated BTF value for (wi, wo), divided by cos(theta_i)
+// when the file says the light's foreshortening is multiplied in (cosine_flag). Sampled
+// cosine-weighted (the measurement has no analytic lobe to importance-sample); MIS with light
+// sampling does the rest. Two-sided: directions below the surface are mirrored.
+#pragma once
+#include "materials/btf/dfmf_btf.h"
+#include "materials/bxdf.h"
+
+namespace bendrt {
+
+class BtfBxDF final : public BxDF {
+  public:
+    BtfBxDF(const DfmfBtf *btf, Point2f st) : btf_(btf), st_(st) {}
+    RGB f(const Vector3f &wo, const Vector3f &wi) const override;
+    std::optional<BSDFSample> Sample_f(const Vector3f &wo, float uc, const Point2f &u) const override;
+    float PDF(const Vector3f &wo, const Vector3f &wi) const override;
+    std::string ToString() const override { return "BtfBxDF"; }
+
+  private:
+    const DfmfBtf *btf_;
+    Point2f st_;
+};
+
+}  // namespace bendrt

@@ -1,0 +1,107 @@
+// The btf texture and material in scenes, and edits of BTF eigen-textures (scene Edit and
+// `bendrt btf edit`): a band removed from the Y eigen-textures removes it from every decoded
+// texture, exactly, because decompression is linear.
+#include <gtest/gtest.h>
+
+#include "materials/btf/dome1_sampling.h"
+#include "renderer/edits/btf_edit.h"
+#include "renderer/scene/parser.h"
+#include "tests/test_util.h"
+
+namespace bendrt {
+namespace {
+
+// Colour model 11, rank 2 in Y: a constant component plus a 4-texel stripe (0.25 cycles/texel).
+BtfFile StripedBtf() {
+    BtfFile b;
+    b.views = b.lights = Dome1Directions();
+    b.width = b.height = 16;
+    b.colorModel = 11;
+    b.meta.ppmm = 10;
+    const uint32_t rows = 151 * 151, cols = 256;
+    for (int c = 0; c < 3; ++c) {
+        BtfFactors f;
+        f.scalarSize = 2;
+        f.k = c == 0 ? 2 : 1;
+        f.rows = rows;
+        f.cols = cols;
+        f.S.assign(f.k, 1.f);
+        for (uint32_t r = 0; r < rows; ++r) {
+            f.U.push_back(c == 0 ? -1.f : 0.02f);
+            if (c == 0) f.U.push_back(0.5f);
+        }
+        for (uint32_t t = 0; t < cols; ++t) {
+            f.SxV.push_back(1.f);
+            if (c == 0) f.SxV.push_back(HalfToFloat(FloatToHalf(float(std::cos(2 * M_PI * (t % 16) / 4.0)))));
+        }
+        b.channels.push_back(f);
+    }
+    return b;
+}
+
+float StripeContrast(const DfmfBtf &btf) {
+    float lo = 1e9f, hi = -1e9f;
+    for (int x = 0; x < 16; ++x) {
+        float v = btf.Sample(10, 20, x, 3).g;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    }
+    return hi - lo;
+}
+
+TEST(BtfEdit, BandRemovedFromTheYEigenTexturesIsGoneFromEveryTexture) {
+    DfmfBtf btf(StripedBtf());
+    ASSERT_GT(StripeContrast(btf), 0.05f);
+    std::vector<ParsedParameter> pp(3);
+    pp[0].type = "float"; pp[0].name = "cycles_per_texel"; pp[0].numbers = {0.2, 0.3};
+    pp[1].type = "float"; pp[1].name = "gain"; pp[1].numbers = {0};
+    pp[2].type = "string"; pp[2].name = "group"; pp[2].strings = {"Y"};
+    ParameterDictionary params(pp);
+    auto edited = EditBtf(btf, "bend", params, FileLoc{}, {});
+    EXPECT_LT(StripeContrast(*edited), 1e-3f);
+    // The constant component is untouched: the mean level stays.
+    EXPECT_NEAR(edited->Sample(10, 20, 0, 0).g, std::exp(-1.f) * 1.f, 0.05f);
+}
+
+TEST(BtfEdit, SceneAndCliEditTheSameWay) {
+    std::string dir = test::TempDir("btf-edit");
+    WriteDfmfFile(dir + "/s.btf", StripedBtf());
+    auto desc = ParseSceneString(R"(WorldBegin
+Texture "b" "spectrum" "btf" "string filename" "s.btf"
+Edit "b" "bend" "float cycles_per_texel" [0.2 0.3] "float gain" 0
+MakeNamedMaterial "m" "string type" "btf" "texture btf" "b"
+Shape "sphere"
+)", "b.pbrt", dir);
+    RenderScene scene(desc, RenderOptions{});
+    EXPECT_NE(scene.FindNamedMaterial("m")->ToString().find("(edited)"), std::string::npos);
+    auto r = test::RunBendrt("btf edit '" + dir + "/s.btf' '" + dir + "/e.btf' bend '\"float cycles_per_texel\" [0.2 0.3] "
+                             "\"float gain\" 0'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    DfmfBtf edited(ReadBtfFile(dir + "/e.btf"));
+    EXPECT_LT(StripeContrast(edited), 2e-3f);  // half-precision storage of the edited factors
+    auto bad = test::RunBendrt("btf edit '" + dir + "/s.btf' '" + dir + "/x.btf' bend '\"float gain\" 2 "
+                               "\"string group\" \"W\"'");
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.err.find("\"group\": \"W\" is not a group of this BTF (Y, U, V)"), std::string::npos) << bad.err;
+}
+
+TEST(BtfMaterial, RendersInAScene) {
+    std::string dir = test::TempDir("btf-render");
+    WriteDfmfFile(dir + "/s.btf", StripedBtf());
+    auto img = test::RenderSceneText(R"(Film "rgb" "integer xresolution" 16 "integer yresolution" 16
+Sampler "independent" "integer pixelsamples" 4
+WorldBegin
+LightSource "infinite" "rgb L" [1 1 1]
+Texture "b" "spectrum" "btf" "string filename" "s.btf"
+Material "btf" "texture btf" "b"
+Translate 0 0 5
+Shape "sphere"
+)", 2, 0, dir);
+    RGB centre = img.Mean(6, 6, 10, 10);
+    EXPECT_GT(centre.g, 0.01f);
+    EXPECT_TRUE(centre.IsFinite());
+    EXPECT_EQ(img.stats.nonFiniteSamples, 0u);
+}
+
+}  // namespace
+}  // namespace bendrt
