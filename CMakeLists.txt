@@ -58,7 +58,7 @@ target_link_libraries(bendrt_materials PUBLIC bendrt_core bendrt_editops OpenIma
 file(GLOB_RECURSE RENDERER_SOURCES CONFIGURE_DEPENDS
      renderer/scene/*.cpp renderer/shapes/*.cpp renderer/accel/*.cpp renderer/lights/*.cpp
      renderer/cameras/*.cpp renderer/film/*.cpp renderer/samplers/*.cpp
-     renderer/integrators/*.cpp renderer/render/*.cpp renderer/edits/*.cpp)
+     renderer/integrators/*.cpp renderer/render/*.cpp renderer/edits/*.cpp renderer/bake/*.cpp)
 add_library(bendrt_renderer STATIC ${RENDERER_SOURCES})
 target_link_libraries(bendrt_renderer PUBLIC bendrt_core bendrt_materials bendrt_editops
     embree TBB::tbb OpenImageIO::OpenImageIO OpenEXR::OpenEXR TinyGLTF::TinyGLTF

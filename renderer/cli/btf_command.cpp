@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "materials/btf/dfmf_btf.h"
 #include "materials/btf/ubo2014_file.h"
@@ -13,6 +14,9 @@
 #include "renderer/edits/btf_edit.h"
 #include "renderer/edits/edit_registry.h"
 #include "renderer/scene/parser.h"
+#include "renderer/bake/btf_baker.h"
+#include "renderer/render/progress.h"
+#include "materials/svbrdf_exr.h"
 #include "renderer/cli/commands.h"
 #include "renderer/core/error.h"
 
@@ -122,6 +126,51 @@ int RunBtfEdit(const EditArgs &a) {
     }
 }
 
+struct BakeArgs {
+    std::string svbrdf, output, components = "100,51,51";
+    BakeOptions options;
+    bool quiet = false;
+};
+
+// bendrt btf bake SVBRDF.exr -o OUT.btf [--size N] [--components 100,51,51] [--spp S]
+//                 [--export-mesh tile.ply] [--quiet]
+int RunBake(BakeArgs &a) {
+    try {
+        std::stringstream cs(a.components);
+        std::string item;
+        int c = 0;
+        while (std::getline(cs, item, ',')) {
+            if (c >= 3) throw UserError("--components: three counts (Y, U, V) expected, got \"" + a.components + "\"");
+            int k = 0;
+            try {
+                k = std::stoi(item);
+            } catch (const std::exception &) {
+            }
+            if (k <= 0) throw UserError("--components: \"" + item + "\" is not a positive count");
+            a.options.components[c++] = uint32_t(k);
+        }
+        if (c != 3) throw UserError("--components: three counts (Y, U, V) expected, got \"" + a.components + "\"");
+        auto maps = ReadSvbrdfExr(a.svbrdf);
+        BakeResult r;
+        {
+            ProgressReporter progress(151, "Baking", a.quiet);
+            a.options.progress = [&](int views) { progress.Update(views); };
+            r = BakeBtf(*maps, a.options);
+        }
+        std::filesystem::path dir = std::filesystem::path(a.output).parent_path();
+        if (!dir.empty()) std::filesystem::create_directories(dir);
+        WriteDfmfFile(a.output, r.btf);
+        const char *names[3] = {"Y", "U", "V"};
+        for (int i = 0; i < 3; ++i)
+            std::cout << "channel " << names[i] << ": k = " << r.btf.channels[i].k << ", relative reconstruction error "
+                      << r.relativeError[i] << "\n";
+        if (!a.quiet) std::cerr << "bendrt: wrote " << a.output << " (" << r.rays << " rays)\n";
+        return 0;
+    } catch (const std::exception &e) {
+        return ReportUserError(e);
+    }
+}
+
 }  // namespace
 
 void AddBtfCommand(CLI::App &app, int *exitCode) {
@@ -147,6 +196,16 @@ void AddBtfCommand(CLI::App &app, int *exitCode) {
     edit->add_option("params", ea->params, "the operator's parameters in scene syntax (one quoted argument)");
     edit->add_option("--mask", ea->mask, "alpha image of the BTF's size");
     edit->callback([ea, exitCode] { *exitCode = RunBtfEdit(*ea); });
+    auto ba = std::make_shared<BakeArgs>();
+    CLI::App *bake = btf->add_subcommand("bake", "Bake a DFMF BTF from an SVBRDF's height field and maps");
+    bake->add_option("svbrdf", ba->svbrdf, "SVBRDF EXR with an H channel (e.g. from bendrt matgen)")->required();
+    bake->add_option("-o,--output", ba->output, "output .btf (DFMF, colour model 11)")->required();
+    bake->add_option("--size", ba->options.size, "BTF width = height in texels (default 64)");
+    bake->add_option("--components", ba->components, "SVD components for Y,U,V (default 100,51,51)");
+    bake->add_option("--spp", ba->options.spp, "rays per texel and direction pair (default 1)");
+    bake->add_option("--export-mesh", ba->options.exportMesh, "also write the tile's height-field mesh (PLY, mm)");
+    bake->add_flag("--quiet", ba->quiet, "no progress bar or summary");
+    bake->callback([ba, exitCode] { *exitCode = RunBake(*ba); });
 }
 
 }  // namespace bendrt

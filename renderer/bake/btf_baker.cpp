@@ -1,0 +1,182 @@
+#include "renderer/bake/btf_baker.h"
+
+#include <tbb/parallel_for.h>
+
+#include <fstream>
+
+#include "materials/btf/dfmf_compress.h"
+#include "materials/btf/dome1_sampling.h"
+#include "materials/bxdfs/ashikhmin_shirley_bxdf.h"
+#include "renderer/accel/embree_accel.h"
+#include "renderer/core/error.h"
+#include "renderer/core/file_path.h"
+#include "renderer/core/rng.h"
+#include "renderer/shapes/triangle_mesh.h"
+
+namespace bendrt {
+
+namespace {
+
+constexpr float kEps = 1e-5f;
+
+// The tile as a mesh: vertices at texel centres (x + 0.5, y + 0.5) mm-scaled, z = H, with the
+// grid closed periodically (the last column/row connects to a copy of the first).
+MeshData HeightFieldTile(const SvbrdfMaps &maps, int n, float mm) {
+    MeshData m;
+    int hPlane = maps.Stack().FindPlane("H");
+    auto heightAt = [&](int x, int y) {
+        // Bilinear lookup of the map's H at the BTF texel centre (sizes may differ).
+        float sx = (x + 0.5f) / n * maps.Width() - 0.5f, sy = (y + 0.5f) / n * maps.Height() - 0.5f;
+        int x0 = int(std::floor(sx)), y0 = int(std::floor(sy));
+        float fx = sx - x0, fy = sy - y0;
+        auto H = [&](int xx, int yy) {
+            xx = ((xx % maps.Width()) + maps.Width()) % maps.Width();
+            yy = ((yy % maps.Height()) + maps.Height()) % maps.Height();
+            return maps.Stack().Plane(hPlane)[size_t(yy) * maps.Width() + xx];
+        };
+        return (1 - fx) * (1 - fy) * H(x0, y0) + fx * (1 - fy) * H(x0 + 1, y0) + (1 - fx) * fy * H(x0, y0 + 1) +
+               fx * fy * H(x0 + 1, y0 + 1);
+    };
+    for (int y = 0; y <= n; ++y)
+        for (int x = 0; x <= n; ++x) {
+            m.p.emplace_back((x + 0.5f) * mm, (y + 0.5f) * mm, heightAt(x % n, y % n));
+            m.uv.emplace_back((x + 0.5f) / n, (y + 0.5f) / n);
+        }
+    auto idx = [&](int x, int y) { return y * (n + 1) + x; };
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            // Counter-clockwise seen from +z: normals point up.
+            m.indices.insert(m.indices.end(), {idx(x, y), idx(x + 1, y), idx(x + 1, y + 1)});
+            m.indices.insert(m.indices.end(), {idx(x, y), idx(x + 1, y + 1), idx(x, y + 1)});
+        }
+    return m;
+}
+
+void WritePly(const std::string &path, const MeshData &m) {
+    WriteAtomically(path, [&](const std::string &tmp) {
+        std::ofstream out(tmp);
+        out << "ply\nformat ascii 1.0\ncomment height-field tile baked by bendrt btf bake (mm)\n";
+        out << "element vertex " << m.p.size() << "\nproperty float x\nproperty float y\nproperty float z\n"
+            << "property float u\nproperty float v\nelement face " << m.indices.size() / 3
+            << "\nproperty list uchar int vertex_indices\nend_header\n";
+        for (size_t i = 0; i < m.p.size(); ++i)
+            out << m.p[i].x << " " << m.p[i].y << " " << m.p[i].z << " " << m.uv[i].x << " " << m.uv[i].y << "\n";
+        for (size_t i = 0; i < m.indices.size(); i += 3)
+            out << "3 " << m.indices[i] << " " << m.indices[i + 1] << " " << m.indices[i + 2] << "\n";
+        if (!out) throw UserError(path + ": cannot write mesh");
+    });
+}
+
+Vector3f Direction(const BtfDirection &d) {
+    return SphericalDirection(std::sin(d.theta), std::cos(d.theta), d.phi);
+}
+
+}  // namespace
+
+BakeResult BakeBtf(const SvbrdfMaps &maps, const BakeOptions &o) {
+    if (!maps.HasHeight()) throw UserError("btf bake: the SVBRDF has no \"H\" (height) channel");
+    if (!(maps.MmPerTexel() > 0)) throw UserError("btf bake: the SVBRDF has no mmPerTexel attribute");
+    if (o.size < 2 || o.size > 1024) throw UserError("btf bake: --size must lie in [2, 1024]");
+    if (o.spp < 1) throw UserError("btf bake: --spp must be positive");
+    const int n = o.size;
+    // The BTF covers the same physical area as the maps.
+    const float mm = maps.MmPerTexel() * float(maps.Width()) / float(n);
+    MeshData tile = HeightFieldTile(maps, n, mm);
+    if (!o.exportMesh.empty()) WritePly(o.exportMesh, tile);
+    float hMin = Infinity, hMax = -Infinity;
+    for (const auto &p : tile.p) {
+        hMin = std::min(hMin, p.z);
+        hMax = std::max(hMax, p.z);
+    }
+    const float period = n * mm;
+    EmbreeAccel accel;
+    std::vector<std::unique_ptr<TriangleMesh>> copies;
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            copies.push_back(std::make_unique<TriangleMesh>(Translate(Vector3f(dx * period, dy * period, 0)), false, tile));
+            copies.back()->AddToEmbree(accel.Device(), accel.TopScene());
+        }
+    accel.Commit();
+    const TriangleMesh &centre = *copies[4];
+
+    const auto dirs = Dome1Directions();
+    const int nD = int(dirs.size());
+    const uint32_t rows = uint32_t(nD * nD), cols = uint32_t(n * n);
+    std::vector<float> A[3];
+    for (auto &a : A) a.assign(size_t(rows) * cols, 0.f);
+    std::atomic<uint64_t> rays{0};
+    for (int v = 0; v < nD; ++v) {
+        const Vector3f wv = Direction(dirs[v]);
+        tbb::parallel_for(0, n, [&](int y) {
+            RNG rng(Hash(v, y), 0);
+            std::vector<RGB> acc(static_cast<size_t>(nD), RGB(0.f));
+            uint64_t local = 0;
+            for (int x = 0; x < n; ++x) {
+                std::fill(acc.begin(), acc.end(), RGB(0.f));
+                for (int s = 0; s < o.spp; ++s) {
+                    float jx = o.spp == 1 ? 0.5f : rng.Uniform(), jy = o.spp == 1 ? 0.5f : rng.Uniform();
+                    // Start above the texel's reference-plane point and travel along -v.
+                    Point3f ref((x + jx) * mm, (y + jy) * mm, 0);
+                    float lift = (hMax - hMin + mm) / std::max(wv.z, 0.05f) + (hMax > 0 ? hMax / wv.z : 0);
+                    Ray ray(ref + wv * lift, -wv);
+                    RayHit hit;
+                    ++local;
+                    if (!accel.Intersect(ray, Infinity, &hit)) continue;
+                    // Every copy shares the tile's parameterisation: shade with the centre tile.
+                    SurfaceInteraction si = centre.Interaction(
+                        ray, hit.t, hit.primID, hit.u, hit.v);
+                    Point3f p = ray(hit.t);
+                    Point2f st(si.uv.x - std::floor(si.uv.x), si.uv.y - std::floor(si.uv.y));
+                    AsParameters a = maps.Lookup(st);
+                    AshikhminShirleyBxDF bxdf(a.Rd, a.Rs, a.nu, a.nv, a.specularWeight);
+                    Frame frame = Frame::FromNormalTangent(si.n, si.dpdu);
+                    Vector3f wo = frame.ToLocal(wv);
+                    for (int l = 0; l < nD; ++l) {
+                        const Vector3f wl = Direction(dirs[l]);
+                        float cosL = Dot(si.n, wl);
+                        if (cosL <= 0 || wo.z <= 0) continue;
+                        ++local;
+                        Ray shadow(OffsetRayOrigin(p, si.n, wl), wl);
+                        if (accel.Occluded(shadow, Infinity)) continue;
+                        // Unit irradiance from l: reflected radiance f cos(theta_local).
+                        acc[l] += bxdf.f(wo, frame.ToLocal(wl)) * cosL;
+                    }
+                }
+                for (int l = 0; l < nD; ++l) {
+                    RGB c = acc[l] / float(o.spp);
+                    // Colour model 11: ln(Y + eps), U / (Y + eps), V / (Y + eps) (BT.601 YUV).
+                    float Y = 0.299f * c.r + 0.587f * c.g + 0.114f * c.b;
+                    float U = -0.14714f * c.r - 0.28886f * c.g + 0.436f * c.b;
+                    float V = 0.615f * c.r - 0.51499f * c.g - 0.10001f * c.b;
+                    size_t at = size_t(y * n + x) * rows + size_t(v) * nD + l;  // column-major: texel columns
+                    A[0][at] = std::log(std::max(Y, 0.f) + kEps);
+                    A[1][at] = U / (std::max(Y, 0.f) + kEps);
+                    A[2][at] = V / (std::max(Y, 0.f) + kEps);
+                }
+            }
+            rays += local;
+        });
+        if (o.progress) o.progress(1);
+    }
+    BakeResult r;
+    r.rays = rays;
+    BtfFile &b = r.btf;
+    b.views = b.lights = dirs;
+    b.width = b.height = uint32_t(n);
+    b.colorModel = 11;
+    b.meta.ppmm = 1 / mm;
+    b.meta.cosineFlag = 1;
+    b.meta.measurementSetup = "bendrt btf bake";
+    b.meta.imageSensor = "synthetic (Embree)";
+    b.meta.lightSource = "unit irradiance, Dome 1 directions";
+    for (int c = 0; c < 3; ++c) {
+        uint32_t k = std::min(o.components[c], std::min(rows, cols));
+        auto f = FactoriseTruncatedSvd(A[c], rows, cols, k, o.scalarSize, 17 + c);
+        r.relativeError[c] = f.relativeError;
+        b.channels.push_back(std::move(f.factors));
+        std::vector<float>().swap(A[c]);
+    }
+    return r;
+}
+
+}  // namespace bendrt
