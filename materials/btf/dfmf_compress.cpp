@@ -12,7 +12,6 @@ FactorisationResult FactoriseTruncatedSvd(const std::vector<float> &data, uint32
     if (k == 0 || k > std::min(rows, cols)) throw std::invalid_argument("SVD rank must lie in [1, min(rows, cols)]");
     if (data.size() != size_t(rows) * cols) throw std::invalid_argument("SVD input has the wrong size");
     Eigen::Map<const Eigen::MatrixXf> A(data.data(), rows, cols);
-    const double norm2 = double(A.squaredNorm());
     Eigen::MatrixXf U, V;
     Eigen::VectorXf S;
     const uint32_t l = std::min<uint32_t>(k + 10, std::min(rows, cols));
@@ -56,9 +55,17 @@ FactorisationResult FactoriseTruncatedSvd(const std::vector<float> &data, uint32
         for (uint32_t j = 0; j < k; ++j) f.U[size_t(i) * k + j] = U(i, j);
     for (uint32_t i = 0; i < cols; ++i)
         for (uint32_t j = 0; j < k; ++j) f.SxV[size_t(i) * k + j] = V(i, j) * S(j);
-    // ||A - U S V^T||^2 = ||A||^2 - sum of the kept sigma^2 (U, V orthonormal).
-    double kept = double(S.squaredNorm());
-    r.relativeError = norm2 > 0 ? std::sqrt(std::max(0.0, norm2 - kept) / norm2) : 0.0;
+    // The residual measured directly, a block of columns at a time (||A||^2 - sum sigma^2 would
+    // cancel catastrophically in single precision).
+    const Eigen::MatrixXf SV = V * S.asDiagonal();  // cols x k
+    double res2 = 0, a2 = 0;
+    for (uint32_t c0 = 0; c0 < cols; c0 += 256) {
+        uint32_t nc = std::min<uint32_t>(256, cols - c0);
+        Eigen::MatrixXf R = A.middleCols(c0, nc) - U * SV.middleRows(c0, nc).transpose();
+        res2 += R.cast<double>().squaredNorm();
+        a2 += A.middleCols(c0, nc).cast<double>().squaredNorm();
+    }
+    r.relativeError = a2 > 0 ? std::sqrt(res2 / a2) : 0.0;
     return r;
 }
 

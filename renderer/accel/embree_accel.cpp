@@ -11,12 +11,13 @@ void EmbreeAccel::ErrorCallback(void *self, RTCError code, const char *str) {
     if (a->error_.empty()) a->error_ = msg;
 }
 
-EmbreeAccel::EmbreeAccel() {
+EmbreeAccel::EmbreeAccel(bool robust) : robust_(robust) {
     device_ = rtcNewDevice(nullptr);
     if (!device_) throw UserError("cannot create Embree device: error " + std::to_string(int(rtcGetDeviceError(nullptr))));
     rtcSetDeviceErrorFunction(device_, ErrorCallback, this);
     top_ = rtcNewScene(device_);
     rtcSetSceneBuildQuality(top_, RTC_BUILD_QUALITY_HIGH);
+    if (robust_) rtcSetSceneFlags(top_, RTC_SCENE_FLAG_ROBUST);
 }
 
 EmbreeAccel::~EmbreeAccel() {
@@ -28,6 +29,7 @@ EmbreeAccel::~EmbreeAccel() {
 RTCScene EmbreeAccel::NewChildScene() {
     RTCScene s = rtcNewScene(device_);
     rtcSetSceneBuildQuality(s, RTC_BUILD_QUALITY_HIGH);
+    if (robust_) rtcSetSceneFlags(s, RTC_SCENE_FLAG_ROBUST);
     children_.push_back(s);
     return s;
 }

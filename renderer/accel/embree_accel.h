@@ -19,7 +19,9 @@ struct RayHit {
 
 class EmbreeAccel {
   public:
-    EmbreeAccel();
+    // `robust`: Embree's watertight mode (RTC_SCENE_FLAG_ROBUST), for rays that hit edges and
+    // vertices exactly (the BTF baker's texel-centre rays on a grid mesh).
+    explicit EmbreeAccel(bool robust = false);
     ~EmbreeAccel();
     EmbreeAccel(const EmbreeAccel &) = delete;
     EmbreeAccel &operator=(const EmbreeAccel &) = delete;
@@ -45,6 +47,7 @@ class EmbreeAccel {
     RTCScene top_;
     std::vector<RTCScene> children_;
     std::string error_;
+    bool robust_;
 };
 
 }  // namespace bendrt

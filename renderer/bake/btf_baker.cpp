@@ -19,14 +19,15 @@ namespace {
 
 constexpr float kEps = 1e-5f;
 
-// The tile as a mesh: vertices at texel centres (x + 0.5, y + 0.5) mm-scaled, z = H, with the
-// grid closed periodically (the last column/row connects to a copy of the first).
+// The tile as a mesh: vertices at texel corners (x, y) mm-scaled, z = H there, with the grid
+// closed periodically (the last column/row repeats the first). Texel-centre rays then meet
+// quad interiors, and the seams between the 3 x 3 copies lie on texel borders.
 MeshData HeightFieldTile(const SvbrdfMaps &maps, int n, float mm) {
     MeshData m;
     int hPlane = maps.Stack().FindPlane("H");
     auto heightAt = [&](int x, int y) {
-        // Bilinear lookup of the map's H at the BTF texel centre (sizes may differ).
-        float sx = (x + 0.5f) / n * maps.Width() - 0.5f, sy = (y + 0.5f) / n * maps.Height() - 0.5f;
+        // Bilinear lookup of the map's H at the BTF texel corner (sizes may differ).
+        float sx = float(x) / n * maps.Width() - 0.5f, sy = float(y) / n * maps.Height() - 0.5f;
         int x0 = int(std::floor(sx)), y0 = int(std::floor(sy));
         float fx = sx - x0, fy = sy - y0;
         auto H = [&](int xx, int yy) {
@@ -39,8 +40,8 @@ MeshData HeightFieldTile(const SvbrdfMaps &maps, int n, float mm) {
     };
     for (int y = 0; y <= n; ++y)
         for (int x = 0; x <= n; ++x) {
-            m.p.emplace_back((x + 0.5f) * mm, (y + 0.5f) * mm, heightAt(x % n, y % n));
-            m.uv.emplace_back((x + 0.5f) / n, (y + 0.5f) / n);
+            m.p.emplace_back(x * mm, y * mm, heightAt(x % n, y % n));
+            m.uv.emplace_back(float(x) / n, float(y) / n);
         }
     auto idx = [&](int x, int y) { return y * (n + 1) + x; };
     for (int y = 0; y < n; ++y)
@@ -89,7 +90,7 @@ BakeResult BakeBtf(const SvbrdfMaps &maps, const BakeOptions &o) {
         hMax = std::max(hMax, p.z);
     }
     const float period = n * mm;
-    EmbreeAccel accel;
+    EmbreeAccel accel(true);
     std::vector<std::unique_ptr<TriangleMesh>> copies;
     for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
