@@ -84,6 +84,16 @@ foreach(pattern mesh knit steel leather tiles)
     DEPENDS bendrt COMMENT "matgen ${pattern}")
   list(APPEND SCENE_ASSETS ${ASSET_DIR}/${pattern}.exr)
 endforeach()
+# Baked BTFs of two of them (small: the tests load every scene; leather finer, for bending).
+foreach(spec "knit;32" "leather;64")
+  list(GET spec 0 pattern)
+  list(GET spec 1 size)
+  add_custom_command(OUTPUT ${ASSET_DIR}/${pattern}.btf
+    COMMAND bendrt btf bake ${ASSET_DIR}/${pattern}.exr -o ${ASSET_DIR}/${pattern}.btf --size ${size}
+            --components 40,16,16 --quiet
+    DEPENDS bendrt ${ASSET_DIR}/${pattern}.exr COMMENT "btf bake ${pattern}")
+  list(APPEND SCENE_ASSETS ${ASSET_DIR}/${pattern}.btf)
+endforeach()
 add_custom_command(OUTPUT ${ASSET_DIR}/sky.exr
   COMMAND ${CMAKE_COMMAND} -E make_directory ${ASSET_DIR}
   COMMAND ${CMAKE_COMMAND}
