@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace bendrt {
 
@@ -72,19 +73,51 @@ RGB DfmfBtf::Eval(Point2f st, const Vector3f &wi, const Vector3f &wo) const {
     float fx = x - fx0, fy = y - fy0;
     auto wrap = [](long c, int n) { return int(((c % n) + n) % n); };
     const int xs[2] = {wrap(long(fx0), w), wrap(long(fx0) + 1, w)}, ys[2] = {wrap(long(fy0), h), wrap(long(fy0) + 1, h)};
-    const float wx[2] = {1 - fx, fx}, wy[2] = {1 - fy, fy};
-    RGB sum(0.f);
-    for (int a = 0; a < 3; ++a) {
-        if (L.weight[a] == 0) continue;
-        for (int b = 0; b < 3; ++b) {
-            float wlv = L.weight[a] * V.weight[b];
-            if (wlv == 0) continue;
-            for (int j = 0; j < 2; ++j)
-                for (int i = 0; i < 2; ++i)
-                    sum += Sample(L.index[a], V.index[b], xs[i], ys[j]) * (wlv * wx[i] * wy[j]);
+    size_t texel[4];
+    float wt[4];
+    for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i) {
+            texel[j * 2 + i] = size_t(ys[j]) * file_.width + xs[i];
+            wt[j * 2 + i] = (i ? fx : 1 - fx) * (j ? fy : 1 - fy);
         }
+    size_t rowsLV[9];
+    float wlv[9];
+    int nlv = 0;
+    const size_t nL = file_.lights.size();
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+            float wgt = L.weight[a] * V.weight[b];
+            if (wgt == 0) continue;
+            rowsLV[nlv] = size_t(V.index[b]) * nL + L.index[a];
+            wlv[nlv++] = wgt;
+        }
+    if (nlv == 0) return RGB(0.f);
+    // The stored values are a bilinear form in (angular row, texel): interpolating over both is
+    // exactly the dot product of the interpolated U row and the interpolated SxV row.
+    float d[3];
+    thread_local std::vector<float> ua, sa;
+    auto dot = [&](const BtfFactors &f, size_t uOffset, size_t uStride, int c) {
+        const uint32_t k = f.k;
+        ua.assign(k, 0.f);
+        sa.assign(k, 0.f);
+        for (int i = 0; i < nlv; ++i) {
+            const float *u = &f.U[(rowsLV[i] * uStride + uOffset) * k];
+            for (uint32_t j = 0; j < k; ++j) ua[j] += wlv[i] * u[j];
+        }
+        for (int i = 0; i < 4; ++i) {
+            const float *sv = &f.SxV[texel[i] * k];
+            for (uint32_t j = 0; j < k; ++j) sa[j] += wt[i] * sv[j];
+        }
+        float sum = 0;
+        for (uint32_t j = 0; j < k; ++j) sum += ua[j] * sa[j];
+        d[c] = sum;
+    };
+    if (file_.format == BtfFormat::DFMF) {
+        for (int c = 0; c < 3; ++c) dot(file_.channels[c], 0, 1, c);
+    } else {
+        for (int c = 0; c < 3; ++c) dot(file_.fmf, size_t(c), 3, c);
     }
-    return sum;
+    return Decode(d);
 }
 
 TextureStack DfmfBtf::EigenTextures() const {

@@ -3,8 +3,10 @@
 // model 11 decodes (d0, d1, d2) = (ln(Y+eps), U/(Y+eps), V/(Y+eps)) with eps = 1e-5 to linear
 // RGB through BT.601 YUV (btflib's formula; negatives clamped, never the top), model 0 is RGB.
 // FMF files share one spatial basis across channels and may store ln(x + eps).
-// Eval() interpolates over 3 light x 3 view directions (DirectionInterpolator) and bilinearly
-// over texels with wrap. The eigen-textures are exposed as a TextureStack for edit operators:
+// Eval() interpolates the stored values d_c over 3 light x 3 view directions
+// (DirectionInterpolator) and bilinearly over texels with wrap, then decodes once: because d_c
+// is bilinear in (angular row, texel), that is one dot product of an interpolated U row and an
+// interpolated SxV row per channel (contiguous, vectorisable loops). Exact at the samples. The eigen-textures are exposed as a TextureStack for edit operators:
 // groups Y, U, V (Y log-encoded) holding SxV's components; ParametersChanged() reloads them.
 #pragma once
 #include <memory>

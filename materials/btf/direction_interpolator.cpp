@@ -56,18 +56,26 @@ DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &di
         }
         if (ok) triangles_.push_back(idx);
     }
-    grid_.assign(size_t(gridRes_) * gridRes_, -1);
-    for (int gy = 0; gy < gridRes_; ++gy)
-        for (int gx = 0; gx < gridRes_; ++gx) {
-            Point2f c(-gridExtent_ + 2 * gridExtent_ * (gx + 0.5f) / gridRes_,
-                      -gridExtent_ + 2 * gridExtent_ * (gy + 0.5f) / gridRes_);
-            float b[3];
-            for (int t = 0; t < int(triangles_.size()); ++t)
-                if (Weights(t, c, b)) {
-                    grid_[size_t(gy) * gridRes_ + gx] = t;
-                    break;
-                }
+    std::vector<std::vector<int>> cells(size_t(gridRes_) * gridRes_);
+    auto cellOf = [&](float v) {
+        return std::clamp(int((v + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
+    };
+    for (int t = 0; t < int(triangles_.size()); ++t) {
+        float x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+        for (int v : triangles_[t]) {
+            x0 = std::min(x0, points_[v].x);
+            x1 = std::max(x1, points_[v].x);
+            y0 = std::min(y0, points_[v].y);
+            y1 = std::max(y1, points_[v].y);
         }
+        for (int gy = cellOf(y0); gy <= cellOf(y1); ++gy)
+            for (int gx = cellOf(x0); gx <= cellOf(x1); ++gx) cells[size_t(gy) * gridRes_ + gx].push_back(t);
+    }
+    cellStart_.push_back(0);
+    for (const auto &c : cells) {
+        cellTriangles_.insert(cellTriangles_.end(), c.begin(), c.end());
+        cellStart_.push_back(int(cellTriangles_.size()));
+    }
 }
 
 bool DirectionInterpolator::Weights(int tri, Point2f p, float b[3]) const {
@@ -92,20 +100,11 @@ DirectionWeights DirectionInterpolator::Barycentric(const Vector3f &w) const {
     float b[3];
     int gx = std::clamp(int((p.x + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
     int gy = std::clamp(int((p.y + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
-    int tri = grid_[size_t(gy) * gridRes_ + gx];
-    if (tri < 0 || !Weights(tri, p, b)) {
-        // Near a cell's triangle boundary: check the triangles of the neighbouring cells, then all.
-        tri = -1;
-        for (int dy = -1; dy <= 1 && tri < 0; ++dy)
-            for (int dx = -1; dx <= 1 && tri < 0; ++dx) {
-                int x = std::clamp(gx + dx, 0, gridRes_ - 1), y = std::clamp(gy + dy, 0, gridRes_ - 1);
-                int t = grid_[size_t(y) * gridRes_ + x];
-                if (t >= 0 && Weights(t, p, b)) tri = t;
-            }
-        for (int t = 0; t < int(triangles_.size()) && tri < 0; ++t)
-            if (Weights(t, p, b)) tri = t;
-        if (tri < 0) return r;
-    }
+    size_t cell = size_t(gy) * gridRes_ + gx;
+    int tri = -1;
+    for (int i = cellStart_[cell]; i < cellStart_[cell + 1] && tri < 0; ++i)
+        if (Weights(cellTriangles_[i], p, b)) tri = cellTriangles_[i];
+    if (tri < 0) return r;  // outside the triangulated disk (beyond the virtual ring)
     for (int k = 0; k < 3; ++k) {
         int v = triangles_[tri][k];
         bool measured = v < numMeasured_;

@@ -34,10 +34,11 @@ class DirectionInterpolator {
     std::vector<Vector3f> directions_;   // measured, Cartesian
     int numMeasured_ = 0;
     std::vector<std::array<int, 3>> triangles_;
-    // A grid over [-R, R]^2 naming, per cell, a triangle overlapping its centre (or -1).
-    int gridRes_ = 128;
+    // A grid over [-R, R]^2 listing, per cell, the triangles whose bounding boxes overlap it
+    // (cell c's entries are cellTriangles_[cellStart_[c] .. cellStart_[c + 1])).
+    int gridRes_ = 64;
     float gridExtent_ = 1.2f;
-    std::vector<int> grid_;
+    std::vector<int> cellStart_, cellTriangles_;
 };
 
 }  // namespace bendrt

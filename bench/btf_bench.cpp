@@ -1,0 +1,129 @@
+// BTF benchmarks (figures for the closing notes):
+//   BM_BtfLoad           read + prepare a random UBO2014-size DFMF (400x400, 151x151,
+//                        k = 100/64/64, half): seconds, file MB, resident MB (ratio to the file)
+//   BM_BtfEval           evaluations per second per core (9 direction pairs x 4 texels)
+//   BM_BtfSphereRender   scenes/btf-sphere.pbrt at 16 spp, btf (1) vs the same with diffuse (0)
+//   BM_BtfBake/<size>    bendrt btf bake of the matgen leather at 64 and 128 texels
+#include <benchmark/benchmark.h>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "materials/btf/dfmf_btf.h"
+#include "materials/btf/dome1_sampling.h"
+#include "materials/svbrdf_exr.h"
+#include "renderer/bake/btf_baker.h"
+#include "renderer/core/rng.h"
+#include "renderer/core/sampling.h"
+#include "renderer/film/film.h"
+#include "renderer/render/render_loop.h"
+#include "renderer/scene/parser.h"
+
+namespace bendrt {
+namespace {
+
+const std::string kScenes = std::string(BENDRT_SOURCE_DIR) + "/scenes";
+
+double ResidentMB() {
+    std::ifstream in("/proc/self/statm");
+    long pages = 0, resident = 0;
+    in >> pages >> resident;
+    return double(resident) * sysconf(_SC_PAGESIZE) / (1 << 20);
+}
+
+const std::string &Ubo2014SizeFile() {
+    static const std::string path = [] {
+        std::string p = (std::filesystem::temp_directory_path() / "bendrt-bench-ubo2014.btf").string();
+        BtfFile b;
+        b.views = b.lights = Dome1Directions();
+        b.width = b.height = 400;
+        const uint32_t ks[3] = {100, 64, 64};
+        RNG rng(1);
+        for (int c = 0; c < 3; ++c) {
+            BtfFactors f;
+            f.scalarSize = 2;
+            f.k = ks[c];
+            f.rows = 151 * 151;
+            f.cols = 400 * 400;
+            f.S.assign(f.k, 1.f);
+            f.U.resize(size_t(f.rows) * f.k);
+            f.SxV.resize(size_t(f.cols) * f.k);
+            for (float &x : f.U) x = (rng.Uniform() - 0.5f) * 0.1f;
+            for (float &x : f.SxV) x = (rng.Uniform() - 0.5f) * 0.1f;
+            b.channels.push_back(std::move(f));
+        }
+        WriteDfmfFile(p, b);
+        return p;
+    }();
+    return path;
+}
+
+void BM_BtfLoad(benchmark::State &state) {
+    const std::string &path = Ubo2014SizeFile();
+    double fileMB = double(std::filesystem::file_size(path)) / (1 << 20), before = 0, after = 0;
+    for (auto _ : state) {
+        before = ResidentMB();
+        auto btf = std::make_unique<DfmfBtf>(ReadBtfFile(path));
+        after = ResidentMB();
+        benchmark::DoNotOptimize(btf.get());
+    }
+    state.counters["file_MB"] = fileMB;
+    state.counters["resident_MB"] = after - before;
+    state.counters["resident_over_file"] = (after - before) / fileMB;
+}
+
+void BM_BtfEval(benchmark::State &state) {
+    static DfmfBtf btf(ReadBtfFile(Ubo2014SizeFile()));
+    RNG rng(2);
+    int64_t n = 0;
+    for (auto _ : state) {
+        Vector3f wi = SampleCosineHemisphere({rng.Uniform(), rng.Uniform()});
+        Vector3f wo = SampleCosineHemisphere({rng.Uniform(), rng.Uniform()});
+        benchmark::DoNotOptimize(btf.Eval(Point2f(rng.Uniform(), rng.Uniform()), wi, wo));
+        ++n;
+    }
+    state.counters["evals/s"] = benchmark::Counter(double(n), benchmark::Counter::kIsRate);
+}
+
+void BM_BtfSphereRender(benchmark::State &state) {
+    std::ifstream in(kScenes + "/btf-sphere.pbrt");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    if (state.range(0) == 0)
+        for (const char *m : {"Material \"btf\" \"texture btf\" \"knit\"", "Material \"btf\" \"texture btf\" \"leather\""}) {
+            size_t p = text.find(m);
+            text.replace(p, std::string(m).size(), "Material \"diffuse\" \"rgb reflectance\" [0.5 0.4 0.3]");
+        }
+    auto desc = ParseSceneString(text, "btf-sphere.pbrt", kScenes);
+    RenderOptions opt;
+    opt.spp = 16;
+    opt.quiet = true;
+    RenderScene scene(desc, opt);
+    RenderStats stats;
+    for (auto _ : state) {
+        const float crop[4] = {0, 1, 0, 1};
+        Film film(scene.Resolution(), crop);
+        stats = RenderImage(scene, film, 2, true);
+    }
+    state.counters["seconds"] = stats.seconds;
+}
+
+void BM_BtfBake(benchmark::State &state) {
+    auto maps = ReadSvbrdfExr(kScenes + "/assets/leather.exr");
+    BakeOptions o;
+    o.size = int(state.range(0));
+    for (auto _ : state) benchmark::DoNotOptimize(BakeBtf(*maps, o).rays);
+}
+
+BENCHMARK(BM_BtfLoad)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_BtfEval)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BtfSphereRender)->Arg(0)->Arg(1)->ArgName("btf")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_BtfBake)->Arg(64)->Arg(128)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+}  // namespace
+}  // namespace bendrt
