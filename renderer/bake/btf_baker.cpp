@@ -41,7 +41,9 @@ MeshData HeightFieldTile(const SvbrdfMaps &maps, int n, float mm) {
     for (int y = 0; y <= n; ++y)
         for (int x = 0; x <= n; ++x) {
             m.p.emplace_back(x * mm, y * mm, heightAt(x % n, y % n));
-            m.uv.emplace_back(float(x) / n, float(y) / n);
+            // As for every texture in the renderer, t = 0 is the image's bottom row: texel row y
+            // (increasing with the mesh's y) sits at t = 1 - y / n.
+            m.uv.emplace_back(float(x) / n, 1 - float(y) / n);
         }
     auto idx = [&](int x, int y) { return y * (n + 1) + x; };
     for (int y = 0; y < n; ++y)
@@ -127,7 +129,9 @@ BakeResult BakeBtf(const SvbrdfMaps &maps, const BakeOptions &o) {
                     SurfaceInteraction si = centre.Interaction(
                         ray, hit.t, hit.primID, hit.u, hit.v);
                     Point3f p = ray(hit.t);
-                    Point2f st(si.uv.x - std::floor(si.uv.x), si.uv.y - std::floor(si.uv.y));
+                    // The maps' row at the hit: undo the texture convention (row = 1 - t).
+                    Point2f st(si.uv.x - std::floor(si.uv.x), 1 - si.uv.y);
+                    st.y -= std::floor(st.y);
                     AsParameters a = maps.Lookup(st);
                     AshikhminShirleyBxDF bxdf(a.Rd, a.Rs, a.nu, a.nv, a.specularWeight);
                     Frame frame = Frame::FromNormalTangent(si.n, si.dpdu);
