@@ -3,6 +3,9 @@
 // texture, exactly, because decompression is linear.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "editops/appearance_bending.h"
 #include "materials/btf/dome1_sampling.h"
 #include "renderer/edits/btf_edit.h"
 #include "renderer/scene/parser.h"
@@ -101,6 +104,68 @@ Shape "sphere"
     EXPECT_GT(centre.g, 0.01f);
     EXPECT_TRUE(centre.IsFinite());
     EXPECT_EQ(img.stats.nonFiniteSamples, 0u);
+}
+
+}  // namespace
+}  // namespace bendrt
+
+namespace bendrt {
+namespace {
+
+// Linearity: bending the Y eigen-textures and decoding a slice equals decoding the slice and
+// bending its ln(Y + eps) plane, for both bases (to float precision: the factors stay float).
+TEST(BtfEdit, BendingEigenTexturesEqualsBendingTheDecodedLogPlane) {
+    BtfFile file = StripedBtf();
+    // Add texture detail at several frequencies to the second Y component.
+    for (uint32_t t = 0; t < 256; ++t)
+        file.channels[0].SxV[t * 2 + 1] = float(std::cos(2 * M_PI * (t % 16) / 4.0) + 0.5 * std::sin(2 * M_PI * (t / 16) / 8.0) +
+                                                 0.25 * std::cos(2 * M_PI * (t % 16 + t / 16) / 16.0));
+    DfmfBtf btf(file);
+    for (const char *basis : {"fourier", "wavelet"}) {
+        std::vector<ParsedParameter> pp(3);
+        pp[0].type = "string"; pp[0].name = "basis"; pp[0].strings = {basis};
+        pp[1].type = "float"; pp[1].name = "cycles_per_texel"; pp[1].numbers = {0.1, 0.3};
+        pp[2].type = "float"; pp[2].name = "gain"; pp[2].numbers = {1.8};
+        ParameterDictionary params(pp);
+        auto edited = EditBtf(btf, "bend", params, FileLoc{}, {});
+        for (auto [l, v] : {std::pair{0, 0}, {17, 40}, {120, 3}}) {
+            TextureStack plane(16, 16, btf.MmPerTexel());
+            std::vector<float> d0(256);
+            for (int t = 0; t < 256; ++t) {
+                float d[3];
+                btf.Stored(l, v, t % 16, t / 16, d);
+                d0[t] = d[0];
+            }
+            plane.AddPlane("Y", d0, PlaneEncoding::Log);  // ln(Y + eps): no further range transform
+            BendSettings s;
+            s.basis = std::string(basis) == "wavelet" ? BendBasis::Wavelet : BendBasis::Fourier;
+            s.cyclesPerTexel = std::make_pair(0.1, 0.3);
+            s.gain = 1.8;
+            ApplyBend(plane, {0}, s);
+            for (int t = 0; t < 256; ++t) {
+                float d[3];
+                edited->Stored(l, v, t % 16, t / 16, d);
+                ASSERT_NEAR(d[0], plane.Plane(0)[t], 1e-4f) << basis << " l " << l << " v " << v << " texel " << t;
+            }
+        }
+    }
+}
+
+TEST(BtfEdit, SceneEditErrorsThroughTheCli) {
+    std::string dir = test::TempDir("btf-edit-cli");
+    WriteDfmfFile(dir + "/s.btf", StripedBtf());
+    test::WriteFile(dir + "/s.pbrt", "Film \"rgb\" \"integer xresolution\" 4 \"integer yresolution\" 4\nWorldBegin\n"
+                                     "Texture \"b\" \"spectrum\" \"btf\" \"string filename\" \"s.btf\"\n"
+                                     "Edit \"b\" \"bend\" \"string band\" \"roughen\" \"float gain\" 2\n"
+                                     "Edit \"b\" \"bend\" \"string basis\" \"wavelet\" \"integer octaves\" [7]\n"
+                                     "Edit \"nothere\" \"bend\" \"float gain\" 2\n");
+    auto r = test::RunBendrt("render --quiet '" + dir + "/s.pbrt' -o '" + dir + "/o.exr'");
+    EXPECT_EQ(r.exitCode, 1);
+    // roughen at 0.1 mm/texel is inside (0, 0.5]; octave 7 is too deep for 16 texels; the
+    // third edit names a missing texture: all reported, each with its location.
+    EXPECT_NE(r.err.find(dir + "/s.pbrt:5:42: \"octaves\": octave 7 outside 1..4 for a 16x16 plane"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(dir + "/s.pbrt:6:1: \"nothere\": no spectrum texture of that name to edit"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/o.exr"));
 }
 
 }  // namespace
