@@ -47,7 +47,7 @@ target_include_directories(bendrt_core PUBLIC ${CMAKE_SOURCE_DIR})
 file(GLOB EDITOPS_SOURCES CONFIGURE_DEPENDS editops/*.cpp)
 add_library(bendrt_editops STATIC ${EDITOPS_SOURCES})
 target_include_directories(bendrt_editops PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(bendrt_editops PUBLIC Eigen3::Eigen PkgConfig::FFTW3F ${FFTW3F_THREADS_LIB})
+target_link_libraries(bendrt_editops PUBLIC Eigen3::Eigen PkgConfig::FFTW3F ${FFTW3F_THREADS_LIB} TBB::tbb)
 
 # --- materials: BSDFs, textures, measured-data classes ----------------------
 file(GLOB_RECURSE MATERIALS_SOURCES CONFIGURE_DEPENDS materials/*.cpp)

@@ -6,6 +6,8 @@
 
 #include "editops/fourier_basis.h"
 
+#include <tbb/parallel_for.h>
+
 namespace bendrt {
 
 namespace {
@@ -34,15 +36,22 @@ double Ramp(double nu, double edge, double t) {
     return 0.5 - 0.5 * std::cos(M_PI * x);
 }
 
+// The Fourier kernel D: gain k inside the ring, 1 outside, optional raised-cosine edges.
+std::vector<float> FourierTable(int rows, int cols, const BendSettings &s, const ResolvedBend &r) {
+    const double lo = r.loCpt, hi = r.hiCpt, k = r.gain, t = s.transition;
+    return RadialGainTable(rows, cols, [&](double nu) {
+        if (nu <= 0) return 1.0;
+        double w = t > 0 ? Ramp(nu, lo, t) * (1 - Ramp(nu, hi, t)) : (nu > lo && nu < hi ? 1.0 : 0.0);
+        return 1 + (k - 1) * w;
+    });
+}
+
 // The edited plane (in the range domain) for one plane of values.
-void EditPlane(std::vector<float> &v, int rows, int cols, const BendSettings &s, const ResolvedBend &r) {
+void EditPlane(std::vector<float> &v, int rows, int cols, const BendSettings &s, const ResolvedBend &r,
+               const std::vector<float> *fourierTable = nullptr) {
     if (s.basis == BendBasis::Fourier) {
-        const double lo = r.loCpt, hi = r.hiCpt, k = r.gain, t = s.transition;
-        ApplyRadialGain(v, rows, cols, [&](double nu) {
-            if (nu <= 0) return 1.0;
-            double w = t > 0 ? Ramp(nu, lo, t) * (1 - Ramp(nu, hi, t)) : (nu > lo && nu < hi ? 1.0 : 0.0);
-            return 1 + (k - 1) * w;
-        });
+        if (fourierTable) ApplyGainTable(v, rows, cols, *fourierTable);
+        else ApplyGainTable(v, rows, cols, FourierTable(rows, cols, s, r));
         return;
     }
     auto f = DaubechiesFilters::Db(r.waveletOrder);
@@ -141,6 +150,30 @@ ResolvedBend ResolveBend(const BendSettings &s, int rows, int cols, float mmPerT
     ex << "range: " << (s.range == BendRange::Log ? "log (ln(x + 1e-5))" : "linear");
     r.explanation = ex.str();
     return r;
+}
+
+void ApplyBendToEachPlane(TextureStack &stack, const std::vector<int> &planes, const BendSettings &s,
+                          std::span<const float> mask) {
+    const int rows = stack.Height(), cols = stack.Width();
+    const size_t n = stack.PlaneSize();
+    if (!mask.empty() && mask.size() != n)
+        throw std::invalid_argument("bend: the mask is " + std::to_string(mask.size()) + " texels, the texture " +
+                                    std::to_string(n));
+    ResolvedBend r = ResolveBend(s, rows, cols, stack.MmPerTexel());
+    const std::vector<float> table = s.basis == BendBasis::Fourier ? FourierTable(rows, cols, s, r) : std::vector<float>();
+    tbb::parallel_for(size_t(0), planes.size(), [&](size_t i) {
+        auto plane = stack.Plane(planes[i]);
+        const bool useLog = s.range == BendRange::Log && stack.Encoding(planes[i]) == PlaneEncoding::Linear;
+        std::vector<float> v(plane.begin(), plane.end());
+        if (useLog)
+            for (float &x : v) x = float(std::log(std::max(double(x), 0.0) + kEps));
+        EditPlane(v, rows, cols, s, r, &table);
+        for (size_t t = 0; t < n; ++t) {
+            float e = useLog ? float(std::exp(double(v[t])) - kEps) : v[t];
+            float a = mask.empty() ? 1.f : std::clamp(mask[t], 0.f, 1.f);
+            plane[t] = a * e + (1 - a) * plane[t];
+        }
+    });
 }
 
 void ApplyBend(TextureStack &stack, const std::vector<int> &planes, const BendSettings &s, std::span<const float> mask) {

@@ -71,4 +71,9 @@ std::vector<int> OctavesForBand(double loCpt, double hiCpt, int maxOctave);
 void ApplyBend(TextureStack &stack, const std::vector<int> &planes, const BendSettings &s,
                std::span<const float> mask = {});
 
+// The same edit on each of `planes` independently (e.g. every eigen-texture of a BTF channel):
+// one band resolution and one gain table for all, planes in parallel (TBB).
+void ApplyBendToEachPlane(TextureStack &stack, const std::vector<int> &planes, const BendSettings &s,
+                          std::span<const float> mask = {});
+
 }  // namespace bendrt

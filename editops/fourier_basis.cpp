@@ -78,25 +78,42 @@ double BinFrequency(int ky, int kx, int rows, int cols) {
     return std::sqrt(fx * fx + fy * fy);
 }
 
-void ApplyRadialGain(std::span<float> plane, int rows, int cols, const std::function<double(double)> &gain) {
-    Buffers b(rows, cols);
-    Plans p = Forward(plane, rows, cols, b);
-    // Only the change is transformed back, x + IFFT((g - 1) F): bins with gain 1 contribute
-    // nothing, so an identity edit is exact and the float error scales with what changes.
+std::vector<float> RadialGainTable(int rows, int cols, const std::function<double(double)> &gain) {
     const int wc = cols / 2 + 1;
     const double norm = 1.0 / (double(rows) * cols);
+    std::vector<float> t(size_t(rows) * wc);
     bool changed = false;
     for (int ky = 0; ky < rows; ++ky)
         for (int kx = 0; kx < wc; ++kx) {
             double g = gain(BinFrequency(ky, kx, rows, cols)) - 1;
             changed |= g != 0;
-            fftwf_complex &c = b.spec[size_t(ky) * wc + kx];
-            c[0] = float(c[0] * g * norm);
-            c[1] = float(c[1] * g * norm);
+            t[size_t(ky) * wc + kx] = float(g * norm);
         }
-    if (!changed) return;
+    if (!changed) t.clear();
+    return t;
+}
+
+void ApplyGainTable(std::span<float> plane, int rows, int cols, const std::vector<float> &table) {
+    if (table.empty()) {
+        if (rows <= 0 || cols <= 0 || plane.size() != size_t(rows) * cols)
+            throw std::invalid_argument("Fourier transform of an empty or mis-sized plane");
+        return;
+    }
+    Buffers b(rows, cols);
+    Plans p = Forward(plane, rows, cols, b);
+    // Only the change is transformed back, x + IFFT((g - 1) F): bins with gain 1 contribute
+    // nothing, so an identity edit is exact and the float error scales with what changes.
+    const size_t n = table.size();
+    for (size_t i = 0; i < n; ++i) {
+        b.spec[i][0] *= table[i];
+        b.spec[i][1] *= table[i];
+    }
     fftwf_execute_dft_c2r(p.inverse, b.spec, b.real);
     for (size_t i = 0; i < plane.size(); ++i) plane[i] += b.real[i];
+}
+
+void ApplyRadialGain(std::span<float> plane, int rows, int cols, const std::function<double(double)> &gain) {
+    ApplyGainTable(plane, rows, cols, RadialGainTable(rows, cols, gain));
 }
 
 double BandEnergy(std::span<const float> plane, int rows, int cols, double lo, double hi) {

@@ -5,6 +5,7 @@
 #pragma once
 #include <functional>
 #include <span>
+#include <vector>
 
 namespace bendrt {
 
@@ -18,6 +19,11 @@ double BinFrequency(int ky, int kx, int rows, int cols);
 // (G(-nu) = G(nu)), so the result is real; it is computed through FFTW's r2c/c2r pair as
 // x + IFFT((G - 1) F), so that gain 1 leaves the plane bit-identical.
 void ApplyRadialGain(std::span<float> plane, int rows, int cols, const std::function<double(double)> &gain);
+
+// The same in two steps, for many planes with one gain: the table holds (G - 1) / (rows*cols)
+// per bin of FFTW's half spectrum (rows x (cols/2 + 1)), empty when G is 1 everywhere.
+std::vector<float> RadialGainTable(int rows, int cols, const std::function<double(double)> &gain);
+void ApplyGainTable(std::span<float> plane, int rows, int cols, const std::vector<float> &table);
 
 // The power spectrum sum |F|^2 / (rows*cols) of the bins with lo < |nu| < hi (Parseval: over all
 // bins it equals the plane's energy sum x^2).

@@ -24,7 +24,7 @@ std::shared_ptr<DfmfBtf> EditBtf(const DfmfBtf &btf, const std::string &op, cons
         std::vector<float> v(stack.Plane(p).begin(), stack.Plane(p).end());
         edited.AddPlane(stack.PlaneName(p), std::move(v), PlaneEncoding::Log);
     }
-    for (int p : planes) ApplyEditOp(op, edited, {p}, params, loc, mask);
+    ApplyEditOp(op, edited, planes, params, loc, mask, /*eachPlane=*/true);
     auto out = std::make_shared<DfmfBtf>(btf);
     out->SetEigenTextures(edited);
     return out;

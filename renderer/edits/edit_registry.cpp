@@ -25,11 +25,12 @@ std::pair<double, double> Pair(const ParameterDictionary &p, const std::string &
 }
 
 void ApplyBendOp(TextureStack &stack, const std::vector<int> &planes, const ParameterDictionary &params,
-                 const FileLoc &loc, std::span<const float> mask) {
+                 const FileLoc &loc, std::span<const float> mask, bool eachPlane) {
     BendSettings s = BendSettingsFromParams(params);
     params.ReportUnused();
     try {
-        ApplyBend(stack, planes, s, mask);
+        if (eachPlane) ApplyBendToEachPlane(stack, planes, s, mask);
+        else ApplyBend(stack, planes, s, mask);
     } catch (const std::invalid_argument &e) {
         Rethrow(e, params, loc);
     }
@@ -38,7 +39,7 @@ void ApplyBendOp(TextureStack &stack, const std::vector<int> &planes, const Para
 struct Entry {
     const char *name;
     void (*apply)(TextureStack &, const std::vector<int> &, const ParameterDictionary &, const FileLoc &,
-                  std::span<const float>);
+                  std::span<const float>, bool);
 };
 const Entry kEditOps[] = {
     {"bend", ApplyBendOp},
@@ -85,9 +86,9 @@ bool IsRegisteredEditOp(const std::string &op) {
 }
 
 void ApplyEditOp(const std::string &op, TextureStack &stack, const std::vector<int> &planes,
-                 const ParameterDictionary &params, const FileLoc &loc, std::span<const float> mask) {
+                 const ParameterDictionary &params, const FileLoc &loc, std::span<const float> mask, bool eachPlane) {
     for (const auto &e : kEditOps)
-        if (op == e.name) return e.apply(stack, planes, params, loc, mask);
+        if (op == e.name) return e.apply(stack, planes, params, loc, mask, eachPlane);
     throw UserError(loc, "\"" + op + "\": edit operator unknown (bend)");
 }
 

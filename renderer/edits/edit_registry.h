@@ -13,10 +13,12 @@
 
 namespace bendrt {
 
-// Applies operator `op` to `planes` of `stack`. Reads and checks every parameter except
-// "group" and "mask" (the caller resolves those). Throws UserError.
+// Applies operator `op` to `planes` of `stack`: as one image (one plane, or three RGB planes),
+// or with `eachPlane` to every plane independently (a BTF's eigen-textures). Reads and checks
+// every parameter except "group" and "mask" (the caller resolves those). Throws UserError.
 void ApplyEditOp(const std::string &op, TextureStack &stack, const std::vector<int> &planes,
-                 const ParameterDictionary &params, const FileLoc &loc, std::span<const float> mask);
+                 const ParameterDictionary &params, const FileLoc &loc, std::span<const float> mask,
+                 bool eachPlane = false);
 bool IsRegisteredEditOp(const std::string &op);
 
 // bend's parameters as editops settings (also used for --explain).
