@@ -201,6 +201,27 @@ TEST(Cli, BsdfPrintsValuePdfAndAlbedo) {
     EXPECT_NE(missing.err.find("no named material \"nope\" (defined: white)"), std::string::npos) << missing.err;
 }
 
+TEST(Cli, EnvmapSkyIsAnEquirectWithTheSunWhereAsked) {
+    std::string dir = test::TempDir("cli-sky");
+    auto r = RunBendrt("envmap sky -o '" + dir + "/sky.exr' --width 128 --sun-elevation 30 --sun-azimuth 90 --sun-size 5");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto in = OIIO::ImageInput::open(dir + "/sky.exr");
+    ASSERT_TRUE(in);
+    ASSERT_EQ(in->spec().width, 128);
+    ASSERT_EQ(in->spec().height, 64);
+    std::vector<float> px(128 * 64 * 3);
+    in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, px.data());
+    int best = 0;
+    for (int i = 0; i < 128 * 64; ++i)
+        if (px[i * 3] > px[best * 3]) best = i;
+    // Row 0 is the zenith: elevation 30 degrees is theta 60 degrees -> row 64 * 60/180; azimuth
+    // 90 degrees -> column 128 / 4.
+    EXPECT_NEAR(best / 128, 64 * 60 / 180.0, 2);
+    EXPECT_NEAR(best % 128, 32, 2);
+    EXPECT_GT(px[(0 * 128 + 10) * 3 + 2], px[(0 * 128 + 10) * 3]);  // zenith: blue over red
+    EXPECT_NE(RunBendrt("envmap clouds -o '" + dir + "/x.exr'").exitCode, 0);
+}
+
 TEST(Cli, EmbeddedDemoSceneRendersWithoutAFile) {
     std::string dir = test::TempDir("cli-demo");
     auto r = RunBendrt("render --quiet --spp 1 --crop 0.45 0.55 0.45 0.55 -o '" + dir + "/demo.exr'");

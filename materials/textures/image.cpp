@@ -3,10 +3,12 @@
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <mutex>
 
 #include "renderer/core/error.h"
+#include "renderer/core/file_path.h"
 
 namespace bendrt {
 
@@ -38,6 +40,22 @@ static std::shared_ptr<Image> ReadImage(const std::string &path, ColorEncoding e
                             std::to_string(i / channels % spec.width) + ", " +
                             std::to_string(i / channels / spec.width) + ")");
     return img;
+}
+
+void WriteFloatImage(const std::string &path, int width, int height, int channels, const float *pixels,
+                     const std::vector<std::string> &channelNames, float mmPerTexel) {
+    std::filesystem::path dir = std::filesystem::path(path).parent_path();
+    if (!dir.empty()) std::filesystem::create_directories(dir);
+    WriteAtomically(path, [&](const std::string &tmp) {
+        auto out = OIIO::ImageOutput::create(path);
+        if (!out) throw UserError(path + ": cannot write image: " + OIIO::geterror());
+        OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::FLOAT);
+        if (!channelNames.empty()) spec.channelnames = channelNames;
+        spec.attribute("DateTime", "");
+        if (mmPerTexel > 0) spec.attribute("mmPerTexel", mmPerTexel);
+        if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels) || !out->close())
+            throw UserError(path + ": cannot write image: " + out->geterror());
+    });
 }
 
 std::shared_ptr<const Image> ReadImageCached(const std::string &path, ColorEncoding encoding, float gamma) {

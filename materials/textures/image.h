@@ -37,4 +37,12 @@ class Image {
 std::shared_ptr<const Image> ReadImageCached(const std::string &path, ColorEncoding encoding,
                                              float gamma = 2.2f);
 
+// Writes a float image (row-major, interleaved channels) through OpenImageIO, atomically
+// (temporary file + rename), creating missing directories. Stores the file type the name's
+// extension asks for (8-bit formats get the values clamped to [0,1], unencoded), no DateTime
+// stamp (so the same data gives the same bytes), named channels when `channelNames` is given and
+// the mmPerTexel attribute when positive. Throws UserError naming the file.
+void WriteFloatImage(const std::string &path, int width, int height, int channels, const float *pixels,
+                     const std::vector<std::string> &channelNames = {}, float mmPerTexel = 0);
+
 }  // namespace bendrt

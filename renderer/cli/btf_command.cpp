@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "materials/btf/dfmf_btf.h"
+#include "materials/textures/image.h"
 #include "materials/btf/ubo2014_file.h"
 #include "renderer/core/file_path.h"
 #include "renderer/edits/btf_edit.h"
@@ -82,18 +83,8 @@ int RunSlice(const SliceArgs &a) {
                 }
                 for (int c = 0; c < 3; ++c) px[(size_t(y) * w + x) * 3 + c] = d[c];
             }
-        std::filesystem::path dir = std::filesystem::path(a.output).parent_path();
-        if (!dir.empty()) std::filesystem::create_directories(dir);
-        WriteAtomically(a.output, [&](const std::string &tmp) {
-            auto out = OIIO::ImageOutput::create(a.output);
-            if (!out) throw UserError(a.output + ": cannot write: " + OIIO::geterror());
-            OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::FLOAT);
-            if (a.raw) spec.channelnames = {"d0", "d1", "d2"};
-            spec.attribute("DateTime", "");
-            if (btf.MmPerTexel() > 0) spec.attribute("mmPerTexel", btf.MmPerTexel());
-            if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, px.data()) || !out->close())
-                throw UserError(a.output + ": cannot write: " + out->geterror());
-        });
+        WriteFloatImage(a.output, w, h, 3, px.data(),
+                        a.raw ? std::vector<std::string>{"d0", "d1", "d2"} : std::vector<std::string>{}, btf.MmPerTexel());
         return 0;
     } catch (const std::exception &e) {
         return ReportUserError(e);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "materials/textures/image.h"
 #include "renderer/cli/commands.h"
 #include "renderer/core/color.h"
 #include "renderer/core/error.h"
@@ -47,16 +48,7 @@ int RunEnvmap(const SkyArgs &a) {
                 }
                 for (int k = 0; k < 3; ++k) px[(size_t(y) * w + x) * 3 + k] = c[k];
             }
-        std::filesystem::path dir = std::filesystem::path(a.output).parent_path();
-        if (!dir.empty()) std::filesystem::create_directories(dir);
-        WriteAtomically(a.output, [&](const std::string &tmp) {
-            auto out = OIIO::ImageOutput::create(a.output);
-            if (!out) throw UserError(a.output + ": cannot write: " + OIIO::geterror());
-            OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::FLOAT);
-            spec.attribute("DateTime", "");
-            if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, px.data()) || !out->close())
-                throw UserError(a.output + ": cannot write: " + out->geterror());
-        });
+        WriteFloatImage(a.output, w, h, 3, px.data());
         return 0;
     } catch (const std::exception &e) {
         return ReportUserError(e);
