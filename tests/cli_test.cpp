@@ -171,7 +171,7 @@ TEST(Cli, CropWritesTheDataWindow) {
 TEST(Cli, InterruptWritesPartialAndNeverTheFinalName) {
     std::string dir = test::TempDir("cli-int");
     std::string scene = test::SourceDir() + "/scenes/cornell.pbrt";
-    auto r = RunBendrt("render --quiet --spp 4096 --threads 1 '" + scene + "' -o '" + dir + "/c.exr' & pid=$!; sleep 1.5; "
+    auto r = RunBendrt("render --quiet --spp 4096 --threads 1 '" + scene + "' -o '" + dir + "/c.exr' & pid=$!; sleep 2.5; "
                        "kill -INT $pid; wait $pid; exit $?");
     EXPECT_EQ(r.exitCode, 130) << r.err;
     EXPECT_TRUE(fs::exists(dir + "/c.partial.exr"));

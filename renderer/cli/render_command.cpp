@@ -30,6 +30,13 @@ std::string WithExtension(const std::string &path, const std::string &ext) {
 }
 
 int RunRender(RenderArgs &args) {
+    // Ctrl-C from the start: an interrupt during loading still ends in a clean partial file.
+    gInterrupted = false;
+    auto previous = std::signal(SIGINT, OnSigint);
+    struct Restore {
+        decltype(previous) handler;
+        ~Restore() { std::signal(SIGINT, handler); }
+    } restore{previous};
     try {
         if (!args.crop.empty()) {
             for (float c : args.crop)
@@ -51,10 +58,7 @@ int RunRender(RenderArgs &args) {
         const float crop[4] = {scene.CropWindow()[0], scene.CropWindow()[1], scene.CropWindow()[2], scene.CropWindow()[3]};
         Film film(scene.Resolution(), crop);
 
-        gInterrupted = false;
-        auto previous = std::signal(SIGINT, OnSigint);
         RenderStats stats = RenderImage(scene, film, args.options.threads, args.options.quiet, &gInterrupted);
-        std::signal(SIGINT, previous);
 
         int spp = scene.GetSampler().SamplesPerPixel();
         std::map<std::string, std::string> meta = {
