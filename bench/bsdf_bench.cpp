@@ -8,14 +8,13 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <fstream>
-#include <sstream>
 
 #include "materials/bxdfs/ashikhmin_shirley_bxdf.h"
 #include "materials/bxdfs/diffuse_bxdf.h"
 #include "materials/material_registry.h"
 #include "materials/svbrdf_exr.h"
 #include "materials/textures/svbrdf_texture.h"
+#include "bench/bench_scenes.h"
 #include "renderer/core/rng.h"
 #include "renderer/core/sampling.h"
 #include "renderer/film/film.h"
@@ -64,7 +63,9 @@ template <typename F> void RunParallel(benchmark::State &state, int64_t perItera
                                                benchmark::Counter::kIsRate);
 }
 
-void BM_BsdfEval(benchmark::State &state) {
+// Runs `use(bxdf, wo, rng)` on the material's BxDF at a random texture position and outgoing
+// direction, as the integrator meets them (texture lookup included).
+template <typename F> void RunOnBxdfs(benchmark::State &state, F &&use) {
     NamedTextures textures;
     auto mat = BenchMaterial(state.range(0) == 1, &textures);
     RunParallel(state, 1 << 20, [&](RNG &rng, ScratchBuffer &scratch) {
@@ -72,49 +73,32 @@ void BM_BsdfEval(benchmark::State &state) {
                                 Frame()};
         const BxDF *b = mat->GetBxDF(ctx, scratch);
         Vector3f wo = SampleCosineHemisphere({rng.Uniform(), rng.Uniform()});
-        Vector3f wi = SampleCosineHemisphere({rng.Uniform(), rng.Uniform()});
-        float v = b->f(wo, wi).g + b->PDF(wo, wi);
+        float v = use(*b, wo, rng);
         scratch.Reset();
         return v;
     });
 }
 
+void BM_BsdfEval(benchmark::State &state) {
+    RunOnBxdfs(state, [](const BxDF &b, const Vector3f &wo, RNG &rng) {
+        Vector3f wi = SampleCosineHemisphere({rng.Uniform(), rng.Uniform()});
+        return b.f(wo, wi).g + b.PDF(wo, wi);
+    });
+}
+
 void BM_BsdfSample(benchmark::State &state) {
-    NamedTextures textures;
-    auto mat = BenchMaterial(state.range(0) == 1, &textures);
-    RunParallel(state, 1 << 20, [&](RNG &rng, ScratchBuffer &scratch) {
-        MaterialEvalContext ctx{TextureEvalContext{Point3f(), Point2f(rng.Uniform(), rng.Uniform())}, Vector3f(0, 0, 1),
-                                Frame()};
-        const BxDF *b = mat->GetBxDF(ctx, scratch);
-        Vector3f wo = SampleCosineHemisphere({rng.Uniform(), rng.Uniform()});
-        auto s = b->Sample_f(wo, rng.Uniform(), {rng.Uniform(), rng.Uniform()});
-        scratch.Reset();
+    RunOnBxdfs(state, [](const BxDF &b, const Vector3f &wo, RNG &rng) {
+        auto s = b.Sample_f(wo, rng.Uniform(), {rng.Uniform(), rng.Uniform()});
         return s ? s->pdf : 0.f;
     });
 }
 
 void BM_SvbrdfSphereRender(benchmark::State &state) {
-    std::ifstream in(kScenes + "/svbrdf-sphere.pbrt");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string text = ss.str();
-    if (state.range(0) == 0) {
-        size_t p = text.find("Material \"svbrdf\" \"texture svbrdf\" \"mesh\"");
-        text.replace(p, std::string("Material \"svbrdf\" \"texture svbrdf\" \"mesh\"").size(),
-                     "Material \"diffuse\" \"texture reflectance\" \"mesh\"");
-    }
-    auto desc = ParseSceneString(text, "svbrdf-sphere.pbrt", kScenes);
-    RenderOptions opt;
-    opt.spp = 16;
-    opt.quiet = true;
-    RenderScene scene(desc, opt);
-    RenderStats stats;
-    for (auto _ : state) {
-        const float crop[4] = {0, 1, 0, 1};
-        Film film(scene.Resolution(), crop);
-        stats = RenderImage(scene, film, 2, true);
-    }
-    state.counters["seconds"] = stats.seconds;
+    std::string text = bench::ReadText(kScenes + "/svbrdf-sphere.pbrt");
+    if (state.range(0) == 0)
+        text = bench::ReplaceAll(text, "Material \"svbrdf\" \"texture svbrdf\" \"mesh\"",
+                                 "Material \"diffuse\" \"texture reflectance\" \"mesh\"");
+    bench::RenderTimed(state, ParseSceneString(text, "svbrdf-sphere.pbrt", kScenes), 16);
 }
 
 BENCHMARK(BM_BsdfEval)->ArgsProduct({{0, 1}, {1, 2}})->ArgNames({"svbrdf", "threads"})->UseRealTime();

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bench/bench_scenes.h"
 #include "materials/btf/dfmf_btf.h"
 #include "materials/btf/dome1_sampling.h"
 #include "materials/svbrdf_exr.h"
@@ -90,27 +91,11 @@ void BM_BtfEval(benchmark::State &state) {
 }
 
 void BM_BtfSphereRender(benchmark::State &state) {
-    std::ifstream in(kScenes + "/btf-sphere.pbrt");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string text = ss.str();
+    std::string text = bench::ReadText(kScenes + "/btf-sphere.pbrt");
     if (state.range(0) == 0)
-        for (const char *m : {"Material \"btf\" \"texture btf\" \"knit\"", "Material \"btf\" \"texture btf\" \"leather\""}) {
-            size_t p = text.find(m);
-            text.replace(p, std::string(m).size(), "Material \"diffuse\" \"rgb reflectance\" [0.5 0.4 0.3]");
-        }
-    auto desc = ParseSceneString(text, "btf-sphere.pbrt", kScenes);
-    RenderOptions opt;
-    opt.spp = 16;
-    opt.quiet = true;
-    RenderScene scene(desc, opt);
-    RenderStats stats;
-    for (auto _ : state) {
-        const float crop[4] = {0, 1, 0, 1};
-        Film film(scene.Resolution(), crop);
-        stats = RenderImage(scene, film, 2, true);
-    }
-    state.counters["seconds"] = stats.seconds;
+        for (const char *m : {"Material \"btf\" \"texture btf\" \"knit\"", "Material \"btf\" \"texture btf\" \"leather\""})
+            text = bench::ReplaceAll(text, m, "Material \"diffuse\" \"rgb reflectance\" [0.5 0.4 0.3]");
+    bench::RenderTimed(state, ParseSceneString(text, "btf-sphere.pbrt", kScenes), 16);
 }
 
 void BM_BtfBake(benchmark::State &state) {

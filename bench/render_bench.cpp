@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "bench/bench_scenes.h"
 #include "renderer/core/rng.h"
 #include "renderer/core/sampling.h"
 #include "renderer/film/film.h"
@@ -87,17 +88,7 @@ void BM_Occluded(benchmark::State &state) {
 }
 
 void BM_RenderCornell(benchmark::State &state) {
-    auto desc = ParseSceneFile(kCornell);
-    RenderOptions opt;
-    opt.quiet = true;
-    RenderScene scene(desc, opt);
-    RenderStats stats;
-    for (auto _ : state) {
-        const float crop[4] = {0, 1, 0, 1};
-        Film film(scene.Resolution(), crop);
-        stats = RenderImage(scene, film, 2, true);
-    }
-    state.counters["seconds"] = stats.seconds;
+    RenderStats stats = bench::RenderTimed(state, ParseSceneFile(kCornell));
     state.counters["Mrays/s"] = stats.MraysPerSecond();
     state.counters["Mrays"] = double(stats.closestRays + stats.shadowRays) * 1e-6;
     state.counters["ratio_vs_pbrt_40s"] = stats.seconds / 40.0;
