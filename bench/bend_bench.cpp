@@ -33,7 +33,7 @@ void BM_Bend(benchmark::State &state) {
     b.gain = 1.5;
     std::vector<int> all(n);
     for (int p = 0; p < n; ++p) all[p] = p;
-    for (auto _ : state) ApplyBendToEachPlane(s, all, b);  // 2 threads (TBB)
+    for (auto _ : state) ApplyBend(s, all, b, {}, EditRange::Log, EditMode::Components);  // 2 threads (TBB)
     state.counters["planes"] = n;
 }
 

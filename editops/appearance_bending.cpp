@@ -11,7 +11,6 @@
 namespace bendrt {
 
 namespace {
-constexpr double kEps = 1e-5;  // the range transform's and colour model 11's epsilon
 constexpr double kMmPerDegree = 12.211;
 
 const BendPreset kPresets[] = {
@@ -85,39 +84,38 @@ ResolvedBend ResolveBend(const BendSettings &s, int rows, int cols, float mmPerT
     ResolvedBend r;
     std::ostringstream ex;
     int forms = !s.preset.empty() + s.cpmm.has_value() + s.cyclesPerTexel.has_value() + !s.octaves.empty();
-    if (forms == 0) throw std::invalid_argument("\"band\": no band given (band, cpmm, cycles_per_texel or octaves)");
-    if (forms > 1) throw std::invalid_argument("\"band\": give exactly one of band, cpmm, cycles_per_texel, octaves");
+    if (forms == 0) throw EditParamError("band", "no band given (band, cpmm, cycles_per_texel or octaves)");
+    if (forms > 1) throw EditParamError(!s.preset.empty() ? "band" : s.cpmm ? "cpmm" : "cycles_per_texel",
+                                          "give exactly one of band, cpmm, cycles_per_texel, octaves");
     const BendPreset *preset = nullptr;
     const int maxOctave = std::max(1, int(std::floor(std::log2(double(std::min(rows, cols))))));
     if (!s.preset.empty()) {
         preset = FindPreset(s.preset);
         if (!preset)
-            throw std::invalid_argument("\"band\": unknown preset \"" + s.preset +
-                                        "\" (undulate, thicken, roughen, sparkle)");
+            throw EditParamError("band", "unknown preset \"" + s.preset + "\" (undulate, thicken, roughen, sparkle)");
     }
     if (preset || s.cpmm) {
         double lo = preset ? preset->loCpmm : s.cpmm->first, hi = preset ? preset->hiCpmm : s.cpmm->second;
         const char *param = preset ? "band" : "cpmm";
         if (!(mmPerTexel > 0))
-            throw std::invalid_argument(std::string("\"") + param +
-                                        "\": the texel size is unknown (no mmPerTexel): give cycles_per_texel instead");
+            throw EditParamError(param, "the texel size is unknown (no mmPerTexel): give cycles_per_texel instead");
         r.loCpt = lo * mmPerTexel;
         r.hiCpt = hi * mmPerTexel;
         ex << (preset ? std::string("preset ") + preset->name : std::string("band")) << ": " << lo << " - " << hi
            << " cycles/mm x " << mmPerTexel << " mm/texel = " << r.loCpt << " - " << r.hiCpt << " cycles/texel\n";
         if (!(r.loCpt < r.hiCpt) || r.loCpt <= 0 || r.hiCpt > 0.5)
-            throw std::invalid_argument(std::string("\"") + param + "\": the band " + std::to_string(r.loCpt) + " - " +
-                                        std::to_string(r.hiCpt) + " cycles/texel lies outside (0, 0.5]");
+            throw EditParamError(param, "the band " + std::to_string(r.loCpt) + " - " + std::to_string(r.hiCpt) +
+                                            " cycles/texel lies outside (0, 0.5]");
     } else if (s.cyclesPerTexel) {
         r.loCpt = s.cyclesPerTexel->first;
         r.hiCpt = s.cyclesPerTexel->second;
         if (!(r.loCpt < r.hiCpt) || r.loCpt <= 0 || r.hiCpt > 0.5)
-            throw std::invalid_argument("\"cycles_per_texel\": the band must satisfy 0 < lo < hi <= 0.5");
+            throw EditParamError("cycles_per_texel", "the band must satisfy 0 < lo < hi <= 0.5");
         ex << "band: " << r.loCpt << " - " << r.hiCpt << " cycles/texel\n";
     }
     if (s.basis == BendBasis::Fourier) {
-        if (!s.octaves.empty()) throw std::invalid_argument("\"octaves\": only for \"string basis\" \"wavelet\"");
-        if (s.fourierGain) throw std::invalid_argument("\"fourier_gain\": only for \"string basis\" \"wavelet\"");
+        if (!s.octaves.empty()) throw EditParamError("octaves", "only for \"string basis\" \"wavelet\"");
+        if (s.fourierGain) throw EditParamError("fourier_gain", "only for \"string basis\" \"wavelet\"");
         r.gain = s.gain;
         ex << "basis: Fourier, gain " << r.gain << " on lo < |nu| < hi";
         if (s.transition > 0) ex << " with raised-cosine edges " << s.transition << " octaves wide";
@@ -126,9 +124,9 @@ ResolvedBend ResolveBend(const BendSettings &s, int rows, int cols, float mmPerT
         if (!s.octaves.empty()) {
             for (int j : s.octaves)
                 if (j < 1 || j > maxOctave)
-                    throw std::invalid_argument("\"octaves\": octave " + std::to_string(j) + " outside 1.." +
-                                                std::to_string(maxOctave) + " for a " + std::to_string(rows) + "x" +
-                                                std::to_string(cols) + " plane");
+                    throw EditParamError("octaves", "octave " + std::to_string(j) + " outside 1.." +
+                                                        std::to_string(maxOctave) + " for a " + std::to_string(rows) +
+                                                        "x" + std::to_string(cols) + " plane");
             r.octaves = s.octaves;
         } else {
             r.octaves = OctavesForBand(r.loCpt, r.hiCpt, maxOctave);
@@ -137,7 +135,7 @@ ResolvedBend ResolveBend(const BendSettings &s, int rows, int cols, float mmPerT
         r.gain = s.gain;
         if (s.fourierGain) {
             if (!preset || preset->fourierToWavelet == 0)
-                throw std::invalid_argument("\"fourier_gain\": needs \"string band\" undulate, thicken or roughen");
+                throw EditParamError("fourier_gain", "needs \"string band\" undulate, thicken or roughen");
             r.gain = 1 + preset->fourierToWavelet * (*s.fourierGain - 1);
             ex << "gain: Fourier gain " << *s.fourierGain << " -> wavelet gain " << r.gain << " (W-1 = "
                << preset->fourierToWavelet << " (F-1))\n";
@@ -147,76 +145,24 @@ ResolvedBend ResolveBend(const BendSettings &s, int rows, int cols, float mmPerT
             ex << " " << j << " (" << std::pow(2.0, -(j + 1)) << " - " << std::pow(2.0, -j) << " cycles/texel)";
         ex << ", gain " << r.gain << " on all three detail sub-bands\n";
     }
-    ex << "range: " << (s.range == BendRange::Log ? "log (ln(x + 1e-5))" : "linear");
     r.explanation = ex.str();
     return r;
 }
 
-void ApplyBendToEachPlane(TextureStack &stack, const std::vector<int> &planes, const BendSettings &s,
-                          std::span<const float> mask) {
-    const int rows = stack.Height(), cols = stack.Width();
-    const size_t n = stack.PlaneSize();
-    if (!mask.empty() && mask.size() != n)
-        throw std::invalid_argument("bend: the mask is " + std::to_string(mask.size()) + " texels, the texture " +
-                                    std::to_string(n));
-    ResolvedBend r = ResolveBend(s, rows, cols, stack.MmPerTexel());
-    const std::vector<float> table = s.basis == BendBasis::Fourier ? FourierTable(rows, cols, s, r) : std::vector<float>();
-    tbb::parallel_for(size_t(0), planes.size(), [&](size_t i) {
-        auto plane = stack.Plane(planes[i]);
-        const bool useLog = s.range == BendRange::Log && stack.Encoding(planes[i]) == PlaneEncoding::Linear;
-        std::vector<float> v(plane.begin(), plane.end());
-        if (useLog)
-            for (float &x : v) x = float(std::log(std::max(double(x), 0.0) + kEps));
-        EditPlane(v, rows, cols, s, r, &table);
-        for (size_t t = 0; t < n; ++t) {
-            float e = useLog ? float(std::exp(double(v[t])) - kEps) : v[t];
-            float a = mask.empty() ? 1.f : std::clamp(mask[t], 0.f, 1.f);
-            plane[t] = a * e + (1 - a) * plane[t];
-        }
+void BendPlanes(EditPlanes &p, const BendSettings &s) {
+    ResolvedBend r = ResolveBend(s, p.rows, p.cols, p.mmPerTexel);
+    const std::vector<float> table =
+        s.basis == BendBasis::Fourier ? FourierTable(p.rows, p.cols, s, r) : std::vector<float>();
+    tbb::parallel_for(size_t(0), p.planes.size(), [&](size_t i) {
+        std::vector<float> v(p.planes[i].begin(), p.planes[i].end());
+        EditPlane(v, p.rows, p.cols, s, r, &table);
+        std::copy(v.begin(), v.end(), p.planes[i].begin());
     });
 }
 
-void ApplyBend(TextureStack &stack, const std::vector<int> &planes, const BendSettings &s, std::span<const float> mask) {
-    const int rows = stack.Height(), cols = stack.Width();
-    const size_t n = stack.PlaneSize();
-    if (planes.size() != 1 && planes.size() != 3)
-        throw std::invalid_argument("bend: a group of one plane or three (RGB) planes is needed, got " +
-                                    std::to_string(planes.size()));
-    if (!mask.empty() && mask.size() != n)
-        throw std::invalid_argument("bend: the mask is " + std::to_string(mask.size()) + " texels, the texture " +
-                                    std::to_string(n));
-    ResolvedBend r = ResolveBend(s, rows, cols, stack.MmPerTexel());
-    const bool logEncoded = stack.Encoding(planes[0]) == PlaneEncoding::Log;
-    const bool useLog = s.range == BendRange::Log && !logEncoded;
-    // The plane that is edited: the value itself, or the luminance of an RGB triple.
-    std::vector<float> v(n);
-    if (planes.size() == 1) {
-        auto p = stack.Plane(planes[0]);
-        for (size_t i = 0; i < n; ++i) v[i] = p[i];
-    } else {
-        auto R = stack.Plane(planes[0]), G = stack.Plane(planes[1]), B = stack.Plane(planes[2]);
-        for (size_t i = 0; i < n; ++i) v[i] = float(0.299 * R[i] + 0.587 * G[i] + 0.114 * B[i]);
-    }
-    const std::vector<float> original = v;
-    if (useLog)
-        for (float &x : v) x = float(std::log(std::max(double(x), 0.0) + kEps));
-    EditPlane(v, rows, cols, s, r);
-    if (useLog)
-        for (float &x : v) x = float(std::exp(double(x)) - kEps);
-    for (size_t i = 0; i < n; ++i) {
-        float a = mask.empty() ? 1.f : std::clamp(mask[i], 0.f, 1.f);
-        float edited = a * v[i] + (1 - a) * original[i];
-        if (planes.size() == 1) {
-            stack.Plane(planes[0])[i] = edited;
-        } else {
-            // Keep the chroma ratios: every channel scales like Y + eps.
-            double scale = (double(edited) + kEps) / (double(original[i]) + kEps);
-            for (int c = 0; c < 3; ++c) {
-                float &x = stack.Plane(planes[c])[i];
-                x = float(scale * (x + kEps) - kEps);
-            }
-        }
-    }
+void ApplyBend(TextureStack &stack, const std::vector<int> &planes, const BendSettings &s, std::span<const float> mask,
+               EditRange range, EditMode mode) {
+    ApplyEdit(kBendOperator, s, stack, planes, mode, range, mask);
 }
 
 }  // namespace bendrt

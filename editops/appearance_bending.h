@@ -1,9 +1,8 @@
 // Appearance bending (thesis Ch. 4): E = R^-1 o M^-1 o D o M o R on the planes of a
-// TextureStack group. R is the range transform (log: ln(x + eps), eps = 1e-5, or linear), M the
-// basis (Fourier, or an orthogonal Daubechies wavelet for local edits) and D a gain kernel that
-// scales one frequency band by k. RGB groups (three linear planes) are decorrelated like colour
-// model 11: only luminance (BT.601 Y) is edited and the chroma ratios U/(Y+eps), V/(Y+eps) are
-// kept, i.e. RGB' = s (RGB + eps) - eps with s = (Y' + eps) / (Y + eps).
+// TextureStack group. R is the range transform (edit_pipeline: log or linear, with the RGB
+// luminance handling and the mask blend), M the basis (Fourier, or an orthogonal Daubechies
+// wavelet for local edits) and D a gain kernel that scales one frequency band by k. This file
+// is M^-1 o D o M on planes already in the range domain; bend_operator.cpp is its registry row.
 //
 // Bands: presets in cycles per mm (thesis Table 4.3; sparkle from Table 4.1 at 12.211 mm per
 // degree), or explicit cycles per mm / per texel, or (wavelet) explicit octaves. Octave j covers
@@ -18,12 +17,12 @@
 #include <vector>
 
 #include "editops/daubechies_wavelet.h"
+#include "editops/edit_pipeline.h"
 #include "editops/texture_stack.h"
 
 namespace bendrt {
 
 enum class BendBasis { Fourier, Wavelet };
-enum class BendRange { Log, Linear };
 
 struct BendPreset {
     const char *name;
@@ -34,7 +33,7 @@ struct BendPreset {
 // undulate, thicken, roughen, sparkle.
 std::span<const BendPreset> BendPresets();
 
-struct BendSettings {
+struct BendSettings : EditOpSettings {
     BendBasis basis = BendBasis::Fourier;
     int waveletOrder = 0;  // 0: the preset's recommendation, else db6
     WaveletBoundary boundary = WaveletBoundary::Periodization;
@@ -43,7 +42,6 @@ struct BendSettings {
     std::vector<int> octaves;                 // wavelet only
     double gain = 1;
     std::optional<double> fourierGain;        // wavelet only, with undulate/thicken/roughen
-    BendRange range = BendRange::Log;
     double transition = 0;                    // Fourier: raised-cosine edge width in octaves
 };
 
@@ -57,7 +55,7 @@ struct ResolvedBend {
     std::string explanation;
 };
 
-// Throws std::invalid_argument naming the offending parameter: no band or more than one, a band
+// Throws EditParamError naming the offending parameter: no band or more than one, a band
 // outside (0, 0.5] cycles per texel, cpmm without a known mmPerTexel, octaves with Fourier,
 // octaves beyond the plane's depth, fourier_gain without a matching preset.
 ResolvedBend ResolveBend(const BendSettings &s, int rows, int cols, float mmPerTexel);
@@ -65,15 +63,16 @@ ResolvedBend ResolveBend(const BendSettings &s, int rows, int cols, float mmPerT
 // The octaves a band [lo, hi] (cycles per texel) selects by the rule above.
 std::vector<int> OctavesForBand(double loCpt, double hiCpt, int maxOctave);
 
-// Applies the edit to `planes` of `stack` (one plane, or three linear planes taken as RGB).
-// With a mask (H x W alpha in [0, 1]) the result is alpha * edited + (1 - alpha) * original.
-// Log-encoded planes (a BTF's Y eigen-textures) are edited as they are: already in the log range.
-void ApplyBend(TextureStack &stack, const std::vector<int> &planes, const BendSettings &s,
-               std::span<const float> mask = {});
+// M^-1 o D o M on every plane (range domain), one band resolution and one gain table for all,
+// planes in parallel (TBB).
+void BendPlanes(EditPlanes &planes, const BendSettings &s);
 
-// The same edit on each of `planes` independently (e.g. every eigen-texture of a BTF channel):
-// one band resolution and one gain table for all, planes in parallel (TBB).
-void ApplyBendToEachPlane(TextureStack &stack, const std::vector<int> &planes, const BendSettings &s,
-                          std::span<const float> mask = {});
+// The bend operator through the edit pipeline (range, RGB luminance, mask): for code that holds
+// BendSettings rather than scene parameters (tests, benchmarks).
+void ApplyBend(TextureStack &stack, const std::vector<int> &planes, const BendSettings &s,
+               std::span<const float> mask = {}, EditRange range = EditRange::Log, EditMode mode = EditMode::Image);
+
+// The registry row (bend_operator.cpp).
+extern const EditOperator kBendOperator;
 
 }  // namespace bendrt

@@ -3,12 +3,7 @@
 namespace bendrt {
 
 namespace {
-struct Entry {
-    const char *name;
-    std::shared_ptr<Material> (*create)(const MaterialCreateContext &);
-    const char *doc;
-};
-const Entry kMaterials[] = {
+const MaterialType kMaterials[] = {
     {"diffuse", CreateDiffuseMaterial, kDiffuseDoc},
     {"conductor", CreateConductorMaterial, kConductorDoc},
     {"dielectric", CreateDielectricMaterial, kDielectricDoc},
@@ -18,33 +13,17 @@ const Entry kMaterials[] = {
 };
 }  // namespace
 
-std::vector<std::string> RegisteredMaterials() {
-    std::vector<std::string> r;
-    for (const auto &e : kMaterials) r.push_back(e.name);
+const Registry<MaterialType> &MaterialRegistry() {
+    static const Registry<MaterialType> r(kMaterials, "material type");
     return r;
 }
 
-const char *MaterialDoc(const std::string &type) {
-    for (const auto &e : kMaterials)
-        if (type == e.name) return e.doc;
-    return nullptr;
-}
-
-std::string MaterialReferenceMarkdown() {
-    std::string s;
-    for (const auto &e : kMaterials) s += std::string(s.empty() ? "" : "\n") + e.doc;
-    return s;
-}
-
 std::shared_ptr<Material> CreateMaterial(const std::string &type, const MaterialCreateContext &ctx) {
-    for (const auto &e : kMaterials)
-        if (type == e.name) {
-            ctx.params.GetOneString("type", "");  // MakeNamedMaterial's own parameter
-            auto m = e.create(ctx);
-            ctx.params.ReportUnused();
-            return m;
-        }
-    throw UserError(ctx.loc, type + ": material type unknown.");
+    const MaterialType &t = MaterialRegistry().Get(type, ctx.loc);
+    ctx.params.GetOneString("type", "");  // MakeNamedMaterial's own parameter
+    auto m = t.create(ctx);
+    ctx.params.ReportUnused();
+    return m;
 }
 
 }  // namespace bendrt

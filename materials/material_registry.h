@@ -5,16 +5,19 @@
 #include <vector>
 
 #include "materials/material.h"
+#include "renderer/core/registry.h"
 
 namespace bendrt {
 
+struct MaterialType {
+    const char *name;
+    std::shared_ptr<Material> (*create)(const MaterialCreateContext &);
+    const char *doc;
+};
+const Registry<MaterialType> &MaterialRegistry();
+
 // Creates a material of `type`; unknown types, bad and unused parameters are UserErrors.
 std::shared_ptr<Material> CreateMaterial(const std::string &type, const MaterialCreateContext &ctx);
-std::vector<std::string> RegisteredMaterials();
-// The documentation block of a registered material (markdown), or nullptr.
-const char *MaterialDoc(const std::string &type);
-// Every registered material's block, in registry order: the README's material reference.
-std::string MaterialReferenceMarkdown();
 
 // Documentation blocks; each opens its material's file.
 extern const char kDiffuseDoc[], kConductorDoc[], kDielectricDoc[], kInterfaceDoc[], kSvbrdfDoc[], kBtfDoc[];

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "editops/texture_stack.h"
+#include "materials/editable_data.h"
 #include "renderer/core/color.h"
 #include "renderer/core/vecmath.h"
 
@@ -22,7 +23,7 @@ struct AsParameters {
     float specularWeight;  // probability of sampling the specular lobe
 };
 
-class SvbrdfMaps {
+class SvbrdfMaps final : public EditableData {
   public:
     // Plane names, in the order AddPlane gets them; N and H are optional.
     static constexpr const char *kRequired[8] = {"Rd.R", "Rd.G", "Rd.B", "Rs.R", "Rs.G", "Rs.B", "nu", "nv"};
@@ -34,9 +35,9 @@ class SvbrdfMaps {
     // Rd + Rs > 1 in a channel, or a normal map pointing below the surface.
     explicit SvbrdfMaps(TextureStack stack);
 
-    int Width() const { return stack_.Width(); }
-    int Height() const { return stack_.Height(); }
-    float MmPerTexel() const { return stack_.MmPerTexel(); }
+    int Width() const override { return stack_.Width(); }
+    int Height() const override { return stack_.Height(); }
+    float MmPerTexel() const override { return stack_.MmPerTexel(); }
     bool HasNormalMap() const { return normal_[0] >= 0; }
     bool HasHeight() const { return height_ >= 0; }
 
@@ -44,6 +45,15 @@ class SvbrdfMaps {
     TextureStack &Stack() { return stack_; }
     const TextureStack &Stack() const { return stack_; }
     void ParametersChanged();
+
+    // EditableData (svbrdf_maps_edit.cpp): groups Rd, Rs (RGB, edited in luminance), nu, nv
+    // (range log by default) and H (linear: heights may be negative); the edited copy is
+    // clamped back into the model's domain (Rd, Rs >= 0, Rd + Rs <= 1 by lowering Rd,
+    // exponents >= 0), the clamped texels counted in the warning, then ParametersChanged().
+    std::string Kind() const override { return "SVBRDF maps"; }
+    TextureStack EditStack() const override { return stack_; }
+    std::vector<EditGroup> EditGroups() const override;
+    EditedData WithEditedStack(const TextureStack &edited) const override;
 
     AsParameters Texel(int x, int y) const;
     // Bilinear lookup with wrap; st in texture units (1 = the whole map), t = 0 at row 0.

@@ -32,14 +32,13 @@ std::vector<int> All(const TextureStack &s) {
 TEST(Bend, GainOneIsTheIdentityForBothBasesRangesAndColour) {
     for (int planes : {1, 3})
         for (auto basis : {BendBasis::Fourier, BendBasis::Wavelet})
-            for (auto range : {BendRange::Log, BendRange::Linear}) {
+            for (auto range : {EditRange::Log, EditRange::Linear}) {
                 TextureStack s = RandomStack(40, 56, planes, 9), before = s;
                 BendSettings b;
                 b.basis = basis;
-                b.range = range;
                 b.preset = "thicken";
                 b.gain = 1;
-                ApplyBend(s, All(s), b);
+                ApplyBend(s, All(s), b, {}, range);
                 for (int p = 0; p < s.NumPlanes(); ++p)
                     for (size_t i = 0; i < s.PlaneSize(); ++i)
                         ASSERT_NEAR(s.Plane(p)[i], before.Plane(p)[i], 1e-6f * before.Plane(p)[i])
@@ -60,10 +59,9 @@ TEST(Bend, FourierZeroGainRemovesExactlyTheBandEnergy) {
     double inside = BandEnergy(v, rows, cols, 0.15, 0.25), total = BandEnergy(v, rows, cols, -1, 1);
     ASSERT_GT(inside, 0.1 * total);
     BendSettings b;
-    b.range = BendRange::Linear;
     b.cyclesPerTexel = std::make_pair(0.15, 0.25);
     b.gain = 0;
-    ApplyBend(s, {0}, b);
+    ApplyBend(s, {0}, b, {}, EditRange::Linear);
     std::vector<float> out(s.Plane(0).begin(), s.Plane(0).end());
     EXPECT_NEAR(BandEnergy(out, rows, cols, 0.15, 0.25), 0, 1e-6 * total);
     EXPECT_NEAR(BandEnergy(out, rows, cols, -1, 1), total - inside, 1e-4 * total);
@@ -74,18 +72,26 @@ TEST(Bend, WaveletGainScalesExactlyTheSelectedOctaves) {
     BendSettings b;
     b.basis = BendBasis::Wavelet;
     b.waveletOrder = 3;
-    b.range = BendRange::Linear;
     b.octaves = {2};
-    b.gain = 0;
-    ApplyBend(s, {0}, b);
+    b.gain = 0.5;
+    ApplyBend(s, {0}, b, {}, EditRange::Linear);
     auto f = DaubechiesFilters::Db(3);
     auto d0 = Wavedec2(before.Plane(0), 64, 64, f, WaveletBoundary::Periodization, 3);
     auto d1 = Wavedec2(s.Plane(0), 64, 64, f, WaveletBoundary::Periodization, 3);
-    for (int j = 1; j <= 3; ++j)
-        for (size_t i = 0; i < d0.details[j - 1].H.size(); ++i) {
-            float expect = j == 2 ? 0.f : d0.details[j - 1].D[i];
-            ASSERT_NEAR(d1.details[j - 1].D[i], expect, 1e-5f) << "octave " << j;
+    // Horizontal, vertical and diagonal detail sub-bands of octave 2 scaled by k; the others kept.
+    for (int j = 1; j <= 3; ++j) {
+        const float k = j == 2 ? 0.5f : 1.f;
+        const auto &a = d0.details[j - 1], &e = d1.details[j - 1];
+        for (auto [before0, after] : {std::pair{&a.H, &e.H}, {&a.V, &e.V}, {&a.D, &e.D}}) {
+            ASSERT_EQ(before0->size(), after->size());
+            double energy = 0;
+            for (size_t i = 0; i < before0->size(); ++i) {
+                ASSERT_NEAR((*after)[i], k * (*before0)[i], 1e-5f) << "octave " << j;
+                energy += (*before0)[i] * (*before0)[i];
+            }
+            EXPECT_GT(energy, 1e-3) << "octave " << j << ": a sub-band without content checks nothing";
         }
+    }
     for (size_t i = 0; i < d0.approx.size(); ++i) ASSERT_NEAR(d1.approx[i], d0.approx[i], 1e-5f);
 }
 
@@ -117,6 +123,7 @@ TEST(Bend, MaskBlendsPerTexel) {
     for (size_t i = 0; i < mask.size(); ++i) mask[i] = (i % 32) < 16 ? 1.f : 0.f;
     ApplyBend(full, {0}, b);
     ApplyBend(masked, {0}, b, mask);
+    // (fractional alpha and the blend domain: masked_edit_test.cpp)
     for (size_t i = 0; i < mask.size(); ++i)
         ASSERT_FLOAT_EQ(masked.Plane(0)[i], mask[i] == 1 ? full.Plane(0)[i] : before.Plane(0)[i]);
 }

@@ -3,6 +3,7 @@
 // DFMF file and the tile mesh.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "materials/btf/dfmf_btf.h"
@@ -56,19 +57,71 @@ TEST(BtfBake, FlatMapsBakeToTheBrdfTimesTheLightCosine) {
         }
 }
 
-TEST(BtfBake, ReliefShadowsGrazingLight) {
+// Shadows against an independent reference: the same height field (vertices at texel corners,
+// z = the bilinear H there, two triangles per texel split along (x, y)-(x+1, y+1)) ray-marched
+// here in small steps, no Embree. On texels whose four corners are level (normal = up) the baked
+// value must be 0 where the march finds the texel centre shadowed and the flat value where lit.
+float CornerHeight(const SvbrdfMaps &m, int x, int y) {
+    const auto H = m.Stack().Plane(m.Stack().FindPlane("H"));
+    auto at = [&](int xx, int yy) { return H[size_t((yy + 16) % 16) * 16 + (xx + 16) % 16]; };
+    return 0.25f * (at(x - 1, y - 1) + at(x, y - 1) + at(x - 1, y) + at(x, y));
+}
+
+float SurfaceHeight(const SvbrdfMaps &m, float x, float y) {  // x, y in texels, periodic
+    x = std::fmod(std::fmod(x, 16.f) + 16.f, 16.f);
+    y = std::fmod(std::fmod(y, 16.f) + 16.f, 16.f);
+    const int x0 = int(x), y0 = int(y);
+    const float fx = x - x0, fy = y - y0;
+    const float h00 = CornerHeight(m, x0, y0), h10 = CornerHeight(m, x0 + 1, y0), h01 = CornerHeight(m, x0, y0 + 1),
+                h11 = CornerHeight(m, x0 + 1, y0 + 1);
+    return fx >= fy ? h00 + fx * (h10 - h00) + fy * (h11 - h10) : h00 + fy * (h01 - h00) + fx * (h11 - h01);
+}
+
+// Marches from the surface at texel position (x, y) towards l (heights and distances in mm).
+bool MarchedShadow(const SvbrdfMaps &m, float x, float y, const Vector3f &l, float mmPerTexel) {
+    const float z0 = SurfaceHeight(m, x, y) + 1e-3f, step = 0.005f;
+    for (float t = step;; t += step) {
+        const float hz = z0 + l.z * t;
+        if (hz > 2.0f) return false;  // above the highest point
+        if (hz < SurfaceHeight(m, x + l.x * t / mmPerTexel, y + l.y * t / mmPerTexel)) return true;
+    }
+}
+
+TEST(BtfBake, ReliefShadowsMatchARayMarchedHeightField) {
     BakeOptions o;
     o.size = 16;
-    o.components[0] = 60;
-    o.components[1] = o.components[2] = 10;
-    BakeResult flat = BakeBtf(Flat(0, false), o), bumpy = BakeBtf(Flat(2.0f, true), o);
+    o.components[0] = o.components[1] = o.components[2] = 256;  // full rank: no truncation error
+    SvbrdfMaps flatMaps = Flat(0, false), bumpyMaps = Flat(2.0f, true);
+    BakeResult flat = BakeBtf(flatMaps, o), bumpy = BakeBtf(bumpyMaps, o);
     DfmfBtf f(flat.btf), b(bumpy.btf);
-    // Light at 75 degrees, viewed from the zenith: the raised squares shadow their neighbours.
-    int dark = 0;
+    const int light = 130;
+    const auto dirs = Dome1Directions();
+    ASSERT_GT(dirs[light].theta, 70 * M_PI / 180);  // grazing
+    const Vector3f l = SphericalDirection(std::sin(dirs[light].theta), std::cos(dirs[light].theta), dirs[light].phi);
+    int shadowed = 0, lit = 0;
     for (int y = 0; y < 16; ++y)
-        for (int x = 0; x < 16; ++x) dark += b.Sample(130, 0, x, y).g < 0.3f * f.Sample(130, 0, x, y).g;
-    EXPECT_GT(dark, 16);
-    EXPECT_LT(dark, 200);
+        for (int x = 0; x < 16; ++x) {
+            const float c = CornerHeight(bumpyMaps, x, y);
+            if (CornerHeight(bumpyMaps, x + 1, y) != c || CornerHeight(bumpyMaps, x, y + 1) != c ||
+                CornerHeight(bumpyMaps, x + 1, y + 1) != c)
+                continue;  // sloped: its value also depends on the tilted normal
+            const float cx = x + 0.5f, cy = y + 0.5f;
+            const bool s = MarchedShadow(bumpyMaps, cx, cy, l, 0.5f);
+            bool clear = true;  // the same answer around the centre: not on a shadow edge
+            for (float dx : {-0.05f, 0.05f})
+                for (float dy : {-0.05f, 0.05f}) clear &= MarchedShadow(bumpyMaps, cx + dx, cy + dy, l, 0.5f) == s;
+            if (!clear) continue;
+            const float got = b.Sample(light, 0, x, y).g, ref = f.Sample(light, 0, x, y).g;
+            if (s) {
+                ++shadowed;
+                EXPECT_LT(got, 0.02f * ref) << "texel (" << x << ", " << y << ") should be in shadow";
+            } else {
+                ++lit;
+                EXPECT_NEAR(got, ref, 0.02f * ref) << "texel (" << x << ", " << y << ") should be lit";
+            }
+        }
+    EXPECT_GE(shadowed, 10);  // the test has something to check on both sides
+    EXPECT_GE(lit, 10);
 }
 
 TEST(BtfBake, CommandLineWritesTheFileAndTheMesh) {

@@ -7,7 +7,8 @@
 
 #include "editops/appearance_bending.h"
 #include "materials/btf/dome1_sampling.h"
-#include "renderer/edits/btf_edit.h"
+#include "materials/btf/dfmf_btf.h"
+#include "renderer/edits/edit_registry.h"
 #include "renderer/scene/parser.h"
 #include "tests/test_util.h"
 
@@ -42,6 +43,10 @@ BtfFile StripedBtf() {
     return b;
 }
 
+std::shared_ptr<const DfmfBtf> Edit(const DfmfBtf &btf, const ParameterDictionary &params) {
+    return std::dynamic_pointer_cast<const DfmfBtf>(EditMaterialData(btf, "bend", params, FileLoc{}, {}).data);
+}
+
 float StripeContrast(const DfmfBtf &btf) {
     float lo = 1e9f, hi = -1e9f;
     for (int x = 0; x < 16; ++x) {
@@ -60,7 +65,7 @@ TEST(BtfEdit, BandRemovedFromTheYEigenTexturesIsGoneFromEveryTexture) {
     pp[1].type = "float"; pp[1].name = "gain"; pp[1].numbers = {0};
     pp[2].type = "string"; pp[2].name = "group"; pp[2].strings = {"Y"};
     ParameterDictionary params(pp);
-    auto edited = EditBtf(btf, "bend", params, FileLoc{}, {});
+    auto edited = Edit(btf, params);
     EXPECT_LT(StripeContrast(*edited), 1e-3f);
     // The constant component is untouched: the mean level stays.
     EXPECT_NEAR(edited->Sample(10, 20, 0, 0).g, std::exp(-1.f) * 1.f, 0.05f);
@@ -88,21 +93,61 @@ Shape "sphere"
     EXPECT_NE(bad.err.find("\"group\": \"W\" is not a group of this BTF (Y, U, V)"), std::string::npos) << bad.err;
 }
 
-TEST(BtfMaterial, RendersInAScene) {
+// Between the lowest measured ring and the horizon the BTF fades to zero in linear RGB: a
+// constant log-encoded BTF never gets brighter towards grazing light (it did when the fade
+// acted on the stored ln(Y + eps), which decodes towards Y = 1).
+TEST(BtfMaterial, GrazingFadeDarkensTheDecodedValue) {
+    BtfFile file = StripedBtf();
+    for (uint32_t t = 0; t < 256; ++t) file.channels[0].SxV[t * 2 + 1] = 0;
+    DfmfBtf btf(file);
+    const Vector3f up(0, 0, 1);
+    const float at75 = btf.Eval(Point2f(0.3f, 0.3f), Vector3f(std::sin(1.30f), 0, std::cos(1.30f)), up).g;
+    EXPECT_NEAR(at75, btf.Eval(Point2f(0.3f, 0.3f), up, up).g, 1e-5f);
+    float previous = at75;
+    for (float deg = 76; deg < 90; deg += 0.5f) {
+        const float th = deg * float(M_PI) / 180;
+        for (float phi : {0.f, 1.f, 2.5f}) {
+            Vector3f w(std::sin(th) * std::cos(phi), std::sin(th) * std::sin(phi), std::cos(th));
+            EXPECT_LE(btf.Eval(Point2f(0.3f, 0.3f), w, up).g, at75 * (1 + 1e-5f)) << deg << " deg";
+        }
+        float v = btf.Eval(Point2f(0.3f, 0.3f), Vector3f(std::sin(th), 0, std::cos(th)), up).g;
+        EXPECT_LE(v, previous * (1 + 1e-5f)) << deg << " deg";
+        previous = v;
+    }
+    EXPECT_LT(previous, 0.1f * at75);  // nearly gone at 89.5 degrees
+}
+
+// A direction-independent BTF (no cosine in the data) is a Lambertian-like f = V down to the
+// lowest measured ring (75 degrees), fading to 0 at the horizon: under a uniform white
+// environment (L = 1) a convex sphere reflects, in every pixel, between pi V sin^2(75 deg) (no
+// light from below 75 degrees) and pi V (no fade). A fade applied to the stored ln Y instead
+// of the decoded value brightens grazing light and ends above pi V.
+TEST(BtfMaterial, RendersTheAnalyticRadianceUnderAUniformSky) {
     std::string dir = test::TempDir("btf-render");
-    WriteDfmfFile(dir + "/s.btf", StripedBtf());
+    BtfFile file = StripedBtf();
+    for (uint32_t t = 0; t < 256; ++t) file.channels[0].SxV[t * 2 + 1] = 0;  // no stripe: constant texture
+    WriteDfmfFile(dir + "/s.btf", file);
     auto img = test::RenderSceneText(R"(Film "rgb" "integer xresolution" 16 "integer yresolution" 16
-Sampler "independent" "integer pixelsamples" 4
+Sampler "independent" "integer pixelsamples" 256
 WorldBegin
 LightSource "infinite" "rgb L" [1 1 1]
 Texture "b" "spectrum" "btf" "string filename" "s.btf"
 Material "btf" "texture btf" "b"
-Translate 0 0 5
+Translate 0 0 1.5
 Shape "sphere"
 )", 2, 0, dir);
+    // The sphere covers the image's centre (angular radius 41.8 degrees, fov 90). Colour model 11 decoded by hand (BT.601): Y = e^-1 - eps, U = V = 0.02 (Y + eps).
+    const double Y = std::exp(-1.0) - 1e-5, U = 0.02 * std::exp(-1.0), V = U;
+    const double expect[3] = {M_PI * (Y + 1.13983 * V), M_PI * (Y - 0.39465 * U - 0.58060 * V), M_PI * (Y + 2.03211 * U)};
     RGB centre = img.Mean(6, 6, 10, 10);
-    EXPECT_GT(centre.g, 0.01f);
-    EXPECT_TRUE(centre.IsFinite());
+    const double lower = std::pow(std::sin(75 * M_PI / 180), 2);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_GT(centre[c], 0.99 * lower * expect[c]) << "channel " << c;
+        EXPECT_LT(centre[c], 1.01 * expect[c]) << "channel " << c;
+    }
+    // Colour: the channel ratios are V's (the fade is achromatic).
+    EXPECT_NEAR(centre[0] / centre[1], expect[0] / expect[1], 0.01);
+    EXPECT_NEAR(centre[2] / centre[1], expect[2] / expect[1], 0.01);
     EXPECT_EQ(img.stats.nonFiniteSamples, 0u);
 }
 
@@ -127,7 +172,7 @@ TEST(BtfEdit, BendingEigenTexturesEqualsBendingTheDecodedLogPlane) {
         pp[1].type = "float"; pp[1].name = "cycles_per_texel"; pp[1].numbers = {0.1, 0.3};
         pp[2].type = "float"; pp[2].name = "gain"; pp[2].numbers = {1.8};
         ParameterDictionary params(pp);
-        auto edited = EditBtf(btf, "bend", params, FileLoc{}, {});
+        auto edited = Edit(btf, params);
         for (auto [l, v] : {std::pair{0, 0}, {17, 40}, {120, 3}}) {
             TextureStack plane(16, 16, btf.MmPerTexel());
             std::vector<float> d0(256);

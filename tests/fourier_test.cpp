@@ -27,15 +27,31 @@ std::vector<float> Sinusoids(int rows, int cols, double *energyLow, double *ener
     return x;
 }
 
-TEST(Fourier, GainOneIsTheIdentity) {
+// Gain 1 is a shortcut (an empty table: nothing is transformed, the plane is bit-identical) ...
+TEST(Fourier, GainOneIsTheIdentityShortcut) {
     RNG rng(1);
-    for (auto [r, c] : {std::pair{64, 48}, {37, 51}}) {
-        std::vector<float> x(size_t(r) * c), y;
-        for (float &v : x) v = rng.Uniform() + 0.5f;
-        y = x;
-        ApplyRadialGain(y, r, c, [](double) { return 1.0; });
-        for (size_t i = 0; i < x.size(); ++i) ASSERT_NEAR(y[i], x[i], 1e-6f * std::abs(x[i]) + 1e-7f);
-    }
+    std::vector<float> x(64 * 48), y;
+    for (float &v : x) v = rng.Uniform() + 0.5f;
+    y = x;
+    EXPECT_TRUE(RadialGainTable(64, 48, [](double) { return 1.0; }).empty());
+    ApplyRadialGain(y, 64, 48, [](double) { return 1.0; });
+    EXPECT_EQ(y, x);
+}
+
+// ... so perfect reconstruction is tested through the transform itself: a constant gain k on
+// every bin gives k x (FFTW forward, scale, inverse, normalisation), for k = 0 (x + IFFT(-F) = 0),
+// 2 and 0.3, on even and odd sizes.
+TEST(Fourier, ConstantGainsReconstructThroughTheTransform) {
+    RNG rng(1);
+    for (auto [r, c] : {std::pair{64, 48}, {37, 51}})
+        for (double k : {0.0, 2.0, 0.3}) {
+            std::vector<float> x(size_t(r) * c), y;
+            for (float &v : x) v = rng.Uniform() + 0.5f;
+            y = x;
+            ASSERT_FALSE(RadialGainTable(r, c, [&](double) { return k; }).empty());
+            ApplyRadialGain(y, r, c, [&](double) { return k; });
+            for (size_t i = 0; i < x.size(); ++i) ASSERT_NEAR(y[i], k * x[i], 2e-6f * std::abs(x[i])) << r << "x" << c << " k " << k;
+        }
 }
 
 TEST(Fourier, ZeroGainOnABandRemovesExactlyTheEnergyInside) {

@@ -65,7 +65,14 @@ MakeNamedMaterial "c" "string type" "svbrdf" "texture svbrdf" "strong"
     float u0 = 0.5f / 32, u2 = 2.5f / 32;
     EXPECT_GT(f("a", u0) - f("a", u2), 0.1f);             // unedited: the stripes are there
     EXPECT_NEAR(f("b", u0), f("b", u2), 1e-4f);           // gain 0 on their band: gone
-    EXPECT_GT(f("c", u0) - f("c", u2), f("a", u0) - f("a", u2));  // gain 1.5: stronger
+    // Gain 1.5 in the log range, computed by hand: sampled 4 times per period, ln(Rd + eps) is
+    // DC + a cos(pi x / 2) + b cos(pi x) with a = (ln 0.5 - ln 0.1) / 2 (texels 0, 2 at 0.5, 0.1);
+    // only the a term lies in (0.2, 0.3) cycles/texel, so the peak becomes e^(ln 0.5 + a/2) and
+    // the trough e^(ln 0.1 - a/2). The diffuse term is linear in Rd and the specular one does not
+    // change, so the contrast of f scales like the contrast of Rd.
+    const double eps = 1e-5, l0 = std::log(0.5 + eps), l2 = std::log(0.1 + eps), a = (l0 - l2) / 2;
+    const double peak = std::exp(l0 + 0.5 * a) - eps, trough = std::exp(l2 - 0.5 * a) - eps;
+    EXPECT_NEAR((f("c", u0) - f("c", u2)) / (f("a", u0) - f("a", u2)), (peak - trough) / (0.5 - 0.1), 5e-3);
 }
 
 TEST(SceneEdit, ErrorsNameTheirLocation) {
@@ -88,7 +95,7 @@ TEST(SceneEdit, ErrorsNameTheirLocation) {
                   "e.pbrt:3:17: \"cycles_per_texel\": the band must satisfy 0 < lo < hi <= 0.5"}));
     EXPECT_EQ(errors("Edit \"t\" \"bend\" \"string band\" \"roughen\" \"string group\" \"N\"\n"),
               (std::vector<std::string>{
-                  "e.pbrt:3:41: \"group\": \"N\" is not an editable SVBRDF group (Rd, Rs, nu, nv, H)"}));
+                  "e.pbrt:3:41: \"group\": \"N\" is not a group of this SVBRDF maps (Rd, Rs, nu, nv)"}));
     // A mask of the wrong size names the mask file and both sizes.
     {
         auto out = OIIO::ImageOutput::create(dir + "/m.png");
@@ -100,7 +107,7 @@ TEST(SceneEdit, ErrorsNameTheirLocation) {
     }
     auto e = errors("Mask \"m\" \"image\" \"string filename\" \"m.png\"\nEdit \"t\" \"bend\" \"string band\" \"roughen\" \"string mask\" \"m\"\n");
     ASSERT_EQ(e.size(), 1u);
-    EXPECT_NE(e[0].find("m.png: mask is 8x8, the texture 32x32"), std::string::npos) << e[0];
+    EXPECT_EQ(e[0], "e.pbrt:4:41: \"m\": mask is 8x8, the texture 32x32") << e[0];
 }
 
 TEST(SceneEdit, CliEditsImagesAndMapsWithTheSameParameters) {

@@ -1,6 +1,8 @@
 #include "tests/test_util.h"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -10,9 +12,28 @@ namespace bendrt::test {
 
 std::string SourceDir() { return BENDRT_SOURCE_DIR; }
 
+std::string TempRoot() {
+    return (std::filesystem::temp_directory_path() / ("bendrt-test-" + std::to_string(getpid()))).string();
+}
+
+namespace {
+// Removes this process's temp root when the test program ends, whether its tests passed or
+// failed (gtest runs TearDown after failures too); also points the mask cache there, so tests
+// never write into the user's ~/.cache.
+class TempRootCleanup : public ::testing::Environment {
+  public:
+    void SetUp() override { setenv("BENDRT_CACHE_DIR", (TempRoot() + "/cache").c_str(), 1); }
+    void TearDown() override {
+        std::error_code ec;
+        std::filesystem::remove_all(TempRoot(), ec);
+    }
+};
+[[maybe_unused]] ::testing::Environment *const kCleanup = ::testing::AddGlobalTestEnvironment(new TempRootCleanup);
+}  // namespace
+
 std::string TempDir(const std::string &name) {
     namespace fs = std::filesystem;
-    fs::path p = fs::temp_directory_path() / ("bendrt-test-" + std::to_string(getpid())) / name;
+    fs::path p = fs::path(TempRoot()) / name;
     fs::remove_all(p);
     fs::create_directories(p);
     return p.string();

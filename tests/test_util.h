@@ -33,8 +33,10 @@ template <typename F> std::vector<std::string> ErrorsOf(F &&f) {
     return {};
 }
 
-// A fresh empty directory under the build tree's temp area.
+// A fresh empty directory under this test process's temp root (TempRoot()), which is removed
+// when the test program ends, passed or failed.
 std::string TempDir(const std::string &name);
+std::string TempRoot();
 void WriteFile(const std::string &path, const std::string &contents);
 
 struct RenderedImage {

@@ -44,7 +44,9 @@ void DfmfBtf::Stored(int l, int v, int x, int y, float d[3]) const {
     }
 }
 
-RGB DfmfBtf::Decode(const float d[3]) const {
+RGB DfmfBtf::Decode(const float d[3]) const { return ClampZero(DecodeUnclamped(d)); }
+
+RGB DfmfBtf::DecodeUnclamped(const float d[3]) const {
     RGB rgb;
     if (file_.format == BtfFormat::FMF) {
         for (int c = 0; c < 3; ++c) rgb[c] = file_.dynamicRangeReduction ? std::exp(d[c]) - kEps : d[c];
@@ -55,7 +57,7 @@ RGB DfmfBtf::Decode(const float d[3]) const {
         float U = d[1] * (Y + kEps), V = d[2] * (Y + kEps);
         rgb = RGB(Y + 1.13983f * V, Y - 0.39465f * U - 0.58060f * V, Y + 2.03211f * U);
     }
-    return ClampZero(rgb);
+    return rgb;
 }
 
 RGB DfmfBtf::Sample(int l, int v, int x, int y) const {
@@ -92,6 +94,13 @@ RGB DfmfBtf::Eval(Point2f st, const Vector3f &wi, const Vector3f &wo) const {
             wlv[nlv++] = wgt;
         }
     if (nlv == 0) return RGB(0.f);
+    // Between the lowest measured ring and the horizon the weights sum to W < 1 (the virtual ring
+    // contributes nothing). The fade must act on the decoded value, not on the stored one: a
+    // stored ln(Y + eps) faded towards 0 would decode towards Y = 1, brightening grazing angles.
+    // So interpolate with normalised weights, decode, then scale by W.
+    float wsum = 0;
+    for (int i = 0; i < nlv; ++i) wsum += wlv[i];
+    for (int i = 0; i < nlv; ++i) wlv[i] /= wsum;
     // The stored values are a bilinear form in (angular row, texel): interpolating over both is
     // exactly the dot product of the interpolated U row and the interpolated SxV row.
     float d[3];
@@ -117,7 +126,7 @@ RGB DfmfBtf::Eval(Point2f st, const Vector3f &wi, const Vector3f &wo) const {
     } else {
         for (int c = 0; c < 3; ++c) dot(file_.fmf, size_t(c), 3, c);
     }
-    return Decode(d);
+    return Decode(d) * wsum;
 }
 
 TextureStack DfmfBtf::EigenTextures() const {

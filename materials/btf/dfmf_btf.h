@@ -12,23 +12,24 @@
 #include <memory>
 
 #include "editops/texture_stack.h"
+#include "materials/editable_data.h"
 #include "materials/btf/direction_interpolator.h"
 #include "materials/btf/ubo2014_file.h"
 #include "renderer/core/color.h"
 
 namespace bendrt {
 
-class DfmfBtf {
+class DfmfBtf final : public EditableData {
   public:
     // Throws std::invalid_argument for files it cannot evaluate (e.g. not three channels).
     explicit DfmfBtf(BtfFile file, bool nearest = false);
 
-    int Width() const { return int(file_.width); }
-    int Height() const { return int(file_.height); }
+    int Width() const override { return int(file_.width); }
+    int Height() const override { return int(file_.height); }
     int NumLights() const { return int(file_.lights.size()); }
     int NumViews() const { return int(file_.views.size()); }
     bool CosineIncluded() const { return file_.meta.cosineFlag != 0; }
-    float MmPerTexel() const { return file_.meta.ppmm > 0 ? 1 / file_.meta.ppmm : 0.f; }
+    float MmPerTexel() const override { return file_.meta.ppmm > 0 ? 1 / file_.meta.ppmm : 0.f; }
     const BtfFile &File() const { return file_; }
 
     // The stored channels d_0..d_2 (DFMF) or RGB (FMF, before the log decode) at a sample.
@@ -45,8 +46,22 @@ class DfmfBtf {
     TextureStack EigenTextures() const;
     void SetEigenTextures(const TextureStack &stack);
 
+    // EditableData (dfmf_btf_edit.cpp): groups Y, U, V (FMF: RGB) of eigen-textures, edited as
+    // components in their stored domain (Y of colour model 11 in log). The edited copy must have
+    // finite factors; the warning counts decoded values that the edit pushed below zero (the
+    // decode clamps them), on every measured light/view pair and texel or, for large files, on
+    // an even subsample of them (said in the warning).
+    std::string Kind() const override { return "BTF"; }
+    TextureStack EditStack() const override { return EigenTextures(); }
+    std::vector<EditGroup> EditGroups() const override;
+    EditedData WithEditedStack(const TextureStack &edited) const override;
+    // Decoded values below zero (before the clamp) over `samples` (light, view, texel) triples
+    // spread evenly over all of them; returns the count and sets *examined.
+    size_t CountNegativeDecoded(size_t samples, size_t *examined) const;
+
   private:
-    RGB Decode(const float d[3]) const;
+    RGB Decode(const float d[3]) const;  // clamped at 0
+    RGB DecodeUnclamped(const float d[3]) const;
     BtfFile file_;
     DirectionInterpolator lights_, views_;
     bool nearest_;

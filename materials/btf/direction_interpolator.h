@@ -3,8 +3,9 @@
 // virtual ring of max(10, lowest ring's count) points just below the horizon closes the
 // hemisphere, and OpenCV's Subdiv2D builds the Delaunay triangulation. A query gets the three
 // vertices of its triangle with barycentric weights; weights on the virtual ring are dropped
-// (not renormalised), so values fade to zero between the lowest measured ring (75 degrees for
-// UBO2014) and the horizon. Below the horizon every weight is zero.
+// (not renormalised), so their sum fades to zero between the lowest measured ring (75 degrees
+// for UBO2014) and the horizon. DfmfBtf applies that fade to the decoded value (not to stored
+// log values). Below the horizon every weight is zero.
 #pragma once
 #include <array>
 #include <vector>

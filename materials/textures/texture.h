@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "materials/editable_data.h"
 #include "renderer/core/color.h"
 #include "renderer/core/paramdict.h"
 #include "renderer/core/transform.h"
@@ -22,6 +23,12 @@ class Texture {
     virtual RGB Evaluate(const TextureEvalContext &ctx) const = 0;
     float EvaluateFloat(const TextureEvalContext &ctx) const { return Evaluate(ctx).Average(); }
     virtual std::string ToString() const = 0;
+    // Measured textures expose their data to the edit operators; others have none.
+    virtual std::shared_ptr<const EditableData> EditData() const { return nullptr; }
+    // The same texture (mapping, name) over edited data from its own EditData()'s WithEditedStack.
+    virtual std::shared_ptr<const Texture> WithEditData(std::shared_ptr<const EditableData> data) const {
+        return nullptr;
+    }
 };
 
 // pbrt-v4's texture-coordinate mappings: uv (with scale/offset), spherical, cylindrical, planar.

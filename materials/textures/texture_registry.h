@@ -6,15 +6,18 @@
 
 #include "materials/textures/texture.h"
 #include "renderer/core/file_path.h"
+#include "renderer/core/registry.h"
 
 namespace bendrt {
 
+struct TextureType {
+    const char *name;
+    std::shared_ptr<Texture> (*create)(const TextureCreateContext &);
+    const char *doc;
+};
+const Registry<TextureType> &TextureRegistry();
+
 std::shared_ptr<Texture> CreateTexture(const std::string &type, const TextureCreateContext &ctx);
-bool IsRegisteredTexture(const std::string &type);
-std::vector<std::string> RegisteredTextures();
-const char *TextureDoc(const std::string &type);
-// Every registered texture class's documentation block: the README's texture reference.
-std::string TextureReferenceMarkdown();
 
 // Documentation blocks; each opens its texture class's file.
 extern const char kConstantTextureDoc[], kScaleTextureDoc[], kCheckerboardTextureDoc[], kImagemapTextureDoc[],

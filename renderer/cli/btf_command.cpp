@@ -12,7 +12,7 @@
 #include "materials/textures/image.h"
 #include "materials/btf/ubo2014_file.h"
 #include "renderer/core/file_path.h"
-#include "renderer/edits/btf_edit.h"
+#include "renderer/cli/edit_cli.h"
 #include "renderer/edits/edit_registry.h"
 #include "renderer/scene/parser.h"
 #include "renderer/bake/btf_baker.h"
@@ -92,25 +92,20 @@ int RunSlice(const SliceArgs &a) {
 }
 
 struct EditArgs {
-    std::string in, out, op, params, mask;
+    std::string in, out;
+    CliEditArgs edit;
 };
 
 // bendrt btf edit IN.btf OUT.btf OP 'PARAMS' [--mask M.png]: the operator on the eigen-textures.
 int RunBtfEdit(const EditArgs &a) {
     try {
-        if (!IsRegisteredEditOp(a.op)) throw UserError("btf edit: unknown operator \"" + a.op + "\" (bend)");
-        ParameterDictionary params = ParseParameterList(a.params, "<" + a.op + " parameters>");
-        FileLoc loc{InternFilename("<" + a.op + " parameters>"), 1, 1};
         BtfFile file = ReadBtfFile(a.in);
         if (file.format != BtfFormat::DFMF) throw UserError(a.in + ": only DFMF files can be written back (this is FMF)");
         DfmfBtf btf(std::move(file));
-        std::vector<float> mask;
-        if (!a.mask.empty()) mask = ReadMaskImage(a.mask, btf.Width(), btf.Height());
-        if (params.Find("mask")) throw UserError(params.Find("mask")->loc, "\"mask\": give the mask image with --mask M.png");
-        auto edited = EditBtf(btf, a.op, params, loc, mask);
+        EditedData r = RunCliEdit(btf, a.edit);
         std::filesystem::path dir = std::filesystem::path(a.out).parent_path();
         if (!dir.empty()) std::filesystem::create_directories(dir);
-        WriteDfmfFile(a.out, edited->File());
+        WriteDfmfFile(a.out, static_cast<const DfmfBtf &>(*r.data).File());
         return 0;
     } catch (const std::exception &e) {
         return ReportUserError(e);
@@ -180,12 +175,11 @@ void AddBtfCommand(CLI::App &app, int *exitCode) {
     slice->add_flag("--raw", sa->raw, "the stored channels d0 d1 d2 instead of RGB");
     slice->callback([sa, exitCode] { *exitCode = RunSlice(*sa); });
     auto ea = std::make_shared<EditArgs>();
-    CLI::App *edit = btf->add_subcommand("edit", "Apply an edit operator (bend) to a DFMF file's eigen-textures");
+    CLI::App *edit = btf->add_subcommand("edit", "Apply an edit operator (" + EditOperatorRegistry().NameList() +
+                                                     ") to a DFMF file's eigen-textures");
     edit->add_option("input", ea->in, "input .btf (DFMF)")->required();
     edit->add_option("output", ea->out, "output .btf (DFMF)")->required();
-    edit->add_option("op", ea->op, "operator: bend")->required();
-    edit->add_option("params", ea->params, "the operator's parameters in scene syntax (one quoted argument)");
-    edit->add_option("--mask", ea->mask, "alpha image of the BTF's size");
+    AddEditOptions(edit, ea->edit);
     edit->callback([ea, exitCode] { *exitCode = RunBtfEdit(*ea); });
     auto ba = std::make_shared<BakeArgs>();
     CLI::App *bake = btf->add_subcommand("bake", "Bake a DFMF BTF from an SVBRDF's height field and maps");

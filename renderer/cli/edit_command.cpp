@@ -1,5 +1,5 @@
 // bendrt edit IN OUT OP 'PARAMS' [--mask M.png] [--mm-per-texel X] [--explain] [--quiet]
-// Applies an edit operator (bend) to a flat image or to SVBRDF maps, with the parameters in
+// Applies a registered edit operator to a flat image or to SVBRDF maps, with the parameters in
 // scene syntax, e.g.
 //   bendrt edit in.exr out.exr bend '"string basis" "wavelet" "integer octaves" [2 3] "float gain" 1.5'
 // Images: RGB edits act on luminance (chroma kept), one-channel images directly; 8-bit files are
@@ -10,23 +10,23 @@
 #include <filesystem>
 #include <iostream>
 
-#include "editops/appearance_bending.h"
 #include "materials/svbrdf_exr.h"
 #include "renderer/cli/commands.h"
+#include "renderer/cli/edit_cli.h"
 #include "renderer/core/error.h"
 #include "renderer/core/file_path.h"
 #include "renderer/edits/edit_registry.h"
-#include "renderer/edits/svbrdf_edit.h"
-#include "renderer/scene/parser.h"
+#include "renderer/edits/image_edit_data.h"
 
 namespace bendrt {
 
 namespace {
 
 struct EditArgs {
-    std::string in, out, op, params, mask;
+    std::string in, out;
+    CliEditArgs edit;
     float mmPerTexel = 0;
-    bool explain = false, quiet = false;
+    bool quiet = false;
 };
 
 bool IsSvbrdf(const OIIO::ImageSpec &spec) {
@@ -35,42 +35,22 @@ bool IsSvbrdf(const OIIO::ImageSpec &spec) {
     return true;
 }
 
-void Explain(const EditArgs &a, const ParameterDictionary &params, int rows, int cols, float mm) {
-    if (!a.explain || a.op != "bend") return;
-    try {
-        std::cout << ResolveBend(BendSettingsFromParams(params), rows, cols, mm).explanation << "\n";
-    } catch (const std::invalid_argument &) {
-        // the edit itself reports the error with its location
-    }
-}
-
 int RunEdit(const EditArgs &a) {
     try {
-        if (!IsRegisteredEditOp(a.op)) throw UserError("edit: unknown operator \"" + a.op + "\" (bend)");
-        ParameterDictionary params = ParseParameterList(a.params, "<" + a.op + " parameters>");
-        FileLoc loc{InternFilename("<" + a.op + " parameters>"), 1, 1};
         auto in = OIIO::ImageInput::open(a.in);
         if (!in) throw UserError(a.in + ": cannot read image: " + OIIO::geterror());
         OIIO::ImageSpec spec = in->spec();
         float mm = a.mmPerTexel > 0 ? a.mmPerTexel : spec.get_float_attribute("mmPerTexel", 0.f);
-        std::vector<float> mask;
-        if (!a.mask.empty()) mask = ReadMaskImage(a.mask, spec.width, spec.height);
-        if (params.Find("mask"))
-            throw UserError(params.Find("mask")->loc, "\"mask\": give the mask image with --mask M.png");
         std::filesystem::path dir = std::filesystem::path(a.out).parent_path();
-        if (!dir.empty()) std::filesystem::create_directories(dir);
 
         if (IsSvbrdf(spec)) {
             in->close();
             auto maps = ReadSvbrdfExr(a.in);
             if (a.mmPerTexel > 0) maps->Stack().SetMmPerTexel(a.mmPerTexel);
-            Explain(a, params, maps->Height(), maps->Width(), maps->MmPerTexel());
-            auto r = EditSvbrdf(*maps, a.op, params, loc, mask);
-            if (r.clampedTexels) Warning(std::to_string(r.clampedTexels) + " texels clamped into the model's domain");
-            WriteSvbrdfExr(a.out, *r.maps);
+            EditedData r = RunCliEdit(*maps, a.edit);
+            if (!dir.empty()) std::filesystem::create_directories(dir);
+            WriteSvbrdfExr(a.out, static_cast<const SvbrdfMaps &>(*r.data));
         } else {
-            if (params.Find("group"))
-                throw UserError(params.Find("group")->loc, "\"group\": only for SVBRDF maps (the image is edited whole)");
             const int w = spec.width, h = spec.height, nc = spec.nchannels;
             std::vector<float> px(size_t(w) * h * nc);
             if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, px.data()))
@@ -78,24 +58,24 @@ int RunEdit(const EditArgs &a) {
             bool encoded = spec.format.basetype == OIIO::TypeDesc::UINT8 || spec.format.basetype == OIIO::TypeDesc::UINT16;
             int colour = nc >= 3 ? 3 : 1;
             TextureStack stack(w, h, mm);
-            std::vector<int> planes;
             for (int c = 0; c < colour; ++c) {
                 std::vector<float> plane(size_t(w) * h);
                 for (size_t i = 0; i < plane.size(); ++i) {
                     float v = px[i * nc + c];
                     plane[i] = encoded ? SRGBToLinear(v) : v;
                 }
-                planes.push_back(stack.AddPlane("c" + std::to_string(c), std::move(plane)));
+                stack.AddPlane("c" + std::to_string(c), std::move(plane));
             }
-            Explain(a, params, h, w, mm);
-            ApplyEditOp(a.op, stack, planes, params, loc, mask);
+            EditedData r = RunCliEdit(ImageEditData(std::move(stack)), a.edit);
+            const TextureStack &edited = static_cast<const ImageEditData &>(*r.data).Stack();
             std::string ext = std::filesystem::path(a.out).extension().string();
             bool floatOut = ext == ".exr" || ext == ".hdr" || ext == ".tif" || ext == ".tiff" || ext == ".pfm";
             for (int c = 0; c < colour; ++c) {
-                auto plane = stack.Plane(planes[c]);
+                auto plane = edited.Plane(c);
                 for (size_t i = 0; i < plane.size(); ++i)
                     px[i * nc + c] = floatOut ? plane[i] : LinearToSRGB(std::clamp(plane[i], 0.f, 1.f));
             }
+            if (!dir.empty()) std::filesystem::create_directories(dir);
             WriteAtomically(a.out, [&](const std::string &tmp) {
                 auto out = OIIO::ImageOutput::create(a.out);
                 if (!out) throw UserError(a.out + ": cannot write: " + OIIO::geterror());
@@ -117,14 +97,12 @@ int RunEdit(const EditArgs &a) {
 
 void AddEditCommand(CLI::App &app, int *exitCode) {
     auto a = std::make_shared<EditArgs>();
-    CLI::App *cmd = app.add_subcommand("edit", "Apply an edit operator (bend) to an image or SVBRDF maps");
+    CLI::App *cmd = app.add_subcommand("edit", "Apply an edit operator (" + EditOperatorRegistry().NameList() +
+                                                   ") to an image or SVBRDF maps");
     cmd->add_option("input", a->in, "image or SVBRDF EXR")->required();
     cmd->add_option("output", a->out, "output file")->required();
-    cmd->add_option("op", a->op, "operator: bend")->required();
-    cmd->add_option("params", a->params, "the operator's parameters in scene syntax (one quoted argument)");
-    cmd->add_option("--mask", a->mask, "alpha image: result = alpha * edited + (1 - alpha) * original");
+    AddEditOptions(cmd, a->edit);
     cmd->add_option("--mm-per-texel", a->mmPerTexel, "texel size in mm (else the EXR attribute mmPerTexel)");
-    cmd->add_flag("--explain", a->explain, "print how the band was resolved (cycles/texel, octaves, gain)");
     cmd->add_flag("--quiet", a->quiet, "no summary line");
     cmd->callback([a, exitCode] { *exitCode = RunEdit(*a); });
 }

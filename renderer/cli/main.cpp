@@ -1,9 +1,8 @@
 // bendrt: a pbrt-v4-compatible path tracer for measured, editable materials.
 #include <iostream>
 
-#include "materials/material_registry.h"
-#include "materials/textures/texture_registry.h"
 #include "renderer/cli/commands.h"
+#include "renderer/render/reference.h"
 #include "renderer/core/error.h"
 
 namespace bendrt {
@@ -30,16 +29,20 @@ int main(int argc, char **argv) {
     int exitCode = 0;
     for (auto add : commands) add(app, &exitCode);
     CLI::App *help = app.add_subcommand(
-        "help", "Show help for bendrt, a subcommand, or the reference: 'help materials', 'help textures'");
+        "help", "Show help for bendrt, a subcommand, or a plugin reference: 'help " + ReferenceTopicList(" | ") + "'");
     std::string helpTopic;
-    help->add_option("topic", helpTopic, "a subcommand, or materials | textures (markdown reference)");
+    help->add_option("topic", helpTopic, "a subcommand, or " + ReferenceTopicList(" | ") + " (markdown reference)");
     help->callback([&] {
         if (helpTopic.empty()) {
             std::cout << app.help();
             return;
         }
-        if (helpTopic == "materials" || helpTopic == "textures") {
-            std::cout << (helpTopic == "materials" ? MaterialReferenceMarkdown() : TextureReferenceMarkdown());
+        if (helpTopic == "reference") {  // everything, as the README's generated section
+            std::cout << FullReferenceMarkdown();
+            return;
+        }
+        if (auto ref = ReferenceMarkdown(helpTopic)) {
+            std::cout << *ref;
             return;
         }
         try {

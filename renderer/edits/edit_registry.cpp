@@ -1,106 +1,99 @@
 #include "renderer/edits/edit_registry.h"
 
-#include "materials/textures/image.h"
+#include <algorithm>
+
+#include "renderer/edits/scene_edit_params.h"
 
 namespace bendrt {
 
+const char kEditCommonDoc[] = R"(### Parameters of every `Edit`
+
+| parameter | default | meaning |
+|---|---|---|
+| `string group` | the texture's first group | which planes are edited: SVBRDF `Rd`, `Rs` (RGB), `nu`, `nv`, `H`; BTF `Y`, `U`, `V` eigen-textures (FMF: `RGB`) |
+| `string range` | the group's: `log` for reflectances, exponents and BTF `Y`; `linear` for `H` and BTF `U`, `V` | `log`: the operator sees ln(x + 1e-5) (Weber-Fechner); `linear`: x |
+| `string mask` | — | a `Mask` name: α per texel, blended in the range domain: R⁻¹(α·op(R x) + (1 − α)·R x) |
+
+RGB groups (and RGB images in `bendrt edit`) are edited in luminance (BT.601 Y, as colour model 11)
+with the chroma ratios kept. A BTF's eigen-textures are edited as components: the operator must be
+linear and the range must be the group's stored domain (`Y` holds ln(Y + 1e-5)); then editing the
+eigen-textures is exactly editing every decoded texture, masks included. Anything else is refused
+with an error rather than approximated. After an SVBRDF edit, texels outside the model's domain are
+clamped (Rd + Rs ≤ 1, exponents ≥ 0) with a warning giving their count; after a BTF edit a warning
+counts decoded values the edit pushed below zero (the decode clamps them).
+)";
+
 namespace {
 
-std::pair<double, double> Pair(const ParameterDictionary &p, const std::string &name) {
-    auto v = p.GetFloatArray(name);
-    if (v.size() != 2) throw UserError(p.Find(name)->loc, "\"" + name + "\": expected two values [lo hi]");
-    return {v[0], v[1]};
-}
+struct Resolved {
+    const EditOperator *op;
+    std::shared_ptr<const EditOpSettings> settings;
+    EditGroup group;
+    EditRange range;
+};
 
-// editops name the parameter at the start of their messages ("\"gain\": ..."): locate it.
-[[noreturn]] void Rethrow(const std::invalid_argument &e, const ParameterDictionary &p, const FileLoc &loc) {
-    std::string msg = e.what();
-    if (msg.size() > 2 && msg[0] == '"') {
-        std::string name = msg.substr(1, msg.find('"', 1) - 1);
-        // "band" covers every band form: point at whichever was given.
-        for (const char *n : {name.c_str(), "band", "cpmm", "cycles_per_texel", "octaves"})
-            if (const ParsedParameter *pp = p.Find(n)) throw UserError(pp->loc, msg);
-    }
-    throw UserError(loc, msg);
-}
-
-void ApplyBendOp(TextureStack &stack, const std::vector<int> &planes, const ParameterDictionary &params,
-                 const FileLoc &loc, std::span<const float> mask, bool eachPlane) {
-    BendSettings s = BendSettingsFromParams(params);
+Resolved Resolve(const EditableData &data, const std::string &opName, const ParameterDictionary &params,
+                 const FileLoc &loc) {
+    SceneEditParams p(params, loc);
+    Resolved r;
+    r.op = &EditOperatorRegistry().Get(opName, loc);
+    auto groups = data.EditGroups();
+    std::string names;
+    for (const auto &g : groups) names += (names.empty() ? "" : ", ") + g.name;
+    std::string group = params.GetOneString("group", groups.front().name);
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const EditGroup &g) { return g.name == group; });
+    if (it == groups.end()) p.Fail("group", "\"" + group + "\" is not a group of this " + data.Kind() + " (" + names + ")");
+    r.group = *it;
+    std::string range = params.GetOneString("range", EditRangeName(r.group.defaultRange));
+    if (range == "log") r.range = EditRange::Log;
+    else if (range == "linear") r.range = EditRange::Linear;
+    else p.Fail("range", "\"" + range + "\" unknown (log, linear)");
+    r.settings = r.op->parse(p);
     params.ReportUnused();
-    try {
-        if (eachPlane) ApplyBendToEachPlane(stack, planes, s, mask);
-        else ApplyBend(stack, planes, s, mask);
-    } catch (const std::invalid_argument &e) {
-        Rethrow(e, params, loc);
-    }
+    return r;
 }
 
-struct Entry {
-    const char *name;
-    void (*apply)(TextureStack &, const std::vector<int> &, const ParameterDictionary &, const FileLoc &,
-                  std::span<const float>, bool);
-};
-const Entry kEditOps[] = {
-    {"bend", ApplyBendOp},
-};
+[[noreturn]] void Rethrow(const std::exception &e, const ParameterDictionary &params, const FileLoc &loc) {
+    if (auto *pe = dynamic_cast<const EditParamError *>(&e))
+        throw UserError(SceneEditParams(params, loc).LocOf(pe->Param()), pe->what());
+    throw UserError(loc, e.what());
+}
 
 }  // namespace
 
-BendSettings BendSettingsFromParams(const ParameterDictionary &p) {
-    BendSettings s;
-    std::string basis = p.GetOneString("basis", "fourier");
-    if (basis == "wavelet") s.basis = BendBasis::Wavelet;
-    else if (basis != "fourier")
-        throw UserError(p.Find("basis")->loc, "\"basis\": \"" + basis + "\" unknown (fourier, wavelet)");
+const Registry<const EditOperator *> &EditOperatorRegistry() {
+    static const Registry<const EditOperator *> r(EditOperators(), "edit operator");
+    return r;
+}
+
+EditedData EditMaterialData(const EditableData &data, const std::string &op, const ParameterDictionary &params,
+                            const FileLoc &loc, std::span<const float> mask) {
+    Resolved r = Resolve(data, op, params, loc);
+    TextureStack stack = data.EditStack();
     try {
-        if (const ParsedParameter *w = p.Find("wavelet")) {
-            s.waveletOrder = DaubechiesFilters::FromName(p.GetOneString("wavelet", "")).order;
-            if (s.basis != BendBasis::Wavelet) throw UserError(w->loc, "\"wavelet\": only with \"string basis\" \"wavelet\"");
-        }
-        if (p.Find("boundary")) s.boundary = ParseWaveletBoundary(p.GetOneString("boundary", ""));
+        ApplyEdit(*r.op, *r.settings, stack, r.group.planes, r.group.mode, r.range, mask);
     } catch (const std::invalid_argument &e) {
-        Rethrow(e, p, p.Find("wavelet") ? p.Find("wavelet")->loc : p.Find("boundary")->loc);
+        Rethrow(e, params, loc);
     }
-    s.preset = p.GetOneString("band", "");
-    if (p.Find("cpmm")) s.cpmm = Pair(p, "cpmm");
-    if (p.Find("cycles_per_texel")) s.cyclesPerTexel = Pair(p, "cycles_per_texel");
-    s.octaves = p.GetIntArray("octaves");
-    s.gain = p.GetOneFloat("gain", 1);
-    if (!(s.gain >= 0) || !std::isfinite(s.gain)) throw UserError(p.Find("gain")->loc, "\"gain\": must be >= 0");
-    if (p.Find("fourier_gain")) s.fourierGain = p.GetOneFloat("fourier_gain", 1);
-    if (p.Find("gain") && s.fourierGain)
-        throw UserError(p.Find("fourier_gain")->loc, "\"fourier_gain\": give either \"gain\" or \"fourier_gain\"");
-    std::string range = p.GetOneString("range", "log");
-    if (range == "linear") s.range = BendRange::Linear;
-    else if (range != "log") throw UserError(p.Find("range")->loc, "\"range\": \"" + range + "\" unknown (log, linear)");
-    s.transition = p.GetOneFloat("transition", 0);
-    if (s.transition < 0) throw UserError(p.Find("transition")->loc, "\"transition\": must be >= 0 (octaves)");
-    return s;
+    try {
+        return data.WithEditedStack(stack);
+    } catch (const std::invalid_argument &e) {
+        throw UserError(loc, std::string("the edit left the ") + data.Kind() + " invalid: " + e.what());
+    }
 }
 
-bool IsRegisteredEditOp(const std::string &op) {
-    for (const auto &e : kEditOps)
-        if (op == e.name) return true;
-    return false;
-}
-
-void ApplyEditOp(const std::string &op, TextureStack &stack, const std::vector<int> &planes,
-                 const ParameterDictionary &params, const FileLoc &loc, std::span<const float> mask, bool eachPlane) {
-    for (const auto &e : kEditOps)
-        if (op == e.name) return e.apply(stack, planes, params, loc, mask, eachPlane);
-    throw UserError(loc, "\"" + op + "\": edit operator unknown (bend)");
-}
-
-std::vector<float> ReadMaskImage(const std::string &path, int width, int height) {
-    auto img = ReadImageCached(path, ColorEncoding::Linear);
-    if (img->Width() != width || img->Height() != height)
-        throw UserError(path + ": mask is " + std::to_string(img->Width()) + "x" + std::to_string(img->Height()) +
-                        ", the texture " + std::to_string(width) + "x" + std::to_string(height));
-    std::vector<float> m(size_t(width) * height);
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) m[size_t(y) * width + x] = std::clamp(img->GetChannel(x, y, 0), 0.f, 1.f);
-    return m;
+std::string ExplainEdit(const EditableData &data, const std::string &op, const ParameterDictionary &params,
+                        const FileLoc &loc, bool masked) {
+    Resolved r = Resolve(data, op, params, loc);
+    std::string s = std::string("operator: ") + r.op->name + (r.op->linear ? " (linear)" : " (not linear)") + "\n";
+    s += "group: " + r.group.name + " (" + std::to_string(r.group.planes.size()) + " planes of " +
+         std::to_string(data.Width()) + "x" + std::to_string(data.Height()) + ")\n";
+    try {
+        s += r.op->explain(*r.settings, data.Height(), data.Width(), data.MmPerTexel());
+    } catch (const std::invalid_argument &e) {
+        Rethrow(e, params, loc);
+    }
+    return s + ExplainEditPipeline(r.group.mode, r.group.planes.size(), r.range, masked);
 }
 
 }  // namespace bendrt

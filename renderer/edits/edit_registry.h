@@ -1,30 +1,32 @@
-// The scene's edit operators, one table: name -> Apply. The operators themselves are pure
-// functions in editops/ over TextureStacks; this layer reads their parameters from the one
-// parameter dictionary (so scene files and `bendrt edit` share parser and error messages) and
-// turns editops' std::invalid_argument into a UserError at the offending parameter.
+// The scene's side of the edit-operator registry (editops/edit_operators.cpp holds the rows):
+// one function runs an Edit on any EditableData — scene files, `bendrt edit` and
+// `bendrt btf edit` all go through it, so they share parameters, errors and semantics.
 #pragma once
 #include <span>
 #include <string>
-#include <vector>
 
-#include "editops/appearance_bending.h"
-#include "editops/texture_stack.h"
+#include "editops/edit_operator.h"
+#include "materials/editable_data.h"
 #include "renderer/core/paramdict.h"
+#include "renderer/core/registry.h"
 
 namespace bendrt {
 
-// Applies operator `op` to `planes` of `stack`: as one image (one plane, or three RGB planes),
-// or with `eachPlane` to every plane independently (a BTF's eigen-textures). Reads and checks
-// every parameter except "group" and "mask" (the caller resolves those). Throws UserError.
-void ApplyEditOp(const std::string &op, TextureStack &stack, const std::vector<int> &planes,
-                 const ParameterDictionary &params, const FileLoc &loc, std::span<const float> mask,
-                 bool eachPlane = false);
-bool IsRegisteredEditOp(const std::string &op);
+const Registry<const EditOperator *> &EditOperatorRegistry();
 
-// bend's parameters as editops settings (also used for --explain).
-BendSettings BendSettingsFromParams(const ParameterDictionary &params);
+// The parameters every Edit takes besides the operator's own, as a markdown block (README,
+// `bendrt help edits`).
+extern const char kEditCommonDoc[];
 
-// A mask image (any format OpenImageIO reads; the first channel, linear) of the given size.
-std::vector<float> ReadMaskImage(const std::string &path, int width, int height);
+// Applies operator `op` to a copy of `data`: reads "group" (default: the data's first group) and
+// "range" (default: the group's), the operator's parameters, reports unused ones, runs the edit
+// pipeline and validates the result. "mask" must already have been read by the caller, which
+// passes the alpha values (or nothing). Every error is a UserError at the offending parameter.
+EditedData EditMaterialData(const EditableData &data, const std::string &op, const ParameterDictionary &params,
+                            const FileLoc &loc, std::span<const float> mask);
+
+// How that edit resolves on `data` (operator, group, range, blend), without applying it.
+std::string ExplainEdit(const EditableData &data, const std::string &op, const ParameterDictionary &params,
+                        const FileLoc &loc, bool masked);
 
 }  // namespace bendrt

@@ -1,13 +1,13 @@
 #include "renderer/render/render_scene.h"
 
+#include <map>
 #include <sstream>
 
 #include "materials/material_registry.h"
 #include "materials/textures/svbrdf_texture.h"
 #include "renderer/core/file_path.h"
 #include "renderer/edits/edit_registry.h"
-#include "renderer/edits/btf_edit.h"
-#include "renderer/edits/svbrdf_edit.h"
+#include "renderer/edits/mask_registry.h"
 #include "materials/textures/btf_texture.h"
 #include "materials/textures/texture_registry.h"
 #include "renderer/lights/diffuse_area_light.h"
@@ -148,49 +148,49 @@ void RenderScene::CreateMaterials(const SceneDescription &desc, ErrorCollector *
 }
 
 // Edit directives, in file order, on the measured textures created so far; the edited data
-// replaces the texture before any material reads it.
+// replaces the texture before any material reads it. Each Mask is computed once, at its first
+// use, and shared by every Edit naming it (a failed one is reported once).
 void RenderScene::ApplyEdits(const SceneDescription &desc, ErrorCollector *errors) {
+    std::map<std::string, std::optional<MaskImage>> masks;  // nullopt: creation failed
+    auto mask = [&](const ParsedParameter &ref) -> const MaskImage * {
+        const std::string name = ref.strings.empty() ? "" : ref.strings[0];
+        if (auto it = masks.find(name); it != masks.end()) return it->second ? &*it->second : nullptr;
+        auto m = std::find_if(desc.masks.begin(), desc.masks.end(), [&](const MaskEntity &x) { return x.name == name; });
+        if (m == desc.masks.end()) throw UserError(ref.loc, "\"" + name + "\": no mask of that name defined");
+        auto &slot = masks[name];
+        Collect(errors, m->loc, [&] {
+            slot = CreateMask(m->type, MaskCreateContext{m->params, m->loc, desc.searchDirectory, textures_});
+        });
+        return slot ? &*slot : nullptr;
+    };
     for (const auto &e : desc.edits) {
         Collect(errors, e.loc, [&] {
             auto it = textures_.spectra.find(e.texture);
             if (it == textures_.spectra.end())
                 throw UserError(e.loc, "\"" + e.texture + "\": no spectrum texture of that name to edit");
-            auto svbrdf = std::dynamic_pointer_cast<const SvbrdfTexture>(it->second);
-            auto btf = std::dynamic_pointer_cast<const BtfTexture>(it->second);
-            if (!svbrdf && !btf)
+            auto data = it->second->EditData();
+            if (!data)
                 throw UserError(e.loc, "\"" + e.texture + "\": only measured textures (svbrdf, btf) can be edited, not " +
                                            it->second->ToString());
-            const int texW = svbrdf ? svbrdf->Maps().Width() : btf->Btf().Width();
-            const int texH = svbrdf ? svbrdf->Maps().Height() : btf->Btf().Height();
-            std::vector<float> mask;
-            std::string maskName = e.params.GetOneString("mask", "");
-            if (!maskName.empty()) {
-                const ParsedParameter *mp = e.params.Find("mask");
-                auto m = std::find_if(desc.masks.begin(), desc.masks.end(),
-                                      [&](const MaskEntity &x) { return x.name == maskName; });
-                if (m == desc.masks.end()) throw UserError(mp->loc, "\"" + maskName + "\": no mask of that name defined");
-                if (m->type != "image")
-                    throw UserError(m->loc, "\"" + m->type + "\": mask type unknown (image)");
-                std::string file = m->params.GetOneString("filename", "");
-                if (file.empty()) throw UserError(m->loc, "image mask: \"filename\" must be given");
-                m->params.ReportUnused();
+            std::span<const float> alpha;
+            e.params.GetOneString("mask", "");
+            if (const ParsedParameter *ref = e.params.Find("mask")) {
+                const MaskImage *m = mask(*ref);
+                if (!m) return;  // its error is already reported at the Mask directive
                 try {
-                    mask = ReadMaskImage(ResolveFilePath(desc.searchDirectory, file), texW, texH);
+                    CheckMaskSize(*m, data->Width(), data->Height(), "\"" + ref->strings[0] + "\"");
                 } catch (const UserError &err) {
-                    throw UserError(m->loc, err.what());
+                    throw UserError(ref->loc, err.what());
                 }
+                alpha = m->alpha;
             }
-            if (btf) {
-                it->second = btf->WithBtf(EditBtf(btf->Btf(), e.type, e.params, e.loc, mask));
-                return;
-            }
-            auto r = EditSvbrdf(svbrdf->Maps(), e.type, e.params, e.loc, mask);
-            if (r.clampedTexels)
-                Warning(&e.loc, std::to_string(r.clampedTexels) +
-                                    " texels left the Ashikhmin-Shirley domain and were clamped (Rd + Rs <= 1, exponents >= 0)");
-            it->second = svbrdf->WithMaps(r.maps);
+            EditedData r = EditMaterialData(*data, e.type, e.params, e.loc, alpha);
+            if (!r.warning.empty()) Warning(&e.loc, r.warning);
+            it->second = it->second->WithEditData(r.data);
         });
     }
+    for (const auto &m : desc.masks)
+        if (!masks.count(m.name)) Warning(&m.loc, "mask \"" + m.name + "\" is not used by any Edit");
 }
 
 const Material *RenderScene::FindNamedMaterial(const std::string &name) const {

@@ -1,0 +1,95 @@
+// The `bend` row of the edit-operator registry: appearance bending (thesis Ch. 4) read from
+// scene parameters. The band machinery is appearance_bending.cpp.
+#include <cmath>
+
+#include "editops/appearance_bending.h"
+
+namespace bendrt {
+
+namespace {
+
+const char kBendDoc[] = R"(### edit `bend`
+
+Appearance bending (thesis Ch. 4): E = R⁻¹ ∘ M⁻¹ ∘ D ∘ M ∘ R scales one frequency band by a gain,
+in a Fourier basis (global, FFTW) or an orthogonal Daubechies wavelet basis (local).
+Linear in the range domain, so it is exact on a BTF's eigen-textures.
+
+| parameter | default | meaning |
+|---|---|---|
+| `string basis` | `fourier` | `fourier` (FFTW) or `wavelet` (orthogonal Daubechies, PyWavelets-compatible) |
+| `string wavelet` | per band: db2 undulate, db3 thicken, db6 otherwise | `db1` … `db6` |
+| `string boundary` | `periodization` | wavelet borders: `periodization` or `symmetric` |
+| `string band` | — | preset `undulate` (0.0467–0.1874 cycles/mm), `thicken` (0.1874–0.3503), `roughen` (0.5378–1.2392), `sparkle` (1.2399–1.5904: Table 4.1 at 12.211 mm/°) |
+| `float cpmm` | — | [lo hi] cycles per mm (needs the texture's `mmPerTexel`) |
+| `float cycles_per_texel` | — | [lo hi] within (0, 0.5] |
+| `integer octaves` | — | wavelet only: octaves j, 1 = finest (periods 2–4 texels); octave j covers (2^-(j+1), 2^-j] cycles/texel |
+| `float gain` | 1 | k ≥ 0: the band's coefficients are multiplied by k |
+| `float fourier_gain` | — | wavelet only, instead of `gain`: converted with W−1 = 0.66/0.77/0.31 (F−1) for undulate/thicken/roughen |
+| `float transition` | 0 | Fourier: raised-cosine edges of the ring, in octaves |
+
+Exactly one band form is given. Fourier semantics: bin (ky, kx) of an H×W plane has
+ν = (kx′/W, ky′/H) (kx′ = kx − W above W/2); the plane is multiplied by k where ν_lo < |ν| < ν_hi
+and the output is real. Wavelet semantics: all three detail sub-bands (horizontal, vertical,
+diagonal) of each selected octave are multiplied by k. A cpmm band or preset selects the octaves
+it covers for more than half their width on a log-frequency axis (bands that do not overlap never
+share an octave); `--explain` prints the resolution.
+
+```
+Edit "leather" "bend" "string band" "roughen" "float gain" 2
+Edit "leather" "bend" "string basis" "wavelet" "integer octaves" [2 3] "float gain" 0.5 "string group" "Rs"
+```
+)";
+
+std::pair<double, double> Pair(const EditParams &p, const char *name) {
+    auto v = p.Floats(name);
+    if (v.size() != 2) p.Fail(name, "expected two values [lo hi]");
+    return {v[0], v[1]};
+}
+
+std::shared_ptr<const EditOpSettings> ParseBend(const EditParams &p) {
+    auto s = std::make_shared<BendSettings>();
+    std::string basis = p.String("basis").value_or("fourier");
+    if (basis == "wavelet") s->basis = BendBasis::Wavelet;
+    else if (basis != "fourier") p.Fail("basis", "\"" + basis + "\" unknown (fourier, wavelet)");
+    if (auto w = p.String("wavelet")) {
+        try {
+            s->waveletOrder = DaubechiesFilters::FromName(*w).order;
+        } catch (const std::invalid_argument &e) {
+            p.Fail("wavelet", e.what());
+        }
+        if (s->basis != BendBasis::Wavelet) p.Fail("wavelet", "only with \"string basis\" \"wavelet\"");
+    }
+    if (auto b = p.String("boundary")) {
+        try {
+            s->boundary = ParseWaveletBoundary(*b);
+        } catch (const std::invalid_argument &e) {
+            p.Fail("boundary", e.what());
+        }
+    }
+    s->preset = p.String("band").value_or("");
+    if (p.Has("cpmm")) s->cpmm = Pair(p, "cpmm");
+    if (p.Has("cycles_per_texel")) s->cyclesPerTexel = Pair(p, "cycles_per_texel");
+    s->octaves = p.Ints("octaves");
+    s->gain = p.Float("gain").value_or(1);
+    if (!(s->gain >= 0) || !std::isfinite(s->gain)) p.Fail("gain", "must be a finite number >= 0");
+    s->fourierGain = p.Float("fourier_gain");
+    if (s->fourierGain && !std::isfinite(*s->fourierGain)) p.Fail("fourier_gain", "must be finite");
+    if (p.Has("gain") && s->fourierGain) p.Fail("fourier_gain", "give either \"gain\" or \"fourier_gain\"");
+    s->transition = p.Float("transition").value_or(0);
+    if (!(s->transition >= 0)) p.Fail("transition", "must be >= 0 (octaves)");
+    return s;
+}
+
+void ApplyBendOp(EditPlanes &planes, const EditOpSettings &s) {
+    BendPlanes(planes, static_cast<const BendSettings &>(s));
+}
+
+std::string ExplainBend(const EditOpSettings &s, int rows, int cols, float mm) {
+    return ResolveBend(static_cast<const BendSettings &>(s), rows, cols, mm).explanation;
+}
+
+}  // namespace
+
+const EditOperator kBendOperator = {"bend", kBendDoc, /*linear=*/true, ParseBend, ApplyBendOp, ExplainBend};
+
+}  // namespace bendrt

@@ -1,0 +1,63 @@
+// The mask types, one table: `Mask "name" TYPE ...` creates an alpha image that any `Edit`
+// names with "string mask". `image` reads a file; mask generators (computed from strokes and a
+// material) are later rows. A scene computes each mask once, at its first use, and every Edit
+// naming it shares the result; generators that take seconds keep their result in MaskDiskCache.
+#pragma once
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "materials/textures/texture.h"
+#include "renderer/core/paramdict.h"
+#include "renderer/core/registry.h"
+
+namespace bendrt {
+
+struct MaskImage {
+    int width = 0, height = 0;
+    std::vector<float> alpha;  // row-major, row 0 first (as the texture's planes), in [0, 1]
+};
+
+struct MaskCreateContext {
+    const ParameterDictionary &params;
+    const FileLoc &loc;
+    const std::string &searchDirectory;
+    const NamedTextures &textures;  // generators read the material they are computed on
+};
+
+struct MaskType {
+    const char *name;
+    const char *doc;  // markdown, opens with "### mask `name`"
+    MaskImage (*create)(const MaskCreateContext &ctx);
+};
+
+const Registry<const MaskType *> &MaskTypeRegistry();
+
+// The rows, each defined in its own file under renderer/edits/masks/.
+extern const MaskType kImageMask;
+
+// Creates a mask of `type`; unknown types, bad and unused parameters are UserErrors.
+MaskImage CreateMask(const std::string &type, const MaskCreateContext &ctx);
+
+// The first channel of an image file (any format OpenImageIO reads, linear), clamped to [0, 1].
+MaskImage ReadMaskFile(const std::string &path);
+
+// Checks that a mask fits a texture of width x height; names the mask and both sizes.
+void CheckMaskSize(const MaskImage &m, int width, int height, const std::string &what);
+
+// A content-addressed cache of computed masks on disk: $BENDRT_CACHE_DIR, else
+// $XDG_CACHE_HOME/bendrt, else ~/.cache/bendrt, subdirectory masks/. Keys hash everything the
+// result depends on (input file contents, parameters, generator version), so a changed input
+// never returns a stale mask. Unreadable or corrupt entries count as misses.
+class MaskDiskCache {
+  public:
+    // A key from the bytes of each part (use FileBytes() for input files).
+    static std::string Key(const std::vector<std::string> &parts);
+    static std::string FileBytes(const std::string &path);
+    static std::optional<MaskImage> Load(const std::string &key);
+    static void Store(const std::string &key, const MaskImage &mask);  // never throws: a cache
+    static std::string Directory();
+};
+
+}  // namespace bendrt

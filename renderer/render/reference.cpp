@@ -1,0 +1,41 @@
+#include "renderer/render/reference.h"
+
+#include "materials/material_registry.h"
+#include "materials/textures/texture_registry.h"
+#include "renderer/edits/edit_registry.h"
+#include "renderer/edits/mask_registry.h"
+
+namespace bendrt {
+
+namespace {
+struct Topic {
+    const char *name;
+    std::string (*markdown)();
+};
+const Topic kTopics[] = {
+    {"materials", [] { return MaterialRegistry().Reference(); }},
+    {"textures", [] { return TextureRegistry().Reference(); }},
+    {"edits", [] { return std::string(kEditCommonDoc) + "\n" + EditOperatorRegistry().Reference(); }},
+    {"masks", [] { return MaskTypeRegistry().Reference(); }},
+};
+}  // namespace
+
+std::optional<std::string> ReferenceMarkdown(const std::string &topic) {
+    for (const auto &t : kTopics)
+        if (topic == t.name) return t.markdown();
+    return std::nullopt;
+}
+
+std::string ReferenceTopicList(const std::string &sep) {
+    std::string s;
+    for (const auto &t : kTopics) s += (s.empty() ? "" : sep) + std::string(t.name);
+    return s;
+}
+
+std::string FullReferenceMarkdown() {
+    std::string s;
+    for (const auto &t : kTopics) s += (s.empty() ? "" : "\n") + t.markdown();
+    return s;
+}
+
+}  // namespace bendrt
