@@ -10,7 +10,9 @@
 #include "materials/textures/texture_registry.h"
 #include "renderer/edits/edit_registry.h"
 #include "renderer/edits/mask_registry.h"
+#include "renderer/render/light_factory.h"
 #include "renderer/render/reference.h"
+#include "renderer/render/shape_factory.h"
 #include "tests/test_util.h"
 
 namespace bendrt {
@@ -32,6 +34,9 @@ TEST(Docs, EveryRegisteredPluginHasADocumentationBlock) {
     ExpectBlocks(TextureRegistry(), "### texture ");
     ExpectBlocks(EditOperatorRegistry(), "### edit ");
     ExpectBlocks(MaskTypeRegistry(), "### mask ");
+    ExpectBlocks(ShapeRegistry(), "### shape ");
+    ExpectBlocks(LightRegistry(), "### light ");
+    ExpectBlocks(AreaLightRegistry(), "### area light ");
 }
 
 TEST(Docs, ReadmeReferenceIsGeneratedFromTheBlocks) {
@@ -49,7 +54,7 @@ TEST(Docs, ReadmeReferenceIsGeneratedFromTheBlocks) {
 }
 
 TEST(Docs, HelpTopicsPrintTheRegistries) {
-    for (const char *topic : {"edits", "masks", "materials", "textures"}) {
+    for (const char *topic : {"edits", "masks", "materials", "textures", "shapes", "lights"}) {
         auto r = test::RunBendrt(std::string("help ") + topic);
         ASSERT_EQ(r.exitCode, 0) << topic << r.err;
         EXPECT_EQ(r.out, *ReferenceMarkdown(topic)) << topic;

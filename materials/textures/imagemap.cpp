@@ -103,7 +103,9 @@ std::shared_ptr<Texture> CreateImageTexture(const TextureCreateContext &ctx) {
     std::string filter = p.GetOneString("filter", "bilinear");
     if (filter != "point" && filter != "bilinear" && filter != "trilinear" && filter != "ewa" && filter != "EWA")
         throw UserError(p.Find("filter")->loc, "\"" + filter + "\": unknown filter");
-    p.GetOneFloat("maxanisotropy", 8);
+    if (filter == "trilinear" || filter == "ewa" || filter == "EWA")
+        Warning(&p.Find("filter")->loc, "\"filter\" \"" + filter + "\": no MIP map; bilinear lookups are used");
+    p.Ignore("maxanisotropy", "no EWA filtering; bilinear lookups are used");
     float scale = p.GetOneFloat("scale", 1);
     bool invert = p.GetOneBool("invert", false);
     auto mapping = TextureMapping2D::Create(p, ctx.renderFromTexture, ctx.loc);

@@ -71,8 +71,8 @@ std::unique_ptr<Camera> CreateCamera(const std::string &type, const ParameterDic
     }
     float lensRadius = params.GetOneFloat("lensradius", 0);
     float focalDistance = params.GetOneFloat("focaldistance", 1e6f);
-    params.GetOneFloat("shutteropen", 0);
-    params.GetOneFloat("shutterclose", 1);
+    params.Ignore("shutteropen", "no motion blur: every ray is traced at one instant");
+    params.Ignore("shutterclose", "no motion blur: every ray is traced at one instant");
     Transform worldFromCamera = Inverse(cameraFromWorld);
     std::unique_ptr<Camera> cam;
     if (type == "perspective") {

@@ -206,6 +206,14 @@ void ParameterDictionary::AddDefaults(const ParameterDictionary &defaults) {
         if (!Find(p.name)) params_.push_back(p);
 }
 
+void ParameterDictionary::Ignore(const std::string &name, const std::string &instead) const {
+    for (const auto &p : params_)
+        if (p.name == name) {
+            p.lookedUp = true;
+            Warning(&p.loc, "\"" + name + "\": ignored: " + instead);
+        }
+}
+
 void ParameterDictionary::ReportUnused() const {
     ErrorCollector errors;
     for (const auto &p : params_)

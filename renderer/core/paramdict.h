@@ -54,6 +54,10 @@ class ParameterDictionary {
     const ParsedParameter *Find(const std::string &name) const;
     // Adds parameters from `defaults` whose names are not already present.
     void AddDefaults(const ParameterDictionary &defaults);
+    // A parameter bendrt reads but does not implement: when present, marks it used and warns
+    // once at its location, "\"name\": ignored: <instead>" (say what is done instead). Every
+    // accepted-but-unimplemented parameter goes through here, so none is silently dropped.
+    void Ignore(const std::string &name, const std::string &instead) const;
     // Throws a UserError listing every parameter no lookup touched.
     void ReportUnused() const;
     const std::vector<ParsedParameter> &Parameters() const { return params_; }

@@ -6,15 +6,36 @@
 
 namespace bendrt {
 
-std::optional<LightLiSample> UniformInfiniteLight::SampleLi(const LightSampleContext &ctx, const Point2f &u,
-                                                            float) const {
-    Vector3f wi = SampleUniformSphere(u);
-    return LightLiSample{L_, wi, UniformSpherePDF(), ctx.p + wi * (2 * std::max(radius_, 1.f) + Length(ctx.p - center_)),
-                         Normal3f()};
+Vector3f PortalNormal(std::span<const Point3f> p) {
+    if (p.size() != 4) throw std::invalid_argument("expected the 4 corners of a rectangle, got " + std::to_string(p.size()) + " points");
+    const Vector3f x = p[3] - p[0], y = p[1] - p[0];
+    if (!(Length(x) > 0) || !(Length(y) > 0)) throw std::invalid_argument("the portal has a degenerate edge");
+    const Vector3f nx = Normalize(x), ny = Normalize(y);
+    if (std::abs(Dot(nx, ny)) > 1e-3f) throw std::invalid_argument("the portal's edges are not perpendicular");
+    // The fourth corner closes the rectangle: p2 = p1 + (p3 - p0).
+    const Vector3f gap = p[2] - (p[1] + x);
+    if (Length(gap) > 1e-3f * std::max(Length(x), Length(y)))
+        throw std::invalid_argument("the portal's corners are not a rectangle (p2 != p1 + p3 - p0)");
+    return Normalize(Cross(nx, ny));
 }
 
-float UniformInfiniteLight::PDF_Li(const LightSampleContext &, const Vector3f &, const Point3f &,
+std::optional<LightLiSample> UniformInfiniteLight::SampleLi(const LightSampleContext &ctx, const Point2f &u,
+                                                            float) const {
+    Vector3f wi;
+    float pdf;
+    if (portal_) {
+        wi = Frame::FromZ(*portal_).FromLocal(SampleUniformHemisphere(u));
+        pdf = UniformHemispherePDF();
+    } else {
+        wi = SampleUniformSphere(u);
+        pdf = UniformSpherePDF();
+    }
+    return LightLiSample{L_, wi, pdf, ctx.p + wi * (2 * std::max(radius_, 1.f) + Length(ctx.p - center_)), Normal3f()};
+}
+
+float UniformInfiniteLight::PDF_Li(const LightSampleContext &, const Vector3f &wi, const Point3f &,
                                    const Normal3f &) const {
+    if (portal_) return Dot(wi, *portal_) > 0 ? UniformHemispherePDF() : 0.f;
     return UniformSpherePDF();
 }
 
@@ -58,10 +79,10 @@ Point2f EqualAreaSphereToSquare(const Vector3f &d) {
 }
 
 ImageInfiniteLight::ImageInfiniteLight(const Transform &renderFromLight, std::shared_ptr<const Image> image,
-                                       float scale, std::string filename)
+                                       float scale, std::string filename, std::optional<Vector3f> portalNormal)
     : Light(LightType::Infinite), renderFromLight_(renderFromLight), lightFromRender_(Inverse(renderFromLight)),
       image_(std::move(image)), scale_(scale), equalArea_(image_->Width() == image_->Height()),
-      filename_(std::move(filename)) {
+      filename_(std::move(filename)), portal_(portalNormal) {
     int w = image_->Width(), h = image_->Height();
     std::vector<float> f(size_t(w) * h);
     for (int y = 0; y < h; ++y)
@@ -70,6 +91,8 @@ ImageInfiniteLight::ImageInfiniteLight(const Transform &renderFromLight, std::sh
             // Importance ~ radiance x solid angle per texel; a small floor keeps every
             // direction reachable so the estimator stays unbiased.
             float lum = std::max(image_->GetRGB(x, y).Average(), 0.f);
+            // Behind the portal: only the floor (a texel may straddle the portal's plane).
+            if (portal_ && Dot(renderFromLight_.ApplyVector(UVToDirection(uv)), *portal_) <= 0) lum = 0;
             f[size_t(y) * w + x] = (lum + 1e-6f) * (equalArea_ ? 1.f : std::sin(Pi * uv.y));
         }
     distribution_ = PiecewiseConstant2D(f, w, h);
@@ -111,6 +134,7 @@ RGB ImageInfiniteLight::Lookup(const Point2f &uv) const {
 }
 
 RGB ImageInfiniteLight::Le(const Ray &ray) const {
+    if (portal_ && Dot(ray.d, *portal_) <= 0) return RGB(0.f);
     Vector3f wl = Normalize(lightFromRender_.ApplyVector(ray.d));
     return Lookup(DirectionToUV(wl));
 }
@@ -123,6 +147,7 @@ std::optional<LightLiSample> ImageInfiniteLight::SampleLi(const LightSampleConte
     float jac = UVToSolidAngle(uv);
     if (jac == 0) return std::nullopt;
     Vector3f wi = Normalize(renderFromLight_.ApplyVector(UVToDirection(uv)));
+    if (portal_ && Dot(wi, *portal_) <= 0) return std::nullopt;  // no radiance behind the portal
     float pdf = mapPdf / jac;
     Point3f pOut = ctx.p + wi * (2 * std::max(radius_, 1.f) + Length(ctx.p - center_));
     return LightLiSample{Lookup(uv), wi, pdf, pOut, Normal3f()};
@@ -141,8 +166,11 @@ float ImageInfiniteLight::Power() const {
     int w = image_->Width(), h = image_->Height();
     double sum = 0;
     for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            sum += image_->GetRGB(x, y).Average() * UVToSolidAngle(Point2f((x + 0.5f) / w, (y + 0.5f) / h));
+        for (int x = 0; x < w; ++x) {
+            Point2f uv((x + 0.5f) / w, (y + 0.5f) / h);
+            if (portal_ && Dot(renderFromLight_.ApplyVector(UVToDirection(uv)), *portal_) <= 0) continue;
+            sum += image_->GetRGB(x, y).Average() * UVToSolidAngle(uv);
+        }
     return float(sum / (double(w) * h)) * scale_ * Pi * Sqr(radius_);
 }
 

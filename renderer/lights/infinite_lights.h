@@ -2,8 +2,17 @@
 // 2D piecewise-constant distribution. Image layout: a 2:1 (or any non-square) image is an
 // equirectangular map (u = phi / 2pi, v = theta / pi, +z up in light space, row 0 at +z);
 // a square image is pbrt-v4's equal-area octahedral map.
+//
+// A portal (pbrt-v4's "point3 portal": four corners of a rectangle, say a window) restricts the
+// light to the directions that pass through the portal's plane from its front side, as pbrt-v4's
+// PortalImageInfiniteLight: with x = p3 - p0, y = p1 - p0 and n = x × y, a ray direction d sees
+// radiance only when d·n > 0. bendrt keeps its own sampling (uniform hemisphere about n, or the
+// image distribution with the back side's samples discarded), so images match pbrt-v4's in
+// expectation; pbrt-v4 samples the portal's solid angle and converges faster for small windows.
 #pragma once
 #include <memory>
+#include <optional>
+#include <span>
 
 #include "materials/textures/image.h"
 #include "renderer/core/distribution.h"
@@ -11,18 +20,24 @@
 
 namespace bendrt {
 
+// The portal's front-side normal (render space) from its four corners; throws
+// std::invalid_argument unless they form a rectangle (pbrt-v4 requires perpendicular edges).
+Vector3f PortalNormal(std::span<const Point3f> corners);
+
 class UniformInfiniteLight final : public Light {
   public:
-    explicit UniformInfiniteLight(const RGB &L) : Light(LightType::Infinite), L_(L) {}
+    explicit UniformInfiniteLight(const RGB &L, std::optional<Vector3f> portalNormal = std::nullopt)
+        : Light(LightType::Infinite), L_(L), portal_(portalNormal) {}
     void Preprocess(const Bounds3f &b) override { b.BoundingSphere(&center_, &radius_); }
     std::optional<LightLiSample> SampleLi(const LightSampleContext &ctx, const Point2f &u, float u0) const override;
     float PDF_Li(const LightSampleContext &, const Vector3f &, const Point3f &, const Normal3f &) const override;
-    RGB Le(const Ray &) const override { return L_; }
-    float Power() const override { return 4 * Pi * Pi * Sqr(radius_) * L_.Average(); }
+    RGB Le(const Ray &ray) const override { return portal_ && Dot(ray.d, *portal_) <= 0 ? RGB(0.f) : L_; }
+    float Power() const override { return (portal_ ? 0.5f : 1.f) * 4 * Pi * Pi * Sqr(radius_) * L_.Average(); }
     std::string ToString() const override;
 
   private:
     RGB L_;
+    std::optional<Vector3f> portal_;
     Point3f center_;
     float radius_ = 0;
 };
@@ -30,7 +45,7 @@ class UniformInfiniteLight final : public Light {
 class ImageInfiniteLight final : public Light {
   public:
     ImageInfiniteLight(const Transform &renderFromLight, std::shared_ptr<const Image> image, float scale,
-                       std::string filename);
+                       std::string filename, std::optional<Vector3f> portalNormal = std::nullopt);
     void Preprocess(const Bounds3f &b) override { b.BoundingSphere(&center_, &radius_); }
     std::optional<LightLiSample> SampleLi(const LightSampleContext &ctx, const Point2f &u, float u0) const override;
     float PDF_Li(const LightSampleContext &, const Vector3f &wi, const Point3f &, const Normal3f &) const override;
@@ -52,6 +67,7 @@ class ImageInfiniteLight final : public Light {
     bool equalArea_;
     PiecewiseConstant2D distribution_;
     std::string filename_;
+    std::optional<Vector3f> portal_;  // render space
     Point3f center_;
     float radius_ = 0;
 };

@@ -4,6 +4,8 @@
 #include "materials/textures/texture_registry.h"
 #include "renderer/edits/edit_registry.h"
 #include "renderer/edits/mask_registry.h"
+#include "renderer/render/light_factory.h"
+#include "renderer/render/shape_factory.h"
 
 namespace bendrt {
 
@@ -15,6 +17,8 @@ struct Topic {
 const Topic kTopics[] = {
     {"materials", [] { return MaterialRegistry().Reference(); }},
     {"textures", [] { return TextureRegistry().Reference(); }},
+    {"shapes", [] { return ShapeRegistry().Reference(); }},
+    {"lights", [] { return LightRegistry().Reference() + "\n" + AreaLightRegistry().Reference(); }},
     {"edits", [] { return std::string(kEditCommonDoc) + "\n" + EditOperatorRegistry().Reference(); }},
     {"masks", [] { return MaskTypeRegistry().Reference(); }},
 };

@@ -13,6 +13,7 @@
 #include "renderer/lights/diffuse_area_light.h"
 #include "renderer/lights/infinite_lights.h"
 #include "renderer/lights/point_lights.h"
+#include "renderer/render/light_factory.h"
 #include "renderer/render/shape_factory.h"
 
 namespace bendrt {
@@ -57,7 +58,7 @@ RenderScene::RenderScene(const SceneDescription &desc, const RenderOptions &opti
         for (float p : power) sum += p;
         usable = sum > 0;
     }
-    if (!usable) std::fill(power.begin(), power.end(), 1.f);
+    if (!usable || integrator_.uniformLightSampling) std::fill(power.begin(), power.end(), 1.f);
     lightDistribution_ = PiecewiseConstant1D(power);
     for (size_t i = 0; i < lights_.size(); ++i) lightIndex_[lights_[i].get()] = int(i);
 }
@@ -88,9 +89,9 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
         if (sensor != "cie1931") Warning(&desc.film.loc, "sensor \"" + sensor + "\" is not simulated");
         float iso = fp.GetOneFloat("iso", 100), exposure = fp.GetOneFloat("exposuretime", 1);
         if (iso != 100 || exposure != 1) Warning(&desc.film.loc, "\"iso\"/\"exposuretime\" are ignored (imaging ratio 1)");
-        fp.GetOneFloat("whitebalance", 0);
-        fp.GetOneFloat("diagonal", 35);
-        fp.GetOneBool("savefp16", false);
+        fp.Ignore("whitebalance", "no white balancing; RGB values are used as given");
+        fp.Ignore("diagonal", "the sensor size only matters for the realistic camera, which bendrt lacks");
+        fp.Ignore("savefp16", "EXR output is always 32-bit float");
         fp.ReportUnused();
     });
     Collect(errors, desc.camera.loc, [&] {
@@ -116,8 +117,11 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
         integrator_.maxDepth = ip.GetOneInt("maxdepth", 5);
         if (integrator_.maxDepth < 0) throw UserError(desc.integrator.loc, "\"maxdepth\" must be non-negative");
         std::string ls = ip.GetOneString("lightsampler", "bvh");
-        if (ls != "bvh" && ls != "power" && ls != "uniform")
-            throw UserError(ip.Find("lightsampler")->loc, "\"" + ls + "\": unknown light sampler");
+        if (ls == "uniform") integrator_.uniformLightSampling = true;
+        else if (ls == "bvh" && ip.Find("lightsampler"))
+            Warning(&ip.Find("lightsampler")->loc, "\"lightsampler\" \"bvh\": lights are chosen by power (no light BVH)");
+        else if (ls != "bvh" && ls != "power")
+            throw UserError(ip.Find("lightsampler")->loc, "\"" + ls + "\": unknown light sampler (uniform, power, bvh)");
         if (ip.GetOneBool("regularize", false)) Warning(&desc.integrator.loc, "\"regularize\" is not implemented");
         ip.ReportUnused();
     });
@@ -229,16 +233,7 @@ void RenderScene::CreateShapes(const SceneDescription &desc, ErrorCollector *err
                     s->material = mat.get();
                 }
                 if (e.areaLight >= 0) {
-                    const SceneEntity &al = desc.areaLights[e.areaLight];
-                    if (al.type != "diffuse")
-                        throw UserError(al.loc, "\"" + al.type + "\": area light type unknown.");
-                    RGB L = al.params.GetOneRGB("L", RGB(1.f));
-                    float scale = al.params.GetOneFloat("scale", 1);
-                    bool twoSided = al.params.GetOneBool("twosided", false);
-                    float power = al.params.GetOneFloat("power", -1);
-                    if (power > 0) scale *= power / (Pi * (twoSided ? 2 : 1) * s->Area() * std::max(L.Average(), 1e-9f));
-                    al.params.ReportUnused();
-                    auto light = std::make_unique<DiffuseAreaLight>(s, L * scale, twoSided);
+                    auto light = CreateAreaLight(desc.areaLights[e.areaLight], s);
                     s->areaLight = light.get();
                     lights_.push_back(std::move(light));
                 }
@@ -290,51 +285,7 @@ void RenderScene::CreateInstances(const SceneDescription &desc, ErrorCollector *
 void RenderScene::CreateLights(const SceneDescription &desc, ErrorCollector *errors) {
     for (const auto &e : desc.lights) {
         Collect(errors, e.loc, [&] {
-            const auto &p = e.params;
-            float scale = p.GetOneFloat("scale", 1);
-            float power = p.GetOneFloat("power", -1);
-            const Transform &xf = e.renderFromObject;
-            std::unique_ptr<Light> light;
-            if (e.type == "point") {
-                RGB I = p.GetOneRGB("I", RGB(1.f));
-                if (power > 0) scale *= power / (4 * Pi);
-                Point3f from = p.GetOnePoint3f("from", Point3f(0, 0, 0));
-                light = std::make_unique<PointLight>(xf.ApplyPoint(from), I * scale);
-            } else if (e.type == "spot") {
-                RGB I = p.GetOneRGB("I", RGB(1.f));
-                float cone = p.GetOneFloat("coneangle", 30), delta = p.GetOneFloat("conedelta", 5);
-                Point3f from = p.GetOnePoint3f("from", Point3f(0, 0, 0)), to = p.GetOnePoint3f("to", Point3f(0, 0, 1));
-                if (power > 0) {
-                    float cosEnd = std::cos(Radians(cone)), cosStart = std::cos(Radians(cone - delta));
-                    scale *= power / (2 * Pi * ((1 - cosStart) + (cosStart - cosEnd) / 2));
-                }
-                Point3f pr = xf.ApplyPoint(from);
-                light = std::make_unique<SpotLight>(pr, xf.ApplyPoint(to) - pr, I * scale, cone, delta);
-            } else if (e.type == "distant") {
-                RGB L = p.GetOneRGB("L", RGB(1.f));
-                Point3f from = p.GetOnePoint3f("from", Point3f(0, 0, 0)), to = p.GetOnePoint3f("to", Point3f(0, 0, 1));
-                if (power > 0) scale *= power;  // pbrt-v4: "power" is the illuminance at normal incidence
-                light = std::make_unique<DistantLight>(xf.ApplyVector(from - to), L * scale);
-            } else if (e.type == "infinite") {
-                std::string filename = p.GetOneString("filename", "");
-                if (filename.empty()) {
-                    light = std::make_unique<UniformInfiniteLight>(p.GetOneRGB("L", RGB(1.f)) * scale);
-                } else {
-                    if (p.Find("L")) throw UserError(e.loc, "infinite: give either \"L\" or \"filename\", not both");
-                    std::string path = ResolveFilePath(desc.searchDirectory, filename);
-                    std::shared_ptr<const Image> img;
-                    try {
-                        img = ReadImageCached(path, ColorEncoding::SRGB);
-                    } catch (const UserError &err) {
-                        throw UserError(e.loc, err.what());
-                    }
-                    light = std::make_unique<ImageInfiniteLight>(xf, img, scale, filename);
-                }
-                p.GetOnePoint3f("portal", Point3f());
-            } else {
-                throw UserError(e.loc, "\"" + e.type + "\": light type unknown.");
-            }
-            p.ReportUnused();
+            std::unique_ptr<Light> light = CreateLight(e, desc.searchDirectory);
             if (light->Type() == LightType::Infinite) infiniteLights_.push_back(light.get());
             lights_.push_back(std::move(light));
         });

@@ -33,6 +33,7 @@ struct RenderOptions {
 struct IntegratorSettings {
     int maxDepth = 5;
     float maxComponentValue = Infinity;  // film clamp of each sample's RGB
+    bool uniformLightSampling = false;   // "lightsampler" "uniform"; else lights by power
 };
 
 class RenderScene {

@@ -54,78 +54,194 @@ MeshData BilinearToTriangles(const std::vector<Point3f> &P, const std::vector<in
     }
     return m;
 }
+using Created = std::vector<CreatedShape>;
+
+const char kTriangleMeshDoc[] = R"(### shape `trianglemesh`
+
+Triangles given inline, as pbrt-v4.
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `P` | point3[] | — (required) | vertex positions |
+| `indices` | integer[] | 0 1 2 for exactly 3 vertices | three per triangle |
+| `N` | normal[] | — | per-vertex shading normals |
+| `uv` | point2[] | — | per-vertex texture coordinates |
+| `S` | vector3[] | — | per-vertex tangents (the shading frame's x axis) |
+| `faceIndices` | integer[] | — | accepted with a warning (only Ptex uses them) |
+)";
+
+const char kPlyMeshDoc[] = R"(### shape `plymesh`
+
+A PLY file (ASCII or binary; triangles and quads; `x y z`, optional `nx ny nz`, `u v`/`s t`).
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `filename` | string | — (required) | the PLY file, relative to the scene |
+)";
+
+const char kSphereDoc[] = R"(### shape `sphere`
+
+An exact sphere (Embree user geometry) about the object-space origin, optionally cut by z and φ.
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `radius` | float | 1 | radius |
+| `zmin`, `zmax` | float | −radius, radius | z range kept |
+| `phimax` | float | 360 | azimuth range kept (degrees) |
+)";
+
+const char kDiskDoc[] = R"(### shape `disk`
+
+An exact disk or annulus in the plane z = `height`, facing +z.
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `radius` | float | 1 | outer radius |
+| `innerradius` | float | 0 | inner radius (an annulus when > 0) |
+| `height` | float | 0 | z of the plane |
+| `phimax` | float | 360 | azimuth range kept (degrees) |
+)";
+
+const char kBilinearMeshDoc[] = R"(### shape `bilinearmesh`
+
+pbrt-v4's bilinear patches (vertex order p00 p10 p01 p11): two triangles when planar, otherwise a
+16×16 grid approximating the doubly ruled surface.
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `P` | point3[] | — (required) | vertex positions |
+| `indices` | integer[] | 0 1 2 3 for exactly 4 vertices | four per patch |
+| `uv` | point2[] | — | per-vertex texture coordinates |
+| `N` | normal[] | — | per-vertex shading normals |
+)";
+
+const char kGltfDoc[] = R"(### shape `gltf`
+
+Every triangle primitive of a glTF 2.0 file's default scene (`.gltf` + buffers, or `.glb`),
+with node transforms, normals, uvs and tangents, read by tinygltf after a type check of the JSON
+against the glTF schema. The primitives take the **current material** — so a measured or edited
+material can go on a glTF mesh; with `usematerials` each primitive gets instead a `diffuse`
+material of its `baseColorFactor` (textures and the rest of PBR metallic-roughness are not read).
+Malformed files are one-line errors naming the file.
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `filename` | string | — (required) | the glTF file, relative to the scene |
+| `usematerials` | bool | false | use the file's base colours instead of the current material |
+)";
+
+Created CreateTriangleMesh(const ShapeEntity &e, const std::string &) {
+    const auto &p = e.params;
+    MeshData m;
+    m.p = p.GetPoint3fArray("P");
+    m.indices = p.GetIntArray("indices");
+    if (m.indices.empty() && m.p.size() == 3) m.indices = {0, 1, 2};
+    if (m.indices.empty()) throw UserError(e.loc, "trianglemesh: vertex indices \"indices\" must be provided");
+    m.n = p.GetNormal3fArray("N");
+    m.uv = p.GetPoint2fArray("uv");
+    m.s = p.GetVector3fArray("S");
+    p.Ignore("faceIndices", "per-face indices only select Ptex faces, and bendrt has no Ptex textures");
+    Created out;
+    out.push_back({MakeMesh(e, std::move(m), e.renderFromObject), std::nullopt});
+    return out;
+}
+
+Created CreatePlyMesh(const ShapeEntity &e, const std::string &searchDir) {
+    std::string filename = e.params.GetOneString("filename", "");
+    if (filename.empty()) throw UserError(e.loc, "plymesh: \"filename\" must be provided");
+    MeshData m;
+    try {
+        m = ReadPlyMesh(ResolveFilePath(searchDir, filename));
+    } catch (const UserError &err) {
+        throw UserError(e.loc, err.what());
+    }
+    Created out;
+    out.push_back({MakeMesh(e, std::move(m), e.renderFromObject), std::nullopt});
+    return out;
+}
+
+Created CreateSphere(const ShapeEntity &e, const std::string &) {
+    const auto &p = e.params;
+    float r = p.GetOneFloat("radius", 1);
+    if (!(r > 0)) throw UserError(p.Find("radius") ? p.Find("radius")->loc : e.loc, "\"radius\": must be positive");
+    float zmin = p.GetOneFloat("zmin", -r), zmax = p.GetOneFloat("zmax", r), phimax = p.GetOneFloat("phimax", 360);
+    Created out;
+    out.push_back({std::make_unique<Sphere>(e.renderFromObject, e.reverseOrientation, r, zmin, zmax, phimax), std::nullopt});
+    return out;
+}
+
+Created CreateDisk(const ShapeEntity &e, const std::string &) {
+    const auto &p = e.params;
+    float r = p.GetOneFloat("radius", 1), ri = p.GetOneFloat("innerradius", 0);
+    if (!(r > 0) || ri < 0 || ri >= r) throw UserError(e.loc, "disk: need 0 <= innerradius < radius");
+    Created out;
+    out.push_back({std::make_unique<Disk>(e.renderFromObject, e.reverseOrientation, p.GetOneFloat("height", 0), r, ri,
+                                          p.GetOneFloat("phimax", 360)),
+                   std::nullopt});
+    return out;
+}
+
+Created CreateBilinearMesh(const ShapeEntity &e, const std::string &) {
+    const auto &p = e.params;
+    auto P = p.GetPoint3fArray("P");
+    auto idx = p.GetIntArray("indices");
+    if (idx.empty() && P.size() == 4) idx = {0, 1, 2, 3};
+    if (idx.empty() || idx.size() % 4) throw UserError(e.loc, "bilinearmesh: \"indices\" must hold 4 per patch");
+    for (int i : idx)
+        if (i < 0 || size_t(i) >= P.size())
+            throw UserError(e.loc, "bilinearmesh: vertex index " + std::to_string(i) + " out of range");
+    auto uv = p.GetPoint2fArray("uv");
+    auto N = p.GetNormal3fArray("N");
+    if ((!uv.empty() && uv.size() != P.size()) || (!N.empty() && N.size() != P.size()))
+        throw UserError(e.loc, "bilinearmesh: \"uv\"/\"N\" need one value per vertex");
+    Created out;
+    out.push_back({MakeMesh(e, BilinearToTriangles(P, idx, uv, N), e.renderFromObject), std::nullopt});
+    return out;
+}
+
+Created CreateGltf(const ShapeEntity &e, const std::string &searchDir) {
+    const auto &p = e.params;
+    std::string filename = p.GetOneString("filename", "");
+    if (filename.empty()) throw UserError(e.loc, "gltf: \"filename\" must be provided");
+    const bool useMaterials = p.GetOneBool("usematerials", false);
+    std::vector<GltfPrimitive> prims;
+    try {
+        prims = ReadGltf(ResolveFilePath(searchDir, filename));
+    } catch (const UserError &err) {
+        throw UserError(e.loc, err.what());
+    }
+    Created out;
+    for (auto &g : prims)
+        out.push_back({MakeMesh(e, std::move(g.mesh), e.renderFromObject * g.sceneFromNode),
+                       useMaterials ? std::optional<RGB>(g.baseColor) : std::nullopt});
+    return out;
+}
+
+const ShapeType kShapes[] = {
+    {"trianglemesh", CreateTriangleMesh, kTriangleMeshDoc},
+    {"plymesh", CreatePlyMesh, kPlyMeshDoc},
+    {"sphere", CreateSphere, kSphereDoc},
+    {"disk", CreateDisk, kDiskDoc},
+    {"bilinearmesh", CreateBilinearMesh, kBilinearMeshDoc},
+    {"gltf", CreateGltf, kGltfDoc},
+};
 
 }  // namespace
 
+const Registry<ShapeType> &ShapeRegistry() {
+    static const Registry<ShapeType> r(kShapes, "shape type");
+    return r;
+}
+
 std::vector<CreatedShape> CreateShapes(const ShapeEntity &e, const std::string &searchDir) {
+    const ShapeType &t = ShapeRegistry().Get(e.type, e.loc);
     const auto &p = e.params;
-    std::vector<CreatedShape> out;
     if (const ParsedParameter *a = p.Find("alpha")) {
         if (a->type == "texture" || p.GetOneFloat("alpha", 1) != 1)
             Warning(&a->loc, "alpha cut-outs are not supported; the shape is opaque");
         a->lookedUp = true;
     }
-    if (e.type == "trianglemesh") {
-        MeshData m;
-        m.p = p.GetPoint3fArray("P");
-        m.indices = p.GetIntArray("indices");
-        if (m.indices.empty() && m.p.size() == 3) m.indices = {0, 1, 2};
-        if (m.indices.empty()) throw UserError(e.loc, "trianglemesh: vertex indices \"indices\" must be provided");
-        m.n = p.GetNormal3fArray("N");
-        m.uv = p.GetPoint2fArray("uv");
-        m.s = p.GetVector3fArray("S");
-        p.GetIntArray("faceIndices");
-        out.push_back({MakeMesh(e, std::move(m), e.renderFromObject), std::nullopt});
-    } else if (e.type == "plymesh") {
-        std::string filename = p.GetOneString("filename", "");
-        if (filename.empty()) throw UserError(e.loc, "plymesh: \"filename\" must be provided");
-        std::string path = ResolveFilePath(searchDir, filename);
-        MeshData m;
-        try {
-            m = ReadPlyMesh(path);
-        } catch (const UserError &err) {
-            throw UserError(e.loc, err.what());
-        }
-        out.push_back({MakeMesh(e, std::move(m), e.renderFromObject), std::nullopt});
-    } else if (e.type == "sphere") {
-        float r = p.GetOneFloat("radius", 1);
-        if (!(r > 0)) throw UserError(p.Find("radius") ? p.Find("radius")->loc : e.loc, "\"radius\": must be positive");
-        float zmin = p.GetOneFloat("zmin", -r), zmax = p.GetOneFloat("zmax", r), phimax = p.GetOneFloat("phimax", 360);
-        out.push_back({std::make_unique<Sphere>(e.renderFromObject, e.reverseOrientation, r, zmin, zmax, phimax),
-                       std::nullopt});
-    } else if (e.type == "disk") {
-        float r = p.GetOneFloat("radius", 1), ri = p.GetOneFloat("innerradius", 0);
-        if (!(r > 0) || ri < 0 || ri >= r) throw UserError(e.loc, "disk: need 0 <= innerradius < radius");
-        out.push_back({std::make_unique<Disk>(e.renderFromObject, e.reverseOrientation, p.GetOneFloat("height", 0), r, ri,
-                                              p.GetOneFloat("phimax", 360)),
-                       std::nullopt});
-    } else if (e.type == "bilinearmesh") {
-        auto P = p.GetPoint3fArray("P");
-        auto idx = p.GetIntArray("indices");
-        if (idx.empty() && P.size() == 4) idx = {0, 1, 2, 3};
-        if (idx.empty() || idx.size() % 4) throw UserError(e.loc, "bilinearmesh: \"indices\" must hold 4 per patch");
-        for (int i : idx)
-            if (i < 0 || size_t(i) >= P.size()) throw UserError(e.loc, "bilinearmesh: vertex index " + std::to_string(i) + " out of range");
-        auto uv = p.GetPoint2fArray("uv");
-        auto N = p.GetNormal3fArray("N");
-        if ((!uv.empty() && uv.size() != P.size()) || (!N.empty() && N.size() != P.size()))
-            throw UserError(e.loc, "bilinearmesh: \"uv\"/\"N\" need one value per vertex");
-        out.push_back({MakeMesh(e, BilinearToTriangles(P, idx, uv, N), e.renderFromObject), std::nullopt});
-    } else if (e.type == "gltf") {
-        std::string filename = p.GetOneString("filename", "");
-        if (filename.empty()) throw UserError(e.loc, "gltf: \"filename\" must be provided");
-        std::string path = ResolveFilePath(searchDir, filename);
-        std::vector<GltfPrimitive> prims;
-        try {
-            prims = ReadGltf(path);
-        } catch (const UserError &err) {
-            throw UserError(e.loc, err.what());
-        }
-        for (auto &g : prims)
-            out.push_back({MakeMesh(e, std::move(g.mesh), e.renderFromObject * g.sceneFromNode), g.baseColor});
-    } else {
-        throw UserError(e.loc, e.type + ": shape type unknown.");
-    }
+    auto out = t.create(e, searchDir);
     p.ReportUnused();
     return out;
 }

@@ -1,10 +1,12 @@
-// Creates shapes from a `Shape` directive: trianglemesh, plymesh, sphere, disk, bilinearmesh, gltf.
+// The shape types, one table: `Shape TYPE ...` -> Create (shape_factory.cpp), each row with its
+// documentation block (`bendrt help shapes`, the README reference).
 #pragma once
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "renderer/core/color.h"
+#include "renderer/core/registry.h"
 #include "renderer/scene/scene_description.h"
 #include "renderer/shapes/shape.h"
 
@@ -12,8 +14,15 @@ namespace bendrt {
 
 struct CreatedShape {
     std::unique_ptr<Shape> shape;
-    std::optional<RGB> baseColor;  // set for glTF primitives: they bring their own diffuse colour
+    std::optional<RGB> baseColor;  // glTF with "usematerials": the primitive's own diffuse colour
 };
+
+struct ShapeType {
+    const char *name;
+    std::vector<CreatedShape> (*create)(const ShapeEntity &entity, const std::string &searchDir);
+    const char *doc;
+};
+const Registry<ShapeType> &ShapeRegistry();
 
 // Throws UserError at the directive (or naming the mesh file) for bad input.
 std::vector<CreatedShape> CreateShapes(const ShapeEntity &entity, const std::string &searchDir);

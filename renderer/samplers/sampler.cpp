@@ -205,7 +205,7 @@ std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterD
     if (t == "halton" || t == "sobol" || t == "paddedsobol" || t == "pmj02bn") {
         Warning(&loc, "sampler \"" + t + "\" is not implemented; using \"zsobol\"");
         t = "zsobol";
-        params.GetOneString("randomization", "");
+        params.Ignore("randomization", "zsobol's hashed Owen scrambling is used");
     }
     std::unique_ptr<Sampler> s;
     if (t == "independent") {
@@ -225,7 +225,7 @@ std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterD
     } else if (t == "zsobol") {
         int spp = params.GetOneInt("pixelsamples", 16);
         if (sppOverride > 0) spp = sppOverride;
-        params.GetOneString("randomization", "fastowen");
+        params.Ignore("randomization", "zsobol always uses its hashed Owen scrambling (pbrt-v4's fastowen)");
         if (spp < 1) throw UserError(loc, "\"pixelsamples\" must be positive");
         if ((spp & (spp - 1)) != 0) {
             int rounded = int(std::bit_ceil(uint32_t(spp)));
