@@ -86,6 +86,16 @@ TEST(IgnoredParameters, UniformLightSamplerPicksEveryLightAlike) {
     EXPECT_NEAR(p[1], 0.9f, 1e-6f);
 }
 
+// pbrt-v4 names the spot light's fall-off "conedeltaangle".
+TEST(Lights, SpotTakesPbrtV4sConeDeltaAngle) {
+    auto e = test::ErrorsOf([] {
+        RenderScene s(ParseSceneString("WorldBegin\nLightSource \"spot\" \"float coneangle\" 20 \"float conedeltaangle\" 4\n",
+                                       "s.pbrt"),
+                      RenderOptions{});
+    });
+    EXPECT_TRUE(e.empty()) << ::testing::PrintToString(e);
+}
+
 // The image-map infinite light with a vertical portal facing +x: a constant map lights the
 // upward plane from a quarter of the sphere, E = pi / 2, so Kd = 0.5 reads 0.25.
 TEST(Portal, ImageLightBehindThePortalIsDark) {

@@ -181,5 +181,20 @@ TEST(MaskedEdit, EditsThatWouldNotBeExactOnFactorisedDataAreRefused) {
     EXPECT_EQ(img.Plane(0)[1], 9.f);
 }
 
+// Chroma ratios amplified far enough decode to negative RGB, which the decode clamps: the edit
+// says how many (against how many before), as the SVBRDF's clamp count does.
+TEST(MaskedEdit, BtfEditsCountTheDecodedValuesTheyPushBelowZero) {
+    DfmfBtf btf = RandomBtf();
+    auto quiet = EditMaterialData(btf, "bend", Params("\"float cycles_per_texel\" [0.1 0.5] \"float gain\" 1 "
+                                                      "\"string group\" \"U\""),
+                                  FileLoc{}, {});
+    EXPECT_TRUE(quiet.warning.empty()) << quiet.warning;
+    auto loud = EditMaterialData(btf, "bend", Params("\"float cycles_per_texel\" [0.02 0.5] \"float gain\" 200 "
+                                                     "\"string group\" \"U\""),
+                                 FileLoc{}, {});
+    EXPECT_NE(loud.warning.find("decoded values"), std::string::npos) << loud.warning;
+    EXPECT_NE(loud.warning.find("negative after the edit"), std::string::npos) << loud.warning;
+}
+
 }  // namespace
 }  // namespace bendrt

@@ -105,17 +105,27 @@ TEST(Gltf, LoadsMeshesTransformsAndBaseColour) {
     EXPECT_GT(engine.size(), 20u);
 }
 
-TEST(Gltf, SceneShapeGetsItsBaseColourMaterial) {
+// By default a glTF mesh takes the current material (a measured material can go on it); with
+// "usematerials" each primitive gets a diffuse material of its baseColorFactor.
+TEST(Gltf, SceneShapeUsesTheCurrentMaterialUnlessAskedForTheFiles) {
     std::string file = std::string(BENDRT_TESTDATA_DIR) +
                        "/assimp-testmodels/usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf";
-    auto desc = ParseSceneString("WorldBegin\nTranslate 0 0 5\nShape \"gltf\" \"string filename\" \"" + file + "\"\n",
-                                 "g.pbrt");
-    RenderScene scene(desc, RenderOptions{});
-    auto hit = scene.Intersect(Ray({0, 0, 0}, {0, 0, 1}));
+    auto scene = [&](const std::string &extra) {
+        return ParseSceneString("WorldBegin\nMaterial \"conductor\"\nTranslate 0 0 5\nShape \"gltf\" \"string filename\" \"" +
+                                    file + "\"" + extra + "\n",
+                                "g.pbrt");
+    };
+    RenderScene current(scene(""), RenderOptions{});
+    auto hit = current.Intersect(Ray({0, 0, 0}, {0, 0, 1}));
     ASSERT_TRUE(hit);
     EXPECT_NEAR(hit->p.z, 4.5, 1e-4);  // a unit cube centred at z = 5
     ASSERT_NE(hit->material, nullptr);
-    EXPECT_NE(hit->material->ToString().find("diffuse"), std::string::npos);
+    EXPECT_NE(hit->material->ToString().find("conductor"), std::string::npos) << hit->material->ToString();
+    RenderScene own(scene(" \"bool usematerials\" true"), RenderOptions{});
+    auto hit2 = own.Intersect(Ray({0, 0, 0}, {0, 0, 1}));
+    ASSERT_TRUE(hit2);
+    ASSERT_NE(hit2->material, nullptr);
+    EXPECT_NE(hit2->material->ToString().find("diffuse"), std::string::npos) << hit2->material->ToString();
 }
 
 TEST(TriangleMesh, ShadingFrameFollowsUvAndNormalsDecideOrientation) {

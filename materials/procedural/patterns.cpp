@@ -58,8 +58,9 @@ class KnitPattern final : public NearRegularPattern {
     }
 };
 
-// Structured steel: teardrops in a diamond lattice that differ from their surroundings only in
-// the anisotropy of the exponent noise (brushed, stretched along x, on the teardrops; isotropic
+// Structured steel: tilted ellipses (semi-axes 0.33 and 0.11 of the cell, rotated 0.6 rad) in a
+// diamond lattice that differ from their surroundings only in the anisotropy of the exponent
+// noise (brushed, stretched along x, on the ellipses; isotropic
 // around them). Every mean parameter is shared (R_d = 0) and there is no relief, so only the
 // texture of the noise tells the regions apart: the hard case for masks.
 class SteelPattern final : public NearRegularPattern {
