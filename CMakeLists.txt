@@ -22,7 +22,7 @@ find_package(OpenImageIO CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc optflow shape quality ximgproc)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio optflow shape quality ximgproc)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
@@ -64,6 +64,7 @@ target_link_libraries(bendrt_renderer PUBLIC bendrt_core bendrt_materials bendrt
     embree TBB::tbb OpenImageIO::OpenImageIO OpenEXR::OpenEXR TinyGLTF::TinyGLTF
     nlohmann_json::nlohmann_json ${OpenCV_LIBS} ${LIBSVM_LIB})
 target_include_directories(bendrt_renderer PUBLIC ${STB_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR})
+target_compile_definitions(bendrt_renderer PRIVATE BENDRT_VERSION_STRING="${PROJECT_VERSION}")
 
 # The default demo scene is embedded in the binary so `bendrt render` works anywhere.
 file(READ ${CMAKE_SOURCE_DIR}/scenes/demo.pbrt DEMO_SCENE_TEXT)

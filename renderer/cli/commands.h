@@ -16,6 +16,8 @@ void AddMatgenCommand(CLI::App &app, int *exitCode);
 void AddEnvmapCommand(CLI::App &app, int *exitCode);
 void AddEditCommand(CLI::App &app, int *exitCode);
 void AddBtfCommand(CLI::App &app, int *exitCode);
+void AddTurntableCommand(CLI::App &app, int *exitCode);
+void AddCompareCommand(CLI::App &app, int *exitCode);
 
 // Prints every message of a UserError as "Error: ..." and returns exit code 1.
 int ReportUserError(const std::exception &e);

@@ -21,7 +21,7 @@ int ReportUserError(const std::exception &e) {
 int main(int argc, char **argv) {
     using namespace bendrt;
     const CommandRegistrar commands[] = {AddRenderCommand, AddBsdfCommand, AddMatgenCommand, AddEnvmapCommand,
-                                          AddEditCommand, AddBtfCommand};
+                                          AddEditCommand, AddBtfCommand, AddTurntableCommand};
 
     CLI::App app{"bendrt " BENDRT_VERSION " - a pbrt-v4-compatible path tracer for measured, editable materials"};
     app.set_version_flag("--version", "bendrt " BENDRT_VERSION);

@@ -7,7 +7,7 @@
 #include "renderer/cli/commands.h"
 #include "renderer/core/error.h"
 #include "renderer/film/film.h"
-#include "renderer/render/render_loop.h"
+#include "renderer/render/render_output.h"
 #include "renderer/scene/parser.h"
 
 namespace bendrt {
@@ -23,11 +23,6 @@ struct RenderArgs {
     std::vector<float> crop;
     bool printScene = false;
 };
-
-std::string WithExtension(const std::string &path, const std::string &ext) {
-    std::filesystem::path p(path);
-    return (p.parent_path() / (p.stem().string() + ext)).string();
-}
 
 int RunRender(RenderArgs &args) {
     // Ctrl-C from the start: an interrupt during loading still ends in a clean partial file.
@@ -55,19 +50,11 @@ int RunRender(RenderArgs &args) {
         std::string out = scene.OutputFilename();
         std::filesystem::path outDir = std::filesystem::path(out).parent_path();
         if (!outDir.empty()) std::filesystem::create_directories(outDir);
-        const float crop[4] = {scene.CropWindow()[0], scene.CropWindow()[1], scene.CropWindow()[2], scene.CropWindow()[3]};
-        Film film(scene.Resolution(), crop);
-
-        RenderStats stats = RenderImage(scene, film, args.options.threads, args.options.quiet, &gInterrupted);
-
-        int spp = scene.GetSampler().SamplesPerPixel();
-        std::map<std::string, std::string> meta = {
-            {"Software", "bendrt " BENDRT_VERSION},
-            {"bendrt:scene", args.scene.empty() ? "<embedded demo scene>" : args.scene},
-            {"bendrt:spp", std::to_string(spp)},
-            {"bendrt:seed", std::to_string(args.options.seed >= 0 ? args.options.seed : desc.sampler.params.GetOneInt("seed", 0))},
-            {"bendrt:renderTimeSeconds", std::to_string(stats.seconds)},
-            {"bendrt:nonFiniteSamples", std::to_string(stats.nonFiniteSamples)}};
+        RenderedImageFiles r = RenderFilm(scene, args.options.threads, args.options.quiet, &gInterrupted);
+        const Film &film = *r.film;
+        const RenderStats &stats = r.stats;
+        const int spp = scene.GetSampler().SamplesPerPixel();
+        auto meta = RenderMetadata(args.scene.empty() ? "<embedded demo scene>" : args.scene, scene, desc, args.options, stats);
         if (stats.interrupted) {
             std::string partial = WithExtension(out, ".partial.exr");
             meta["bendrt:interrupted"] = "true";
@@ -75,14 +62,7 @@ int RunRender(RenderArgs &args) {
             std::cerr << "bendrt: interrupted; wrote what was rendered to " << partial << "\n";
             return 130;
         }
-        std::string ext = std::filesystem::path(out).extension().string();
-        for (char &c : ext) c = char(std::tolower((unsigned char)c));
-        if (ext == ".png" || ext == ".jpg" || ext == ".jpeg") {
-            film.WritePNG(out);  // an 8-bit name gets the sRGB-encoded image, as pbrt writes it
-        } else {
-            film.WriteEXR(out, meta);  // .exr (or another float format OpenImageIO knows)
-            film.WritePNG(WithExtension(out, ".png"));
-        }
+        WriteImageFiles(film, out, meta);
         if (stats.nonFiniteSamples > 0)
             Warning(std::to_string(stats.nonFiniteSamples) + " non-finite radiance samples were dropped");
         if (!args.options.quiet)

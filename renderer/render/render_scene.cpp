@@ -43,8 +43,14 @@ RenderScene::RenderScene(const SceneDescription &desc, const RenderOptions &opti
     errors.ThrowIfAny();
     accel_.Commit();
     Bounds3f bounds;
-    for (const auto &s : shapes_) bounds.Extend(s->Bounds());
+    for (const auto &s : topShapes_)
+        if (s) bounds.Extend(s->Bounds());
+    for (const auto &inst : instancesByGeom_)
+        if (inst)
+            for (const Shape *s : inst->shapes)
+                if (s) bounds.Extend(inst->renderFromInstance.ApplyBounds(s->Bounds()));
     if (bounds.Empty()) bounds.Extend(Point3f(0, 0, 0));
+    worldBounds_ = bounds;
     std::vector<float> power;
     for (const auto &l : lights_) {
         l->Preprocess(bounds);

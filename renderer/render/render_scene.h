@@ -63,6 +63,8 @@ class RenderScene {
     const std::string &OutputFilename() const { return outputFilename_; }
     const IntegratorSettings &Integrator() const { return integrator_; }
     const std::string &SceneFile() const { return sceneFile_; }
+    // The render-space bounds of every shape (instances included); a point at the origin when empty.
+    const Bounds3f &WorldBounds() const { return worldBounds_; }
     std::string ToString() const;
 
   private:
@@ -87,6 +89,7 @@ class RenderScene {
     std::string outputFilename_ = "pbrt.exr";
     std::string sceneFile_;
     IntegratorSettings integrator_;
+    Bounds3f worldBounds_;
 
     NamedTextures textures_;
     std::vector<std::shared_ptr<Material>> materials_;  // anonymous, by index

@@ -1,0 +1,138 @@
+// bendrt turntable SCENE -o DIR [--frames N] [--degrees D] [--axis X Y Z] [--center X Y Z]
+//     [--rotate objects|environment|camera] [--spp N] [--threads N] [--seed S] [--video FILE.mp4]
+//     [--frame I] [--quiet]
+// Frame i (DIR/frame_%04d.exr + .png) shows the scene turned by i * D / N degrees; then a contact
+// sheet (DIR/contact_sheet.png) and, with --video, an H.264 MP4 of the frames.
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "renderer/cli/commands.h"
+#include "renderer/core/error.h"
+#include "renderer/render/frame_sequence.h"
+#include "renderer/render/progress.h"
+#include "renderer/render/render_output.h"
+#include "renderer/render/turntable.h"
+#include "renderer/scene/parser.h"
+
+namespace bendrt {
+
+namespace {
+
+std::atomic<bool> gStop{false};
+void OnSigint(int) { gStop = true; }
+
+struct TurntableArgs {
+    std::string scene, dir, video, rotate = "objects";
+    int frames = 36, frame = -1;
+    float degrees = 360;
+    std::vector<float> axis{0, 1, 0}, center;
+    RenderOptions options;
+};
+
+std::string FrameName(const std::string &dir, int i, const char *ext) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "frame_%04d%s", i, ext);
+    return (std::filesystem::path(dir) / buf).string();
+}
+
+int RunTurntable(TurntableArgs &a) {
+    gStop = false;
+    auto previous = std::signal(SIGINT, OnSigint);
+    struct Restore {
+        decltype(previous) handler;
+        ~Restore() { std::signal(SIGINT, handler); }
+    } restore{previous};
+    try {
+        if (a.frames < 1) throw UserError("--frames: must be at least 1");
+        if (a.frame >= a.frames) throw UserError("--frame: " + std::to_string(a.frame) + " is not a frame of 0.." + std::to_string(a.frames - 1));
+        if (!std::isfinite(a.degrees)) throw UserError("--degrees: must be finite");
+        TurntableSpec spec;
+        spec.frames = a.frames;
+        spec.degrees = a.degrees;
+        spec.rotate = ParseTurntableRotate(a.rotate);
+        spec.axis = Vector3f(a.axis[0], a.axis[1], a.axis[2]);
+        if (!(Length(spec.axis) > 0)) throw UserError("--axis: must not be the zero vector");
+        spec.axis = Normalize(spec.axis);
+        SceneDescription desc = ParseSceneFile(a.scene);
+        RenderOptions options = a.options;
+        options.output.clear();
+        // Frame 0's scene gives the default centre (and is frame 0 when it is rendered).
+        auto first = std::make_unique<RenderScene>(desc, options);
+        if (!a.center.empty()) {
+            spec.center = Point3f(a.center[0], a.center[1], a.center[2]);
+        } else {
+            const Bounds3f &b = first->WorldBounds();
+            spec.center = (b.pMin + b.pMax) * 0.5f;
+        }
+        std::filesystem::create_directories(a.dir);
+        std::vector<int> todo;
+        if (a.frame >= 0) todo.push_back(a.frame);
+        else
+            for (int i = 0; i < a.frames; ++i) todo.push_back(i);
+        ProgressReporter progress(int64_t(todo.size()), "Turntable", options.quiet);
+        for (int i : todo) {
+            std::unique_ptr<RenderScene> scene;
+            SceneDescription frameDesc = TurntableFrame(desc, spec, i);
+            if (i == 0 && first) scene = std::move(first);
+            else scene = std::make_unique<RenderScene>(frameDesc, options);
+            RenderedImageFiles r = RenderFilm(*scene, options.threads, /*quiet=*/true, &gStop);
+            auto meta = RenderMetadata(a.scene, *scene, frameDesc, options, r.stats);
+            meta["bendrt:frame"] = std::to_string(i);
+            meta["bendrt:angleDegrees"] = std::to_string(TurntableAngle(spec, i));
+            if (r.stats.interrupted) {
+                meta["bendrt:interrupted"] = "true";
+                r.film->WriteEXR(FrameName(a.dir, i, ".partial.exr"), meta);
+                std::cerr << "bendrt: interrupted; wrote what was rendered of frame " << i << " to "
+                          << FrameName(a.dir, i, ".partial.exr") << "\n";
+                return 130;
+            }
+            WriteImageFiles(*r.film, FrameName(a.dir, i, ".exr"), meta);
+            progress.Update();
+        }
+        progress.Done();
+        if (a.frame < 0) {
+            std::vector<std::string> pngs;
+            for (int i = 0; i < a.frames; ++i) pngs.push_back(FrameName(a.dir, i, ".png"));
+            WriteContactSheet(pngs, (std::filesystem::path(a.dir) / "contact_sheet.png").string());
+            if (!a.video.empty()) {
+                std::filesystem::path vdir = std::filesystem::path(a.video).parent_path();
+                if (!vdir.empty()) std::filesystem::create_directories(vdir);
+                WriteVideo(pngs, a.video);
+            }
+        } else if (!a.video.empty()) {
+            throw UserError("--video: needs the whole sequence (not --frame)");
+        }
+        if (!options.quiet)
+            std::cerr << "bendrt: wrote " << todo.size() << " frame(s) to " << a.dir << " in " << progress.ElapsedSeconds()
+                      << " s" << (a.video.empty() || a.frame >= 0 ? "" : " and " + a.video) << "\n";
+        return 0;
+    } catch (const std::exception &e) {
+        return ReportUserError(e);
+    }
+}
+
+}  // namespace
+
+void AddTurntableCommand(CLI::App &app, int *exitCode) {
+    auto a = std::make_shared<TurntableArgs>();
+    CLI::App *cmd = app.add_subcommand("turntable", "Render a turntable: the scene turned frame by frame, plus a contact sheet and video");
+    cmd->add_option("scene", a->scene, "scene file")->required();
+    cmd->add_option("-o,--output", a->dir, "output directory (frame_0000.exr/.png ..., contact_sheet.png)")->required();
+    cmd->add_option("--frames", a->frames, "number of frames N (default 36)");
+    cmd->add_option("--degrees", a->degrees, "total rotation D over the N frames (default 360; frame i at i*D/N)");
+    cmd->add_option("--axis", a->axis, "rotation axis X Y Z (default 0 1 0)")->expected(3);
+    cmd->add_option("--center", a->center, "a point on the axis (default: the centre of the shapes' bounds)")->expected(3);
+    cmd->add_option("--rotate", a->rotate, "objects (shapes and their area lights), environment (infinite lights) or camera (orbit)");
+    cmd->add_option("--spp", a->options.spp, "samples per pixel")->check(CLI::PositiveNumber);
+    cmd->add_option("--threads", a->options.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--seed", a->options.seed, "sampler seed")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--video", a->video, "also write an H.264 MP4 of the frames");
+    cmd->add_option("--frame", a->frame, "render frame I only (for job arrays); bit-identical to frame I of the sequence")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_flag("--quiet", a->options.quiet, "no progress bar or summary");
+    cmd->callback([a, exitCode] { *exitCode = RunTurntable(*a); });
+}
+
+}  // namespace bendrt
