@@ -28,6 +28,8 @@ class BtfMaterial final : public Material {
     }
     std::string ToString() const override { return "btf " + tex_->ToString(); }
 
+    const Texture *MeasuredTexture() const override { return tex_.get(); }
+
   private:
     std::shared_ptr<const BtfTexture> tex_;
 };

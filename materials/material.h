@@ -25,6 +25,9 @@ class Material {
     // that rays pass through).
     virtual const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const = 0;
     virtual std::string ToString() const = 0;
+    // The measured texture (svbrdf, btf) the material reads, for the G-buffer's footprint in mm
+    // and for `bendrt compare`; nullptr for analytic materials.
+    virtual const Texture *MeasuredTexture() const { return nullptr; }
 };
 
 struct MaterialCreateContext {

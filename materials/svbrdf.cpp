@@ -39,6 +39,8 @@ class SvbrdfMaterial final : public Material {
     }
     std::string ToString() const override { return "svbrdf " + maps_->ToString(); }
 
+    const Texture *MeasuredTexture() const override { return maps_.get(); }
+
   private:
     std::shared_ptr<const SvbrdfTexture> maps_;
 };

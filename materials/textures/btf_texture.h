@@ -25,6 +25,7 @@ class BtfTexture final : public Texture {
     std::shared_ptr<BtfTexture> WithBtf(std::shared_ptr<const DfmfBtf> btf) const {
         return std::make_shared<BtfTexture>(mapping_, std::move(btf), filename_ + " (edited)");
     }
+    const TextureMapping2D *Mapping() const override { return &mapping_; }
     std::shared_ptr<const EditableData> EditData() const override { return btf_; }
     std::shared_ptr<const Texture> WithEditData(std::shared_ptr<const EditableData> data) const override {
         return WithBtf(std::dynamic_pointer_cast<const DfmfBtf>(std::move(data)));

@@ -24,6 +24,7 @@ class SvbrdfTexture final : public Texture {
     std::shared_ptr<SvbrdfTexture> WithMaps(std::shared_ptr<const SvbrdfMaps> maps) const {
         return std::make_shared<SvbrdfTexture>(mapping_, std::move(maps), filename_ + " (edited)");
     }
+    const TextureMapping2D *Mapping() const override { return &mapping_; }
     std::shared_ptr<const EditableData> EditData() const override { return maps_; }
     std::shared_ptr<const Texture> WithEditData(std::shared_ptr<const EditableData> data) const override {
         return WithMaps(std::dynamic_pointer_cast<const SvbrdfMaps>(std::move(data)));

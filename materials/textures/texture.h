@@ -17,12 +17,16 @@ struct TextureEvalContext {
     Point2f uv;
 };
 
+class TextureMapping2D;
+
 class Texture {
   public:
     virtual ~Texture() = default;
     virtual RGB Evaluate(const TextureEvalContext &ctx) const = 0;
     float EvaluateFloat(const TextureEvalContext &ctx) const { return Evaluate(ctx).Average(); }
     virtual std::string ToString() const = 0;
+    // The texture's uv mapping, where it has one (image-like textures), else nullptr.
+    virtual const TextureMapping2D *Mapping() const { return nullptr; }
     // Measured textures expose their data to the edit operators; others have none.
     virtual std::shared_ptr<const EditableData> EditData() const { return nullptr; }
     // The same texture (mapping, name) over edited data from its own EditData()'s WithEditedStack.
@@ -37,6 +41,11 @@ class TextureMapping2D {
     static TextureMapping2D Create(const ParameterDictionary &params, const Transform &renderFromTexture,
                                    const FileLoc &loc);
     Point2f Map(const TextureEvalContext &ctx) const;
+    // (uscale, vscale) of a uv mapping: d(s, t) = (su du, sv dv). nullopt for the 3D mappings.
+    std::optional<Vector2f> UvScale() const {
+        if (kind_ != Kind::UV) return std::nullopt;
+        return Vector2f(su_, sv_);
+    }
 
   private:
     enum class Kind { UV, Spherical, Cylindrical, Planar } kind_ = Kind::UV;

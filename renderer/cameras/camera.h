@@ -26,6 +26,7 @@ class Camera {
     virtual std::optional<Ray> GenerateRay(const CameraSample &s) const = 0;
     virtual std::string ToString() const = 0;
     Point2i Resolution() const { return resolution_; }
+    const Transform &WorldFromCamera() const { return worldFromCamera_; }
 
   protected:
     // Raster point -> screen-space (x, y).

@@ -25,18 +25,28 @@ RGB Film::GetPixel(int x, int y) const {
     return weightSum_[i] != 0 ? sum_[i] / weightSum_[i] : RGB(0.f);
 }
 
+void Film::SetAovs(std::vector<std::string> names, std::vector<std::vector<float>> planes) {
+    for (const auto &p : planes)
+        if (p.size() != bounds_.Area()) throw std::invalid_argument("AOV plane of the wrong size");
+    aovNames_ = std::move(names);
+    aovPlanes_ = std::move(planes);
+}
+
 void Film::WriteEXR(const std::string &path, const std::map<std::string, std::string> &metadata) const {
     int w = bounds_.Width(), h = bounds_.Height();
-    std::vector<float> pixels(size_t(w) * h * 3);
+    const int nc = 3 + int(aovNames_.size());
+    std::vector<float> pixels(size_t(w) * h * nc);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             RGB c = GetPixel(x + bounds_.x0, y + bounds_.y0);
-            for (int k = 0; k < 3; ++k) pixels[(size_t(y) * w + x) * 3 + k] = c[k];
+            const size_t i = size_t(y) * w + x;
+            for (int k = 0; k < 3; ++k) pixels[i * nc + k] = c[k];
+            for (size_t a = 0; a < aovPlanes_.size(); ++a) pixels[i * nc + 3 + a] = aovPlanes_[a][i];
         }
     WriteAtomically(path, [&](const std::string &tmp) {
         auto out = OIIO::ImageOutput::create(path);  // format chosen from the real name
         if (!out) throw UserError(path + ": cannot write image: " + OIIO::geterror());
-        OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::FLOAT);
+        OIIO::ImageSpec spec(w, h, nc, OIIO::TypeDesc::FLOAT);
         spec.x = bounds_.x0;
         spec.y = bounds_.y0;
         spec.full_x = 0;
@@ -44,6 +54,7 @@ void Film::WriteEXR(const std::string &path, const std::map<std::string, std::st
         spec.full_width = resolution_.x;
         spec.full_height = resolution_.y;
         spec.channelnames = {"R", "G", "B"};
+        for (const auto &n : aovNames_) spec.channelnames.push_back(n);
         spec.attribute("compression", "zip");
         for (const auto &[k, v] : metadata) spec.attribute(k, v);
         if (!out->open(tmp, spec)) throw UserError(path + ": cannot write image: " + out->geterror());

@@ -36,6 +36,8 @@ class Film {
     // Writes OUT.exr (float RGB) with string metadata, and if pngPath is non-empty an
     // sRGB-encoded, clamped 8-bit preview. Throws UserError naming the file on failure.
     void WriteEXR(const std::string &path, const std::map<std::string, std::string> &metadata) const;
+    // Extra float channels written after R G B (the G-buffer's AOVs), one plane per name over Bounds().
+    void SetAovs(std::vector<std::string> names, std::vector<std::vector<float>> planes);
     void WritePNG(const std::string &path) const;
 
   private:
@@ -43,6 +45,8 @@ class Film {
     PixelBounds bounds_;
     std::vector<RGB> sum_;
     std::vector<float> weightSum_;
+    std::vector<std::string> aovNames_;
+    std::vector<std::vector<float>> aovPlanes_;
 };
 
 

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "renderer/render/gbuffer.h"
+
 namespace bendrt {
 
 RenderedImageFiles RenderFilm(const RenderScene &scene, int threads, bool quiet, const std::atomic<bool> *cancel) {
@@ -9,18 +11,31 @@ RenderedImageFiles RenderFilm(const RenderScene &scene, int threads, bool quiet,
     RenderedImageFiles r;
     r.film = std::make_unique<Film>(scene.Resolution(), crop);
     r.stats = RenderImage(scene, *r.film, threads, quiet, cancel);
+    if (scene.WantsGBuffer()) {
+        GBuffer g = ComputeGBuffer(scene, r.film->Bounds(), threads);
+        r.film->SetAovs(std::move(g.names), std::move(g.planes));
+    }
     return r;
 }
 
 std::map<std::string, std::string> RenderMetadata(const std::string &sceneName, const RenderScene &scene,
                                                   const SceneDescription &desc, const RenderOptions &options,
                                                   const RenderStats &stats) {
-    return {{"Software", "bendrt " BENDRT_VERSION_STRING},
+    std::map<std::string, std::string> meta = {{"Software", "bendrt " BENDRT_VERSION_STRING},
             {"bendrt:scene", sceneName},
             {"bendrt:spp", std::to_string(scene.GetSampler().SamplesPerPixel())},
             {"bendrt:seed", std::to_string(options.seed >= 0 ? options.seed : desc.sampler.params.GetOneInt("seed", 0))},
             {"bendrt:renderTimeSeconds", std::to_string(stats.seconds)},
             {"bendrt:nonFiniteSamples", std::to_string(stats.nonFiniteSamples)}};
+    if (scene.WantsGBuffer()) meta["bendrt:materialIds"] = MaterialIdMetadata(scene);
+    return meta;
+}
+
+std::string MaterialIdMetadata(const RenderScene &scene) {
+    std::string s;
+    for (size_t i = 0; i < scene.MaterialLabels().size(); ++i)
+        s += std::to_string(i + 1) + " = " + scene.MaterialLabels()[i] + "\n";
+    return s;
 }
 
 std::string WithExtension(const std::string &path, const std::string &ext) {

@@ -25,6 +25,9 @@ std::map<std::string, std::string> RenderMetadata(const std::string &sceneName, 
                                                   const SceneDescription &desc, const RenderOptions &options,
                                                   const RenderStats &stats);
 
+// "1 = Material #1: diffuse ...\n2 = ...": what the G-buffer's materialId values mean.
+std::string MaterialIdMetadata(const RenderScene &scene);
+
 // OUT.exr + OUT.png, or only OUT for .png/.jpg names. Creates missing directories.
 void WriteImageFiles(const Film &film, const std::string &out, const std::map<std::string, std::string> &meta);
 

@@ -51,6 +51,14 @@ RenderScene::RenderScene(const SceneDescription &desc, const RenderOptions &opti
                 if (s) bounds.Extend(inst->renderFromInstance.ApplyBounds(s->Bounds()));
     if (bounds.Empty()) bounds.Extend(Point3f(0, 0, 0));
     worldBounds_ = bounds;
+    auto label = [&](const std::shared_ptr<Material> &m, const std::string &what) {
+        if (!m || materialIds_.count(m.get())) return;
+        materialIds_[m.get()] = int(materialLabels_.size()) + 1;
+        materialLabels_.push_back(what + ": " + m->ToString());
+    };
+    for (size_t i = 0; i < materials_.size(); ++i) label(materials_[i], "Material #" + std::to_string(i + 1));
+    for (const auto &[n, m] : namedMaterials_) label(m, "NamedMaterial \"" + n + "\"");
+    for (const auto &m : extraMaterials_) label(m, "glTF base colour");
     std::vector<float> power;
     for (const auto &l : lights_) {
         l->Preprocess(bounds);
@@ -73,10 +81,13 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
                                           ErrorCollector *errors) {
     const auto &fp = desc.film.params;
     Collect(errors, desc.film.loc, [&] {
-        if (desc.film.type != "rgb") {
-            if (desc.film.type != "gbuffer" && desc.film.type != "spectral")
-                throw UserError(desc.film.loc, "\"" + desc.film.type + "\": film type unknown.");
-            Warning(&desc.film.loc, "film \"" + desc.film.type + "\" is written as \"rgb\"");
+        if (desc.film.type == "gbuffer") {
+            gbuffer_ = true;
+            fp.Ignore("coordinatesystem", "AOV positions and normals are in render (world) space");
+        } else if (desc.film.type == "spectral") {
+            Warning(&desc.film.loc, "film \"spectral\" is written as \"rgb\"");
+        } else if (desc.film.type != "rgb") {
+            throw UserError(desc.film.loc, "\"" + desc.film.type + "\": film type unknown (rgb, gbuffer, spectral)");
         }
         resolution_ = {fp.GetOneInt("xresolution", 1280), fp.GetOneInt("yresolution", 720)};
         if (resolution_.x <= 0 || resolution_.y <= 0 || resolution_.x > 65536 || resolution_.y > 65536)
@@ -201,6 +212,16 @@ void RenderScene::ApplyEdits(const SceneDescription &desc, ErrorCollector *error
     }
     for (const auto &m : desc.masks)
         if (!masks.count(m.name)) Warning(&m.loc, "mask \"" + m.name + "\" is not used by any Edit");
+}
+
+int RenderScene::MaterialId(const Material *m) const {
+    auto it = materialIds_.find(m);
+    return it == materialIds_.end() ? 0 : it->second;
+}
+
+const Texture *RenderScene::FindTexture(const std::string &name) const {
+    auto it = textures_.spectra.find(name);
+    return it == textures_.spectra.end() ? nullptr : it->second.get();
 }
 
 const Material *RenderScene::FindNamedMaterial(const std::string &name) const {

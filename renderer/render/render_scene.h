@@ -61,8 +61,16 @@ class RenderScene {
     Point2i Resolution() const { return resolution_; }
     const std::array<float, 4> &CropWindow() const { return crop_; }
     const std::string &OutputFilename() const { return outputFilename_; }
+    // `Film "gbuffer"`: write the AOVs (renderer/render/gbuffer.h) beside RGB.
+    bool WantsGBuffer() const { return gbuffer_; }
     const IntegratorSettings &Integrator() const { return integrator_; }
     const std::string &SceneFile() const { return sceneFile_; }
+    // Material ids for the G-buffer: 1..n in creation order (anonymous, named, then glTF
+    // base-colour materials); 0 is "no surface". Labels[id - 1] says which material it is.
+    int MaterialId(const Material *m) const;
+    const std::vector<std::string> &MaterialLabels() const { return materialLabels_; }
+    // A spectrum texture by name (after edits), or nullptr.
+    const Texture *FindTexture(const std::string &name) const;
     // The render-space bounds of every shape (instances included); a point at the origin when empty.
     const Bounds3f &WorldBounds() const { return worldBounds_; }
     std::string ToString() const;
@@ -90,6 +98,9 @@ class RenderScene {
     std::string sceneFile_;
     IntegratorSettings integrator_;
     Bounds3f worldBounds_;
+    bool gbuffer_ = false;
+    std::map<const Material *, int> materialIds_;
+    std::vector<std::string> materialLabels_;
 
     NamedTextures textures_;
     std::vector<std::shared_ptr<Material>> materials_;  // anonymous, by index
