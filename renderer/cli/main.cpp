@@ -21,7 +21,8 @@ int ReportUserError(const std::exception &e) {
 int main(int argc, char **argv) {
     using namespace bendrt;
     const CommandRegistrar commands[] = {AddRenderCommand, AddBsdfCommand, AddMatgenCommand, AddEnvmapCommand,
-                                          AddEditCommand, AddBtfCommand, AddTurntableCommand};
+                                          AddEditCommand, AddBtfCommand, AddTurntableCommand,
+                                          AddCompareCommand};
 
     CLI::App app{"bendrt " BENDRT_VERSION " - a pbrt-v4-compatible path tracer for measured, editable materials"};
     app.set_version_flag("--version", "bendrt " BENDRT_VERSION);

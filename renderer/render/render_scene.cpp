@@ -55,6 +55,7 @@ RenderScene::RenderScene(const SceneDescription &desc, const RenderOptions &opti
         if (!m || materialIds_.count(m.get())) return;
         materialIds_[m.get()] = int(materialLabels_.size()) + 1;
         materialLabels_.push_back(what + ": " + m->ToString());
+        materialsById_.push_back(m.get());
     };
     for (size_t i = 0; i < materials_.size(); ++i) label(materials_[i], "Material #" + std::to_string(i + 1));
     for (const auto &[n, m] : namedMaterials_) label(m, "NamedMaterial \"" + n + "\"");

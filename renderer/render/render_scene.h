@@ -68,6 +68,9 @@ class RenderScene {
     // Material ids for the G-buffer: 1..n in creation order (anonymous, named, then glTF
     // base-colour materials); 0 is "no surface". Labels[id - 1] says which material it is.
     int MaterialId(const Material *m) const;
+    const Material *MaterialById(int id) const {
+        return id >= 1 && size_t(id) <= materialsById_.size() ? materialsById_[id - 1] : nullptr;
+    }
     const std::vector<std::string> &MaterialLabels() const { return materialLabels_; }
     // A spectrum texture by name (after edits), or nullptr.
     const Texture *FindTexture(const std::string &name) const;
@@ -101,6 +104,7 @@ class RenderScene {
     bool gbuffer_ = false;
     std::map<const Material *, int> materialIds_;
     std::vector<std::string> materialLabels_;
+    std::vector<const Material *> materialsById_;
 
     NamedTextures textures_;
     std::vector<std::shared_ptr<Material>> materials_;  // anonymous, by index

@@ -1,0 +1,179 @@
+#include "renderer/render/compare.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/quality/qualityssim.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "renderer/edits/edit_registry.h"
+#include "renderer/edits/image_edit_data.h"
+#include "renderer/render/render_output.h"
+#include "renderer/scene/parser.h"
+
+namespace bendrt {
+
+namespace {
+
+// "bend params..." -> operator name and parameter text.
+std::pair<std::string, std::string> SplitEdit(const std::string &edit) {
+    std::istringstream in(edit);
+    std::string op;
+    in >> op;
+    if (op.empty()) throw UserError("--edit: expected 'OPERATOR PARAMS', e.g. 'bend \"string band\" \"roughen\" \"float gain\" 2'");
+    if (op.front() == '"' && op.back() == '"' && op.size() >= 2) op = op.substr(1, op.size() - 2);
+    std::string rest;
+    std::getline(in, rest, '\0');
+    // Blank out the operator so that parameter columns count from the start of --edit.
+    const size_t used = edit.size() - rest.size();
+    return {op, std::string(used, ' ') + rest};
+}
+
+// The material-space parameters rewritten for an image whose "texels" are pixels of
+// mmPerPixel: bands given per texel become cycles per mm; "group" does not apply to an image.
+ParameterDictionary ImageSpaceParams(const ParameterDictionary &p, float textureMm, const FileLoc &loc) {
+    std::vector<ParsedParameter> out;
+    for (const ParsedParameter &q : p.Parameters()) {
+        if (q.name == "group") continue;
+        if (q.name == "octaves")
+            throw UserError(q.loc, "\"octaves\": octaves count texels; give the band in cycles/mm (cpmm) or as a preset "
+                                   "for an image-space comparison");
+        if (q.name == "cycles_per_texel") {
+            if (!(textureMm > 0))
+                throw UserError(q.loc, "\"cycles_per_texel\": the texture has no mmPerTexel, so the band cannot be carried "
+                                       "into image space");
+            ParsedParameter c = q;
+            c.name = "cpmm";
+            for (double &v : c.numbers) v /= textureMm;
+            out.push_back(c);
+            continue;
+        }
+        out.push_back(q);
+    }
+    return ParameterDictionary(out);
+}
+
+RegionMetrics Metrics(const cv::Mat &b, const cv::Mat &c, const cv::Mat &ssim, const std::vector<uint8_t> &in) {
+    RegionMetrics m;
+    double se = 0, s = 0;
+    for (int y = 0; y < b.rows; ++y)
+        for (int x = 0; x < b.cols; ++x) {
+            if (!in[size_t(y) * b.cols + x]) continue;
+            ++m.pixels;
+            double d = b.at<float>(y, x) - c.at<float>(y, x);
+            se += d * d;
+            s += ssim.at<float>(y, x);
+        }
+    if (m.pixels == 0) return m;
+    m.ssim = s / m.pixels;
+    const double mse = se / m.pixels;
+    if (mse > 0) m.psnr = 10 * std::log10(255.0 * 255.0 / mse);
+    return m;
+}
+
+}  // namespace
+
+float DisplayLuminance(const RGB &c) {
+    auto enc = [](float v) { return LinearToSRGB(std::clamp(std::isfinite(v) ? v : 0.f, 0.f, 1.f)); };
+    return 255.f * float(0.299 * enc(c.r) + 0.587 * enc(c.g) + 0.114 * enc(c.b));
+}
+
+CompareResult RunComparison(const SceneDescription &desc, const CompareOptions &o) {
+    CompareResult r;
+    auto [op, paramText] = SplitEdit(o.edit);
+    r.operatorName = op;
+    const std::string where = "<--edit>";
+    FileLoc loc{InternFilename(where), 1, 1};
+    EditOperatorRegistry().Get(op, loc);
+    ParameterDictionary params = ParseParameterList(paramText, where);
+    if (const ParsedParameter *m = params.Find("mask"))
+        throw UserError(m->loc, "\"mask\": compare edits the whole texture (the image-space edit is masked by what shows it)");
+
+    RenderOptions ro = o.render;
+    ro.output.clear();
+    RenderScene sceneA(desc, ro);
+    const Texture *tex = sceneA.FindTexture(o.texture);
+    if (!tex) throw UserError("--texture: \"" + o.texture + "\": no spectrum texture of that name in the scene");
+    if (!tex->EditData())
+        throw UserError("--texture: \"" + o.texture + "\" is " + tex->ToString() + ", not a measured (editable) texture");
+    const float textureMm = tex->EditData()->MmPerTexel();
+
+    // B: the same scene with the edit appended after the texture's own edits.
+    SceneDescription descB = desc;
+    EditEntity e;
+    e.type = op;
+    e.params = params;
+    e.loc = loc;
+    e.texture = o.texture;
+    descB.edits.push_back(e);
+    RenderScene sceneB(descB, ro);
+    r.spp = sceneA.GetSampler().SamplesPerPixel();
+
+    RenderedImageFiles ra = RenderFilm(sceneA, ro.threads, ro.quiet), rb = RenderFilm(sceneB, ro.threads, ro.quiet);
+    r.a = std::move(ra.film);
+    r.b = std::move(rb.film);
+    const PixelBounds &bounds = r.a->Bounds();
+    r.gbuffer = ComputeGBuffer(sceneA, bounds, ro.threads);
+
+    // Where the texture is seen: the pixels of every material that reads it.
+    const auto &matId = r.gbuffer.Plane("materialId");
+    const auto &fp = r.gbuffer.Plane("footprint.mm");
+    const size_t n = bounds.Area();
+    r.textureMask.assign(n, 0);
+    for (size_t i = 0; i < n; ++i) {
+        const Material *m = sceneA.MaterialById(int(matId[i]));
+        r.textureMask[i] = m && m->MeasuredTexture() == tex;
+    }
+    std::vector<float> footprints;
+    for (size_t i = 0; i < n; ++i)
+        if (r.textureMask[i] && fp[i] > 0) footprints.push_back(fp[i]);
+    if (footprints.empty())
+        throw UserError("--texture: \"" + o.texture + "\" is not visible in the image (or has no uv footprint in mm)");
+    std::nth_element(footprints.begin(), footprints.begin() + footprints.size() / 2, footprints.end());
+    r.mmPerPixel = footprints[footprints.size() / 2];
+
+    // C: A edited in image space with the same operator, composited by the texture mask.
+    TextureStack img(bounds.Width(), bounds.Height(), float(r.mmPerPixel));
+    for (int c = 0; c < 3; ++c) {
+        std::vector<float> plane(n);
+        for (int y = 0; y < bounds.Height(); ++y)
+            for (int x = 0; x < bounds.Width(); ++x)
+                plane[size_t(y) * bounds.Width() + x] = r.a->GetPixel(x + bounds.x0, y + bounds.y0)[c];
+        img.AddPlane("c" + std::to_string(c), std::move(plane));
+    }
+    ParameterDictionary imgParams = ImageSpaceParams(params, textureMm, loc);
+    r.imageEdit = op + " " + imgParams.ToString();
+    std::vector<float> alpha(r.textureMask.begin(), r.textureMask.end());
+    EditedData edited = EditMaterialData(ImageEditData(std::move(img)), op, imgParams, loc, alpha);
+    const TextureStack &ci = static_cast<const ImageEditData &>(*edited.data).Stack();
+    r.c.resize(n);
+    for (size_t i = 0; i < n; ++i) r.c[i] = RGB(ci.Plane(0)[i], ci.Plane(1)[i], ci.Plane(2)[i]);
+
+    // Metrics on the displayed luminance.
+    cv::Mat lb(bounds.Height(), bounds.Width(), CV_32F), lc(bounds.Height(), bounds.Width(), CV_32F);
+    for (int y = 0; y < bounds.Height(); ++y)
+        for (int x = 0; x < bounds.Width(); ++x) {
+            lb.at<float>(y, x) = DisplayLuminance(r.b->GetPixel(x + bounds.x0, y + bounds.y0));
+            lc.at<float>(y, x) = DisplayLuminance(r.c[size_t(y) * bounds.Width() + x]);
+        }
+    cv::Mat ssim;
+    cv::quality::QualitySSIM::compute(lb, lc, ssim);
+    cv::Mat ssim1;
+    if (ssim.channels() > 1) cv::extractChannel(ssim, ssim1, 0);
+    else ssim1 = ssim;
+    ssim1.convertTo(ssim1, CV_32F);
+    r.ssimMap.assign(ssim1.begin<float>(), ssim1.end<float>());
+    const auto &cosView = r.gbuffer.Plane("cosView");
+    std::vector<uint8_t> frontal(n), grazing(n);
+    for (size_t i = 0; i < n; ++i) {
+        frontal[i] = r.textureMask[i] && cosView[i] > 0.9f;
+        grazing[i] = r.textureMask[i] && cosView[i] < 0.5f;
+    }
+    r.all = Metrics(lb, lc, ssim1, r.textureMask);
+    r.frontal = Metrics(lb, lc, ssim1, frontal);
+    r.grazing = Metrics(lb, lc, ssim1, grazing);
+    return r;
+}
+
+}  // namespace bendrt
