@@ -23,6 +23,7 @@ struct CompareArgs {
 };
 
 int RunCompare(CompareArgs &a) {
+    UniqueDiagnostics once;  // A and B load the same scene: its warnings once
     try {
         namespace fs = std::filesystem;
         std::error_code ec;

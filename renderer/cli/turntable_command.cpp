@@ -44,6 +44,7 @@ int RunTurntable(TurntableArgs &a) {
         decltype(previous) handler;
         ~Restore() { std::signal(SIGINT, handler); }
     } restore{previous};
+    UniqueDiagnostics once;  // every frame loads the scene again: its warnings once
     try {
         if (a.frames < 1) throw UserError("--frames: must be at least 1");
         if (a.frame >= a.frames) throw UserError("--frame: " + std::to_string(a.frame) + " is not a frame of 0.." + std::to_string(a.frames - 1));

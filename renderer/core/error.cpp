@@ -1,5 +1,6 @@
 #include "renderer/core/error.h"
 
+#include <algorithm>
 #include <deque>
 #include <iostream>
 #include <mutex>
@@ -58,5 +59,21 @@ UserError::UserError(const FileLoc &loc, const std::string &message)
     : UserError(std::vector<std::string>{loc.ToString() + ": " + message}) {}
 UserError::UserError(const std::string &message)
     : UserError(std::vector<std::string>{message}) {}
+
+}  // namespace bendrt
+
+namespace bendrt {
+
+// The sink runs under Emit's lock, so seen_ needs no lock of its own.
+UniqueDiagnostics::UniqueDiagnostics() : previous_(Sink()) {
+    SetDiagnosticSink([this](const std::string &line) {
+        if (std::find(seen_.begin(), seen_.end(), line) != seen_.end()) return;
+        seen_.push_back(line);
+        if (previous_) previous_(line);
+        else std::cerr << line << std::endl;
+    });
+}
+
+UniqueDiagnostics::~UniqueDiagnostics() { SetDiagnosticSink(previous_); }
 
 }  // namespace bendrt

@@ -25,6 +25,17 @@ using DiagnosticSink = std::function<void(const std::string &line)>;
 void SetDiagnosticSink(DiagnosticSink sink);
 void Warning(const FileLoc *loc, const std::string &message);
 void Warning(const std::string &message);
+// While alive, each distinct diagnostic line is passed on once (a turntable's frames or a
+// comparison's renders load the same scene again and would repeat its warnings).
+class UniqueDiagnostics {
+  public:
+    UniqueDiagnostics();
+    ~UniqueDiagnostics();
+
+  private:
+    std::vector<std::string> seen_;
+    DiagnosticSink previous_;
+};
 // Prints "Error: ..." through the sink without throwing.
 void ReportError(const std::string &formatted);
 

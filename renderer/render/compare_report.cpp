@@ -161,7 +161,9 @@ void WriteCompareReport(const CompareResult &r, const std::string &dir, const Co
     if (!info.video.empty()) {
         video = "turntable.mp4";
         std::error_code ec;
-        fs::copy_file(info.video, fs::path(dir) / video, fs::copy_options::overwrite_existing, ec);
+        const fs::path dst = fs::path(dir) / video;
+        if (!(fs::exists(dst) && fs::equivalent(info.video, dst)))
+            fs::copy_file(info.video, dst, fs::copy_options::overwrite_existing, ec);
         if (ec) throw UserError(info.video + ": cannot copy the video into " + dir + ": " + ec.message());
     }
 
