@@ -19,6 +19,10 @@ void AddBtfCommand(CLI::App &app, int *exitCode);
 void AddTurntableCommand(CLI::App &app, int *exitCode);
 void AddCompareCommand(CLI::App &app, int *exitCode);
 
+struct SlurmOptions;
+// --slurm, --submit, --partition, --time, --cpus-per-task, --sbatch-prologue (render, turntable).
+void AddSlurmOptions(CLI::App *cmd, SlurmOptions &o);
+
 // Prints every message of a UserError as "Error: ..." and returns exit code 1.
 int ReportUserError(const std::exception &e);
 

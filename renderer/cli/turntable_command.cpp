@@ -1,6 +1,7 @@
 // bendrt turntable SCENE -o DIR [--frames N] [--degrees D] [--axis X Y Z] [--center X Y Z]
 //     [--rotate objects|environment|camera] [--spp N] [--threads N] [--seed S] [--video FILE.mp4]
-//     [--frame I] [--quiet]
+//     [--frame I] [--skip-existing] [--assemble] [--quiet]
+//     [--slurm [--partition P] [--time T] [--cpus-per-task N] [--sbatch-prologue FILE] [--submit]]
 // Frame i (DIR/frame_%04d.exr + .png) shows the scene turned by i * D / N degrees; then a contact
 // sheet (DIR/contact_sheet.png) and, with --video, an H.264 MP4 of the frames.
 #include <csignal>
@@ -8,11 +9,14 @@
 #include <filesystem>
 #include <iostream>
 
+#include <OpenImageIO/imageio.h>
+
 #include "renderer/cli/commands.h"
 #include "renderer/core/error.h"
 #include "renderer/render/frame_sequence.h"
 #include "renderer/render/progress.h"
 #include "renderer/render/render_output.h"
+#include "renderer/render/slurm_jobs.h"
 #include "renderer/render/turntable.h"
 #include "renderer/scene/parser.h"
 
@@ -29,7 +33,60 @@ struct TurntableArgs {
     float degrees = 360;
     std::vector<float> axis{0, 1, 0}, center;
     RenderOptions options;
+    bool skipExisting = false, assemble = false;
+    SlurmOptions slurm;
 };
+
+// A frame file written completely by a render of frame i (files are renamed into place when
+// finished; an interrupted render writes .partial.exr instead).
+bool CompleteFrame(const std::string &path, int i) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) return false;
+    const auto &spec = in->spec();
+    return spec.get_string_attribute("bendrt:frame") == std::to_string(i) &&
+           spec.get_string_attribute("bendrt:interrupted").empty();
+}
+
+std::string Num(float v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", v);  // round-trips a float exactly
+    return buf;
+}
+
+// Writes DIR/turntable.sbatch (a job array, one task per frame) and DIR/assemble.sbatch
+// (contact sheet and video once every frame is there); submits both with --submit.
+int WriteTurntableJobs(const TurntableArgs &a, const TurntableSpec &spec) {
+    namespace fs = std::filesystem;
+    const std::string dir = fs::absolute(a.dir).string(), scene = fs::absolute(a.scene).string();
+    const std::string bin = ShellQuote(SelfExecutable());
+    std::string common = "turntable " + ShellQuote(scene) + " -o " + ShellQuote(dir) + " --frames " + std::to_string(a.frames) +
+                         " --degrees " + Num(a.degrees) + " --axis " + Num(spec.axis.x) + " " + Num(spec.axis.y) + " " +
+                         Num(spec.axis.z) + " --center " + Num(spec.center.x) + " " + Num(spec.center.y) + " " +
+                         Num(spec.center.z) + " --rotate " + a.rotate;
+    if (a.options.spp > 0) common += " --spp " + std::to_string(a.options.spp);
+    if (a.options.seed >= 0) common += " --seed " + std::to_string(a.options.seed);
+    const std::string logs = (fs::path(dir) / "logs").string();
+    const std::string frames = (fs::path(dir) / "turntable.sbatch").string(), assemble = (fs::path(dir) / "assemble.sbatch").string();
+    WriteScript(frames, SbatchScript("bendrt-turntable", "0-" + std::to_string(a.frames - 1), logs, a.slurm,
+                                     bin + " " + common + " --threads \"${SLURM_CPUS_PER_TASK:-" +
+                                         std::to_string(a.slurm.cpusPerTask) +
+                                         "}\" --frame \"$SLURM_ARRAY_TASK_ID\" --skip-existing --quiet"));
+    SlurmOptions one = a.slurm;
+    one.cpusPerTask = 1;
+    WriteScript(assemble, SbatchScript("bendrt-assemble", "", logs, one,
+                                       bin + " " + common + " --assemble" +
+                                           (a.video.empty() ? "" : " --video " + ShellQuote(fs::absolute(a.video).string())) +
+                                           " --quiet"));
+    if (!a.slurm.submit) {
+        std::cout << "wrote " << frames << " and " << assemble << "\nsubmit: jid=$(sbatch --parsable " << frames
+                  << ") && sbatch --dependency=afterok:$jid " << assemble << "\n";
+        return 0;
+    }
+    const std::string jid = SubmitSbatch(frames);
+    const std::string aid = SubmitSbatch(assemble, jid);
+    std::cout << "turntable job " << jid << " (" << a.frames << " tasks)\nassemble job " << aid << " (afterok:" << jid << ")\n";
+    return 0;
+}
 
 std::string FrameName(const std::string &dir, int i, const char *ext) {
     char buf[32];
@@ -49,6 +106,7 @@ int RunTurntable(TurntableArgs &a) {
         if (a.frames < 1) throw UserError("--frames: must be at least 1");
         if (a.frame >= a.frames) throw UserError("--frame: " + std::to_string(a.frame) + " is not a frame of 0.." + std::to_string(a.frames - 1));
         if (!std::isfinite(a.degrees)) throw UserError("--degrees: must be finite");
+        if (a.frame >= 0 && !a.video.empty()) throw UserError("--video: needs the whole sequence (not --frame)");
         TurntableSpec spec;
         spec.frames = a.frames;
         spec.degrees = a.degrees;
@@ -60,18 +118,29 @@ int RunTurntable(TurntableArgs &a) {
         RenderOptions options = a.options;
         options.output.clear();
         // Frame 0's scene gives the default centre (and is frame 0 when it is rendered).
-        auto first = std::make_unique<RenderScene>(desc, options);
+        std::unique_ptr<RenderScene> first;
         if (!a.center.empty()) {
             spec.center = Point3f(a.center[0], a.center[1], a.center[2]);
         } else {
+            first = std::make_unique<RenderScene>(desc, options);
             const Bounds3f &b = first->WorldBounds();
             spec.center = (b.pMin + b.pMax) * 0.5f;
         }
         std::filesystem::create_directories(a.dir);
+        if (a.slurm.enabled) return WriteTurntableJobs(a, spec);
         std::vector<int> todo;
-        if (a.frame >= 0) todo.push_back(a.frame);
-        else
+        if (a.assemble) {
+            std::string missing;
+            for (int i = 0; i < a.frames; ++i)
+                if (!CompleteFrame(FrameName(a.dir, i, ".exr"), i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
+            if (!missing.empty()) throw UserError(a.dir + ": frames missing or incomplete: " + missing);
+        } else if (a.frame >= 0) {
+            todo.push_back(a.frame);
+        } else {
             for (int i = 0; i < a.frames; ++i) todo.push_back(i);
+        }
+        if (a.skipExisting)
+            std::erase_if(todo, [&](int i) { return CompleteFrame(FrameName(a.dir, i, ".exr"), i); });
         ProgressReporter progress(int64_t(todo.size()), "Turntable", options.quiet);
         for (int i : todo) {
             std::unique_ptr<RenderScene> scene;
@@ -93,7 +162,7 @@ int RunTurntable(TurntableArgs &a) {
             progress.Update();
         }
         progress.Done();
-        if (a.frame < 0) {
+        if (a.frame < 0 || a.assemble) {
             std::vector<std::string> pngs;
             for (int i = 0; i < a.frames; ++i) pngs.push_back(FrameName(a.dir, i, ".png"));
             WriteContactSheet(pngs, (std::filesystem::path(a.dir) / "contact_sheet.png").string());
@@ -102,8 +171,6 @@ int RunTurntable(TurntableArgs &a) {
                 if (!vdir.empty()) std::filesystem::create_directories(vdir);
                 WriteVideo(pngs, a.video);
             }
-        } else if (!a.video.empty()) {
-            throw UserError("--video: needs the whole sequence (not --frame)");
         }
         if (!options.quiet)
             std::cerr << "bendrt: wrote " << todo.size() << " frame(s) to " << a.dir << " in " << progress.ElapsedSeconds()
@@ -132,7 +199,10 @@ void AddTurntableCommand(CLI::App &app, int *exitCode) {
     cmd->add_option("--video", a->video, "also write an H.264 MP4 of the frames");
     cmd->add_option("--frame", a->frame, "render frame I only (for job arrays); bit-identical to frame I of the sequence")
         ->check(CLI::NonNegativeNumber);
+    cmd->add_flag("--skip-existing", a->skipExisting, "do not render frames whose EXR is already complete");
+    cmd->add_flag("--assemble", a->assemble, "render nothing: check every frame is there, write contact sheet (and --video)");
     cmd->add_flag("--quiet", a->options.quiet, "no progress bar or summary");
+    AddSlurmOptions(cmd, a->slurm);
     cmd->callback([a, exitCode] { *exitCode = RunTurntable(*a); });
 }
 

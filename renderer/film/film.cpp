@@ -63,12 +63,11 @@ void Film::WriteEXR(const std::string &path, const std::map<std::string, std::st
     });
 }
 
-void Film::WritePNG(const std::string &path) const {
-    int w = bounds_.Width(), h = bounds_.Height();
+void WriteSrgbPng(const std::string &path, int w, int h, const std::function<RGB(int, int)> &pixel) {
     std::vector<uint8_t> pixels(size_t(w) * h * 3);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            RGB c = GetPixel(x + bounds_.x0, y + bounds_.y0);
+            RGB c = pixel(x, y);
             for (int k = 0; k < 3; ++k) {
                 float v = std::isfinite(c[k]) ? LinearToSRGB(std::clamp(c[k], 0.f, 1.f)) : 0.f;
                 pixels[(size_t(y) * w + x) * 3 + k] = uint8_t(std::clamp(int(v * 255 + 0.5f), 0, 255));
@@ -81,6 +80,11 @@ void Film::WritePNG(const std::string &path) const {
         if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) || !out->close())
             throw UserError(path + ": cannot write image: " + out->geterror());
     });
+}
+
+void Film::WritePNG(const std::string &path) const {
+    WriteSrgbPng(path, bounds_.Width(), bounds_.Height(),
+                 [&](int x, int y) { return GetPixel(x + bounds_.x0, y + bounds_.y0); });
 }
 
 }  // namespace bendrt

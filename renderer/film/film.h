@@ -2,6 +2,7 @@
 // as a float EXR (with display/data windows and render metadata) plus an sRGB PNG preview.
 // Files are written to a temporary name and renamed, so a finished name is never partial.
 #pragma once
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -17,6 +18,9 @@ struct PixelBounds {
     int Height() const { return y1 - y0; }
     size_t Area() const { return size_t(Width()) * Height(); }
 };
+
+// An sRGB-encoded, clamped 8-bit PNG of w x h linear RGB values (the previews beside every EXR).
+void WriteSrgbPng(const std::string &path, int w, int h, const std::function<RGB(int x, int y)> &pixel);
 
 class Film {
   public:
