@@ -14,6 +14,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-numpy
   chromium
+  slurm-wlm munge
 )
 
 missing=()
