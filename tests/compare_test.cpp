@@ -17,16 +17,7 @@
 namespace bendrt {
 namespace {
 
-std::vector<float> ReadRgb(const std::string &path, int *w = nullptr) {
-    auto in = OIIO::ImageInput::open(path);
-    EXPECT_TRUE(in) << path;
-    if (!in) return {};
-    const auto &s = in->spec();
-    if (w) *w = s.width;
-    std::vector<float> px(size_t(s.width) * s.height * 3);
-    in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, px.data());
-    return px;
-}
+std::vector<float> ReadRgb(const std::string &path) { return test::ReadImagePixels(path); }  // A/B/C are RGB
 
 nlohmann::json ReadJson(const std::string &path) {
     std::ifstream in(path);

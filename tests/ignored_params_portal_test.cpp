@@ -44,14 +44,7 @@ TEST(IgnoredParameters, EachWarnsWithWhatIsDoneInstead) {
          "\"faceIndices\": ignored: per-face indices only select Ptex faces"},
     };
     std::string dir = test::TempDir("ignored");
-    {
-        auto out = OIIO::ImageOutput::create(dir + "/i.exr");
-        OIIO::ImageSpec spec(2, 2, 3, OIIO::TypeDesc::FLOAT);
-        std::vector<float> px(12, 0.5f);
-        out->open(dir + "/i.exr", spec);
-        out->write_image(OIIO::TypeDesc::FLOAT, px.data());
-        out->close();
-    }
+    test::WriteImagePixels(dir + "/i.exr", 2, 2, 3, std::vector<float>(12, 0.5f));
     for (const auto &c : cases) {
         auto w = WarningsOf(c.scene, dir);
         EXPECT_TRUE(HasLine(w, c.warning)) << c.scene << "\nwanted: " << c.warning << "\ngot:\n"
@@ -100,14 +93,7 @@ TEST(Lights, SpotTakesPbrtV4sConeDeltaAngle) {
 // upward plane from a quarter of the sphere, E = pi / 2, so Kd = 0.5 reads 0.25.
 TEST(Portal, ImageLightBehindThePortalIsDark) {
     std::string dir = test::TempDir("portal");
-    {
-        auto out = OIIO::ImageOutput::create(dir + "/sky.exr");
-        OIIO::ImageSpec spec(64, 32, 3, OIIO::TypeDesc::FLOAT);
-        std::vector<float> px(64 * 32 * 3, 1.f);
-        out->open(dir + "/sky.exr", spec);
-        out->write_image(OIIO::TypeDesc::FLOAT, px.data());
-        out->close();
-    }
+    test::WriteImagePixels(dir + "/sky.exr", 64, 32, 3, std::vector<float>(64 * 32 * 3, 1.f));
     auto scene = [&](const std::string &portal) {
         return "LookAt 0 0 5  0 0 0  0 1 0\nCamera \"orthographic\" \"float screenwindow\" [-0.5 0.5 -0.5 0.5]\n"
                "Sampler \"zsobol\" \"integer pixelsamples\" 256\nIntegrator \"path\" \"integer maxdepth\" 1\n"

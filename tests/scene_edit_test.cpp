@@ -97,14 +97,7 @@ TEST(SceneEdit, ErrorsNameTheirLocation) {
               (std::vector<std::string>{
                   "e.pbrt:3:41: \"group\": \"N\" is not a group of this SVBRDF maps (Rd, Rs, nu, nv)"}));
     // A mask of the wrong size names the mask file and both sizes.
-    {
-        auto out = OIIO::ImageOutput::create(dir + "/m.png");
-        OIIO::ImageSpec spec(8, 8, 1, OIIO::TypeDesc::UINT8);
-        std::vector<uint8_t> px(64, 255);
-        out->open(dir + "/m.png", spec);
-        out->write_image(OIIO::TypeDesc::UINT8, px.data());
-        out->close();
-    }
+    test::WriteImagePixels(dir + "/m.png", 8, 8, 1, std::vector<float>(64, 1.f));
     auto e = errors("Mask \"m\" \"image\" \"string filename\" \"m.png\"\nEdit \"t\" \"bend\" \"string band\" \"roughen\" \"string mask\" \"m\"\n");
     ASSERT_EQ(e.size(), 1u);
     EXPECT_EQ(e[0], "e.pbrt:4:41: \"m\": mask is 8x8, the texture 32x32") << e[0];

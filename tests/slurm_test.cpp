@@ -14,15 +14,7 @@
 namespace bendrt {
 namespace {
 
-std::vector<float> Pixels(const std::string &path) {
-    auto in = OIIO::ImageInput::open(path);
-    EXPECT_TRUE(in) << path;
-    if (!in) return {};
-    const auto &s = in->spec();
-    std::vector<float> px(size_t(s.width) * s.height * s.nchannels);
-    in->read_image(0, 0, 0, s.nchannels, OIIO::TypeDesc::FLOAT, px.data());
-    return px;
-}
+std::vector<float> Pixels(const std::string &path) { return test::ReadImagePixels(path); }
 
 TEST(Slurm, TurntableAndTilesOnARealClusterMatchLocalRenders) {
     std::string dir = test::TempDir("slurm");

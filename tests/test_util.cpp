@@ -1,5 +1,6 @@
 #include "tests/test_util.h"
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -37,6 +38,26 @@ std::string TempDir(const std::string &name) {
     fs::remove_all(p);
     fs::create_directories(p);
     return p.string();
+}
+
+std::vector<float> ReadImagePixels(const std::string &path) {
+    auto in = OIIO::ImageInput::open(path);
+    EXPECT_TRUE(in) << path << ": " << OIIO::geterror();
+    if (!in) return {};
+    const auto &s = in->spec();
+    std::vector<float> px(size_t(s.width) * s.height * s.nchannels);
+    in->read_image(0, 0, 0, s.nchannels, OIIO::TypeDesc::FLOAT, px.data());
+    return px;
+}
+
+void WriteImagePixels(const std::string &path, int w, int h, int nc, const std::vector<float> &px) {
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out) << path;
+    const bool png = path.size() > 4 && path.substr(path.size() - 4) == ".png";
+    OIIO::ImageSpec spec(w, h, nc, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+    ASSERT_TRUE(out->open(path, spec)) << path;
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data())) << path;
+    out->close();
 }
 
 void WriteFile(const std::string &path, const std::string &contents) {

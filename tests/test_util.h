@@ -38,6 +38,10 @@ template <typename F> std::vector<std::string> ErrorsOf(F &&f) {
 std::string TempDir(const std::string &name);
 std::string TempRoot();
 void WriteFile(const std::string &path, const std::string &contents);
+// Every channel of an image file as float, interleaved (empty, with a test failure, if unreadable).
+std::vector<float> ReadImagePixels(const std::string &path);
+// A w x h image of nc float channels (8-bit for .png names), interleaved.
+void WriteImagePixels(const std::string &path, int w, int h, int nc, const std::vector<float> &px);
 
 struct RenderedImage {
     int width = 0, height = 0;
