@@ -70,7 +70,7 @@ TEST(Cli, EveryErrorOfAFileInOneRun) {
 TEST(Cli, MissingMeshAndMalformedPly) {
     std::string dir = test::TempDir("cli-ply");
     WriteFile(dir + "/missing.pbrt", std::string(kHeader) + "Shape \"plymesh\" \"string filename\" \"nope.ply\"\n");
-    ExpectCleanFailure(dir + "/missing.pbrt", "nope.ply: cannot open PLY file", dir);
+    ExpectCleanFailure(dir + "/missing.pbrt", "nope.ply: cannot open file", dir);
     WriteFile(dir + "/bad.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
                                 "property float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\n"
                                 "end_header\n\x01\x02");

@@ -1,5 +1,7 @@
 #include "renderer/scene/tokenizer.h"
 
+#include "renderer/core/file_bytes.h"
+
 #include <fstream>
 #include <sstream>
 
@@ -36,20 +38,16 @@ Tokenizer::Tokenizer(std::string text, const std::string &filename)
 }
 
 std::unique_ptr<Tokenizer> Tokenizer::FromFile(const std::string &path, const FileLoc *includedFrom) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        std::string msg = path + ": cannot open file";
-        if (includedFrom) throw UserError(*includedFrom, msg);
-        throw UserError(msg);
+    std::string text;
+    try {
+        text = ReadFileBytes(path);  // .pbrt.gz inflated, as pbrt-v4 does
+    } catch (const UserError &e) {
+        if (includedFrom) throw UserError(*includedFrom, e.what());
+        throw;
     }
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string text = ss.str();
     if (text.size() >= 2 && ((uint8_t(text[0]) == 0xFF && uint8_t(text[1]) == 0xFE) ||
                              (uint8_t(text[0]) == 0xFE && uint8_t(text[1]) == 0xFF)))
         throw UserError(path + ": UTF-16 scene files are not supported; convert to UTF-8");
-    if (text.size() >= 2 && uint8_t(text[0]) == 0x1f && uint8_t(text[1]) == 0x8b)
-        throw UserError(path + ": gzip-compressed scene files are not supported; gunzip it first");
     return std::unique_ptr<Tokenizer>(new Tokenizer(std::move(text), path));
 }
 

@@ -1,5 +1,7 @@
 #include "renderer/shapes/ply_reader.h"
 
+#include "renderer/core/file_bytes.h"
+
 #include <bit>
 #include <cstring>
 #include <fstream>
@@ -82,11 +84,7 @@ class Reader {
 }  // namespace
 
 MeshData ReadPlyMesh(const std::string &path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw UserError(path + ": cannot open PLY file");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string data = ss.str();
+    std::string data = ReadFileBytes(path);  // .ply.gz inflated, as pbrt-v4 does
 
     if (data.compare(0, 4, "ply\n") != 0 && data.compare(0, 5, "ply\r\n") != 0)
         throw UserError(path + ":1: not a PLY file (missing \"ply\" magic)");
