@@ -218,14 +218,34 @@ TEST(ParserErrors, MissingIncludeNamesTheDirective) {
 
 TEST(ParserErrors, AllErrorsOfAFileInOneRun) {
     auto e = ErrorsOf([] {
-        Parse("Camera \"perspective\" \"float fov\" \"x\"\nWorldBegin\nShpae\nNamedMaterial \"nope\"\n"
+        Parse("Camera \"perspective\" \"float fov\" \"x\"\nWorldBegin\nShpae\nMakeNamedMaterial \"nope\"\n"
               "Shape \"sphere\" \"float r\" [1\n");
     });
     ASSERT_EQ(e.size(), 4u) << ::testing::PrintToString(e);
     EXPECT_EQ(e[0], "t.pbrt:1:22: \"fov\": non-numeric values provided for numeric-valued parameter");
     EXPECT_EQ(e[1], "t.pbrt:3:1: Unknown directive: Shpae");
-    EXPECT_EQ(e[2], "t.pbrt:4:1: nope: no named material defined.");
+    EXPECT_EQ(e[2], "t.pbrt:4:1: \"string type\" not provided in named material's parameters.");
     EXPECT_EQ(e[3], "t.pbrt:5:16: premature end of file");
+}
+
+// pbrt-v4 resolves NamedMaterial when the scene is created, so it may come before its
+// MakeNamedMaterial; `Material ""` (or "none") is no surface: rays pass through it.
+TEST(Parser, NamedMaterialsResolveLateAndAnEmptyMaterialIsNoSurface) {
+    RenderScene scene(Parse("WorldBegin\nNamedMaterial \"late\"\nAttributeBegin\nTranslate 0 0 5\nShape \"sphere\"\n"
+                            "AttributeEnd\nMakeNamedMaterial \"late\" \"string type\" \"conductor\"\n"
+                            "Material \"\"\nTranslate 10 0 0\nShape \"sphere\"\n"),
+                      RenderOptions{});
+    auto hit = scene.Intersect(Ray({0, 0, 0}, {0, 0, 1}));
+    ASSERT_TRUE(hit);
+    ASSERT_NE(hit->material, nullptr);
+    EXPECT_NE(hit->material->ToString().find("conductor"), std::string::npos) << hit->material->ToString();
+    ScratchBuffer scratch;
+    MaterialEvalContext ctx{TextureEvalContext{Point3f(), Point2f()}, Vector3f(0, 0, 1), Frame()};
+    auto outer = scene.Intersect(Ray({0, 0, 0}, {1, 0, 0}));  // the sphere at x = 10
+    ASSERT_TRUE(outer);
+    EXPECT_EQ(outer->material->GetBxDF(ctx, scratch), nullptr);  // an interface: no BxDF
+    auto e = ErrorsOf([] { RenderScene s(Parse("WorldBegin\nNamedMaterial \"nope\"\nShape \"sphere\"\n"), RenderOptions{}); });
+    EXPECT_EQ(e, (std::vector<std::string>{"t.pbrt:2:1: \"nope\": no named material defined."}));
 }
 
 TEST(ParserErrors, BlockAndStructureErrors) {

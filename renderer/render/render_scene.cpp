@@ -236,10 +236,13 @@ std::vector<std::string> RenderScene::NamedMaterials() const {
     return r;
 }
 
-const Material *RenderScene::ResolveMaterial(const MaterialRef &ref) const {
+const Material *RenderScene::ResolveMaterial(const MaterialRef &ref, const SceneDescription &desc) const {
     if (ref.index >= 0) return materials_[ref.index].get();
     auto it = namedMaterials_.find(ref.named);
-    return it == namedMaterials_.end() ? nullptr : it->second.get();
+    if (it != namedMaterials_.end()) return it->second.get();
+    // Defined but not created: its own error is already reported.
+    if (desc.namedMaterials.count(ref.named)) return nullptr;
+    throw UserError(ref.loc, "\"" + ref.named + "\": no named material defined.");
 }
 
 void RenderScene::CreateShapes(const SceneDescription &desc, ErrorCollector *errors) {
@@ -248,7 +251,7 @@ void RenderScene::CreateShapes(const SceneDescription &desc, ErrorCollector *err
             auto created = bendrt::CreateShapes(e, desc.searchDirectory);
             for (auto &c : created) {
                 Shape *s = c.shape.get();
-                s->material = ResolveMaterial(e.material);
+                s->material = ResolveMaterial(e.material, desc);
                 if (c.baseColor) {
                     std::vector<ParsedParameter> pp(1);
                     pp[0].type = "rgb";
@@ -287,7 +290,7 @@ void RenderScene::CreateInstances(const SceneDescription &desc, ErrorCollector *
                 for (const auto &e : def->second.shapes) {
                     for (auto &c : bendrt::CreateShapes(e, desc.searchDirectory)) {
                         Shape *s = c.shape.get();
-                        s->material = ResolveMaterial(e.material);
+                        s->material = ResolveMaterial(e.material, desc);
                         unsigned id = s->AddToEmbree(accel_.Device(), child);
                         if (byId.size() <= id) byId.resize(id + 1, nullptr);
                         byId[id] = s;

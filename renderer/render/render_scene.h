@@ -89,7 +89,7 @@ class RenderScene {
     void CreateShapes(const SceneDescription &desc, ErrorCollector *errors);
     void CreateInstances(const SceneDescription &desc, ErrorCollector *errors);
     void CreateLights(const SceneDescription &desc, ErrorCollector *errors);
-    const Material *ResolveMaterial(const MaterialRef &ref) const;
+    const Material *ResolveMaterial(const MaterialRef &ref, const SceneDescription &desc) const;
 
     EmbreeAccel accel_;
     std::unique_ptr<Camera> camera_;

@@ -209,7 +209,9 @@ void SceneBuilder::AreaLightSource(const std::string &type, ParameterDictionary 
 void SceneBuilder::Material(const std::string &type, ParameterDictionary params, const FileLoc &loc) {
     VerifyWorld("Material", loc);
     ApplyAttributes("material", &params);
-    scene_->materials.push_back(SceneEntity{type, std::move(params), loc});
+    // pbrt-v4: `Material ""` (or "none") is no surface at all, which is what "interface" is.
+    const std::string t = type.empty() || type == "none" ? "interface" : type;
+    scene_->materials.push_back(SceneEntity{t, std::move(params), loc});
     state_.material = MaterialRef{int(scene_->materials.size()) - 1, ""};
 }
 
@@ -226,8 +228,7 @@ void SceneBuilder::MakeNamedMaterial(const std::string &name, ParameterDictionar
 
 void SceneBuilder::NamedMaterial(const std::string &name, const FileLoc &loc) {
     VerifyWorld("NamedMaterial", loc);
-    if (!scene_->namedMaterials.count(name)) throw UserError(loc, name + ": no named material defined.");
-    state_.material = MaterialRef{-1, name};
+    state_.material = MaterialRef{-1, name, loc};
 }
 
 void SceneBuilder::Texture(const std::string &name, const std::string &kind, const std::string &type,

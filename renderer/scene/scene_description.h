@@ -31,7 +31,9 @@ struct TextureEntity : TransformedEntity {
 
 struct MaterialRef {
     int index = -1;     // into SceneDescription::materials, or
-    std::string named;  // a named material
+    std::string named;  // a named material, resolved when the scene is created (pbrt-v4 allows
+                        // NamedMaterial before its MakeNamedMaterial)
+    FileLoc loc;        // of the NamedMaterial directive
 };
 
 struct ShapeEntity : TransformedEntity {
