@@ -18,22 +18,7 @@ std::vector<float> Pixels(const std::string &path) { return test::ReadImagePixel
 
 TEST(Slurm, TurntableAndTilesOnARealClusterMatchLocalRenders) {
     std::string dir = test::TempDir("slurm");
-    test::WriteFile(dir + "/scene.pbrt", R"(LookAt 0 1 -6  0 0 0  0 1 0
-Camera "perspective" "float fov" 40
-Sampler "zsobol" "integer pixelsamples" 4
-Film "rgb" "integer xresolution" 40 "integer yresolution" 30
-WorldBegin
-LightSource "infinite" "rgb L" [0.3 0.3 0.35]
-LightSource "point" "point3 from" [2 4 -3] "rgb I" [20 20 20]
-AttributeBegin
-  Material "diffuse" "rgb reflectance" [0.8 0.1 0.1]
-  Translate -1 0 0
-  Shape "sphere" "float radius" 0.6
-AttributeEnd
-Material "diffuse" "rgb reflectance" [0.1 0.2 0.8]
-Translate 1.2 0 0.3
-Shape "sphere" "float radius" 0.4
-)");
+    test::WriteFile(dir + "/scene.pbrt", test::TwoSpheresScene(40, 30));
     const std::string cmd = "bash '" + test::SourceDir() + "/tests/slurm/submit_and_wait.sh' '" + BENDRT_BINARY + "' '" + dir +
                             "' >'" + dir + "/log.txt' 2>&1";
     int status = std::system(cmd.c_str());

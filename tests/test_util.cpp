@@ -40,6 +40,18 @@ std::string TempDir(const std::string &name) {
     return p.string();
 }
 
+std::string TwoSpheresScene(int w, int h) {
+    return "LookAt 0 1 -6  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" 40\n"
+           "Sampler \"zsobol\" \"integer pixelsamples\" 4\n"
+           "Film \"rgb\" \"integer xresolution\" " + std::to_string(w) + " \"integer yresolution\" " + std::to_string(h) + "\n"
+           "WorldBegin\nLightSource \"infinite\" \"rgb L\" [0.3 0.3 0.35]\n"
+           "LightSource \"point\" \"point3 from\" [2 4 -3] \"rgb I\" [20 20 20]\n"
+           "AttributeBegin\n  Material \"diffuse\" \"rgb reflectance\" [0.8 0.1 0.1]\n  Translate -1 0 0\n"
+           "  Shape \"sphere\" \"float radius\" 0.6\nAttributeEnd\n"
+           "AttributeBegin\n  Material \"diffuse\" \"rgb reflectance\" [0.1 0.2 0.8]\n  Translate 1.2 0 0.3\n"
+           "  Shape \"sphere\" \"float radius\" 0.4\nAttributeEnd\n";
+}
+
 std::vector<float> ReadImagePixels(const std::string &path) {
     auto in = OIIO::ImageInput::open(path);
     EXPECT_TRUE(in) << path << ": " << OIIO::geterror();

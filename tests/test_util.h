@@ -33,6 +33,10 @@ template <typename F> std::vector<std::string> ErrorsOf(F &&f) {
     return {};
 }
 
+// A small scene for the frame-sequence tests: two diffuse spheres off the y axis, a sky and a
+// point light, 4 spp, at w x h pixels.
+std::string TwoSpheresScene(int w, int h);
+
 // A fresh empty directory under this test process's temp root (TempRoot()), which is removed
 // when the test program ends, passed or failed.
 std::string TempDir(const std::string &name);

@@ -14,24 +14,7 @@
 namespace bendrt {
 namespace {
 
-const char kScene[] = R"(LookAt 0 1 -6  0 0 0  0 1 0
-Camera "perspective" "float fov" 40
-Sampler "zsobol" "integer pixelsamples" 4
-Film "rgb" "integer xresolution" 32 "integer yresolution" 24 "string filename" "tt.exr"
-WorldBegin
-LightSource "infinite" "rgb L" [0.3 0.3 0.35]
-LightSource "point" "point3 from" [2 4 -3] "rgb I" [20 20 20]
-AttributeBegin
-  Material "diffuse" "rgb reflectance" [0.8 0.1 0.1]
-  Translate -1 0 0
-  Shape "sphere" "float radius" 0.6
-AttributeEnd
-AttributeBegin
-  Material "diffuse" "rgb reflectance" [0.1 0.2 0.8]
-  Translate 1.2 0 0.3
-  Shape "sphere" "float radius" 0.4
-AttributeEnd
-)";
+const std::string kScene = test::TwoSpheresScene(32, 24);
 
 std::vector<float> ReadExr(const std::string &path) { return test::ReadImagePixels(path); }
 
