@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "renderer/accel/embree_accel.h"
+#include "renderer/shapes/cylinder.h"
 #include "renderer/shapes/gltf_reader.h"
 #include "renderer/shapes/ply_reader.h"
 #include "renderer/shapes/sphere.h"
@@ -173,6 +174,53 @@ TEST(Sphere, ExactIntersectionThroughEmbree) {
     EXPECT_NEAR(hit.t, 6, 1e-5);
     EXPECT_TRUE(accel.Occluded(Ray({0, 0, 0}, {0, 0, 10}), 1));
     EXPECT_FALSE(accel.Occluded(Ray({0, 0, 0}, {0, 0, 10}), 0.2f));
+}
+
+// The cylinder against its closed forms: hits at the radius, the z range and phimax clipping
+// (a ray through the missing half hits the far wall), outward normals, uv, area, and area
+// samples that lie on the surface, uniformly in z and phi.
+TEST(Cylinder, ExactIntersectionClippingAreaAndSamples) {
+    EmbreeAccel accel;
+    Cylinder full(Translate({0, 0, 0}), false, 2, -1, 3, 360);
+    Cylinder half(Translate({20, 0, 0}), false, 2, -1, 1, 180);  // phi in [0, 180]: the y >= 0 half
+    full.AddToEmbree(accel.Device(), accel.TopScene());
+    half.AddToEmbree(accel.Device(), accel.TopScene());
+    accel.Commit();
+    RayHit hit;
+    // From the axis outwards: the wall at x = 2, normal pointing away from the axis.
+    ASSERT_TRUE(accel.Intersect(Ray({0, 0, 1}, {1, 0, 0}), Infinity, &hit));
+    EXPECT_NEAR(hit.t, 2, 1e-6);
+    SurfaceInteraction si = full.Interaction(Ray({0, 0, 1}, {1, 0, 0}), hit.t, hit.primID, 0, 0);
+    EXPECT_NEAR(si.n.x, 1, 1e-5);
+    EXPECT_NEAR(si.uv.x, 0, 1e-5);
+    EXPECT_NEAR(si.uv.y, 0.5, 1e-5);  // z = 1 of [-1, 3]
+    // From outside at 45 degrees of azimuth, above the top (z = 3.5): a miss; below it: a hit.
+    const float c = std::sqrt(0.5f);
+    EXPECT_FALSE(accel.Intersect(Ray({10 * c, 10 * c, 3.5f}, {-c, -c, 0}), Infinity, &hit));
+    ASSERT_TRUE(accel.Intersect(Ray({10 * c, 10 * c, 2.5f}, {-c, -c, 0}), Infinity, &hit));
+    EXPECT_NEAR(hit.t, 8, 1e-5);
+    si = full.Interaction(Ray({10 * c, 10 * c, 2.5f}, {-c, -c, 0}), hit.t, hit.primID, 0, 0);
+    EXPECT_NEAR(si.uv.x, 0.125, 1e-5);  // phi = 45 of 360 degrees
+    // The half cylinder: the near wall at y = -2 is cut away, the far one at y = +2 is hit.
+    ASSERT_TRUE(accel.Intersect(Ray({20, -5, 0}, {0, 1, 0}), Infinity, &hit));
+    EXPECT_NEAR(hit.t, 7, 1e-5);
+    EXPECT_NEAR(full.Area(), 2 * Pi * 2 * 4, 1e-3);
+    EXPECT_NEAR(half.Area(), Pi * 2 * 2, 1e-3);
+    double meanZ = 0, meanPhi = 0;
+    const int n = 4096;
+    for (int i = 0; i < n; ++i) {
+        ShapeSample s = half.SampleArea(0.5f, Point2f((i + 0.5f) / n, float((i * 37) % n + 0.5f) / n));
+        const float x = s.p.x - 20, y = s.p.y;
+        ASSERT_NEAR(x * x + y * y, 4, 1e-4);
+        ASSERT_GE(y, -1e-5f);
+        ASSERT_GE(s.p.z, -1 - 1e-5f);
+        ASSERT_LE(s.p.z, 1 + 1e-5f);
+        EXPECT_NEAR(s.pdf, 1 / half.Area(), 1e-6);
+        meanZ += s.p.z / n;
+        meanPhi += std::atan2(y, x) / n;
+    }
+    EXPECT_NEAR(meanZ, 0, 1e-3);
+    EXPECT_NEAR(meanPhi, Pi / 2, 1e-3);
 }
 
 TEST(Instances, InstancedGeometryIsHitWhereTheInstanceTransformPutsIt) {

@@ -1,6 +1,7 @@
 #include "renderer/render/shape_factory.h"
 
 #include "renderer/core/file_path.h"
+#include "renderer/shapes/cylinder.h"
 #include "renderer/shapes/gltf_reader.h"
 #include "renderer/shapes/ply_reader.h"
 #include "renderer/shapes/sphere.h"
@@ -102,6 +103,18 @@ An exact disk or annulus in the plane z = `height`, facing +z.
 | `phimax` | float | 360 | azimuth range kept (degrees) |
 )";
 
+const char kCylinderDoc[] = R"(### shape `cylinder`
+
+pbrt-v4's cylinder about the object-space z axis, exact (Embree user geometry), open at both
+ends, its normals pointing away from the axis; uv = (φ/φmax, (z − zmin)/(zmax − zmin)).
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `radius` | float | 1 | radius |
+| `zmin`, `zmax` | float | −1, 1 | z range |
+| `phimax` | float | 360 | azimuth range kept (degrees) |
+)";
+
 const char kBilinearMeshDoc[] = R"(### shape `bilinearmesh`
 
 pbrt-v4's bilinear patches (vertex order p00 p10 p01 p11): two triangles when planar, otherwise a
@@ -181,6 +194,19 @@ Created CreateDisk(const ShapeEntity &e, const std::string &) {
     return out;
 }
 
+Created CreateCylinder(const ShapeEntity &e, const std::string &) {
+    const auto &p = e.params;
+    float r = p.GetOneFloat("radius", 1);
+    if (!(r > 0)) throw UserError(p.Find("radius") ? p.Find("radius")->loc : e.loc, "\"radius\": must be positive");
+    float zmin = p.GetOneFloat("zmin", -1), zmax = p.GetOneFloat("zmax", 1);
+    if (!(zmin != zmax)) throw UserError(e.loc, "cylinder: \"zmin\" and \"zmax\" must differ");
+    Created out;
+    out.push_back({std::make_unique<Cylinder>(e.renderFromObject, e.reverseOrientation, r, zmin, zmax,
+                                              p.GetOneFloat("phimax", 360)),
+                   std::nullopt});
+    return out;
+}
+
 Created CreateBilinearMesh(const ShapeEntity &e, const std::string &) {
     const auto &p = e.params;
     auto P = p.GetPoint3fArray("P");
@@ -222,6 +248,7 @@ const ShapeType kShapes[] = {
     {"plymesh", CreatePlyMesh, kPlyMeshDoc},
     {"sphere", CreateSphere, kSphereDoc},
     {"disk", CreateDisk, kDiskDoc},
+    {"cylinder", CreateCylinder, kCylinderDoc},
     {"bilinearmesh", CreateBilinearMesh, kBilinearMeshDoc},
     {"gltf", CreateGltf, kGltfDoc},
 };

@@ -1,0 +1,76 @@
+#include "renderer/shapes/cylinder.h"
+
+#include <sstream>
+
+namespace bendrt {
+
+namespace {
+double PhiOf(double x, double y) {
+    double phi = std::atan2(y, x);
+    return phi < 0 ? phi + 2 * M_PI : phi;
+}
+}  // namespace
+
+Cylinder::Cylinder(const Transform &renderFromObject, bool reverseOrientation, float radius, float zMin, float zMax,
+                   float phiMaxDeg)
+    : Quadric(renderFromObject, reverseOrientation), radius_(radius), zMin_(std::min(zMin, zMax)),
+      zMax_(std::max(zMin, zMax)), phiMax_(Radians(std::clamp(phiMaxDeg, 0.f, 360.f))) {}
+
+bool Cylinder::IntersectObject(const double o[3], const double d[3], double tMin, double tMax, double *tHit) const {
+    // x^2 + y^2 = r^2 along the ray: a quadratic in t (the numerically stable form).
+    const double a = d[0] * d[0] + d[1] * d[1];
+    if (a == 0) return false;  // parallel to the axis
+    const double b = 2 * (d[0] * o[0] + d[1] * o[1]);
+    const double c = o[0] * o[0] + o[1] * o[1] - double(radius_) * radius_;
+    const double disc = b * b - 4 * a * c;
+    if (disc < 0) return false;
+    const double root = std::sqrt(disc);
+    const double q = b < 0 ? -0.5 * (b - root) : -0.5 * (b + root);
+    double t0 = q / a, t1 = q != 0 ? c / q : t0;
+    if (t0 > t1) std::swap(t0, t1);
+    for (double t : {t0, t1}) {
+        if (!(t > tMin && t < tMax)) continue;
+        const double x = o[0] + t * d[0], y = o[1] + t * d[1], z = o[2] + t * d[2];
+        if (z < zMin_ || z > zMax_) continue;
+        if (phiMax_ < 2 * Pi && PhiOf(x, y) > phiMax_) continue;
+        *tHit = t;
+        return true;
+    }
+    return false;
+}
+
+void Cylinder::SurfaceAt(Point3f p, SurfaceInteraction *si) const {
+    const float r = std::sqrt(Sqr(p.x) + Sqr(p.y));
+    if (r > 0) {
+        p.x *= radius_ / r;
+        p.y *= radius_ / r;
+    }
+    const float phi = float(PhiOf(p.x, p.y));
+    const Point2f uv(phi / phiMax_, (p.z - zMin_) / (zMax_ - zMin_));
+    const Vector3f dpdu(-phiMax_ * p.y, phiMax_ * p.x, 0), dpdv(0, 0, zMax_ - zMin_);
+    ToRender(p, Normalize(Cross(dpdu, dpdv)), dpdu, uv, si);
+}
+
+float Cylinder::Area() const { return (zMax_ - zMin_) * radius_ * phiMax_ * AreaScale(); }
+
+ShapeSample Cylinder::SampleArea(float, const Point2f &u) const {
+    const float z = Lerp(u.x, zMin_, zMax_), phi = u.y * phiMax_;
+    SurfaceInteraction si;
+    SurfaceAt(Point3f(radius_ * std::cos(phi), radius_ * std::sin(phi), z), &si);
+    return ShapeSample{si.p, si.n, si.uv, 1 / Area()};
+}
+
+Bounds3f Cylinder::ObjectBounds() const {
+    Bounds3f b;
+    b.Extend(Point3f(-radius_, -radius_, zMin_));
+    b.Extend(Point3f(radius_, radius_, zMax_));
+    return b;
+}
+
+std::string Cylinder::ToString() const {
+    std::ostringstream s;
+    s << "cylinder radius=" << radius_ << " zmin=" << zMin_ << " zmax=" << zMax_ << " phimax=" << Degrees(phiMax_);
+    return s.str();
+}
+
+}  // namespace bendrt
