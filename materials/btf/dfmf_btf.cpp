@@ -8,7 +8,6 @@ namespace bendrt {
 
 namespace {
 constexpr float kEps = 1e-5f;
-const char *kGroups[3] = {"Y", "U", "V"};
 }  // namespace
 
 DfmfBtf::DfmfBtf(BtfFile file, bool nearest)
@@ -141,9 +140,9 @@ TextureStack DfmfBtf::EigenTextures() const {
     };
     if (file_.format == BtfFormat::DFMF) {
         for (int c = 0; c < 3; ++c)
-            add(file_.channels[c], kGroups[c], c == 0 && file_.colorModel == 11 ? PlaneEncoding::Log : PlaneEncoding::Linear);
+            add(file_.channels[c], kChannelGroups[c], ChannelIsLog(c) ? PlaneEncoding::Log : PlaneEncoding::Linear);
     } else {
-        add(file_.fmf, "RGB", file_.dynamicRangeReduction ? PlaneEncoding::Log : PlaneEncoding::Linear);
+        add(file_.fmf, "RGB", ChannelIsLog(0) ? PlaneEncoding::Log : PlaneEncoding::Linear);
     }
     return s;
 }
@@ -159,7 +158,7 @@ void DfmfBtf::SetEigenTextures(const TextureStack &s) {
         }
     };
     if (file_.format == BtfFormat::DFMF)
-        for (int c = 0; c < 3; ++c) put(file_.channels[c], kGroups[c]);
+        for (int c = 0; c < 3; ++c) put(file_.channels[c], kChannelGroups[c]);
     else
         put(file_.fmf, "RGB");
 }

@@ -60,6 +60,11 @@ class DfmfBtf final : public EditableData {
     size_t CountNegativeDecoded(size_t samples, size_t *examined) const;
 
   private:
+    // DFMF channel c (or, for FMF, the shared basis) stores ln(x + eps) rather than x.
+    bool ChannelIsLog(int c) const {
+        return file_.format == BtfFormat::FMF ? file_.dynamicRangeReduction : c == 0 && file_.colorModel == 11;
+    }
+    static constexpr const char *kChannelGroups[3] = {"Y", "U", "V"};  // DFMF; FMF: one group "RGB"
     RGB Decode(const float d[3]) const;  // clamped at 0
     RGB DecodeUnclamped(const float d[3]) const;
     BtfFile file_;

@@ -5,15 +5,20 @@
 
 namespace bendrt {
 
+// The groups of EigenTextures()'s layout (one plane per component, channel after channel),
+// derived from the factor counts: the stack itself is not copied out to find them.
 std::vector<EditGroup> DfmfBtf::EditGroups() const {
-    TextureStack s = EigenTextures();
     std::vector<EditGroup> g;
-    for (const char *name : {"Y", "U", "V", "RGB"}) {
-        auto planes = s.Group(name);
-        if (planes.empty()) continue;
-        EditRange stored = s.Encoding(planes[0]) == PlaneEncoding::Log ? EditRange::Log : EditRange::Linear;
-        g.push_back({name, std::move(planes), EditMode::Components, stored});
-    }
+    int next = 0;
+    auto add = [&](const char *name, uint32_t k, bool log) {
+        std::vector<int> planes(k);
+        for (int &p : planes) p = next++;
+        g.push_back({name, std::move(planes), EditMode::Components, log ? EditRange::Log : EditRange::Linear});
+    };
+    if (file_.format == BtfFormat::DFMF)
+        for (int c = 0; c < 3; ++c) add(kChannelGroups[c], file_.channels[c].k, ChannelIsLog(c));
+    else
+        add("RGB", file_.fmf.k, ChannelIsLog(0));
     return g;
 }
 

@@ -51,13 +51,7 @@ int WriteTileJobs(const RenderArgs &a, const std::string &out, const TileGrid &g
     one.cpusPerTask = 1;
     WriteScript(assembleScript, SbatchScript("bendrt-assemble", "", logs, one,
                                              bin + " assemble " + ShellQuote(dir) + " -o " + ShellQuote(absOut)));
-    if (!a.slurm.submit) {
-        std::cout << "wrote " << tilesScript << " and " << assembleScript << "\nsubmit: jid=$(sbatch --parsable "
-                  << tilesScript << ") && sbatch --dependency=afterok:$jid " << assembleScript << "\n";
-        return 0;
-    }
-    const std::string jid = SubmitSbatch(tilesScript), aid = SubmitSbatch(assembleScript, jid);
-    std::cout << "tiles job " << jid << " (" << g.Count() << " tasks)\nassemble job " << aid << " (afterok:" << jid << ")\n";
+    SubmitOrShowJobs(tilesScript, assembleScript, a.slurm.submit, "tiles", g.Count());
     return 0;
 }
 
@@ -68,7 +62,7 @@ int RunTiles(RenderArgs &args, const SceneDescription &desc) {
     const TileGrid g = ParseTileGrid(args.tiles);
     if (args.tile >= g.Count())
         throw UserError("--tile: " + std::to_string(args.tile) + " is not a tile of 0.." + std::to_string(g.Count() - 1));
-    std::string out = RenderScene(desc, [&] { RenderOptions o = args.options; o.quiet = true; return o; }()).OutputFilename();
+    const std::string out = RenderScene::OutputFilenameOf(desc, args.options);
     if (args.slurm.enabled) return WriteTileJobs(args, out, g);
     for (int k = 0; k < g.Count(); ++k) {
         if (args.tile >= 0 && k != args.tile) continue;

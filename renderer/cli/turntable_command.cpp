@@ -77,14 +77,7 @@ int WriteTurntableJobs(const TurntableArgs &a, const TurntableSpec &spec) {
                                        bin + " " + common + " --assemble" +
                                            (a.video.empty() ? "" : " --video " + ShellQuote(fs::absolute(a.video).string())) +
                                            " --quiet"));
-    if (!a.slurm.submit) {
-        std::cout << "wrote " << frames << " and " << assemble << "\nsubmit: jid=$(sbatch --parsable " << frames
-                  << ") && sbatch --dependency=afterok:$jid " << assemble << "\n";
-        return 0;
-    }
-    const std::string jid = SubmitSbatch(frames);
-    const std::string aid = SubmitSbatch(assemble, jid);
-    std::cout << "turntable job " << jid << " (" << a.frames << " tasks)\nassemble job " << aid << " (afterok:" << jid << ")\n";
+    SubmitOrShowJobs(frames, assemble, a.slurm.submit, "turntable", a.frames);
     return 0;
 }
 
@@ -128,21 +121,21 @@ int RunTurntable(TurntableArgs &a) {
         }
         std::filesystem::create_directories(a.dir);
         if (a.slurm.enabled) return WriteTurntableJobs(a, spec);
-        std::vector<int> todo;
+        std::vector<int> toRender;
         if (a.assemble) {
             std::string missing;
             for (int i = 0; i < a.frames; ++i)
                 if (!CompleteFrame(FrameName(a.dir, i, ".exr"), i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
             if (!missing.empty()) throw UserError(a.dir + ": frames missing or incomplete: " + missing);
         } else if (a.frame >= 0) {
-            todo.push_back(a.frame);
+            toRender.push_back(a.frame);
         } else {
-            for (int i = 0; i < a.frames; ++i) todo.push_back(i);
+            for (int i = 0; i < a.frames; ++i) toRender.push_back(i);
         }
         if (a.skipExisting)
-            std::erase_if(todo, [&](int i) { return CompleteFrame(FrameName(a.dir, i, ".exr"), i); });
-        ProgressReporter progress(int64_t(todo.size()), "Turntable", options.quiet);
-        for (int i : todo) {
+            std::erase_if(toRender, [&](int i) { return CompleteFrame(FrameName(a.dir, i, ".exr"), i); });
+        ProgressReporter progress(int64_t(toRender.size()), "Turntable", options.quiet);
+        for (int i : toRender) {
             std::unique_ptr<RenderScene> scene;
             SceneDescription frameDesc = TurntableFrame(desc, spec, i);
             if (i == 0 && first) scene = std::move(first);
@@ -173,7 +166,7 @@ int RunTurntable(TurntableArgs &a) {
             }
         }
         if (!options.quiet)
-            std::cerr << "bendrt: wrote " << todo.size() << " frame(s) to " << a.dir << " in " << progress.ElapsedSeconds()
+            std::cerr << "bendrt: wrote " << toRender.size() << " frame(s) to " << a.dir << " in " << progress.ElapsedSeconds()
                       << " s" << (a.video.empty() || a.frame >= 0 ? "" : " and " + a.video) << "\n";
         return 0;
     } catch (const std::exception &e) {

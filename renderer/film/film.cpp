@@ -63,15 +63,23 @@ void Film::WriteEXR(const std::string &path, const std::map<std::string, std::st
     });
 }
 
+float DisplaySrgb(float v) { return std::isfinite(v) ? LinearToSRGB(std::clamp(v, 0.f, 1.f)) : 0.f; }
+
+uint8_t SrgbByte(float v) { return uint8_t(std::clamp(int(DisplaySrgb(v) * 255 + 0.5f), 0, 255)); }
+
+std::vector<RGB> Film::Pixels() const {
+    std::vector<RGB> px(bounds_.Area());
+    for (int y = 0; y < bounds_.Height(); ++y)
+        for (int x = 0; x < bounds_.Width(); ++x) px[size_t(y) * bounds_.Width() + x] = GetPixel(x + bounds_.x0, y + bounds_.y0);
+    return px;
+}
+
 void WriteSrgbPng(const std::string &path, int w, int h, const std::function<RGB(int, int)> &pixel) {
     std::vector<uint8_t> pixels(size_t(w) * h * 3);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             RGB c = pixel(x, y);
-            for (int k = 0; k < 3; ++k) {
-                float v = std::isfinite(c[k]) ? LinearToSRGB(std::clamp(c[k], 0.f, 1.f)) : 0.f;
-                pixels[(size_t(y) * w + x) * 3 + k] = uint8_t(std::clamp(int(v * 255 + 0.5f), 0, 255));
-            }
+            for (int k = 0; k < 3; ++k) pixels[(size_t(y) * w + x) * 3 + k] = SrgbByte(c[k]);
         }
     WriteAtomically(path, [&](const std::string &tmp) {
         auto out = OIIO::ImageOutput::create(path);

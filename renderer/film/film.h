@@ -19,6 +19,11 @@ struct PixelBounds {
     size_t Area() const { return size_t(Width()) * Height(); }
 };
 
+// A linear value as displayed: clamped to [0, 1] (non-finite values as 0), sRGB-encoded; and as
+// the 8-bit value of the previews.
+float DisplaySrgb(float linear);
+uint8_t SrgbByte(float linear);
+
 // An sRGB-encoded, clamped 8-bit PNG of w x h linear RGB values (the previews beside every EXR).
 void WriteSrgbPng(const std::string &path, int w, int h, const std::function<RGB(int x, int y)> &pixel);
 
@@ -36,6 +41,8 @@ class Film {
         weightSum_[i] += weight;
     }
     RGB GetPixel(int x, int y) const;
+    // Every pixel of Bounds(), row-major.
+    std::vector<RGB> Pixels() const;
 
     // Writes OUT.exr (float RGB) with string metadata, and if pngPath is non-empty an
     // sRGB-encoded, clamped 8-bit preview. Throws UserError naming the file on failure.

@@ -32,7 +32,7 @@ std::pair<std::string, std::string> SplitEdit(const std::string &edit) {
 
 // The material-space parameters rewritten for an image whose "texels" are pixels of
 // mmPerPixel: bands given per texel become cycles per mm; "group" does not apply to an image.
-ParameterDictionary ImageSpaceParams(const ParameterDictionary &p, float textureMm, const FileLoc &loc) {
+ParameterDictionary ImageSpaceParams(const ParameterDictionary &p, float textureMm) {
     std::vector<ParsedParameter> out;
     for (const ParsedParameter &q : p.Parameters()) {
         if (q.name == "group") continue;
@@ -75,8 +75,7 @@ RegionMetrics Metrics(const cv::Mat &b, const cv::Mat &c, const cv::Mat &ssim, c
 }  // namespace
 
 float DisplayLuminance(const RGB &c) {
-    auto enc = [](float v) { return LinearToSRGB(std::clamp(std::isfinite(v) ? v : 0.f, 0.f, 1.f)); };
-    return 255.f * float(0.299 * enc(c.r) + 0.587 * enc(c.g) + 0.114 * enc(c.b));
+    return 255.f * float(0.299 * DisplaySrgb(c.r) + 0.587 * DisplaySrgb(c.g) + 0.114 * DisplaySrgb(c.b));
 }
 
 CompareResult RunComparison(const SceneDescription &desc, const CompareOptions &o) {
@@ -114,7 +113,8 @@ CompareResult RunComparison(const SceneDescription &desc, const CompareOptions &
     r.a = std::move(ra.film);
     r.b = std::move(rb.film);
     const PixelBounds &bounds = r.a->Bounds();
-    r.gbuffer = ComputeGBuffer(sceneA, bounds, ro.threads);
+    // A `Film "gbuffer"` scene brought its G-buffer along; compute it only otherwise.
+    r.gbuffer = ra.gbuffer ? std::move(*ra.gbuffer) : ComputeGBuffer(sceneA, bounds, ro.threads);
 
     // Where the texture is seen: the pixels of every material that reads it.
     const auto &matId = r.gbuffer.Plane("materialId");
@@ -134,15 +134,14 @@ CompareResult RunComparison(const SceneDescription &desc, const CompareOptions &
     r.mmPerPixel = footprints[footprints.size() / 2];
 
     // C: A edited in image space with the same operator, composited by the texture mask.
+    const std::vector<RGB> A = r.a->Pixels(), B = r.b->Pixels();
     TextureStack img(bounds.Width(), bounds.Height(), float(r.mmPerPixel));
     for (int c = 0; c < 3; ++c) {
         std::vector<float> plane(n);
-        for (int y = 0; y < bounds.Height(); ++y)
-            for (int x = 0; x < bounds.Width(); ++x)
-                plane[size_t(y) * bounds.Width() + x] = r.a->GetPixel(x + bounds.x0, y + bounds.y0)[c];
+        for (size_t i = 0; i < n; ++i) plane[i] = A[i][c];
         img.AddPlane("c" + std::to_string(c), std::move(plane));
     }
-    ParameterDictionary imgParams = ImageSpaceParams(params, textureMm, loc);
+    ParameterDictionary imgParams = ImageSpaceParams(params, textureMm);
     r.imageEdit = op + " " + imgParams.ToString();
     std::vector<float> alpha(r.textureMask.begin(), r.textureMask.end());
     EditedData edited = EditMaterialData(ImageEditData(std::move(img)), op, imgParams, loc, alpha);
@@ -154,7 +153,7 @@ CompareResult RunComparison(const SceneDescription &desc, const CompareOptions &
     cv::Mat lb(bounds.Height(), bounds.Width(), CV_32F), lc(bounds.Height(), bounds.Width(), CV_32F);
     for (int y = 0; y < bounds.Height(); ++y)
         for (int x = 0; x < bounds.Width(); ++x) {
-            lb.at<float>(y, x) = DisplayLuminance(r.b->GetPixel(x + bounds.x0, y + bounds.y0));
+            lb.at<float>(y, x) = DisplayLuminance(B[size_t(y) * bounds.Width() + x]);
             lc.at<float>(y, x) = DisplayLuminance(r.c[size_t(y) * bounds.Width() + x]);
         }
     cv::Mat ssim;

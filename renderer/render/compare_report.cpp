@@ -23,10 +23,7 @@ cv::Mat ToBgr8(const std::vector<RGB> &px, int w, int h) {
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const RGB &c = px[size_t(y) * w + x];
-            auto enc = [](float v) {
-                return uint8_t(std::clamp(int(LinearToSRGB(std::clamp(std::isfinite(v) ? v : 0.f, 0.f, 1.f)) * 255 + 0.5f), 0, 255));
-            };
-            m.at<cv::Vec3b>(y, x) = cv::Vec3b(enc(c.b), enc(c.g), enc(c.r));
+            m.at<cv::Vec3b>(y, x) = cv::Vec3b(SrgbByte(c.b), SrgbByte(c.g), SrgbByte(c.r));
         }
     return m;
 }
@@ -47,14 +44,6 @@ void WriteExr(const std::string &path, const std::vector<RGB> &px, int w, int h)
         if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, px.data()) || !out->close())
             throw UserError(path + ": cannot write: " + out->geterror());
     });
-}
-
-std::vector<RGB> Pixels(const Film &f) {
-    const PixelBounds &b = f.Bounds();
-    std::vector<RGB> px(b.Area());
-    for (int y = 0; y < b.Height(); ++y)
-        for (int x = 0; x < b.Width(); ++x) px[size_t(y) * b.Width() + x] = f.GetPixel(x + b.x0, y + b.y0);
-    return px;
 }
 
 // |p - q| of the displayed luminance, scaled so that the 99th percentile over the texture's
@@ -124,7 +113,7 @@ void WriteCompareReport(const CompareResult &r, const std::string &dir, const Co
     fs::create_directories(dir);
     const PixelBounds &b = r.a->Bounds();
     const int w = b.Width(), h = b.Height();
-    const std::vector<RGB> A = Pixels(*r.a), B = Pixels(*r.b), &C = r.c;
+    const std::vector<RGB> A = r.a->Pixels(), B = r.b->Pixels(), &C = r.c;
     const std::pair<const char *, const std::vector<RGB> *> images[] = {{"A", &A}, {"B", &B}, {"C", &C}};
     for (auto [name, px] : images) {
         WriteExr((fs::path(dir) / (std::string(name) + ".exr")).string(), *px, w, h);

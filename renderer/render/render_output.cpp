@@ -2,8 +2,6 @@
 
 #include <filesystem>
 
-#include "renderer/render/gbuffer.h"
-
 namespace bendrt {
 
 RenderedImageFiles RenderFilm(const RenderScene &scene, int threads, bool quiet, const std::atomic<bool> *cancel) {
@@ -12,8 +10,8 @@ RenderedImageFiles RenderFilm(const RenderScene &scene, int threads, bool quiet,
     r.film = std::make_unique<Film>(scene.Resolution(), crop);
     r.stats = RenderImage(scene, *r.film, threads, quiet, cancel);
     if (scene.WantsGBuffer()) {
-        GBuffer g = ComputeGBuffer(scene, r.film->Bounds(), threads);
-        r.film->SetAovs(std::move(g.names), std::move(g.planes));
+        r.gbuffer = ComputeGBuffer(scene, r.film->Bounds(), threads);
+        r.film->SetAovs(r.gbuffer->names, r.gbuffer->planes);
     }
     return r;
 }

@@ -5,9 +5,11 @@
 #include <atomic>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "renderer/film/film.h"
+#include "renderer/render/gbuffer.h"
 #include "renderer/render/render_loop.h"
 
 namespace bendrt {
@@ -15,9 +17,10 @@ namespace bendrt {
 struct RenderedImageFiles {
     std::unique_ptr<Film> film;
     RenderStats stats;
+    std::optional<GBuffer> gbuffer;  // for `Film "gbuffer"` (also attached to the film as AOVs)
 };
 
-// Renders the scene's crop window.
+// Renders the scene's crop window (and its G-buffer when the Film asks for one).
 RenderedImageFiles RenderFilm(const RenderScene &scene, int threads, bool quiet, const std::atomic<bool> *cancel = nullptr);
 
 // The metadata every bendrt EXR carries.

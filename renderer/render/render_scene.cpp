@@ -4,15 +4,9 @@
 #include <sstream>
 
 #include "materials/material_registry.h"
-#include "materials/textures/svbrdf_texture.h"
-#include "renderer/core/file_path.h"
 #include "renderer/edits/edit_registry.h"
 #include "renderer/edits/mask_registry.h"
-#include "materials/textures/btf_texture.h"
 #include "materials/textures/texture_registry.h"
-#include "renderer/lights/diffuse_area_light.h"
-#include "renderer/lights/infinite_lights.h"
-#include "renderer/lights/point_lights.h"
 #include "renderer/render/light_factory.h"
 #include "renderer/render/shape_factory.h"
 
@@ -100,8 +94,7 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
                      std::max(crop[2], crop[3])};
         }
         if (options.crop) crop_ = *options.crop;
-        outputFilename_ = fp.GetOneString("filename", "pbrt.exr");
-        if (!options.output.empty()) outputFilename_ = options.output;
+        outputFilename_ = OutputFilenameOf(desc, options);
         integrator_.maxComponentValue = fp.GetOneFloat("maxcomponentvalue", Infinity);
         std::string sensor = fp.GetOneString("sensor", "cie1931");
         if (sensor != "cie1931") Warning(&desc.film.loc, "sensor \"" + sensor + "\" is not simulated");
@@ -213,6 +206,12 @@ void RenderScene::ApplyEdits(const SceneDescription &desc, ErrorCollector *error
     }
     for (const auto &m : desc.masks)
         if (!masks.count(m.name)) Warning(&m.loc, "mask \"" + m.name + "\" is not used by any Edit");
+}
+
+std::string RenderScene::OutputFilenameOf(const SceneDescription &desc, const RenderOptions &options) {
+    // Read even when --output overrides it, so that the Film's "filename" counts as used.
+    std::string file = desc.film.params.GetOneString("filename", "pbrt.exr");
+    return options.output.empty() ? file : options.output;
 }
 
 int RenderScene::MaterialId(const Material *m) const {

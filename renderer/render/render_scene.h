@@ -61,6 +61,8 @@ class RenderScene {
     Point2i Resolution() const { return resolution_; }
     const std::array<float, 4> &CropWindow() const { return crop_; }
     const std::string &OutputFilename() const { return outputFilename_; }
+    // Where a render of `desc` goes (--output, else the Film's "filename"), without creating it.
+    static std::string OutputFilenameOf(const SceneDescription &desc, const RenderOptions &options);
     // `Film "gbuffer"`: write the AOVs (renderer/render/gbuffer.h) beside RGB.
     bool WantsGBuffer() const { return gbuffer_; }
     const IntegratorSettings &Integrator() const { return integrator_; }

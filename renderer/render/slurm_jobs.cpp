@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "renderer/core/error.h"
@@ -72,6 +73,17 @@ std::string SubmitSbatch(const std::string &script, const std::string &afterOk) 
                                                                 : "") +
                         ": " + out);
     return out.substr(0, out.find(';'));  // "id;cluster" on multi-cluster setups
+}
+
+void SubmitOrShowJobs(const std::string &tasksScript, const std::string &assembleScript, bool submit,
+                      const std::string &label, int tasks) {
+    if (!submit) {
+        std::cout << "wrote " << tasksScript << " and " << assembleScript << "\nsubmit: jid=$(sbatch --parsable "
+                  << tasksScript << ") && sbatch --dependency=afterok:$jid " << assembleScript << "\n";
+        return;
+    }
+    const std::string jid = SubmitSbatch(tasksScript), aid = SubmitSbatch(assembleScript, jid);
+    std::cout << label << " job " << jid << " (" << tasks << " tasks)\nassemble job " << aid << " (afterok:" << jid << ")\n";
 }
 
 std::string SelfExecutable() { return std::filesystem::read_symlink("/proc/self/exe").string(); }

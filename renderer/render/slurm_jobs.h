@@ -32,6 +32,12 @@ void WriteScript(const std::string &path, const std::string &text);
 // with sbatch's own message when it fails or is not installed.
 std::string SubmitSbatch(const std::string &script, const std::string &afterOk = "");
 
+// With `submit`: sbatch the task array, then the assemble script afterok it, and print
+// "LABEL job ID (N tasks)" and "assemble job ID (afterok:ID)". Without: print where the scripts
+// are and the two sbatch lines that submit them.
+void SubmitOrShowJobs(const std::string &tasksScript, const std::string &assembleScript, bool submit,
+                      const std::string &label, int tasks);
+
 // This executable's absolute path (for the scripts).
 std::string SelfExecutable();
 

@@ -4,13 +4,6 @@
 
 namespace bendrt {
 
-namespace {
-double PhiOf(double x, double y) {
-    double phi = std::atan2(y, x);
-    return phi < 0 ? phi + 2 * M_PI : phi;
-}
-}  // namespace
-
 Cylinder::Cylinder(const Transform &renderFromObject, bool reverseOrientation, float radius, float zMin, float zMax,
                    float phiMaxDeg)
     : Quadric(renderFromObject, reverseOrientation), radius_(radius), zMin_(std::min(zMin, zMax)),

@@ -2,9 +2,17 @@
 // Embree as user geometry. Subclasses give the ray-shape test and the surface frame at a
 // point; this class owns the Embree glue and the render <-> object transforms.
 #pragma once
+#include <cmath>
+
 #include "renderer/shapes/shape.h"
 
 namespace bendrt {
+
+// The azimuth of (x, y) in [0, 2 pi): pbrt-v4's phi for phimax clipping and u.
+inline double PhiOf(double x, double y) {
+    double phi = std::atan2(y, x);
+    return phi < 0 ? phi + 2 * M_PI : phi;
+}
 
 class Quadric : public Shape {
   public:

@@ -13,11 +13,6 @@ Sphere::Sphere(const Transform &renderFromObject, bool reverseOrientation, float
       thetaZMax_(std::acos(std::clamp(std::max(zMin, zMax) / radius, -1.f, 1.f))),
       phiMax_(Radians(std::clamp(phiMaxDeg, 0.f, 360.f))) {}
 
-static double PhiOf(double x, double y) {
-    double phi = std::atan2(y, x);
-    return phi < 0 ? phi + 2 * M_PI : phi;
-}
-
 bool Sphere::IntersectObject(const double o[3], const double d[3], double tMin, double tMax, double *tHit) const {
     double a = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     double b = 2 * (d[0] * o[0] + d[1] * o[1] + d[2] * o[2]);
