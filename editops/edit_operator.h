@@ -29,6 +29,9 @@ class EditParams {
     virtual std::optional<std::string> String(const std::string &name) const = 0;
     virtual std::vector<double> Floats(const std::string &name) const = 0;
     virtual std::vector<int> Ints(const std::string &name) const = 0;
+    // A file-name parameter resolved against the scene file's directory (the working directory
+    // on the command line); nullopt when absent.
+    virtual std::optional<std::string> Path(const std::string &name) const = 0;
     // Reports `message` at parameter `name` (at the directive when it is absent) and does not return.
     [[noreturn]] virtual void Fail(const std::string &name, const std::string &message) const = 0;
 };

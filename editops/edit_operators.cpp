@@ -6,9 +6,12 @@
 
 namespace bendrt {
 
+extern const EditOperator kCortexOperator;  // editops/cortex/cortex_edit_operator.cpp
+
 namespace {
 const EditOperator *const kEditOperators[] = {
     &kBendOperator,
+    &kCortexOperator,
 };
 }  // namespace
 

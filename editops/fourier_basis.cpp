@@ -116,6 +116,27 @@ void ApplyRadialGain(std::span<float> plane, int rows, int cols, const std::func
     ApplyGainTable(plane, rows, cols, RadialGainTable(rows, cols, gain));
 }
 
+std::vector<std::complex<float>> HalfSpectrum(std::span<const float> plane, int rows, int cols) {
+    Buffers b(rows, cols);
+    Forward(plane, rows, cols, b);
+    std::vector<std::complex<float>> out(size_t(rows) * (cols / 2 + 1));
+    for (size_t i = 0; i < out.size(); ++i) out[i] = {b.spec[i][0], b.spec[i][1]};
+    return out;
+}
+
+void ApplyTransferDelta(std::span<float> plane, int rows, int cols, const std::vector<std::complex<float>> &delta) {
+    Buffers b(rows, cols);
+    Plans p = Forward(plane, rows, cols, b);
+    if (delta.size() != size_t(rows) * (cols / 2 + 1)) throw std::invalid_argument("transfer table of the wrong size");
+    for (size_t i = 0; i < delta.size(); ++i) {
+        std::complex<float> v = delta[i] * std::complex<float>(b.spec[i][0], b.spec[i][1]);
+        b.spec[i][0] = v.real();
+        b.spec[i][1] = v.imag();
+    }
+    fftwf_execute_dft_c2r(p.inverse, b.spec, b.real);
+    for (size_t i = 0; i < plane.size(); ++i) plane[i] += b.real[i];
+}
+
 double BandEnergy(std::span<const float> plane, int rows, int cols, double lo, double hi) {
     Buffers b(rows, cols);
     Forward(plane, rows, cols, b);

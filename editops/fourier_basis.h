@@ -3,6 +3,7 @@
 // unnormalised; these functions scale the inverse by 1/(rows*cols) so that a round trip is the
 // identity.
 #pragma once
+#include <complex>
 #include <functional>
 #include <span>
 #include <vector>
@@ -24,6 +25,14 @@ void ApplyRadialGain(std::span<float> plane, int rows, int cols, const std::func
 // per bin of FFTW's half spectrum (rows x (cols/2 + 1)), empty when G is 1 everywhere.
 std::vector<float> RadialGainTable(int rows, int cols, const std::function<double(double)> &gain);
 void ApplyGainTable(std::span<float> plane, int rows, int cols, const std::vector<float> &table);
+
+// The half spectrum (FFTW's r2c layout, rows x (cols/2 + 1), unnormalised) of a real plane.
+std::vector<std::complex<float>> HalfSpectrum(std::span<const float> plane, int rows, int cols);
+
+// x + IFFT(delta * F) for a complex transfer change `delta` over the half spectrum, already
+// scaled by 1/(rows*cols). A Hermitian-symmetric transfer (the spectrum of a real kernel) keeps
+// the plane real; delta = 0 leaves it bit-identical.
+void ApplyTransferDelta(std::span<float> plane, int rows, int cols, const std::vector<std::complex<float>> &delta);
 
 // The power spectrum sum |F|^2 / (rows*cols) of the bins with lo < |nu| < hi (Parseval: over all
 // bins it equals the plane's energy sum x^2).

@@ -58,3 +58,7 @@ extract_package assimp-testmodels usr/share/assimp/models/glTF2
 #   blender-data: measured HDR environment maps (studio lights), only the world maps kept.
 extract_package blender-data usr/share/blender/datafiles/studiolights/world/courtyard.exr \
   usr/share/blender/datafiles/studiolights/world
+#   python3-skimage: photographs and textures (brick, grass, gravel, camera, …), the training and
+#   held-out images of the cortex operators (bendrt cortex learn); only its data folder kept.
+extract_package python3-skimage usr/lib/python3/dist-packages/skimage/data/brick.png \
+  usr/lib/python3/dist-packages/skimage/data

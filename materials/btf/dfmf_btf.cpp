@@ -65,6 +65,14 @@ RGB DfmfBtf::Sample(int l, int v, int x, int y) const {
     return Decode(d);
 }
 
+std::vector<RGB> DfmfBtf::Slice(const Vector3f &wi, const Vector3f &wo) const {
+    const int w = Width(), h = Height();
+    std::vector<RGB> out(size_t(w) * h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) out[size_t(y) * w + x] = Eval(Point2f((x + 0.5f) / w, (y + 0.5f) / h), wi, wo);
+    return out;
+}
+
 RGB DfmfBtf::Eval(Point2f st, const Vector3f &wi, const Vector3f &wo) const {
     DirectionWeights L = nearest_ ? lights_.Nearest(wi) : lights_.Barycentric(wi);
     DirectionWeights V = nearest_ ? views_.Nearest(wo) : views_.Barycentric(wo);

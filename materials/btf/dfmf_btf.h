@@ -40,6 +40,9 @@ class DfmfBtf final : public EditableData {
     // local directions wi (towards the light) and wo (towards the viewer), +z up. Zero below
     // the horizon.
     RGB Eval(Point2f st, const Vector3f &wi, const Vector3f &wo) const;
+    // Eval at every texel centre (row-major, row 0 = file row 0): the texture for one pair of
+    // directions, interpolated between the measured ones as rendering does.
+    std::vector<RGB> Slice(const Vector3f &wi, const Vector3f &wo) const;
 
     // The eigen-textures as a stack (planes "Y.0".."Y.k", "U.*", "V.*"; one plane per component),
     // copied out; SetEigenTextures writes an edited stack back.

@@ -18,6 +18,7 @@ void AddEditCommand(CLI::App &app, int *exitCode);
 void AddBtfCommand(CLI::App &app, int *exitCode);
 void AddTurntableCommand(CLI::App &app, int *exitCode);
 void AddCompareCommand(CLI::App &app, int *exitCode);
+void AddCortexCommand(CLI::App &app, int *exitCode);
 
 struct SlurmOptions;
 // --slurm, --submit, --partition, --time, --cpus-per-task, --sbatch-prologue (render, turntable).

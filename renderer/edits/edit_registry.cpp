@@ -33,8 +33,8 @@ struct Resolved {
 };
 
 Resolved Resolve(const EditableData &data, const std::string &opName, const ParameterDictionary &params,
-                 const FileLoc &loc) {
-    SceneEditParams p(params, loc);
+                 const FileLoc &loc, const std::string &searchDirectory) {
+    SceneEditParams p(params, loc, searchDirectory);
     Resolved r;
     r.op = &EditOperatorRegistry().Get(opName, loc);
     auto groups = data.EditGroups();
@@ -67,8 +67,8 @@ const Registry<const EditOperator *> &EditOperatorRegistry() {
 }
 
 EditedData EditMaterialData(const EditableData &data, const std::string &op, const ParameterDictionary &params,
-                            const FileLoc &loc, std::span<const float> mask) {
-    Resolved r = Resolve(data, op, params, loc);
+                            const FileLoc &loc, std::span<const float> mask, const std::string &searchDirectory) {
+    Resolved r = Resolve(data, op, params, loc, searchDirectory);
     TextureStack stack = data.EditStack();
     try {
         ApplyEdit(*r.op, *r.settings, stack, r.group.planes, r.group.mode, r.range, mask);
@@ -83,8 +83,8 @@ EditedData EditMaterialData(const EditableData &data, const std::string &op, con
 }
 
 std::string ExplainEdit(const EditableData &data, const std::string &op, const ParameterDictionary &params,
-                        const FileLoc &loc, bool masked) {
-    Resolved r = Resolve(data, op, params, loc);
+                        const FileLoc &loc, bool masked, const std::string &searchDirectory) {
+    Resolved r = Resolve(data, op, params, loc, searchDirectory);
     std::string s = std::string("operator: ") + r.op->name + (r.op->linear ? " (linear)" : " (not linear)") + "\n";
     s += "group: " + r.group.name + " (" + std::to_string(r.group.planes.size()) + " planes of " +
          std::to_string(data.Width()) + "x" + std::to_string(data.Height()) + ")\n";

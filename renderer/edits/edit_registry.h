@@ -22,11 +22,12 @@ extern const char kEditCommonDoc[];
 // "range" (default: the group's), the operator's parameters, reports unused ones, runs the edit
 // pipeline and validates the result. "mask" must already have been read by the caller, which
 // passes the alpha values (or nothing). Every error is a UserError at the offending parameter.
+// Relative file parameters (an operator file) resolve against `searchDirectory`.
 EditedData EditMaterialData(const EditableData &data, const std::string &op, const ParameterDictionary &params,
-                            const FileLoc &loc, std::span<const float> mask);
+                            const FileLoc &loc, std::span<const float> mask, const std::string &searchDirectory = "");
 
 // How that edit resolves on `data` (operator, group, range, blend), without applying it.
 std::string ExplainEdit(const EditableData &data, const std::string &op, const ParameterDictionary &params,
-                        const FileLoc &loc, bool masked);
+                        const FileLoc &loc, bool masked, const std::string &searchDirectory = "");
 
 }  // namespace bendrt

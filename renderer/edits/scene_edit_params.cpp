@@ -1,5 +1,7 @@
 #include "renderer/edits/scene_edit_params.h"
 
+#include "renderer/core/file_path.h"
+
 namespace bendrt {
 
 std::optional<double> SceneEditParams::Float(const std::string &name) const {
@@ -15,6 +17,11 @@ std::optional<int> SceneEditParams::Int(const std::string &name) const {
 std::optional<std::string> SceneEditParams::String(const std::string &name) const {
     if (!p_.Find(name)) return std::nullopt;
     return p_.GetOneString(name, "");
+}
+
+std::optional<std::string> SceneEditParams::Path(const std::string &name) const {
+    if (!p_.Find(name)) return std::nullopt;
+    return ResolveFilePath(searchDirectory_, p_.GetOneString(name, ""));
 }
 
 std::vector<double> SceneEditParams::Floats(const std::string &name) const {

@@ -144,7 +144,7 @@ CompareResult RunComparison(const SceneDescription &desc, const CompareOptions &
     ParameterDictionary imgParams = ImageSpaceParams(params, textureMm);
     r.imageEdit = op + " " + imgParams.ToString();
     std::vector<float> alpha(r.textureMask.begin(), r.textureMask.end());
-    EditedData edited = EditMaterialData(ImageEditData(std::move(img)), op, imgParams, loc, alpha);
+    EditedData edited = EditMaterialData(ImageEditData(std::move(img)), op, imgParams, loc, alpha, desc.searchDirectory);
     const TextureStack &ci = static_cast<const ImageEditData &>(*edited.data).Stack();
     r.c.resize(n);
     for (size_t i = 0; i < n; ++i) r.c[i] = RGB(ci.Plane(0)[i], ci.Plane(1)[i], ci.Plane(2)[i]);

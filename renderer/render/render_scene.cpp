@@ -199,7 +199,7 @@ void RenderScene::ApplyEdits(const SceneDescription &desc, ErrorCollector *error
                 }
                 alpha = m->alpha;
             }
-            EditedData r = EditMaterialData(*data, e.type, e.params, e.loc, alpha);
+            EditedData r = EditMaterialData(*data, e.type, e.params, e.loc, alpha, desc.searchDirectory);
             if (!r.warning.empty()) Warning(&e.loc, r.warning);
             it->second = it->second->WithEditData(r.data);
         });

@@ -1,0 +1,120 @@
+// The `cortex` row of the edit-operator registry: a learned cortex operator (thesis Ch. 5) applied
+// as one linear filter per plane. The machinery is gabor_bank and cortex_learning.
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+
+#include "editops/cortex/cortex_learning.h"
+#include "editops/cortex/cortex_operator_file.h"
+#include "editops/edit_operator.h"
+#include "editops/fourier_basis.h"
+
+namespace bendrt {
+
+namespace {
+
+const char kCortexDoc[] = R"(### edit `cortex`
+
+A linear operator learned in a model of the visual cortex (thesis Ch. 5): G = Σ a_ξ Γ_ξ over the
+517 Gabor filters of `bendrt cortex bank`, with the coefficients a_ξ learned from example edits by
+`bendrt cortex learn` (identity, edge, bandpass, spotlight). G is one linear filter, applied as one
+FFT convolution per plane (periodic borders), so it is exact on a BTF's eigen-textures.
+
+| parameter | default | meaning |
+|---|---|---|
+| `string operator` | — | the operator file (`bendrt cortex learn … -o OP.json`), relative to the scene file |
+| `float strength` | 1 | r: the plane becomes x + r·(G − G_I)x, G_I the identity operator shipped with bendrt |
+| `float distance` | 57 | viewing distance in cm: with the texture's `mmPerTexel` it gives texels per degree of visual angle, the scale at which the bank's filters (defined in cycles per degree) are laid on the texels; without `mmPerTexel` the retina's 51.2 texels/° |
+
+The thesis writes the strength as rG = r(G − G_I) + G_I; bendrt uses x + r(G − G_I)x, which equals
+it where G_I reproduces x (within 2·10⁻³ on the 5° retina) and, unlike it, leaves frequencies the
+bank does not cover (finer than 25.6 c/° at the viewing distance) untouched instead of removing
+them, and is the identity at r = 0. Filters above the texture's Nyquist frequency are left out.
+
+```
+Edit "leather" "cortex" "string operator" "cortex/edge.json" "float strength" 1
+Edit "knit" "cortex" "string operator" "cortex/spotlight+15.json" "string group" "Y"
+```
+)";
+
+struct CortexSettings final : EditOpSettings {
+    CortexOperatorFile op;
+    std::vector<double> identity;
+    std::string file;
+    double strength = 1, distanceCm = GaborBank::kDefaultViewingDistanceCm;
+    std::shared_ptr<const GaborBank> bank;
+    // r (K_G − K_I) / (rows cols) per plane size and sampling, computed once for all planes.
+    mutable std::mutex mutex;
+    mutable int rows = 0, cols = 0;
+    mutable double tpd = 0;
+    mutable std::shared_ptr<const std::vector<std::complex<float>>> delta;
+
+    std::shared_ptr<const std::vector<std::complex<float>>> Delta(int r, int c, double t) const {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (r == rows && c == cols && t == tpd) return delta;
+        std::vector<double> diff(op.coefficients.size());
+        for (size_t i = 0; i < diff.size(); ++i) diff[i] = op.coefficients[i] - identity[i];
+        auto k = CortexTransfer(*bank, diff, r, c, t);
+        auto d = std::make_shared<std::vector<std::complex<float>>>(k.size());
+        const double norm = strength / (double(r) * c);
+        for (size_t i = 0; i < k.size(); ++i) (*d)[i] = std::complex<float>(k[i] * norm);
+        rows = r, cols = c, tpd = t, delta = d;
+        return delta;
+    }
+};
+
+std::shared_ptr<const EditOpSettings> ParseCortex(const EditParams &p) {
+    auto s = std::make_shared<CortexSettings>();
+    auto file = p.Path("operator");
+    if (!file) p.Fail("operator", "required: the operator file from bendrt cortex learn");
+    s->file = *file;
+    try {
+        s->op = ReadCortexOperatorFile(*file);
+    } catch (const std::invalid_argument &e) {
+        p.Fail("operator", e.what());
+    }
+    try {
+        s->identity = ShippedIdentityOperator().coefficients;
+    } catch (const std::runtime_error &e) {
+        p.Fail("operator", e.what());
+    }
+    s->strength = p.Float("strength").value_or(1);
+    if (!std::isfinite(s->strength)) p.Fail("strength", "must be a finite number");
+    s->distanceCm = p.Float("distance").value_or(GaborBank::kDefaultViewingDistanceCm);
+    if (!(s->distanceCm > 0) || !std::isfinite(s->distanceCm)) p.Fail("distance", "must be a viewing distance > 0 (cm)");
+    s->bank = GaborBank::Create(s->op.bankSeed);
+    return s;
+}
+
+void ApplyCortex(EditPlanes &planes, const EditOpSettings &base) {
+    const auto &s = static_cast<const CortexSettings &>(base);
+    const double tpd = TexelsPerDegree(planes.mmPerTexel, s.distanceCm);
+    auto delta = s.Delta(planes.rows, planes.cols, tpd);
+    tbb::parallel_for(size_t(0), planes.planes.size(),
+                      [&](size_t i) { ApplyTransferDelta(planes.planes[i], planes.rows, planes.cols, *delta); });
+}
+
+std::string ExplainCortex(const EditOpSettings &base, int rows, int cols, float mm) {
+    const auto &s = static_cast<const CortexSettings &>(base);
+    const double tpd = TexelsPerDegree(mm, s.distanceCm);
+    int resolvable = 0;
+    for (int i = 0; i < s.bank->Size(); ++i) resolvable += s.bank->Resolvable(i, tpd);
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "cortex operator: %s (%s fit, training residual %.3g), strength %g\n"
+                  "scale: %.2f texels/degree (%s), plane %dx%d covers %.2f x %.2f degrees; %d of %d filters below Nyquist\n",
+                  s.op.operatorName.c_str(), s.op.fit.c_str(), s.op.residual, s.strength, tpd,
+                  mm > 0 ? (std::to_string(mm) + " mm/texel at " + std::to_string(s.distanceCm) + " cm").c_str()
+                         : "texel size unknown: the retina's",
+                  cols, rows, cols / tpd, rows / tpd, resolvable, s.bank->Size());
+    return line;
+}
+
+}  // namespace
+
+extern const EditOperator kCortexOperator;
+const EditOperator kCortexOperator = {"cortex", kCortexDoc, /*linear=*/true, ParseCortex, ApplyCortex, ExplainCortex};
+
+}  // namespace bendrt

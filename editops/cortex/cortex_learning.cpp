@@ -1,0 +1,198 @@
+#include "editops/cortex/cortex_learning.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+
+#include "editops/fourier_basis.h"
+
+namespace bendrt {
+
+namespace {
+
+using Spectrum = std::vector<std::complex<double>>;
+
+Spectrum ToDouble(const std::vector<std::complex<float>> &s) { return {s.begin(), s.end()}; }
+
+// Bins of the r2c half spectrum stand for themselves and their mirror image, except the
+// columns that are their own mirror.
+double BinWeight(int kx, int cols) { return (kx == 0 || (cols % 2 == 0 && kx == cols / 2)) ? 1.0 : 2.0; }
+
+struct PairSystem {
+    Eigen::MatrixXd normal;  // lower triangle
+    Eigen::VectorXd rhs;
+    double targetEnergy = 0, editEnergy = 0;  // Σ w |Ŷ|², Σ w |Ŷ − T̂|²
+};
+
+PairSystem BuildNormalEquations(const Spectrum &spectra, const std::vector<int> &active, const Spectrum &t,
+                                const Spectrum &y, int rows, int cols) {
+    const int n = int(active.size()), wc = cols / 2 + 1;
+    const size_t bins = size_t(rows) * wc, block = bins;
+    PairSystem sys;
+    sys.normal = Eigen::MatrixXd::Zero(n, n);
+    sys.rhs = Eigen::VectorXd::Zero(n);
+    constexpr int kChunk = 1024;
+    Eigen::MatrixXd x(n, 2 * kChunk);
+    Eigen::VectorXd yc(2 * kChunk);
+    for (size_t k0 = 0; k0 < bins; k0 += kChunk) {
+        const int len = int(std::min<size_t>(kChunk, bins - k0));
+        for (int j = 0; j < len; ++j) {
+            size_t k = k0 + j;
+            double sw = std::sqrt(BinWeight(int(k % wc), cols));
+            std::complex<double> tw = t[k] * sw, yw = y[k] * sw;
+            yc[j] = yw.real(), yc[len + j] = yw.imag();
+            sys.targetEnergy += std::norm(yw);
+            sys.editEnergy += std::norm(yw - tw);
+            for (int a = 0; a < n; ++a) {
+                std::complex<double> r = std::conj(spectra[block * active[a] + k]) * tw;
+                x(a, j) = r.real(), x(a, len + j) = r.imag();
+            }
+        }
+        // Real parts in columns [0, len), imaginary parts in [len, 2 len).
+        auto xs = x.leftCols(2 * len);
+        sys.normal.selfadjointView<Eigen::Lower>().rankUpdate(xs);
+        sys.rhs.noalias() += xs * yc.head(2 * len);
+    }
+    return sys;
+}
+
+Eigen::VectorXd Solve(const Eigen::MatrixXd &lower, const Eigen::VectorXd &rhs, double ridge) {
+    Eigen::MatrixXd m = lower.selfadjointView<Eigen::Lower>();
+    double lambda = ridge * m.diagonal().mean();
+    m.diagonal().array() += lambda;
+    return m.ldlt().solve(rhs);
+}
+
+void CheckFinite(const std::vector<float> &v, const std::string &what) {
+    for (float x : v)
+        if (!std::isfinite(x)) throw std::invalid_argument(what + " holds a value that is not finite");
+}
+
+}  // namespace
+
+std::vector<std::complex<double>> CortexTransfer(const GaborBank &bank, std::span<const double> coefficients, int rows,
+                                                 int cols, double tpd) {
+    if (int(coefficients.size()) != bank.Size())
+        throw std::invalid_argument("operator has " + std::to_string(coefficients.size()) + " coefficients, the bank " +
+                                    std::to_string(bank.Size()) + " filters");
+    const size_t block = size_t(rows) * (cols / 2 + 1);
+    tbb::enumerable_thread_specific<std::pair<Spectrum, Spectrum>> scratch(
+        [&] { return std::make_pair(Spectrum(block), Spectrum(block, 0.0)); });
+    tbb::parallel_for(0, bank.Size(), [&](int i) {
+        if (coefficients[i] == 0 || !bank.Resolvable(i, tpd)) return;
+        auto &[one, sum] = scratch.local();
+        bank.Spectrum(i, rows, cols, tpd, one.data());
+        for (size_t k = 0; k < block; ++k) sum[k] += coefficients[i] * std::conj(one[k]);
+    });
+    Spectrum total(block, 0.0);
+    for (auto &s : scratch)
+        for (size_t k = 0; k < block; ++k) total[k] += s.second[k];
+    return total;
+}
+
+std::vector<float> ApplyCortexTransfer(std::span<const float> plane, int rows, int cols,
+                                       const std::vector<std::complex<double>> &transfer) {
+    std::vector<float> out(plane.begin(), plane.end());
+    std::vector<std::complex<float>> delta(transfer.size());
+    const double norm = 1.0 / (double(rows) * cols);
+    for (size_t k = 0; k < delta.size(); ++k) delta[k] = std::complex<float>((transfer[k] - 1.0) * norm);
+    ApplyTransferDelta(out, rows, cols, delta);
+    return out;
+}
+
+std::vector<float> CortexKernelImage(const std::vector<std::complex<double>> &transfer, int rows, int cols) {
+    std::vector<float> delta(size_t(rows) * cols, 0.f);
+    delta[size_t(rows / 2) * cols + cols / 2] = 1.f;
+    return ApplyCortexTransfer(delta, rows, cols, transfer);
+}
+
+CortexLearned LearnCortexOperator(const GaborBank &bank, const CortexTrainingSet &set, const CortexLearnOptions &opt) {
+    if (set.pairs.empty()) throw std::invalid_argument("the training set is empty");
+    const int rows = set.rows, cols = set.cols;
+    const size_t texels = size_t(rows) * cols;
+    if (rows < 8 || cols < 8) throw std::invalid_argument("training textures must be at least 8 x 8 texels");
+    for (const auto &p : set.pairs) {
+        if (p.source.size() != texels || p.target.size() != texels)
+            throw std::invalid_argument("training pair \"" + p.label + "\" is not " + std::to_string(cols) + " x " +
+                                        std::to_string(rows) + " like the first (all pairs must have one size)");
+        CheckFinite(p.source, "training texture \"" + p.label + "\"");
+        CheckFinite(p.target, "edited training texture \"" + p.label + "\"");
+    }
+    std::vector<int> active;
+    for (int i = 0; i < bank.Size(); ++i)
+        if (bank.Resolvable(i, set.texelsPerDegree)) active.push_back(i);
+    const int n = int(active.size()), m = int(set.pairs.size());
+    auto spectra = bank.Spectra(rows, cols, set.texelsPerDegree);
+
+    std::vector<Spectrum> tHat(m), yHat(m);
+    Eigen::MatrixXd coeffs(m, n);
+    Eigen::MatrixXd pooledNormal = Eigen::MatrixXd::Zero(n, n);
+    Eigen::VectorXd pooledRhs = Eigen::VectorXd::Zero(n);
+    double targetEnergy = 0, editEnergy = 0;
+    std::mutex mutex;
+    std::atomic<int> done{0};
+    tbb::parallel_for(0, m, [&](int i) {
+        tHat[i] = ToDouble(HalfSpectrum(set.pairs[i].source, rows, cols));
+        yHat[i] = ToDouble(HalfSpectrum(set.pairs[i].target, rows, cols));
+        PairSystem sys = BuildNormalEquations(*spectra, active, tHat[i], yHat[i], rows, cols);
+        Eigen::VectorXd a = opt.fit == CortexFit::Svd ? Solve(sys.normal, sys.rhs, opt.ridge) : Eigen::VectorXd();
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            if (opt.fit == CortexFit::Svd) coeffs.row(i) = a.transpose();
+            else pooledNormal += sys.normal, pooledRhs += sys.rhs;
+            targetEnergy += sys.targetEnergy, editEnergy += sys.editEnergy;
+        }
+        if (opt.progress) opt.progress(++done, m);
+    });
+
+    CortexLearned out;
+    Eigen::VectorXd a;
+    if (opt.fit == CortexFit::Pooled) {
+        a = Solve(pooledNormal, pooledRhs, opt.ridge);
+    } else {
+        Eigen::BDCSVD<Eigen::MatrixXd> svd(coeffs, Eigen::ComputeThinV);
+        Eigen::VectorXd v = svd.matrixV().col(0);
+        for (int k = 0; k < std::min<int>(8, int(svd.singularValues().size())); ++k)
+            out.singularValues.push_back(svd.singularValues()[k]);
+        // Sign and scale: least squares of s·G_v T_i against E T_i over all pairs.
+        std::vector<double> full(bank.Size(), 0.0);
+        for (int k = 0; k < n; ++k) full[active[k]] = v[k];
+        Spectrum kv = CortexTransfer(bank, full, rows, cols, set.texelsPerDegree);
+        double num = 0, den = 0;
+        for (int i = 0; i < m; ++i)
+            for (size_t k = 0; k < kv.size(); ++k) {
+                double w = BinWeight(int(k % (cols / 2 + 1)), cols);
+                std::complex<double> g = kv[k] * tHat[i][k];
+                num += w * (yHat[i][k] * std::conj(g)).real();
+                den += w * std::norm(g);
+            }
+        a = v * (den > 0 ? num / den : 0.0);
+    }
+    out.coefficients.assign(bank.Size(), 0.0);
+    for (int k = 0; k < n; ++k) out.coefficients[active[k]] = a[k];
+
+    Spectrum g = CortexTransfer(bank, out.coefficients, rows, cols, set.texelsPerDegree);
+    double err = 0;
+    for (int i = 0; i < m; ++i) {
+        double e = 0, y = 0;
+        for (size_t k = 0; k < g.size(); ++k) {
+            double w = BinWeight(int(k % (cols / 2 + 1)), cols);
+            e += w * std::norm(yHat[i][k] - g[k] * tHat[i][k]);
+            y += w * std::norm(yHat[i][k]);
+        }
+        err += e;
+        out.pairResidual.push_back(y > 0 ? std::sqrt(e / y) : 0);
+    }
+    out.residual = targetEnergy > 0 ? std::sqrt(err / targetEnergy) : 0;
+    out.editResidual = editEnergy > 1e-12 * targetEnergy ? std::sqrt(err / editEnergy) : 0;
+    return out;
+}
+
+}  // namespace bendrt
