@@ -7,6 +7,7 @@
 
 #include "editops/cortex/cortex_learning.h"
 #include "editops/cortex/cortex_operator_file.h"
+#include "editops/cortex/lee_frame.h"
 #include "renderer/edits/cortex_training.h"
 #include "tests/test_util.h"
 
@@ -28,12 +29,21 @@ TEST(CortexIdentity, ShippedOperatorReproducesHeldOutPhotographs) {
     auto bank = GaborBank::Create();
     const CortexOperatorFile &id = ShippedIdentityOperator();
     auto k = CortexTransfer(*bank, id.coefficients, 256, 256, GaborBank::kRetinaTexelsPerDegree);
+    // Lee's tight frame (Eq. 5.13) beside it: reported, not a target (the thesis' point is that it
+    // is not good enough); it must still be a frame that roughly reconstructs.
+    LeeFrame lee = MakeLeeFrame(256, 256);
+    std::vector<std::complex<double>> leeTransfer(lee.transfer.begin(), lee.transfer.end());
+    std::printf("Lee frame: %d wavelets x translations at stride 0.5, bounds A %.4g B %.4g, epsilon (B-A)/A %.3g\n",
+                lee.wavelets, lee.lower, lee.upper, (lee.upper - lee.lower) / lee.lower);
     for (const char *name : {"coins.png", "rocket.jpg", "hubble_deep_field.jpg", "motorcycle_left.png", "ihc.png", "cell.png"}) {
         auto t = ReadTrainingTexture(Skimage(name), 256);
         auto g = ApplyCortexTransfer(t, 256, 256, k);
         double err = MaxErrorInside(t, g, 256, 10);
-        std::printf("%s: max |T - G_I T| = %.3g\n", name, err);
+        double leeErr = MaxErrorInside(t, ApplyCortexTransfer(t, 256, 256, leeTransfer), 256, 10);
+        std::printf("%s: max |T - G_I T| = %.3g, Lee's tight-frame reconstruction %.3g\n", name, err, leeErr);
         EXPECT_LE(err, 2e-3) << name;
+        EXPECT_LT(leeErr, 0.5) << name;
+        EXPECT_GT(leeErr, err) << name;
     }
 }
 

@@ -229,8 +229,9 @@ void GaborBank::Spectrum(int i, int rows, int cols, double tpd, std::complex<dou
     // Integer shifts (sampling on the texel grid periodises the spectrum) that a lobe can reach.
     const double reach = 1.2 / std::min(su, sv) + 0.75;
     std::vector<std::pair<int, int>> shifts;
-    for (int my = -2; my <= 2; ++my)
-        for (int mx = -2; mx <= 2; ++mx)
+    const int range = int(std::ceil(reach + nu)) + 1;
+    for (int my = -range; my <= range; ++my)
+        for (int mx = -range; mx <= range; ++mx)
             if (std::hypot(mx - cx, my - cy) < reach || std::hypot(mx + cx, my + cy) < reach) shifts.push_back({mx, my});
     const std::complex<double> ep = std::polar(0.5, f.phase), em = std::conj(ep);
     for (int ky = 0; ky < rows; ++ky) {

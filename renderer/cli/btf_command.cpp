@@ -1,10 +1,12 @@
 // bendrt btf info FILE — the header of a UBO2014 BTF file as "key: value" lines:
 //   format, width, height, lights, views, color_model, components (k per channel),
 //   scalar_bytes, ppmm, cosine_flag (and, for FMF, dynamic_range_reduction and height_map).
-// bendrt btf slice FILE --light L --view V -o OUT.exr [--raw] — one light/view texture.
+// bendrt btf slice FILE (--light L --view V | --light-dir θ φ --view-dir θ φ) -o OUT.exr [--raw] — one texture.
 #include <OpenImageIO/imageio.h>
 
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <iostream>
 #include <sstream>
 
@@ -55,15 +57,36 @@ int RunInfo(const std::string &path) {
 
 struct SliceArgs {
     std::string file, output;
-    int light = 0, view = 0;
+    int light = -1, view = -1;
+    std::vector<double> lightDir, viewDir;  // θ φ in degrees
     bool raw = false;
 };
+
+Vector3f DirectionOf(const std::vector<double> &thetaPhi, const char *option) {
+    if (thetaPhi.size() != 2) throw UserError(std::string(option) + ": expected two angles θ φ in degrees");
+    const double t = thetaPhi[0] * std::numbers::pi / 180, p = thetaPhi[1] * std::numbers::pi / 180;
+    if (!(thetaPhi[0] >= 0 && thetaPhi[0] <= 90) || !std::isfinite(thetaPhi[1]))
+        throw UserError(std::string(option) + ": θ must be within [0, 90] degrees and φ finite");
+    return Vector3f(float(std::sin(t) * std::cos(p)), float(std::sin(t) * std::sin(p)), float(std::cos(t)));
+}
 
 // The decoded texture of one light/view pair: linear RGB (negatives clamped, never the top),
 // row 0 = file row y = 0; with --raw the three stored channels d0, d1, d2 instead.
 int RunSlice(const SliceArgs &a) {
     try {
+        const bool byIndex = a.light >= 0 || a.view >= 0, byDir = !a.lightDir.empty() || !a.viewDir.empty();
+        if (byIndex == byDir || (byIndex && (a.light < 0 || a.view < 0)) || (byDir && (a.lightDir.empty() || a.viewDir.empty())))
+            throw UserError("btf slice: give either --light L --view V (measured indices) or --light-dir θ φ --view-dir θ φ (degrees)");
+        if (byDir && a.raw) throw UserError("--raw: only with --light/--view (the stored channels of a measured pair)");
         DfmfBtf btf(ReadBtfFile(a.file));
+        if (byDir) {
+            const Vector3f wi = DirectionOf(a.lightDir, "--light-dir"), wo = DirectionOf(a.viewDir, "--view-dir");
+            std::vector<RGB> s = btf.Slice(wi, wo);
+            std::vector<float> px(s.size() * 3);
+            for (size_t i = 0; i < s.size(); ++i) px[i * 3] = s[i].r, px[i * 3 + 1] = s[i].g, px[i * 3 + 2] = s[i].b;
+            WriteFloatImage(a.output, btf.Width(), btf.Height(), 3, px.data(), {}, btf.MmPerTexel());
+            return 0;
+        }
         if (a.light < 0 || a.light >= btf.NumLights())
             throw UserError("--light " + std::to_string(a.light) + ": the file has lights 0.." + std::to_string(btf.NumLights() - 1));
         if (a.view < 0 || a.view >= btf.NumViews())
@@ -167,10 +190,12 @@ void AddBtfCommand(CLI::App &app, int *exitCode) {
     info->add_option("file", *path, "the .btf file")->required();
     info->callback([path, exitCode] { *exitCode = RunInfo(*path); });
     auto sa = std::make_shared<SliceArgs>();
-    CLI::App *slice = btf->add_subcommand("slice", "Write the texture of one light/view pair as an EXR");
+    CLI::App *slice = btf->add_subcommand("slice", "Write the texture of one light/view pair (measured, or any directions) as an EXR");
     slice->add_option("file", sa->file, "the .btf file")->required();
-    slice->add_option("--light", sa->light, "light index, in file order")->required();
-    slice->add_option("--view", sa->view, "view index, in file order")->required();
+    slice->add_option("--light", sa->light, "light index, in file order");
+    slice->add_option("--view", sa->view, "view index, in file order");
+    slice->add_option("--light-dir", sa->lightDir, "light direction θ φ in degrees, interpolated like rendering")->expected(2);
+    slice->add_option("--view-dir", sa->viewDir, "view direction θ φ in degrees, interpolated like rendering")->expected(2);
     slice->add_option("-o,--output", sa->output, "output EXR")->required();
     slice->add_flag("--raw", sa->raw, "the stored channels d0 d1 d2 instead of RGB");
     slice->callback([sa, exitCode] { *exitCode = RunSlice(*sa); });
