@@ -1,0 +1,187 @@
+// The four operators of thesis Ch. 5.4 learned from examples and judged on held-out data:
+// edge against the mean example edit and the sign-inverted Laplacian (Fig. 5.8), bandpass
+// against `bend`, spotlight against the true slice of a held-out baked BTF; and the CLI.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "editops/cortex/cortex_learning.h"
+#include "editops/cortex/cortex_operator_file.h"
+#include "editops/cortex/edge_enhancement.h"
+#include "renderer/edits/cortex_training.h"
+#include "tests/test_util.h"
+
+namespace bendrt {
+namespace {
+
+using namespace test;
+
+std::string Skimage(const std::string &name) {
+    return std::string(BENDRT_TESTDATA_DIR) + "/python3-skimage/usr/lib/python3/dist-packages/skimage/data/" + name;
+}
+
+std::vector<std::string> Images(std::initializer_list<const char *> names) {
+    std::vector<std::string> v;
+    for (const char *n : names) v.push_back(Skimage(n));
+    return v;
+}
+
+const std::vector<std::string> &Train() {
+    static const auto v = Images({"astronaut.png", "brick.png", "camera.png", "chelsea.png", "coffee.png", "grass.png",
+                                  "gravel.png", "moon.png"});
+    return v;
+}
+const std::vector<std::string> &HeldOut() {
+    static const auto v = Images({"coins.png", "rocket.jpg", "motorcycle_left.png"});
+    return v;
+}
+
+double Rms(const std::vector<float> &a, const std::vector<float> &b) {
+    double s = 0;
+    for (size_t i = 0; i < a.size(); ++i) s += double(a[i] - b[i]) * (a[i] - b[i]);
+    return std::sqrt(s / a.size());
+}
+
+double Correlation(const std::vector<double> &a, const std::vector<double> &b) {
+    double ma = 0, mb = 0, sab = 0, saa = 0, sbb = 0;
+    for (size_t i = 0; i < a.size(); ++i) ma += a[i] / a.size(), mb += b[i] / b.size();
+    for (size_t i = 0; i < a.size(); ++i) sab += (a[i] - ma) * (b[i] - mb), saa += (a[i] - ma) * (a[i] - ma), sbb += (b[i] - mb) * (b[i] - mb);
+    return sab / std::sqrt(saa * sbb);
+}
+
+std::vector<double> Crop(const std::vector<float> &img, int n, int r) {
+    std::vector<double> out;
+    for (int y = n / 2 - r; y <= n / 2 + r; ++y)
+        for (int x = n / 2 - r; x <= n / 2 + r; ++x) out.push_back(img[size_t(y) * n + x]);
+    return out;
+}
+
+TEST(CortexOperators, EdgeKernelIsTheMeanEnhancementASignInvertedLaplacian) {
+    const int n = 128;
+    auto bank = GaborBank::Create();
+    auto set = ImageTrainingSet(Train(), n, [](std::vector<float> &p, int size, int i) {
+        ApplyEdgeEnhancement(p, size, size, EdgeEnhancementTransfer(DrawEdgeEnhancement(1, i), size, size));
+    });
+    CortexLearned g = LearnCortexOperator(*bank, set);
+    std::vector<double> diff = g.coefficients;
+    const auto &id = ShippedIdentityOperator().coefficients;
+    for (size_t i = 0; i < diff.size(); ++i) diff[i] -= id[i];
+    auto learned = CortexKernelImage(CortexTransfer(*bank, diff, n, n, set.texelsPerDegree), n, n);
+    std::vector<float> mean(size_t(n) * n, 0.f);
+    mean[size_t(n / 2) * n + n / 2] = 1;
+    ApplyEdgeEnhancement(mean, n, n, MeanEdgeEnhancementTransfer(1, int(set.pairs.size()), n, n));
+    mean[size_t(n / 2) * n + n / 2] -= 1;
+    const double vsMean = Correlation(Crop(learned, n, 3), Crop(mean, n, 3));
+    const double vsLaplacian = Correlation(Crop(learned, n, 1), {-1, -1, -1, -1, 8, -1, -1, -1, -1});
+    std::printf("edge: (G - G_I) delta vs mean example edit r = %.3f, vs sign-inverted Laplacian with diagonals r = %.3f, "
+                "training residual %.3g of the edit\n", vsMean, vsLaplacian, g.editResidual);
+    EXPECT_GT(vsMean, 0.95);
+    EXPECT_GT(vsLaplacian, 0.7);
+    // Held out: G reproduces a new random edge enhancement's average effect better than doing nothing.
+    for (const auto &path : HeldOut()) {
+        auto t = ReadTrainingTexture(path, n);
+        auto want = t;
+        ApplyEdgeEnhancement(want, n, n, MeanEdgeEnhancementTransfer(1, int(set.pairs.size()), n, n));
+        auto got = ApplyCortexTransfer(t, n, n, CortexTransfer(*bank, g.coefficients, n, n, set.texelsPerDegree));
+        EXPECT_LT(Rms(got, want), 0.5 * Rms(t, want)) << path;
+    }
+}
+
+TEST(CortexOperators, BandpassLearnsBendOnHeldOutTextures) {
+    const int n = 128;
+    auto bank = GaborBank::Create();
+    for (const char *band : {"roughen", "undulate"}) {
+        const std::string params = std::string("\"string band\" \"") + band + "\" \"float gain\" 2";
+        TextureEdit bend = OperatorEdit("bend", params);
+        CortexLearned g = LearnCortexOperator(*bank, ImageTrainingSet(Train(), n, bend));
+        auto k = CortexTransfer(*bank, g.coefficients, n, n, GaborBank::kRetinaTexelsPerDegree);
+        double worst = 0;
+        for (const auto &path : HeldOut()) {
+            auto t = ReadTrainingTexture(path, n);
+            auto want = t;
+            bend(want, n, 0);
+            const double rel = Rms(ApplyCortexTransfer(t, n, n, k), want) / Rms(t, want);
+            std::printf("bandpass %s gain 2 on %s: |G T - bend T| / |bend T - T| = %.3f\n", band, path.c_str(), rel);
+            worst = std::max(worst, rel);
+        }
+        EXPECT_LT(worst, 0.5) << band;
+    }
+}
+
+// Leathers of four matgen seeds baked to 64² BTFs: three to learn from, one held out. Seed 1 is
+// the build's scenes/assets/leather.btf (the same matgen and bake settings).
+class CortexSpotlight : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        dir_ = new std::string(TempDir("cortex_spotlight"));
+        std::vector<std::thread> bakes;
+        for (int seed = 2; seed <= 4; ++seed)
+            bakes.emplace_back([seed] {
+                const std::string base = *dir_ + "/leather" + std::to_string(seed);
+                RunBendrt("matgen leather --quiet --size 256 --seed " + std::to_string(seed) + " -o " + base + ".exr");
+                RunBendrt("btf bake " + base + ".exr -o " + base + ".btf --size 64 --components 40,16,16 --quiet");
+            });
+        for (auto &t : bakes) t.join();
+    }
+    static std::string Btf(int seed) {
+        return seed == 1 ? SourceDir() + "/scenes/assets/leather.btf" : *dir_ + "/leather" + std::to_string(seed) + ".btf";
+    }
+    static std::string *dir_;
+};
+std::string *CortexSpotlight::dir_ = nullptr;
+
+TEST_F(CortexSpotlight, MovesTheLightOnAHeldOutBtfBetterThanTheIdentity) {
+    auto bank = GaborBank::Create();
+    for (double degrees : {15.0, -15.0}) {
+        CortexTrainingSet train = SpotlightTrainingSet({Btf(1), Btf(2), Btf(3)}, degrees);
+        CortexLearned g = LearnCortexOperator(*bank, train);
+        CortexTrainingSet held = SpotlightTrainingSet({Btf(4)}, degrees);
+        const auto &p = held.pairs[0];
+        auto k = CortexTransfer(*bank, g.coefficients, held.rows, held.cols, held.texelsPerDegree);
+        const double baseline = Rms(p.source, p.target), err = Rms(ApplyCortexTransfer(p.source, held.rows, held.cols, k), p.target);
+        std::printf("spotlight %+g deg on a held-out leather: |G T0 - T%+g| = %.4f, identity baseline %.4f (%.0f%% below)\n",
+                    degrees, degrees, err, baseline, 100 * (1 - err / baseline));
+        EXPECT_LE(err, 0.7 * baseline) << degrees;
+    }
+}
+
+TEST(CortexCli, LearnBankEditAndErrors) {
+    const std::string dir = TempDir("cortex_cli");
+    auto r = RunBendrt("cortex learn identity --quiet --size 64 -o " + dir + "/id.json --kernel " + dir + "/k.png --train " +
+                       Train()[0] + " " + Train()[1]);
+    ASSERT_EQ(r.exitCode, 0) << (r.out + r.err);
+    EXPECT_NE((r.out + r.err).find("identity operator, svd fit over 2 pairs"), std::string::npos) << (r.out + r.err);
+    EXPECT_TRUE(std::filesystem::exists(dir + "/k.png"));
+    auto op = ReadCortexOperatorFile(dir + "/id.json");
+    EXPECT_EQ(op.operatorName, "identity");
+    EXPECT_EQ(op.training["pairs"], 2);
+    r = RunBendrt("cortex bank -o " + dir + "/bank.png");
+    ASSERT_EQ(r.exitCode, 0) << (r.out + r.err);
+    EXPECT_NE((r.out + r.err).find("| all | | 100 | 100 | 517 |"), std::string::npos) << (r.out + r.err);
+    EXPECT_TRUE(std::filesystem::exists(dir + "/bank.png"));
+    // Edit an image with the operator file.
+    std::vector<float> px(64 * 64 * 3, 0.25f);
+    WriteImagePixels(dir + "/in.exr", 64, 64, 3, px);
+    r = RunBendrt("edit " + dir + "/in.exr " + dir + "/out.exr cortex '\"string operator\" \"" + dir + "/id.json\"' --explain");
+    ASSERT_EQ(r.exitCode, 0) << (r.out + r.err);
+    EXPECT_NE((r.out + r.err).find("cortex operator: identity"), std::string::npos) << (r.out + r.err);
+    // Errors: one line, non-zero exit, no output file.
+    for (const auto &[args, want] : std::vector<std::pair<std::string, std::string>>{
+             {"cortex learn sharpen -o " + dir + "/x.json --train " + Train()[0], "operator \"sharpen\" unknown"},
+             {"cortex learn identity -o " + dir + "/x.json", "--train"},
+             {"cortex learn spotlight -o " + dir + "/x.json --btf " + dir + "/nothere.btf --degrees 15", "nothere.btf"},
+             {"cortex learn identity -o " + dir + "/x.json --train " + dir + "/in.exr", "smaller than the 256x256"},
+             {"cortex learn bandpass -o " + dir + "/x.json --train " + Train()[0], "--bend"},
+         }) {
+        r = RunBendrt(args);
+        EXPECT_NE(r.exitCode, 0) << args;
+        EXPECT_NE((r.out + r.err).find(want), std::string::npos) << args << "\n" << (r.out + r.err);
+        EXPECT_FALSE(std::filesystem::exists(dir + "/x.json")) << args;
+    }
+}
+
+}  // namespace
+}  // namespace bendrt
