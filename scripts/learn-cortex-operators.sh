@@ -14,4 +14,22 @@ TRAIN=(astronaut.png brick.png camera.png chelsea.png coffee.png grass.png grave
 IMAGES=()
 for f in "${TRAIN[@]}"; do IMAGES+=("$D/$f"); done
 mkdir -p "$ROOT/scenes/cortex"
-"$BENDRT" cortex learn identity -o "$ROOT/editops/cortex/identity_operator.json" --train "${IMAGES[@]}" --quiet
+"$BENDRT" cortex learn identity -o "$ROOT/editops/cortex/identity_operator.json" --train "${IMAGES[@]}" --quiet \
+  --kernel "$ROOT/scenes/cortex/identity-kernel.png"
+"$BENDRT" cortex learn edge -o "$ROOT/scenes/cortex/edge.json" --train "${IMAGES[@]}" --quiet \
+  --kernel "$ROOT/scenes/cortex/edge-kernel.png"
+"$BENDRT" cortex learn bandpass -o "$ROOT/scenes/cortex/roughen.json" --train "${IMAGES[@]}" --quiet \
+  --bend '"string band" "roughen" "float gain" 2'
+# Spotlight: the build's leather BTF (matgen seed 1) and two more seeds, baked the same way.
+TMP="$(mktemp -d)"
+trap 'rm -rf "$TMP"' EXIT
+BTFS=("$ROOT/scenes/assets/leather.btf")
+for seed in 2 3; do
+  "$BENDRT" matgen leather --quiet --size 256 --seed "$seed" -o "$TMP/leather$seed.exr"
+  "$BENDRT" btf bake "$TMP/leather$seed.exr" -o "$TMP/leather$seed.btf" --size 64 --components 40,16,16 --quiet
+  BTFS+=("$TMP/leather$seed.btf")
+done
+for deg in 15 -15; do
+  "$BENDRT" cortex learn spotlight -o "$ROOT/scenes/cortex/spotlight$( [ "$deg" -gt 0 ] && echo +)$deg.json" \
+    --btf "${BTFS[@]}" --degrees "$deg" --quiet
+done

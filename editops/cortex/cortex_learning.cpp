@@ -1,6 +1,5 @@
 #include "editops/cortex/cortex_learning.h"
 
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -82,18 +81,22 @@ std::vector<std::complex<double>> CortexTransfer(const GaborBank &bank, std::spa
     if (int(coefficients.size()) != bank.Size())
         throw std::invalid_argument("operator has " + std::to_string(coefficients.size()) + " coefficients, the bank " +
                                     std::to_string(bank.Size()) + " filters");
+    // Filters in chunks: spectra in parallel, summed in filter order (the same result on every run).
     const size_t block = size_t(rows) * (cols / 2 + 1);
-    tbb::enumerable_thread_specific<std::pair<Spectrum, Spectrum>> scratch(
-        [&] { return std::make_pair(Spectrum(block), Spectrum(block, 0.0)); });
-    tbb::parallel_for(0, bank.Size(), [&](int i) {
-        if (coefficients[i] == 0 || !bank.Resolvable(i, tpd)) return;
-        auto &[one, sum] = scratch.local();
-        bank.Spectrum(i, rows, cols, tpd, one.data());
-        for (size_t k = 0; k < block; ++k) sum[k] += coefficients[i] * std::conj(one[k]);
-    });
+    constexpr int kChunk = 16;
+    std::vector<Spectrum> one(kChunk, Spectrum(block));
     Spectrum total(block, 0.0);
-    for (auto &s : scratch)
-        for (size_t k = 0; k < block; ++k) total[k] += s.second[k];
+    for (int i0 = 0; i0 < bank.Size(); i0 += kChunk) {
+        const int len = std::min(kChunk, bank.Size() - i0);
+        tbb::parallel_for(0, len, [&](int j) {
+            if (coefficients[i0 + j] != 0 && bank.Resolvable(i0 + j, tpd)) bank.Spectrum(i0 + j, rows, cols, tpd, one[j].data());
+        });
+        for (int j = 0; j < len; ++j) {
+            const double a = coefficients[i0 + j];
+            if (a == 0 || !bank.Resolvable(i0 + j, tpd)) continue;
+            for (size_t k = 0; k < block; ++k) total[k] += a * std::conj(one[j][k]);
+        }
+    }
     return total;
 }
 
@@ -133,28 +136,28 @@ CortexLearned LearnCortexOperator(const GaborBank &bank, const CortexTrainingSet
 
     std::vector<Spectrum> tHat(m), yHat(m);
     Eigen::MatrixXd coeffs(m, n);
-    Eigen::MatrixXd pooledNormal = Eigen::MatrixXd::Zero(n, n);
-    Eigen::VectorXd pooledRhs = Eigen::VectorXd::Zero(n);
-    double targetEnergy = 0, editEnergy = 0;
-    std::mutex mutex;
+    std::vector<PairSystem> systems(opt.fit == CortexFit::Pooled ? m : 0);
+    std::vector<double> targetEnergies(m), editEnergies(m);
     std::atomic<int> done{0};
     tbb::parallel_for(0, m, [&](int i) {
         tHat[i] = ToDouble(HalfSpectrum(set.pairs[i].source, rows, cols));
         yHat[i] = ToDouble(HalfSpectrum(set.pairs[i].target, rows, cols));
         PairSystem sys = BuildNormalEquations(*spectra, active, tHat[i], yHat[i], rows, cols);
-        Eigen::VectorXd a = opt.fit == CortexFit::Svd ? Solve(sys.normal, sys.rhs, opt.ridge) : Eigen::VectorXd();
-        {
-            std::lock_guard<std::mutex> lock(mutex);
-            if (opt.fit == CortexFit::Svd) coeffs.row(i) = a.transpose();
-            else pooledNormal += sys.normal, pooledRhs += sys.rhs;
-            targetEnergy += sys.targetEnergy, editEnergy += sys.editEnergy;
-        }
+        targetEnergies[i] = sys.targetEnergy, editEnergies[i] = sys.editEnergy;
+        if (opt.fit == CortexFit::Svd) coeffs.row(i) = Solve(sys.normal, sys.rhs, opt.ridge).transpose();
+        else systems[i] = std::move(sys);
         if (opt.progress) opt.progress(++done, m);
     });
+    // Sums in pair order, so that a training set gives the same operator on every run.
+    double targetEnergy = 0, editEnergy = 0;
+    for (int i = 0; i < m; ++i) targetEnergy += targetEnergies[i], editEnergy += editEnergies[i];
 
     CortexLearned out;
     Eigen::VectorXd a;
     if (opt.fit == CortexFit::Pooled) {
+        Eigen::MatrixXd pooledNormal = Eigen::MatrixXd::Zero(n, n);
+        Eigen::VectorXd pooledRhs = Eigen::VectorXd::Zero(n);
+        for (const PairSystem &sys : systems) pooledNormal += sys.normal, pooledRhs += sys.rhs;
         a = Solve(pooledNormal, pooledRhs, opt.ridge);
     } else {
         Eigen::BDCSVD<Eigen::MatrixXd> svd(coeffs, Eigen::ComputeThinV);

@@ -3,6 +3,7 @@
 //                     [--pooled] [--size N] [--seed S] [--kernel K.png] [--quiet]
 // Learns a cortex operator (thesis Ch. 5.3) from example edits; apply it with Edit "cortex".
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -202,7 +203,7 @@ int RunLearn(const LearnArgs &a) {
         }
         if (!(a.ridge >= 0)) throw UserError("--ridge must be >= 0");
         nlohmann::json sources = nlohmann::json::array();
-        for (const auto &p : set.pairs) sources.push_back(p.label);
+        for (const auto &p : set.pairs) sources.push_back(std::filesystem::path(p.label).filename().string());
         training["pairs"] = set.pairs.size();
         training["size"] = {set.cols, set.rows};
         training["sources"] = sources;
