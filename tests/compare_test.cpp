@@ -153,7 +153,7 @@ TEST(Compare, BadInputIsAOneLineError) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("<--edit>:1:30: \"gian\": unused parameter."), std::string::npos) << r.err;
     r = run("--texture w --edit 'blur' -o '" + dir + "/o1'");
-    EXPECT_NE(r.err.find("\"blur\": edit operator unknown (bend)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("\"blur\": edit operator unknown (bend, cortex)"), std::string::npos) << r.err;
     test::WriteFile(dir + "/afile", "x");
     r = run("--texture w --edit 'bend \"string band\" \"roughen\"' -o '" + dir + "/afile/sub'");
     EXPECT_EQ(r.exitCode, 1);

@@ -87,7 +87,7 @@ TEST(SceneEdit, ErrorsNameTheirLocation) {
     };
     EXPECT_EQ(errors("Edit \"nope\" \"bend\" \"string band\" \"roughen\"\n"),
               (std::vector<std::string>{"e.pbrt:3:1: \"nope\": no spectrum texture of that name to edit"}));
-    EXPECT_EQ(errors("Edit \"t\" \"blur\"\n"), (std::vector<std::string>{"e.pbrt:3:1: \"blur\": edit operator unknown (bend)"}));
+    EXPECT_EQ(errors("Edit \"t\" \"blur\"\n"), (std::vector<std::string>{"e.pbrt:3:1: \"blur\": edit operator unknown (bend, cortex)"}));
     EXPECT_EQ(errors("Edit \"t\" \"bend\" \"string band\" \"roughen\" \"float gian\" 2\n"),
               (std::vector<std::string>{"e.pbrt:3:41: \"gian\": unused parameter."}));
     EXPECT_EQ(errors("Edit \"t\" \"bend\" \"float cycles_per_texel\" [0.1 0.9]\n"),
