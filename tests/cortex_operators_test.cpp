@@ -6,11 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <thread>
 
 #include "editops/cortex/cortex_learning.h"
 #include "editops/cortex/cortex_operator_file.h"
 #include "editops/cortex/edge_enhancement.h"
+#include "materials/btf/ubo2014_file.h"
 #include "renderer/edits/cortex_training.h"
 #include "tests/test_util.h"
 
@@ -181,6 +183,31 @@ TEST(CortexCli, LearnBankEditAndErrors) {
         EXPECT_NE((r.out + r.err).find(want), std::string::npos) << args << "\n" << (r.out + r.err);
         EXPECT_FALSE(std::filesystem::exists(dir + "/x.json")) << args;
     }
+}
+
+}  // namespace
+}  // namespace bendrt
+
+namespace bendrt {
+namespace {
+
+// btf slice --light-dir/--view-dir at a measured pair's directions equals --light/--view.
+TEST(CortexCli, SliceAtMeasuredDirectionsEqualsTheMeasuredSlice) {
+    const std::string dir = TempDir("cortex_slice"), btf = SourceDir() + "/scenes/assets/leather.btf";
+    BtfFile file = ReadBtfFile(btf);
+    const int l = 37, v = 5;
+    auto deg = [](float a) { return std::to_string(a * 180 / std::numbers::pi); };
+    auto r = RunBendrt("btf slice " + btf + " --light " + std::to_string(l) + " --view " + std::to_string(v) + " -o " + dir + "/a.exr");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    r = RunBendrt("btf slice " + btf + " --light-dir " + deg(file.lights[l].theta) + " " + deg(file.lights[l].phi) +
+                  " --view-dir " + deg(file.views[v].theta) + " " + deg(file.views[v].phi) + " -o " + dir + "/b.exr");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto a = ReadImagePixels(dir + "/a.exr"), b = ReadImagePixels(dir + "/b.exr");
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) ASSERT_NEAR(a[i], b[i], 2e-3 * (1 + std::abs(a[i]))) << i;
+    r = RunBendrt("btf slice " + btf + " --light 1 --view-dir 0 0 -o " + dir + "/c.exr");
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.err.find("give either --light L --view V"), std::string::npos) << r.err;
 }
 
 }  // namespace
