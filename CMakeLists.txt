@@ -48,15 +48,7 @@ target_link_libraries(bendrt_core PUBLIC ZLIB::ZLIB)
 # --- editops: pure functions over texture stacks; links neither renderer nor materials
 file(GLOB_RECURSE EDITOPS_SOURCES CONFIGURE_DEPENDS editops/*.cpp)
 add_library(bendrt_editops STATIC ${EDITOPS_SOURCES})
-target_include_directories(bendrt_editops PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/generated)
-# The identity operator G_I (bendrt cortex learn identity) is embedded: edit strengths need it.
-set(CORTEX_IDENTITY ${CMAKE_SOURCE_DIR}/editops/cortex/identity_operator.json)
-set(CORTEX_IDENTITY_JSON "")
-if(EXISTS ${CORTEX_IDENTITY})
-  file(READ ${CORTEX_IDENTITY} CORTEX_IDENTITY_JSON)
-endif()
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CORTEX_IDENTITY})
-configure_file(editops/cortex/cortex_identity_operator.h.in ${CMAKE_BINARY_DIR}/generated/cortex_identity_operator.h @ONLY)
+target_include_directories(bendrt_editops PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(bendrt_editops PUBLIC Eigen3::Eigen PkgConfig::FFTW3F ${FFTW3F_THREADS_LIB} TBB::tbb nlohmann_json::nlohmann_json)
 
 # --- materials: BSDFs, textures, measured-data classes ----------------------

@@ -23,10 +23,15 @@ std::vector<float> Texture(int n, uint64_t seed) {
     return t;
 }
 
+const std::vector<double> &Identity() {
+    static const auto c = ReadCortexOperatorFile(std::string(BENDRT_SOURCE_DIR) + "/scenes/cortex/identity.json").coefficients;
+    return c;
+}
+
 void BM_CortexApply(benchmark::State &state) {
     const int n = int(state.range(0));
     auto bank = GaborBank::Create();
-    auto k = CortexTransfer(*bank, ShippedIdentityOperator().coefficients, n, n, GaborBank::kRetinaTexelsPerDegree);
+    auto k = CortexTransfer(*bank, Identity(), n, n, GaborBank::kRetinaTexelsPerDegree);
     std::vector<std::complex<float>> delta(k.size());
     for (size_t i = 0; i < k.size(); ++i) delta[i] = std::complex<float>((k[i] - 1.0) / (double(n) * n));
     auto t = Texture(n, 1);
@@ -40,7 +45,7 @@ void BM_CortexTransfer(benchmark::State &state) {
     const int n = int(state.range(0));
     auto bank = GaborBank::Create();
     for (auto _ : state)
-        benchmark::DoNotOptimize(CortexTransfer(*bank, ShippedIdentityOperator().coefficients, n, n, GaborBank::kRetinaTexelsPerDegree));
+        benchmark::DoNotOptimize(CortexTransfer(*bank, Identity(), n, n, GaborBank::kRetinaTexelsPerDegree));
 }
 
 // The registry's cortex row on 202 planes of 400² (a UBO2014-size BTF's eigen-textures): the

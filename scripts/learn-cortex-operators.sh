@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Re-learns the cortex operators the project ships (run after changing the bank, then commit):
-#   editops/cortex/identity_operator.json  G_I, embedded in bendrt (edit strengths need it)
-#   scenes/cortex/*.json                    the operators the cortex scenes use
+#   scenes/cortex/identity.json   G_I on photographs (tests/cortex_identity_test.cpp: held-out target)
+#   scenes/cortex/*.json          the operators the cortex scenes use
 # Training data: photographs and textures of Debian's python3-skimage (scripts/setup.sh extracts
 # them; the six in HELD_OUT are kept for the tests), and BTFs baked from bendrt matgen leathers.
 set -euo pipefail
@@ -14,12 +14,16 @@ TRAIN=(astronaut.png brick.png camera.png chelsea.png coffee.png grass.png grave
 IMAGES=()
 for f in "${TRAIN[@]}"; do IMAGES+=("$D/$f"); done
 mkdir -p "$ROOT/scenes/cortex"
-"$BENDRT" cortex learn identity -o "$ROOT/editops/cortex/identity_operator.json" --train "${IMAGES[@]}" --quiet \
+"$BENDRT" cortex learn identity -o "$ROOT/scenes/cortex/identity.json" --train "${IMAGES[@]}" --quiet \
   --kernel "$ROOT/scenes/cortex/identity-kernel.png"
 "$BENDRT" cortex learn edge -o "$ROOT/scenes/cortex/edge.json" --train "${IMAGES[@]}" --quiet \
   --kernel "$ROOT/scenes/cortex/edge-kernel.png"
-"$BENDRT" cortex learn bandpass -o "$ROOT/scenes/cortex/roughen.json" --train "${IMAGES[@]}" --quiet \
-  --bend '"string band" "roughen" "float gain" 2'
+# Operators act at the texel size they are learned at: roughen for the leather SVBRDF (0.1 mm)
+# and for its baked BTF (0.4 mm).
+for mm in 0.1 0.4; do
+  "$BENDRT" cortex learn bandpass -o "$ROOT/scenes/cortex/roughen-${mm}mm.json" --train "${IMAGES[@]}" --quiet \
+    --mm-per-texel "$mm" --bend '"string band" "roughen" "float gain" 2'
+done
 # Spotlight: the build's leather BTF (matgen seed 1) and two more seeds, baked the same way.
 TMP="$(mktemp -d)"
 trap 'rm -rf "$TMP"' EXIT

@@ -14,6 +14,8 @@
 namespace bendrt {
 namespace {
 
+using namespace test;
+
 std::string Skimage(const std::string &name) {
     return std::string(BENDRT_TESTDATA_DIR) + "/python3-skimage/usr/lib/python3/dist-packages/skimage/data/" + name;
 }
@@ -25,9 +27,10 @@ double MaxErrorInside(const std::vector<float> &a, const std::vector<float> &b, 
     return m;
 }
 
-TEST(CortexIdentity, ShippedOperatorReproducesHeldOutPhotographs) {
+TEST(CortexIdentity, LearnedOperatorReproducesHeldOutPhotographs) {
     auto bank = GaborBank::Create();
-    const CortexOperatorFile &id = ShippedIdentityOperator();
+    // scenes/cortex/identity.json: learned by scripts/learn-cortex-operators.sh on 16 others.
+    const CortexOperatorFile id = ReadCortexOperatorFile(SourceDir() + "/scenes/cortex/identity.json");
     auto k = CortexTransfer(*bank, id.coefficients, 256, 256, GaborBank::kRetinaTexelsPerDegree);
     // Lee's tight frame (Eq. 5.13) beside it: reported, not a target (the thesis' point is that it
     // is not good enough); it must still be a frame that roughly reconstructs.

@@ -69,7 +69,7 @@ TEST(CortexOperators, EdgeKernelIsTheMeanEnhancementASignInvertedLaplacian) {
     });
     CortexLearned g = LearnCortexOperator(*bank, set);
     std::vector<double> diff = g.coefficients;
-    const auto &id = ShippedIdentityOperator().coefficients;
+    const auto &id = g.identityCoefficients;
     for (size_t i = 0; i < diff.size(); ++i) diff[i] -= id[i];
     auto learned = CortexKernelImage(CortexTransfer(*bank, diff, n, n, set.texelsPerDegree), n, n);
     std::vector<float> mean(size_t(n) * n, 0.f);
@@ -144,9 +144,18 @@ TEST_F(CortexSpotlight, MovesTheLightOnAHeldOutBtfBetterThanTheIdentity) {
         const auto &p = held.pairs[0];
         auto k = CortexTransfer(*bank, g.coefficients, held.rows, held.cols, held.texelsPerDegree);
         const double baseline = Rms(p.source, p.target), err = Rms(ApplyCortexTransfer(p.source, held.rows, held.cols, k), p.target);
-        std::printf("spotlight %+g deg on a held-out leather: |G T0 - T%+g| = %.4f, identity baseline %.4f (%.0f%% below)\n",
-                    degrees, degrees, err, baseline, 100 * (1 - err / baseline));
         EXPECT_LE(err, 0.7 * baseline) << degrees;
+        // The Edit's form, x + (G − G_I)x with the identity learned alongside, does as well.
+        std::vector<double> diff = g.coefficients;
+        for (size_t i = 0; i < diff.size(); ++i) diff[i] -= g.identityCoefficients[i];
+        auto d = ApplyCortexTransfer(p.source, held.rows, held.cols, CortexTransfer(*bank, diff, held.rows, held.cols, held.texelsPerDegree));
+        std::vector<float> edit(p.source.size());
+        for (size_t i = 0; i < edit.size(); ++i) edit[i] = p.source[i] + d[i];  // d = (G − G_I) x
+        const double editErr = Rms(edit, p.target);
+        std::printf("spotlight %+g deg on a held-out leather: |G T0 - T%+g| = %.4f, as the Edit |T0 + (G - G_I)T0 - T%+g| = "
+                    "%.4f, identity baseline %.4f (%.0f%% / %.0f%% below)\n",
+                    degrees, degrees, err, degrees, editErr, baseline, 100 * (1 - err / baseline), 100 * (1 - editErr / baseline));
+        EXPECT_LE(editErr, 0.7 * baseline) << degrees;
     }
 }
 

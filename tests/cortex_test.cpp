@@ -168,17 +168,23 @@ TEST(CortexLearning, BadTrainingSetsAreErrors) {
     EXPECT_THROW(LearnCortexOperator(*bank, nan), std::invalid_argument);
 }
 
+const std::vector<double> &Identity() {
+    static const auto c = ReadCortexOperatorFile(SourceDir() + "/scenes/cortex/identity.json").coefficients;
+    return c;
+}
+
 std::string WriteOperator(const std::string &dir, const std::vector<double> &coefficients, const std::string &name = "op.json") {
     CortexOperatorFile f;
     f.operatorName = "test";
     f.coefficients = coefficients;
+    f.identityCoefficients = Identity();
     std::string path = dir + "/" + name;
     WriteFile(path, CortexOperatorJson(f));
     return path;
 }
 
 std::vector<double> RandomOperator(uint32_t seed) {
-    const auto &id = ShippedIdentityOperator().coefficients;
+    const auto &id = Identity();
     std::mt19937 rng(seed);
     std::normal_distribution<double> nd;
     std::vector<double> c = id;
@@ -193,19 +199,19 @@ TEST(CortexEdit, IsTheIdentityPlusTheScaledDifferenceOfTheOperators) {
     const auto c = RandomOperator(3);
     const std::string op = WriteOperator(dir, c);
     const int n = 48;
-    const float mm = 0.3f;
-    const double tpd = TexelsPerDegree(mm, 80);
+    const float mm = 0.3f;  // not the operator's: it still acts at its own sampling
+    const double tpd = GaborBank::kRetinaTexelsPerDegree;
     TextureStack img(n, n, mm);
     auto t = RandomTexture(n, 5);
     img.AddPlane("c0", t);
     for (double r : {0.0, 1.0, 2.5}) {
         auto params = ParseParameterList("\"string operator\" \"" + op + "\" \"float strength\" " + std::to_string(r) +
-                                             " \"float distance\" 80 \"string range\" \"linear\"",
+                                             " \"string range\" \"linear\"",
                                          "<test>");
         auto edited = EditMaterialData(ImageEditData(img), "cortex", params, FileLoc{}, {});
         const auto &out = static_cast<const ImageEditData &>(*edited.data).Stack().Plane(0);
         auto g = ApplyCortexTransfer(t, n, n, CortexTransfer(*bank, c, n, n, tpd));
-        auto gi = ApplyCortexTransfer(t, n, n, CortexTransfer(*bank, ShippedIdentityOperator().coefficients, n, n, tpd));
+        auto gi = ApplyCortexTransfer(t, n, n, CortexTransfer(*bank, Identity(), n, n, tpd));
         double worst = 0;
         for (size_t i = 0; i < t.size(); ++i) {
             double want = t[i] + r * (double(g[i]) - gi[i]);
@@ -277,20 +283,25 @@ TEST(CortexEdit, BadOperatorFilesAndParametersAreOneLineErrors) {
     WriteFile(dir + "/other.json", "{\"format\": \"something-else\"}");
     CortexOperatorFile f;
     f.coefficients.assign(517, 0.0);
+    f.identityCoefficients.assign(517, 0.0);
     f.bankVersion = 0;
     WriteFile(dir + "/oldbank.json", CortexOperatorJson(f));
     f.bankVersion = GaborBank::kVersion;
     f.coefficients.resize(100);
     WriteFile(dir + "/short.json", CortexOperatorJson(f));
+    f.coefficients.resize(517);
+    f.identityCoefficients.clear();
+    WriteFile(dir + "/noidentity.json", CortexOperatorJson(f));
     EXPECT_NE(err("\"float strength\" 1").find("\"operator\": required"), std::string::npos);
     EXPECT_NE(err("\"string operator\" \"missing.json\"").find("cannot open"), std::string::npos);
     EXPECT_NE(err("\"string operator\" \"notjson.json\"").find("not a cortex operator file"), std::string::npos);
     EXPECT_NE(err("\"string operator\" \"other.json\"").find("not a cortex operator file"), std::string::npos);
     EXPECT_NE(err("\"string operator\" \"oldbank.json\"").find("bank version 0"), std::string::npos);
     EXPECT_NE(err("\"string operator\" \"short.json\"").find("expected 517 numbers, found 100"), std::string::npos);
+    EXPECT_NE(err("\"string operator\" \"noidentity.json\"").find("\"identity_coefficients\""), std::string::npos);
     const std::string good = WriteOperator(dir, RandomOperator(1), "good.json");
     EXPECT_NE(err("\"string operator\" \"good.json\" \"float strength\" 1e999").find("\"strength\""), std::string::npos);
-    EXPECT_NE(err("\"string operator\" \"good.json\" \"float distance\" -1").find("\"distance\""), std::string::npos);
+    EXPECT_NE(err("\"string operator\" \"good.json\" \"float distance\" 57").find("\"distance\": unused"), std::string::npos);
     EXPECT_EQ(err("\"string operator\" \"good.json\""), "");
 }
 

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <mutex>
 
@@ -25,13 +26,16 @@ FFT convolution per plane (periodic borders), so it is exact on a BTF's eigen-te
 | parameter | default | meaning |
 |---|---|---|
 | `string operator` | — | the operator file (`bendrt cortex learn … -o OP.json`), relative to the scene file |
-| `float strength` | 1 | r: the plane becomes x + r·(G − G_I)x, G_I the identity operator shipped with bendrt |
-| `float distance` | 57 | viewing distance in cm: with the texture's `mmPerTexel` it gives texels per degree of visual angle, the scale at which the bank's filters (defined in cycles per degree) are laid on the texels; without `mmPerTexel` the retina's 51.2 texels/° |
+| `float strength` | 1 | r: the plane becomes x + r·(G − G_I)x, G_I the identity learned with the operator (same textures, same sampling) |
 
-The thesis writes the strength as rG = r(G − G_I) + G_I; bendrt uses x + r(G − G_I)x, which equals
-it where G_I reproduces x (within 2·10⁻³ on the 5° retina) and, unlike it, leaves frequencies the
-bank does not cover (finer than 25.6 c/° at the viewing distance) untouched instead of removing
-them, and is the identity at r = 0. Filters above the texture's Nyquist frequency are left out.
+An operator is a filter on texels: it acts at the texel size it was learned at (the file's
+`texels_per_degree`; `cortex learn --mm-per-texel`, 0.194 mm at 57 cm by default, a BTF's own
+texels for `spotlight`). Learned coefficients do not carry over to another sampling of the bank
+(the 517 responses are too correlated for that), so learn an operator at the texel size of the
+textures it is for; `--explain` prints both. The thesis writes the strength as rG = r(G − G_I) +
+G_I; bendrt uses x + r(G − G_I)x, which equals it where G_I reproduces x (within 2·10⁻³ on held-out
+photographs) and, unlike it, leaves what the bank does not cover untouched and is the identity at
+r = 0.
 
 ```
 Edit "leather" "cortex" "string operator" "cortex/edge.json" "float strength" 1
@@ -43,7 +47,7 @@ struct CortexSettings final : EditOpSettings {
     CortexOperatorFile op;
     std::vector<double> identity;
     std::string file;
-    double strength = 1, distanceCm = GaborBank::kDefaultViewingDistanceCm;
+    double strength = 1;
     std::shared_ptr<const GaborBank> bank;
     // r (K_G − K_I) / (rows cols) per plane size and sampling, computed once for all planes.
     mutable std::mutex mutex;
@@ -75,22 +79,16 @@ std::shared_ptr<const EditOpSettings> ParseCortex(const EditParams &p) {
     } catch (const std::invalid_argument &e) {
         p.Fail("operator", e.what());
     }
-    try {
-        s->identity = ShippedIdentityOperator().coefficients;
-    } catch (const std::runtime_error &e) {
-        p.Fail("operator", e.what());
-    }
+    s->identity = s->op.identityCoefficients;
     s->strength = p.Float("strength").value_or(1);
     if (!std::isfinite(s->strength)) p.Fail("strength", "must be a finite number");
-    s->distanceCm = p.Float("distance").value_or(GaborBank::kDefaultViewingDistanceCm);
-    if (!(s->distanceCm > 0) || !std::isfinite(s->distanceCm)) p.Fail("distance", "must be a viewing distance > 0 (cm)");
     s->bank = GaborBank::Create(s->op.bankSeed);
     return s;
 }
 
 void ApplyCortex(EditPlanes &planes, const EditOpSettings &base) {
     const auto &s = static_cast<const CortexSettings &>(base);
-    const double tpd = TexelsPerDegree(planes.mmPerTexel, s.distanceCm);
+    const double tpd = s.op.texelsPerDegree;
     auto delta = s.Delta(planes.rows, planes.cols, tpd);
     tbb::parallel_for(size_t(0), planes.planes.size(),
                       [&](size_t i) { ApplyTransferDelta(planes.planes[i], planes.rows, planes.cols, *delta); });
@@ -98,18 +96,24 @@ void ApplyCortex(EditPlanes &planes, const EditOpSettings &base) {
 
 std::string ExplainCortex(const EditOpSettings &base, int rows, int cols, float mm) {
     const auto &s = static_cast<const CortexSettings &>(base);
-    const double tpd = TexelsPerDegree(mm, s.distanceCm);
+    const double tpd = s.op.texelsPerDegree;
+    const double opMm = GaborBank::kDefaultViewingDistanceCm * 10 * std::tan(std::numbers::pi / 180) / tpd;
     int resolvable = 0;
     for (int i = 0; i < s.bank->Size(); ++i) resolvable += s.bank->Resolvable(i, tpd);
-    char line[512];
+    char line[640];
     std::snprintf(line, sizeof line,
                   "cortex operator: %s (%s fit, training residual %.3g), strength %g\n"
-                  "scale: %.2f texels/degree (%s), plane %dx%d covers %.2f x %.2f degrees; %d of %d filters below Nyquist\n",
-                  s.op.operatorName.c_str(), s.op.fit.c_str(), s.op.residual, s.strength, tpd,
-                  mm > 0 ? (std::to_string(mm) + " mm/texel at " + std::to_string(s.distanceCm) + " cm").c_str()
-                         : "texel size unknown: the retina's",
-                  cols, rows, cols / tpd, rows / tpd, resolvable, s.bank->Size());
-    return line;
+                  "learned at %.2f texels/degree (%.3f mm/texel at 57 cm): %d of %d filters below Nyquist\n",
+                  s.op.operatorName.c_str(), s.op.fit.c_str(), s.op.residual, s.strength, tpd, opMm, resolvable, s.bank->Size());
+    std::string out = line;
+    if (mm > 0 && std::abs(mm / opMm - 1) > 0.02) {
+        std::snprintf(line, sizeof line,
+                      "this texture has %.3f mm/texel: the operator acts at %.2f x the physical scale it was learned at "
+                      "(learn it with --mm-per-texel %.3g for this texture)\n",
+                      mm, mm / opMm, mm);
+        out += line;
+    }
+    return out;
 }
 
 }  // namespace

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <mutex>
 #include <stdexcept>
 
 #include <Eigen/Dense>
@@ -26,7 +25,7 @@ double BinWeight(int kx, int cols) { return (kx == 0 || (cols % 2 == 0 && kx == 
 
 struct PairSystem {
     Eigen::MatrixXd normal;  // lower triangle
-    Eigen::VectorXd rhs;
+    Eigen::VectorXd rhs, identityRhs;  // for E T and for T itself (the operator's own G_I)
     double targetEnergy = 0, editEnergy = 0;  // Σ w |Ŷ|², Σ w |Ŷ − T̂|²
 };
 
@@ -37,9 +36,10 @@ PairSystem BuildNormalEquations(const Spectrum &spectra, const std::vector<int> 
     PairSystem sys;
     sys.normal = Eigen::MatrixXd::Zero(n, n);
     sys.rhs = Eigen::VectorXd::Zero(n);
+    sys.identityRhs = Eigen::VectorXd::Zero(n);
     constexpr int kChunk = 1024;
     Eigen::MatrixXd x(n, 2 * kChunk);
-    Eigen::VectorXd yc(2 * kChunk);
+    Eigen::VectorXd yc(2 * kChunk), tc(2 * kChunk);
     for (size_t k0 = 0; k0 < bins; k0 += kChunk) {
         const int len = int(std::min<size_t>(kChunk, bins - k0));
         for (int j = 0; j < len; ++j) {
@@ -47,6 +47,7 @@ PairSystem BuildNormalEquations(const Spectrum &spectra, const std::vector<int> 
             double sw = std::sqrt(BinWeight(int(k % wc), cols));
             std::complex<double> tw = t[k] * sw, yw = y[k] * sw;
             yc[j] = yw.real(), yc[len + j] = yw.imag();
+            tc[j] = tw.real(), tc[len + j] = tw.imag();
             sys.targetEnergy += std::norm(yw);
             sys.editEnergy += std::norm(yw - tw);
             for (int a = 0; a < n; ++a) {
@@ -58,6 +59,7 @@ PairSystem BuildNormalEquations(const Spectrum &spectra, const std::vector<int> 
         auto xs = x.leftCols(2 * len);
         sys.normal.selfadjointView<Eigen::Lower>().rankUpdate(xs);
         sys.rhs.noalias() += xs * yc.head(2 * len);
+        sys.identityRhs.noalias() += xs * tc.head(2 * len);
     }
     return sys;
 }
@@ -135,51 +137,55 @@ CortexLearned LearnCortexOperator(const GaborBank &bank, const CortexTrainingSet
     auto spectra = bank.Spectra(rows, cols, set.texelsPerDegree);
 
     std::vector<Spectrum> tHat(m), yHat(m);
-    Eigen::MatrixXd coeffs(m, n);
-    std::vector<PairSystem> systems(opt.fit == CortexFit::Pooled ? m : 0);
-    std::vector<double> targetEnergies(m), editEnergies(m);
+    std::vector<PairSystem> systems(m);
     std::atomic<int> done{0};
     tbb::parallel_for(0, m, [&](int i) {
         tHat[i] = ToDouble(HalfSpectrum(set.pairs[i].source, rows, cols));
         yHat[i] = ToDouble(HalfSpectrum(set.pairs[i].target, rows, cols));
-        PairSystem sys = BuildNormalEquations(*spectra, active, tHat[i], yHat[i], rows, cols);
-        targetEnergies[i] = sys.targetEnergy, editEnergies[i] = sys.editEnergy;
-        if (opt.fit == CortexFit::Svd) coeffs.row(i) = Solve(sys.normal, sys.rhs, opt.ridge).transpose();
-        else systems[i] = std::move(sys);
+        systems[i] = BuildNormalEquations(*spectra, active, tHat[i], yHat[i], rows, cols);
         if (opt.progress) opt.progress(++done, m);
     });
     // Sums in pair order, so that a training set gives the same operator on every run.
     double targetEnergy = 0, editEnergy = 0;
-    for (int i = 0; i < m; ++i) targetEnergy += targetEnergies[i], editEnergy += editEnergies[i];
+    for (const PairSystem &sys : systems) targetEnergy += sys.targetEnergy, editEnergy += sys.editEnergy;
+
+    // One fit (Eq. 5.8–5.11 or 5.9) for the targets `y` with right-hand sides `rhs`.
+    auto fit = [&](const std::vector<Spectrum> &y, Eigen::VectorXd PairSystem::*rhs, std::vector<double> *singular) {
+        Eigen::VectorXd a;
+        if (opt.fit == CortexFit::Pooled) {
+            Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
+            Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+            for (const PairSystem &sys : systems) normal += sys.normal, b += sys.*rhs;
+            a = Solve(normal, b, opt.ridge);
+        } else {
+            Eigen::MatrixXd coeffs(m, n);
+            tbb::parallel_for(0, m, [&](int i) { coeffs.row(i) = Solve(systems[i].normal, systems[i].*rhs, opt.ridge).transpose(); });
+            Eigen::BDCSVD<Eigen::MatrixXd> svd(coeffs, Eigen::ComputeThinV);
+            Eigen::VectorXd v = svd.matrixV().col(0);
+            if (singular)
+                for (int k = 0; k < std::min<int>(8, int(svd.singularValues().size())); ++k) singular->push_back(svd.singularValues()[k]);
+            // Sign and scale: least squares of s·G_v T_i against the targets over all pairs.
+            std::vector<double> full(bank.Size(), 0.0);
+            for (int k = 0; k < n; ++k) full[active[k]] = v[k];
+            Spectrum kv = CortexTransfer(bank, full, rows, cols, set.texelsPerDegree);
+            double num = 0, den = 0;
+            for (int i = 0; i < m; ++i)
+                for (size_t k = 0; k < kv.size(); ++k) {
+                    double w = BinWeight(int(k % (cols / 2 + 1)), cols);
+                    std::complex<double> g = kv[k] * tHat[i][k];
+                    num += w * (y[i][k] * std::conj(g)).real();
+                    den += w * std::norm(g);
+                }
+            a = v * (den > 0 ? num / den : 0.0);
+        }
+        std::vector<double> c(bank.Size(), 0.0);
+        for (int k = 0; k < n; ++k) c[active[k]] = a[k];
+        return c;
+    };
 
     CortexLearned out;
-    Eigen::VectorXd a;
-    if (opt.fit == CortexFit::Pooled) {
-        Eigen::MatrixXd pooledNormal = Eigen::MatrixXd::Zero(n, n);
-        Eigen::VectorXd pooledRhs = Eigen::VectorXd::Zero(n);
-        for (const PairSystem &sys : systems) pooledNormal += sys.normal, pooledRhs += sys.rhs;
-        a = Solve(pooledNormal, pooledRhs, opt.ridge);
-    } else {
-        Eigen::BDCSVD<Eigen::MatrixXd> svd(coeffs, Eigen::ComputeThinV);
-        Eigen::VectorXd v = svd.matrixV().col(0);
-        for (int k = 0; k < std::min<int>(8, int(svd.singularValues().size())); ++k)
-            out.singularValues.push_back(svd.singularValues()[k]);
-        // Sign and scale: least squares of s·G_v T_i against E T_i over all pairs.
-        std::vector<double> full(bank.Size(), 0.0);
-        for (int k = 0; k < n; ++k) full[active[k]] = v[k];
-        Spectrum kv = CortexTransfer(bank, full, rows, cols, set.texelsPerDegree);
-        double num = 0, den = 0;
-        for (int i = 0; i < m; ++i)
-            for (size_t k = 0; k < kv.size(); ++k) {
-                double w = BinWeight(int(k % (cols / 2 + 1)), cols);
-                std::complex<double> g = kv[k] * tHat[i][k];
-                num += w * (yHat[i][k] * std::conj(g)).real();
-                den += w * std::norm(g);
-            }
-        a = v * (den > 0 ? num / den : 0.0);
-    }
-    out.coefficients.assign(bank.Size(), 0.0);
-    for (int k = 0; k < n; ++k) out.coefficients[active[k]] = a[k];
+    out.coefficients = fit(yHat, &PairSystem::rhs, &out.singularValues);
+    out.identityCoefficients = fit(tHat, &PairSystem::identityRhs, nullptr);
 
     Spectrum g = CortexTransfer(bank, out.coefficients, rows, cols, set.texelsPerDegree);
     double err = 0;

@@ -39,6 +39,10 @@ struct CortexLearnOptions {
 
 struct CortexLearned {
     std::vector<double> coefficients;       // one per filter (0 for filters beyond Nyquist)
+    // The identity learned on the same textures at the same sampling (pairs (T, T)): the G_I an
+    // edit's strength is measured from. It shares the operator's normal equations, so it costs
+    // one more right-hand side, and G − G_I then holds the edit and not the bank's sampling.
+    std::vector<double> identityCoefficients;
     double residual = 0;                    // sqrt(Σ ||E T − G T||² / Σ ||E T||²)
     double editResidual = 0;                // sqrt(Σ ||E T − G T||² / Σ ||E T − T||²), 0 when E = I
     std::vector<double> pairResidual;       // per pair, relative to ||E T||

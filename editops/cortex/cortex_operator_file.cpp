@@ -5,7 +5,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cortex_identity_operator.h"  // generated: kShippedIdentityJson
 
 namespace bendrt {
 
@@ -20,6 +19,7 @@ std::string CortexOperatorJson(const CortexOperatorFile &op) {
     j["edit_residual"] = op.editResidual;
     j["training"] = op.training;
     j["coefficients"] = op.coefficients;
+    j["identity_coefficients"] = op.identityCoefficients;
     return j.dump(1) + "\n";
 }
 
@@ -49,6 +49,9 @@ CortexOperatorFile ParseCortexOperator(const std::string &text, const std::strin
         if (j.contains("training")) op.training = j["training"];
         if (!j.contains("coefficients") || !j["coefficients"].is_array()) fail("coefficients", "missing");
         op.coefficients = j["coefficients"].get<std::vector<double>>();
+        if (!j.contains("identity_coefficients") || !j["identity_coefficients"].is_array())
+            fail("identity_coefficients", "missing (written by an older bendrt: learn the operator again)");
+        op.identityCoefficients = j["identity_coefficients"].get<std::vector<double>>();
     } catch (const nlohmann::json::exception &e) {
         throw std::invalid_argument(what + ": " + e.what());
     }
@@ -58,8 +61,14 @@ CortexOperatorFile ParseCortexOperator(const std::string &text, const std::strin
     if (op.coefficients.size() != size_t(GaborBank::kFilterCount))
         fail("coefficients", "expected " + std::to_string(GaborBank::kFilterCount) + " numbers, found " +
                                  std::to_string(op.coefficients.size()));
-    for (size_t i = 0; i < op.coefficients.size(); ++i)
+    if (op.identityCoefficients.size() != op.coefficients.size())
+        fail("identity_coefficients", "expected " + std::to_string(op.coefficients.size()) + " numbers, found " +
+                                          std::to_string(op.identityCoefficients.size()));
+    for (size_t i = 0; i < op.coefficients.size(); ++i) {
         if (!std::isfinite(op.coefficients[i])) fail("coefficients", "value " + std::to_string(i) + " is not finite");
+        if (!std::isfinite(op.identityCoefficients[i]))
+            fail("identity_coefficients", "value " + std::to_string(i) + " is not finite");
+    }
     if (!(op.texelsPerDegree > 0)) fail("texels_per_degree", "must be > 0");
     return op;
 }
@@ -70,15 +79,6 @@ CortexOperatorFile ReadCortexOperatorFile(const std::string &path) {
     std::stringstream ss;
     ss << in.rdbuf();
     return ParseCortexOperator(ss.str(), path);
-}
-
-const CortexOperatorFile &ShippedIdentityOperator() {
-    static const CortexOperatorFile *op = [] () -> const CortexOperatorFile * {
-        if (std::string(kShippedIdentityJson).empty()) return nullptr;
-        return new CortexOperatorFile(ParseCortexOperator(kShippedIdentityJson, "editops/cortex/identity_operator.json"));
-    }();
-    if (!op) throw std::runtime_error("this build ships no identity operator (editops/cortex/identity_operator.json)");
-    return *op;
 }
 
 }  // namespace bendrt

@@ -1,7 +1,7 @@
 // The operator file (`bendrt cortex learn -o OP.json`): which bank it belongs to (seed and
-// version: the bank is rebuilt from them), the coefficient per filter, how it was trained and how
-// well it fits. Also the identity operator G_I that ships with bendrt (learned once by
-// `bendrt cortex learn identity`, embedded at build time), which the strength of an edit needs.
+// version: the bank is rebuilt from them), the coefficient per filter, the identity G_I learned on
+// the same textures at the same sampling (an edit's strength is measured from it), how it was
+// trained and how well it fits.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -20,7 +20,7 @@ struct CortexOperatorFile {
     uint64_t bankSeed = GaborBank::kDefaultSeed;
     int bankVersion = GaborBank::kVersion;
     double texelsPerDegree = GaborBank::kRetinaTexelsPerDegree;  // of the training textures
-    std::vector<double> coefficients;
+    std::vector<double> coefficients, identityCoefficients;
     double residual = 0, editResidual = 0;
     nlohmann::json training;  // the training set's description (sources, size, options)
 };
@@ -30,8 +30,5 @@ std::string CortexOperatorJson(const CortexOperatorFile &op);
 // std::invalid_argument naming the field. `what` names the source in messages.
 CortexOperatorFile ParseCortexOperator(const std::string &text, const std::string &what);
 CortexOperatorFile ReadCortexOperatorFile(const std::string &path);
-
-// The shipped identity operator; throws std::runtime_error when this build has none.
-const CortexOperatorFile &ShippedIdentityOperator();
 
 }  // namespace bendrt

@@ -120,6 +120,7 @@ struct LearnArgs {
     std::vector<std::string> train, btfs;
     double degrees = std::nan("");
     double ridge = CortexLearnOptions{}.ridge;
+    double mmPerTexel = 0;
     int size = GaborBank::kRetinaSize;
     uint64_t seed = 1;
     bool pooled = false, quiet = false;
@@ -176,23 +177,24 @@ int RunLearn(const LearnArgs &a) {
         if (op != "bandpass" && !a.bend.empty()) throw UserError("--bend: only for the bandpass operator");
         if (op == "identity") {
             needImages();
-            set = ImageTrainingSet(a.train, a.size, [](std::vector<float> &, int, int) {});
+            set = ImageTrainingSet(a.train, a.size, [](std::vector<float> &, int, int) {}, a.mmPerTexel);
         } else if (op == "edge") {
             needImages();
             training["edits"] = "E = I + sX SX'SX + sY SY'SY + sG G'G, s ~ U(0, 0.5), random Gabor G";
             training["edit_seed"] = a.seed;
             set = ImageTrainingSet(a.train, a.size, [&](std::vector<float> &p, int size, int i) {
                 ApplyEdgeEnhancement(p, size, size, EdgeEnhancementTransfer(DrawEdgeEnhancement(a.seed, i), size, size));
-            });
+            }, a.mmPerTexel);
         } else if (op == "bandpass") {
             needImages();
             if (a.bend.empty()) throw UserError("cortex learn bandpass: give the bend parameters with --bend '\"string band\" \"roughen\" \"float gain\" 2'");
             training["bend"] = a.bend;
-            set = ImageTrainingSet(a.train, a.size, OperatorEdit("bend", a.bend));
+            set = ImageTrainingSet(a.train, a.size, OperatorEdit("bend", a.bend, a.mmPerTexel), a.mmPerTexel);
         } else if (op == "spotlight") {
             if (a.btfs.empty()) throw UserError("cortex learn spotlight: give the training BTFs with --btf FILE...");
             if (!std::isfinite(a.degrees)) throw UserError("cortex learn spotlight: give the light's azimuth change with --degrees 15 (or -15)");
             if (!a.train.empty()) throw UserError("--train: the spotlight operator learns from BTFs (--btf)");
+            if (a.mmPerTexel > 0) throw UserError("--mm-per-texel: the spotlight operator takes the BTFs' texel size");
             training["light_from"] = {30, 0};
             training["light_to"] = {30, a.degrees};
             training["view"] = {0, 0};
@@ -202,6 +204,7 @@ int RunLearn(const LearnArgs &a) {
             throw UserError("cortex learn: operator \"" + op + "\" unknown (identity, edge, bandpass, spotlight)");
         }
         if (!(a.ridge >= 0)) throw UserError("--ridge must be >= 0");
+        if (a.mmPerTexel < 0 || !std::isfinite(a.mmPerTexel)) throw UserError("--mm-per-texel must be > 0");
         nlohmann::json sources = nlohmann::json::array();
         for (const auto &p : set.pairs) sources.push_back(std::filesystem::path(p.label).filename().string());
         training["pairs"] = set.pairs.size();
@@ -229,6 +232,7 @@ int RunLearn(const LearnArgs &a) {
         file.bankSeed = bank->Seed();
         file.texelsPerDegree = set.texelsPerDegree;
         file.coefficients = learned.coefficients;
+        file.identityCoefficients = learned.identityCoefficients;
         file.residual = learned.residual;
         file.editResidual = learned.editResidual;
         if (!learned.singularValues.empty()) training["singular_values"] = learned.singularValues;
@@ -250,15 +254,9 @@ int RunLearn(const LearnArgs &a) {
         if (!a.kernel.empty() || op == "edge") {
             const int n = 128;
             auto g = CortexKernelImage(CortexTransfer(*bank, file.coefficients, n, n, set.texelsPerDegree), n, n);
-            std::vector<float> d = g;
-            try {
-                std::vector<double> diff(file.coefficients);
-                const auto &id = ShippedIdentityOperator().coefficients;
-                for (size_t i = 0; i < diff.size(); ++i) diff[i] -= id[i];
-                d = CortexKernelImage(CortexTransfer(*bank, diff, n, n, set.texelsPerDegree), n, n);
-            } catch (const std::runtime_error &) {
-                for (size_t i = 0; i < d.size(); ++i) d[i] -= (i == size_t(n / 2) * n + n / 2);
-            }
+            std::vector<double> diff(file.coefficients);
+            for (size_t i = 0; i < diff.size(); ++i) diff[i] -= file.identityCoefficients[i];
+            auto d = CortexKernelImage(CortexTransfer(*bank, diff, n, n, set.texelsPerDegree), n, n);
             if (op == "edge") {
                 // The mean example edit's kernel minus the identity, and the sign-inverted Laplacian
                 // with diagonal weights (Fig. 5.8), against the learned (G − G_I) δ.
@@ -298,6 +296,8 @@ void AddCortexCommand(CLI::App &app, int *exitCode) {
     learn->add_option("-o,--output", la->output, "operator file (JSON)")->required();
     learn->add_option("--train", la->train, "training images (identity, edge, bandpass): luminance, central crop");
     learn->add_option("--size", la->size, "training texture size in texels (default 256, the retina)");
+    learn->add_option("--mm-per-texel", la->mmPerTexel,
+                      "texel size the operator is for (default 0.194: the retina's 51.2 texels/degree at 57 cm)");
     learn->add_option("--bend", la->bend, "bandpass: the bend parameters in scene syntax, e.g. '\"string band\" \"roughen\" \"float gain\" 2'");
     learn->add_option("--btf", la->btfs, "spotlight: training BTFs (.btf)");
     learn->add_option("--degrees", la->degrees, "spotlight: light azimuth change in degrees (15 or -15)");

@@ -46,10 +46,11 @@ double RetinaMmPerTexel() {
     return GaborBank::kDefaultViewingDistanceCm * 10 * std::tan(std::numbers::pi / 180) / GaborBank::kRetinaTexelsPerDegree;
 }
 
-CortexTrainingSet ImageTrainingSet(const std::vector<std::string> &images, int size, const TextureEdit &edit) {
+CortexTrainingSet ImageTrainingSet(const std::vector<std::string> &images, int size, const TextureEdit &edit,
+                                   double mmPerTexel) {
     CortexTrainingSet set;
     set.rows = set.cols = size;
-    set.texelsPerDegree = GaborBank::kRetinaTexelsPerDegree;
+    set.texelsPerDegree = TexelsPerDegree(mmPerTexel > 0 ? mmPerTexel : RetinaMmPerTexel());
     for (size_t i = 0; i < images.size(); ++i) {
         CortexPair p;
         p.label = images[i];
@@ -61,7 +62,7 @@ CortexTrainingSet ImageTrainingSet(const std::vector<std::string> &images, int s
     return set;
 }
 
-TextureEdit OperatorEdit(const std::string &opName, const std::string &text) {
+TextureEdit OperatorEdit(const std::string &opName, const std::string &text, double mmPerTexel) {
     const std::string where = "<" + opName + " parameters>";
     FileLoc loc{InternFilename(where), 1, 1};
     const EditOperator *op = &EditOperatorRegistry().Get(opName, loc);
@@ -69,11 +70,12 @@ TextureEdit OperatorEdit(const std::string &opName, const std::string &text) {
     SceneEditParams p(*params, loc);
     std::shared_ptr<const EditOpSettings> settings = op->parse(p);
     params->ReportUnused();
-    return [op, settings, params, loc](std::vector<float> &plane, int size, int) {
+    const float mm = float(mmPerTexel > 0 ? mmPerTexel : RetinaMmPerTexel());
+    return [op, settings, params, loc, mm](std::vector<float> &plane, int size, int) {
         EditPlanes planes;
         planes.planes = {std::span<float>(plane)};
         planes.rows = planes.cols = size;
-        planes.mmPerTexel = float(RetinaMmPerTexel());
+        planes.mmPerTexel = mm;
         try {
             op->apply(planes, *settings);
         } catch (const EditParamError &e) {
