@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
-#include <thread>
 
 #include "editops/cortex/cortex_learning.h"
 #include "editops/cortex/cortex_operator_file.h"
@@ -119,14 +118,19 @@ class CortexSpotlight : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
         dir_ = new std::string(TempDir("cortex_spotlight"));
-        std::vector<std::thread> bakes;
-        for (int seed = 2; seed <= 4; ++seed)
-            bakes.emplace_back([seed] {
-                const std::string base = *dir_ + "/leather" + std::to_string(seed);
-                RunBendrt("matgen leather --quiet --size 256 --seed " + std::to_string(seed) + " -o " + base + ".exr");
-                RunBendrt("btf bake " + base + ".exr -o " + base + ".btf --size 64 --components 40,16,16 --quiet");
-            });
-        for (auto &t : bakes) t.join();
+        // The three bakes run concurrently in one shell (RunBendrt is not for concurrent use).
+        const std::string bin = std::string("'") + BENDRT_BINARY + "'";
+        std::string cmd = "(";
+        for (int seed = 2; seed <= 4; ++seed) {
+            const std::string base = "'" + *dir_ + "/leather" + std::to_string(seed);
+            cmd += "(" + bin + " matgen leather --quiet --size 256 --seed " + std::to_string(seed) + " -o " + base + ".exr' && " +
+                   bin + " btf bake " + base + ".exr' -o " + base + ".btf' --size 64 --components 40,16,16 --quiet) & ";
+        }
+        cmd += "wait) >/dev/null 2>&1";
+        EXPECT_EQ(std::system(cmd.c_str()), 0);
+    }
+    void SetUp() override {
+        for (int seed = 2; seed <= 4; ++seed) ASSERT_TRUE(std::filesystem::exists(Btf(seed))) << Btf(seed);
     }
     static std::string Btf(int seed) {
         return seed == 1 ? SourceDir() + "/scenes/assets/leather.btf" : *dir_ + "/leather" + std::to_string(seed) + ".btf";
