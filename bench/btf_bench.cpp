@@ -1,6 +1,11 @@
 // BTF benchmarks (figures for the closing notes):
 //   BM_BtfLoad           read + prepare a random UBO2014-size DFMF (400x400, 151x151,
 //                        k = 100/64/64, half): seconds, file MB, resident MB (ratio to the file)
+//   BM_BtfReadHeaders    ReadBtfFile(HeadersOnly) of that file (what `bendrt btf info` reads)
+//   BM_BtfInfoProcess    `bendrt btf info` of that file, the whole process (target ≤ 50 ms)
+//   BM_BtfReadFull       ReadBtfFile of that file (mmap + parallel half conversion)
+//   BM_NumpyPeer         the peer: python3 numpy fromfile(float16) + astype(float32) of the same
+//                        file, interpreter start included (target: BM_BtfReadFull no slower)
 //   BM_BtfEval           evaluations per second per core (9 direction pairs x 4 texels)
 //   BM_BtfSphereRender   scenes/btf-sphere.pbrt at 16 spp, btf (1) vs the same with diffuse (0)
 //   BM_BtfBake/<size>    bendrt btf bake of the matgen leather at 64 and 128 texels
@@ -77,6 +82,40 @@ void BM_BtfLoad(benchmark::State &state) {
     state.counters["resident_over_file"] = (after - before) / fileMB;
 }
 
+void BM_BtfReadHeaders(benchmark::State &state) {
+    const std::string &path = Ubo2014SizeFile();
+    for (auto _ : state) benchmark::DoNotOptimize(ReadBtfFile(path, BtfRead::HeadersOnly).width);
+}
+
+double SecondsOf(const std::string &cmd) {
+    auto t0 = std::chrono::steady_clock::now();
+    if (std::system(cmd.c_str()) != 0) return -1;
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void BM_BtfInfoProcess(benchmark::State &state) {
+    const std::string cmd = std::string(BENDRT_BINARY) + " btf info " + Ubo2014SizeFile() + " >/dev/null";
+    for (auto _ : state) state.SetIterationTime(SecondsOf(cmd));
+}
+
+void BM_BtfReadFull(benchmark::State &state) {
+    const std::string &path = Ubo2014SizeFile();
+    for (auto _ : state) benchmark::DoNotOptimize(ReadBtfFile(path).channels.size());
+}
+
+void BM_NumpyPeer(benchmark::State &state) {
+    const std::string cmd = "/usr/bin/python3 -c \"import numpy as np; a = np.fromfile('" + Ubo2014SizeFile() +
+                            "', dtype=np.float16); b = a.astype(np.float32)\"";
+    for (auto _ : state) {
+        double s = SecondsOf(cmd);
+        if (s < 0) {
+            state.SkipWithError("python3-numpy is not installed");
+            break;
+        }
+        state.SetIterationTime(s);
+    }
+}
+
 void BM_BtfEval(benchmark::State &state) {
     static DfmfBtf btf(ReadBtfFile(Ubo2014SizeFile()));
     RNG rng(2);
@@ -106,6 +145,10 @@ void BM_BtfBake(benchmark::State &state) {
 }
 
 BENCHMARK(BM_BtfLoad)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_BtfReadHeaders)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BtfInfoProcess)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BtfReadFull)->Iterations(3)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_NumpyPeer)->Iterations(3)->UseManualTime()->Unit(benchmark::kSecond);
 BENCHMARK(BM_BtfEval)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BtfSphereRender)->Arg(0)->Arg(1)->ArgName("btf")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_BtfBake)->Arg(64)->Arg(128)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();

@@ -216,7 +216,9 @@ TEST(CortexEdit, IsTheIdentityPlusTheScaledDifferenceOfTheOperators) {
         for (size_t i = 0; i < t.size(); ++i) {
             double want = t[i] + r * (double(g[i]) - gi[i]);
             worst = std::max(worst, std::abs(out[i] - want));
-            if (r == 0) ASSERT_EQ(out[i], t[i]);
+            if (r == 0) {
+                ASSERT_EQ(out[i], t[i]);
+            }
         }
         EXPECT_LT(worst, 2e-5) << "strength " << r;
     }

@@ -242,3 +242,62 @@ TEST(Ubo2014, Dome1SamplingHas151DirectionsInFileOrder) {
 
 }  // namespace
 }  // namespace bendrt
+
+namespace bendrt {
+namespace {
+
+// Headers only: the same header as a full read, sizes still checked, payload not touched.
+TEST(Ubo2014, HeadersOnlyReadsTheHeaderAndChecksSizes) {
+    std::string dir = test::TempDir("btf-headers");
+    BtfFile src = SmallDfmf(2, 11, 4);
+    auto good = EncodeDfmf(src);
+    const std::string path = Write(dir, "h.btf", good);
+    BtfFile full = ReadBtfFile(path), head = ReadBtfFile(path, BtfRead::HeadersOnly);
+    EXPECT_EQ(head.width, full.width);
+    EXPECT_EQ(head.height, full.height);
+    EXPECT_EQ(head.lights.size(), full.lights.size());
+    EXPECT_EQ(head.meta.xml, full.meta.xml);
+    ASSERT_EQ(head.channels.size(), 3u);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(head.channels[c].k, full.channels[c].k);
+        EXPECT_EQ(head.channels[c].rows, full.channels[c].rows);
+        EXPECT_TRUE(head.channels[c].U.empty());
+    }
+    std::vector<uint8_t> cut(good.begin(), good.end() - 1);
+    EXPECT_FALSE(test::ErrorsOf([&] { ReadBtfFile(Write(dir, "cut.btf", cut), BtfRead::HeadersOnly); }).empty());
+    auto trailing = good;
+    trailing.push_back(0);
+    EXPECT_FALSE(test::ErrorsOf([&] { ReadBtfFile(Write(dir, "t.btf", trailing), BtfRead::HeadersOnly); }).empty());
+}
+
+// Half payloads of more than one conversion chunk (F16C where the CPU has it): exact values and
+// the exact index of a non-finite one.
+TEST(Ubo2014, LargeHalfMatricesConvertExactlyAndLocateNonFiniteValues) {
+    std::string dir = test::TempDir("btf-large");
+    BtfFile b = SmallDfmf(2, 11, 4);
+    b.width = 600;
+    b.height = 600;
+    RNG rng(4);
+    for (auto &f : b.channels) {
+        f.cols = 600 * 600;
+        f.SxV.resize(size_t(f.cols) * f.k);
+        for (float &x : f.SxV) x = HalfToFloat(FloatToHalf(rng.Uniform() * 8 - 4));
+    }
+    auto bytes = EncodeDfmf(b);
+    BtfFile back = ReadBtfFile(Write(dir, "l.btf", bytes));
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(back.channels[c].SxV, b.channels[c].SxV) << c;
+    // Channel 0's SxV starts after its S and U.
+    const size_t sampling = 10 + At<uint32_t>(bytes, 10);
+    const size_t ch0 = sampling + 4 + 3 * (8 + 4 + 16) + 12 + 8 + 48;
+    const size_t sxv = ch0 + 13 + 2 * 3 + 2 * 6 * 3, element = 1048576 + 21;  // in the second chunk
+    uint16_t inf = 0x7C00;
+    std::memcpy(&bytes[sxv + 2 * element], &inf, 2);
+    std::string path = Write(dir, "inf.btf", bytes);
+    auto e = test::ErrorsOf([&] { ReadBtfFile(path); });
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0], path + ": byte offset " + std::to_string(sxv + 2 * element) + ": channel 0 SxV: non-finite value at element " +
+                        std::to_string(element));
+}
+
+}  // namespace
+}  // namespace bendrt

@@ -2,12 +2,17 @@
 
 #include <Eigen/Core>
 
+#include <immintrin.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <sstream>
+#include <memory>
 
 #include "renderer/core/error.h"
+#include "renderer/core/mapped_file.h"
 #include "renderer/core/file_path.h"
 
 namespace bendrt {
@@ -17,9 +22,43 @@ uint16_t FloatToHalf(float v) { return Eigen::numext::bit_cast<uint16_t>(Eigen::
 
 namespace {
 
+// Half to float for n values, stopping at the first non-finite one; returns its index or n.
+// F16C (checked at run time) converts 8 at a time; elsewhere Eigen's portable conversion.
+__attribute__((target("f16c,avx"))) size_t HalfsToFloatsF16c(const uint16_t *in, float *out, size_t n) {
+    size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        __m128i h = _mm_loadu_si128(reinterpret_cast<const __m128i *>(in + i));
+        _mm256_storeu_ps(out + i, _mm256_cvtph_ps(h));
+        // A half is non-finite when its exponent bits are all ones.
+        for (int j = 0; j < 8; ++j)
+            if ((in[i + j] & 0x7c00) == 0x7c00) return i + j;
+    }
+    for (; i < n; ++i) {
+        if ((in[i] & 0x7c00) == 0x7c00) return i;
+        out[i] = HalfToFloat(in[i]);
+    }
+    return n;
+}
+
+size_t HalfsToFloatsPortable(const uint16_t *in, float *out, size_t n) {
+    for (size_t i = 0; i < n; ++i) {
+        if ((in[i] & 0x7c00) == 0x7c00) return i;
+        out[i] = HalfToFloat(in[i]);
+    }
+    return n;
+}
+
+size_t HalfsToFloats(const uint16_t *in, float *out, size_t n) {
+    static const bool f16c = __builtin_cpu_supports("f16c") && __builtin_cpu_supports("avx");
+    return f16c ? HalfsToFloatsF16c(in, out, n) : HalfsToFloatsPortable(in, out, n);
+}
+
 class ByteReader {
   public:
-    ByteReader(std::string path, std::string data) : path_(std::move(path)), data_(std::move(data)) {}
+    // headersOnly: matrices are skipped (their sizes still checked against the file).
+    ByteReader(std::string path, std::string_view data, bool headersOnly = false)
+        : path_(std::move(path)), data_(data), headersOnly_(headersOnly) {}
+    bool HeadersOnly() const { return headersOnly_; }
     size_t Offset() const { return pos_; }
     size_t Remaining() const { return data_.size() - pos_; }
     [[noreturn]] void Fail(const std::string &field, const std::string &msg, size_t at) const {
@@ -38,7 +77,7 @@ class ByteReader {
     }
     std::string Chars(size_t n, const std::string &field) {
         Need(n, field);
-        std::string s = data_.substr(pos_, n);
+        std::string s(data_.substr(pos_, n));
         pos_ += n;
         return s;
     }
@@ -46,8 +85,29 @@ class ByteReader {
     std::vector<float> Scalars(size_t n, int size, const std::string &field) {
         size_t at = pos_;
         Need(n * size, field);
+        if (headersOnly_) {
+            pos_ += n * size;
+            return {};
+        }
         std::vector<float> v(n);
         const char *p = data_.data() + pos_;
+        if (size == 2) {
+            // In parallel chunks straight from the mapped file (unaligned 16-bit reads are fine on x86).
+            constexpr size_t kChunk = size_t(1) << 20;
+            const uint16_t *h = reinterpret_cast<const uint16_t *>(p);
+            std::atomic<size_t> bad{n};
+            tbb::parallel_for(size_t(0), (n + kChunk - 1) / kChunk, [&](size_t c) {
+                size_t b = c * kChunk, e = std::min(n, b + kChunk);
+                size_t k = HalfsToFloats(h + b, v.data() + b, e - b);
+                if (k < e - b) {
+                    size_t idx = b + k, cur = bad.load();
+                    while (idx < cur && !bad.compare_exchange_weak(cur, idx)) {}
+                }
+            });
+            if (const size_t i = bad.load(); i < n) Fail(field, "non-finite value at element " + std::to_string(i), at + i * size);
+            pos_ += n * size;
+            return v;
+        }
         for (size_t i = 0; i < n; ++i, p += size) {
             if (size == 2) {
                 uint16_t h;
@@ -68,7 +128,9 @@ class ByteReader {
     const std::string &Path() const { return path_; }
 
   private:
-    std::string path_, data_;
+    std::string path_;
+    std::string_view data_;
+    bool headersOnly_;
     size_t pos_ = 0;
 };
 
@@ -177,12 +239,15 @@ int CheckScalarSize(ByteReader &r, const std::string &what) {
 
 }  // namespace
 
-BtfFile ReadBtfFile(const std::string &path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw UserError(path + ": cannot open BTF file");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    ByteReader r(path, ss.str());
+BtfFile ReadBtfFile(const std::string &path, BtfRead mode) {
+    std::unique_ptr<MappedFile> file;
+    try {
+        file = std::make_unique<MappedFile>(path);
+    } catch (const UserError &) {
+        throw UserError(path + ": cannot open BTF file");
+    }
+    const bool headersOnly = mode == BtfRead::HeadersOnly;
+    ByteReader r(path, file->Bytes(), headersOnly);
     BtfFile b;
     const std::string head = r.Chars(std::min<size_t>(10, r.Remaining()), "signature");
     auto starts = [&](const char *sig) { return head.compare(0, std::strlen(sig), sig) == 0; };
@@ -206,7 +271,7 @@ BtfFile ReadBtfFile(const std::string &path) {
                         "\" is not a supported BTF signature (!DFMF08FCR, !FMF12FCER, !FMF06FCR, !FMF06FC)");
     }
     b.signature = head.substr(0, sigLen);
-    r = ByteReader(path, ss.str());
+    r = ByteReader(path, file->Bytes(), headersOnly);
     r.Chars(sigLen, "signature");
     ReadMeta(r, &b.meta);
     ReadSampling(r, &b, b.signature.back() == 'R');

@@ -55,8 +55,12 @@ struct BtfFile {
     BtfFactors fmf;
 };
 
-// Throws UserError "file: byte offset N: field: message".
-BtfFile ReadBtfFile(const std::string &path);
+// Throws UserError "file: byte offset N: field: message". The file is memory-mapped and half
+// scalars are converted in parallel (F16C where the CPU has it). HeadersOnly reads everything but
+// the matrices' values (factors keep scalarSize, k, rows and cols; S, U and SxV stay empty), with
+// every size still checked against the file: `bendrt btf info` touches a few pages.
+enum class BtfRead { Full, HeadersOnly };
+BtfFile ReadBtfFile(const std::string &path, BtfRead mode = BtfRead::Full);
 // Writes a DFMF file (btflib's writer layout; `signature` must be !DFMF08FCR), through a
 // temporary file. Throws UserError for inconsistent data.
 void WriteDfmfFile(const std::string &path, const BtfFile &btf);

@@ -29,7 +29,7 @@ namespace {
 
 int RunInfo(const std::string &path) {
     try {
-        BtfFile b = ReadBtfFile(path);
+        BtfFile b = ReadBtfFile(path, BtfRead::HeadersOnly);
         const bool dfmf = b.format == BtfFormat::DFMF;
         std::cout << "format: " << (dfmf ? "DFMF" : "FMF") << " (" << b.signature << ")\n";
         std::cout << "width: " << b.width << "\nheight: " << b.height << "\n";
