@@ -69,4 +69,86 @@ FactorisationResult FactoriseTruncatedSvd(const std::vector<float> &data, uint32
     return r;
 }
 
+namespace {
+
+Eigen::MatrixXf Orthonormal(const Eigen::MatrixXf &Y) {
+    Eigen::HouseholderQR<Eigen::MatrixXf> qr(Y);
+    return qr.householderQ() * Eigen::MatrixXf::Identity(Y.rows(), Y.cols());
+}
+
+}  // namespace
+
+std::vector<FactorisationResult> FactoriseStreamingSvd(const MatrixRows &source, uint32_t rows, uint32_t cols,
+                                                       const std::vector<uint32_t> &ks, int scalarSize, uint64_t seed) {
+    const size_t m = ks.size();
+    std::vector<uint32_t> l(m);
+    for (size_t c = 0; c < m; ++c) {
+        if (ks[c] == 0 || ks[c] > std::min(rows, cols)) throw std::invalid_argument("SVD rank must lie in [1, min(rows, cols)]");
+        l[c] = std::min<uint32_t>(ks[c] + 10, std::min(rows, cols));
+    }
+    std::vector<std::vector<float>> row(m, std::vector<float>(cols));
+    auto pass = [&](const std::function<void(uint32_t, size_t, const Eigen::Map<const Eigen::RowVectorXf> &)> &use) {
+        for (uint32_t i = 0; i < rows; ++i) {
+            source(i, row);
+            for (size_t c = 0; c < m; ++c) {
+                if (row[c].size() != cols) throw std::invalid_argument("a matrix row has the wrong length");
+                use(i, c, Eigen::Map<const Eigen::RowVectorXf>(row[c].data(), cols));
+            }
+        }
+    };
+    std::vector<Eigen::MatrixXf> omega(m), Y(m), Q(m);
+    std::vector<double> normA(m, 0.0);
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<float> gauss;
+    for (size_t c = 0; c < m; ++c) {
+        omega[c].resize(cols, l[c]);
+        for (Eigen::Index i = 0; i < omega[c].size(); ++i) omega[c].data()[i] = gauss(rng);
+        Y[c].setZero(rows, l[c]);
+    }
+    pass([&](uint32_t i, size_t c, const auto &a) {  // Y = A Ω, ||A||²
+        Y[c].row(i).noalias() = a * omega[c];
+        normA[c] += a.template cast<double>().squaredNorm();
+    });
+    std::vector<Eigen::MatrixXf> Z(m);
+    for (size_t c = 0; c < m; ++c) {
+        omega[c].resize(0, 0);
+        Q[c] = Orthonormal(Y[c]);
+        Z[c].setZero(cols, l[c]);
+    }
+    pass([&](uint32_t i, size_t c, const auto &a) { Z[c].noalias() += a.transpose() * Q[c].row(i); });  // Z = Aᵀ Q
+    for (size_t c = 0; c < m; ++c) Z[c] = Orthonormal(Z[c]);
+    pass([&](uint32_t i, size_t c, const auto &a) { Y[c].row(i).noalias() = a * Z[c]; });  // Y = A Z
+    std::vector<Eigen::MatrixXf> B(m);
+    for (size_t c = 0; c < m; ++c) {
+        Z[c].resize(0, 0);
+        Q[c] = Orthonormal(Y[c]);
+        B[c].setZero(l[c], cols);
+    }
+    pass([&](uint32_t i, size_t c, const auto &a) { B[c].noalias() += Q[c].row(i).transpose() * a; });  // B = Qᵀ A
+    std::vector<FactorisationResult> out(m);
+    for (size_t c = 0; c < m; ++c) {
+        const uint32_t k = ks[c];
+        Eigen::BDCSVD<Eigen::MatrixXf> svd(B[c], Eigen::ComputeThinU | Eigen::ComputeThinV);
+        Eigen::MatrixXf U = Q[c] * svd.matrixU().leftCols(k);
+        Eigen::VectorXf S = svd.singularValues().head(k);
+        Eigen::MatrixXf V = svd.matrixV().leftCols(k);
+        double normB = B[c].cast<double>().squaredNorm(), tail = 0;
+        for (Eigen::Index j = k; j < svd.singularValues().size(); ++j) tail += double(svd.singularValues()[j]) * svd.singularValues()[j];
+        BtfFactors &f = out[c].factors;
+        f.scalarSize = scalarSize;
+        f.k = k;
+        f.rows = rows;
+        f.cols = cols;
+        f.S.assign(S.data(), S.data() + k);
+        f.U.resize(size_t(rows) * k);
+        f.SxV.resize(size_t(cols) * k);
+        for (uint32_t i = 0; i < rows; ++i)
+            for (uint32_t j = 0; j < k; ++j) f.U[size_t(i) * k + j] = U(i, j);
+        for (uint32_t i = 0; i < cols; ++i)
+            for (uint32_t j = 0; j < k; ++j) f.SxV[size_t(i) * k + j] = V(i, j) * S(j);
+        out[c].relativeError = normA[c] > 0 ? std::sqrt(std::max(0.0, normA[c] - normB + tail) / normA[c]) : 0;
+    }
+    return out;
+}
+
 }  // namespace bendrt

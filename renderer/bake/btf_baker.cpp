@@ -1,5 +1,7 @@
 #include "renderer/bake/btf_baker.h"
 
+#include "materials/btf/color_model11.h"
+
 #include <tbb/parallel_for.h>
 
 #include <fstream>
@@ -17,7 +19,6 @@ namespace bendrt {
 
 namespace {
 
-constexpr float kEps = 1e-5f;
 
 // The tile as a mesh: vertices at texel corners (x, y) mm-scaled, z = H there, with the grid
 // closed periodically (the last column/row repeats the first). Texel-centre rays then meet
@@ -149,14 +150,10 @@ BakeResult BakeBtf(const SvbrdfMaps &maps, const BakeOptions &o) {
                 }
                 for (int l = 0; l < nD; ++l) {
                     RGB c = acc[l] / float(o.spp);
-                    // Colour model 11: ln(Y + eps), U / (Y + eps), V / (Y + eps) (BT.601 YUV).
-                    float Y = 0.299f * c.r + 0.587f * c.g + 0.114f * c.b;
-                    float U = -0.14714f * c.r - 0.28886f * c.g + 0.436f * c.b;
-                    float V = 0.615f * c.r - 0.51499f * c.g - 0.10001f * c.b;
+                    float d[3];
+                    EncodeColorModel11(c, d);
                     size_t at = size_t(y * n + x) * rows + size_t(v) * nD + l;  // column-major: texel columns
-                    A[0][at] = std::log(std::max(Y, 0.f) + kEps);
-                    A[1][at] = U / (std::max(Y, 0.f) + kEps);
-                    A[2][at] = V / (std::max(Y, 0.f) + kEps);
+                    for (int ch = 0; ch < 3; ++ch) A[ch][at] = d[ch];
                 }
             }
             rays += local;

@@ -5,11 +5,13 @@
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <iostream>
 #include <sstream>
 
+#include "materials/btf/btf_image_set.h"
 #include "materials/btf/dfmf_btf.h"
 #include "materials/textures/image.h"
 #include "materials/btf/ubo2014_file.h"
@@ -141,24 +143,75 @@ struct BakeArgs {
     bool quiet = false;
 };
 
+// "100,51,51" -> three positive counts (Y, U, V).
+std::vector<uint32_t> ParseComponents(const std::string &text) {
+    std::stringstream cs(text);
+    std::string item;
+    std::vector<uint32_t> k;
+    while (std::getline(cs, item, ',')) {
+        int v = 0;
+        try {
+            v = std::stoi(item);
+        } catch (const std::exception &) {
+        }
+        if (v <= 0) throw UserError("--components: \"" + item + "\" is not a positive count");
+        k.push_back(uint32_t(v));
+    }
+    if (k.size() != 3) throw UserError("--components: three counts (Y, U, V) expected, got \"" + text + "\"");
+    return k;
+}
+
+struct CompressArgs {
+    std::string dir, output, index, components = "100,51,51";
+    float mmPerTexel = 0;
+    bool quiet = false;
+};
+
+// bendrt btf compress DIR -o OUT.btf [--components 100,51,51] [--index index.json] [--mm-per-texel X]
+int RunCompress(const CompressArgs &a) {
+    try {
+        auto k = ParseComponents(a.components);
+        auto images = a.index.empty() ? ScanBonnDirectory(a.dir) : ReadImageSetIndex(a.index);
+        if (!a.quiet) std::fprintf(stderr, "btf compress: %zu images\n", images.size());
+        auto r = CompressImageSet(images, k, a.mmPerTexel, [&](int pass) {
+            if (!a.quiet) std::fprintf(stderr, "  pass %d/4 over the images\n", pass);
+        });
+        std::filesystem::path dir = std::filesystem::path(a.output).parent_path();
+        if (!dir.empty()) std::filesystem::create_directories(dir);
+        WriteDfmfFile(a.output, r.btf);
+        const char *names[3] = {"Y", "U", "V"};
+        for (int c = 0; c < 3; ++c)
+            std::printf("channel %s: k = %u, relative reconstruction error %g\n", names[c], r.btf.channels[c].k, r.relativeError[c]);
+        std::printf("%s: %u lights x %u views, %ux%u texels\n", a.output.c_str(), unsigned(r.btf.lights.size()),
+                    unsigned(r.btf.views.size()), r.btf.width, r.btf.height);
+        return 0;
+    } catch (const std::exception &e) {
+        return ReportUserError(e);
+    }
+}
+
+struct ExportArgs {
+    std::string file, dir;
+    std::vector<int> lights, views;
+};
+
+int RunExport(const ExportArgs &a) {
+    try {
+        DfmfBtf btf(ReadBtfFile(a.file));
+        auto files = ExportImageSet(btf, a.dir, a.lights, a.views);
+        std::printf("%s: %zu images (tl{θ}_pl{φ}_tv{θ}_pv{φ}.exr, linear RGB)\n", a.dir.c_str(), files.size());
+        return 0;
+    } catch (const std::exception &e) {
+        return ReportUserError(e);
+    }
+}
+
 // bendrt btf bake SVBRDF.exr -o OUT.btf [--size N] [--components 100,51,51] [--spp S]
 //                 [--export-mesh tile.ply] [--quiet]
 int RunBake(BakeArgs &a) {
     try {
-        std::stringstream cs(a.components);
-        std::string item;
-        int c = 0;
-        while (std::getline(cs, item, ',')) {
-            if (c >= 3) throw UserError("--components: three counts (Y, U, V) expected, got \"" + a.components + "\"");
-            int k = 0;
-            try {
-                k = std::stoi(item);
-            } catch (const std::exception &) {
-            }
-            if (k <= 0) throw UserError("--components: \"" + item + "\" is not a positive count");
-            a.options.components[c++] = uint32_t(k);
-        }
-        if (c != 3) throw UserError("--components: three counts (Y, U, V) expected, got \"" + a.components + "\"");
+        auto k = ParseComponents(a.components);
+        for (int c = 0; c < 3; ++c) a.options.components[c] = k[c];
         auto maps = ReadSvbrdfExr(a.svbrdf);
         BakeResult r;
         {
@@ -199,6 +252,28 @@ void AddBtfCommand(CLI::App &app, int *exitCode) {
     slice->add_option("-o,--output", sa->output, "output EXR")->required();
     slice->add_flag("--raw", sa->raw, "the stored channels d0 d1 d2 instead of RGB");
     slice->callback([sa, exitCode] { *exitCode = RunSlice(*sa); });
+    auto ca = std::make_shared<CompressArgs>();
+    CLI::App *compress = btf->add_subcommand("compress", "Make a DFMF BTF from per-direction images (Bonn names or an index)");
+    compress->add_option("dir", ca->dir, "directory of tl{θ}_pl{φ}_tv{θ}_pv{φ}.{png,exr,jpg} images");
+    compress->add_option("-o,--output", ca->output, "output .btf (DFMF, colour model 11)")->required();
+    compress->add_option("--components", ca->components, "SVD components for Y,U,V (default 100,51,51)");
+    compress->add_option("--index", ca->index, "JSON index {\"images\": [{\"file\", \"light\": [θ, φ], \"view\": [θ, φ]}]}");
+    compress->add_option("--mm-per-texel", ca->mmPerTexel, "physical texel size stored in the file");
+    compress->add_flag("--quiet", ca->quiet, "no progress on stderr");
+    compress->callback([ca, exitCode] {
+        if (ca->dir.empty() && ca->index.empty()) {
+            *exitCode = ReportUserError(UserError("btf compress: give the image directory or --index"));
+            return;
+        }
+        *exitCode = RunCompress(*ca);
+    });
+    auto xa = std::make_shared<ExportArgs>();
+    CLI::App *exp = btf->add_subcommand("export", "Write a BTF's decoded slices as images with Bonn names");
+    exp->add_option("file", xa->file, "the .btf file")->required();
+    exp->add_option("dir", xa->dir, "output directory")->required();
+    exp->add_option("--lights", xa->lights, "light indices (default: all)");
+    exp->add_option("--views", xa->views, "view indices (default: all)");
+    exp->callback([xa, exitCode] { *exitCode = RunExport(*xa); });
     auto ea = std::make_shared<EditArgs>();
     CLI::App *edit = btf->add_subcommand("edit", "Apply an edit operator (" + EditOperatorRegistry().NameList() +
                                                      ") to a DFMF file's eigen-textures");
