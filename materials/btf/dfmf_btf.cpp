@@ -65,6 +65,29 @@ RGB DfmfBtf::Sample(int l, int v, int x, int y) const {
     return Decode(d);
 }
 
+namespace {
+
+// Σ_j (Σ_i wu_i u_i[j]) (Σ_t ws_t s_t[j]): the interpolated U row times the interpolated SxV row.
+// Compiled for AVX2+FMA and for the baseline, chosen at load time (glibc ifunc); the dot product
+// keeps eight partial sums so that it vectorises without reassociating a single sum.
+__attribute__((target_clones("avx2,fma", "default"))) float InterpolatedDot(const float *const *u, const float *wu, int nu,
+                                                                           const float *const *s, const float *ws,
+                                                                           uint32_t k, float *ua, float *sa) {
+    for (uint32_t j = 0; j < k; ++j) ua[j] = wu[0] * u[0][j];
+    for (int i = 1; i < nu; ++i)
+        for (uint32_t j = 0; j < k; ++j) ua[j] += wu[i] * u[i][j];
+    for (uint32_t j = 0; j < k; ++j) sa[j] = ws[0] * s[0][j] + ws[1] * s[1][j] + ws[2] * s[2][j] + ws[3] * s[3][j];
+    float acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    uint32_t j = 0;
+    for (; j + 8 <= k; j += 8)
+        for (int t = 0; t < 8; ++t) acc[t] += ua[j + t] * sa[j + t];
+    float sum = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+    for (; j < k; ++j) sum += ua[j] * sa[j];
+    return sum;
+}
+
+}  // namespace
+
 std::vector<RGB> DfmfBtf::Slice(const Vector3f &wi, const Vector3f &wo) const {
     const int w = Width(), h = Height();
     std::vector<RGB> out(size_t(w) * h);
@@ -114,19 +137,12 @@ RGB DfmfBtf::Eval(Point2f st, const Vector3f &wi, const Vector3f &wo) const {
     thread_local std::vector<float> ua, sa;
     auto dot = [&](const BtfFactors &f, size_t uOffset, size_t uStride, int c) {
         const uint32_t k = f.k;
-        ua.assign(k, 0.f);
-        sa.assign(k, 0.f);
-        for (int i = 0; i < nlv; ++i) {
-            const float *u = &f.U[(rowsLV[i] * uStride + uOffset) * k];
-            for (uint32_t j = 0; j < k; ++j) ua[j] += wlv[i] * u[j];
-        }
-        for (int i = 0; i < 4; ++i) {
-            const float *sv = &f.SxV[texel[i] * k];
-            for (uint32_t j = 0; j < k; ++j) sa[j] += wt[i] * sv[j];
-        }
-        float sum = 0;
-        for (uint32_t j = 0; j < k; ++j) sum += ua[j] * sa[j];
-        d[c] = sum;
+        ua.resize(k);
+        sa.resize(k);
+        const float *u[9], *sv[4];
+        for (int i = 0; i < nlv; ++i) u[i] = &f.U[(rowsLV[i] * uStride + uOffset) * k];
+        for (int i = 0; i < 4; ++i) sv[i] = &f.SxV[texel[i] * k];
+        d[c] = InterpolatedDot(u, wlv, nlv, sv, wt, k, ua.data(), sa.data());
     };
     if (file_.format == BtfFormat::DFMF) {
         for (int c = 0; c < 3; ++c) dot(file_.channels[c], 0, 1, c);
