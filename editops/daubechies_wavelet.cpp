@@ -49,19 +49,22 @@ void Analyze(const double *x, int n, const DaubechiesFilters &f, WaveletBoundary
         return;
     }
     // Periodization: an odd signal is extended by its last sample; then circular filtering
-    // aligned as pywt does (offset L/2 - 1).
+    // aligned as pywt does (offset L/2 - 1). The periodic signal is laid out once with L samples
+    // of wrap on both sides, so the taps are a plain strided dot product (no index arithmetic).
     const int M = n + (n & 1);
-    auto at = [&](long i) {
-        i %= M;
-        if (i < 0) i += M;
-        return i < n ? x[i] : x[n - 1];
-    };
+    thread_local std::vector<double> ext;
+    ext.resize(size_t(M) + 2 * L);
+    for (int i = -L; i < M + L; ++i) {
+        int w = ((i % M) + M) % M;
+        ext[size_t(i + L)] = w < n ? x[w] : x[n - 1];
+    }
+    const double *e = ext.data() + L + L / 2;
     for (int k = 0; k < m; ++k) {
+        const double *v = e + 2 * k;
         double a = 0, d = 0;
         for (int j = 0; j < L; ++j) {
-            double v = at(2L * k + L / 2 - j);
-            a += f.decLo[j] * v;
-            d += f.decHi[j] * v;
+            a += f.decLo[j] * v[-j];
+            d += f.decHi[j] * v[-j];
         }
         lo[k] = a;
         hi[k] = d;
@@ -91,15 +94,23 @@ void Synthesize(const double *lo, const double *hi, int m, int n, const Daubechi
     }
     // Periodization: the analysis is an orthogonal map on the (even) extended signal, so the
     // inverse is its transpose; an odd signal drops the extension sample.
+    // Accumulated on a buffer with L samples of margin each side, then folded onto the period.
     const int M = 2 * m;
-    std::vector<double> full(M, 0.0);
-    for (int k = 0; k < m; ++k)
-        for (int j = 0; j < L; ++j) {
-            long i = (2L * k + L / 2 - j) % M;
-            if (i < 0) i += M;
-            full[i] += f.decLo[j] * lo[k] + f.decHi[j] * hi[k];
-        }
-    for (int t = 0; t < n; ++t) x[t] = full[t];
+    thread_local std::vector<double> buf;
+    buf.assign(size_t(M) + 2 * L, 0.0);
+    double *b = buf.data() + L + L / 2;
+    for (int k = 0; k < m; ++k) {
+        double *o = b + 2 * k;
+        const double l = lo[k], h = hi[k];
+        for (int j = 0; j < L; ++j) o[-j] += f.decLo[j] * l + f.decHi[j] * h;
+    }
+    for (int t = 0; t < n; ++t) x[t] = buf[size_t(t + L)];
+    for (int i = 0; i < L; ++i) {  // the margins wrap around
+        int lowT = ((i - L) % M + M) % M, highT = (M + i) % M;
+        if (lowT < n) x[lowT] += buf[size_t(i)];
+        if (highT < n) x[highT] += buf[size_t(M + L + i)];
+    }
+    // Samples of the period beyond n (the odd-length extension) are dropped, as before.
 }
 
 }  // namespace
@@ -146,18 +157,25 @@ WaveletDecomposition Wavedec2(std::span<const float> plane, int rows, int cols, 
     WaveletDecomposition d;
     d.rows = rows;
     d.cols = cols;
-    std::vector<double> a(plane.begin(), plane.end());
+    // Scratch buffers are per thread and only grow: fresh multi-megabyte vectors per level and
+    // plane cost page faults, which the kernel serialises across threads (measured: the db6 bend
+    // of 228 planes ran on one core).
+    thread_local std::vector<double> a, lo, hi, col, outLo, outHi, ll, lh, hl, hh;
+    a.assign(plane.begin(), plane.end());
     int r = rows, c = cols;
     const int L = f.Length();
     for (int level = 0; level < levels; ++level) {
         d.levelInputSize.emplace_back(r, c);
         int mc = DwtCoeffLength(c, L, mode), mr = DwtCoeffLength(r, L, mode);
         // Along x (axis 1) for every row: low and high halves.
-        std::vector<double> lo(size_t(r) * mc), hi(size_t(r) * mc);
+        lo.resize(size_t(r) * mc);
+        hi.resize(size_t(r) * mc);
         for (int y = 0; y < r; ++y) Analyze(&a[size_t(y) * c], c, f, mode, &lo[size_t(y) * mc], &hi[size_t(y) * mc]);
         // Along y (axis 0) for every column of both halves.
-        std::vector<double> col(r), outLo(mr), outHi(mr);
-        std::vector<double> ll(size_t(mr) * mc), lh(size_t(mr) * mc), hl(size_t(mr) * mc), hh(size_t(mr) * mc);
+        col.resize(r);
+        outLo.resize(mr);
+        outHi.resize(mr);
+        for (auto *v : {&ll, &lh, &hl, &hh}) v->resize(size_t(mr) * mc);
         for (int x = 0; x < mc; ++x) {
             for (int y = 0; y < r; ++y) col[y] = lo[size_t(y) * mc + x];
             Analyze(col.data(), r, f, mode, outLo.data(), outHi.data());
@@ -175,29 +193,35 @@ WaveletDecomposition Wavedec2(std::span<const float> plane, int rows, int cols, 
         WaveletDetail det;
         det.rows = mr;
         det.cols = mc;
-        det.H.assign(lh.begin(), lh.end());
-        det.V.assign(hl.begin(), hl.end());
-        det.D.assign(hh.begin(), hh.end());
+        const size_t nd = size_t(mr) * mc;
+        det.H.assign(lh.begin(), lh.begin() + nd);
+        det.V.assign(hl.begin(), hl.begin() + nd);
+        det.D.assign(hh.begin(), hh.begin() + nd);
         d.details.push_back(std::move(det));
-        a = std::move(ll);
+        std::swap(a, ll);
+        a.resize(nd);
         r = mr;
         c = mc;
     }
     d.approxRows = r;
     d.approxCols = c;
-    d.approx.assign(a.begin(), a.end());
+    d.approx.assign(a.begin(), a.begin() + size_t(r) * c);
     return d;
 }
 
 std::vector<float> Waverec2(const WaveletDecomposition &d, const DaubechiesFilters &f, WaveletBoundary mode) {
-    std::vector<double> a(d.approx.begin(), d.approx.end());
+    thread_local std::vector<double> a, lo, hi, cl, ch, out, next;  // per thread, only grow (see Wavedec2)
+    a.assign(d.approx.begin(), d.approx.end());
     for (int level = int(d.details.size()) - 1; level >= 0; --level) {
         const WaveletDetail &det = d.details[level];
         auto [r, c] = d.levelInputSize[level];
         const int mr = det.rows, mc = det.cols;
         // Inverse along y for each column: (ll, lh) -> lo, (hl, hh) -> hi.
-        std::vector<double> lo(size_t(r) * mc), hi(size_t(r) * mc);
-        std::vector<double> cl(mr), ch(mr), out(r);
+        lo.resize(size_t(r) * mc);
+        hi.resize(size_t(r) * mc);
+        cl.resize(mr);
+        ch.resize(mr);
+        out.resize(r);
         for (int x = 0; x < mc; ++x) {
             for (int y = 0; y < mr; ++y) {
                 cl[y] = a[size_t(y) * mc + x];
@@ -213,10 +237,11 @@ std::vector<float> Waverec2(const WaveletDecomposition &d, const DaubechiesFilte
             for (int y = 0; y < r; ++y) hi[size_t(y) * mc + x] = out[y];
         }
         // Inverse along x for each row.
-        std::vector<double> next(size_t(r) * c);
+        next.resize(size_t(r) * c);
         for (int y = 0; y < r; ++y)
             Synthesize(&lo[size_t(y) * mc], &hi[size_t(y) * mc], mc, c, f, mode, &next[size_t(y) * c]);
-        a = std::move(next);
+        std::swap(a, next);
+        a.resize(size_t(r) * c);
     }
     return std::vector<float>(a.begin(), a.end());
 }
