@@ -196,5 +196,36 @@ TEST(MaskedEdit, BtfEditsCountTheDecodedValuesTheyPushBelowZero) {
     EXPECT_NE(loud.warning.find("negative after the edit"), std::string::npos) << loud.warning;
 }
 
+// The count (one Eigen product per channel over a texel subset) against a brute-force count
+// through Stored() and the decode, on all triples and on the subsample.
+TEST(MaskedEdit, NegativeDecodedCountMatchesABruteForceCount) {
+    auto edited = std::dynamic_pointer_cast<const DfmfBtf>(
+        EditMaterialData(RandomBtf(), "bend", Params("\"float cycles_per_texel\" [0.02 0.5] \"float gain\" 50 \"string group\" \"U\""),
+                         FileLoc{}, {})
+            .data);
+    ASSERT_TRUE(edited);
+    const size_t pairs = size_t(edited->NumLights()) * edited->NumViews(), texels = kSize * kSize;
+    for (size_t samples : {pairs * texels, size_t(1) << 16}) {
+        size_t stride = std::max<size_t>(1, texels * pairs / samples);
+        if (stride > 1 && stride % 2 == 0) ++stride;
+        size_t brute = 0, seen = 0;
+        for (size_t p = 0; p < pairs; ++p)
+            for (size_t t = 0; t < texels; t += stride) {
+                float d[3];
+                edited->Stored(int(p % edited->NumLights()), int(p / edited->NumLights()), int(t % kSize), int(t / kSize), d);
+                // Colour model 11 decode, unclamped, as DfmfBtf does.
+                const float Y = std::exp(d[0]) - 1e-5f, U = d[1] * (Y + 1e-5f), V = d[2] * (Y + 1e-5f);
+                const float rgb[3] = {Y + 1.13983f * V, Y - 0.39465f * U - 0.58060f * V, Y + 2.03211f * U};
+                for (float c : rgb) brute += c < 0;
+                seen += 3;
+            }
+        size_t examined = 0;
+        const size_t count = edited->CountNegativeDecoded(samples, &examined);
+        EXPECT_EQ(examined, seen) << samples;
+        EXPECT_GT(count, 0u);
+        EXPECT_NEAR(double(count), double(brute), 1e-3 * double(seen)) << samples;
+    }
+}
+
 }  // namespace
 }  // namespace bendrt

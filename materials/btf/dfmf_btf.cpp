@@ -20,26 +20,35 @@ DfmfBtf::DfmfBtf(BtfFile file, bool nearest)
                                     " channels: three are needed");
 }
 
+namespace {
+
+// Σ_j a[j] b[j] for AVX2+FMA or the baseline (chosen at load time), eight partial sums.
+__attribute__((target_clones("avx2,fma", "default"))) float Dot(const float *a, const float *b, uint32_t k) {
+    float acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    uint32_t j = 0;
+    for (; j + 8 <= k; j += 8)
+        for (int t = 0; t < 8; ++t) acc[t] += a[j + t] * b[j + t];
+    float sum = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+    for (; j < k; ++j) sum += a[j] * b[j];
+    return sum;
+}
+
+}  // namespace
+
 void DfmfBtf::Stored(int l, int v, int x, int y, float d[3]) const {
     const size_t texel = size_t(y) * file_.width + x;
     const size_t nL = file_.lights.size();
     if (file_.format == BtfFormat::DFMF) {
         for (int c = 0; c < 3; ++c) {
             const BtfFactors &f = file_.channels[c];
-            const float *u = &f.U[(size_t(v) * nL + l) * f.k], *s = &f.SxV[texel * f.k];
-            float sum = 0;
-            for (uint32_t k = 0; k < f.k; ++k) sum += u[k] * s[k];
-            d[c] = sum;
+            d[c] = Dot(&f.U[(size_t(v) * nL + l) * f.k], &f.SxV[texel * f.k], f.k);
         }
         return;
     }
     const BtfFactors &f = file_.fmf;
     const float *s = &f.SxV[texel * f.k];
     for (int c = 0; c < 3; ++c) {
-        const float *u = &f.U[((size_t(v) * nL + l) * 3 + c) * f.k];
-        float sum = 0;
-        for (uint32_t k = 0; k < f.k; ++k) sum += u[k] * s[k];
-        d[c] = sum;
+        d[c] = Dot(&f.U[((size_t(v) * nL + l) * 3 + c) * f.k], s, f.k);
     }
 }
 

@@ -53,13 +53,13 @@ class DfmfBtf final : public EditableData {
     // components in their stored domain (Y of colour model 11 in log). The edited copy must have
     // finite factors; the warning counts decoded values that the edit pushed below zero (the
     // decode clamps them), on every measured light/view pair and texel or, for large files, on
-    // an even subsample of them (said in the warning).
+    // every pair at an even subset of texels (said in the warning).
     std::string Kind() const override { return "BTF"; }
     TextureStack EditStack() const override { return EigenTextures(); }
     std::vector<EditGroup> EditGroups() const override;
     EditedData WithEditedStack(const TextureStack &edited) const override;
-    // Decoded values below zero (before the clamp) over `samples` (light, view, texel) triples
-    // spread evenly over all of them; returns the count and sets *examined.
+    // Decoded values below zero (before the clamp) over about `samples` (light, view, texel)
+    // triples: every pair at an even subset of texels; returns the count and sets *examined.
     size_t CountNegativeDecoded(size_t samples, size_t *examined) const;
 
   private:

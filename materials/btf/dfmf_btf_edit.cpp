@@ -3,6 +3,13 @@
 
 #include "materials/btf/dfmf_btf.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include <functional>
+
+#include <Eigen/Dense>
+
 namespace bendrt {
 
 // The groups of EigenTextures()'s layout (one plane per component, channel after channel),
@@ -24,20 +31,45 @@ std::vector<EditGroup> DfmfBtf::EditGroups() const {
 
 size_t DfmfBtf::CountNegativeDecoded(size_t samples, size_t *examined) const {
     const size_t nL = file_.lights.size(), nV = file_.views.size(), texels = size_t(Width()) * Height();
-    const size_t total = nL * nV * texels;
-    // An even stride over the flattened (pair, texel) index; odd so that it does not alias
-    // with power-of-two texture widths.
-    size_t stride = std::max<size_t>(1, total / std::max<size_t>(samples, 1));
+    const size_t pairs = nL * nV;
+    // Every light/view pair at an even subset of texels (an odd stride, so that it does not alias
+    // with power-of-two widths): per channel one matrix product U · SxV(subset)ᵀ (Eigen), which
+    // streams the factors instead of gathering a row per sample.
+    size_t stride = std::max<size_t>(1, texels * pairs / std::max<size_t>(samples, 1));
+    stride = std::min(stride, texels);
     if (stride > 1 && stride % 2 == 0) ++stride;
-    size_t count = 0, seen = 0;
-    for (size_t i = 0; i < total; i += stride, ++seen) {
-        const size_t pair = i / texels, t = i % texels;
-        float d[3];
-        Stored(int(pair % nL), int(pair / nL), int(t % Width()), int(t / Width()), d);
-        RGB rgb = DecodeUnclamped(d);
-        for (int c = 0; c < 3; ++c) count += rgb[c] < 0;
-    }
-    *examined = seen * 3;
+    std::vector<size_t> subset;
+    for (size_t t = 0; t < texels; t += stride) subset.push_back(t);
+    const Eigen::Index T = Eigen::Index(subset.size());
+    using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    auto product = [&](const BtfFactors &f) {
+        Eigen::Map<const RowMajor> U(f.U.data(), f.rows, f.k);
+        RowMajor S(T, f.k);
+        for (Eigen::Index i = 0; i < T; ++i)
+            S.row(i) = Eigen::Map<const Eigen::RowVectorXf>(&f.SxV[subset[size_t(i)] * f.k], f.k);
+        RowMajor D = U * S.transpose();  // rows x T
+        return D;
+    };
+    std::vector<RowMajor> D;
+    if (file_.format == BtfFormat::DFMF)
+        for (int c = 0; c < 3; ++c) D.push_back(product(file_.channels[c]));
+    else
+        D.push_back(product(file_.fmf));
+    const bool fmf = file_.format != BtfFormat::DFMF;
+    const size_t count = tbb::parallel_reduce(
+        tbb::blocked_range<size_t>(0, pairs, 64), size_t(0),
+        [&](const tbb::blocked_range<size_t> &r, size_t n) {
+            for (size_t p = r.begin(); p < r.end(); ++p)
+                for (Eigen::Index i = 0; i < T; ++i) {
+                    float d[3];
+                    for (int c = 0; c < 3; ++c) d[c] = fmf ? D[0](Eigen::Index(p * 3 + c), i) : D[c](Eigen::Index(p), i);
+                    RGB rgb = DecodeUnclamped(d);
+                    for (int c = 0; c < 3; ++c) n += rgb[c] < 0;
+                }
+            return n;
+        },
+        std::plus<size_t>());
+    *examined = pairs * subset.size() * 3;
     return count;
 }
 
@@ -59,7 +91,7 @@ EditedData DfmfBtf::WithEditedStack(const TextureStack &edited) const {
         std::snprintf(buf, sizeof buf,
                       "%zu of %zu decoded values%s are negative after the edit (%.3g%%; %zu before) and decode "
                       "clamped to 0",
-                      after, seenAfter, seenAfter < all ? " (an even subsample of all light/view pairs and texels)" : "",
+                      after, seenAfter, seenAfter < all ? " (every light/view pair at an even subset of texels)" : "",
                       100.0 * double(after) / double(seenAfter), before);
         r.warning = buf;
     }
