@@ -3,7 +3,6 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
-#include <numbers>
 #include <cstdio>
 #include <mutex>
 
@@ -46,7 +45,6 @@ Edit "knit" "cortex" "string operator" "cortex/spotlight+15.json" "string group"
 struct CortexSettings final : EditOpSettings {
     CortexOperatorFile op;
     std::vector<double> identity;
-    std::string file;
     double strength = 1;
     std::shared_ptr<const GaborBank> bank;
     // r (K_G − K_I) / (rows cols) per plane size and sampling, computed once for all planes.
@@ -73,7 +71,6 @@ std::shared_ptr<const EditOpSettings> ParseCortex(const EditParams &p) {
     auto s = std::make_shared<CortexSettings>();
     auto file = p.Path("operator");
     if (!file) p.Fail("operator", "required: the operator file from bendrt cortex learn");
-    s->file = *file;
     try {
         s->op = ReadCortexOperatorFile(*file);
     } catch (const std::invalid_argument &e) {
@@ -97,7 +94,7 @@ void ApplyCortex(EditPlanes &planes, const EditOpSettings &base) {
 std::string ExplainCortex(const EditOpSettings &base, int rows, int cols, float mm) {
     const auto &s = static_cast<const CortexSettings &>(base);
     const double tpd = s.op.texelsPerDegree;
-    const double opMm = GaborBank::kDefaultViewingDistanceCm * 10 * std::tan(std::numbers::pi / 180) / tpd;
+    const double opMm = MmPerTexel(tpd);
     int resolvable = 0;
     for (int i = 0; i < s.bank->Size(); ++i) resolvable += s.bank->Resolvable(i, tpd);
     char line[640];

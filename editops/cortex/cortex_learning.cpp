@@ -17,7 +17,7 @@ namespace {
 
 using Spectrum = std::vector<std::complex<double>>;
 
-Spectrum ToDouble(const std::vector<std::complex<float>> &s) { return {s.begin(), s.end()}; }
+Spectrum Widened(const std::vector<std::complex<float>> &s) { return {s.begin(), s.end()}; }
 
 // Bins of the r2c half spectrum stand for themselves and their mirror image, except the
 // columns that are their own mirror.
@@ -140,8 +140,8 @@ CortexLearned LearnCortexOperator(const GaborBank &bank, const CortexTrainingSet
     std::vector<PairSystem> systems(m);
     std::atomic<int> done{0};
     tbb::parallel_for(0, m, [&](int i) {
-        tHat[i] = ToDouble(HalfSpectrum(set.pairs[i].source, rows, cols));
-        yHat[i] = ToDouble(HalfSpectrum(set.pairs[i].target, rows, cols));
+        tHat[i] = Widened(HalfSpectrum(set.pairs[i].source, rows, cols));
+        yHat[i] = Widened(HalfSpectrum(set.pairs[i].target, rows, cols));
         systems[i] = BuildNormalEquations(*spectra, active, tHat[i], yHat[i], rows, cols);
         if (opt.progress) opt.progress(++done, m);
     });

@@ -184,6 +184,8 @@ double TexelsPerDegree(double mmPerTexel, double distanceCm) {
     return distanceCm * 10.0 * std::tan(kPi / 180) / mmPerTexel;
 }
 
+double MmPerTexel(double tpd, double distanceCm) { return distanceCm * 10.0 * std::tan(kPi / 180) / tpd; }
+
 std::shared_ptr<const GaborBank> GaborBank::Create(uint64_t seed) {
     auto bank = std::make_shared<GaborBank>();
     bank->seed_ = seed;

@@ -73,6 +73,8 @@ class GaborBank {
 // Texels per degree of visual angle for a texel of `mmPerTexel` seen from `distanceCm`
 // (the retina's 51.2 when the texel size is unknown, mmPerTexel <= 0).
 double TexelsPerDegree(double mmPerTexel, double distanceCm = GaborBank::kDefaultViewingDistanceCm);
+// Its inverse: the texel size that has `texelsPerDegree` at `distanceCm`.
+double MmPerTexel(double texelsPerDegree, double distanceCm = GaborBank::kDefaultViewingDistanceCm);
 
 // ν·σv as a function of ν·σu (Ringach 2002, Fig. 4), the cubic through the conditional means.
 double RingachNy(double nx);

@@ -77,8 +77,7 @@ RGB DfmfBtf::Sample(int l, int v, int x, int y) const {
 namespace {
 
 // Σ_j (Σ_i wu_i u_i[j]) (Σ_t ws_t s_t[j]): the interpolated U row times the interpolated SxV row.
-// Compiled for AVX2+FMA and for the baseline, chosen at load time (glibc ifunc); the dot product
-// keeps eight partial sums so that it vectorises without reassociating a single sum.
+// Compiled for AVX2+FMA and for the baseline, chosen at load time (glibc ifunc); the final sum is Dot.
 __attribute__((target_clones("avx2,fma", "default"))) float InterpolatedDot(const float *const *u, const float *wu, int nu,
                                                                            const float *const *s, const float *ws,
                                                                            uint32_t k, float *ua, float *sa) {
@@ -86,13 +85,7 @@ __attribute__((target_clones("avx2,fma", "default"))) float InterpolatedDot(cons
     for (int i = 1; i < nu; ++i)
         for (uint32_t j = 0; j < k; ++j) ua[j] += wu[i] * u[i][j];
     for (uint32_t j = 0; j < k; ++j) sa[j] = ws[0] * s[0][j] + ws[1] * s[1][j] + ws[2] * s[2][j] + ws[3] * s[3][j];
-    float acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    uint32_t j = 0;
-    for (; j + 8 <= k; j += 8)
-        for (int t = 0; t < 8; ++t) acc[t] += ua[j + t] * sa[j + t];
-    float sum = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
-    for (; j < k; ++j) sum += ua[j] * sa[j];
-    return sum;
+    return Dot(ua, sa, k);
 }
 
 }  // namespace

@@ -7,6 +7,28 @@
 
 namespace bendrt {
 
+namespace {
+
+// U (rows x k), S, V (cols x k) as stored: U row-major, SxV = V S row-major.
+BtfFactors PackFactors(const Eigen::MatrixXf &U, const Eigen::VectorXf &S, const Eigen::MatrixXf &V, int scalarSize) {
+    BtfFactors f;
+    f.scalarSize = scalarSize;
+    f.k = uint32_t(S.size());
+    f.rows = uint32_t(U.rows());
+    f.cols = uint32_t(V.rows());
+    const uint32_t k = f.k;
+    f.S.assign(S.data(), S.data() + k);
+    f.U.resize(size_t(f.rows) * k);
+    f.SxV.resize(size_t(f.cols) * k);
+    for (uint32_t i = 0; i < f.rows; ++i)
+        for (uint32_t j = 0; j < k; ++j) f.U[size_t(i) * k + j] = U(i, j);
+    for (uint32_t i = 0; i < f.cols; ++i)
+        for (uint32_t j = 0; j < k; ++j) f.SxV[size_t(i) * k + j] = V(i, j) * S(j);
+    return f;
+}
+
+}  // namespace
+
 FactorisationResult FactoriseTruncatedSvd(const std::vector<float> &data, uint32_t rows, uint32_t cols, uint32_t k,
                                           int scalarSize, uint64_t seed) {
     if (k == 0 || k > std::min(rows, cols)) throw std::invalid_argument("SVD rank must lie in [1, min(rows, cols)]");
@@ -43,18 +65,7 @@ FactorisationResult FactoriseTruncatedSvd(const std::vector<float> &data, uint32
         V = svd.matrixV().leftCols(k);
     }
     FactorisationResult r;
-    BtfFactors &f = r.factors;
-    f.scalarSize = scalarSize;
-    f.k = k;
-    f.rows = rows;
-    f.cols = cols;
-    f.S.assign(S.data(), S.data() + k);
-    f.U.resize(size_t(rows) * k);
-    f.SxV.resize(size_t(cols) * k);
-    for (uint32_t i = 0; i < rows; ++i)
-        for (uint32_t j = 0; j < k; ++j) f.U[size_t(i) * k + j] = U(i, j);
-    for (uint32_t i = 0; i < cols; ++i)
-        for (uint32_t j = 0; j < k; ++j) f.SxV[size_t(i) * k + j] = V(i, j) * S(j);
+    r.factors = PackFactors(U, S, V, scalarSize);
     // The residual measured directly, a block of columns at a time (||A||^2 - sum sigma^2 would
     // cancel catastrophically in single precision).
     const Eigen::MatrixXf SV = V * S.asDiagonal();  // cols x k

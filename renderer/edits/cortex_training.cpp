@@ -42,9 +42,7 @@ std::vector<float> ReadTrainingTexture(const std::string &path, int size) {
     return out;
 }
 
-double RetinaMmPerTexel() {
-    return GaborBank::kDefaultViewingDistanceCm * 10 * std::tan(std::numbers::pi / 180) / GaborBank::kRetinaTexelsPerDegree;
-}
+double RetinaMmPerTexel() { return MmPerTexel(GaborBank::kRetinaTexelsPerDegree); }
 
 CortexTrainingSet ImageTrainingSet(const std::vector<std::string> &images, int size, const TextureEdit &edit,
                                    double mmPerTexel) {
