@@ -124,6 +124,22 @@ std::vector<std::complex<float>> HalfSpectrum(std::span<const float> plane, int 
     return out;
 }
 
+std::vector<float> RealFromHalfSpectrum(const std::vector<std::complex<float>> &spectrum, int rows, int cols) {
+    if (rows <= 0 || cols <= 0 || spectrum.size() != size_t(rows) * (cols / 2 + 1))
+        throw std::invalid_argument("inverse Fourier transform of a mis-sized spectrum");
+    Buffers b(rows, cols);
+    Plans p = PlanCache::Get().For(rows, cols);
+    for (size_t i = 0; i < spectrum.size(); ++i) {
+        b.spec[i][0] = spectrum[i].real();
+        b.spec[i][1] = spectrum[i].imag();
+    }
+    fftwf_execute_dft_c2r(p.inverse, b.spec, b.real);  // c2r overwrites its input: b.spec is scratch
+    const float norm = 1.f / (float(rows) * cols);
+    std::vector<float> out(size_t(rows) * cols);
+    for (size_t i = 0; i < out.size(); ++i) out[i] = b.real[i] * norm;
+    return out;
+}
+
 void ApplyTransferDelta(std::span<float> plane, int rows, int cols, const std::vector<std::complex<float>> &delta) {
     Buffers b(rows, cols);
     Plans p = Forward(plane, rows, cols, b);

@@ -29,6 +29,10 @@ void ApplyGainTable(std::span<float> plane, int rows, int cols, const std::vecto
 // The half spectrum (FFTW's r2c layout, rows x (cols/2 + 1), unnormalised) of a real plane.
 std::vector<std::complex<float>> HalfSpectrum(std::span<const float> plane, int rows, int cols);
 
+// The real plane of a half spectrum (FFTW's c2r), scaled by 1/(rows*cols): the inverse of
+// HalfSpectrum. With it a circular convolution is RealFromHalfSpectrum(HalfSpectrum(a) * HalfSpectrum(b)).
+std::vector<float> RealFromHalfSpectrum(const std::vector<std::complex<float>> &spectrum, int rows, int cols);
+
 // x + IFFT(delta * F) for a complex transfer change `delta` over the half spectrum, already
 // scaled by 1/(rows*cols). A Hermitian-symmetric transfer (the spectrum of a real kernel) keeps
 // the plane real; delta = 0 leaves it bit-identical.

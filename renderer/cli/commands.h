@@ -19,6 +19,7 @@ void AddBtfCommand(CLI::App &app, int *exitCode);
 void AddTurntableCommand(CLI::App &app, int *exitCode);
 void AddCompareCommand(CLI::App &app, int *exitCode);
 void AddCortexCommand(CLI::App &app, int *exitCode);
+void AddMaskCommand(CLI::App &app, int *exitCode);
 
 struct SlurmOptions;
 // --slurm, --submit, --partition, --time, --cpus-per-task, --sbatch-prologue (render, turntable).

@@ -1,6 +1,7 @@
 // bendrt matgen PATTERN -o OUT.exr [--size N] [--mm-per-texel X] [--seed S]
 //        [--lattice A1X A1Y A2X A2Y] [--bulge TEXELS] [--fold TEXELS] [--noise K] [--quiet]
-// Writes OUT.exr (SVBRDF maps with H and N), OUT.mask.png (foreground coverage) and OUT.json
+// Writes OUT.exr (SVBRDF maps with H and N), OUT.mask.png (foreground coverage), OUT.strokes.png
+// (strokes drawn from the mask, for bendrt mask) and OUT.json
 // (the true lattice, deformation and region parameters).
 #include <OpenImageIO/imageio.h>
 
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "materials/procedural/near_regular_pattern.h"
+#include "materials/procedural/stroke_scribbles.h"
 #include "materials/svbrdf_exr.h"
 #include "renderer/cli/commands.h"
 #include "renderer/core/error.h"
@@ -75,6 +77,22 @@ int RunMatgen(MatgenArgs &a) {
                 throw UserError(stem + ".mask.png: cannot write mask");
         });
 
+        // Strokes as a user would paint them (bendrt mask --strokes): red foreground, blue background.
+        std::vector<uint8_t> strokes;
+        try {
+            ScribbleOptions so;
+            so.seed = a.options.seed;
+            strokes = DrawScribbles(r.mask, w, w, r.a1, r.a2, so);
+        } catch (const std::invalid_argument &e) {
+            throw UserError("matgen: cannot draw strokes: " + std::string(e.what()));
+        }
+        WriteAtomically(stem + ".strokes.png", [&](const std::string &tmp) {
+            auto out = OIIO::ImageOutput::create(stem + ".strokes.png");
+            OIIO::ImageSpec spec(w, w, 3, OIIO::TypeDesc::UINT8);
+            if (!out || !out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::UINT8, strokes.data()) || !out->close())
+                throw UserError(stem + ".strokes.png: cannot write strokes");
+        });
+
         const Deformation &d = r.deformation;
         nlohmann::json j = {
             {"pattern", a.pattern},
@@ -93,14 +111,15 @@ int RunMatgen(MatgenArgs &a) {
             {"foreground", Region(r.foreground)},
             {"background", Region(r.background)},
             {"files", {{"svbrdf", std::filesystem::path(a.output).filename().string()},
-                       {"mask", std::filesystem::path(stem).filename().string() + ".mask.png"}}}};
+                       {"mask", std::filesystem::path(stem).filename().string() + ".mask.png"},
+                       {"strokes", std::filesystem::path(stem).filename().string() + ".strokes.png"}}}};
         WriteAtomically(stem + ".json", [&](const std::string &tmp) {
             std::ofstream out(tmp);
             out << j.dump(2) << "\n";
             if (!out) throw UserError(stem + ".json: cannot write");
         });
         if (!a.quiet)
-            std::cerr << "bendrt: wrote " << a.output << ", " << stem << ".mask.png, " << stem << ".json (" << w << "x" << w
+            std::cerr << "bendrt: wrote " << a.output << ", " << stem << ".mask.png, " << stem << ".strokes.png, " << stem << ".json (" << w << "x" << w
                       << ", " << a.options.mmPerTexel << " mm/texel)\n";
         return 0;
     } catch (const std::exception &e) {

@@ -1,0 +1,32 @@
+// What the stroke-driven mask methods (pushpins, svm, appprop) see of a material: a stack of
+// per-texel feature planes for the descriptors and one lightness plane on which Gabor
+// responses, pushpins, the lattice and the optical flow work. The renderer fills it from an
+// SVBRDF (8 Ashikhmin-Shirley parameters + 2 normal components, lightness of R_d or R_s) or
+// a BTF (leading eigen-texture coefficients, lightness of a frontal slice); see
+// renderer/edits/stroke_mask_input.h. Pure data: the methods never see the material.
+#pragma once
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "editops/texture_stack.h"
+
+namespace bendrt {
+
+struct MaskMaterial {
+    TextureStack features;         // width x height, any number of planes (10 for an SVBRDF)
+    std::vector<float> lightness;  // row-major, same size; CIE L* in [0, 100]
+    std::string lightnessSource;   // what the lightness was computed from, for messages
+    // Linear RGB of the diffuse colour (or what stands in for it), 3 floats per texel, for the
+    // lattice drawing of --stages; may be empty.
+    std::vector<float> colour;
+};
+
+// CIE 1976 lightness L* of a relative luminance Y (white = 1).
+inline float LightnessFromLuminance(float y) {
+    y = y < 0 ? 0 : y;
+    float f = y > 216.f / 24389.f ? std::cbrt(y) : (24389.f / 27.f * y + 16.f) / 116.f;
+    return 116.f * f - 16.f;
+}
+
+}  // namespace bendrt

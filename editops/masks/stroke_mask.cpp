@@ -1,0 +1,171 @@
+#include "editops/masks/stroke_mask.h"
+
+#include "editops/masks/boundary_area_share.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace bendrt {
+
+std::optional<StrokeMaskMethod> ParseStrokeMaskMethod(const std::string &n) {
+    if (n == "pushpins") return StrokeMaskMethod::Pushpins;
+    if (n == "svm") return StrokeMaskMethod::Svm;
+    if (n == "appprop") return StrokeMaskMethod::AppProp;
+    return std::nullopt;
+}
+
+const char *StrokeMaskMethodName(StrokeMaskMethod m) {
+    switch (m) {
+    case StrokeMaskMethod::Pushpins: return "pushpins";
+    case StrokeMaskMethod::Svm: return "svm";
+    case StrokeMaskMethod::AppProp: return "appprop";
+    }
+    return "?";
+}
+
+double MaskIoU(const std::vector<float> &a, const std::vector<float> &t) {
+    size_t inter = 0, uni = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+        bool p = a[i] >= 0.5f, q = t[i] >= 0.5f;
+        inter += p && q;
+        uni += p || q;
+    }
+    return uni ? double(inter) / uni : 1.0;
+}
+
+double MaskMeanAbsoluteError(const std::vector<float> &a, const std::vector<float> &t) {
+    double s = 0;
+    for (size_t i = 0; i < a.size(); ++i) s += std::abs(a[i] - t[i]);
+    return a.empty() ? 0 : s / a.size();
+}
+
+namespace {
+
+std::vector<float> Standardised(const std::vector<float> &v) {
+    double sum = 0, sq = 0;
+    for (float x : v) sum += x;
+    double mean = sum / v.size();
+    for (float x : v) sq += (x - mean) * (x - mean);
+    double sd = std::sqrt(sq / v.size());
+    std::vector<float> out(v.size());
+    for (size_t i = 0; i < v.size(); ++i) out[i] = sd > 1e-9 ? float((v[i] - mean) / sd) : 0.f;
+    return out;
+}
+
+class StageClock {
+  public:
+    explicit StageClock(const StrokeMaskOptions &o) : o_(o), t_(std::chrono::steady_clock::now()) {}
+    void Done(const std::string &stage, const std::string &summary) {
+        auto now = std::chrono::steady_clock::now();
+        if (o_.progress) o_.progress(stage, std::chrono::duration<double>(now - t_).count(), summary);
+        t_ = now;
+    }
+
+  private:
+    const StrokeMaskOptions &o_;
+    std::chrono::steady_clock::time_point t_;
+};
+
+template <typename... T> std::string Str(const T &...parts) {
+    std::ostringstream s;
+    (s << ... << parts);
+    return s.str();
+}
+
+}  // namespace
+
+StrokeMaskResult ComputeStrokeMask(StrokeMaskMethod method, const MaskMaterial &m, const StrokeLabels &strokes,
+                                   const StrokeMaskOptions &o) {
+
+    const int w = m.features.Width(), h = m.features.Height();
+    if (strokes.width != w || strokes.height != h) throw std::invalid_argument("strokes and material differ in size");
+    StrokeMaskResult r;
+    StageClock clock(o);
+    TexelDescriptors desc(m);
+    clock.Done("descriptors", Str(desc.Dimension(), " dimensions (", desc.Channels(), " channels x 5 x 5)"));
+
+    if (method == StrokeMaskMethod::AppProp) {
+        AppPropOptions ao = o.appprop;
+        ao.seed = o.seed;
+        AppPropResult a = AppPropMask(desc, strokes, ao);
+        clock.Done("appprop", Str("sigma_a ", a.sigmaA, ", Nystrom rank ", a.rank, " of ", ao.landmarks, ", e ",
+                                  a.strokeMeans[0], " on foreground and ", a.strokeMeans[1], " on background strokes"));
+        r.alpha = std::move(a.alpha);
+        return r;
+    }
+    SvmOptions so = o.svm;
+    so.seed = o.seed;
+    TexelSvm svm(desc, strokes, so);
+    r.stages.svmAlpha = svm.Alpha(desc);
+    clock.Done("svm", Str("C 2^", std::log2(svm.C()), ", gamma 2^", std::log2(svm.Gamma()), ", 5-fold accuracy ",
+                          svm.CrossValidationAccuracy(), ", ", svm.NumSupportVectors(), " support vectors of ",
+                          svm.NumTrainingSamples(), " samples"));
+    if (method == StrokeMaskMethod::Svm) {
+        r.alpha = r.stages.svmAlpha;
+        return r;
+    }
+
+    std::vector<float> L = Standardised(m.lightness);
+    auto periods = EstimateRepetitionPeriods(L, w, h);
+    if (!periods) {
+        clock.Done("periods", "no repetition in the lightness autocorrelation");
+        r.warnings.push_back("pushpins: no repetition found in the lightness of " + m.lightnessSource +
+                             "; the mask is the SVM classification");
+        r.alpha = r.stages.svmAlpha;
+        return r;
+    }
+    const float l1 = std::hypot(periods->p1.x, periods->p1.y), l2 = std::hypot(periods->p2.x, periods->p2.y);
+    clock.Done("periods", Str("(", periods->p1.x, ", ", periods->p1.y, ") and (", periods->p2.x, ", ", periods->p2.y,
+                              "), autocorrelation ", periods->value1, " and ", periods->value2));
+    r.stages.pushpin = SolvePushpin(L, w, h, strokes, int(std::ceil(std::max(l1, l2))) | 1, o.pushpin);
+    const Pushpin &pin = r.stages.pushpin;
+    r.stages.response = PushpinResponse(pin, L, w, h);
+    clock.Done("pushpin", Str("puncture (", pin.px, ", ", pin.py, "), nailhead ", 2 * pin.half + 1, " texels, ",
+                              pin.iterations, " CG iterations, residual ", pin.relativeResidual));
+
+    float r0 = 0;
+    for (int y = std::max(0, pin.py - 3); y <= std::min(h - 1, pin.py + 3); ++y)
+        for (int x = std::max(0, pin.px - 3); x <= std::min(w - 1, pin.px + 3); ++x)
+            r0 = std::max(r0, r.stages.response[size_t(y) * w + x]);
+    r.stages.combined.resize(L.size());
+    for (size_t i = 0; i < L.size(); ++i)
+        r.stages.combined[i] = L[i] + o.responseWeight * std::max(0.f, r0 > 0 ? r.stages.response[i] / r0 : 0.f);
+    std::string why;
+    r.stages.lattice = DetectLattice(r.stages.response, r.stages.combined, w, h, pin.px, pin.py, o.lattice, &why);
+    if (!r.stages.lattice) {
+        clock.Done("lattice", "not found: " + why);
+        r.warnings.push_back("pushpins: no repetition found (" + why + "); the mask is the SVM classification");
+        r.alpha = r.stages.svmAlpha;
+        return r;
+    }
+    const Lattice &lat = *r.stages.lattice;
+    size_t matched = 0;
+    for (char c : lat.matched) matched += c;
+    clock.Done("lattice", Str("t1 (", lat.t1.x, ", ", lat.t1.y, "), t2 (", lat.t2.x, ", ", lat.t2.y, "), ", matched,
+                              " vertices matched, ", lat.vertex.size() - matched, " extrapolated, from ", lat.peaks,
+                              " pushpin peaks"));
+    TileMaskResult t;
+    try {
+        t = BuildTileMask(lat, m.lightness, r.stages.svmAlpha, w, h, o.tiles);
+    } catch (const std::runtime_error &e) {
+        clock.Done("tiles", std::string("failed: ") + e.what());
+        r.warnings.push_back(std::string("pushpins: ") + e.what() + "; the mask is the SVM classification");
+        r.alpha = r.stages.svmAlpha;
+        return r;
+    }
+    r.stages.tileSize = t.tileSize;
+    r.stages.modelTile = t.modelLightness;
+    r.stages.averageMask = t.averageMask;
+    clock.Done("flow+tps", Str(t.tiles, " cells (", t.completeTiles, " complete) of ", t.tileSize, "^2, model cell ",
+                               t.modelTile, ", flow ", FlowMethodName(o.tiles.flow)));
+    if (t.uncovered)
+        r.warnings.push_back(Str("pushpins: ", t.uncovered, " texel(s) outside every lattice cell keep the SVM alpha"));
+    AreaShareResult share = BoundaryAreaShare(t.alpha, m.colour, w, h);
+    r.alpha = std::move(share.alpha);
+    clock.Done("boundary", Str("threshold 0.5; ", share.unmixed, " boundary texels unmixed to their area share, ",
+                               share.kept, " kept the recombined alpha"));
+    return r;
+}
+
+}  // namespace bendrt

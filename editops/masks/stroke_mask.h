@@ -1,0 +1,66 @@
+// The three stroke-driven mask methods behind one call (`bendrt mask`, `Mask "..." "pushpins"`):
+//   svm      alpha_svm of the classifier (thesis Fig. 3.4),
+//   appprop  AppProp on the same descriptors (the thesis' baseline),
+//   pushpins the thesis' pipeline (Ch. 3): descriptors -> SVM -> pushpin on the lightness ->
+//            lattice on lightness + pushpin response -> model tile -> optical flow + TPS ->
+//            average tile mask -> recombination -> threshold 0.5, boundary texels at their
+//            area share (Eqs. 3.8-3.11, boundary_area_share.h).
+// When pushpins finds no repetition it returns the SVM mask and says so in `warnings` (a
+// scene still renders; the CLI prints the warning).
+#pragma once
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "editops/masks/appprop.h"
+#include "editops/masks/lattice_detection.h"
+#include "editops/masks/mask_material.h"
+#include "editops/masks/pushpin_filter.h"
+#include "editops/masks/repetition_periods.h"
+#include "editops/masks/stroke_labels.h"
+#include "editops/masks/texel_svm.h"
+#include "editops/masks/tile_mask.h"
+
+namespace bendrt {
+
+enum class StrokeMaskMethod { Pushpins, Svm, AppProp };
+// "pushpins" | "svm" | "appprop"; nullopt for anything else.
+std::optional<StrokeMaskMethod> ParseStrokeMaskMethod(const std::string &name);
+const char *StrokeMaskMethodName(StrokeMaskMethod m);
+
+struct StrokeMaskOptions {
+    uint64_t seed = 1;
+    PushpinOptions pushpin;
+    LatticeOptions lattice;
+    TileMaskOptions tiles;
+    AppPropOptions appprop;
+    SvmOptions svm;
+    float responseWeight = 2;  // pushpin response added to the standardised lightness for the lattice
+    // Called after each stage with its name, its time and a one-line summary.
+    std::function<void(const std::string &stage, double seconds, const std::string &summary)> progress;
+};
+
+// Everything --stages shows; filled as far as the method got.
+struct StrokeMaskStages {
+    std::vector<float> svmAlpha, response, combined;  // width x height
+    std::optional<Lattice> lattice;
+    int tileSize = 0;
+    std::vector<float> modelTile, averageMask;  // tileSize^2
+    Pushpin pushpin;
+};
+
+struct StrokeMaskResult {
+    std::vector<float> alpha;  // width x height in [0, 1]
+    std::vector<std::string> warnings;
+    StrokeMaskStages stages;
+};
+
+StrokeMaskResult ComputeStrokeMask(StrokeMaskMethod method, const MaskMaterial &material, const StrokeLabels &strokes,
+                                   const StrokeMaskOptions &options);
+
+// Intersection over union of alpha >= 0.5 against truth >= 0.5, and mean |alpha - truth|.
+double MaskIoU(const std::vector<float> &alpha, const std::vector<float> &truth);
+double MaskMeanAbsoluteError(const std::vector<float> &alpha, const std::vector<float> &truth);
+
+}  // namespace bendrt

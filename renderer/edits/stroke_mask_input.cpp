@@ -1,0 +1,155 @@
+#include "renderer/edits/stroke_mask_input.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "materials/btf/dfmf_btf.h"
+#include "materials/svbrdf_exr.h"
+#include "materials/svbrdf_maps.h"
+#include "renderer/core/error.h"
+#include "renderer/edits/mask_registry.h"
+
+namespace bendrt {
+
+namespace {
+
+float Luminance(float r, float g, float b) { return 0.2126f * r + 0.7152f * g + 0.0722f * b; }
+
+double Deviation(const std::vector<float> &v) {
+    double s = 0, q = 0;
+    for (float x : v) s += x;
+    double m = s / v.size();
+    for (float x : v) q += (x - m) * (x - m);
+    return std::sqrt(q / v.size());
+}
+
+}  // namespace
+
+MaskMaterial MaskMaterialFromSvbrdf(const SvbrdfMaps &maps) {
+    const TextureStack &s = maps.Stack();
+    const int w = s.Width(), h = s.Height();
+    const size_t n = size_t(w) * h;
+    MaskMaterial m{TextureStack(w, h, s.MmPerTexel()), {}, {}, {}};
+    auto plane = [&](const char *name) {
+        auto p = s.Plane(s.FindPlane(name));
+        return std::vector<float>(p.begin(), p.end());
+    };
+    for (const char *c : {"Rd.R", "Rd.G", "Rd.B", "Rs.R", "Rs.G", "Rs.B"}) m.features.AddPlane(c, plane(c));
+    for (const char *c : {"nu", "nv"}) {
+        auto v = plane(c);
+        for (float &x : v) x = std::log1p(std::max(0.f, x));
+        m.features.AddPlane(std::string("ln1p.") + c, std::move(v));
+    }
+    for (const char *c : {"N.X", "N.Y"}) m.features.AddPlane(c, maps.HasNormalMap() ? plane(c) : std::vector<float>(n, 0.f));
+    auto lum = [&](const char *g) {
+        auto r = plane((std::string(g) + ".R").c_str()), gg = plane((std::string(g) + ".G").c_str()),
+             b = plane((std::string(g) + ".B").c_str());
+        std::vector<float> y(n);
+        for (size_t i = 0; i < n; ++i) y[i] = Luminance(r[i], gg[i], b[i]);
+        return y;
+    };
+    std::vector<float> y = lum("Rd");
+    m.lightnessSource = "R_d";
+    const char *colourGroup = "Rd";
+    if (Deviation(y) < 1e-4) {
+        y = lum("Rs");
+        m.lightnessSource = "R_s (R_d is constant)";
+        colourGroup = "Rs";
+    }
+    m.lightness.resize(n);
+    for (size_t i = 0; i < n; ++i) m.lightness[i] = LightnessFromLuminance(y[i]);
+    m.colour.resize(3 * n);
+    for (int c = 0; c < 3; ++c) {
+        auto p = plane((std::string(colourGroup) + "." + "RGB"[c]).c_str());
+        for (size_t i = 0; i < n; ++i) m.colour[3 * i + c] = p[i];
+    }
+    return m;
+}
+
+MaskMaterial MaskMaterialFromBtf(const DfmfBtf &btf) {
+    TextureStack eig = btf.EigenTextures();
+    const int w = eig.Width(), h = eig.Height();
+    const size_t n = size_t(w) * h;
+    MaskMaterial m{TextureStack(w, h, eig.MmPerTexel()), {}, "the frontal slice (lit and viewed from the zenith)", {}};
+    const std::pair<const char *, int> take[] = {{"Y", 6}, {"U", 2}, {"V", 2}, {"RGB", 10}};
+    for (auto [group, count] : take) {
+        auto planes = eig.Group(group);
+        for (int k = 0; k < std::min<int>(count, int(planes.size())); ++k) {
+            auto p = eig.Plane(planes[size_t(k)]);
+            m.features.AddPlane(eig.PlaneName(planes[size_t(k)]), std::vector<float>(p.begin(), p.end()));
+        }
+    }
+    std::vector<RGB> slice = btf.Slice(Vector3f(0, 0, 1), Vector3f(0, 0, 1));
+    m.lightness.resize(n);
+    m.colour.resize(3 * n);
+    // The frontal slice includes the cosine of a zenith light (1); its scale does not matter to L*'s shape.
+    for (size_t i = 0; i < n; ++i) {
+        m.lightness[i] = LightnessFromLuminance(Luminance(slice[i].r, slice[i].g, slice[i].b));
+        for (int c = 0; c < 3; ++c) m.colour[3 * i + c] = slice[i][c];
+    }
+    return m;
+}
+
+MaskMaterial MaskMaterialFrom(const EditableData &data, const std::string &what) {
+    if (auto *s = dynamic_cast<const SvbrdfMaps *>(&data)) return MaskMaterialFromSvbrdf(*s);
+    if (auto *b = dynamic_cast<const DfmfBtf *>(&data)) return MaskMaterialFromBtf(*b);
+    throw UserError(what + ": stroke masks need an SVBRDF or a BTF, not " + data.Kind());
+}
+
+MaskMaterial LoadMaskMaterial(const std::string &path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    try {
+        if (ext == ".btf") return MaskMaterialFromBtf(DfmfBtf(ReadBtfFile(path)));
+        if (ext == ".exr") return MaskMaterialFromSvbrdf(*ReadSvbrdfExr(path));
+    } catch (const UserError &) {
+        throw;
+    } catch (const std::exception &e) {
+        throw UserError(path + ": " + e.what());
+    }
+    throw UserError(path + ": the material must be an SVBRDF .exr or a .btf");
+}
+
+StrokeLabels ReadStrokes(const std::string &path, int width, int height) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) throw UserError(path + ": cannot read strokes (" + OIIO::geterror() + ")");
+    const OIIO::ImageSpec &spec = in->spec();
+    std::vector<float> px(size_t(spec.width) * spec.height * spec.nchannels);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()))
+        throw UserError(path + ": cannot read strokes (" + in->geterror() + ")");
+    for (float &v : px) v *= 255.f;  // 8- and 16-bit code values on one 0-255 scale
+    try {
+        return LabelStrokes(px, spec.width, spec.height, spec.nchannels, width, height);
+    } catch (const std::invalid_argument &e) {
+        throw UserError(path + ": " + e.what());
+    }
+}
+
+StrokeMaskResult CachedStrokeMask(StrokeMaskMethod method, const MaskMaterial &m, const StrokeLabels &s,
+                                  const StrokeMaskOptions &o, bool *cached) {
+    auto bytes = [](const void *p, size_t n) { return std::string(static_cast<const char *>(p), n); };
+    std::vector<std::string> parts = {"stroke-mask 1", StrokeMaskMethodName(method), std::to_string(o.seed),
+                                      FlowMethodName(o.tiles.flow), std::to_string(s.width) + "x" + std::to_string(s.height),
+                                      bytes(s.label.data(), s.label.size())};
+    for (int p = 0; p < m.features.NumPlanes(); ++p) {
+        auto pl = m.features.Plane(p);
+        parts.push_back(m.features.PlaneName(p) + bytes(pl.data(), pl.size() * sizeof(float)));
+    }
+    parts.push_back(bytes(m.lightness.data(), m.lightness.size() * sizeof(float)));
+    const std::string key = MaskDiskCache::Key(parts);
+    if (auto hit = MaskDiskCache::Load(key); hit && hit->width == s.width && hit->height == s.height) {
+        if (cached) *cached = true;
+        StrokeMaskResult r;
+        r.alpha = std::move(hit->alpha);
+        return r;
+    }
+    if (cached) *cached = false;
+    StrokeMaskResult r = ComputeStrokeMask(method, m, s, o);
+    MaskDiskCache::Store(key, MaskImage{s.width, s.height, r.alpha});
+    return r;
+}
+
+}  // namespace bendrt
