@@ -86,6 +86,7 @@ set(SCENE_ASSETS ${ASSET_DIR}/sky.exr)
 foreach(pattern mesh knit steel leather tiles)
   add_custom_command(OUTPUT ${ASSET_DIR}/${pattern}.exr
     COMMAND bendrt matgen ${pattern} --quiet --size 256 --mm-per-texel 0.1 -o ${ASSET_DIR}/${pattern}.exr
+    BYPRODUCTS ${ASSET_DIR}/${pattern}.mask.png ${ASSET_DIR}/${pattern}.strokes.png ${ASSET_DIR}/${pattern}.json
     DEPENDS bendrt COMMENT "matgen ${pattern}")
   list(APPEND SCENE_ASSETS ${ASSET_DIR}/${pattern}.exr)
 endforeach()

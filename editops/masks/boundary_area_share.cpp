@@ -8,7 +8,7 @@ namespace bendrt {
 
 namespace {
 constexpr int kBand = 1;     // texels within this distance of the Eq. 3.11 boundary are unmixed
-constexpr int kCore = 1;     // pure texels lie at least this far beyond the boundary
+constexpr int kCore = 0;     // pure texels lie at least this far beyond the boundary
 constexpr int kWindow = 7;   // radius of the window the pure colours are averaged over
 }  // namespace
 

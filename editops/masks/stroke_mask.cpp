@@ -161,7 +161,7 @@ StrokeMaskResult ComputeStrokeMask(StrokeMaskMethod method, const MaskMaterial &
                                t.modelTile, ", flow ", FlowMethodName(o.tiles.flow)));
     if (t.uncovered)
         r.warnings.push_back(Str("pushpins: ", t.uncovered, " texel(s) outside every lattice cell keep the SVM alpha"));
-    AreaShareResult share = BoundaryAreaShare(t.alpha, m.colour, w, h);
+    AreaShareResult share = BoundaryAreaShare(t.alpha, m.colourIsAreaMixture ? m.colour : std::vector<float>{}, w, h);
     r.alpha = std::move(share.alpha);
     clock.Done("boundary", Str("threshold 0.5; ", share.unmixed, " boundary texels unmixed to their area share, ",
                                share.kept, " kept the recombined alpha"));

@@ -188,7 +188,10 @@ TileMaskResult BuildTileMask(const Lattice &L, const std::vector<float> &lightne
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x, ++n) {
                 float u = sq[n].x, v = sq[n].y;
-                if (u < 0 || v < 0 || u >= S || v >= S) continue;
+                // Cells share their edges; a texel on one belongs to the first cell that claims
+                // it (the tolerance keeps rounding from leaving it to neither).
+                const float eps = 1e-3f * S;
+                if (covered[size_t(y) * w + x] || u < -eps || v < -eps || u >= S + eps || v >= S + eps) continue;
                 float fx = std::min(u, S - 1.f), fy = std::min(v, S - 1.f);
                 int ix = std::min(int(fx), S - 2), iy = std::min(int(fy), S - 2);
                 float ax = fx - ix, ay = fy - iy;

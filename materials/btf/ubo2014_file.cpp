@@ -1,5 +1,6 @@
 #include "materials/btf/ubo2014_file.h"
 
+#include <algorithm>
 #include <Eigen/Core>
 
 #include <immintrin.h>
@@ -420,13 +421,21 @@ std::vector<uint8_t> EncodeDfmf(const BtfFile &b) {
         if (c.rows != rows || c.cols != cols || c.S.size() != c.k || c.U.size() != size_t(rows) * c.k ||
             c.SxV.size() != size_t(cols) * c.k)
             throw UserError("DFMF writer: a channel's factor sizes do not match its light x view x texel counts");
-        w.Put(uint8_t(c.scalarSize));
+        // Halves reach 65504: a channel with a larger value (the leading singular value of a large
+        // BTF's ln Y exceeds it from about 200 x 200 texels) is stored as floats, which btflib's
+        // per-channel scalar size allows, rather than as infinities.
+        int size = c.scalarSize;
+        auto exceeds = [](const std::vector<float> &v) {
+            return std::any_of(v.begin(), v.end(), [](float x) { return !(std::abs(x) <= 65504.f); });
+        };
+        if (size == 2 && (exceeds(c.S) || exceeds(c.U) || exceeds(c.SxV))) size = 4;
+        w.Put(uint8_t(size));
         w.Put(c.k);
         w.Put(c.rows);
         w.Put(c.cols);
-        w.Scalars(c.S, c.scalarSize);
-        w.Scalars(c.U, c.scalarSize);
-        w.Scalars(c.SxV, c.scalarSize);
+        w.Scalars(c.S, size);
+        w.Scalars(c.U, size);
+        w.Scalars(c.SxV, size);
     }
     return std::move(w.data);
 }

@@ -7,9 +7,10 @@
 
 namespace bendrt {
 
-std::vector<uint8_t> DrawScribbles(const std::vector<float> &mask, int w, int h, Vector2f a1, Vector2f a2,
-                                   const ScribbleOptions &o) {
-    constexpr int kErode = 2, kBrush = 1;  // brush radius 1 (3 texels) inside a class eroded by 2
+namespace {
+
+std::vector<uint8_t> Draw(const std::vector<float> &mask, int w, int h, Vector2f a1, Vector2f a2, const ScribbleOptions &o,
+                          int kErode, int kBrush) {
     // Inside[c]: texels of class c (fg: coverage 1, bg: coverage 0) whose (2 kErode + 1)^2
     // neighbourhood is entirely of that class.
     std::vector<char> inside[2];
@@ -68,11 +69,22 @@ std::vector<uint8_t> DrawScribbles(const std::vector<float> &mask, int w, int h,
             }
         }
     }
-    bool any[2] = {false, false};
-    for (size_t i = 0; i < size_t(w) * h; ++i) any[0] |= rgb[3 * i] == 255, any[1] |= rgb[3 * i + 2] == 255;
-    if (!any[0]) throw std::invalid_argument("no foreground texel lies 2 texels away from the background");
-    if (!any[1]) throw std::invalid_argument("no background texel lies 2 texels away from the foreground");
     return rgb;
+}
+
+}  // namespace
+
+std::vector<uint8_t> DrawScribbles(const std::vector<float> &mask, int w, int h, Vector2f a1, Vector2f a2,
+                                   const ScribbleOptions &o) {
+    // A 3-texel brush inside the class eroded by 2; for thin regions a 1-texel brush eroded by 1:
+    // either way every stroke texel's 3 x 3 neighbourhood is of its own class.
+    for (auto [erode, brush] : {std::pair{2, 1}, std::pair{1, 0}}) {
+        std::vector<uint8_t> rgb = Draw(mask, w, h, a1, a2, o, erode, brush);
+        bool any[2] = {false, false};
+        for (size_t i = 0; i < size_t(w) * h; ++i) any[0] |= rgb[3 * i] == 255, any[1] |= rgb[3 * i + 2] == 255;
+        if (any[0] && any[1]) return rgb;
+    }
+    throw std::invalid_argument("a class has no texel whose 3 x 3 neighbourhood is entirely of that class");
 }
 
 }  // namespace bendrt

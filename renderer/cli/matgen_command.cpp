@@ -78,15 +78,17 @@ int RunMatgen(MatgenArgs &a) {
         });
 
         // Strokes as a user would paint them (bendrt mask --strokes): red foreground, blue background.
+        // A material too fine for strokes still gets its maps: a warning, and no strokes file.
         std::vector<uint8_t> strokes;
         try {
             ScribbleOptions so;
             so.seed = a.options.seed;
             strokes = DrawScribbles(r.mask, w, w, r.a1, r.a2, so);
         } catch (const std::invalid_argument &e) {
-            throw UserError("matgen: cannot draw strokes: " + std::string(e.what()));
+            Warning("matgen: no " + stem + ".strokes.png: " + e.what());
+            std::filesystem::remove(stem + ".strokes.png");
         }
-        WriteAtomically(stem + ".strokes.png", [&](const std::string &tmp) {
+        if (!strokes.empty()) WriteAtomically(stem + ".strokes.png", [&](const std::string &tmp) {
             auto out = OIIO::ImageOutput::create(stem + ".strokes.png");
             OIIO::ImageSpec spec(w, w, 3, OIIO::TypeDesc::UINT8);
             if (!out || !out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::UINT8, strokes.data()) || !out->close())

@@ -12,6 +12,9 @@ namespace bendrt {
 namespace {
 const MaskType *const kMaskTypes[] = {
     &kImageMask,
+    &kPushpinsMask,
+    &kSvmMask,
+    &kAppPropMask,
 };
 }  // namespace
 

@@ -36,6 +36,9 @@ const Registry<const MaskType *> &MaskTypeRegistry();
 
 // The rows, each defined in its own file under renderer/edits/masks/.
 extern const MaskType kImageMask;
+extern const MaskType kPushpinsMask;  // pushpins_mask.cpp: the thesis' pipeline from strokes
+extern const MaskType kSvmMask;       // svm_mask.cpp: its classification step alone
+extern const MaskType kAppPropMask;   // appprop_mask.cpp: An & Pellacini 2008
 
 // Creates a mask of `type`; unknown types, bad and unused parameters are UserErrors.
 MaskImage CreateMask(const std::string &type, const MaskCreateContext &ctx);

@@ -10,6 +10,7 @@
 #include "materials/svbrdf_exr.h"
 #include "materials/svbrdf_maps.h"
 #include "renderer/core/error.h"
+#include "renderer/core/file_path.h"
 #include "renderer/edits/mask_registry.h"
 
 namespace bendrt {
@@ -62,6 +63,7 @@ MaskMaterial MaskMaterialFromSvbrdf(const SvbrdfMaps &maps) {
     m.lightness.resize(n);
     for (size_t i = 0; i < n; ++i) m.lightness[i] = LightnessFromLuminance(y[i]);
     m.colour.resize(3 * n);
+    m.colourIsAreaMixture = true;
     for (int c = 0; c < 3; ++c) {
         auto p = plane((std::string(colourGroup) + "." + "RGB"[c]).c_str());
         for (size_t i = 0; i < n; ++i) m.colour[3 * i + c] = p[i];
@@ -150,6 +152,37 @@ StrokeMaskResult CachedStrokeMask(StrokeMaskMethod method, const MaskMaterial &m
     StrokeMaskResult r = ComputeStrokeMask(method, m, s, o);
     MaskDiskCache::Store(key, MaskImage{s.width, s.height, r.alpha});
     return r;
+}
+
+MaskImage CreateStrokeMask(const MaskCreateContext &ctx, StrokeMaskMethod method) {
+    const std::string what = std::string(StrokeMaskMethodName(method)) + " mask";
+    auto at = [&](const char *param) { return ctx.params.Find(param) ? ctx.params.Find(param)->loc : ctx.loc; };
+    std::string texture = ctx.params.GetOneString("texture", ""), strokes = ctx.params.GetOneString("strokes", "");
+    if (texture.empty()) throw UserError(ctx.loc, what + ": \"texture\" must name the svbrdf or btf texture it is computed on");
+    if (strokes.empty()) throw UserError(ctx.loc, what + ": \"strokes\" must name the strokes image");
+    StrokeMaskOptions o;
+    o.seed = uint64_t(ctx.params.GetOneInt("seed", 1));
+    auto it = ctx.textures.spectra.find(texture);
+    if (it == ctx.textures.spectra.end())
+        throw UserError(at("texture"), what + ": \"" + texture + "\": no texture of that name defined before the Mask");
+    auto data = it->second->EditData();
+    if (!data) throw UserError(at("texture"), what + ": \"" + texture + "\" is not an svbrdf or btf texture");
+    MaskMaterial m;
+    try {
+        m = MaskMaterialFrom(*data, "\"" + texture + "\"");
+    } catch (const UserError &e) {
+        throw UserError(at("texture"), what + ": " + e.what());
+    }
+    StrokeLabels labels;
+    try {
+        labels = ReadStrokes(ResolveFilePath(ctx.searchDirectory, strokes), m.features.Width(), m.features.Height());
+    } catch (const UserError &e) {
+        throw UserError(at("strokes"), what + ": " + e.what());
+    }
+    bool cached = false;
+    StrokeMaskResult r = CachedStrokeMask(method, m, labels, o, &cached);
+    for (const auto &w : r.warnings) Warning(&ctx.loc, w);
+    return MaskImage{labels.width, labels.height, std::move(r.alpha)};
 }
 
 }  // namespace bendrt

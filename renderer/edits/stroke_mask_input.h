@@ -16,6 +16,8 @@
 
 namespace bendrt {
 
+struct MaskCreateContext;
+struct MaskImage;
 class SvbrdfMaps;
 class DfmfBtf;
 
@@ -35,5 +37,10 @@ StrokeLabels ReadStrokes(const std::string &path, int width, int height);
 // result. *cached says whether it did.
 StrokeMaskResult CachedStrokeMask(StrokeMaskMethod method, const MaskMaterial &material, const StrokeLabels &strokes,
                                   const StrokeMaskOptions &options, bool *cached);
+
+// The body of the scene's stroke-mask rows (`Mask "m" "pushpins"|"svm"|"appprop"`):
+// "string texture" names an svbrdf or btf texture defined before the Mask, "string strokes" the
+// strokes image (relative to the scene), "integer seed" (default 1); errors at the parameter.
+MaskImage CreateStrokeMask(const MaskCreateContext &ctx, StrokeMaskMethod method);
 
 }  // namespace bendrt
