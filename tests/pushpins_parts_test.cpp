@@ -244,12 +244,12 @@ TEST(BoundaryAreaShare, UnmixesAnEdgeAtItsSubTexelPosition) {
             alpha[i] = a > 0.5f ? 0.9f : 0.2f;  // a classifier's probabilities: the right side, wrong values
             for (int c = 0; c < 3; ++c) colour[3 * i + c] = a * F[c] + (1 - a) * B[c];
         }
-    AreaShareResult r = BoundaryAreaShare(alpha, colour, w, h);
+    AreaShareResult r = BoundaryAreaShare(alpha, colour, 3, w, h);
     for (size_t i = 0; i < truth.size(); ++i) EXPECT_NEAR(r.alpha[i], truth[i], 1e-5) << i;
     EXPECT_GT(r.unmixed, 0u);
     EXPECT_EQ(r.kept, 0u);
     // Without colour (a BTF) the boundary keeps the recombined alpha and the rest is binarised.
-    AreaShareResult k = BoundaryAreaShare(alpha, {}, w, h);
+    AreaShareResult k = BoundaryAreaShare(alpha, {}, 0, w, h);
     EXPECT_FLOAT_EQ(k.alpha[20], 0.9f);
     EXPECT_FLOAT_EQ(k.alpha[5], 0.f);
     EXPECT_FLOAT_EQ(k.alpha[35], 1.f);

@@ -12,26 +12,28 @@ constexpr int kCore = 0;     // pure texels lie at least this far beyond the bou
 constexpr int kWindow = 7;   // radius of the window the pure colours are averaged over
 }  // namespace
 
-AreaShareResult BoundaryAreaShare(const std::vector<float> &alpha, const std::vector<float> &colour, int w, int h) {
+AreaShareResult BoundaryAreaShare(const std::vector<float> &alpha, const std::vector<float> &mixture, int nc, int w,
+                                  int h) {
     AreaShareResult r;
     r.alpha.resize(alpha.size());
     cv::Mat fg(h, w, CV_8U);
     for (size_t i = 0; i < alpha.size(); ++i) fg.data[i] = alpha[i] >= 0.5f;
     // Boundary (Eq. 3.11): a corner neighbour of the other class, i.e. the 3 x 3 max and min differ.
-    cv::Mat hi, lo, boundary;
+    cv::Mat hi, lo;
     cv::dilate(fg, hi, cv::Mat::ones(3, 3, CV_8U));
     cv::erode(fg, lo, cv::Mat::ones(3, 3, CV_8U));
-    boundary = hi != lo;  // 255 on the boundary
+    cv::Mat boundary = hi != lo;  // 255 on the boundary
     auto grow = [&](int radius) {
         cv::Mat out;
         cv::dilate(boundary, out, cv::Mat::ones(2 * radius + 1, 2 * radius + 1, CV_8U));
         return out;
     };
     cv::Mat band = grow(kBand), impure = grow(kBand + kCore);
-    const bool haveColour = colour.size() == alpha.size() * 3;
-    cv::Mat meanF, meanB, countF, countB;
-    if (haveColour) {
-        cv::Mat c(h, w, CV_32FC3, const_cast<float *>(colour.data()));
+    const bool have = nc > 0 && mixture.size() == alpha.size() * size_t(nc);
+    // Window sums of the pure texels' values and counts, per class: box filters (OpenCV).
+    std::vector<cv::Mat> sumF(static_cast<size_t>(nc)), sumB(static_cast<size_t>(nc));
+    cv::Mat countF, countB;
+    if (have) {
         cv::Mat pureF(h, w, CV_32F), pureB(h, w, CV_32F);
         for (size_t i = 0; i < alpha.size(); ++i) {
             bool pure = !impure.data[i];
@@ -39,16 +41,18 @@ AreaShareResult BoundaryAreaShare(const std::vector<float> &alpha, const std::ve
             pureB.ptr<float>()[i] = pure && !fg.data[i];
         }
         const cv::Size win(2 * kWindow + 1, 2 * kWindow + 1);
-        auto masked = [&](const cv::Mat &m) {
-            cv::Mat m3, prod, sum;
-            cv::merge(std::vector<cv::Mat>{m, m, m}, m3);
-            cv::multiply(c, m3, prod);
-            cv::boxFilter(prod, sum, -1, win, cv::Point(-1, -1), false, cv::BORDER_CONSTANT);
-            return sum;
+        auto box = [&](const cv::Mat &m) {
+            cv::Mat out;
+            cv::boxFilter(m, out, -1, win, cv::Point(-1, -1), false, cv::BORDER_CONSTANT);
+            return out;
         };
-        meanF = masked(pureF), meanB = masked(pureB);
-        cv::boxFilter(pureF, countF, -1, win, cv::Point(-1, -1), false, cv::BORDER_CONSTANT);
-        cv::boxFilter(pureB, countB, -1, win, cv::Point(-1, -1), false, cv::BORDER_CONSTANT);
+        countF = box(pureF), countB = box(pureB);
+        cv::Mat channel(h, w, CV_32F);
+        for (int c = 0; c < nc; ++c) {
+            for (size_t i = 0; i < alpha.size(); ++i) channel.ptr<float>()[i] = mixture[i * nc + c];
+            sumF[size_t(c)] = box(channel.mul(pureF));
+            sumB[size_t(c)] = box(channel.mul(pureB));
+        }
     }
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
@@ -56,14 +60,19 @@ AreaShareResult BoundaryAreaShare(const std::vector<float> &alpha, const std::ve
             const bool onBoundary = boundary.data[i];
             r.alpha[i] = onBoundary ? alpha[i] : float(fg.data[i]);
             if (!band.data[i]) continue;
-            float nf = haveColour ? countF.at<float>(y, x) : 0, nb = haveColour ? countB.at<float>(y, x) : 0;
+            float nf = have ? countF.at<float>(y, x) : 0, nb = have ? countB.at<float>(y, x) : 0;
             bool unmixed = false;
             if (nf >= 1 && nb >= 1) {
-                cv::Vec3f F = meanF.at<cv::Vec3f>(y, x) / nf, B = meanB.at<cv::Vec3f>(y, x) / nb;
-                cv::Vec3f d = F - B, c(&colour[3 * i]);
-                float dd = d.dot(d), scale = std::max(F.dot(F), B.dot(B));
-                if (dd > 1e-4f * scale && dd > 1e-12f) {
-                    r.alpha[i] = std::clamp((c - B).dot(d) / dd, 0.f, 1.f);
+                // alpha = argmin |v - (alpha F + (1 - alpha) B)|^2 = (v - B).(F - B) / |F - B|^2.
+                double num = 0, dd = 0, scale = 0;
+                for (int c = 0; c < nc; ++c) {
+                    double F = sumF[size_t(c)].at<float>(y, x) / nf, B = sumB[size_t(c)].at<float>(y, x) / nb;
+                    num += (mixture[i * nc + c] - B) * (F - B);
+                    dd += (F - B) * (F - B);
+                    scale += std::max(F * F, B * B);
+                }
+                if (dd > 1e-4 * scale && dd > 1e-12) {
+                    r.alpha[i] = float(std::clamp(num / dd, 0.0, 1.0));
                     unmixed = true;
                 }
             }

@@ -20,10 +20,12 @@ struct MaskMaterial {
     // Linear RGB of the diffuse colour (or what stands in for it), 3 floats per texel, for the
     // lattice drawing of --stages; may be empty.
     std::vector<float> colour;
-    // Whether `colour` mixes linearly with the foreground's area share within a texel (an
-    // SVBRDF's R_d does; a BTF's shaded frontal slice does not: slopes and shadows darken it), so
-    // that boundary texels may be unmixed (boundary_area_share.h).
-    bool colourIsAreaMixture = false;
+    // Reflectance values that mix linearly with the foreground's area share within a texel
+    // (Eq. 3.8), `mixtureChannels` per texel, for unmixing boundary texels
+    // (boundary_area_share.h): an SVBRDF's R_d and R_s. Empty for a BTF: its shaded frontal
+    // slice does not mix by area (slopes and shadows darken it).
+    std::vector<float> areaMixture;
+    int mixtureChannels = 0;
 };
 
 // CIE 1976 lightness L* of a relative luminance Y (white = 1).

@@ -27,7 +27,8 @@ const char *StrokeMaskMethodName(StrokeMaskMethod m) {
 double MaskIoU(const std::vector<float> &a, const std::vector<float> &t) {
     size_t inter = 0, uni = 0;
     for (size_t i = 0; i < a.size(); ++i) {
-        bool p = a[i] >= 0.5f, q = t[i] >= 0.5f;
+        if (t[i] == 0.5f) continue;  // exactly half covered: neither class
+        bool p = a[i] >= 0.5f, q = t[i] > 0.5f;
         inter += p && q;
         uni += p || q;
     }
@@ -161,7 +162,7 @@ StrokeMaskResult ComputeStrokeMask(StrokeMaskMethod method, const MaskMaterial &
                                t.modelTile, ", flow ", FlowMethodName(o.tiles.flow)));
     if (t.uncovered)
         r.warnings.push_back(Str("pushpins: ", t.uncovered, " texel(s) outside every lattice cell keep the SVM alpha"));
-    AreaShareResult share = BoundaryAreaShare(t.alpha, m.colourIsAreaMixture ? m.colour : std::vector<float>{}, w, h);
+    AreaShareResult share = BoundaryAreaShare(t.alpha, m.areaMixture, m.mixtureChannels, w, h);
     r.alpha = std::move(share.alpha);
     clock.Done("boundary", Str("threshold 0.5; ", share.unmixed, " boundary texels unmixed to their area share, ",
                                share.kept, " kept the recombined alpha"));

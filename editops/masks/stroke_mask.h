@@ -59,7 +59,9 @@ struct StrokeMaskResult {
 StrokeMaskResult ComputeStrokeMask(StrokeMaskMethod method, const MaskMaterial &material, const StrokeLabels &strokes,
                                    const StrokeMaskOptions &options);
 
-// Intersection over union of alpha >= 0.5 against truth >= 0.5, and mean |alpha - truth|.
+// Intersection over union of alpha >= 0.5 against truth > 0.5, skipping texels whose true
+// coverage is exactly 1/2 (neither class: the flat matgen mesh has whole columns of them, which
+// any rounding of a correct alpha flips); and mean |alpha - truth|.
 double MaskIoU(const std::vector<float> &alpha, const std::vector<float> &truth);
 double MaskMeanAbsoluteError(const std::vector<float> &alpha, const std::vector<float> &truth);
 

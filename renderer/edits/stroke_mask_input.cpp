@@ -62,8 +62,13 @@ MaskMaterial MaskMaterialFromSvbrdf(const SvbrdfMaps &maps) {
     }
     m.lightness.resize(n);
     for (size_t i = 0; i < n; ++i) m.lightness[i] = LightnessFromLuminance(y[i]);
+    m.mixtureChannels = 6;
+    m.areaMixture.resize(6 * n);
+    for (int c = 0; c < 6; ++c) {
+        auto p = plane(SvbrdfMaps::kRequired[c]);
+        for (size_t i = 0; i < n; ++i) m.areaMixture[6 * i + c] = p[i];
+    }
     m.colour.resize(3 * n);
-    m.colourIsAreaMixture = true;
     for (int c = 0; c < 3; ++c) {
         auto p = plane((std::string(colourGroup) + "." + "RGB"[c]).c_str());
         for (size_t i = 0; i < n; ++i) m.colour[3 * i + c] = p[i];
