@@ -1,0 +1,136 @@
+// bendrt mask and the scene's stroke-mask rows as a user meets them: outputs and stage images,
+// one-line errors for bad input with no output file left behind, the SVM fallback with a
+// warning on a material without repetition, the scene row equal to the CLI's mask (through an
+// "image" mask of the CLI's output) and served from the disk cache the second time.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "materials/svbrdf_maps.h"
+#include "renderer/edits/stroke_mask_input.h"
+#include "renderer/render/render_scene.h"
+#include "renderer/scene/parser.h"
+#include "tests/test_util.h"
+
+namespace bendrt {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Asset(const std::string &name) { return test::SourceDir() + "/scenes/assets/" + name; }
+
+TEST(MaskCli, WritesTheMaskAndEveryStageImage) {
+    const std::string dir = test::TempDir("mask-cli");
+    auto r = test::RunBendrt("mask pushpins " + Asset("mesh.exr") + " --strokes " + Asset("mesh.strokes.png") + " -o " + dir +
+                             "/m.exr --stages " + dir + "/stages --truth " + Asset("mesh.mask.png"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    for (const char *stage : {"descriptors", "svm", "periods", "pushpin", "lattice", "flow+tps", "boundary"})
+        EXPECT_NE(r.err.find(std::string("  ") + stage), std::string::npos) << stage << " missing from:\n" << r.err;
+    EXPECT_NE(r.err.find("IoU 0.9"), std::string::npos) << r.err;
+    for (const char *f : {"svm-alpha.png", "pushpin-response.png", "lattice-input.png", "lattice.png", "model-tile.png",
+                          "average-tile-mask.png", "alpha.png", "error.png"})
+        EXPECT_TRUE(fs::exists(dir + "/stages/" + f)) << f;
+    auto px = test::ReadImagePixels(dir + "/m.exr");
+    ASSERT_EQ(px.size(), 256u * 256u);
+    size_t fg = 0;
+    for (float a : px) {
+        EXPECT_TRUE(a >= 0 && a <= 1);
+        fg += a >= 0.5f;
+    }
+    EXPECT_GT(fg, px.size() / 4);  // the threads are about half the mesh
+    EXPECT_LT(fg, px.size() * 3 / 4);
+}
+
+TEST(MaskCli, BadInputIsAOneLineErrorAndLeavesNoOutput) {
+    const std::string dir = test::TempDir("mask-bad");
+    const int n = 256;
+    std::vector<float> none(size_t(n) * n * 3, 0.f), fgOnly = none, wrong(64 * 64 * 3, 0.f);
+    for (int i = 0; i < 50; ++i) fgOnly[size_t(i) * 3] = 1;
+    test::WriteImagePixels(dir + "/none.png", n, n, 3, none);
+    test::WriteImagePixels(dir + "/fg-only.png", n, n, 3, fgOnly);
+    test::WriteImagePixels(dir + "/small.png", 64, 64, 3, wrong);
+    test::WriteFile(dir + "/garbage.png", "not a png");
+    const std::string mesh = Asset("mesh.exr");
+    const std::pair<std::string, std::string> cases[] = {
+        {"mask pushpins " + mesh + " --strokes " + dir + "/small.png", "small.png: strokes are 64x64, the material 256x256"},
+        {"mask pushpins " + mesh + " --strokes " + dir + "/none.png", "none.png: strokes: no foreground stroke"},
+        {"mask svm " + mesh + " --strokes " + dir + "/fg-only.png", "fg-only.png: strokes: no background stroke"},
+        {"mask appprop " + mesh + " --strokes " + dir + "/garbage.png", "garbage.png: cannot read strokes"},
+        {"mask pushpins " + dir + "/missing.exr --strokes " + Asset("mesh.strokes.png"), "missing.exr"},
+        {"mask lasso " + mesh + " --strokes " + Asset("mesh.strokes.png"), "unknown method \"lasso\""},
+    };
+    for (const auto &[args, message] : cases) {
+        auto r = test::RunBendrt(args + " -o " + dir + "/out.png");
+        EXPECT_EQ(r.exitCode, 1) << args;
+        EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
+        EXPECT_FALSE(fs::exists(dir + "/out.png")) << args;
+    }
+    auto r = test::RunBendrt("mask svm " + mesh + " --strokes " + Asset("mesh.strokes.png") + " -o " + dir + "/out.tif");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("-o must name a .png"), std::string::npos) << r.err;
+}
+
+TEST(MaskCli, NoRepetitionFallsBackToTheSvmMaskWithAWarning) {
+    // Steel's R_d is zero and its R_s constant: the lightness has no pattern to find.
+    const std::string dir = test::TempDir("mask-steel");
+    auto p = test::RunBendrt("mask pushpins " + Asset("steel.exr") + " --strokes " + Asset("steel.strokes.png") + " -o " + dir +
+                             "/p.exr --quiet");
+    auto s = test::RunBendrt("mask svm " + Asset("steel.exr") + " --strokes " + Asset("steel.strokes.png") + " -o " + dir +
+                             "/s.exr --quiet");
+    ASSERT_EQ(p.exitCode, 0) << p.err;
+    ASSERT_EQ(s.exitCode, 0) << s.err;
+    EXPECT_NE(p.err.find("no repetition found in the lightness of R_s (R_d is constant); the mask is the SVM classification"),
+              std::string::npos)
+        << p.err;
+    EXPECT_EQ(test::ReadImagePixels(dir + "/p.exr"), test::ReadImagePixels(dir + "/s.exr"));
+}
+
+TEST(MaskScene, PushpinsRowEqualsTheCliMaskAndIsCachedOnDisk) {
+    const std::string dir = test::TempDir("mask-scene"), cache = dir + "/cache";
+    setenv("BENDRT_CACHE_DIR", cache.c_str(), 1);
+    fs::copy_file(Asset("leather.exr"), dir + "/leather.exr");
+    fs::copy_file(Asset("leather.strokes.png"), dir + "/strokes.png");
+    auto cli = test::RunBendrt("mask pushpins " + dir + "/leather.exr --strokes " + dir + "/strokes.png -o " + dir +
+                               "/cli.exr --quiet");
+    ASSERT_EQ(cli.exitCode, 0) << cli.err;
+    const std::string head = "WorldBegin\nTexture \"t\" \"spectrum\" \"svbrdf\" \"string filename\" \"leather.exr\"\n";
+    const std::string edit = "Edit \"t\" \"bend\" \"string band\" \"roughen\" \"float gain\" 3 \"string mask\" \"m\"\n";
+    auto planes = [&](const std::string &mask) {
+        RenderScene s(ParseSceneString(head + mask + edit, "m.pbrt", dir), RenderOptions{});
+        auto maps = std::dynamic_pointer_cast<const SvbrdfMaps>(s.FindTexture("t")->EditData());
+        std::vector<float> all;
+        for (int p = 0; p < maps->Stack().NumPlanes(); ++p) {
+            auto v = maps->Stack().Plane(p);
+            all.insert(all.end(), v.begin(), v.end());
+        }
+        return all;
+    };
+    const std::string row = "Mask \"m\" \"pushpins\" \"string texture\" \"t\" \"string strokes\" \"strokes.png\"\n";
+    auto viaRow = planes(row);
+    auto count = [&] { return std::distance(fs::directory_iterator(cache + "/masks"), fs::directory_iterator{}); };
+    EXPECT_EQ(count(), 1);
+    EXPECT_EQ(planes("Mask \"m\" \"image\" \"string filename\" \"cli.exr\"\n"), viaRow);
+    EXPECT_EQ(planes(row), viaRow);  // the second load: the same edit, no new cache entry
+    EXPECT_EQ(count(), 1);
+    // The cache answers for the same inputs (and only for them).
+    MaskMaterial m = LoadMaskMaterial(dir + "/leather.exr");
+    StrokeLabels s = ReadStrokes(dir + "/strokes.png", m.features.Width(), m.features.Height());
+    bool cached = false;
+    CachedStrokeMask(StrokeMaskMethod::Pushpins, m, s, StrokeMaskOptions{}, &cached);
+    EXPECT_TRUE(cached);
+    CachedStrokeMask(StrokeMaskMethod::Svm, m, s, StrokeMaskOptions{}, &cached);
+    EXPECT_FALSE(cached);
+    // Errors point at the parameter.
+    auto e = test::ErrorsOf([&] {
+        RenderScene sc(ParseSceneString(head + "Mask \"m\" \"pushpins\" \"string texture\" \"nope\" \"string strokes\" \"strokes.png\"\n" + edit,
+                                        "m.pbrt", dir),
+                       RenderOptions{});
+    });
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0].rfind("m.pbrt:3:21: pushpins mask: \"nope\": no texture of that name defined before the Mask", 0), 0u)
+        << "[" << e[0] << "]";
+    setenv("BENDRT_CACHE_DIR", (test::TempRoot() + "/cache").c_str(), 1);
+}
+
+}  // namespace
+}  // namespace bendrt
