@@ -46,7 +46,7 @@ TEST(MaskRegistry, AMaskIsCreatedOnceAndSharedByItsEdits) {
                                        "m.pbrt", dir),
                       RenderOptions{});
     });
-    EXPECT_EQ(e, (std::vector<std::string>{"m.pbrt:3:1: \"strokes\": mask type unknown (image)"}));
+    EXPECT_EQ(e, (std::vector<std::string>{"m.pbrt:3:1: \"strokes\": mask type unknown (image, pushpins, svm, appprop)"}));
     e = test::ErrorsOf([&] {
         RenderScene s(ParseSceneString(head + "Edit \"t\" \"bend\" \"float cycles_per_texel\" [0.2 0.4] \"string mask\" \"x\"\n",
                                        "m.pbrt", dir),

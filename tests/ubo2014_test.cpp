@@ -299,5 +299,21 @@ TEST(Ubo2014, LargeHalfMatricesConvertExactlyAndLocateNonFiniteValues) {
                         std::to_string(element));
 }
 
+TEST(Ubo2014, HalfChannelsBeyondTheHalfRangeAreStoredAsFloats) {
+    // The leading singular value of a large BTF's ln Y exceeds 65504: that channel is written
+    // with 4-byte scalars (btflib's per-channel scalar size) and reads back exactly; the others
+    // stay half.
+    std::string dir = test::TempDir("btf-wide");
+    BtfFile b = SmallDfmf(2, 11, 4);
+    b.channels[0].S[0] = 123456.f;
+    WriteDfmfFile(dir + "/x.btf", b);
+    BtfFile r = ReadBtfFile(dir + "/x.btf");
+    EXPECT_EQ(r.channels[0].scalarSize, 4);
+    EXPECT_EQ(r.channels[1].scalarSize, 2);
+    EXPECT_EQ(r.channels[0].S, b.channels[0].S);
+    EXPECT_EQ(r.channels[0].U, b.channels[0].U);
+    EXPECT_EQ(r.channels[1].SxV, b.channels[1].SxV);
+}
+
 }  // namespace
 }  // namespace bendrt
