@@ -120,6 +120,16 @@ TEST(MaskScene, PushpinsRowEqualsTheCliMaskAndIsCachedOnDisk) {
     EXPECT_TRUE(cached);
     CachedStrokeMask(StrokeMaskMethod::Svm, m, s, StrokeMaskOptions{}, &cached);
     EXPECT_FALSE(cached);
+    // A warning (steel: no repetition) comes back with the cached mask.
+    MaskMaterial steel = LoadMaskMaterial(Asset("steel.exr"));
+    StrokeLabels ss = ReadStrokes(Asset("steel.strokes.png"), 256, 256);
+    auto first = CachedStrokeMask(StrokeMaskMethod::Pushpins, steel, ss, StrokeMaskOptions{}, &cached);
+    EXPECT_FALSE(cached);
+    auto again = CachedStrokeMask(StrokeMaskMethod::Pushpins, steel, ss, StrokeMaskOptions{}, &cached);
+    EXPECT_TRUE(cached);
+    ASSERT_EQ(first.warnings.size(), 1u);
+    EXPECT_EQ(again.warnings, first.warnings);
+    EXPECT_EQ(again.alpha, first.alpha);
     // Errors point at the parameter.
     auto e = test::ErrorsOf([&] {
         RenderScene sc(ParseSceneString(head + "Mask \"m\" \"pushpins\" \"string texture\" \"nope\" \"string strokes\" \"strokes.png\"\n" + edit,

@@ -22,6 +22,8 @@ struct Case {
     bool deformed;
 };
 
+void PrintTo(const Case &c, std::ostream *os) { *os << c.pattern << (c.deformed ? " with bulge and fold" : " flat"); }
+
 class StrokeMaskEvaluation : public ::testing::TestWithParam<Case> {};
 
 TEST_P(StrokeMaskEvaluation, PushpinsBeatsTheBaselines) {

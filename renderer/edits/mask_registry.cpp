@@ -39,7 +39,7 @@ void CheckMaskSize(const MaskImage &m, int width, int height, const std::string 
 // --- MaskDiskCache ------------------------------------------------------------
 
 namespace {
-constexpr char kMagic[8] = {'B', 'R', 'T', 'M', 'A', 'S', 'K', '1'};
+constexpr char kMagic[8] = {'B', 'R', 'T', 'M', 'A', 'S', 'K', '2'};  // 2: with a note
 
 uint64_t Fnv1a(std::string_view bytes, uint64_t h) {
     for (unsigned char c : bytes) {
@@ -79,7 +79,7 @@ std::string MaskDiskCache::Directory() {
     return (fs::temp_directory_path() / "bendrt-cache" / "masks").string();
 }
 
-std::optional<MaskImage> MaskDiskCache::Load(const std::string &key) {
+std::optional<MaskImage> MaskDiskCache::Load(const std::string &key, std::string *note) {
     std::ifstream in(Directory() + "/" + key + ".mask", std::ios::binary);
     if (!in) return std::nullopt;
     char magic[8];
@@ -89,15 +89,20 @@ std::optional<MaskImage> MaskDiskCache::Load(const std::string &key) {
         wh[1] > 1 << 16)
         return std::nullopt;
     MaskImage m{wh[0], wh[1], std::vector<float>(size_t(wh[0]) * wh[1])};
-    if (!in.read(reinterpret_cast<char *>(m.alpha.data()), std::streamsize(m.alpha.size() * sizeof(float))) ||
-        in.peek() != std::char_traits<char>::eof())
+    if (!in.read(reinterpret_cast<char *>(m.alpha.data()), std::streamsize(m.alpha.size() * sizeof(float))))
         return std::nullopt;
+    // The note: its length and bytes, then the end of the file.
+    uint32_t len = 0;
+    if (!in.read(reinterpret_cast<char *>(&len), sizeof len) || len > (1u << 20)) return std::nullopt;
+    std::string text(len, '\0');
+    if (!in.read(text.data(), std::streamsize(len)) || in.peek() != std::char_traits<char>::eof()) return std::nullopt;
+    if (note) *note = std::move(text);
     for (float a : m.alpha)
         if (!(a >= 0 && a <= 1)) return std::nullopt;
     return m;
 }
 
-void MaskDiskCache::Store(const std::string &key, const MaskImage &m) {
+void MaskDiskCache::Store(const std::string &key, const MaskImage &m, const std::string &note) {
     try {
         std::filesystem::create_directories(Directory());
         WriteAtomically(Directory() + "/" + key + ".mask", [&](const std::string &tmp) {
@@ -106,6 +111,9 @@ void MaskDiskCache::Store(const std::string &key, const MaskImage &m) {
             out.write(kMagic, 8);
             out.write(reinterpret_cast<const char *>(wh), sizeof wh);
             out.write(reinterpret_cast<const char *>(m.alpha.data()), std::streamsize(m.alpha.size() * sizeof(float)));
+            uint32_t len = uint32_t(note.size());
+            out.write(reinterpret_cast<const char *>(&len), sizeof len);
+            out.write(note.data(), std::streamsize(note.size()));
             if (!out) throw std::runtime_error("write failed");
         });
     } catch (const std::exception &e) {

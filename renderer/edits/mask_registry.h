@@ -58,8 +58,9 @@ class MaskDiskCache {
     // A key from the bytes of each part (use FileBytes() for input files).
     static std::string Key(const std::vector<std::string> &parts);
     static std::string FileBytes(const std::string &path);
-    static std::optional<MaskImage> Load(const std::string &key);
-    static void Store(const std::string &key, const MaskImage &mask);  // never throws: a cache
+    // `note` travels with the mask (a generator's warnings, repeated on a cache hit).
+    static std::optional<MaskImage> Load(const std::string &key, std::string *note = nullptr);
+    static void Store(const std::string &key, const MaskImage &mask, const std::string &note = "");  // never throws: a cache
     static std::string Directory();
 };
 

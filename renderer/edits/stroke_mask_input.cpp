@@ -147,15 +147,22 @@ StrokeMaskResult CachedStrokeMask(StrokeMaskMethod method, const MaskMaterial &m
     }
     parts.push_back(bytes(m.lightness.data(), m.lightness.size() * sizeof(float)));
     const std::string key = MaskDiskCache::Key(parts);
-    if (auto hit = MaskDiskCache::Load(key); hit && hit->width == s.width && hit->height == s.height) {
+    std::string note;
+    if (auto hit = MaskDiskCache::Load(key, &note); hit && hit->width == s.width && hit->height == s.height) {
         if (cached) *cached = true;
         StrokeMaskResult r;
         r.alpha = std::move(hit->alpha);
+        for (size_t b = 0, e; b < note.size(); b = e + 1) {  // the warnings, one per line
+            e = note.find('\n', b);
+            if (e == std::string::npos) e = note.size();
+            r.warnings.push_back(note.substr(b, e - b));
+        }
         return r;
     }
     if (cached) *cached = false;
     StrokeMaskResult r = ComputeStrokeMask(method, m, s, o);
-    MaskDiskCache::Store(key, MaskImage{s.width, s.height, r.alpha});
+    for (const auto &w : r.warnings) note += (note.empty() ? "" : "\n") + w;
+    MaskDiskCache::Store(key, MaskImage{s.width, s.height, r.alpha}, note);
     return r;
 }
 
