@@ -39,6 +39,11 @@ TEST(MaskCli, WritesTheMaskAndEveryStageImage) {
     }
     EXPECT_GT(fg, px.size() / 4);  // the threads are about half the mesh
     EXPECT_LT(fg, px.size() * 3 / 4);
+    // Deterministic for a seed: a second run writes the same mask.
+    auto again = test::RunBendrt("mask pushpins " + Asset("mesh.exr") + " --strokes " + Asset("mesh.strokes.png") + " -o " +
+                                 dir + "/again.exr --quiet");
+    ASSERT_EQ(again.exitCode, 0) << again.err;
+    EXPECT_EQ(test::ReadImagePixels(dir + "/again.exr"), px);
 }
 
 TEST(MaskCli, BadInputIsAOneLineErrorAndLeavesNoOutput) {
