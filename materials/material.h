@@ -2,6 +2,7 @@
 // scene's parameter dictionary by the registry (material_registry.h); each plugin's file
 // opens with its parameter table.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -35,6 +36,9 @@ struct MaterialCreateContext {
     const FileLoc &loc;
     const NamedTextures &textures;
     const std::string &searchDirectory;
+    // The named material `name` (MakeNamedMaterial), created on first request; nullptr if there
+    // is none. Throws UserError for a cycle. Unset where no named materials exist.
+    std::function<std::shared_ptr<const Material>(const std::string &name)> namedMaterial = {};
 };
 
 }  // namespace bendrt

@@ -10,6 +10,7 @@ const MaterialType kMaterials[] = {
     {"interface", CreateInterfaceMaterial, kInterfaceDoc},
     {"svbrdf", CreateSvbrdfMaterial, kSvbrdfDoc},
     {"btf", CreateBtfMaterial, kBtfDoc},
+    {"mix", CreateMixMaterial, kMixDoc},
 };
 }  // namespace
 

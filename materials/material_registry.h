@@ -20,7 +20,7 @@ const Registry<MaterialType> &MaterialRegistry();
 std::shared_ptr<Material> CreateMaterial(const std::string &type, const MaterialCreateContext &ctx);
 
 // Documentation blocks; each opens its material's file.
-extern const char kDiffuseDoc[], kConductorDoc[], kDielectricDoc[], kInterfaceDoc[], kSvbrdfDoc[], kBtfDoc[];
+extern const char kDiffuseDoc[], kConductorDoc[], kDielectricDoc[], kInterfaceDoc[], kSvbrdfDoc[], kBtfDoc[], kMixDoc[];
 
 std::shared_ptr<Material> CreateDiffuseMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateConductorMaterial(const MaterialCreateContext &ctx);
@@ -28,5 +28,6 @@ std::shared_ptr<Material> CreateDielectricMaterial(const MaterialCreateContext &
 std::shared_ptr<Material> CreateInterfaceMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateSvbrdfMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateBtfMaterial(const MaterialCreateContext &ctx);
+std::shared_ptr<Material> CreateMixMaterial(const MaterialCreateContext &ctx);
 
 }  // namespace bendrt

@@ -1,5 +1,8 @@
 #include "renderer/render/render_scene.h"
 
+#include <functional>
+#include <set>
+
 #include <map>
 #include <sstream>
 
@@ -147,19 +150,38 @@ void RenderScene::CreateMaterials(const SceneDescription &desc, ErrorCollector *
         });
     }
     ApplyEdits(desc, errors);
+    // Named materials are created on first request (a mix asks for the ones it mixes), each once;
+    // a failed one is reported once, at its definition, and mixes naming it fail quietly.
+    std::set<std::string> creating, failed;
+    std::function<std::shared_ptr<const Material>(const std::string &)> named = [&](const std::string &name)
+        -> std::shared_ptr<const Material> {
+        if (auto it = namedMaterials_.find(name); it != namedMaterials_.end()) return it->second;
+        auto d = desc.namedMaterials.find(name);
+        if (d == desc.namedMaterials.end()) return nullptr;
+        if (failed.count(name)) throw UserError(std::vector<std::string>{});
+        if (!creating.insert(name).second)
+            throw UserError(d->second.loc, "mix: named material \"" + name + "\" contains itself");
+        const SceneEntity &m = d->second;
+        try {
+            auto mat = CreateMaterial(m.type, MaterialCreateContext{m.params, m.loc, textures_, desc.searchDirectory, named});
+            creating.erase(name);
+            namedMaterials_[name] = mat;
+            return mat;
+        } catch (...) {
+            creating.erase(name);
+            failed.insert(name);
+            throw;
+        }
+    };
     for (const auto &m : desc.materials) {
         std::shared_ptr<Material> mat;
         Collect(errors, m.loc, [&] {
-            mat = CreateMaterial(m.type, MaterialCreateContext{m.params, m.loc, textures_, desc.searchDirectory});
+            mat = CreateMaterial(m.type, MaterialCreateContext{m.params, m.loc, textures_, desc.searchDirectory, named});
         });
         materials_.push_back(mat);
     }
-    for (const auto &[name, m] : desc.namedMaterials) {
-        Collect(errors, m.loc, [&] {
-            namedMaterials_[name] =
-                CreateMaterial(m.type, MaterialCreateContext{m.params, m.loc, textures_, desc.searchDirectory});
-        });
-    }
+    for (const auto &[name, m] : desc.namedMaterials)
+        if (!failed.count(name)) Collect(errors, m.loc, [&] { named(name); });
 }
 
 // Edit directives, in file order, on the measured textures created so far; the edited data
