@@ -151,6 +151,9 @@ Texture "img" "spectrum" "imagemap" "string filename" "t.png" "string filter" "p
 Texture "half" "float" "constant" "float value" 0.5
 Texture "scaled" "spectrum" "scale" "texture tex" "img" "texture scale" "half"
 Texture "checks" "spectrum" "checkerboard" "float uscale" 2 "float vscale" 2 "rgb tex1" [1 0 0] "rgb tex2" [0 0 1]
+Texture "mixed" "spectrum" "mix" "texture tex1" "img" "rgb tex2" [0 1 0] "float amount" 0.25
+Texture "bychecks" "spectrum" "mix" "texture tex1" "checks" "texture tex2" "img" "texture amount" "half"
+Texture "defaults" "float" "mix"
 Material "diffuse" "texture reflectance" "scaled"
 Shape "sphere"
 )", "tex.pbrt", dir);
@@ -168,6 +171,15 @@ Shape "sphere"
     EXPECT_EQ(named.spectra["checks"]->Evaluate({Point3f(), Point2f(0.1f, 0.1f)}), RGB(1, 0, 0));
     EXPECT_EQ(named.spectra["checks"]->Evaluate({Point3f(), Point2f(0.6f, 0.1f)}), RGB(0, 0, 1));
     EXPECT_EQ(named.spectra["checks"]->Evaluate({Point3f(), Point2f(0.6f, 0.6f)}), RGB(1, 0, 0));
+    // mix: (1 - amount) tex1 + amount tex2, pbrt-v4's defaults tex1 0, tex2 1, amount 0.5.
+    const float l = SRGBToLinear(128 / 255.f);
+    RGB m = named.spectra["mixed"]->Evaluate(left);
+    EXPECT_NEAR(m.r, 0.75f * l, 1e-6);
+    EXPECT_NEAR(m.g, 0.75f * l + 0.25f, 1e-6);
+    RGB c = named.spectra["bychecks"]->Evaluate({Point3f(), Point2f(0.1f, 0.1f)});  // red check, img's left texel
+    EXPECT_NEAR(c.r, 0.5f * 1 + 0.5f * l, 1e-6);
+    EXPECT_NEAR(c.b, 0.5f * l, 1e-6);
+    EXPECT_FLOAT_EQ(named.floats["defaults"]->EvaluateFloat(left), 0.5f);
 }
 
 }  // namespace

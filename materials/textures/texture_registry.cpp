@@ -9,6 +9,7 @@ namespace {
 const TextureType kTextures[] = {
     {"constant", ConstantTexture::Create, kConstantTextureDoc},
     {"scale", CreateScaleTexture, kScaleTextureDoc},
+    {"mix", CreateMixTexture, kMixTextureDoc},
     {"checkerboard", CreateCheckerboardTexture, kCheckerboardTextureDoc},
     {"imagemap", CreateImageTexture, kImagemapTextureDoc},
     {"svbrdf", CreateSvbrdfTexture, kSvbrdfTextureDoc},

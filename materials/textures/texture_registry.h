@@ -20,11 +20,12 @@ const Registry<TextureType> &TextureRegistry();
 std::shared_ptr<Texture> CreateTexture(const std::string &type, const TextureCreateContext &ctx);
 
 // Documentation blocks; each opens its texture class's file.
-extern const char kConstantTextureDoc[], kScaleTextureDoc[], kCheckerboardTextureDoc[], kImagemapTextureDoc[],
+extern const char kConstantTextureDoc[], kScaleTextureDoc[], kMixTextureDoc[], kCheckerboardTextureDoc[], kImagemapTextureDoc[],
     kSvbrdfTextureDoc[], kBtfTextureDoc[];
 
 // Factories of the built-in classes (defined in their own files).
 std::shared_ptr<Texture> CreateScaleTexture(const TextureCreateContext &ctx);
+std::shared_ptr<Texture> CreateMixTexture(const TextureCreateContext &ctx);
 std::shared_ptr<Texture> CreateCheckerboardTexture(const TextureCreateContext &ctx);
 std::shared_ptr<Texture> CreateImageTexture(const TextureCreateContext &ctx);
 
