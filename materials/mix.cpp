@@ -3,8 +3,6 @@
 // outgoing direction, so a path that returns to the same point from the same direction sees
 // the same material, and the image is the same on every run; over a pixel it averages to
 // (1 - amount) f_0 + amount f_1 without a stochastic BSDF.
-#include <cstring>
-
 #include "materials/material_registry.h"
 #include "renderer/core/error.h"
 #include "renderer/core/rng.h"
@@ -29,12 +27,6 @@ the point and the viewing direction, so renders are deterministic and converge t
 
 namespace {
 
-uint32_t Bits(float f) {
-    uint32_t u;
-    std::memcpy(&u, &f, 4);
-    return u;
-}
-
 class MixMaterial final : public Material {
   public:
     MixMaterial(std::shared_ptr<const Material> a, std::shared_ptr<const Material> b, std::shared_ptr<const Texture> amount,
@@ -58,9 +50,7 @@ class MixMaterial final : public Material {
         if (amount >= 1) return *m_[1];
         // The seed (from the mixed materials' names) decorrelates nested mixes, as pbrt-v4's
         // hash of the material pointers does, but the same on every run.
-        uint64_t h = MixBits(seed_ ^ (uint64_t(Bits(ctx.tex.p.x)) << 32) ^ Bits(ctx.tex.p.y));
-        h = MixBits(h ^ (uint64_t(Bits(ctx.tex.p.z)) << 32) ^ Bits(ctx.wo.x));
-        h = MixBits(h ^ (uint64_t(Bits(ctx.wo.y)) << 32) ^ Bits(ctx.wo.z));
+        uint64_t h = Hash(ctx.tex.p, ctx.wo, seed_);
         float u = float(h >> 40) * 0x1p-24f;  // [0, 1)
         return amount < u ? *m_[0] : *m_[1];
     }
@@ -81,10 +71,8 @@ std::shared_ptr<Material> CreateMixMaterial(const MaterialCreateContext &ctx) {
         if (ctx.namedMaterial) m[i] = ctx.namedMaterial(names[size_t(i)]);
         if (!m[i]) throw UserError(at, "mix: \"" + names[size_t(i)] + "\": no named material of that name");
     }
-    uint64_t seed = 0x6d69786d6174ull;  // FNV-1a of the two names
-    for (const std::string &n : names) {
-        for (unsigned char c : n + '\0') seed = (seed ^ c) * 1099511628211ull;
-    }
+    const std::string both = names[0] + '\0' + names[1];
+    const uint64_t seed = MurmurHash64A(reinterpret_cast<const unsigned char *>(both.data()), both.size(), 0);
     return std::make_shared<MixMaterial>(m[0], m[1], GetFloatTexture(ctx.params, "amount", 0.5f, ctx.textures), seed);
 }
 

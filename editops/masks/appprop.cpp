@@ -19,14 +19,8 @@ AppPropResult AppPropMask(const TexelDescriptors &desc, const StrokeLabels &s, c
     std::vector<int> land(all.begin(), all.begin() + m);
     std::sort(land.begin(), land.end());
     Eigen::MatrixXf F = desc.Rows(land);
-    Eigen::VectorXf fn = F.rowwise().squaredNorm();
-    auto sqdist = [&](const Eigen::MatrixXf &X) {
-        Eigen::MatrixXf d = (-2.f * X * F.transpose()).colwise() + X.rowwise().squaredNorm();
-        d.rowwise() += fn.transpose();
-        return Eigen::MatrixXf(d.array().max(0.f));
-    };
     AppPropResult r;
-    Eigen::MatrixXf Dl = sqdist(F);
+    Eigen::MatrixXf Dl = SquaredDistances(F, F);
     std::vector<float> off;
     for (int j = 0; j < m; ++j)
         for (int i = j + 1; i < m; ++i) off.push_back(Dl(i, j));
@@ -51,7 +45,7 @@ AppPropResult AppPropMask(const TexelDescriptors &desc, const StrokeLabels &s, c
     const int chunk = 4096;
     tbb::parallel_for(0, (n + chunk - 1) / chunk, [&](int c) {
         int b = c * chunk, e = std::min(n, b + chunk);
-        Eigen::MatrixXf K = (-(sqdist(desc.RowRange(b, e)).array() * inv)).exp().matrix();
+        Eigen::MatrixXf K = (-(SquaredDistances(desc.RowRange(b, e), F).array() * inv)).exp().matrix();
         P.middleRows(b, e - b) = K * Q;
     });
     Eigen::VectorXd w = Eigen::VectorXd::Zero(n), wg = Eigen::VectorXd::Zero(n), one = Eigen::VectorXd::Ones(n);

@@ -1,5 +1,7 @@
 #include "editops/masks/lattice_detection.h"
 
+#include "editops/masks/pushpin_filter.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -66,9 +68,7 @@ std::optional<Lattice> DetectLattice(const std::vector<float> &response, const s
         return std::nullopt;
     };
     // Response normalised by its maximum near the puncture.
-    float r0 = 0;
-    for (int y = std::max(0, py - 3); y <= std::min(h - 1, py + 3); ++y)
-        for (int x = std::max(0, px - 3); x <= std::min(w - 1, px + 3); ++x) r0 = std::max(r0, response[size_t(y) * w + x]);
+    const float r0 = ResponseAtPuncture(response, w, h, px, py);
     if (!(r0 > 0)) return fail("the pushpin gives no response at its own puncture");
     cv::Mat R(h, w, CV_32F);
     for (size_t i = 0; i < response.size(); ++i) R.ptr<float>()[i] = response[i] / r0;

@@ -166,6 +166,13 @@ Pushpin SolvePushpin(const std::vector<float> &plane, int w, int h, const Stroke
     return SolvePushpinAt(plane, w, h, px, py, half, o);
 }
 
+float ResponseAtPuncture(const std::vector<float> &response, int w, int h, int px, int py) {
+    float r0 = 0;
+    for (int y = std::max(0, py - 3); y <= std::min(h - 1, py + 3); ++y)
+        for (int x = std::max(0, px - 3); x <= std::min(w - 1, px + 3); ++x) r0 = std::max(r0, response[size_t(y) * w + x]);
+    return r0;
+}
+
 std::vector<float> PushpinResponse(const Pushpin &pin, const std::vector<float> &plane, int w, int h) {
     // Pad by half on every side (reflected), convolve circularly at a fast size, crop.
     const int hf = pin.half, n = 2 * hf + 1;

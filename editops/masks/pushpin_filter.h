@@ -42,4 +42,8 @@ Pushpin SolvePushpinAt(const std::vector<float> &plane, int width, int height, i
 // (X * T)(q) for every texel q (the map continued by reflection), row-major.
 std::vector<float> PushpinResponse(const Pushpin &pin, const std::vector<float> &plane, int width, int height);
 
+// The response's peak within 3 texels of the puncture (px, py): its scale, 1 where the
+// deconvolution met its Gaussian exactly; <= 0 when the pushpin does not respond to itself.
+float ResponseAtPuncture(const std::vector<float> &response, int width, int height, int px, int py);
+
 }  // namespace bendrt

@@ -43,17 +43,6 @@ double MaskMeanAbsoluteError(const std::vector<float> &a, const std::vector<floa
 
 namespace {
 
-std::vector<float> Standardised(const std::vector<float> &v) {
-    double sum = 0, sq = 0;
-    for (float x : v) sum += x;
-    double mean = sum / v.size();
-    for (float x : v) sq += (x - mean) * (x - mean);
-    double sd = std::sqrt(sq / v.size());
-    std::vector<float> out(v.size());
-    for (size_t i = 0; i < v.size(); ++i) out[i] = sd > 1e-9 ? float((v[i] - mean) / sd) : 0.f;
-    return out;
-}
-
 class StageClock {
   public:
     explicit StageClock(const StrokeMaskOptions &o) : o_(o), t_(std::chrono::steady_clock::now()) {}
@@ -107,7 +96,8 @@ StrokeMaskResult ComputeStrokeMask(StrokeMaskMethod method, const MaskMaterial &
         return r;
     }
 
-    std::vector<float> L = Standardised(m.lightness);
+    std::vector<float> L = m.lightness;
+    Standardise(L);
     auto periods = EstimateRepetitionPeriods(L, w, h);
     if (!periods) {
         clock.Done("periods", "no repetition in the lightness autocorrelation");
@@ -125,10 +115,7 @@ StrokeMaskResult ComputeStrokeMask(StrokeMaskMethod method, const MaskMaterial &
     clock.Done("pushpin", Str("puncture (", pin.px, ", ", pin.py, "), nailhead ", 2 * pin.half + 1, " texels, ",
                               pin.iterations, " CG iterations, residual ", pin.relativeResidual));
 
-    float r0 = 0;
-    for (int y = std::max(0, pin.py - 3); y <= std::min(h - 1, pin.py + 3); ++y)
-        for (int x = std::max(0, pin.px - 3); x <= std::min(w - 1, pin.px + 3); ++x)
-            r0 = std::max(r0, r.stages.response[size_t(y) * w + x]);
+    const float r0 = ResponseAtPuncture(r.stages.response, w, h, pin.px, pin.py);
     r.stages.combined.resize(L.size());
     for (size_t i = 0; i < L.size(); ++i)
         r.stages.combined[i] = L[i] + o.responseWeight * std::max(0.f, r0 > 0 ? r.stages.response[i] / r0 : 0.f);

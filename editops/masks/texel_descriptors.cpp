@@ -29,6 +29,22 @@ std::vector<std::vector<float>> GaborMagnitudes(const std::vector<float> &plane,
     return out;
 }
 
+Eigen::MatrixXf SquaredDistances(const Eigen::MatrixXf &a, const Eigen::MatrixXf &b) {
+    Eigen::MatrixXf d = (-2.f * a * b.transpose()).colwise() + a.rowwise().squaredNorm();
+    d.rowwise() += b.rowwise().squaredNorm().transpose();
+    return d.cwiseMax(0.f);
+}
+
+void Standardise(std::vector<float> &c) {
+    double sum = 0, sq = 0;
+    for (float v : c) sum += v;
+    const double mean = sum / c.size();
+    for (float v : c) sq += (v - mean) * (v - mean);
+    const double sd = std::sqrt(sq / c.size());
+    const float scale = sd > 1e-6 * std::max(1.0, std::abs(mean)) ? float(1 / sd) : 0.f;
+    for (float &v : c) v = float(v - mean) * scale;
+}
+
 TexelDescriptors::TexelDescriptors(const MaskMaterial &m) : w_(m.features.Width()), h_(m.features.Height()) {
     const size_t n = size_t(w_) * h_;
     if (n == 0 || m.lightness.size() != n) throw std::invalid_argument("descriptors: lightness does not match the features");
@@ -37,16 +53,7 @@ TexelDescriptors::TexelDescriptors(const MaskMaterial &m) : w_(m.features.Width(
         channels_.emplace_back(s.begin(), s.end());
     }
     for (auto &g : GaborMagnitudes(m.lightness, w_, h_)) channels_.push_back(std::move(g));
-    for (auto &c : channels_) {
-        double sum = 0, sq = 0;
-        for (float v : c) sum += v;
-        double mean = sum / n;
-        for (float v : c) sq += (v - mean) * (v - mean);
-        double sd = std::sqrt(sq / n);
-        // A constant channel carries nothing: zero it rather than amplify rounding noise.
-        float scale = sd > 1e-6 * std::max(1.0, std::abs(mean)) ? float(1 / sd) : 0.f;
-        for (float &v : c) v = float(v - mean) * scale;
-    }
+    for (auto &c : channels_) Standardise(c);
 }
 
 void TexelDescriptors::Fill(int texel, float *row) const {

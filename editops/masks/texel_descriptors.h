@@ -36,6 +36,14 @@ class TexelDescriptors {
     std::vector<std::vector<float>> channels_;
 };
 
+// |a_i - b_j|^2 for every row pair (one Eigen product; clamped at 0 against rounding): the
+// distances the RBF kernels of the SVM and AppProp are built from.
+Eigen::MatrixXf SquaredDistances(const Eigen::MatrixXf &a, const Eigen::MatrixXf &b);
+
+// Mean 0, deviation 1 in place; a constant plane (deviation below 1e-6 of its scale) becomes
+// zeros rather than amplified rounding noise.
+void Standardise(std::vector<float> &plane);
+
 // The 8 Gabor magnitudes of a plane (same size, row-major), unstandardised.
 std::vector<std::vector<float>> GaborMagnitudes(const std::vector<float> &plane, int width, int height);
 

@@ -66,10 +66,7 @@ svm_parameter Parameters(double c, bool probability, double weightFg, double wei
 }  // namespace
 
 Eigen::MatrixXf TexelSvm::Kernel(const Eigen::MatrixXf &a, double gamma) const {
-    Eigen::VectorXf an = a.rowwise().squaredNorm(), sn = samples_.rowwise().squaredNorm();
-    Eigen::MatrixXf d = (-2.f * a * samples_.transpose()).colwise() + an;
-    d.rowwise() += sn.transpose();
-    return (d.array().max(0.f) * float(-gamma)).exp().matrix();
+    return (SquaredDistances(a, samples_).array() * float(-gamma)).exp().matrix();
 }
 
 TexelSvm::TexelSvm(const TexelDescriptors &desc, const StrokeLabels &strokes, const SvmOptions &o) {
@@ -172,10 +169,7 @@ TexelSvm::~TexelSvm() {
 int TexelSvm::NumSupportVectors() const { return model_->l; }
 
 std::vector<float> TexelSvm::ForegroundProbability(const Eigen::MatrixXf &rows) const {
-    Eigen::VectorXf an = rows.rowwise().squaredNorm(), sn = svRows_.rowwise().squaredNorm();
-    Eigen::MatrixXf d = (-2.f * rows * svRows_.transpose()).colwise() + an;
-    d.rowwise() += sn.transpose();
-    Eigen::VectorXf dec = (d.array().max(0.f) * float(-gamma_)).exp().matrix() * svCoef_;
+    Eigen::VectorXf dec = (SquaredDistances(rows, svRows_).array() * float(-gamma_)).exp().matrix() * svCoef_;
     std::vector<float> p(size_t(rows.rows()));
     for (Eigen::Index i = 0; i < rows.rows(); ++i) {
         // libsvm's sigmoid_predict with its clamp to [1e-7, 1 - 1e-7]; the probability is of label[0].

@@ -154,21 +154,22 @@ RGB DfmfBtf::Eval(Point2f st, const Vector3f &wi, const Vector3f &wo) const {
     return Decode(d) * wsum;
 }
 
+std::vector<float> DfmfBtf::EigenTexture(int c, uint32_t k) const {
+    const BtfFactors &f = Factors(c);
+    const size_t n = size_t(Width()) * Height();
+    std::vector<float> plane(n);
+    for (size_t t = 0; t < n; ++t) plane[t] = f.SxV[t * f.k + k];
+    return plane;
+}
+
 TextureStack DfmfBtf::EigenTextures() const {
     TextureStack s(Width(), Height(), MmPerTexel());
-    const size_t n = size_t(Width()) * Height();
-    auto add = [&](const BtfFactors &f, const std::string &group, PlaneEncoding enc) {
-        for (uint32_t k = 0; k < f.k; ++k) {
-            std::vector<float> plane(n);
-            for (size_t t = 0; t < n; ++t) plane[t] = f.SxV[t * f.k + k];
-            s.AddPlane(group + "." + std::to_string(k), std::move(plane), enc);
-        }
-    };
-    if (file_.format == BtfFormat::DFMF) {
-        for (int c = 0; c < 3; ++c)
-            add(file_.channels[c], kChannelGroups[c], ChannelIsLog(c) ? PlaneEncoding::Log : PlaneEncoding::Linear);
-    } else {
-        add(file_.fmf, "RGB", ChannelIsLog(0) ? PlaneEncoding::Log : PlaneEncoding::Linear);
+    const int channels = file_.format == BtfFormat::DFMF ? 3 : 1;
+    for (int c = 0; c < channels; ++c) {
+        const std::string group = file_.format == BtfFormat::DFMF ? kChannelGroups[c] : "RGB";
+        for (uint32_t k = 0; k < NumComponents(c); ++k)
+            s.AddPlane(group + "." + std::to_string(k), EigenTexture(c, k),
+                       ChannelIsLog(c) ? PlaneEncoding::Log : PlaneEncoding::Linear);
     }
     return s;
 }

@@ -48,6 +48,10 @@ class DfmfBtf final : public EditableData {
     // copied out; SetEigenTextures writes an edited stack back.
     TextureStack EigenTextures() const;
     void SetEigenTextures(const TextureStack &stack);
+    // Component k of stored channel c (DFMF: 0 Y, 1 U, 2 V; FMF: 0, the shared basis) as a plane,
+    // and how many components channel c has; for readers that need a few, not all.
+    std::vector<float> EigenTexture(int c, uint32_t k) const;
+    uint32_t NumComponents(int c) const { return Factors(c).k; }
 
     // EditableData (dfmf_btf_edit.cpp): groups Y, U, V (FMF: RGB) of eigen-textures, edited as
     // components in their stored domain (Y of colour model 11 in log). The edited copy must have
@@ -67,6 +71,7 @@ class DfmfBtf final : public EditableData {
     bool ChannelIsLog(int c) const {
         return file_.format == BtfFormat::FMF ? file_.dynamicRangeReduction : c == 0 && file_.colorModel == 11;
     }
+    const BtfFactors &Factors(int c) const { return file_.format == BtfFormat::FMF ? file_.fmf : file_.channels[size_t(c)]; }
     static constexpr const char *kChannelGroups[3] = {"Y", "U", "V"};  // DFMF; FMF: one group "RGB"
     RGB Decode(const float d[3]) const;  // clamped at 0
     RGB DecodeUnclamped(const float d[3]) const;

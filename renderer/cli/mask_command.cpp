@@ -47,9 +47,7 @@ void WriteAlpha(const std::string &path, int w, int h, const std::vector<float> 
 // white, vertices matched on the map green, extrapolated ones yellow, the seed red.
 void WriteLatticeImage(const std::string &path, const MaskMaterial &m, const Lattice *lat) {
     const int w = m.features.Width(), h = m.features.Height(), up = std::max(1, 512 / std::max(w, h));
-    std::vector<float> lum;
-    for (size_t i = 0; i < m.colour.size(); ++i) lum.push_back(m.colour[i]);
-    std::vector<float> sorted = lum;
+    std::vector<float> sorted = m.colour;
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() * 99 / 100, sorted.end());
     float top = std::max(1e-6f, sorted[sorted.size() * 99 / 100]);
     cv::Mat img(h, w, CV_8UC3);

@@ -38,6 +38,16 @@ nlohmann::json Region(const RegionParams &r) {
     return {{"Rd", {r.Rd.r, r.Rd.g, r.Rd.b}}, {"Rs", {r.Rs.r, r.Rs.g, r.Rs.b}}, {"nu", r.nu}, {"nv", r.nv}};
 }
 
+// An 8-bit PNG (w x w, `channels` per texel), atomically.
+void WritePng8(const std::string &path, int w, int channels, const std::vector<uint8_t> &px, const std::string &what) {
+    WriteAtomically(path, [&](const std::string &tmp) {
+        auto out = OIIO::ImageOutput::create(path);
+        OIIO::ImageSpec spec(w, w, channels, OIIO::TypeDesc::UINT8);
+        if (!out || !out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::UINT8, px.data()) || !out->close())
+            throw UserError(path + ": cannot write " + what);
+    });
+}
+
 int RunMatgen(MatgenArgs &a) {
     try {
         auto pattern = CreatePattern(a.pattern);
@@ -70,12 +80,7 @@ int RunMatgen(MatgenArgs &a) {
         const int w = a.options.size;
         std::vector<uint8_t> mask(r.mask.size());
         for (size_t i = 0; i < mask.size(); ++i) mask[i] = uint8_t(std::lround(r.mask[i] * 255));
-        WriteAtomically(stem + ".mask.png", [&](const std::string &tmp) {
-            auto out = OIIO::ImageOutput::create(stem + ".mask.png");
-            OIIO::ImageSpec spec(w, w, 1, OIIO::TypeDesc::UINT8);
-            if (!out || !out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::UINT8, mask.data()) || !out->close())
-                throw UserError(stem + ".mask.png: cannot write mask");
-        });
+        WritePng8(stem + ".mask.png", w, 1, mask, "mask");
 
         // Strokes as a user would paint them (bendrt mask --strokes): red foreground, blue background.
         // A material too fine for strokes still gets its maps: a warning, and no strokes file.
@@ -88,12 +93,7 @@ int RunMatgen(MatgenArgs &a) {
             Warning("matgen: no " + stem + ".strokes.png: " + e.what());
             std::filesystem::remove(stem + ".strokes.png");
         }
-        if (!strokes.empty()) WriteAtomically(stem + ".strokes.png", [&](const std::string &tmp) {
-            auto out = OIIO::ImageOutput::create(stem + ".strokes.png");
-            OIIO::ImageSpec spec(w, w, 3, OIIO::TypeDesc::UINT8);
-            if (!out || !out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::UINT8, strokes.data()) || !out->close())
-                throw UserError(stem + ".strokes.png: cannot write strokes");
-        });
+        if (!strokes.empty()) WritePng8(stem + ".strokes.png", w, 3, strokes, "strokes");
 
         const Deformation &d = r.deformation;
         nlohmann::json j = {

@@ -34,20 +34,20 @@ MaskMaterial MaskMaterialFromSvbrdf(const SvbrdfMaps &maps) {
     const int w = s.Width(), h = s.Height();
     const size_t n = size_t(w) * h;
     MaskMaterial m{TextureStack(w, h, s.MmPerTexel()), {}, {}, {}};
-    auto plane = [&](const char *name) {
-        auto p = s.Plane(s.FindPlane(name));
+    auto plane = [&](const std::string &name) { return s.Plane(s.FindPlane(name)); };
+    auto copy = [&](const std::string &name) {
+        auto p = plane(name);
         return std::vector<float>(p.begin(), p.end());
     };
-    for (const char *c : {"Rd.R", "Rd.G", "Rd.B", "Rs.R", "Rs.G", "Rs.B"}) m.features.AddPlane(c, plane(c));
+    for (const char *c : {"Rd.R", "Rd.G", "Rd.B", "Rs.R", "Rs.G", "Rs.B"}) m.features.AddPlane(c, copy(c));
     for (const char *c : {"nu", "nv"}) {
-        auto v = plane(c);
+        auto v = copy(c);
         for (float &x : v) x = std::log1p(std::max(0.f, x));
         m.features.AddPlane(std::string("ln1p.") + c, std::move(v));
     }
-    for (const char *c : {"N.X", "N.Y"}) m.features.AddPlane(c, maps.HasNormalMap() ? plane(c) : std::vector<float>(n, 0.f));
-    auto lum = [&](const char *g) {
-        auto r = plane((std::string(g) + ".R").c_str()), gg = plane((std::string(g) + ".G").c_str()),
-             b = plane((std::string(g) + ".B").c_str());
+    for (const char *c : {"N.X", "N.Y"}) m.features.AddPlane(c, maps.HasNormalMap() ? copy(c) : std::vector<float>(n, 0.f));
+    auto lum = [&](const std::string &g) {
+        auto r = plane(g + ".R"), gg = plane(g + ".G"), b = plane(g + ".B");
         std::vector<float> y(n);
         for (size_t i = 0; i < n; ++i) y[i] = Luminance(r[i], gg[i], b[i]);
         return y;
@@ -70,24 +70,23 @@ MaskMaterial MaskMaterialFromSvbrdf(const SvbrdfMaps &maps) {
     }
     m.colour.resize(3 * n);
     for (int c = 0; c < 3; ++c) {
-        auto p = plane((std::string(colourGroup) + "." + "RGB"[c]).c_str());
+        auto p = plane(std::string(colourGroup) + "." + "RGB"[c]);
         for (size_t i = 0; i < n; ++i) m.colour[3 * i + c] = p[i];
     }
     return m;
 }
 
 MaskMaterial MaskMaterialFromBtf(const DfmfBtf &btf) {
-    TextureStack eig = btf.EigenTextures();
-    const int w = eig.Width(), h = eig.Height();
+    const int w = btf.Width(), h = btf.Height();
     const size_t n = size_t(w) * h;
-    MaskMaterial m{TextureStack(w, h, eig.MmPerTexel()), {}, "the frontal slice (lit and viewed from the zenith)", {}};
-    const std::pair<const char *, int> take[] = {{"Y", 6}, {"U", 2}, {"V", 2}, {"RGB", 10}};
-    for (auto [group, count] : take) {
-        auto planes = eig.Group(group);
-        for (int k = 0; k < std::min<int>(count, int(planes.size())); ++k) {
-            auto p = eig.Plane(planes[size_t(k)]);
-            m.features.AddPlane(eig.PlaneName(planes[size_t(k)]), std::vector<float>(p.begin(), p.end()));
-        }
+    MaskMaterial m{TextureStack(w, h, btf.MmPerTexel()), {}, "the frontal slice (lit and viewed from the zenith)", {}};
+    // Only the leading components are copied out (a UBO2014-size file has 202 planes of 400^2).
+    const bool fmf = btf.File().format == BtfFormat::FMF;
+    const std::pair<const char *, uint32_t> take[] = {{"Y", 6}, {"U", 2}, {"V", 2}};
+    for (int c = 0; c < (fmf ? 1 : 3); ++c) {
+        const char *group = fmf ? "RGB" : take[c].first;
+        for (uint32_t k = 0; k < std::min(fmf ? 10u : take[c].second, btf.NumComponents(c)); ++k)
+            m.features.AddPlane(std::string(group) + "." + std::to_string(k), btf.EigenTexture(c, k));
     }
     std::vector<RGB> slice = btf.Slice(Vector3f(0, 0, 1), Vector3f(0, 0, 1));
     m.lightness.resize(n);
