@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "materials/bxdfs/dielectric_bxdf.h"
+#include "materials/interface_parameters.h"
 #include "materials/material_registry.h"
 
 namespace bendrt {
@@ -24,43 +25,26 @@ A glass-like interface: smooth (specular reflection and refraction chosen by Fre
 namespace {
 class DielectricMaterial final : public Material {
   public:
-    DielectricMaterial(float eta, std::shared_ptr<const Texture> ur, std::shared_ptr<const Texture> vr, bool remap)
-        : eta_(eta), ur_(std::move(ur)), vr_(std::move(vr)), remap_(remap) {}
+    DielectricMaterial(float eta, MicrofacetRoughness roughness) : eta_(eta), roughness_(std::move(roughness)) {}
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
-        float u = ur_->EvaluateFloat(ctx.tex), v = vr_->EvaluateFloat(ctx.tex);
-        if (remap_) {
-            u = TrowbridgeReitzDistribution::RoughnessToAlpha(u);
-            v = TrowbridgeReitzDistribution::RoughnessToAlpha(v);
-        }
-        return scratch.Alloc<DielectricBxDF>(eta_, TrowbridgeReitzDistribution(u, v));
+        return scratch.Alloc<DielectricBxDF>(eta_, roughness_.Evaluate(ctx.tex));
     }
     std::string ToString() const override {
         std::ostringstream s;
-        s << "dielectric eta=" << eta_ << " uroughness=" << ur_->ToString() << " vroughness=" << vr_->ToString();
+        s << "dielectric eta=" << eta_ << " " << roughness_.ToString();
         return s.str();
     }
 
   private:
     float eta_;
-    std::shared_ptr<const Texture> ur_, vr_;
-    bool remap_;
+    MicrofacetRoughness roughness_;
 };
 
 }  // namespace
 
 std::shared_ptr<Material> CreateDielectricMaterial(const MaterialCreateContext &ctx) {
-    const auto &p = ctx.params;
-    float eta = 1.5f;
-    if (const ParsedParameter *e = p.Find("eta")) {
-        if (e->type == "float") eta = p.GetOneFloat("eta", 1.5f);
-        else eta = p.GetOneRGB("eta", RGB(1.5f)).Average();
-        if (!(eta > 0)) throw UserError(e->loc, "\"eta\": must be positive");
-    }
-    auto rough = GetFloatTexture(p, "roughness", 0.f, ctx.textures);
-    auto ur = GetFloatTexture(p, "uroughness", std::nullopt, ctx.textures);
-    auto vr = GetFloatTexture(p, "vroughness", std::nullopt, ctx.textures);
-    bool remap = p.GetOneBool("remaproughness", true);
-    return std::make_shared<DielectricMaterial>(eta, ur ? ur : rough, vr ? vr : rough, remap);
+    return std::make_shared<DielectricMaterial>(GetScalarIOR(ctx.params, "eta", 1.5f),
+                                                GetMicrofacetRoughness(ctx.params, "", ctx.textures));
 }
 
 }  // namespace bendrt

@@ -11,6 +11,8 @@ const MaterialType kMaterials[] = {
     {"svbrdf", CreateSvbrdfMaterial, kSvbrdfDoc},
     {"btf", CreateBtfMaterial, kBtfDoc},
     {"mix", CreateMixMaterial, kMixDoc},
+    {"coateddiffuse", CreateCoatedDiffuseMaterial, kCoatedDiffuseDoc},
+    {"coatedconductor", CreateCoatedConductorMaterial, kCoatedConductorDoc},
 };
 }  // namespace
 

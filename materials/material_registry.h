@@ -20,7 +20,8 @@ const Registry<MaterialType> &MaterialRegistry();
 std::shared_ptr<Material> CreateMaterial(const std::string &type, const MaterialCreateContext &ctx);
 
 // Documentation blocks; each opens its material's file.
-extern const char kDiffuseDoc[], kConductorDoc[], kDielectricDoc[], kInterfaceDoc[], kSvbrdfDoc[], kBtfDoc[], kMixDoc[];
+extern const char kDiffuseDoc[], kConductorDoc[], kDielectricDoc[], kInterfaceDoc[], kSvbrdfDoc[], kBtfDoc[], kMixDoc[],
+    kCoatedDiffuseDoc[], kCoatedConductorDoc[];
 
 std::shared_ptr<Material> CreateDiffuseMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateConductorMaterial(const MaterialCreateContext &ctx);
@@ -29,5 +30,7 @@ std::shared_ptr<Material> CreateInterfaceMaterial(const MaterialCreateContext &c
 std::shared_ptr<Material> CreateSvbrdfMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateBtfMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateMixMaterial(const MaterialCreateContext &ctx);
+std::shared_ptr<Material> CreateCoatedDiffuseMaterial(const MaterialCreateContext &ctx);
+std::shared_ptr<Material> CreateCoatedConductorMaterial(const MaterialCreateContext &ctx);
 
 }  // namespace bendrt

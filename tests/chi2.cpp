@@ -163,4 +163,94 @@ Chi2Result Chi2Test(const std::function<std::optional<DirectionSample>(float, Po
     return res;
 }
 
+Chi2WeightResult Chi2WeightTest(const std::function<std::optional<WeightedSample>(float, Point2f)> &sample,
+                                const std::function<double(const Vector3f &)> &fCos, int sampleCount, int pointsPerCell,
+                                int numTests, int thetaRes, int phiRes) {
+    Chi2WeightResult res;
+    const int n = thetaRes * phiRes;
+    std::vector<double> sum(n, 0), sum2(n, 0), hits(n, 0), quad(n, 0), quadVar(n, 0);
+    RNG rng(54321);
+    for (int i = 0; i < sampleCount; ++i) {
+        float u0 = rng.Uniform();
+        Point2f u(rng.Uniform(), rng.Uniform());
+        auto s = sample(u0, u);
+        if (!s) continue;
+        if (!IsFinite(s->w) || std::abs(Length(s->w) - 1) > 1e-3f || !std::isfinite(s->weight) || s->weight < 0) {
+            res.message = "sample outside the unit sphere or with a non-finite or negative weight";
+            return res;
+        }
+        float theta = SafeACos(s->w.z), phi = std::atan2(s->w.y, s->w.x);
+        if (phi < 0) phi += 2 * Pi;
+        int c = std::min(int(theta / Pi * thetaRes), thetaRes - 1) * phiRes +
+                std::min(int(phi / (2 * Pi) * phiRes), phiRes - 1);
+        sum[c] += s->weight;
+        sum2[c] += Sqr(s->weight);
+        hits[c] += 1;
+    }
+    // Jittered quadrature, uniform in (cos theta, phi) within each cell.
+    for (int t = 0; t < thetaRes; ++t)
+        for (int p = 0; p < phiRes; ++p) {
+            double z0 = std::cos(Pi * t / thetaRes), z1 = std::cos(Pi * (t + 1) / thetaRes);
+            double p0 = 2 * Pi * p / phiRes, p1 = 2 * Pi * (p + 1) / phiRes;
+            double area = (z0 - z1) * (p1 - p0), s1 = 0, s2 = 0;
+            for (int k = 0; k < pointsPerCell; ++k) {
+                double z = z1 + (z0 - z1) * rng.Uniform(), phi = p0 + (p1 - p0) * rng.Uniform();
+                z = std::clamp(z, std::min(z0, z1) + 1e-7, std::max(z0, z1) - 1e-7);
+                Vector3f w = SphericalDirection(float(std::sqrt(std::max(0.0, 1 - z * z))), float(z), float(phi));
+                double v = fCos(w) * area;
+                if (!std::isfinite(v) || v < 0) {
+                    res.message = "f evaluation returned a non-finite or negative value";
+                    return res;
+                }
+                s1 += v;
+                s2 += v * v;
+            }
+            int c = t * phiRes + p;
+            quad[c] = s1 / pointsPerCell;
+            quadVar[c] = std::max(0.0, s2 / pointsPerCell - Sqr(quad[c])) / (pointsPerCell - 1);
+        }
+    std::ostringstream dump;
+    dump << "sampled / integrated per cell (theta rows, x1000):\n";
+    double chsq = 0, pooledDiff = 0, pooledVar = 0;
+    int dof = 0, pooled = 0;
+    for (int c = 0; c < n; ++c) {
+        double m = sum[c] / sampleCount;
+        double varM = std::max(0.0, sum2[c] / sampleCount - Sqr(m)) / sampleCount;
+        res.sampledAlbedo += m;
+        res.integratedAlbedo += quad[c];
+        dump << std::lround(1000 * m) << "/" << std::lround(1000 * quad[c]) << ((c + 1) % phiRes ? " " : "\n");
+        if (m == 0 && quad[c] == 0) continue;
+        if (hits[c] < 100) {
+            pooledDiff += m - quad[c];
+            pooledVar += varM + quadVar[c];
+            ++pooled;
+            continue;
+        }
+        chsq += Sqr(m - quad[c]) / (varM + quadVar[c]);
+        ++dof;
+    }
+    if (pooled > 0) {
+        if (pooledVar == 0) {
+            res.message = "f is nonzero where no sample landed, or the reverse\n" + dump.str();
+            return res;
+        }
+        chsq += Sqr(pooledDiff) / pooledVar;
+        ++dof;
+    }
+    if (dof < 2) {
+        res.message = "too few cells for a chi-square test\n" + dump.str();
+        return res;
+    }
+    res.pValue = GammaQ(dof / 2.0, chsq / 2.0);
+    double alpha = 1 - std::pow(1 - 0.01, 1.0 / numTests);
+    res.passed = res.pValue >= alpha;
+    if (!res.passed) {
+        std::ostringstream msg;
+        msg << "sampled weights disagree with f: p = " << res.pValue << " < " << alpha << " (chi2 = " << chsq
+            << ", dof = " << dof << ")\n" << dump.str();
+        res.message = msg.str();
+    }
+    return res;
+}
+
 }  // namespace bendrt::test

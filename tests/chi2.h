@@ -30,6 +30,25 @@ Chi2Result Chi2Test(const std::function<std::optional<DirectionSample>(float, Po
                     const std::function<float(const Vector3f &)> &pdf, int sampleCount = 1000000,
                     int numTests = 1, int thetaRes = 10, int phiRes = 20);
 
+// For stochastic BSDFs (a layered random walk), whose samples carry path weights and whose pdf
+// is only an estimate: the mean sample weight f cos / pdf falling in each cell against the cell
+// integral of f cos by jittered quadrature (f may itself be a Monte Carlo estimate). Both
+// sides' variances are estimated; per-cell z-scores are summed to a chi-square statistic
+// (cells with fewer than 100 samples pooled) and tested at 0.01 with Sidak correction.
+struct WeightedSample {
+    Vector3f w;
+    double weight;  // f |cos| / pdf
+};
+struct Chi2WeightResult {
+    bool passed = false;
+    std::string message;
+    double pValue = 0;
+    double sampledAlbedo = 0, integratedAlbedo = 0;  // sum over all cells of each side
+};
+Chi2WeightResult Chi2WeightTest(const std::function<std::optional<WeightedSample>(float, Point2f)> &sample,
+                                const std::function<double(const Vector3f &)> &fCos, int sampleCount = 1000000,
+                                int pointsPerCell = 64, int numTests = 1, int thetaRes = 10, int phiRes = 20);
+
 // Regularized upper incomplete gamma Q(a, x): the chi-square survival function is Q(dof/2, x/2).
 double GammaQ(double a, double x);
 

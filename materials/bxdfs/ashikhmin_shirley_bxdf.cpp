@@ -23,7 +23,7 @@ inline void Upper(Vector3f *wo, Vector3f *wi) {
 }
 }  // namespace
 
-RGB AshikhminShirleyBxDF::f(const Vector3f &woIn, const Vector3f &wiIn) const {
+RGB AshikhminShirleyBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode) const {
     Vector3f wo = woIn, wi = wiIn;
     Upper(&wo, &wi);
     if (wo.z <= 0 || wi.z <= 0) return RGB(0.f);
@@ -68,7 +68,9 @@ Vector3f AshikhminShirleyBxDF::SampleHalfVector(const Point2f &u) const {
     return {sinTheta * c, sinTheta * s, cosTheta};
 }
 
-std::optional<BSDFSample> AshikhminShirleyBxDF::Sample_f(const Vector3f &woIn, float uc, const Point2f &u) const {
+std::optional<BSDFSample> AshikhminShirleyBxDF::Sample(const Vector3f &woIn, float uc, const Point2f &u,
+                                                       TransportMode, ReflTrans lobes) const {
+    if (!Has(lobes, ReflTrans::Reflection)) return std::nullopt;
     bool flip = woIn.z < 0;
     Vector3f wo(woIn.x, woIn.y, std::abs(woIn.z));
     if (wo.z == 0) return std::nullopt;
@@ -90,7 +92,8 @@ std::optional<BSDFSample> AshikhminShirleyBxDF::Sample_f(const Vector3f &woIn, f
     return BSDFSample{f(woIn, wi), wi, pdf};
 }
 
-float AshikhminShirleyBxDF::PDF(const Vector3f &woIn, const Vector3f &wiIn) const {
+float AshikhminShirleyBxDF::Pdf(const Vector3f &woIn, const Vector3f &wiIn, TransportMode, ReflTrans lobes) const {
+    if (!Has(lobes, ReflTrans::Reflection)) return 0;
     Vector3f wo = woIn, wi = wiIn;
     Upper(&wo, &wi);
     if (wo.z <= 0 || wi.z <= 0) return 0;

@@ -15,9 +15,6 @@ class AshikhminShirleyBxDF final : public BxDF {
   public:
     AshikhminShirleyBxDF(const RGB &Rd, const RGB &Rs, float nu, float nv, float specularWeight)
         : Rd_(Rd), Rs_(Rs), nu_(nu), nv_(nv), ws_(specularWeight) {}
-    RGB f(const Vector3f &wo, const Vector3f &wi) const override;
-    std::optional<BSDFSample> Sample_f(const Vector3f &wo, float uc, const Point2f &u) const override;
-    float PDF(const Vector3f &wo, const Vector3f &wi) const override;
     std::string ToString() const override;
 
     // The half-vector density of the specular lobe per unit solid angle of h.
@@ -25,6 +22,10 @@ class AshikhminShirleyBxDF final : public BxDF {
     Vector3f SampleHalfVector(const Point2f &u) const;
 
   private:
+    RGB Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
+    std::optional<BSDFSample> Sample(const Vector3f &wo, float uc, const Point2f &u, TransportMode mode,
+                                     ReflTrans lobes) const override;
+    float Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode mode, ReflTrans lobes) const override;
     RGB Rd_, Rs_;
     float nu_, nv_, ws_;
 };

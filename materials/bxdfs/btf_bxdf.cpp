@@ -4,7 +4,7 @@
 
 namespace bendrt {
 
-RGB BtfBxDF::f(const Vector3f &woIn, const Vector3f &wiIn) const {
+RGB BtfBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode) const {
     if (!SameHemisphere(woIn, wiIn)) return RGB(0.f);
     Vector3f wo = woIn, wi = wiIn;
     if (wo.z < 0) {
@@ -16,7 +16,9 @@ RGB BtfBxDF::f(const Vector3f &woIn, const Vector3f &wiIn) const {
     return v;
 }
 
-std::optional<BSDFSample> BtfBxDF::Sample_f(const Vector3f &wo, float, const Point2f &u) const {
+std::optional<BSDFSample> BtfBxDF::Sample(const Vector3f &wo, float, const Point2f &u, TransportMode,
+                                          ReflTrans lobes) const {
+    if (!Has(lobes, ReflTrans::Reflection)) return std::nullopt;
     Vector3f wi = SampleCosineHemisphere(u);
     if (wo.z < 0) wi.z = -wi.z;
     float pdf = CosineHemispherePDF(std::abs(wi.z));
@@ -24,7 +26,8 @@ std::optional<BSDFSample> BtfBxDF::Sample_f(const Vector3f &wo, float, const Poi
     return BSDFSample{f(wo, wi), wi, pdf};
 }
 
-float BtfBxDF::PDF(const Vector3f &wo, const Vector3f &wi) const {
+float BtfBxDF::Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode, ReflTrans lobes) const {
+    if (!Has(lobes, ReflTrans::Reflection)) return 0;
     return SameHemisphere(wo, wi) ? CosineHemispherePDF(std::abs(wi.z)) : 0.f;
 }
 

@@ -11,12 +11,13 @@ namespace bendrt {
 class BtfBxDF final : public BxDF {
   public:
     BtfBxDF(const DfmfBtf *btf, Point2f st) : btf_(btf), st_(st) {}
-    RGB f(const Vector3f &wo, const Vector3f &wi) const override;
-    std::optional<BSDFSample> Sample_f(const Vector3f &wo, float uc, const Point2f &u) const override;
-    float PDF(const Vector3f &wo, const Vector3f &wi) const override;
     std::string ToString() const override { return "BtfBxDF"; }
 
   private:
+    RGB Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
+    std::optional<BSDFSample> Sample(const Vector3f &wo, float uc, const Point2f &u, TransportMode mode,
+                                     ReflTrans lobes) const override;
+    float Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode mode, ReflTrans lobes) const override;
     const DfmfBtf *btf_;
     Point2f st_;
 };

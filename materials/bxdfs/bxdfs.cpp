@@ -16,7 +16,7 @@ static std::string Str(const RGB &c) {
 std::string DiffuseBxDF::ToString() const { return "DiffuseBxDF R=" + Str(R_); }
 
 // --- conductor ---------------------------------------------------------------------------
-RGB ConductorBxDF::f(const Vector3f &wo, const Vector3f &wi) const {
+RGB ConductorBxDF::Eval(const Vector3f &wo, const Vector3f &wi, TransportMode) const {
     if (!SameHemisphere(wo, wi) || distrib_.EffectivelySmooth()) return RGB(0.f);
     float cosO = AbsCosTheta(wo), cosI = AbsCosTheta(wi);
     if (cosI == 0 || cosO == 0) return RGB(0.f);
@@ -27,7 +27,9 @@ RGB ConductorBxDF::f(const Vector3f &wo, const Vector3f &wi) const {
     return F * (distrib_.D(wm) * distrib_.G(wo, wi) / (4 * cosI * cosO));
 }
 
-std::optional<BSDFSample> ConductorBxDF::Sample_f(const Vector3f &wo, float, const Point2f &u) const {
+std::optional<BSDFSample> ConductorBxDF::Sample(const Vector3f &wo, float, const Point2f &u, TransportMode,
+                                                ReflTrans lobes) const {
+    if (!Has(lobes, ReflTrans::Reflection)) return std::nullopt;
     if (distrib_.EffectivelySmooth()) {
         Vector3f wi(-wo.x, -wo.y, wo.z);
         RGB f = FrComplex(AbsCosTheta(wi), eta_, k_) / AbsCosTheta(wi);
@@ -45,7 +47,8 @@ std::optional<BSDFSample> ConductorBxDF::Sample_f(const Vector3f &wo, float, con
     return BSDFSample{f, wi, pdf};
 }
 
-float ConductorBxDF::PDF(const Vector3f &wo, const Vector3f &wi) const {
+float ConductorBxDF::Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode, ReflTrans lobes) const {
+    if (!Has(lobes, ReflTrans::Reflection)) return 0;
     if (!SameHemisphere(wo, wi) || distrib_.EffectivelySmooth()) return 0;
     Vector3f wm = wo + wi;
     if (LengthSquared(wm) == 0) return 0;
@@ -61,26 +64,37 @@ std::string ConductorBxDF::ToString() const {
 }
 
 // --- dielectric --------------------------------------------------------------------------
-std::optional<BSDFSample> DielectricBxDF::Sample_f(const Vector3f &wo, float uc, const Point2f &u) const {
+// The probabilities of choosing reflection (R) and transmission (T), restricted to `lobes`.
+static bool LobeProbabilities(float R, ReflTrans lobes, float *pr, float *pt) {
+    *pr = Has(lobes, ReflTrans::Reflection) ? R : 0.f;
+    *pt = Has(lobes, ReflTrans::Transmission) ? 1 - R : 0.f;
+    return *pr > 0 || *pt > 0;
+}
+
+std::optional<BSDFSample> DielectricBxDF::Sample(const Vector3f &wo, float uc, const Point2f &u, TransportMode mode,
+                                                 ReflTrans lobes) const {
+    float pr, pt;
     if (eta_ == 1 || distrib_.EffectivelySmooth()) {
         float R = FrDielectric(CosTheta(wo), eta_), T = 1 - R;
-        if (R == 0 && T == 0) return std::nullopt;
-        if (uc < R / (R + T)) {
+        if (!LobeProbabilities(R, lobes, &pr, &pt)) return std::nullopt;
+        if (uc < pr / (pr + pt)) {
             Vector3f wi(-wo.x, -wo.y, wo.z);
-            return BSDFSample{RGB(R / AbsCosTheta(wi)), wi, R / (R + T), true, false};
+            return BSDFSample{RGB(R / AbsCosTheta(wi)), wi, pr / (pr + pt), true, false};
         }
         Vector3f wi;
         float etap;
         if (!Refract(wo, Normal3f(0, 0, 1), eta_, &etap, &wi)) return std::nullopt;
-        float ft = T / AbsCosTheta(wi) / Sqr(etap);
-        return BSDFSample{RGB(ft), wi, T / (R + T), true, true, etap};
+        float ft = T / AbsCosTheta(wi);
+        if (mode == TransportMode::Radiance) ft /= Sqr(etap);
+        return BSDFSample{RGB(ft), wi, pt / (pr + pt), true, true, etap};
     }
     Vector3f wm = distrib_.Sample_wm(wo, u);
     float R = FrDielectric(Dot(wo, wm), eta_), T = 1 - R;
-    if (uc < R / (R + T)) {
+    if (!LobeProbabilities(R, lobes, &pr, &pt)) return std::nullopt;
+    if (uc < pr / (pr + pt)) {
         Vector3f wi = Reflect(wo, wm);
         if (!SameHemisphere(wo, wi)) return std::nullopt;
-        float pdf = distrib_.PDF(wo, wm) / (4 * AbsDot(wo, wm)) * R / (R + T);
+        float pdf = distrib_.PDF(wo, wm) / (4 * AbsDot(wo, wm)) * pr / (pr + pt);
         float f = distrib_.D(wm) * distrib_.G(wo, wi) * R / std::abs(4 * CosTheta(wi) * CosTheta(wo));
         return BSDFSample{RGB(f), wi, pdf};
     }
@@ -89,9 +103,10 @@ std::optional<BSDFSample> DielectricBxDF::Sample_f(const Vector3f &wo, float uc,
     if (!Refract(wo, wm, eta_, &etap, &wi) || SameHemisphere(wo, wi) || wi.z == 0) return std::nullopt;
     float denom = Sqr(Dot(wi, wm) + Dot(wo, wm) / etap);
     float dwm_dwi = AbsDot(wi, wm) / denom;
-    float pdf = distrib_.PDF(wo, wm) * dwm_dwi * T / (R + T);
+    float pdf = distrib_.PDF(wo, wm) * dwm_dwi * pt / (pr + pt);
     float ft = T * distrib_.D(wm) * distrib_.G(wo, wi) *
-               std::abs(Dot(wi, wm) * Dot(wo, wm) / (CosTheta(wi) * CosTheta(wo) * denom)) / Sqr(etap);
+               std::abs(Dot(wi, wm) * Dot(wo, wm) / (CosTheta(wi) * CosTheta(wo) * denom));
+    if (mode == TransportMode::Radiance) ft /= Sqr(etap);
     return BSDFSample{RGB(ft), wi, pdf, false, true, etap};
 }
 
@@ -110,7 +125,7 @@ static std::optional<Vector3f> HalfVector(const Vector3f &wo, const Vector3f &wi
     return wm;
 }
 
-RGB DielectricBxDF::f(const Vector3f &wo, const Vector3f &wi) const {
+RGB DielectricBxDF::Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const {
     if (eta_ == 1 || distrib_.EffectivelySmooth()) return RGB(0.f);
     bool reflect;
     float etap;
@@ -122,21 +137,23 @@ RGB DielectricBxDF::f(const Vector3f &wo, const Vector3f &wi) const {
         return RGB(distrib_.D(wm) * distrib_.G(wo, wi) * F / std::abs(4 * CosTheta(wi) * CosTheta(wo)));
     float denom = Sqr(Dot(wi, wm) + Dot(wo, wm) / etap) * CosTheta(wi) * CosTheta(wo);
     float ft = distrib_.D(wm) * (1 - F) * distrib_.G(wo, wi) * std::abs(Dot(wi, wm) * Dot(wo, wm) / denom);
-    return RGB(ft / Sqr(etap));
+    if (mode == TransportMode::Radiance) ft /= Sqr(etap);
+    return RGB(ft);
 }
 
-float DielectricBxDF::PDF(const Vector3f &wo, const Vector3f &wi) const {
+float DielectricBxDF::Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode, ReflTrans lobes) const {
     if (eta_ == 1 || distrib_.EffectivelySmooth()) return 0;
     bool reflect;
     float etap;
     auto wmo = HalfVector(wo, wi, eta_, &reflect, &etap);
     if (!wmo) return 0;
     Vector3f wm = *wmo;
-    float R = FrDielectric(Dot(wo, wm), eta_), T = 1 - R;
-    if (reflect) return distrib_.PDF(wo, wm) / (4 * AbsDot(wo, wm)) * R / (R + T);
+    float pr, pt;
+    if (!LobeProbabilities(FrDielectric(Dot(wo, wm), eta_), lobes, &pr, &pt)) return 0;
+    if (reflect) return distrib_.PDF(wo, wm) / (4 * AbsDot(wo, wm)) * pr / (pr + pt);
     float denom = Sqr(Dot(wi, wm) + Dot(wo, wm) / etap);
     float dwm_dwi = AbsDot(wi, wm) / denom;
-    return distrib_.PDF(wo, wm) * dwm_dwi * T / (R + T);
+    return distrib_.PDF(wo, wm) * dwm_dwi * pt / (pr + pt);
 }
 
 std::string DielectricBxDF::ToString() const {

@@ -10,13 +10,14 @@ class ConductorBxDF final : public BxDF {
   public:
     ConductorBxDF(const TrowbridgeReitzDistribution &d, const RGB &eta, const RGB &k)
         : distrib_(d), eta_(eta), k_(k) {}
-    RGB f(const Vector3f &wo, const Vector3f &wi) const override;
-    std::optional<BSDFSample> Sample_f(const Vector3f &wo, float uc, const Point2f &u) const override;
-    float PDF(const Vector3f &wo, const Vector3f &wi) const override;
     bool IsSpecular() const override { return distrib_.EffectivelySmooth(); }
     std::string ToString() const override;
 
   private:
+    RGB Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
+    std::optional<BSDFSample> Sample(const Vector3f &wo, float uc, const Point2f &u, TransportMode mode,
+                                     ReflTrans lobes) const override;
+    float Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode mode, ReflTrans lobes) const override;
     TrowbridgeReitzDistribution distrib_;
     RGB eta_, k_;
 };

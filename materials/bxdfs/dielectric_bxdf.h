@@ -10,13 +10,14 @@ namespace bendrt {
 class DielectricBxDF final : public BxDF {
   public:
     DielectricBxDF(float eta, const TrowbridgeReitzDistribution &d) : eta_(eta), distrib_(d) {}
-    RGB f(const Vector3f &wo, const Vector3f &wi) const override;
-    std::optional<BSDFSample> Sample_f(const Vector3f &wo, float uc, const Point2f &u) const override;
-    float PDF(const Vector3f &wo, const Vector3f &wi) const override;
     bool IsSpecular() const override { return eta_ == 1 || distrib_.EffectivelySmooth(); }
     std::string ToString() const override;
 
   private:
+    RGB Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
+    std::optional<BSDFSample> Sample(const Vector3f &wo, float uc, const Point2f &u, TransportMode mode,
+                                     ReflTrans lobes) const override;
+    float Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode mode, ReflTrans lobes) const override;
     float eta_;
     TrowbridgeReitzDistribution distrib_;
 };

@@ -8,22 +8,26 @@ namespace bendrt {
 class DiffuseBxDF final : public BxDF {
   public:
     explicit DiffuseBxDF(const RGB &R) : R_(R) {}
-    RGB f(const Vector3f &wo, const Vector3f &wi) const override {
+    std::string ToString() const override;
+
+  private:
+    RGB Eval(const Vector3f &wo, const Vector3f &wi, TransportMode) const override {
         return SameHemisphere(wo, wi) ? R_ * InvPi : RGB(0.f);
     }
-    std::optional<BSDFSample> Sample_f(const Vector3f &wo, float, const Point2f &u) const override {
+    std::optional<BSDFSample> Sample(const Vector3f &wo, float, const Point2f &u, TransportMode,
+                                     ReflTrans lobes) const override {
+        if (!Has(lobes, ReflTrans::Reflection)) return std::nullopt;
         Vector3f wi = SampleCosineHemisphere(u);
         if (wo.z < 0) wi.z = -wi.z;
         float pdf = CosineHemispherePDF(std::abs(wi.z));
         if (pdf == 0) return std::nullopt;
         return BSDFSample{R_ * InvPi, wi, pdf};
     }
-    float PDF(const Vector3f &wo, const Vector3f &wi) const override {
+    float Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode, ReflTrans lobes) const override {
+        if (!Has(lobes, ReflTrans::Reflection)) return 0;
         return SameHemisphere(wo, wi) ? CosineHemispherePDF(std::abs(wi.z)) : 0.f;
     }
-    std::string ToString() const override;
 
-  private:
     RGB R_;
 };
 

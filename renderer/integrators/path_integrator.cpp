@@ -87,7 +87,8 @@ RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &s
         auto bs = bsdf.Sample_f(si->wo, uLobeAndRoulette.x, u);
         if (!bs) break;
         beta *= bs->f * (AbsDot(bs->wi, bsdf.ShadingFrame().z) / bs->pdf);
-        p_b = bs->pdf;
+        // A layered BSDF's sample pdf is a path product: MIS needs the density itself.
+        p_b = bs->pdfIsProportional ? bsdf.PDF(si->wo, bs->wi) : bs->pdf;
         specularBounce = bs->specular;
         if (bs->transmission) etaScale *= Sqr(bs->eta);
         prevCtx = LightSampleContext{si->p, si->n};

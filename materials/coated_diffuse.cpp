@@ -1,0 +1,64 @@
+// Material "coateddiffuse": a dielectric coat over a Lambertian base (pbrt-v4's
+// CoatedDiffuseMaterial), evaluated by the layered random walk.
+#include "materials/bxdfs/dielectric_bxdf.h"
+#include "materials/bxdfs/diffuse_bxdf.h"
+#include "materials/interface_parameters.h"
+#include "materials/material_registry.h"
+
+namespace bendrt {
+
+const char kCoatedDiffuseDoc[] = R"doc(### `coateddiffuse`
+A dielectric coat (smooth or rough) over a Lambertian base, with an optional scattering medium
+between them: pbrt-v4's layered BSDF, a stochastic random walk between the two interfaces
+(f, sampling and pdf are Monte Carlo estimates, deterministic per direction pair). Two-sided.
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `reflectance` | spectrum texture, rgb or float | 0.5 | the base's albedo |
+| `eta` | float or spectrum | 1.5 | the coat's index of refraction (a spectrum is averaged) |
+| `roughness` | float texture or float | 0 | the coat's; sets `uroughness` and `vroughness` |
+| `uroughness`, `vroughness` | float texture or float | `roughness` | along dP/du and the bitangent |
+| `remaproughness` | bool | true | alpha = sqrt(roughness) |
+| `thickness` | float texture or float | 0.01 | of the slab, in units of its mean free path |
+| `albedo` | spectrum texture or rgb | 0 | single-scattering albedo of the slab (0: it only attenuates) |
+| `g` | float texture or float | 0 | Henyey-Greenstein asymmetry of the slab's scattering |
+| `maxdepth` | integer | 10 | scattering events per random walk |
+| `nsamples` | integer | 1 | random walks averaged per evaluation |
+
+    Material "coateddiffuse" "rgb reflectance" [0.6 0.2 0.1] "float roughness" 0.02
+)doc";
+
+namespace {
+class CoatedDiffuseMaterial final : public Material {
+  public:
+    CoatedDiffuseMaterial(std::shared_ptr<const Texture> reflectance, float eta, MicrofacetRoughness roughness,
+                          CoatingSlab slab)
+        : reflectance_(std::move(reflectance)), eta_(eta), roughness_(std::move(roughness)), slab_(std::move(slab)) {}
+    const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
+        RGB r = reflectance_->Evaluate(ctx.tex);
+        r = RGB(std::clamp(r.r, 0.f, 1.f), std::clamp(r.g, 0.f, 1.f), std::clamp(r.b, 0.f, 1.f));
+        const BxDF *top = scratch.Alloc<DielectricBxDF>(eta_, roughness_.Evaluate(ctx.tex));
+        const BxDF *bottom = scratch.Alloc<DiffuseBxDF>(r);
+        return scratch.Alloc<LayeredBxDF>(top, bottom, slab_.Evaluate(ctx.tex));
+    }
+    std::string ToString() const override {
+        return "coateddiffuse reflectance=" + reflectance_->ToString() + " eta=" + std::to_string(eta_) + " " +
+               roughness_.ToString() + " " + slab_.ToString();
+    }
+
+  private:
+    std::shared_ptr<const Texture> reflectance_;
+    float eta_;
+    MicrofacetRoughness roughness_;
+    CoatingSlab slab_;
+};
+}  // namespace
+
+std::shared_ptr<Material> CreateCoatedDiffuseMaterial(const MaterialCreateContext &ctx) {
+    return std::make_shared<CoatedDiffuseMaterial>(
+        GetSpectrumTexture(ctx.params, "reflectance", RGB(0.5f), ctx.textures, true),
+        GetScalarIOR(ctx.params, "eta", 1.5f), GetMicrofacetRoughness(ctx.params, "", ctx.textures),
+        GetCoatingSlab(ctx));
+}
+
+}  // namespace bendrt
