@@ -11,6 +11,11 @@ const char kCoatedDiffuseDoc[] = R"doc(### `coateddiffuse`
 A dielectric coat (smooth or rough) over a Lambertian base, with an optional scattering medium
 between them: pbrt-v4's layered BSDF, a stochastic random walk between the two interfaces
 (f, sampling and pdf are Monte Carlo estimates, deterministic per direction pair). Two-sided.
+One deliberate difference: where f's random walk leaves through a rough coat, its MIS weight
+uses the density of the strategy it competes with for that direction (pbrt-v4 uses the exit's
+density for the opposite direction, which makes f ~8 % brighter than what Sample_f converges to
+for a rough coat — pbrt-v4 issue #187); and the pdf counts the coat's reflection with its
+Fresnel probability. Renders converge to the image of Sample_f's random walk.
 
 | parameter | type | default | meaning |
 |---|---|---|---|

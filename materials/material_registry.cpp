@@ -13,6 +13,7 @@ const MaterialType kMaterials[] = {
     {"mix", CreateMixMaterial, kMixDoc},
     {"coateddiffuse", CreateCoatedDiffuseMaterial, kCoatedDiffuseDoc},
     {"coatedconductor", CreateCoatedConductorMaterial, kCoatedConductorDoc},
+    {"diffusetransmission", CreateDiffuseTransmissionMaterial, kDiffuseTransmissionDoc},
 };
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include "materials/bxdfs/conductor_bxdf.h"
 #include "materials/bxdfs/dielectric_bxdf.h"
 #include "materials/bxdfs/diffuse_bxdf.h"
+#include "materials/bxdfs/diffuse_transmission_bxdf.h"
 #include "materials/fresnel.h"
 #include "renderer/core/rng.h"
 #include "tests/chi2.h"
@@ -61,6 +62,8 @@ std::vector<BxdfCase> Cases() {
     std::vector<Vector3f> both = {Dir(30, 20), Dir(75, 100), Dir(150, 250)};
     return {
         {"diffuse", [] { return std::make_unique<DiffuseBxDF>(RGB(0.5f, 0.8f, 1.f)); }, {Dir(10, 20), Dir(60, 90), Dir(120, 10)}},
+        {"diffusetransmission", [] { return std::make_unique<DiffuseTransmissionBxDF>(RGB(0.3f, 0.5f, 0.1f), RGB(0.6f, 0.2f, 0.4f)); }, both},
+        {"diffusetransmission_no_t", [] { return std::make_unique<DiffuseTransmissionBxDF>(RGB(0.7f), RGB(0.f)); }, {Dir(40, 0), Dir(130, 50)}},
         {"conductor_iso_0.3", [=] { return std::make_unique<ConductorBxDF>(TR(0.3f, 0.3f), gold_eta, gold_k); }, up},
         {"conductor_aniso_0.1_0.5", [=] { return std::make_unique<ConductorBxDF>(TR(0.1f, 0.5f), gold_eta, gold_k); }, up},
         {"conductor_aniso_0.7_0.2", [=] { return std::make_unique<ConductorBxDF>(TR(0.7f, 0.2f), RGB(1.f), RGB(3.f)); }, up},
@@ -192,6 +195,27 @@ TEST(SmoothBxdfs, DielectricSplitsByFresnelAndObeysSnell) {
     // Beyond the critical angle from inside: total internal reflection only.
     Vector3f inside = Dir(180 - 60, 0);
     EXPECT_EQ(FrDielectric(inside.z, eta), 1.f);
+}
+
+// R + T reflect and transmit exactly their share: the albedo of each side, by sampling.
+TEST(DiffuseTransmission, SidesCarryRAndT) {
+    DiffuseTransmissionBxDF b(RGB(0.3f, 0.5f, 0.1f), RGB(0.6f, 0.2f, 0.4f));
+    RNG rng(4);
+    RGB up(0.f), down(0.f);
+    const int n = 400000;
+    Vector3f wo = Dir(35, 80);
+    for (int i = 0; i < n; ++i) {
+        auto s = b.Sample_f(wo, rng.Uniform(), {rng.Uniform(), rng.Uniform()});
+        ASSERT_TRUE(s);
+        EXPECT_EQ(s->transmission, s->wi.z < 0);
+        (s->wi.z > 0 ? up : down) += s->f * (std::abs(s->wi.z) / s->pdf);
+    }
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(up[c] / n, (c == 0 ? 0.3f : c == 1 ? 0.5f : 0.1f), 0.005f);
+        EXPECT_NEAR(down[c] / n, (c == 0 ? 0.6f : c == 1 ? 0.2f : 0.4f), 0.005f);
+    }
+    // Transmission is reciprocal too: f(a, b) = f(b, a) across the surface.
+    EXPECT_EQ(b.f(Dir(20, 0), Dir(150, 40)), b.f(Dir(150, 40), Dir(20, 0)));
 }
 
 TEST(Chi2Harness, RejectsAWrongPdf) {

@@ -268,8 +268,34 @@ TEST(ParserErrors, BlockAndStructureErrors) {
 TEST(ParserErrors, UnknownShapeAndMaterialTypes) {
     auto desc = Parse("WorldBegin\nMaterial \"velvet\"\nShape \"spheer\"\n");
     auto e = ErrorsOf([&] { RenderScene scene(desc, RenderOptions{}); });
-    EXPECT_EQ(e, (std::vector<std::string>{"t.pbrt:2:1: \"velvet\": material type unknown (diffuse, conductor, dielectric, interface, svbrdf, btf, mix)",
+    EXPECT_EQ(e, (std::vector<std::string>{"t.pbrt:2:1: \"velvet\": material type unknown (diffuse, conductor, dielectric, interface, svbrdf, btf, mix, coateddiffuse, coatedconductor, diffusetransmission)",
                                            "t.pbrt:3:1: \"spheer\": shape type unknown (trianglemesh, plymesh, sphere, disk, cylinder, bilinearmesh, gltf)"}));
+}
+
+TEST(ParserErrors, CoatedMaterialParameters) {
+    auto errorsOf = [](const std::string &material) {
+        auto desc = Parse("WorldBegin\n" + material + "\nShape \"sphere\"\n");
+        return ErrorsOf([&] { RenderScene scene(desc, RenderOptions{}); });
+    };
+    EXPECT_EQ(errorsOf("Material \"coateddiffuse\" \"integer maxdepth\" 0"),
+              (std::vector<std::string>{"t.pbrt:2:26: \"maxdepth\": must be at least 1"}));
+    EXPECT_EQ(errorsOf("Material \"coateddiffuse\" \"float eta\" -1"),
+              (std::vector<std::string>{"t.pbrt:2:26: \"eta\": must be positive"}));
+    EXPECT_EQ(errorsOf("Material \"coatedconductor\" \"rgb reflectance\" [1 1 1] \"float conductor.eta\" 2"),
+              (std::vector<std::string>{"t.pbrt:2:1: give either \"reflectance\" or \"conductor.eta\"/\"conductor.k\", not both"}));
+    // pbrt-v4's full parameter sets are read (none reported unused).
+    test::CaptureDiagnostics diagnostics;
+    EXPECT_TRUE(errorsOf("Material \"coateddiffuse\" \"rgb reflectance\" [0.5 0.4 0.3] \"float roughness\" 0.1 "
+                         "\"float thickness\" 0.05 \"rgb albedo\" [0.2 0.2 0.2] \"float g\" 0.3 \"integer maxdepth\" 5 "
+                         "\"integer nsamples\" 2 \"float eta\" 1.4 \"bool remaproughness\" false")
+                    .empty());
+    EXPECT_TRUE(errorsOf("Material \"coatedconductor\" \"float interface.roughness\" 0.1 \"float interface.eta\" 1.3 "
+                         "\"spectrum conductor.eta\" \"metal-Au-eta\" \"spectrum conductor.k\" \"metal-Au-k\" "
+                         "\"float conductor.uroughness\" 0.2 \"float conductor.vroughness\" 0.05")
+                    .empty());
+    EXPECT_TRUE(errorsOf("Material \"diffusetransmission\" \"rgb reflectance\" [0.2 0.3 0.1] \"rgb transmittance\" [0.5 0.4 0.1] \"float scale\" 1.2")
+                    .empty());
+    for (const auto &l : diagnostics.lines) EXPECT_EQ(l.find("unused"), std::string::npos) << l;
 }
 
 TEST(Parser, EveryProjectSceneParsesAndLoads) {

@@ -3,6 +3,7 @@
 #include "materials/bxdfs/conductor_bxdf.h"
 #include "materials/bxdfs/dielectric_bxdf.h"
 #include "materials/bxdfs/diffuse_bxdf.h"
+#include "materials/bxdfs/diffuse_transmission_bxdf.h"
 #include "materials/fresnel.h"
 
 namespace bendrt {
@@ -14,6 +15,9 @@ static std::string Str(const RGB &c) {
 }
 
 std::string DiffuseBxDF::ToString() const { return "DiffuseBxDF R=" + Str(R_); }
+std::string DiffuseTransmissionBxDF::ToString() const {
+    return "DiffuseTransmissionBxDF R=" + Str(R_) + " T=" + Str(T_);
+}
 
 // --- conductor ---------------------------------------------------------------------------
 RGB ConductorBxDF::Eval(const Vector3f &wo, const Vector3f &wi, TransportMode) const {
