@@ -12,10 +12,19 @@
 
 namespace bendrt {
 
+// The surface's differential geometry in render space, for bump and normal mapping. The
+// defaults describe the z = 0 plane parameterised by (x, y) (the `bsdf` command's surface).
+struct SurfaceDifferentials {
+    Normal3f n{0, 0, 1};  // geometric normal
+    Vector3f dpdu{1, 0, 0}, dpdv{0, 1, 0};
+    Normal3f dndu{}, dndv{};
+};
+
 struct MaterialEvalContext {
     TextureEvalContext tex;
     Vector3f wo;    // render space, towards the viewer
     Frame shading;  // in: from the geometry (shading normal, dP/du); a normal map may change it
+    SurfaceDifferentials geometry = {};
 };
 
 class Material {

@@ -1,5 +1,7 @@
 #include "materials/material_registry.h"
 
+#include "materials/bump_mapping.h"
+
 namespace bendrt {
 
 namespace {
@@ -25,7 +27,7 @@ const Registry<MaterialType> &MaterialRegistry() {
 std::shared_ptr<Material> CreateMaterial(const std::string &type, const MaterialCreateContext &ctx) {
     const MaterialType &t = MaterialRegistry().Get(type, ctx.loc);
     ctx.params.GetOneString("type", "");  // MakeNamedMaterial's own parameter
-    auto m = t.create(ctx);
+    auto m = WithBumpMapping(t.create(ctx), ctx);
     ctx.params.ReportUnused();
     return m;
 }

@@ -1,6 +1,8 @@
 // A float RGB(A) image in memory, read through OpenImageIO, with pixel (0,0) at the top
 // left. Shared by image textures and environment lights; loads are cached by path+encoding.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,6 +12,9 @@
 namespace bendrt {
 
 enum class ColorEncoding { Linear, SRGB, Gamma };
+
+// What a lookup outside [0, w) x [0, h) reads.
+enum class WrapMode { Repeat, Clamp, Black };
 
 class Image {
   public:
@@ -25,6 +30,30 @@ class Image {
     RGB GetRGB(int x, int y) const {
         const float *p = &data_[(size_t(y) * w_ + x) * c_];
         return c_ >= 3 ? RGB(p[0], p[1], p[2]) : RGB(p[0]);
+    }
+    RGB Texel(int x, int y, WrapMode wrap) const {
+        switch (wrap) {
+        case WrapMode::Repeat:
+            x = ((x % w_) + w_) % w_;
+            y = ((y % h_) + h_) % h_;
+            break;
+        case WrapMode::Clamp:
+            x = std::clamp(x, 0, w_ - 1);
+            y = std::clamp(y, 0, h_ - 1);
+            break;
+        case WrapMode::Black:
+            if (x < 0 || y < 0 || x >= w_ || y >= h_) return RGB(0.f);
+        }
+        return GetRGB(x, y);
+    }
+    // Bilinear interpolation at continuous pixel coordinates (texel centres at +0.5).
+    RGB Bilerp(float x, float y, WrapMode wrap) const {
+        x -= 0.5f;
+        y -= 0.5f;
+        int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+        float fx = x - x0, fy = y - y0;
+        return (1 - fx) * (1 - fy) * Texel(x0, y0, wrap) + fx * (1 - fy) * Texel(x0 + 1, y0, wrap) +
+               (1 - fx) * fy * Texel(x0, y0 + 1, wrap) + fx * fy * Texel(x0 + 1, y0 + 1, wrap);
     }
 
   private:

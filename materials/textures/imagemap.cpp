@@ -26,11 +26,9 @@ Mapping parameters (all 2D textures): `mapping` = `uv` (with `uscale`, `vscale`,
 )doc";
 
 namespace {
-enum class Wrap { Repeat, Clamp, Black };
-
 class ImageTexture final : public Texture {
   public:
-    ImageTexture(TextureMapping2D mapping, std::shared_ptr<const Image> image, Wrap wrap, bool point,
+    ImageTexture(TextureMapping2D mapping, std::shared_ptr<const Image> image, WrapMode wrap, bool point,
                  float scale, bool invert, std::string filename)
         : mapping_(mapping), image_(std::move(image)), wrap_(wrap), point_(point), scale_(scale),
           invert_(invert), filename_(std::move(filename)) {}
@@ -38,42 +36,17 @@ class ImageTexture final : public Texture {
     RGB Evaluate(const TextureEvalContext &ctx) const override {
         Point2f st = mapping_.Map(ctx);
         st.y = 1 - st.y;
-        int w = image_->Width(), h = image_->Height();
-        float x = st.x * w - 0.5f, y = st.y * h - 0.5f;
-        RGB v;
-        if (point_) {
-            v = Texel(int(std::floor(x + 0.5f)), int(std::floor(y + 0.5f)));
-        } else {
-            int x0 = int(std::floor(x)), y0 = int(std::floor(y));
-            float fx = x - x0, fy = y - y0;
-            v = (1 - fx) * (1 - fy) * Texel(x0, y0) + fx * (1 - fy) * Texel(x0 + 1, y0) +
-                (1 - fx) * fy * Texel(x0, y0 + 1) + fx * fy * Texel(x0 + 1, y0 + 1);
-        }
+        float x = st.x * image_->Width(), y = st.y * image_->Height();
+        RGB v = point_ ? image_->Texel(int(std::floor(x)), int(std::floor(y)), wrap_) : image_->Bilerp(x, y, wrap_);
         v *= scale_;
         return invert_ ? ClampZero(RGB(1.f) - v) : v;
     }
     std::string ToString() const override { return "imagemap \"" + filename_ + "\""; }
 
   private:
-    RGB Texel(int x, int y) const {
-        int w = image_->Width(), h = image_->Height();
-        switch (wrap_) {
-        case Wrap::Repeat:
-            x = ((x % w) + w) % w;
-            y = ((y % h) + h) % h;
-            break;
-        case Wrap::Clamp:
-            x = std::clamp(x, 0, w - 1);
-            y = std::clamp(y, 0, h - 1);
-            break;
-        case Wrap::Black:
-            if (x < 0 || y < 0 || x >= w || y >= h) return RGB(0.f);
-        }
-        return image_->GetRGB(x, y);
-    }
     TextureMapping2D mapping_;
     std::shared_ptr<const Image> image_;
-    Wrap wrap_;
+    WrapMode wrap_;
     bool point_;
     float scale_;
     bool invert_;
@@ -97,7 +70,7 @@ std::shared_ptr<Texture> CreateImageTexture(const TextureCreateContext &ctx) {
         throw UserError(p.Find("encoding")->loc, "\"" + enc + "\": unknown color encoding");
     }
     std::string wrapName = p.GetOneString("wrap", "repeat");
-    Wrap wrap = wrapName == "repeat" ? Wrap::Repeat : wrapName == "clamp" ? Wrap::Clamp : Wrap::Black;
+    WrapMode wrap = wrapName == "repeat" ? WrapMode::Repeat : wrapName == "clamp" ? WrapMode::Clamp : WrapMode::Black;
     if (wrapName != "repeat" && wrapName != "clamp" && wrapName != "black")
         throw UserError(p.Find("wrap")->loc, "\"" + wrapName + "\": wrap mode unknown");
     std::string filter = p.GetOneString("filter", "bilinear");

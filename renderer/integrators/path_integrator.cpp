@@ -70,7 +70,7 @@ RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &s
             }
         }
         const BxDF *bxdf = nullptr;
-        MaterialEvalContext mctx{TextureEvalContext{si->p, si->uv}, si->wo, Frame::FromNormalTangent(si->ns, si->dpdu)};
+        MaterialEvalContext mctx = MaterialContextAt(*si, si->ns);
         if (si->material) bxdf = si->material->GetBxDF(mctx, scratch);
         if (!bxdf) {
             // "interface" material: continue straight through without a vertex.

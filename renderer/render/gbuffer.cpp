@@ -82,7 +82,7 @@ GBuffer ComputeGBuffer(const RenderScene &scene, const PixelBounds &b, int threa
         Vector3f ns(si.ns.x, si.ns.y, si.ns.z);
         if (si.material) {
             ScratchBuffer scratch;
-            MaterialEvalContext ctx{TextureEvalContext{si.p, si.uv}, si.wo, Frame::FromNormalTangent(ns, si.dpdu)};
+            MaterialEvalContext ctx = MaterialContextAt(si, ns);
             if (const BxDF *bxdf = si.material->GetBxDF(ctx, scratch)) {
                 ns = ctx.shading.z;
                 const Vector3f wo = ctx.shading.ToLocal(si.wo);

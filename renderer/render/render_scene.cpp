@@ -356,6 +356,9 @@ std::optional<SurfaceInteraction> RenderScene::Intersect(const Ray &ray, float t
         si.n = Normalize(x.ApplyNormal(si.n));
         si.ns = Normalize(x.ApplyNormal(si.ns));
         si.dpdu = x.ApplyVector(si.dpdu);
+        si.dpdv = x.ApplyVector(si.dpdv);
+        si.dndu = x.ApplyNormal(si.dndu);
+        si.dndv = x.ApplyNormal(si.dndv);
         si.wo = -Normalize(ray.d);
         return si;
     }

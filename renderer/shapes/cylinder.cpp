@@ -41,7 +41,7 @@ void Cylinder::SurfaceAt(Point3f p, SurfaceInteraction *si) const {
     const float phi = float(PhiOf(p.x, p.y));
     const Point2f uv(phi / phiMax_, (p.z - zMin_) / (zMax_ - zMin_));
     const Vector3f dpdu(-phiMax_ * p.y, phiMax_ * p.x, 0), dpdv(0, 0, zMax_ - zMin_);
-    ToRender(p, Normalize(Cross(dpdu, dpdv)), dpdu, uv, si);
+    ToRender(p, Normalize(Cross(dpdu, dpdv)), dpdu, dpdv, Normal3f(dpdu / radius_), Normal3f(), uv, si);
 }
 
 float Cylinder::Area() const { return (zMax_ - zMin_) * radius_ * phiMax_ * AreaScale(); }

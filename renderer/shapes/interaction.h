@@ -1,5 +1,6 @@
 // Rays and the local description of a ray-surface hit.
 #pragma once
+#include "materials/material.h"
 #include "renderer/core/vecmath.h"
 
 namespace bendrt {
@@ -28,6 +29,8 @@ struct SurfaceInteraction {
     Normal3f n;      // geometric normal, oriented as pbrt-v4 orients it (emission side)
     Normal3f ns;     // shading normal (interpolated), on the same side as n
     Vector3f dpdu;   // shading tangent: interpolated S, or dP/du
+    Vector3f dpdv;   // dP/dv (unnormalised, like dpdu): bump mapping differentiates along both
+    Normal3f dndu, dndv;  // change of the shading normal along u and v (zero on flat shapes)
     Point2f uv;
     Vector3f wo;     // towards the ray origin, unit length
     const Material *material = nullptr;
@@ -42,5 +45,11 @@ struct SurfaceInteraction {
         return Ray(o, target - o);
     }
 };
+
+// The material's view of a hit, with shading normal ns (the G-buffer may pass another).
+inline MaterialEvalContext MaterialContextAt(const SurfaceInteraction &si, const Normal3f &ns) {
+    return MaterialEvalContext{TextureEvalContext{si.p, si.uv}, si.wo, Frame::FromNormalTangent(ns, si.dpdu),
+                               SurfaceDifferentials{si.n, si.dpdu, si.dpdv, si.dndu, si.dndv}};
+}
 
 }  // namespace bendrt

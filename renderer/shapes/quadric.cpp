@@ -79,13 +79,17 @@ SurfaceInteraction Quadric::Interaction(const Ray &ray, float t, unsigned, float
     return si;
 }
 
-void Quadric::ToRender(const Point3f &pObj, const Normal3f &nObj, const Vector3f &dpduObj, const Point2f &uv,
+void Quadric::ToRender(const Point3f &pObj, const Normal3f &nObj, const Vector3f &dpduObj, const Vector3f &dpdvObj,
+                       const Normal3f &dnduObj, const Normal3f &dndvObj, const Point2f &uv,
                        SurfaceInteraction *si) const {
     Normal3f n = Normalize(renderFromObject_.ApplyNormal(nObj));
     if (flipNormal_) n = -n;
     si->p = renderFromObject_.ApplyPoint(pObj);
     si->n = si->ns = n;
     si->dpdu = renderFromObject_.ApplyVector(dpduObj);
+    si->dpdv = renderFromObject_.ApplyVector(dpdvObj);
+    si->dndu = renderFromObject_.ApplyNormal(dnduObj);
+    si->dndv = renderFromObject_.ApplyNormal(dndvObj);
     si->uv = uv;
 }
 

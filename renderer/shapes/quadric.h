@@ -34,8 +34,8 @@ class Quadric : public Shape {
     // `nObject` is the outward object-space normal before orientation flips.
     virtual void SurfaceAt(Point3f pObj, SurfaceInteraction *si) const = 0;
     // Transforms a filled object-space frame to render space, applying orientation flips.
-    void ToRender(const Point3f &pObj, const Normal3f &nObj, const Vector3f &dpduObj, const Point2f &uv,
-                  SurfaceInteraction *si) const;
+    void ToRender(const Point3f &pObj, const Normal3f &nObj, const Vector3f &dpduObj, const Vector3f &dpdvObj,
+                  const Normal3f &dnduObj, const Normal3f &dndvObj, const Point2f &uv, SurfaceInteraction *si) const;
     // The area scale of renderFromObject (exact for rigid maps and uniform scales).
     float AreaScale() const;
 

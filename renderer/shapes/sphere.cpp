@@ -48,7 +48,9 @@ void Sphere::SurfaceAt(Point3f pHit, SurfaceInteraction *si) const {
     float sinTheta = SafeSqrt(1 - Sqr(cosTheta));
     Vector3f dpdu(-phiMax_ * pHit.y, phiMax_ * pHit.x, 0);
     Vector3f dpdv = Vector3f(pHit.z * cosPhi, pHit.z * sinPhi, -radius_ * sinTheta) * (thetaZMax_ - thetaZMin_);
-    ToRender(pHit, Normalize(Cross(dpdu, dpdv)), dpdu, Point2f(u, v), si);
+    // n = p / r, so the normal changes along the surface as p does (Weingarten, for a sphere).
+    ToRender(pHit, Normalize(Cross(dpdu, dpdv)), dpdu, dpdv, Normal3f(dpdu / radius_), Normal3f(dpdv / radius_),
+             Point2f(u, v), si);
 }
 
 float Sphere::Area() const { return phiMax_ * radius_ * (zMax_ - zMin_) * AreaScale(); }
@@ -100,8 +102,9 @@ void Disk::SurfaceAt(Point3f p, SurfaceInteraction *si) const {
     float phi = float(PhiOf(p.x, p.y));
     Point2f uv(phi / phiMax_, (radius_ - rHit) / (radius_ - innerRadius_));
     Vector3f dpdu(-phiMax_ * p.y, phiMax_ * p.x, 0);
+    Vector3f dpdv = rHit > 0 ? Vector3f(p.x, p.y, 0) * ((innerRadius_ - radius_) / rHit) : Vector3f(innerRadius_ - radius_, 0, 0);
     if (rHit == 0) dpdu = Vector3f(0, phiMax_ * 1e-6f, 0);
-    ToRender(p, Normal3f(0, 0, 1), dpdu, uv, si);
+    ToRender(p, Normal3f(0, 0, 1), dpdu, dpdv, Normal3f(), Normal3f(), uv, si);
 }
 
 float Disk::Area() const { return phiMax_ * 0.5f * (Sqr(radius_) - Sqr(innerRadius_)) * AreaScale(); }

@@ -107,15 +107,26 @@ void TriangleMesh::TriangleFrame(int tri, float b0, float b1, float b2, SurfaceI
     Vector2f duv02 = uv0 - uv2, duv12 = uv1 - uv2;
     Vector3f dp02 = p0 - p2, dp12 = p1 - p2;
     float det = duv02.x * duv12.y - duv02.y * duv12.x;
-    Vector3f dpdu;
+    Vector3f dpdu, dpdv;
     bool degenerate = std::abs(det) < 1e-9f;
     if (!degenerate) {
         dpdu = (dp02 * duv12.y - dp12 * duv02.y) * (1 / det);
-        degenerate = !(LengthSquared(dpdu) > 0) || !IsFinite(dpdu);
+        dpdv = (dp12 * duv02.x - dp02 * duv12.x) * (1 / det);
+        degenerate = !(LengthSquared(Cross(dpdu, dpdv)) > 0) || !IsFinite(dpdu) || !IsFinite(dpdv);
     }
-    if (degenerate) {
-        Vector3f t2;
-        CoordinateSystem(si->n, &dpdu, &t2);
+    if (degenerate) CoordinateSystem(si->n, &dpdu, &dpdv);
+    si->dpdv = dpdv;
+    // The change of the interpolated vertex normal across the triangle (pbrt-v4), for bump
+    // mapping's displaced-normal term; zero without vertex normals.
+    si->dndu = si->dndv = Normal3f();
+    if (!n_.empty()) {
+        Normal3f dn02 = n_[v0] - n_[v2], dn12 = n_[v1] - n_[v2];
+        if (!degenerate) {
+            si->dndu = (dn02 * duv12.y - dn12 * duv02.y) * (1 / det);
+            si->dndv = (dn12 * duv02.x - dn02 * duv12.x) * (1 / det);
+        } else if (Vector3f dn = Cross(n_[v2] - n_[v0], n_[v1] - n_[v0]); LengthSquared(dn) > 0) {
+            CoordinateSystem(Normalize(dn), &si->dndu, &si->dndv);
+        }
     }
     if (!s_.empty()) {
         Vector3f s = s_[v0] * b0 + s_[v1] * b1 + s_[v2] * b2;
