@@ -182,5 +182,30 @@ Shape "sphere"
     EXPECT_FLOAT_EQ(named.floats["defaults"]->EvaluateFloat(left), 0.5f);
 }
 
+// directionmix (pbrt-v4's DirectionMixTexture): amount = |n . dir| with dir in the texture's
+// space (here rotated 90 degrees about x: +y becomes +z), tex1 facing dir, tex2 across it.
+TEST(Textures, DirectionMixWeighsByTheNormalAgainstDir) {
+    auto desc = ParseSceneString("WorldBegin\nTexture \"d\" \"spectrum\" \"directionmix\" \"rgb tex1\" [1 0 0] "
+                                 "\"rgb tex2\" [0 0 1] \"vector3 dir\" [0 1 0]\n"
+                                 "Texture \"bad\" \"float\" \"directionmix\" \"vector3 dir\" [0 0 0]\n",
+                                 "dm.pbrt", ".");
+    NamedTextures named;
+    const Transform rot = Rotate(90, Vector3f(1, 0, 0));
+    const auto &t = desc.textures[0];
+    auto d = CreateTexture(t.type, TextureCreateContext{t.params, t.loc, rot, named, ".", t.isFloat});
+    auto at = [&](const Vector3f &n) { return d->Evaluate(TextureEvalContext{Point3f(), Point2f(), n}); };
+    EXPECT_NEAR(at(Vector3f(0, 0, 1)).r, 1, 1e-6);
+    EXPECT_NEAR(at(Vector3f(0, 0, -1)).r, 1, 1e-6);  // |n . dir|: both sides
+    EXPECT_NEAR(at(Vector3f(0, 1, 0)).b, 1, 1e-6);
+    const float c = std::cos(Radians(60));
+    RGB m = at(Vector3f(0, std::sin(Radians(60)), c));
+    EXPECT_NEAR(m.r, c, 1e-5);
+    EXPECT_NEAR(m.b, 1 - c, 1e-5);
+    const auto &b = desc.textures[1];
+    auto e = test::ErrorsOf([&] { CreateTexture(b.type, TextureCreateContext{b.params, b.loc, rot, named, ".", b.isFloat}); });
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0], "dm.pbrt:3:38: directionmix: \"dir\" must not be the zero vector");
+}
+
 }  // namespace
 }  // namespace bendrt

@@ -298,6 +298,48 @@ TEST(ParserErrors, CoatedMaterialParameters) {
     for (const auto &l : diagnostics.lines) EXPECT_EQ(l.find("unused"), std::string::npos) << l;
 }
 
+// pbrt-v4 reads "spectrum NAME" "file" as wavelength/value pairs when it is not a named
+// spectrum, relative to the scene; the file's pairs give what the same pairs inline give.
+TEST(Parser, SpectrumFilesAreWavelengthValuePairs) {
+    const std::string dir = test::TempDir("spd");
+    std::filesystem::create_directories(dir + "/spds");
+    test::WriteFile(dir + "/spds/Au.eta.spd", "# gold, eta\n400 1.47\n500 0.97 # a comment\n600 0.25\n700 0.16\n");
+    auto desc = ParseSceneString("WorldBegin\nMaterial \"conductor\" \"spectrum eta\" \"spds/Au.eta.spd\"\n"
+                                 "Material \"conductor\" \"spectrum eta\" [400 1.47 500 0.97 600 0.25 700 0.16]\n",
+                                 "t.pbrt", dir);
+    ASSERT_GE(desc.materials.size(), 2u);  // after the default material
+    const size_t n = desc.materials.size();
+    RGB fromFile = desc.materials[n - 2].params.GetOneRGB("eta", RGB(0.f));
+    RGB inlined = desc.materials[n - 1].params.GetOneRGB("eta", RGB(0.f));
+    EXPECT_EQ(fromFile, inlined);
+    EXPECT_GT(fromFile.b, fromFile.r);  // gold's eta falls with wavelength
+    test::WriteFile(dir + "/odd.spd", "400 1 500\n");
+    test::WriteFile(dir + "/bad.spd", "400 1\n500 x\n");
+    auto errorsOf = [&](const std::string &file) {
+        return ErrorsOf([&] { Parse("WorldBegin\nMaterial \"conductor\" \"spectrum k\" \"" + file + "\"\n", dir); });
+    };
+    EXPECT_EQ(errorsOf("odd.spd"),
+              (std::vector<std::string>{"t.pbrt:2:22: \"k\": spectrum file \"odd.spd\" has 3 numbers; expected wavelength/value pairs"}));
+    EXPECT_EQ(errorsOf("bad.spd"), (std::vector<std::string>{dir + "/bad.spd:2: \"x\": not a number (spectrum file for \"k\" at t.pbrt:2:22)"}));
+    auto missing = errorsOf("nope.spd");
+    ASSERT_EQ(missing.size(), 1u);
+    EXPECT_NE(missing[0].find("t.pbrt:2:22: \"k\": \"nope.spd\" is neither a named spectrum nor a readable spectrum file"),
+              std::string::npos) << missing[0];
+}
+
+// A parameter given twice: the later value is used, as in pbrt-v4, with a warning at the other.
+TEST(Parser, RepeatedParameterTakesTheLaterValue) {
+    test::CaptureDiagnostics diagnostics;
+    auto desc = Parse("WorldBegin\nMaterial \"diffuse\" \"rgb reflectance\" [0.1 0.1 0.1]\n"
+                      "  \"rgb reflectance\" [0.7 0.6 0.5]\nShape \"sphere\"\n");
+    const auto &params = desc.materials.back().params;
+    EXPECT_EQ(params.GetOneRGB("reflectance", RGB(0.f)), RGB(0.7f, 0.6f, 0.5f));
+    EXPECT_NO_THROW(params.ReportUnused());
+    ASSERT_EQ(diagnostics.lines.size(), 1u);
+    EXPECT_NE(diagnostics.lines[0].find("t.pbrt:2:20: \"reflectance\": given again at line 3; the later value is used"),
+              std::string::npos) << diagnostics.lines[0];
+}
+
 TEST(Parser, EveryProjectSceneParsesAndLoads) {
     namespace fs = std::filesystem;
     int n = 0;

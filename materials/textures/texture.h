@@ -15,6 +15,7 @@ namespace bendrt {
 struct TextureEvalContext {
     Point3f p;  // render space
     Point2f uv;
+    Normal3f n{};  // geometric normal (render space; zero where there is no surface, e.g. `bsdf`)
 };
 
 class TextureMapping2D;

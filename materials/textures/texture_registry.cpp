@@ -10,6 +10,7 @@ const TextureType kTextures[] = {
     {"constant", ConstantTexture::Create, kConstantTextureDoc},
     {"scale", CreateScaleTexture, kScaleTextureDoc},
     {"mix", CreateMixTexture, kMixTextureDoc},
+    {"directionmix", CreateDirectionMixTexture, kDirectionMixTextureDoc},
     {"checkerboard", CreateCheckerboardTexture, kCheckerboardTextureDoc},
     {"imagemap", CreateImageTexture, kImagemapTextureDoc},
     {"svbrdf", CreateSvbrdfTexture, kSvbrdfTextureDoc},

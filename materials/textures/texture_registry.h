@@ -21,11 +21,12 @@ std::shared_ptr<Texture> CreateTexture(const std::string &type, const TextureCre
 
 // Documentation blocks; each opens its texture class's file.
 extern const char kConstantTextureDoc[], kScaleTextureDoc[], kMixTextureDoc[], kCheckerboardTextureDoc[], kImagemapTextureDoc[],
-    kSvbrdfTextureDoc[], kBtfTextureDoc[];
+    kSvbrdfTextureDoc[], kBtfTextureDoc[], kDirectionMixTextureDoc[];
 
 // Factories of the built-in classes (defined in their own files).
 std::shared_ptr<Texture> CreateScaleTexture(const TextureCreateContext &ctx);
 std::shared_ptr<Texture> CreateMixTexture(const TextureCreateContext &ctx);
+std::shared_ptr<Texture> CreateDirectionMixTexture(const TextureCreateContext &ctx);
 std::shared_ptr<Texture> CreateCheckerboardTexture(const TextureCreateContext &ctx);
 std::shared_ptr<Texture> CreateImageTexture(const TextureCreateContext &ctx);
 

@@ -136,7 +136,7 @@ RGB ParameterDictionary::GetOneRGB(const std::string &name, RGB def, bool albedo
         auto named = NamedSpectrumRGB(p->strings[0]);
         if (!named || p->strings.size() != 1)
             throw UserError(p->loc, "\"" + name + "\": unknown named spectrum \"" +
-                                        p->strings[0] + "\" (spectrum files are not supported)");
+                                        p->strings[0] + "\"");
         c = *named;
     } else {
         std::vector<float> v(p->numbers.begin(), p->numbers.end());

@@ -5,7 +5,9 @@
 #include <functional>
 #include <map>
 
+#include "renderer/core/file_bytes.h"
 #include "renderer/core/file_path.h"
+#include "renderer/core/spectrum.h"
 #include "renderer/scene/scene_builder.h"
 #include "renderer/scene/tokenizer.h"
 
@@ -121,6 +123,7 @@ class Parser {
     }
     ParsedParameter ParseOneParameter(const Token &decl);
     ParameterDictionary ParseParameters();
+    void ReadSpectrumFile(ParsedParameter *p);
     void Include(const Token &directive, bool isImport);
     void Dispatch(const Token &directive);
 
@@ -211,11 +214,67 @@ ParameterDictionary Parser::ParseParameters() {
         Token decl = *tokens_.Next();
         params.push_back(ParseOneParameter(decl));
     }
-    for (size_t i = 0; i < params.size(); ++i)
-        for (size_t j = 0; j < i; ++j)
-            if (params[i].name == params[j].name)
-                throw UserError(params[i].loc, "\"" + params[i].name + "\": parameter given more than once");
-    return ParameterDictionary(std::move(params));
+    // A parameter given twice: the later one is used, as pbrt-v4 does (its lookups find the
+    // last; the shadowed one counts as used). bendrt says so at the one it drops.
+    std::vector<ParsedParameter> kept;
+    for (size_t i = 0; i < params.size(); ++i) {
+        size_t later = i + 1;
+        while (later < params.size() && params[later].name != params[i].name) ++later;
+        if (later < params.size()) {
+            Warning(&params[i].loc, "\"" + params[i].name + "\": given again at line " +
+                                        std::to_string(params[later].loc.line) + "; the later value is used (as pbrt-v4)");
+            continue;
+        }
+        if (params[i].type == "spectrum" && params[i].strings.size() == 1 && !NamedSpectrumRGB(params[i].strings[0]))
+            ReadSpectrumFile(&params[i]);
+        kept.push_back(std::move(params[i]));
+    }
+    return ParameterDictionary(std::move(kept));
+}
+
+// "spectrum NAME" "file.spd": not a named spectrum, so a file of wavelength/value pairs (nm;
+// whitespace separated, '#' comments), as pbrt-v4's PiecewiseLinearSpectrum::Read, relative
+// to the scene's directory. The parameter becomes those pairs.
+void Parser::ReadSpectrumFile(ParsedParameter *p) {
+    const std::string file = p->strings[0];
+    const std::string path = ResolveFilePath(searchDir_, file);
+    std::string text;
+    try {
+        text = ReadFileBytes(path);
+    } catch (const UserError &) {
+        throw UserError(p->loc, "\"" + p->name + "\": \"" + file +
+                                    "\" is neither a named spectrum nor a readable spectrum file (" + path + ")");
+    }
+    std::vector<double> numbers;
+    size_t i = 0;
+    int line = 1;
+    while (i < text.size()) {
+        char c = text[i];
+        if (c == '\n') ++line;
+        if (c == '#') {
+            while (i < text.size() && text[i] != '\n') ++i;
+            continue;
+        }
+        if (std::isspace(static_cast<unsigned char>(c)) || c == ',') {
+            ++i;
+            continue;
+        }
+        size_t end = i;
+        while (end < text.size() && !std::isspace(static_cast<unsigned char>(text[end])) && text[end] != '#' &&
+               text[end] != ',')
+            ++end;
+        double v;
+        if (!ParseNumber(std::string_view(text).substr(i, end - i), &v))
+            throw UserError(path + ":" + std::to_string(line) + ": \"" + text.substr(i, end - i) +
+                            "\": not a number (spectrum file for \"" + p->name + "\" at " + p->loc.ToString() + ")");
+        numbers.push_back(v);
+        i = end;
+    }
+    if (numbers.empty() || numbers.size() % 2)
+        throw UserError(p->loc, "\"" + p->name + "\": spectrum file \"" + file + "\" has " +
+                                    std::to_string(numbers.size()) + " numbers; expected wavelength/value pairs");
+    p->strings.clear();
+    p->numbers = std::move(numbers);
 }
 
 void Parser::Include(const Token &directive, bool isImport) {

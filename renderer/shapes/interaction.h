@@ -48,7 +48,7 @@ struct SurfaceInteraction {
 
 // The material's view of a hit, with shading normal ns (the G-buffer may pass another).
 inline MaterialEvalContext MaterialContextAt(const SurfaceInteraction &si, const Normal3f &ns) {
-    return MaterialEvalContext{TextureEvalContext{si.p, si.uv}, si.wo, Frame::FromNormalTangent(ns, si.dpdu),
+    return MaterialEvalContext{TextureEvalContext{si.p, si.uv, si.n}, si.wo, Frame::FromNormalTangent(ns, si.dpdu),
                                SurfaceDifferentials{si.n, si.dpdu, si.dpdv, si.dndu, si.dndv}};
 }
 
