@@ -249,5 +249,44 @@ AttributeEnd
     EXPECT_FALSE(scene.Intersect(Ray({0, 2.5f, 0}, {0, 0, 1})));
 }
 
+// pbrt-v4 accepts singular transformations: a mesh flattened by "Scale 1 0 1" is a flat sheet
+// whose vertex normals come out as the sheet's normal (the cofactor transform); an instance
+// placed by a singular transform is invisible; only a camera must be invertible.
+TEST(Transforms, SingularMatricesAreAcceptedAsPbrtV4AcceptsThem) {
+    test::CaptureDiagnostics diagnostics;
+    auto desc = ParseSceneString(R"(WorldBegin
+ObjectBegin "ball"
+  Shape "sphere" "float radius" 1
+ObjectEnd
+AttributeBegin
+  Translate 0 0 10
+  Scale 1 0 1
+  Shape "trianglemesh" "point3 P" [-1 -1 -1  1 -1 -1  1 1 1  -1 1 1] "integer indices" [0 1 2 0 2 3]
+    "normal N" [0 -0.7071 0.7071  0 -0.7071 0.7071  0 -0.7071 0.7071  0 -0.7071 0.7071]
+AttributeEnd
+AttributeBegin
+  Translate 0 5 10
+  Scale 0 0 0
+  ObjectInstance "ball"
+AttributeEnd
+)", "sing.pbrt");
+    RenderScene scene(desc, RenderOptions{});
+    // The sheet: y = 0, z in [9, 11] — after flattening the quad spans x in [-1, 1], z in [9, 11].
+    auto a = scene.Intersect(Ray({0.2f, 3, 10.3f}, {0, -1, 0}));
+    ASSERT_TRUE(a);
+    EXPECT_NEAR(a->p.y, 0, 1e-5);
+    EXPECT_NEAR(std::abs(a->ns.y), 1, 1e-5);  // the flattened normals: along the sheet's normal
+    EXPECT_TRUE(IsFinite(a->ns));
+    EXPECT_FALSE(scene.Intersect(Ray({0, 5, 0}, {0, 0, 1})));
+    bool warned = false;
+    for (const auto &l : diagnostics.lines) warned |= l.find("sing.pbrt:14:3: ObjectInstance \"ball\": singular") != std::string::npos;
+    EXPECT_TRUE(warned) << (diagnostics.lines.empty() ? "" : diagnostics.lines[0]);
+    auto e = test::ErrorsOf([] {
+        RenderScene s(ParseSceneString("Scale 1 1 0\nCamera \"perspective\"\nWorldBegin\n", "cam.pbrt"), RenderOptions{});
+    });
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0], "cam.pbrt:2:1: the camera's transformation (the CTM at \"Camera\") is singular");
+}
+
 }  // namespace
 }  // namespace bendrt

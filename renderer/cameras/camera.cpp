@@ -73,6 +73,8 @@ std::unique_ptr<Camera> CreateCamera(const std::string &type, const ParameterDic
     float focalDistance = params.GetOneFloat("focaldistance", 1e6f);
     params.Ignore("shutteropen", "no motion blur: every ray is traced at one instant");
     params.Ignore("shutterclose", "no motion blur: every ray is traced at one instant");
+    if (cameraFromWorld.IsSingular())
+        throw UserError(loc, "the camera's transformation (the CTM at \"Camera\") is singular");
     Transform worldFromCamera = Inverse(cameraFromWorld);
     std::unique_ptr<Camera> cam;
     if (type == "perspective") {

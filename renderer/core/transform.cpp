@@ -1,6 +1,7 @@
 #include "renderer/core/transform.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -79,9 +80,12 @@ std::optional<Matrix4> Matrix4::Inverse() const {
 }
 
 Transform::Transform(const Matrix4 &m) : m_(m) {
-    auto inv = m.Inverse();
-    if (!inv) throw std::runtime_error("singular transformation matrix");
-    inv_ = *inv;
+    if (auto inv = m.Inverse()) {
+        inv_ = *inv;
+        return;
+    }
+    singular_ = true;
+    for (auto &row : inv_.m) row.fill(std::numeric_limits<double>::quiet_NaN());
 }
 
 bool Transform::SwapsHandedness() const {
@@ -111,6 +115,18 @@ Vector3f Transform::ApplyVector(const Vector3f &v) const {
 }
 
 Normal3f Transform::ApplyNormal(const Normal3f &n) const {
+    if (singular_) {
+        // n' = M^-T n = C n / det M with C the cofactor matrix: without the inverse, C n is the
+        // normal of the image (a flattened surface's plane) up to scale.
+        const auto &a = m_.m;
+        auto cof = [&](int i, int j) {
+            int i0 = (i + 1) % 3, i1 = (i + 2) % 3, j0 = (j + 1) % 3, j1 = (j + 2) % 3;
+            return a[i0][j0] * a[i1][j1] - a[i0][j1] * a[i1][j0];
+        };
+        return {float(cof(0, 0) * n.x + cof(0, 1) * n.y + cof(0, 2) * n.z),
+                float(cof(1, 0) * n.x + cof(1, 1) * n.y + cof(1, 2) * n.z),
+                float(cof(2, 0) * n.x + cof(2, 1) * n.y + cof(2, 2) * n.z)};
+    }
     const auto &a = inv_.m;
     return {float(a[0][0] * n.x + a[1][0] * n.y + a[2][0] * n.z),
             float(a[0][1] * n.x + a[1][1] * n.y + a[2][1] * n.z),
@@ -136,7 +152,7 @@ std::string Transform::ToString() const {
     return s.str();
 }
 
-Transform Inverse(const Transform &t) { return {t.InverseMatrix(), t.Matrix()}; }
+Transform Inverse(const Transform &t) { return {t.InverseMatrix(), t.Matrix(), t.IsSingular()}; }
 
 Transform Translate(const Vector3f &d) {
     Matrix4 m = Matrix4::Identity(), inv = Matrix4::Identity();

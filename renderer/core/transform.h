@@ -22,13 +22,16 @@ struct Matrix4 {
 class Transform {
   public:
     Transform() : m_(Matrix4::Identity()), inv_(Matrix4::Identity()) {}
-    // Throws std::runtime_error for a singular matrix.
+    // A singular matrix is accepted, as pbrt-v4 accepts it (e.g. "Scale 1 1 0" flattens a
+    // mesh): its inverse is NaN, normals transform by the cofactor matrix, and whoever needs the
+    // inverse itself (cameras, instances, environment lights) checks IsSingular().
     explicit Transform(const Matrix4 &m);
-    Transform(const Matrix4 &m, const Matrix4 &inv) : m_(m), inv_(inv) {}
+    Transform(const Matrix4 &m, const Matrix4 &inv, bool singular = false) : m_(m), inv_(inv), singular_(singular) {}
 
     const Matrix4 &Matrix() const { return m_; }
     const Matrix4 &InverseMatrix() const { return inv_; }
-    Transform operator*(const Transform &o) const { return {m_ * o.m_, o.inv_ * inv_}; }
+    bool IsSingular() const { return singular_; }
+    Transform operator*(const Transform &o) const { return {m_ * o.m_, o.inv_ * inv_, singular_ || o.singular_}; }
     bool operator==(const Transform &o) const { return m_ == o.m_; }
     bool IsIdentity() const { return m_.IsIdentity(); }
     bool SwapsHandedness() const;
@@ -43,6 +46,7 @@ class Transform {
 
   private:
     Matrix4 m_, inv_;
+    bool singular_ = false;
 };
 
 Transform Inverse(const Transform &t);

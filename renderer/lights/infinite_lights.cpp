@@ -1,3 +1,5 @@
+#include <stdexcept>
+
 #include "renderer/lights/infinite_lights.h"
 
 #include <sstream>
@@ -83,6 +85,8 @@ ImageInfiniteLight::ImageInfiniteLight(const Transform &renderFromLight, std::sh
     : Light(LightType::Infinite), renderFromLight_(renderFromLight), lightFromRender_(Inverse(renderFromLight)),
       image_(std::move(image)), scale_(scale), equalArea_(image_->Width() == image_->Height()),
       filename_(std::move(filename)), portal_(portalNormal) {
+    if (renderFromLight.IsSingular())
+        throw std::runtime_error("an image infinite light's transformation must be invertible (it is singular)");
     int w = image_->Width(), h = image_->Height();
     std::vector<float> f(size_t(w) * h);
     for (int y = 0; y < h; ++y)

@@ -322,6 +322,11 @@ void RenderScene::CreateInstances(const SceneDescription &desc, ErrorCollector *
                 it = built.emplace(use.name, std::make_pair(child, byId)).first;
             }
             if (it->second.second.empty()) return;  // an empty definition
+            if (use.renderFromInstance.IsSingular()) {
+                // pbrt-v4 traces NaN rays into it: it is never hit.
+                Warning(&use.loc, "ObjectInstance \"" + use.name + "\": singular transformation; the instance is invisible");
+                return;
+            }
             unsigned id = accel_.AddInstance(it->second.first, use.renderFromInstance);
             auto inst = std::make_unique<Instance>();
             inst->shapes = it->second.second;
