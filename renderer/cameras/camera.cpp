@@ -71,8 +71,9 @@ std::unique_ptr<Camera> CreateCamera(const std::string &type, const ParameterDic
     }
     float lensRadius = params.GetOneFloat("lensradius", 0);
     float focalDistance = params.GetOneFloat("focaldistance", 1e6f);
-    params.Ignore("shutteropen", "no motion blur: every ray is traced at one instant");
-    params.Ignore("shutterclose", "no motion blur: every ray is traced at one instant");
+    // Read by the film as the exposure time; there is no motion blur.
+    params.Ignore("shutteropen", "no motion blur: every ray is traced at one instant (the interval sets the exposure)");
+    params.Ignore("shutterclose", "no motion blur: every ray is traced at one instant (the interval sets the exposure)");
     if (cameraFromWorld.IsSingular())
         throw UserError(loc, "the camera's transformation (the CTM at \"Camera\") is singular");
     Transform worldFromCamera = Inverse(cameraFromWorld);

@@ -26,6 +26,7 @@ RenderStats RenderImage(const RenderScene &scene, Film &film, int threads, bool 
     int nTiles = tilesX * tilesY;
     const int spp = scene.GetSampler().SamplesPerPixel();
     const float maxComponent = scene.Integrator().maxComponentValue;
+    const PixelSensor &sensor = scene.Integrator().sensor;
     ProgressReporter progress(nTiles, "Rendering", quiet);
     tbb::enumerable_thread_specific<ThreadState> states([&] {
         ThreadState s;
@@ -58,6 +59,7 @@ RenderStats RenderImage(const RenderScene &scene, Film &film, int threads, bool 
                         ++ts.nonFinite;
                         continue;
                     }
+                    L = sensor.Apply(L);
                     float m = L.MaxComponent();
                     if (m > maxComponent) L *= maxComponent / m;
                     film.AddSample(x, y, L, fs.weight);

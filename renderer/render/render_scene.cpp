@@ -99,11 +99,13 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
         if (options.crop) crop_ = *options.crop;
         outputFilename_ = OutputFilenameOf(desc, options);
         integrator_.maxComponentValue = fp.GetOneFloat("maxcomponentvalue", Infinity);
-        std::string sensor = fp.GetOneString("sensor", "cie1931");
-        if (sensor != "cie1931") Warning(&desc.film.loc, "sensor \"" + sensor + "\" is not simulated");
-        float iso = fp.GetOneFloat("iso", 100), exposure = fp.GetOneFloat("exposuretime", 1);
-        if (iso != 100 || exposure != 1) Warning(&desc.film.loc, "\"iso\"/\"exposuretime\" are ignored (imaging ratio 1)");
-        fp.Ignore("whitebalance", "no white balancing; RGB values are used as given");
+        // pbrt-v4's exposure time is the camera's shutter interval.
+        const auto &cp = desc.camera.params;
+        const float exposure = cp.GetOneFloat("shutterclose", 1) - cp.GetOneFloat("shutteropen", 0);
+        if (!(exposure > 0))
+            throw UserError(cp.Find("shutterclose") ? cp.Find("shutterclose")->loc : desc.camera.loc,
+                            "the exposure time (\"shutterclose\" - \"shutteropen\") must be positive");
+        integrator_.sensor = CreatePixelSensor(fp, exposure, desc.film.loc);
         fp.Ignore("diagonal", "the sensor size only matters for the realistic camera, which bendrt lacks");
         fp.Ignore("savefp16", "EXR output is always 32-bit float");
         fp.ReportUnused();

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/film/pixel_sensor.h"
 #include "materials/material.h"
 #include "renderer/accel/embree_accel.h"
 #include "renderer/cameras/camera.h"
@@ -33,6 +34,7 @@ struct RenderOptions {
 struct IntegratorSettings {
     int maxDepth = 5;
     float maxComponentValue = Infinity;  // film clamp of each sample's RGB
+    PixelSensor sensor;                  // exposure and white balance, applied to each sample first
     bool uniformLightSampling = false;   // "lightsampler" "uniform"; else lights by power
 };
 

@@ -1,0 +1,73 @@
+#include "renderer/film/pixel_sensor.h"
+
+#include <cmath>
+
+#include "renderer/core/spectrum.h"
+
+namespace bendrt {
+
+namespace {
+using Mat3 = std::array<double, 9>;
+Mat3 Mul(const Mat3 &a, const Mat3 &b) {
+    Mat3 r{};
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            for (int k = 0; k < 3; ++k) r[3 * i + j] += a[3 * i + k] * b[3 * k + j];
+    return r;
+}
+std::array<double, 3> Apply(const Mat3 &m, const std::array<double, 3> &v) {
+    return {m[0] * v[0] + m[1] * v[1] + m[2] * v[2], m[3] * v[0] + m[4] * v[1] + m[5] * v[2],
+            m[6] * v[0] + m[7] * v[1] + m[8] * v[2]};
+}
+// Linear Rec. 709 / sRGB (D65) and Bradford's cone space (the matrices pbrt-v4 uses).
+const Mat3 kXYZFromRGB{0.4123908, 0.3575843, 0.1804808, 0.2126390, 0.7151687,
+                       0.0721923, 0.0193308, 0.1191948, 0.9505322};
+const Mat3 kRGBFromXYZ{3.2409699, -1.5373832, -0.4986108, -0.9692436, 1.8759675,
+                       0.0415551, 0.0556301,  -0.2039770, 1.0569715};
+const Mat3 kLMSFromXYZ{0.8951, 0.2664, -0.1614, -0.7502, 1.7135, 0.0367, 0.0389, -0.0685, 1.0296};
+const Mat3 kXYZFromLMS{0.986993, -0.147054, 0.159963, 0.432305, 0.51836, 0.0492912, -0.00852866, 0.0400428, 0.968487};
+
+std::array<double, 3> XYZFromxy(double x, double y) { return {x / y, 1, (1 - x - y) / y}; }
+}  // namespace
+
+std::array<double, 2> IlluminantChromaticity(double kelvin) {
+    // pbrt-v4 corrects the temperature for the revised radiation constant c2 first.
+    const double cct = kelvin * 1.4388 / 1.4380;
+    if (cct < 4000) {
+        RGB bb = BlackbodyToRGB(float(cct));
+        auto xyz = Apply(kXYZFromRGB, {bb.r, bb.g, bb.b});
+        double s = xyz[0] + xyz[1] + xyz[2];
+        return {xyz[0] / s, xyz[1] / s};
+    }
+    // The CIE daylight locus (CIE 015, for 4000 K to 25000 K).
+    const double t = cct, t2 = t * t, t3 = t2 * t;
+    double x = t <= 7000 ? -4.6070e9 / t3 + 2.9678e6 / t2 + 0.09911e3 / t + 0.244063
+                         : -2.0064e9 / t3 + 1.9018e6 / t2 + 0.24748e3 / t + 0.237040;
+    double y = -3 * x * x + 2.870 * x - 0.275;
+    return {x, y};
+}
+
+PixelSensor CreatePixelSensor(const ParameterDictionary &film, float exposureTime, const FileLoc &loc) {
+    PixelSensor s;
+    const float iso = film.GetOneFloat("iso", 100);
+    if (!(iso > 0)) throw UserError(film.Find("iso")->loc, "\"iso\": must be positive");
+    s.imagingRatio = exposureTime * iso / 100;
+    float whiteBalance = film.GetOneFloat("whitebalance", 0);
+    const std::string sensor = film.GetOneString("sensor", "cie1931");
+    if (sensor != "cie1931") {
+        Warning(&film.Find("sensor")->loc, "sensor \"" + sensor +
+                                               "\": its spectral response is not simulated; rendered as \"cie1931\"");
+        if (whiteBalance == 0) whiteBalance = 6500;  // pbrt-v4's default for measured sensors
+    }
+    if (whiteBalance < 0) throw UserError(film.Find("whitebalance")->loc, "\"whitebalance\": must not be negative");
+    (void)loc;
+    if (whiteBalance == 0) return s;
+    auto [sx, sy] = IlluminantChromaticity(whiteBalance);
+    auto src = Apply(kLMSFromXYZ, XYZFromxy(sx, sy)), dst = Apply(kLMSFromXYZ, XYZFromxy(0.3127, 0.3290));
+    Mat3 diag{dst[0] / src[0], 0, 0, 0, dst[1] / src[1], 0, 0, 0, dst[2] / src[2]};
+    Mat3 m = Mul(kRGBFromXYZ, Mul(kXYZFromLMS, Mul(diag, Mul(kLMSFromXYZ, kXYZFromRGB))));
+    for (int i = 0; i < 9; ++i) s.balance[size_t(i)] = float(m[size_t(i)]);
+    return s;
+}
+
+}  // namespace bendrt
