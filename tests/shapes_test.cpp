@@ -10,6 +10,7 @@
 #include "renderer/shapes/cylinder.h"
 #include "renderer/shapes/gltf_reader.h"
 #include "renderer/shapes/ply_reader.h"
+#include "renderer/core/rng.h"
 #include "renderer/shapes/sphere.h"
 #include "tests/test_util.h"
 
@@ -286,6 +287,70 @@ AttributeEnd
     });
     ASSERT_EQ(e.size(), 1u);
     EXPECT_EQ(e[0], "cam.pbrt:2:1: the camera's transformation (the CTM at \"Camera\") is singular");
+}
+
+// Alpha cut-outs (pbrt-v4's "alpha" on shapes): alpha 0 removes a shape for every ray, a
+// checkerboard alpha texture removes half a quad (the ray passes on to what lies behind), a
+// sphere cut by a texture is hit on its far side, and a constant alpha a lets through a
+// fraction 1 - a of the rays, the same ray always deciding the same way.
+TEST(AlphaCutouts, TexturesAndConstantsRemoveHitsForBothRayKinds) {
+    test::CaptureDiagnostics quiet;
+    auto desc = ParseSceneString(R"(WorldBegin
+Texture "checks" "float" "checkerboard" "float uscale" 2 "float vscale" 2 "float tex1" 1 "float tex2" 0
+AttributeBegin
+  Translate 0 0 5
+  Shape "trianglemesh" "point3 P" [-1 -1 0 1 -1 0 1 1 0 -1 1 0] "point2 uv" [0 0 1 0 1 1 0 1]
+    "integer indices" [0 1 2 0 2 3] "texture alpha" "checks"
+AttributeEnd
+AttributeBegin
+  Translate 0 0 8
+  Shape "trianglemesh" "point3 P" [-9 -9 0 9 -9 0 9 9 0 -9 9 0] "integer indices" [0 1 2 0 2 3] "float alpha" 0
+AttributeEnd
+AttributeBegin
+  Translate 0 0 12
+  Shape "trianglemesh" "point3 P" [-9 -9 0 9 -9 0 9 9 0 -9 9 0] "integer indices" [0 1 2 0 2 3]
+AttributeEnd
+AttributeBegin
+  Translate 5 0 5
+  Shape "sphere" "float radius" 1 "texture alpha" "checks"
+AttributeEnd
+AttributeBegin
+  Translate -5 0 5
+  Shape "trianglemesh" "point3 P" [-1 -1 0 1 -1 0 1 1 0 -1 1 0] "integer indices" [0 1 2 0 2 3] "float alpha" 0.25
+AttributeEnd
+)", "alpha.pbrt");
+    RenderScene scene(desc, RenderOptions{});
+    // Quad at z = 5: uv (0.25, 0.25) is a tex1 check (alpha 1), (0.75, 0.25) a tex2 one (alpha 0).
+    auto kept = scene.Intersect(Ray({-0.5f, -0.5f, 0}, {0, 0, 1}));
+    ASSERT_TRUE(kept);
+    EXPECT_NEAR(kept->p.z, 5, 1e-4);
+    auto cut = scene.Intersect(Ray({0.5f, -0.5f, 0}, {0, 0, 1}));
+    ASSERT_TRUE(cut);
+    EXPECT_NEAR(cut->p.z, 12, 1e-4);  // through the cut check and the alpha-0 plane at z = 8
+    EXPECT_TRUE(scene.Occluded(Ray({-0.5f, -0.5f, 0}, {0, 0, 6}), 1));
+    EXPECT_FALSE(scene.Occluded(Ray({0.5f, -0.5f, 0}, {0, 0, 10}), 1));
+    // The sphere at (5, 0, 5) seen from z = 0: the checks cut parts of its near hemisphere.
+    int nearHits = 0, farHits = 0;
+    for (int i = 0; i < 64; ++i) {
+        float x = 5 - 0.6f + 1.2f * (i % 8) / 7, y = -0.6f + 1.2f * (i / 8) / 7;
+        auto h = scene.Intersect(Ray({x, y, 0}, {0, 0, 1}));
+        ASSERT_TRUE(h);
+        if (h->p.z < 5) ++nearHits;
+        else if (h->p.z < 7) ++farHits;
+    }
+    EXPECT_GT(nearHits, 8);
+    EXPECT_GT(farHits, 8);  // cut on the near side, hit on the far side
+    // Constant alpha 0.25 at z = 5 around x = -5: about a quarter of 4000 shadow rays are blocked.
+    int blocked = 0;
+    RNG rng(3);
+    for (int i = 0; i < 4000; ++i) {
+        Point3f o(-5.5f + rng.Uniform(), -0.5f + rng.Uniform(), 0);
+        Ray r(o, Vector3f(0, 0, 6));
+        bool a = scene.Occluded(r, 1);
+        ASSERT_EQ(a, scene.Occluded(r, 1));  // the same ray decides the same way
+        blocked += a;
+    }
+    EXPECT_NEAR(blocked / 4000.0, 0.25, 0.03);
 }
 
 }  // namespace

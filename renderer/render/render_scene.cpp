@@ -271,7 +271,7 @@ const Material *RenderScene::ResolveMaterial(const MaterialRef &ref, const Scene
 void RenderScene::CreateShapes(const SceneDescription &desc, ErrorCollector *errors) {
     for (const auto &e : desc.shapes) {
         Collect(errors, e.loc, [&] {
-            auto created = bendrt::CreateShapes(e, desc.searchDirectory);
+            auto created = bendrt::CreateShapes(e, desc.searchDirectory, textures_);
             for (auto &c : created) {
                 Shape *s = c.shape.get();
                 s->material = ResolveMaterial(e.material, desc);
@@ -311,7 +311,7 @@ void RenderScene::CreateInstances(const SceneDescription &desc, ErrorCollector *
                 RTCScene child = accel_.NewChildScene();
                 std::vector<const Shape *> byId;
                 for (const auto &e : def->second.shapes) {
-                    for (auto &c : bendrt::CreateShapes(e, desc.searchDirectory)) {
+                    for (auto &c : bendrt::CreateShapes(e, desc.searchDirectory, textures_)) {
                         Shape *s = c.shape.get();
                         s->material = ResolveMaterial(e.material, desc);
                         unsigned id = s->AddToEmbree(accel_.Device(), child);

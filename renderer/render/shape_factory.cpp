@@ -260,15 +260,17 @@ const Registry<ShapeType> &ShapeRegistry() {
     return r;
 }
 
-std::vector<CreatedShape> CreateShapes(const ShapeEntity &e, const std::string &searchDir) {
+std::vector<CreatedShape> CreateShapes(const ShapeEntity &e, const std::string &searchDir,
+                                       const NamedTextures &textures) {
     const ShapeType &t = ShapeRegistry().Get(e.type, e.loc);
     const auto &p = e.params;
+    std::shared_ptr<const Texture> alpha;
     if (const ParsedParameter *a = p.Find("alpha")) {
-        if (a->type == "texture" || p.GetOneFloat("alpha", 1) != 1)
-            Warning(&a->loc, "alpha cut-outs are not supported; the shape is opaque");
-        a->lookedUp = true;
+        if (a->type == "float" && p.GetOneFloat("alpha", 1) >= 1) a->lookedUp = true;  // opaque: no test
+        else alpha = GetFloatTexture(p, "alpha", std::nullopt, textures);
     }
     auto out = t.create(e, searchDir);
+    for (auto &c : out) c.shape->alpha = alpha;
     p.ReportUnused();
     return out;
 }

@@ -25,6 +25,8 @@ struct ShapeType {
 const Registry<ShapeType> &ShapeRegistry();
 
 // Throws UserError at the directive (or naming the mesh file) for bad input.
-std::vector<CreatedShape> CreateShapes(const ShapeEntity &entity, const std::string &searchDir);
+// "alpha" (a float or float texture from `textures`) becomes each shape's cut-out.
+std::vector<CreatedShape> CreateShapes(const ShapeEntity &entity, const std::string &searchDir,
+                                       const NamedTextures &textures);
 
 }  // namespace bendrt

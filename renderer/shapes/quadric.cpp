@@ -27,13 +27,27 @@ void QuadricBounds(const RTCBoundsFunctionArguments *args) {
     args->bounds_o->upper_x = b.pMax.x; args->bounds_o->upper_y = b.pMax.y; args->bounds_o->upper_z = b.pMax.z;
 }
 
+// The nearest hit in (tMin, tMax) that the shape's alpha cut-out keeps (a quadric has at most
+// two roots along a ray).
+bool NearestKeptHit(const QuadricGeometry &g, const RTCRay &ray, double *t) {
+    double o[3], d[3];
+    RayToObject(g.objectFromScene, ray, o, d);
+    double tMin = ray.tnear;
+    const Ray sceneRay(Point3f(ray.org_x, ray.org_y, ray.org_z), Vector3f(ray.dir_x, ray.dir_y, ray.dir_z));
+    for (int root = 0; root < 2; ++root) {
+        if (!g.shape->IntersectObject(o, d, tMin, ray.tfar, t)) return false;
+        if (!g.shape->AlphaRejects(sceneRay, float(*t), 0, 0, 0)) return true;
+        tMin = *t;
+    }
+    return false;
+}
+
 void QuadricIntersect(const RTCIntersectFunctionNArguments *args) {
     if (!args->valid[0]) return;
     auto *g = static_cast<const QuadricGeometry *>(args->geometryUserPtr);
     RTCRayHit *rh = reinterpret_cast<RTCRayHit *>(args->rayhit);  // N == 1: only rtcIntersect1 is used
-    double o[3], d[3], t;
-    RayToObject(g->objectFromScene, rh->ray, o, d);
-    if (!g->shape->IntersectObject(o, d, rh->ray.tnear, rh->ray.tfar, &t)) return;
+    double t;
+    if (!NearestKeptHit(*g, rh->ray, &t)) return;
     rh->ray.tfar = float(t);
     rh->hit.u = rh->hit.v = 0;
     rh->hit.Ng_x = rh->hit.Ng_y = 0;
@@ -47,9 +61,8 @@ void QuadricOccluded(const RTCOccludedFunctionNArguments *args) {
     if (!args->valid[0]) return;
     auto *g = static_cast<const QuadricGeometry *>(args->geometryUserPtr);
     RTCRay *ray = reinterpret_cast<RTCRay *>(args->ray);
-    double o[3], d[3], t;
-    RayToObject(g->objectFromScene, *ray, o, d);
-    if (g->shape->IntersectObject(o, d, ray->tnear, ray->tfar, &t)) ray->tfar = -Infinity;
+    double t;
+    if (NearestKeptHit(*g, *ray, &t)) ray->tfar = -Infinity;
 }
 }  // namespace
 

@@ -2,9 +2,11 @@
 #pragma once
 #include <embree3/rtcore.h>
 
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "renderer/core/rng.h"
 #include "renderer/core/transform.h"
 #include "renderer/shapes/interaction.h"
 
@@ -32,6 +34,19 @@ class Shape {
 
     const Material *material = nullptr;
     const Light *areaLight = nullptr;
+    // pbrt-v4's alpha cut-out ("float alpha" < 1 or "texture alpha"); nullptr: opaque.
+    std::shared_ptr<const Texture> alpha;
+    // Whether the alpha test discards the hit at t of `ray` (in the space Embree traced it):
+    // alpha 0 always, alpha a in (0, 1) when a hash of the ray exceeds a (pbrt-v4's stochastic
+    // test: the same ray always decides the same way).
+    bool AlphaRejects(const Ray &ray, float t, unsigned primID, float u, float v) const {
+        if (!alpha) return false;
+        SurfaceInteraction si = Interaction(ray, t, primID, u, v);
+        float a = alpha->EvaluateFloat(TextureEvalContext{si.p, si.uv, si.n});
+        if (a >= 1) return false;
+        if (a <= 0) return true;
+        return float(Hash(ray.o, ray.d) >> 40) * 0x1p-24f > a;
+    }
 };
 
 }  // namespace bendrt
