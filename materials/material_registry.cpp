@@ -16,6 +16,7 @@ const MaterialType kMaterials[] = {
     {"coateddiffuse", CreateCoatedDiffuseMaterial, kCoatedDiffuseDoc},
     {"coatedconductor", CreateCoatedConductorMaterial, kCoatedConductorDoc},
     {"diffusetransmission", CreateDiffuseTransmissionMaterial, kDiffuseTransmissionDoc},
+    {"hair", CreateHairMaterial, kHairDoc},
 };
 }  // namespace
 

@@ -21,7 +21,7 @@ std::shared_ptr<Material> CreateMaterial(const std::string &type, const Material
 
 // Documentation blocks; each opens its material's file.
 extern const char kDiffuseDoc[], kConductorDoc[], kDielectricDoc[], kInterfaceDoc[], kSvbrdfDoc[], kBtfDoc[], kMixDoc[],
-    kCoatedDiffuseDoc[], kCoatedConductorDoc[], kDiffuseTransmissionDoc[];
+    kCoatedDiffuseDoc[], kCoatedConductorDoc[], kDiffuseTransmissionDoc[], kHairDoc[];
 
 std::shared_ptr<Material> CreateDiffuseMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateConductorMaterial(const MaterialCreateContext &ctx);
@@ -33,5 +33,6 @@ std::shared_ptr<Material> CreateMixMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateCoatedDiffuseMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateCoatedConductorMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateDiffuseTransmissionMaterial(const MaterialCreateContext &ctx);
+std::shared_ptr<Material> CreateHairMaterial(const MaterialCreateContext &ctx);
 
 }  // namespace bendrt

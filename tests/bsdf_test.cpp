@@ -7,6 +7,7 @@
 #include "materials/bxdfs/btf_bxdf.h"
 #include "materials/bxdfs/conductor_bxdf.h"
 #include "materials/bxdfs/dielectric_bxdf.h"
+#include "materials/bxdfs/hair_bxdf.h"
 #include "materials/bxdfs/diffuse_bxdf.h"
 #include "materials/bxdfs/diffuse_transmission_bxdf.h"
 #include "materials/fresnel.h"
@@ -20,7 +21,7 @@ struct BxdfCase {
     std::string name;
     std::function<std::unique_ptr<BxDF>()> make;
     std::vector<Vector3f> wos;
-    bool reciprocal = true;  // measured, interpolated data is not exactly reciprocal
+    const char *whyNotReciprocal = nullptr;  // e.g. measured, interpolated data
 };
 
 Vector3f Dir(float thetaDeg, float phiDeg) {
@@ -76,7 +77,14 @@ std::vector<BxdfCase> Cases() {
         {"as_aniso_100_5", [] { return std::make_unique<AshikhminShirleyBxDF>(RGB(0.3f, 0.2f, 0.1f), RGB(0.4f), 100, 5, 0.6f); }, up},
         {"as_aniso_3_400", [] { return std::make_unique<AshikhminShirleyBxDF>(RGB(0.1f), RGB(0.6f, 0.5f, 0.4f), 3, 400, 0.8f); }, up},
         {"as_steel_1000_50", [] { return std::make_unique<AshikhminShirleyBxDF>(RGB(0.f), RGB(0.9f), 1000, 50, 0.9f); }, up},
-        {"btf_lambertian", [] { return std::make_unique<BtfBxDF>(&LambertianBtf(), Point2f(0.3f, 0.6f)); }, up, false},
+        // Hair: any wo (its frame is the fibre's), a rough and a sharp fibre (the sharp one takes
+        // the small-variance branch of M_p). Not reciprocal in this parameterisation: h belongs
+        // to the hit, and swapping wo and wi with h held fixed is not the reversed path.
+        {"hair_rough", [] { return std::make_unique<HairBxDF>(0.3f, 1.55f, RGB(0.2f, 0.5f, 1.f), 0.5f, 0.4f, 2.f); },
+         {Dir(30, 20), Dir(90, 100), Dir(150, 250)}, "h is the hit's offset: swapping wo and wi at fixed h is not the reversed path"},
+        {"hair_sharp", [] { return std::make_unique<HairBxDF>(-0.6f, 1.55f, RGB(0.05f, 0.1f, 0.3f), 0.12f, 0.2f, 3.f); },
+         {Dir(60, 80), Dir(120, 300)}, "h is the hit's offset: swapping wo and wi at fixed h is not the reversed path"},
+        {"btf_lambertian", [] { return std::make_unique<BtfBxDF>(&LambertianBtf(), Point2f(0.3f, 0.6f)); }, up, "interpolated measured data is not exactly reciprocal"},
     };
 }
 
@@ -142,7 +150,7 @@ TEST_P(BxdfTest, AlbedoAtMostOne) {
 TEST_P(BxdfTest, ReciprocityWhereItHolds) {
     // Both directions above the surface: reflection, which is reciprocal for every analytic BSDF
     // here (radiance transmission through an interface is not: it carries 1/eta'^2).
-    if (!GetParam().reciprocal) GTEST_SKIP() << "interpolated measured data is not exactly reciprocal";
+    if (GetParam().whyNotReciprocal) GTEST_SKIP() << GetParam().whyNotReciprocal;
     auto bxdf = GetParam().make();
     RNG rng(3);
     for (int i = 0; i < 1000; ++i) {

@@ -26,7 +26,8 @@ TEST(IgnoredParameters, EachWarnsWithWhatIsDoneInstead) {
     struct Case {
         std::string scene, warning;
     } cases[] = {
-        {"Film \"rgb\" \"float whitebalance\" 6500\nWorldBegin\n", "w.pbrt:1:12: \"whitebalance\": ignored: no white balancing"},
+        {"Film \"rgb\" \"string sensor\" \"canon_eos_100d\"\nWorldBegin\n",
+         "w.pbrt:1:12: sensor \"canon_eos_100d\": its spectral response is not simulated"},
         {"Film \"rgb\" \"bool savefp16\" true\nWorldBegin\n", "w.pbrt:1:12: \"savefp16\": ignored: EXR output is always 32-bit float"},
         {"Film \"rgb\" \"float diagonal\" 50\nWorldBegin\n", "\"diagonal\": ignored:"},
         {"Sampler \"zsobol\" \"string randomization\" \"owen\"\nWorldBegin\n", "\"randomization\": ignored: zsobol always uses"},

@@ -353,5 +353,67 @@ AttributeEnd
     EXPECT_NEAR(blocked / 4000.0, 0.25, 0.03);
 }
 
+// Curves (pbrt-v4's "curves" through Embree's curve primitives): a straight Bézier along x at
+// z = 5 is hit where its ray-facing ribbon is, v runs across the width and u along the curve,
+// widths taper linearly, B-splines and quadratics convert to the same geometry, a ribbon
+// follows its normals, and bad control-point counts are errors at "P".
+TEST(Curves, FlatCylinderAndRibbonIntersections) {
+    test::CaptureDiagnostics quiet;
+    auto desc = ParseSceneString(R"(WorldBegin
+Shape "curves" "point3 P" [-1 0 5  -0.3333 0 5  0.3333 0 5  1 0 5] "float width0" 0.2 "float width1" 0.1
+AttributeBegin
+  Translate 0 2 0
+  Shape "curves" "point3 P" [-1.6667 0 5  -1 0 5  0 0 5  1 0 5  1.6667 0 5] "string basis" "bspline" "float width" 0.2
+AttributeEnd
+AttributeBegin
+  Translate 0 -2 0
+  Shape "curves" "point3 P" [-1 0 5  0 0 5  1 0 5] "integer degree" 2 "float width" 0.2 "string type" "cylinder"
+AttributeEnd
+AttributeBegin
+  Translate 0 4 0
+  Shape "curves" "point3 P" [-1 0 5  -0.3333 0 5  0.3333 0 5  1 0 5] "float width" 0.2 "string type" "ribbon"
+    "normal N" [0 1 0  0 1 0]
+AttributeEnd
+)", "curves.pbrt");
+    RenderScene scene(desc, RenderOptions{});
+    auto hit = scene.Intersect(Ray({0.5f, 0.02f, 0}, {0, 0, 1}));
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(hit->p.z, 5, 1e-3);
+    EXPECT_NEAR(hit->uv.x, 0.75f, 2e-3);
+    const float w = 0.2f + (0.1f - 0.2f) * 0.75f;  // the taper at u = 0.75
+    EXPECT_NEAR(std::abs(hit->uv.y - 0.5f), 0.02f / w, 2e-3);
+    EXPECT_NEAR(hit->n.z, -1, 1e-3);  // facing the ray
+    EXPECT_FALSE(scene.Intersect(Ray({0.5f, 0.5f * w + 0.01f, 0}, {0, 0, 1})));
+    EXPECT_TRUE(scene.Intersect(Ray({0.5f, 0.5f * w - 0.01f, 0}, {0, 0, 1})));
+    EXPECT_TRUE(scene.Intersect(Ray({-0.9f, 0.095f, 0}, {0, 0, 1})));  // near the wide end
+    // The B-spline's control polygon gives the Bézier from -1 to 1: hit at x = 0.9, not at 1.1.
+    EXPECT_TRUE(scene.Intersect(Ray({0.9f, 2, 0}, {0, 0, 1})));
+    EXPECT_FALSE(scene.Intersect(Ray({1.1f, 2, 0}, {0, 0, 1})));
+    // The quadratic "cylinder": its shading normal leans across the width, the geometric one faces the ray.
+    auto cyl = scene.Intersect(Ray({0.2f, -2 + 0.08f, 0}, {0, 0, 1}));
+    ASSERT_TRUE(cyl);
+    EXPECT_NEAR(cyl->n.z, -1, 1e-3);
+    EXPECT_GT(std::abs(cyl->ns.y), 0.7f);
+    // The ribbon lies in the plane z = 5 with normal +y... edge-on to rays along z, hit from above.
+    EXPECT_FALSE(scene.Intersect(Ray({0.3f, 4.05f, 0}, {0, 0, 1})));
+    auto top = scene.Intersect(Ray({0.3f, 6, 5.05f}, {0, -1, 0}));
+    ASSERT_TRUE(top);
+    EXPECT_NEAR(top->p.y, 4, 1e-3);
+    EXPECT_NEAR(std::abs(top->n.y), 1, 1e-3);
+    // Errors.
+    auto errors = [](const std::string &shape) {
+        return test::ErrorsOf([&] { RenderScene s(ParseSceneString("WorldBegin\n" + shape + "\n", "c.pbrt"), RenderOptions{}); });
+    };
+    auto e = errors("Shape \"curves\" \"point3 P\" [0 0 0 1 0 0 2 0 0 3 0 0 4 0 0]");
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0], "c.pbrt:2:16: curves: 5 control points; a degree-3 Bézier curve needs 4 + n × 3");
+    e = errors("Shape \"curves\" \"point3 P\" [0 0 0 1 0 0 2 0 0 3 0 0] \"string type\" \"ribbon\"");
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_NE(e[0].find("a ribbon needs 2 normals"), std::string::npos) << e[0];
+    e = errors("AttributeBegin\nAreaLightSource \"diffuse\"\nShape \"curves\" \"point3 P\" [0 0 0 1 0 0 2 0 0 3 0 0]\nAttributeEnd");
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_NE(e[0].find("curves cannot be area lights"), std::string::npos) << e[0];
+}
+
 }  // namespace
 }  // namespace bendrt

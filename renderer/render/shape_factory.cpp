@@ -1,6 +1,7 @@
 #include "renderer/render/shape_factory.h"
 
 #include "renderer/core/file_path.h"
+#include "renderer/shapes/curves.h"
 #include "renderer/shapes/cylinder.h"
 #include "renderer/shapes/gltf_reader.h"
 #include "renderer/shapes/ply_reader.h"
@@ -113,6 +114,26 @@ ends, its normals pointing away from the axis; uv = (φ/φmax, (z − zmin)/(zma
 | `radius` | float | 1 | radius |
 | `zmin`, `zmax` | float | −1, 1 | z range |
 | `phimax` | float | 360 | azimuth range kept (degrees) |
+)";
+
+const char kCurvesDoc[] = R"(### shape `curves`
+
+pbrt-v4's curves (hair, fur, grass): cubic Bézier segments intersected by Embree's curve
+primitives. `flat` and `cylinder` face the ray (a `cylinder`'s shading normal sweeps across its
+width as pbrt-v4 fakes a round fibre); `ribbon` follows the normals given at the segment ends.
+uv = (u along the whole curve, v across it from 0 to 1): the `hair` material reads v. Widths are
+in object units (scaled by the transform's mean scale). Curves cannot be area lights.
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `P` | point3[] | — (required) | control points: bezier degree d, 1 + n·d of them; bspline, at least d + 1 |
+| `basis` | string | `bezier` | `bezier` or `bspline` |
+| `degree` | integer | 3 | 2 or 3 |
+| `type` | string | `flat` | `flat`, `cylinder` or `ribbon` |
+| `width` | float | 1 | sets `width0` and `width1` |
+| `width0`, `width1` | float | `width` | full width at the curve's two ends (linear in between) |
+| `N` | normal[] | — | `ribbon` only: one normal per segment end (segments + 1) |
+| `splitdepth` | integer | 3 | pbrt-v4's own refinement depth; Embree needs none (accepted) |
 )";
 
 const char kBilinearMeshDoc[] = R"(### shape `bilinearmesh`
@@ -243,12 +264,79 @@ Created CreateGltf(const ShapeEntity &e, const std::string &searchDir) {
     return out;
 }
 
+Created CreateCurves(const ShapeEntity &e, const std::string &) {
+    const auto &p = e.params;
+    auto at = [&](const char *name) { return p.Find(name) ? p.Find(name)->loc : e.loc; };
+    if (e.areaLight >= 0) throw UserError(e.loc, "curves cannot be area lights (as in pbrt-v4)");
+    const int degree = p.GetOneInt("degree", 3);
+    if (degree != 2 && degree != 3) throw UserError(at("degree"), "\"degree\": curves have degree 2 or 3");
+    const std::string basis = p.GetOneString("basis", "bezier");
+    if (basis != "bezier" && basis != "bspline")
+        throw UserError(at("basis"), "\"" + basis + "\": curve basis unknown (bezier, bspline)");
+    const bool bspline = basis == "bspline";
+    std::vector<Point3f> cp = p.GetPoint3fArray("P");
+    int nSegments;
+    if (!bspline) {
+        if (cp.size() < size_t(degree + 1) || (cp.size() - 1 - size_t(degree)) % size_t(degree) != 0)
+            throw UserError(at("P"), "curves: " + std::to_string(cp.size()) + " control points; a degree-" +
+                                         std::to_string(degree) + " Bézier curve needs " + std::to_string(degree + 1) +
+                                         " + n × " + std::to_string(degree));
+        nSegments = int((cp.size() - 1) / size_t(degree));
+    } else {
+        if (cp.size() < size_t(degree + 1))
+            throw UserError(at("P"), "curves: a degree-" + std::to_string(degree) + " B-spline needs at least " +
+                                         std::to_string(degree + 1) + " control points");
+        nSegments = int(cp.size()) - degree;
+    }
+    const std::string typeName = p.GetOneString("type", "flat");
+    CurveType type = typeName == "flat" ? CurveType::Flat : typeName == "cylinder" ? CurveType::Cylinder : CurveType::Ribbon;
+    if (typeName != "flat" && typeName != "cylinder" && typeName != "ribbon")
+        throw UserError(at("type"), "\"" + typeName + "\": curve type unknown (flat, cylinder, ribbon)");
+    const float width = p.GetOneFloat("width", 1);
+    const float width0 = p.GetOneFloat("width0", width), width1 = p.GetOneFloat("width1", width);
+    if (!(width0 >= 0 && width1 >= 0 && width0 + width1 > 0))
+        throw UserError(at("width"), "curves: widths must not be negative, and not both zero");
+    std::vector<Normal3f> normals = p.GetNormal3fArray("N");
+    if (type == CurveType::Ribbon && normals.size() != size_t(nSegments + 1))
+        throw UserError(at("N"), "curves: a ribbon needs " + std::to_string(nSegments + 1) +
+                                     " normals \"N\" (one per segment end), got " + std::to_string(normals.size()));
+    if (type != CurveType::Ribbon && !normals.empty()) {
+        Warning(&p.Find("N")->loc, "curves: \"N\" is only used by \"ribbon\" curves; ignored");
+        normals.clear();
+    }
+    p.GetOneInt("splitdepth", 3);  // pbrt-v4's own subdivision; Embree's intersector needs none
+    const Transform &x = e.renderFromObject;
+    const auto &m = x.Matrix().m;
+    const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                       m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    const float scale = float(std::cbrt(std::abs(det)));
+    std::vector<CurveSegment> segments;
+    for (int i = 0; i < nSegments; ++i) {
+        CurveSegment seg;
+        auto bez = CubicBezierSegment(cp, degree, bspline, i);
+        for (int k = 0; k < 4; ++k) seg.cp[size_t(k)] = x.ApplyPoint(bez[size_t(k)]);
+        seg.u0 = float(i) / nSegments;
+        seg.u1 = float(i + 1) / nSegments;
+        seg.width0 = scale * Lerp(seg.u0, width0, width1);
+        seg.width1 = scale * Lerp(seg.u1, width0, width1);
+        if (type == CurveType::Ribbon) {
+            seg.n0 = Normalize(x.ApplyNormal(normals[size_t(i)]));
+            seg.n1 = Normalize(x.ApplyNormal(normals[size_t(i + 1)]));
+        }
+        segments.push_back(seg);
+    }
+    Created out;
+    out.push_back({std::make_unique<Curves>(type, std::move(segments)), std::nullopt});
+    return out;
+}
+
 const ShapeType kShapes[] = {
     {"trianglemesh", CreateTriangleMesh, kTriangleMeshDoc},
     {"plymesh", CreatePlyMesh, kPlyMeshDoc},
     {"sphere", CreateSphere, kSphereDoc},
     {"disk", CreateDisk, kDiskDoc},
     {"cylinder", CreateCylinder, kCylinderDoc},
+    {"curves", CreateCurves, kCurvesDoc},
     {"bilinearmesh", CreateBilinearMesh, kBilinearMeshDoc},
     {"gltf", CreateGltf, kGltfDoc},
 };
