@@ -9,6 +9,7 @@
 #include "renderer/accel/embree_accel.h"
 #include "renderer/shapes/cylinder.h"
 #include "renderer/shapes/gltf_reader.h"
+#include "renderer/shapes/loop_subdivision.h"
 #include "renderer/shapes/ply_reader.h"
 #include "renderer/core/rng.h"
 #include "renderer/shapes/sphere.h"
@@ -413,6 +414,65 @@ AttributeEnd
     e = errors("AttributeBegin\nAreaLightSource \"diffuse\"\nShape \"curves\" \"point3 P\" [0 0 0 1 0 0 2 0 0 3 0 0]\nAttributeEnd");
     ASSERT_EQ(e.size(), 1u);
     EXPECT_NE(e[0].find("curves cannot be area lights"), std::string::npos) << e[0];
+}
+
+// Loop subdivision (pbrt-v4's "loopsubdiv"): 4^levels triangles; the limit position of a
+// control vertex does not depend on how many levels precede the push to the limit (the even-
+// vertex rule and the limit mask agree); affine maps commute with subdivision; a planar control
+// mesh stays planar; boundary vertices follow the B-spline rule.
+TEST(LoopSubdivision, LimitPointsAreIndependentOfTheLevelAndAffineInvariant) {
+    // An octahedron (valence 4 everywhere) and, open, its upper half (a boundary).
+    const std::vector<Point3f> P = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    const std::vector<int> closed = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
+    const std::vector<int> open(closed.begin(), closed.begin() + 12);
+    for (const auto *idx : {&closed, &open}) {
+        MeshData l0 = LoopSubdivide(0, *idx, P);
+        for (int levels : {1, 2, 3}) {
+            MeshData m = LoopSubdivide(levels, *idx, P);
+            ASSERT_EQ(m.indices.size(), idx->size() << (2 * levels));
+            // Control vertices keep their indices through subdivision.
+            for (size_t v = 0; v < P.size(); ++v) {
+                bool used = std::find(idx->begin(), idx->end(), int(v)) != idx->end();
+                if (!used) continue;
+                EXPECT_NEAR(Length(m.p[v] - l0.p[v]), 0, 1e-5) << "vertex " << v << " levels " << levels;
+            }
+        }
+    }
+    // The octahedron's apex: valence 4, gamma = 1/8: (1 - 4/8) (0,0,1) + 1/8 (sum of 4 equator points = 0).
+    EXPECT_NEAR(LoopSubdivide(2, closed, P).p[4].z, 0.5f, 1e-5);
+    // Affine invariance.
+    Transform x = Translate(Vector3f(1, 2, 3)) * Rotate(30, Vector3f(1, 1, 0)) * Scale(2, 1, 0.5f);
+    std::vector<Point3f> Px;
+    for (const auto &q : P) Px.push_back(x.ApplyPoint(q));
+    MeshData a = LoopSubdivide(2, closed, Px), b = LoopSubdivide(2, closed, P);
+    for (size_t v = 0; v < a.p.size(); ++v) EXPECT_NEAR(Length(a.p[v] - x.ApplyPoint(b.p[v])), 0, 1e-4);
+    // A planar open mesh stays planar, normals along z.
+    MeshData flat = LoopSubdivide(3, {0, 1, 2, 0, 2, 3}, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
+    for (size_t v = 0; v < flat.p.size(); ++v) {
+        EXPECT_NEAR(flat.p[v].z, 0, 1e-7);
+        EXPECT_NEAR(flat.n[v].z, 1, 1e-5);
+    }
+    // A boundary corner's limit: the cubic B-spline's, 4/6 of it and 1/6 of each boundary neighbour.
+    MeshData l0 = LoopSubdivide(0, {0, 1, 2, 0, 2, 3}, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
+    EXPECT_NEAR(l0.p[0].x, 1 / 6.f, 1e-6);
+    EXPECT_NEAR(l0.p[0].y, 1 / 6.f, 1e-6);
+    // Through the scene file.
+    test::CaptureDiagnostics quiet;
+    auto desc = ParseSceneString("WorldBegin\nShape \"loopsubdiv\" \"integer levels\" 2 \"point3 P\" [1 0 0 -1 0 0 0 1 0 0 -1 0 0 0 1 0 0 -1] "
+                                 "\"integer indices\" [0 2 4 2 1 4 1 3 4 3 0 4 2 0 5 1 2 5 3 1 5 0 3 5]\n",
+                                 "loop.pbrt");
+    RenderScene scene(desc, RenderOptions{});
+    auto hit = scene.Intersect(Ray({0, 0, 5}, {0, 0, -1}));
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(hit->p.z, 0.5f, 1e-4);
+    EXPECT_NEAR(hit->ns.z, 1, 1e-3);
+    auto e = test::ErrorsOf([] {
+        RenderScene s(ParseSceneString("WorldBegin\nShape \"loopsubdiv\" \"point3 P\" [0 0 0 1 0 0 0 1 0] \"integer indices\" [0 1 3]\n",
+                                       "bad.pbrt"),
+                      RenderOptions{});
+    });
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0], "bad.pbrt:2:1: loopsubdiv: vertex index 3 out of range (3 vertices)");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "renderer/shapes/curves.h"
 #include "renderer/shapes/cylinder.h"
 #include "renderer/shapes/gltf_reader.h"
+#include "renderer/shapes/loop_subdivision.h"
 #include "renderer/shapes/ply_reader.h"
 #include "renderer/shapes/sphere.h"
 #include "renderer/shapes/triangle_mesh.h"
@@ -134,6 +135,19 @@ in object units (scaled by the transform's mean scale). Curves cannot be area li
 | `width0`, `width1` | float | `width` | full width at the curve's two ends (linear in between) |
 | `N` | normal[] | — | `ribbon` only: one normal per segment end (segments + 1) |
 | `splitdepth` | integer | 3 | pbrt-v4's own refinement depth; Embree needs none (accepted) |
+)";
+
+const char kLoopSubdivDoc[] = R"(### shape `loopsubdiv`
+
+pbrt-v4's Loop subdivision surface: the control mesh split `levels` times (Warren's weights;
+boundaries follow the cubic B-spline of the boundary polygon, no creases), every vertex moved to
+its limit position, then rendered as a triangle mesh with area-weighted vertex normals.
+
+| parameter | type | default | meaning |
+|---|---|---|---|
+| `P` | point3[] | — (required) | control vertices |
+| `indices` | integer[] | — (required) | three per control triangle |
+| `levels` | integer | 3 | subdivision rounds, 0 to 8 (each multiplies the triangles by 4) |
 )";
 
 const char kBilinearMeshDoc[] = R"(### shape `bilinearmesh`
@@ -330,6 +344,22 @@ Created CreateCurves(const ShapeEntity &e, const std::string &) {
     return out;
 }
 
+Created CreateLoopSubdiv(const ShapeEntity &e, const std::string &) {
+    const auto &p = e.params;
+    const int levels = p.GetOneInt("levels", 3);
+    if (levels < 0 || levels > 8)
+        throw UserError(p.Find("levels")->loc, "\"levels\": must lie in [0, 8] (each level quadruples the triangles)");
+    MeshData m;
+    try {
+        m = LoopSubdivide(levels, p.GetIntArray("indices"), p.GetPoint3fArray("P"));
+    } catch (const std::invalid_argument &err) {
+        throw UserError(e.loc, std::string("loopsubdiv: ") + err.what());
+    }
+    Created out;
+    out.push_back({MakeMesh(e, std::move(m), e.renderFromObject), std::nullopt});
+    return out;
+}
+
 const ShapeType kShapes[] = {
     {"trianglemesh", CreateTriangleMesh, kTriangleMeshDoc},
     {"plymesh", CreatePlyMesh, kPlyMeshDoc},
@@ -337,6 +367,7 @@ const ShapeType kShapes[] = {
     {"disk", CreateDisk, kDiskDoc},
     {"cylinder", CreateCylinder, kCylinderDoc},
     {"curves", CreateCurves, kCurvesDoc},
+    {"loopsubdiv", CreateLoopSubdiv, kLoopSubdivDoc},
     {"bilinearmesh", CreateBilinearMesh, kBilinearMeshDoc},
     {"gltf", CreateGltf, kGltfDoc},
 };
