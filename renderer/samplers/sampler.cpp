@@ -1,5 +1,9 @@
 #include "renderer/samplers/sampler.h"
 
+#include "renderer/samplers/halton_sampler.h"
+#include "renderer/samplers/padded_sobol_sampler.h"
+#include "renderer/samplers/sobol_2d.h"
+
 #include <array>
 #include <bit>
 
@@ -35,27 +39,6 @@ int PermutationElement(uint32_t i, uint32_t l, uint32_t p) {
     return int((i + p) % l);
 }
 
-static inline uint32_t ReverseBits32(uint32_t n) {
-    n = __builtin_bswap32(n);
-    n = ((n & 0x0f0f0f0f) << 4) | ((n & 0xf0f0f0f0) >> 4);
-    n = ((n & 0x33333333) << 2) | ((n & 0xcccccccc) >> 2);
-    n = ((n & 0x55555555) << 1) | ((n & 0xaaaaaaaa) >> 1);
-    return n;
-}
-
-// Laine-Karras style hashing of a bit-reversed value: with the reversals around it, a
-// nested uniform (Owen) scramble of v.
-static inline uint32_t OwenScrambleReversed(uint32_t v, uint32_t seed) {
-    v ^= v * 0x3d20adea;
-    v += seed;
-    v *= (seed >> 16) | 1;
-    v ^= v * 0x05526c56;
-    v ^= v * 0x53a22864;
-    return ReverseBits32(v);
-}
-inline uint32_t FastOwenScrambleInline(uint32_t v, uint32_t seed) {
-    return OwenScrambleReversed(ReverseBits32(v), seed);
-}
 uint32_t FastOwenScramble(uint32_t v, uint32_t seed) { return FastOwenScrambleInline(v, seed); }
 
 // --- stratified -----------------------------------------------------------------------
@@ -147,37 +130,6 @@ uint64_t ZSobolSampler::SampleIndex() const {
 
 // The first two Sobol' dimensions: van der Corput (bit reversal) and the Pascal-matrix
 // sequence whose direction numbers satisfy v_i = v_{i-1} ^ (v_{i-1} >> 1).
-// Dimension 0 is the van der Corput sequence, ReverseBits32(a); Owen scrambling starts by
-// reversing the bits again, so the two reversals cancel.
-static inline uint32_t OwenScrambledDim0(uint64_t a, uint32_t seed) {
-    return OwenScrambleReversed(uint32_t(a), seed);
-}
-// Per-dimension scrambling seeds (pbrt-v4 hashes (dimension, seed) with MurmurHash).
-static inline uint64_t DimensionSeed(int dimension, int seed) {
-    return MixBits((uint64_t(uint32_t(dimension)) << 32) ^ uint64_t(uint32_t(seed)) ^ 0x9e3779b97f4a7c15ull);
-}
-// Dimension 1 through a byte-wise table of the XOR of its generator columns.
-static uint32_t SobolDim1(uint64_t a) {
-    static const auto table = [] {
-        std::array<std::array<uint32_t, 256>, 8> t{};
-        uint32_t col[64];
-        col[0] = 0x80000000u;
-        // Columns past 32 keep the recurrence; their low bits fall off the 32-bit fixed point.
-        for (int i = 1; i < 64; ++i) col[i] = col[i - 1] ^ (col[i - 1] >> 1);
-        for (int byte = 0; byte < 8; ++byte)
-            for (int v = 0; v < 256; ++v) {
-                uint32_t r = 0;
-                for (int bit = 0; bit < 8; ++bit)
-                    if (v & (1 << bit)) r ^= col[byte * 8 + bit];
-                t[byte][v] = r;
-            }
-        return t;
-    }();
-    uint32_t r = 0;
-    for (int byte = 0; a; ++byte, a >>= 8) r ^= table[byte][a & 0xff];
-    return r;
-}
-
 float ZSobolSampler::Get1D() {
     uint64_t idx = SampleIndex();
     uint32_t seed = uint32_t(DimensionSeed(dimension_, seed_));
@@ -202,13 +154,46 @@ std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterD
     int seed = params.GetOneInt("seed", 0);
     if (seedOverride >= 0) seed = seedOverride;
     std::string t = type;
-    if (t == "halton" || t == "sobol" || t == "paddedsobol" || t == "pmj02bn") {
-        Warning(&loc, "sampler \"" + t + "\" is not implemented; using \"zsobol\"");
-        t = "zsobol";
-        params.Ignore("randomization", "zsobol's hashed Owen scrambling is used");
+    if (t == "sobol" || t == "pmj02bn") {
+        // Both are (0,2)-sequences in every 2D projection that the padded sampler also draws from.
+        Warning(&loc, "sampler \"" + t + "\" is rendered by \"paddedsobol\" (" +
+                          (t == "sobol" ? "the global Sobol' sampler needs pbrt-v4's 1024-dimension generator matrices"
+                                        : "pmj02bn needs pbrt-v4's precomputed point tables") + ")");
+        t = "paddedsobol";
     }
+    auto samples = [&](int def) {
+        int spp = params.GetOneInt("pixelsamples", def);
+        if (sppOverride > 0) spp = sppOverride;
+        if (spp < 1) throw UserError(loc, "\"pixelsamples\" must be positive");
+        return spp;
+    };
+    auto randomization = [&](const std::string &def) {
+        std::string r = params.GetOneString("randomization", def);
+        if (r != "none" && r != "permutedigits" && r != "fastowen" && r != "owen")
+            throw UserError(params.Find("randomization")->loc,
+                            "\"" + r + "\": randomization unknown (none, permutedigits, fastowen, owen)");
+        return r;
+    };
     std::unique_ptr<Sampler> s;
-    if (t == "independent") {
+    if (t == "halton") {
+        std::string r = randomization("permutedigits");
+        if (r == "fastowen")
+            throw UserError(params.Find("randomization")->loc, "\"fastowen\" randomization is not supported by the Halton sampler");
+        s = std::make_unique<HaltonSampler>(samples(16), resolution,
+                                            r == "none" ? HaltonRandomization::None
+                                            : r == "owen" ? HaltonRandomization::Owen
+                                                          : HaltonRandomization::PermuteDigits,
+                                            seed);
+    } else if (t == "paddedsobol") {
+        std::string r = randomization("fastowen");
+        if (r == "owen")
+            Warning(&params.Find("randomization")->loc, "\"owen\": the fast Owen scrambler (Laine-Karras hash) is used");
+        s = std::make_unique<PaddedSobolSampler>(samples(16),
+                                                 r == "none" ? SobolRandomization::None
+                                                 : r == "permutedigits" ? SobolRandomization::PermuteDigits
+                                                                        : SobolRandomization::FastOwen,
+                                                 seed);
+    } else if (t == "independent") {
         int spp = params.GetOneInt("pixelsamples", 4);
         if (sppOverride > 0) spp = sppOverride;
         s = std::make_unique<IndependentSampler>(spp, seed);
@@ -233,7 +218,7 @@ std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterD
         }
         s = std::make_unique<ZSobolSampler>(spp, resolution, seed);
     } else {
-        throw UserError(loc, "\"" + type + "\": sampler type unknown.");
+        throw UserError(loc, "\"" + type + "\": sampler type unknown (independent, stratified, zsobol, halton, paddedsobol; sobol and pmj02bn as paddedsobol).");
     }
     if (s->SamplesPerPixel() < 1) throw UserError(loc, "sampler needs at least one sample per pixel");
     params.ReportUnused();
