@@ -1,4 +1,5 @@
 // bendrt render SCENE [-o OUT.exr] [--spp N] [--threads N] [--seed S] [--crop X0 X1 Y0 Y1] [--quiet]
+// bendrt render --coverage DIR
 //     [--tiles NxM [--tile K] [--skip-existing] [--slurm ...]]
 // bendrt assemble DIR -o OUT.exr
 #include <csignal>
@@ -9,6 +10,7 @@
 #include "renderer/cli/commands.h"
 #include "renderer/core/error.h"
 #include "renderer/film/film.h"
+#include "renderer/render/coverage_survey.h"
 #include "renderer/render/render_output.h"
 #include "renderer/render/slurm_jobs.h"
 #include "renderer/render/tiles.h"
@@ -27,6 +29,7 @@ struct RenderArgs {
     std::vector<float> crop;
     bool printScene = false;
     std::string tiles;
+    std::string coverage;
     int tile = -1;
     bool skipExisting = false;
     SlurmOptions slurm;
@@ -103,6 +106,11 @@ int RunRender(RenderArgs &args) {
         ~Restore() { std::signal(SIGINT, handler); }
     } restore{previous};
     try {
+        if (!args.coverage.empty()) {
+            if (!args.scene.empty()) throw UserError("--coverage DIR surveys a directory; give no scene file");
+            std::cout << SurveyScenes(args.coverage, args.options.threads).ToString();
+            return 0;
+        }
         if (!args.crop.empty()) {
             for (float c : args.crop)
                 if (!(c >= 0 && c <= 1)) throw UserError("--crop: values must lie in [0, 1] (NDC, like pbrt's --cropwindow)");
@@ -159,6 +167,8 @@ void AddRenderCommand(CLI::App &app, int *exitCode) {
     cmd->add_option("--crop", args->crop, "crop window X0 X1 Y0 Y1 in [0,1] (NDC)")->expected(4)->allow_extra_args(false);
     cmd->add_flag("--quiet", args->options.quiet, "no progress bar or summary");
     cmd->add_flag("--print-scene", args->printScene, "print the created scene objects");
+    cmd->add_option("--coverage", args->coverage,
+                    "survey: load and render (1 spp, central crop) every scene under DIR; print what blocks each");
     cmd->add_option("--tiles", args->tiles, "split the frame into NxM crops, each its own EXR (OUT.tile_K.exr), then assemble OUT");
     cmd->add_option("--tile", args->tile, "with --tiles: render tile K only (for job arrays)")->check(CLI::NonNegativeNumber);
     cmd->add_flag("--skip-existing", args->skipExisting, "with --tiles: keep tiles whose EXR is already complete");
