@@ -69,17 +69,9 @@ unsigned Curves::AddToEmbree(RTCDevice device, RTCScene scene) const {
         ib[s] = unsigned(4 * s);
     }
     if (alpha) {
-        rtcSetGeometryUserData(geom, const_cast<Curves *>(this));
-        auto filter = [](const RTCFilterFunctionNArguments *args) {
-            if (!args->valid[0]) return;
-            const auto *c = static_cast<const Curves *>(args->geometryUserPtr);
-            const RTCRay *ray = reinterpret_cast<const RTCRay *>(args->ray);
-            const RTCHit *hit = reinterpret_cast<const RTCHit *>(args->hit);
-            Ray r(Point3f(ray->org_x, ray->org_y, ray->org_z), Vector3f(ray->dir_x, ray->dir_y, ray->dir_z));
-            if (c->AlphaRejects(r, ray->tfar, hit->primID, hit->u, hit->v)) args->valid[0] = 0;
-        };
-        rtcSetGeometryIntersectFilterFunction(geom, filter);
-        rtcSetGeometryOccludedFilterFunction(geom, filter);
+        rtcSetGeometryUserData(geom, const_cast<Shape *>(static_cast<const Shape *>(this)));
+        rtcSetGeometryIntersectFilterFunction(geom, AlphaCutoutFilter);
+        rtcSetGeometryOccludedFilterFunction(geom, AlphaCutoutFilter);
     }
     rtcCommitGeometry(geom);
     unsigned id = rtcAttachGeometry(scene, geom);

@@ -49,4 +49,15 @@ class Shape {
     }
 };
 
+// Embree's filter callback for shapes with an alpha cut-out (user data: the Shape; N == 1, only
+// rtcIntersect1/rtcOccluded1 are used). During it, the ray's tfar is the candidate hit's distance.
+inline void AlphaCutoutFilter(const RTCFilterFunctionNArguments *args) {
+    if (!args->valid[0]) return;
+    const auto *shape = static_cast<const Shape *>(args->geometryUserPtr);
+    const RTCRay *ray = reinterpret_cast<const RTCRay *>(args->ray);
+    const RTCHit *hit = reinterpret_cast<const RTCHit *>(args->hit);
+    Ray r(Point3f(ray->org_x, ray->org_y, ray->org_z), Vector3f(ray->dir_x, ray->dir_y, ray->dir_z));
+    if (shape->AlphaRejects(r, ray->tfar, hit->primID, hit->u, hit->v)) args->valid[0] = 0;
+}
+
 }  // namespace bendrt

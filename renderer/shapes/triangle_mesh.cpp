@@ -55,19 +55,6 @@ TriangleMesh::TriangleMesh(const Transform &renderFromObject, bool reverseOrient
     triangleDistribution_ = PiecewiseConstant1D(areas);
 }
 
-namespace {
-// Embree's filter callback (N == 1: only rtcIntersect1/rtcOccluded1 are used): during it, the
-// ray's tfar is the candidate hit's distance.
-void AlphaFilter(const RTCFilterFunctionNArguments *args) {
-    if (!args->valid[0]) return;
-    const auto *mesh = static_cast<const TriangleMesh *>(args->geometryUserPtr);
-    const RTCRay *ray = reinterpret_cast<const RTCRay *>(args->ray);
-    const RTCHit *hit = reinterpret_cast<const RTCHit *>(args->hit);
-    Ray r(Point3f(ray->org_x, ray->org_y, ray->org_z), Vector3f(ray->dir_x, ray->dir_y, ray->dir_z));
-    if (mesh->AlphaRejects(r, ray->tfar, hit->primID, hit->u, hit->v)) args->valid[0] = 0;
-}
-}  // namespace
-
 unsigned TriangleMesh::AddToEmbree(RTCDevice device, RTCScene scene) const {
     RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto *vb = static_cast<float *>(
@@ -82,9 +69,9 @@ unsigned TriangleMesh::AddToEmbree(RTCDevice device, RTCScene scene) const {
     for (size_t i = 0; i < indices_.size(); ++i) ib[i] = unsigned(indices_[i]);
     if (alpha) {
         // The cut-out is tested for every candidate hit, closest-hit and shadow rays alike.
-        rtcSetGeometryUserData(geom, const_cast<TriangleMesh *>(this));
-        rtcSetGeometryIntersectFilterFunction(geom, AlphaFilter);
-        rtcSetGeometryOccludedFilterFunction(geom, AlphaFilter);
+        rtcSetGeometryUserData(geom, const_cast<Shape *>(static_cast<const Shape *>(this)));
+        rtcSetGeometryIntersectFilterFunction(geom, AlphaCutoutFilter);
+        rtcSetGeometryOccludedFilterFunction(geom, AlphaCutoutFilter);
     }
     rtcCommitGeometry(geom);
     unsigned id = rtcAttachGeometry(scene, geom);
