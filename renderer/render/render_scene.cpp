@@ -127,8 +127,15 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
             // pbrt-v4's default when the file has no Integrator: no warning for that.
             if (!desc.integrator.loc.filename.empty())
                 Warning(&desc.integrator.loc, "integrator \"volpath\" is rendered as \"path\" (no participating media)");
+        } else if (type == "bdpt" || type == "sppm") {
+            // Both are consistent estimators of the same light transport: the converged image is
+            // path's (sppm's caustics converge more slowly under path tracing).
+            Warning(&desc.integrator.loc, "integrator \"" + type + "\" is rendered as \"path\" (the same converged image)");
+            for (const char *name : {"visualizestrategies", "visualizeweights", "iterations", "photonsperiteration",
+                                     "radius", "seed"})
+                ip.Ignore(name, std::string("a parameter of \"") + type + "\"'s own estimator");
         } else if (type != "path") {
-            throw UserError(desc.integrator.loc, "\"" + type + "\": integrator type unknown (\"path\" is supported).");
+            throw UserError(desc.integrator.loc, "\"" + type + "\": integrator type unknown (\"path\" is supported; \"volpath\", \"bdpt\", \"sppm\" render as \"path\").");
         }
         integrator_.maxDepth = ip.GetOneInt("maxdepth", 5);
         if (integrator_.maxDepth < 0) throw UserError(desc.integrator.loc, "\"maxdepth\" must be non-negative");
