@@ -1,6 +1,6 @@
 // BSDF throughput and the svbrdf-vs-diffuse render-time ratio:
-//   BM_BsdfEval/<material>/threads     M evaluations of f + pdf per second
-//   BM_BsdfSample/<material>/threads   M Sample_f calls per second
+//   BM_BsdfEval/material:K/threads     M evaluations of f + pdf per second (K: see BenchMaterial)
+//   BM_BsdfSample/material:K/threads   M Sample_f calls per second
 //   BM_SvbrdfSphereRender/<0|1>        scenes/svbrdf-sphere.pbrt at 16 spp with its svbrdf
 //                                      material (1) or the same scene with diffuse (0)
 #include <benchmark/benchmark.h>
@@ -26,24 +26,29 @@ namespace {
 
 const std::string kScenes = std::string(BENDRT_SOURCE_DIR) + "/scenes";
 
-// The material at a texture position, as the integrator gets it (texture lookup included).
-std::shared_ptr<Material> BenchMaterial(bool svbrdf, NamedTextures *textures) {
-    std::vector<ParsedParameter> pp(1);
-    if (svbrdf) {
+// The benchmarked materials: 0 diffuse, 1 svbrdf (mesh.exr), 2 coateddiffuse (rough coat),
+// 3 coatedconductor (rough coat over rough gold), 4 hair — as the integrator gets them.
+std::shared_ptr<Material> BenchMaterial(int kind, NamedTextures *textures) {
+    static FileLoc loc;
+    static std::string dir = ".";
+    if (kind == 1) {
         textures->spectra["m"] = std::make_shared<SvbrdfTexture>(
             TextureMapping2D(), ReadSvbrdfExrCached(kScenes + "/assets/mesh.exr"), "mesh.exr");
+        std::vector<ParsedParameter> pp(1);
         pp[0].type = "texture";
         pp[0].name = "svbrdf";
         pp[0].strings = {"m"};
-    } else {
-        pp[0].type = "rgb";
-        pp[0].name = "reflectance";
-        pp[0].numbers = {0.5, 0.5, 0.5};
+        ParameterDictionary params(pp);
+        return CreateMaterial("svbrdf", MaterialCreateContext{params, loc, *textures, dir});
     }
-    static FileLoc loc;
-    static std::string dir = ".";
-    ParameterDictionary params(pp);
-    return CreateMaterial(svbrdf ? "svbrdf" : "diffuse", MaterialCreateContext{params, loc, *textures, dir});
+    const char *types[] = {"diffuse", "", "coateddiffuse", "coatedconductor", "hair"};
+    const char *params[] = {"\"rgb reflectance\" [0.5 0.5 0.5]", "",
+                            "\"rgb reflectance\" [0.5 0.5 0.5] \"float roughness\" 0.1",
+                            "\"float interface.roughness\" 0.1 \"spectrum conductor.eta\" \"metal-Au-eta\" "
+                            "\"spectrum conductor.k\" \"metal-Au-k\" \"float conductor.roughness\" 0.2",
+                            "\"float eumelanin\" 1.3"};
+    ParameterDictionary pd = ParseParameterList(params[kind], "bench");
+    return CreateMaterial(types[kind], MaterialCreateContext{pd, loc, *textures, dir});
 }
 
 template <typename F> void RunParallel(benchmark::State &state, int64_t perIteration, F &&work) {
@@ -67,7 +72,7 @@ template <typename F> void RunParallel(benchmark::State &state, int64_t perItera
 // direction, as the integrator meets them (texture lookup included).
 template <typename F> void RunOnBxdfs(benchmark::State &state, F &&use) {
     NamedTextures textures;
-    auto mat = BenchMaterial(state.range(0) == 1, &textures);
+    auto mat = BenchMaterial(int(state.range(0)), &textures);
     RunParallel(state, 1 << 20, [&](RNG &rng, ScratchBuffer &scratch) {
         MaterialEvalContext ctx{TextureEvalContext{Point3f(), Point2f(rng.Uniform(), rng.Uniform())}, Vector3f(0, 0, 1),
                                 Frame()};
@@ -101,8 +106,8 @@ void BM_SvbrdfSphereRender(benchmark::State &state) {
     bench::RenderTimed(state, ParseSceneString(text, "svbrdf-sphere.pbrt", kScenes), 16);
 }
 
-BENCHMARK(BM_BsdfEval)->ArgsProduct({{0, 1}, {1, 2}})->ArgNames({"svbrdf", "threads"})->UseRealTime();
-BENCHMARK(BM_BsdfSample)->ArgsProduct({{0, 1}, {1, 2}})->ArgNames({"svbrdf", "threads"})->UseRealTime();
+BENCHMARK(BM_BsdfEval)->ArgsProduct({{0, 1, 2, 3, 4}, {1, 2}})->ArgNames({"material", "threads"})->UseRealTime();
+BENCHMARK(BM_BsdfSample)->ArgsProduct({{0, 1, 2, 3, 4}, {1, 2}})->ArgNames({"material", "threads"})->UseRealTime();
 BENCHMARK(BM_SvbrdfSphereRender)->Arg(0)->Arg(1)->ArgName("svbrdf")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
