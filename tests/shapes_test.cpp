@@ -9,6 +9,7 @@
 #include "renderer/accel/embree_accel.h"
 #include "renderer/shapes/cylinder.h"
 #include "renderer/shapes/gltf_reader.h"
+#include "renderer/render/shape_factory.h"
 #include "renderer/shapes/loop_subdivision.h"
 #include "renderer/shapes/ply_reader.h"
 #include "renderer/core/rng.h"
@@ -401,6 +402,17 @@ AttributeEnd
     ASSERT_TRUE(top);
     EXPECT_NEAR(top->p.y, 4, 1e-3);
     EXPECT_NEAR(std::abs(top->n.y), 1, 1e-3);
+    // Area: length times the mean width (a straight segment of length 2 tapering from 0.2 to 0.1),
+    // scaled with the transform (Scale 2 2 2: lengths and widths double).
+    NamedTextures none;
+    auto area = [&](const std::string &text) {
+        auto d = ParseSceneString(text, "area.pbrt");
+        return bendrt::CreateShapes(d.shapes.at(0), ".", none).at(0).shape->Area();
+    };
+    const std::string straight = "Shape \"curves\" \"point3 P\" [-1 0 0  -0.3333 0 0  0.3333 0 0  1 0 0] "
+                                 "\"float width0\" 0.2 \"float width1\" 0.1\n";
+    EXPECT_NEAR(area("WorldBegin\n" + straight), 2 * 0.15, 1e-3);
+    EXPECT_NEAR(area("WorldBegin\nScale 2 2 2\n" + straight), 4 * 2 * 0.15, 4e-3);
     // Errors.
     auto errors = [](const std::string &shape) {
         return test::ErrorsOf([&] { RenderScene s(ParseSceneString("WorldBegin\n" + shape + "\n", "c.pbrt"), RenderOptions{}); });
