@@ -70,6 +70,19 @@ target_link_libraries(bendrt_renderer PUBLIC bendrt_core bendrt_materials bendrt
 target_include_directories(bendrt_renderer PUBLIC ${STB_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR})
 target_compile_definitions(bendrt_renderer PRIVATE BENDRT_VERSION_STRING="${PROJECT_VERSION}")
 
+# --- libFuzzer targets (scripts/fuzz.sh configures clang with the sanitizers) --------------
+option(BENDRT_FUZZ "Build only the libFuzzer targets in fuzz/ (clang; see scripts/fuzz.sh)" OFF)
+if(BENDRT_FUZZ)
+  file(GLOB FUZZ_SOURCES CONFIGURE_DEPENDS fuzz/fuzz_*.cpp)
+  foreach(src ${FUZZ_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE bendrt_renderer)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+  return()
+endif()
+
 # The default demo scene is embedded in the binary so `bendrt render` works anywhere.
 file(READ ${CMAKE_SOURCE_DIR}/scenes/demo.pbrt DEMO_SCENE_TEXT)
 configure_file(renderer/cli/embedded_scene.h.in ${CMAKE_BINARY_DIR}/generated/embedded_scene.h @ONLY)
