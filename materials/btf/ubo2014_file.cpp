@@ -1,5 +1,7 @@
 #include "materials/btf/ubo2014_file.h"
 
+#include <cpuid.h>
+
 #include <algorithm>
 #include <Eigen/Core>
 
@@ -49,8 +51,16 @@ size_t HalfsToFloatsPortable(const uint16_t *in, float *out, size_t n) {
     return n;
 }
 
+// F16C and AVX from CPUID leaf 1 (ECX bits 29 and 28); clang's __builtin_cpu_supports does
+// not know "f16c".
+bool CpuHasF16c() {
+    unsigned eax, ebx, ecx, edx;
+    if (!__get_cpuid(1, &eax, &ebx, &ecx, &edx)) return false;
+    return (ecx & (1u << 29)) && (ecx & (1u << 28));
+}
+
 size_t HalfsToFloats(const uint16_t *in, float *out, size_t n) {
-    static const bool f16c = __builtin_cpu_supports("f16c") && __builtin_cpu_supports("avx");
+    static const bool f16c = CpuHasF16c();
     return f16c ? HalfsToFloatsF16c(in, out, n) : HalfsToFloatsPortable(in, out, n);
 }
 
