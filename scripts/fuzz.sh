@@ -33,7 +33,12 @@ case "$TARGET" in
 esac
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"
 export UBSAN_OPTIONS="print_stacktrace=1"
+mkdir -p "$B/logs"
+LOG="$B/logs/$TARGET.log"
 "$B/fuzz_$TARGET" "$CORPUS" -max_total_time="$SECONDS_EACH" -rss_limit_mb=4096 -timeout=30 \
-  -artifact_prefix="$FINDINGS/" -print_final_stats=1 2>&1 | tail -n 25
+  -artifact_prefix="$FINDINGS/" -print_final_stats=1 >"$LOG" 2>&1 || true
+grep -E "^(==|SUMMARY|    #[0-9] )" "$LOG" | head -n 40 || true
+grep -E "^stat::|^Done " "$LOG" || true
+echo "fuzz: full log in $LOG"
 ls "$FINDINGS" | grep -q . && { echo "fuzz: findings in $FINDINGS" >&2; exit 1; }
 echo "fuzz: $TARGET ran ${SECONDS_EACH} s without findings"

@@ -190,7 +190,7 @@ void RenderScene::CreateMaterials(const SceneDescription &desc, ErrorCollector *
         materials_.push_back(mat);
     }
     for (const auto &[name, m] : desc.namedMaterials)
-        if (!failed.count(name)) Collect(errors, m.loc, [&] { named(name); });
+        if (!failed.count(name)) Collect(errors, m.loc, [&, n = name] { named(n); });  // clang 14: no captured bindings
 }
 
 // Edit directives, in file order, on the measured textures created so far; the edited data

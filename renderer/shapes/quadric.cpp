@@ -68,8 +68,10 @@ void QuadricOccluded(const RTCOccludedFunctionNArguments *args) {
 
 unsigned Quadric::AddToEmbree(RTCDevice device, RTCScene scene) const {
     RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-    // The user data lives as long as the process: shapes are never rebuilt mid-render.
-    auto *g = new QuadricGeometry{this, objectFromRender_};
+    // The user data lives as long as the shape, which outlives the scene's render.
+    auto data = std::make_shared<QuadricGeometry>(QuadricGeometry{this, objectFromRender_});
+    QuadricGeometry *g = data.get();
+    embreeData_.push_back(std::move(data));
     rtcSetGeometryUserPrimitiveCount(geom, 1);
     rtcSetGeometryUserData(geom, g);
     rtcSetGeometryBoundsFunction(geom, QuadricBounds, nullptr);

@@ -3,6 +3,8 @@
 // point; this class owns the Embree glue and the render <-> object transforms.
 #pragma once
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include "renderer/shapes/shape.h"
 
@@ -41,6 +43,8 @@ class Quadric : public Shape {
 
     Transform renderFromObject_, objectFromRender_;
     bool flipNormal_;
+    // What Embree's callbacks receive as user data (one per AddToEmbree), owned by the shape.
+    mutable std::vector<std::shared_ptr<void>> embreeData_;
 };
 
 }  // namespace bendrt
