@@ -33,6 +33,7 @@ case "$TARGET" in
 esac
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"
 export UBSAN_OPTIONS="print_stacktrace=1"
+export LSAN_OPTIONS="suppressions=$ROOT/fuzz/lsan.supp"
 mkdir -p "$B/logs"
 LOG="$B/logs/$TARGET.log"
 "$B/fuzz_$TARGET" "$CORPUS" -max_total_time="$SECONDS_EACH" -rss_limit_mb=4096 -timeout=30 \
