@@ -139,10 +139,10 @@ std::array<float, HairBxDF::pMax + 1> HairBxDF::ApPdf(float cosTheta_o) const {
     return pdf;
 }
 
-float HairBxDF::PdfAt(float sinTheta_o, float cosTheta_o, float sinTheta_i, float cosTheta_i, float dphi) const {
+float HairBxDF::PdfAt(float sinTheta_o, float cosTheta_o, float sinTheta_i, float cosTheta_i, float dphi,
+                      const std::array<float, pMax + 1> &apPdf) const {
     float etap = SafeSqrt(Sqr(eta_) - Sqr(sinTheta_o)) / cosTheta_o;
     float gamma_t = SafeASin(h_ / etap);
-    auto apPdf = ApPdf(cosTheta_o);
     float pdf = 0;
     for (int p = 0; p < pMax; ++p) {
         float sp, cp;
@@ -178,7 +178,7 @@ std::optional<BSDFSample> HairBxDF::Sample(const Vector3f &wo, float uc, const P
     float dphi = p < pMax ? Phi(p, gamma_o_, gamma_t) + SampleTrimmedLogistic(uc, s_, -Pi, Pi) : 2 * Pi * uc;
     float phi_i = phi_o + dphi;
     Vector3f wi(sinTheta_i, cosTheta_i * std::cos(phi_i), cosTheta_i * std::sin(phi_i));
-    float pdf = PdfAt(sinTheta_o, cosTheta_o, sinTheta_i, cosTheta_i, dphi);
+    float pdf = PdfAt(sinTheta_o, cosTheta_o, sinTheta_i, cosTheta_i, dphi, apPdf);
     if (!(pdf > 0)) return std::nullopt;
     BSDFSample s{Eval(wo, wi, mode), wi, pdf};
     s.transmission = wi.z * wo.z < 0;
@@ -189,7 +189,7 @@ float HairBxDF::Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode, ReflT
     if (lobes != ReflTrans::All) return 0;
     float sinTheta_o = wo.x, cosTheta_o = SafeSqrt(1 - Sqr(sinTheta_o)), phi_o = std::atan2(wo.z, wo.y);
     float sinTheta_i = wi.x, cosTheta_i = SafeSqrt(1 - Sqr(sinTheta_i)), phi_i = std::atan2(wi.z, wi.y);
-    return PdfAt(sinTheta_o, cosTheta_o, sinTheta_i, cosTheta_i, phi_i - phi_o);
+    return PdfAt(sinTheta_o, cosTheta_o, sinTheta_i, cosTheta_i, phi_i - phi_o, ApPdf(cosTheta_o));
 }
 
 RGB HairBxDF::SigmaAFromConcentration(float ce, float cp) {

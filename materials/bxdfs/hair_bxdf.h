@@ -32,7 +32,9 @@ class HairBxDF final : public BxDF {
     std::array<float, pMax + 1> ApPdf(float cosTheta_o) const;
     // sin/cos of theta_o for lobe p, tilted by the scales.
     void TiltedThetaO(int p, float sinTheta_o, float cosTheta_o, float *sinThetap, float *cosThetap) const;
-    float PdfAt(float sinTheta_o, float cosTheta_o, float sinTheta_i, float cosTheta_i, float dphi) const;
+    // The density of Sample_f, given the lobe probabilities ApPdf(cosTheta_o).
+    float PdfAt(float sinTheta_o, float cosTheta_o, float sinTheta_i, float cosTheta_i, float dphi,
+                const std::array<float, pMax + 1> &apPdf) const;
 
     float h_, gamma_o_, eta_;
     RGB sigma_a_;

@@ -42,11 +42,7 @@ class DirectionMixTexture final : public Texture {
 }  // namespace
 
 std::shared_ptr<Texture> CreateDirectionMixTexture(const TextureCreateContext &ctx) {
-    auto get = [&](const char *name, float def) {
-        return ctx.isFloat ? GetFloatTexture(ctx.params, name, def, ctx.textures)
-                           : GetSpectrumTexture(ctx.params, name, RGB(def), ctx.textures, false);
-    };
-    auto a = get("tex1", 0.f), b = get("tex2", 1.f);
+    auto a = GetMixOperand(ctx, "tex1", 0.f), b = GetMixOperand(ctx, "tex2", 1.f);
     Vector3f dir = ctx.renderFromTexture.ApplyVector(ctx.params.GetOneVector3f("dir", Vector3f(0, 1, 0)));
     if (!(LengthSquared(dir) > 0))
         throw UserError(ctx.params.Find("dir") ? ctx.params.Find("dir")->loc : ctx.loc,

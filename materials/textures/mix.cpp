@@ -35,12 +35,13 @@ class MixTexture final : public Texture {
 };
 }  // namespace
 
+std::shared_ptr<const Texture> GetMixOperand(const TextureCreateContext &ctx, const char *name, float def) {
+    return ctx.isFloat ? GetFloatTexture(ctx.params, name, def, ctx.textures)
+                       : GetSpectrumTexture(ctx.params, name, RGB(def), ctx.textures, false);
+}
+
 std::shared_ptr<Texture> CreateMixTexture(const TextureCreateContext &ctx) {
-    auto get = [&](const char *name, float def) {
-        return ctx.isFloat ? GetFloatTexture(ctx.params, name, def, ctx.textures)
-                           : GetSpectrumTexture(ctx.params, name, RGB(def), ctx.textures, false);
-    };
-    auto a = get("tex1", 0.f), b = get("tex2", 1.f);
+    auto a = GetMixOperand(ctx, "tex1", 0.f), b = GetMixOperand(ctx, "tex2", 1.f);
     return std::make_shared<MixTexture>(a, b, GetFloatTexture(ctx.params, "amount", 0.5f, ctx.textures));
 }
 

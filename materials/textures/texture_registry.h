@@ -26,6 +26,9 @@ extern const char kConstantTextureDoc[], kScaleTextureDoc[], kMixTextureDoc[], k
 // Factories of the built-in classes (defined in their own files).
 std::shared_ptr<Texture> CreateScaleTexture(const TextureCreateContext &ctx);
 std::shared_ptr<Texture> CreateMixTexture(const TextureCreateContext &ctx);
+// A blended operand ("tex1", "tex2") of mix-like textures: a texture or value of the texture's
+// own kind (float or spectrum), `def` when absent.
+std::shared_ptr<const Texture> GetMixOperand(const TextureCreateContext &ctx, const char *name, float def);
 std::shared_ptr<Texture> CreateDirectionMixTexture(const TextureCreateContext &ctx);
 std::shared_ptr<Texture> CreateCheckerboardTexture(const TextureCreateContext &ctx);
 std::shared_ptr<Texture> CreateImageTexture(const TextureCreateContext &ctx);

@@ -68,15 +68,8 @@ unsigned Curves::AddToEmbree(RTCDevice device, RTCScene scene) const {
         }
         ib[s] = unsigned(4 * s);
     }
-    if (alpha) {
-        rtcSetGeometryUserData(geom, const_cast<Shape *>(static_cast<const Shape *>(this)));
-        rtcSetGeometryIntersectFilterFunction(geom, AlphaCutoutFilter);
-        rtcSetGeometryOccludedFilterFunction(geom, AlphaCutoutFilter);
-    }
-    rtcCommitGeometry(geom);
-    unsigned id = rtcAttachGeometry(scene, geom);
-    rtcReleaseGeometry(geom);
-    return id;
+    InstallAlphaFilter(geom);
+    return CommitAndAttach(geom, scene);
 }
 
 SurfaceInteraction Curves::Interaction(const Ray &ray, float t, unsigned primID, float u, float) const {
@@ -92,7 +85,10 @@ SurfaceInteraction Curves::Interaction(const Ray &ray, float t, unsigned primID,
     Vector3f across;
     if (type_ == CurveType::Ribbon) across = Cross(Slerp(u, seg.n0, seg.n1), dc);
     else across = Cross(dc, ray.d);
-    if (!(LengthSquared(across) > 0)) CoordinateSystem(Normalize(dc), &across, &si.dndu);
+    if (!(LengthSquared(across) > 0)) {
+        Vector3f unused;
+        CoordinateSystem(Normalize(dc), &across, &unused);
+    }
     across = Normalize(across);
     const float v = std::clamp(0.5f + Dot(si.p - c, across) / w, 0.f, 1.f);
     const float du = seg.u1 - seg.u0;

@@ -77,10 +77,7 @@ unsigned Quadric::AddToEmbree(RTCDevice device, RTCScene scene) const {
     rtcSetGeometryBoundsFunction(geom, QuadricBounds, nullptr);
     rtcSetGeometryIntersectFunction(geom, QuadricIntersect);
     rtcSetGeometryOccludedFunction(geom, QuadricOccluded);
-    rtcCommitGeometry(geom);
-    unsigned id = rtcAttachGeometry(scene, geom);
-    rtcReleaseGeometry(geom);
-    return id;
+    return CommitAndAttach(geom, scene);  // quadrics test their alpha in QuadricIntersect
 }
 
 SurfaceInteraction Quadric::Interaction(const Ray &ray, float t, unsigned, float, float) const {

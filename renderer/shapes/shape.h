@@ -19,6 +19,14 @@ struct ShapeSample {
     float pdf;   // per unit area
 };
 
+// Commits `geom`, attaches it to `scene` (which then holds the only reference) and returns its ID.
+inline unsigned CommitAndAttach(RTCGeometry geom, RTCScene scene) {
+    rtcCommitGeometry(geom);
+    unsigned id = rtcAttachGeometry(scene, geom);
+    rtcReleaseGeometry(geom);
+    return id;
+}
+
 class Shape {
   public:
     virtual ~Shape() = default;
@@ -47,6 +55,9 @@ class Shape {
         if (a <= 0) return true;
         return float(Hash(ray.o, ray.d) >> 40) * 0x1p-24f > a;
     }
+    // For Embree's built-in primitives: with an alpha cut-out, the filter below tests every
+    // candidate hit, closest-hit and shadow rays alike (the shape becomes the user data).
+    void InstallAlphaFilter(RTCGeometry geom) const;
 };
 
 // Embree's filter callback for shapes with an alpha cut-out (user data: the Shape; N == 1, only
@@ -58,6 +69,13 @@ inline void AlphaCutoutFilter(const RTCFilterFunctionNArguments *args) {
     const RTCHit *hit = reinterpret_cast<const RTCHit *>(args->hit);
     Ray r(Point3f(ray->org_x, ray->org_y, ray->org_z), Vector3f(ray->dir_x, ray->dir_y, ray->dir_z));
     if (shape->AlphaRejects(r, ray->tfar, hit->primID, hit->u, hit->v)) args->valid[0] = 0;
+}
+
+inline void Shape::InstallAlphaFilter(RTCGeometry geom) const {
+    if (!alpha) return;
+    rtcSetGeometryUserData(geom, const_cast<Shape *>(this));
+    rtcSetGeometryIntersectFilterFunction(geom, AlphaCutoutFilter);
+    rtcSetGeometryOccludedFilterFunction(geom, AlphaCutoutFilter);
 }
 
 }  // namespace bendrt

@@ -67,16 +67,8 @@ unsigned TriangleMesh::AddToEmbree(RTCDevice device, RTCScene scene) const {
     auto *ib = static_cast<unsigned *>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                                3 * sizeof(unsigned), NumTriangles()));
     for (size_t i = 0; i < indices_.size(); ++i) ib[i] = unsigned(indices_[i]);
-    if (alpha) {
-        // The cut-out is tested for every candidate hit, closest-hit and shadow rays alike.
-        rtcSetGeometryUserData(geom, const_cast<Shape *>(static_cast<const Shape *>(this)));
-        rtcSetGeometryIntersectFilterFunction(geom, AlphaCutoutFilter);
-        rtcSetGeometryOccludedFilterFunction(geom, AlphaCutoutFilter);
-    }
-    rtcCommitGeometry(geom);
-    unsigned id = rtcAttachGeometry(scene, geom);
-    rtcReleaseGeometry(geom);
-    return id;
+    InstallAlphaFilter(geom);
+    return CommitAndAttach(geom, scene);
 }
 
 Normal3f TriangleMesh::OrientedNormal(int tri, float b0, float b1, float b2, Normal3f *ns) const {
