@@ -17,6 +17,7 @@ const MaterialType kMaterials[] = {
     {"coatedconductor", CreateCoatedConductorMaterial, kCoatedConductorDoc},
     {"diffusetransmission", CreateDiffuseTransmissionMaterial, kDiffuseTransmissionDoc},
     {"hair", CreateHairMaterial, kHairDoc},
+    {"measured", CreateMeasuredMaterial, kMeasuredDoc},
 };
 }  // namespace
 
@@ -26,6 +27,11 @@ const Registry<MaterialType> &MaterialRegistry() {
 }
 
 std::shared_ptr<Material> CreateMaterial(const std::string &type, const MaterialCreateContext &ctx) {
+    // pbrt-v4 materials bendrt knows of but does not render: said in one line, not "unknown".
+    if (type == "subsurface")
+        throw UserError(ctx.loc, "\"subsurface\": material type not supported (pbrt-v4's subsurface scattering "
+                                 "needs BSSRDF sampling, which bendrt does not have; \"coateddiffuse\" with an "
+                                 "albedo is the nearest)");
     const MaterialType &t = MaterialRegistry().Get(type, ctx.loc);
     ctx.params.GetOneString("type", "");  // MakeNamedMaterial's own parameter
     auto m = WithBumpMapping(t.create(ctx), ctx);

@@ -3,14 +3,14 @@
 # under AddressSanitizer + UndefinedBehaviorSanitizer (build-fuzz/) and runs it for SECONDS,
 # seeded from the project's own inputs (scenes, meshes, generated assets). Findings land in
 # build-fuzz/findings/TARGET/; the exit status is non-zero when there are any.
-# Targets: scene_parser ply dfmf gltf svbrdf_exr strokes (or "all", each for SECONDS).
+# Targets: scene_parser ply dfmf gltf svbrdf_exr strokes measured (or "all", each for SECONDS).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 TARGET="${1:?usage: scripts/fuzz.sh TARGET SECONDS}"
 SECONDS_EACH="${2:?usage: scripts/fuzz.sh TARGET SECONDS}"
 B="$ROOT/build-fuzz"
 if [ "$TARGET" = all ]; then
-  for t in scene_parser ply dfmf gltf svbrdf_exr strokes; do "$0" "$t" "$SECONDS_EACH"; done
+  for t in scene_parser ply dfmf gltf svbrdf_exr strokes measured; do "$0" "$t" "$SECONDS_EACH"; done
   exit 0
 fi
 bash "$ROOT/scripts/setup.sh"
@@ -30,6 +30,7 @@ case "$TARGET" in
   gltf) seed "$ROOT"/tests/data/*.gltf "$ROOT"/tests/data/*.glb "$ROOT"/scenes/meshes/*.glb ;;
   svbrdf_exr) seed "$ROOT"/scenes/assets/mesh.exr ;;
   strokes) seed "$ROOT"/scenes/assets/*.strokes.png ;;
+  measured) seed "$ROOT"/tests/golden/*.bsdf ;;
 esac
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"
 export UBSAN_OPTIONS="print_stacktrace=1"

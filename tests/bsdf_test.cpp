@@ -8,11 +8,13 @@
 #include "materials/bxdfs/conductor_bxdf.h"
 #include "materials/bxdfs/dielectric_bxdf.h"
 #include "materials/bxdfs/hair_bxdf.h"
+#include "materials/bxdfs/measured_bxdf.h"
 #include "materials/bxdfs/diffuse_bxdf.h"
 #include "materials/bxdfs/diffuse_transmission_bxdf.h"
 #include "materials/fresnel.h"
 #include "renderer/core/rng.h"
 #include "tests/chi2.h"
+#include "tests/test_util.h"
 
 namespace bendrt {
 namespace {
@@ -56,6 +58,12 @@ const DfmfBtf &LambertianBtf() {
     return btf;
 }
 
+// The RGL-format file tabulated from an analytic GGX conductor (tests/golden/make_measured_bsdf.py).
+const MeasuredBrdf *GoldenMeasuredBrdf() {
+    static const auto brdf = ReadMeasuredBrdf(test::SourceDir() + "/tests/golden/measured_ggx.bsdf");
+    return brdf.get();
+}
+
 std::vector<BxdfCase> Cases() {
     using TR = TrowbridgeReitzDistribution;
     RGB gold_eta(0.143119f, 0.374957f, 1.44248f), gold_k(3.98316f, 2.38572f, 1.60322f);
@@ -84,6 +92,8 @@ std::vector<BxdfCase> Cases() {
          {Dir(30, 20), Dir(90, 100), Dir(150, 250)}, "h is the hit's offset: swapping wo and wi at fixed h is not the reversed path"},
         {"hair_sharp", [] { return std::make_unique<HairBxDF>(-0.6f, 1.55f, RGB(0.05f, 0.1f, 0.3f), 0.12f, 0.2f, 3.f); },
          {Dir(60, 80), Dir(120, 300)}, "h is the hit's offset: swapping wo and wi at fixed h is not the reversed path"},
+        {"measured_ggx", [] { return std::make_unique<MeasuredBxDF>(GoldenMeasuredBrdf()); },
+         {Dir(5, 20), Dir(50, 200), Dir(80, 300), Dir(130, 40)}, "tabulated per wo: reciprocal to interpolation error (measured_bxdf_test)"},
         {"btf_lambertian", [] { return std::make_unique<BtfBxDF>(&LambertianBtf(), Point2f(0.3f, 0.6f)); }, up, "interpolated measured data is not exactly reciprocal"},
     };
 }

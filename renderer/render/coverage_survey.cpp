@@ -41,7 +41,7 @@ bool IsSceneFile(const std::filesystem::path &p) {
 
 std::string ClassifyError(const std::string &message) {
     const std::string m = WithoutLocation(message);
-    static const std::regex unknown(R"re("([^"]*)": ([a-z ]+) type unknown)re");
+    static const std::regex unknown(R"re("([^"]*)": ([a-z ]+) type (unknown|not supported))re");
     std::smatch g;
     if (std::regex_search(m, g, unknown)) return g[2].str() + " \"" + g[1].str() + "\"";
     static const std::regex unused(R"re("([^"]*)": unused parameter)re");

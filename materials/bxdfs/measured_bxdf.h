@@ -1,0 +1,34 @@
+// MeasuredBxDF: a tabulated RGL BRDF (materials/measured/measured_brdf.h), two-sided, reflection
+// only. Everything is conditioned on wo, the direction the path arrives from (the measurement's
+// incident direction; the BRDF is reciprocal up to the measurement's own error).
+//
+// Sampling follows the data's construction: a luminance-weighted point s in the warp's sample
+// space, then the VNDF warp takes s to a microfacet normal wm, and wi = reflect(wo, wm). The
+// density is the product of both warps' densities over the Jacobian from wm's unit square to
+// wi's solid angle, 4 (wo.wm) * 2 pi^2 u_theta sin(theta_m).
+#pragma once
+#include "materials/bxdf.h"
+#include "materials/measured/measured_brdf.h"
+
+namespace bendrt {
+
+class MeasuredBxDF final : public BxDF {
+  public:
+    explicit MeasuredBxDF(const MeasuredBrdf *brdf) : brdf_(brdf) {}
+    std::string ToString() const override { return "MeasuredBxDF"; }
+
+  private:
+    RGB Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
+    std::optional<BSDFSample> Sample(const Vector3f &wo, float uc, const Point2f &u, TransportMode mode,
+                                     ReflTrans lobes) const override;
+    float Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode mode, ReflTrans lobes) const override;
+
+    // R in RGB at sample-space point s, negative interpolants clamped.
+    RGB Reflectance(Point2f s, std::span<const float> params) const;
+    // wm's unit-square coordinates seen from wo (azimuth relative to wo's for isotropic data).
+    Point2f NormalToUnit(const Vector3f &wm, float phiO) const;
+
+    const MeasuredBrdf *brdf_;
+};
+
+}  // namespace bendrt
