@@ -70,19 +70,6 @@ target_link_libraries(bendrt_renderer PUBLIC bendrt_core bendrt_materials bendrt
 target_include_directories(bendrt_renderer PUBLIC ${STB_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR})
 target_compile_definitions(bendrt_renderer PRIVATE BENDRT_VERSION_STRING="${PROJECT_VERSION}")
 
-# --- libFuzzer targets (scripts/fuzz.sh configures clang with the sanitizers) --------------
-option(BENDRT_FUZZ "Build only the libFuzzer targets in fuzz/ (clang; see scripts/fuzz.sh)" OFF)
-if(BENDRT_FUZZ)
-  file(GLOB FUZZ_SOURCES CONFIGURE_DEPENDS fuzz/fuzz_*.cpp)
-  foreach(src ${FUZZ_SOURCES})
-    get_filename_component(name ${src} NAME_WE)
-    add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE bendrt_renderer)
-    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-  endforeach()
-  return()
-endif()
-
 # The default demo scene is embedded in the binary so `bendrt render` works anywhere.
 file(READ ${CMAKE_SOURCE_DIR}/scenes/demo.pbrt DEMO_SCENE_TEXT)
 configure_file(renderer/cli/embedded_scene.h.in ${CMAKE_BINARY_DIR}/generated/embedded_scene.h @ONLY)
@@ -93,7 +80,23 @@ target_include_directories(bendrt PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(bendrt PRIVATE BENDRT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(bendrt PRIVATE bendrt_renderer CLI11::CLI11)
 
+# --- libFuzzer targets (scripts/fuzz.sh and scripts/sanitize.sh build them with clang) -----
+option(BENDRT_FUZZ "Also build the libFuzzer targets in fuzz/ (clang; see scripts/fuzz.sh)" OFF)
+if(BENDRT_FUZZ)
+  file(GLOB FUZZ_SOURCES CONFIGURE_DEPENDS fuzz/fuzz_*.cpp)
+  foreach(src ${FUZZ_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE bendrt_renderer)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    list(APPEND FUZZ_TARGETS ${name})
+  endforeach()
+  add_custom_target(fuzz_targets DEPENDS ${FUZZ_TARGETS})
+endif()
+
 # --- scene assets: procedural SVBRDFs (bendrt matgen) and an environment map --------
+# A second build (the sanitizer build, scripts/sanitize.sh) uses the assets the main build made.
+option(BENDRT_ASSETS "Generate the scene assets in scenes/assets" ON)
 set(ASSET_DIR ${CMAKE_SOURCE_DIR}/scenes/assets)
 set(SCENE_ASSETS ${ASSET_DIR}/sky.exr)
 foreach(pattern mesh knit steel leather tiles)
@@ -119,7 +122,11 @@ add_custom_command(OUTPUT ${ASSET_DIR}/sky.exr
     -DHDR=${CMAKE_SOURCE_DIR}/.cache/blender-data/usr/share/blender/datafiles/studiolights/world/courtyard.exr
     -DOUT=${ASSET_DIR}/sky.exr -DBENDRT=$<TARGET_FILE:bendrt> -P ${CMAKE_SOURCE_DIR}/scripts/sky_asset.cmake
   DEPENDS bendrt COMMENT "environment map")
-add_custom_target(scene_assets ALL DEPENDS ${SCENE_ASSETS})
+if(BENDRT_ASSETS)
+  add_custom_target(scene_assets ALL DEPENDS ${SCENE_ASSETS})
+else()
+  add_custom_target(scene_assets)
+endif()
 
 # --- tests ------------------------------------------------------------------
 enable_testing()

@@ -1,24 +1,26 @@
 #!/usr/bin/env bash
 # scripts/fuzz.sh TARGET SECONDS — builds the libFuzzer target fuzz/fuzz_TARGET.cpp with clang-14
-# under AddressSanitizer + UndefinedBehaviorSanitizer (build-fuzz/) and runs it for SECONDS,
-# seeded from the project's own inputs (scenes, meshes, generated assets). Findings land in
-# build-fuzz/findings/TARGET/; the exit status is non-zero when there are any.
+# under AddressSanitizer + UndefinedBehaviorSanitizer (the sanitizer build, build-asan/; see
+# scripts/asan_env.sh) and runs it for SECONDS, seeded from the project's own inputs (scenes,
+# meshes, generated assets: run the main build first). Findings land in
+# build-asan/findings/TARGET/; the exit status is non-zero when there are any.
+# BENDRT_FUZZ_NO_BUILD=1 skips the build (scripts/sanitize.sh has built every target).
 # Targets: scene_parser ply dfmf gltf svbrdf_exr strokes measured (or "all", each for SECONDS).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 TARGET="${1:?usage: scripts/fuzz.sh TARGET SECONDS}"
 SECONDS_EACH="${2:?usage: scripts/fuzz.sh TARGET SECONDS}"
-B="$ROOT/build-fuzz"
+source "$ROOT/scripts/asan_env.sh"
+B="$ASAN_BUILD"
 if [ "$TARGET" = all ]; then
   for t in scene_parser ply dfmf gltf svbrdf_exr strokes measured; do "$0" "$t" "$SECONDS_EACH"; done
   exit 0
 fi
-bash "$ROOT/scripts/setup.sh"
-SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-cmake -S "$ROOT" -B "$B" -DBENDRT_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DCMAKE_CXX_FLAGS="$SAN -fsanitize=fuzzer-no-link" -DCMAKE_EXE_LINKER_FLAGS="$SAN" >/dev/null
-cmake --build "$B" -j "${BENDRT_JOBS:-2}" --target "fuzz_$TARGET"
+if [ -z "${BENDRT_FUZZ_NO_BUILD:-}" ]; then
+  bash "$ROOT/scripts/setup.sh"
+  asan_configure
+  cmake --build "$B" -j "${BENDRT_JOBS:-2}" --target "fuzz_$TARGET"
+fi
 CORPUS="$B/corpus/$TARGET"
 FINDINGS="$B/findings/$TARGET"
 mkdir -p "$CORPUS" "$FINDINGS"
@@ -32,9 +34,6 @@ case "$TARGET" in
   strokes) seed "$ROOT"/scenes/assets/*.strokes.png ;;
   measured) seed "$ROOT"/tests/golden/*.bsdf ;;
 esac
-export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"
-export UBSAN_OPTIONS="print_stacktrace=1"
-export LSAN_OPTIONS="suppressions=$ROOT/fuzz/lsan.supp"
 mkdir -p "$B/logs"
 LOG="$B/logs/$TARGET.log"
 "$B/fuzz_$TARGET" "$CORPUS" -max_total_time="$SECONDS_EACH" -rss_limit_mb=4096 -timeout=30 \

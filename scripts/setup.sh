@@ -12,6 +12,7 @@ PACKAGES=(
   libopencv-dev libopencv-contrib-dev
   libcli11-dev nlohmann-json3-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev
   python3-numpy
   chromium
   slurm-wlm munge

@@ -114,22 +114,23 @@ TEST(Cameras, FovSpansTheShorterAxisAndWorldXIsImageRight) {
     auto cam = CreateCamera("perspective", ParameterDictionary(pp), FileLoc{}, camFromWorld, {200, 100});
     auto top = cam->GenerateRay({Point2f(100, 0), Point2f()});
     ASSERT_TRUE(top);
-    EXPECT_NEAR(top->d.y / top->d.z, 1, 1e-5);  // 45 degrees up at the top edge
-    auto right = cam->GenerateRay({Point2f(200, 50), Point2f()});
-    EXPECT_NEAR(right->d.x / right->d.z, 2, 1e-5);  // aspect 2 on the longer axis
-    EXPECT_GT(right->d.x, 0);  // world +x appears on the image's right
+    EXPECT_EQ(top->weight, 1);
+    EXPECT_NEAR(top->ray.d.y / top->ray.d.z, 1, 1e-5);  // 45 degrees up at the top edge
+    auto right = cam->GenerateRay({Point2f(200, 50), Point2f()})->ray;
+    EXPECT_NEAR(right.d.x / right.d.z, 2, 1e-5);  // aspect 2 on the longer axis
+    EXPECT_GT(right.d.x, 0);  // world +x appears on the image's right
     auto ortho = CreateCamera("orthographic", none, FileLoc{}, camFromWorld, {100, 100});
-    auto o = ortho->GenerateRay({Point2f(0, 0), Point2f()});
-    EXPECT_NEAR(o->o.x, -1, 1e-6);
-    EXPECT_NEAR(o->o.y, 1, 1e-6);
-    EXPECT_NEAR(o->d.z, 1, 1e-6);
+    auto o = ortho->GenerateRay({Point2f(0, 0), Point2f()})->ray;
+    EXPECT_NEAR(o.o.x, -1, 1e-6);
+    EXPECT_NEAR(o.o.y, 1, 1e-6);
+    EXPECT_NEAR(o.d.z, 1, 1e-6);
 }
 
 TEST(Cameras, ThinLensRaysMeetOnTheFocalPlane) {
     Transform camFromWorld = LookAt(Point3f(0, 0, 0), Point3f(0, 0, 1), Vector3f(0, 1, 0));
     PerspectiveCamera cam(Inverse(camFromWorld), {64, 64}, {-1, 1, -1, 1}, 60, 0.5f, 7);
     CameraSample a{Point2f(20, 40), Point2f(0.1f, 0.2f)}, b{Point2f(20, 40), Point2f(0.9f, 0.7f)};
-    Ray ra = *cam.GenerateRay(a), rb = *cam.GenerateRay(b);
+    Ray ra = cam.GenerateRay(a)->ray, rb = cam.GenerateRay(b)->ray;
     EXPECT_GT(Distance(ra.o, rb.o), 0.1f);  // different points on the lens
     Point3f pa = ra(7 / ra.d.z), pb = rb(7 / rb.d.z);
     EXPECT_NEAR(Distance(pa, pb), 0, 1e-4);  // ... one point in focus at z = 7

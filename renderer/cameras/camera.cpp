@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "renderer/cameras/realistic_camera.h"
+#include "renderer/core/file_path.h"
 #include "renderer/core/sampling.h"
 
 namespace bendrt {
@@ -21,7 +23,7 @@ PerspectiveCamera::PerspectiveCamera(const Transform &worldFromCamera, Point2i r
                                      float fovDeg, float lensRadius, float focalDistance)
     : Camera(worldFromCamera, res, screen, lensRadius, focalDistance), tanHalfFov_(std::tan(Radians(fovDeg) / 2)) {}
 
-std::optional<Ray> PerspectiveCamera::GenerateRay(const CameraSample &s) const {
+std::optional<CameraRay> PerspectiveCamera::GenerateRay(const CameraSample &s) const {
     Point2f sp = RasterToScreen(s.pFilm);
     Vector3f dir = Normalize(Vector3f(sp.x * tanHalfFov_, sp.y * tanHalfFov_, 1));
     Point3f o(0, 0, 0);
@@ -32,7 +34,7 @@ std::optional<Ray> PerspectiveCamera::GenerateRay(const CameraSample &s) const {
         o = Point3f(lens.x, lens.y, 0);
         dir = Normalize(pFocus - o);
     }
-    return Ray(worldFromCamera_.ApplyPoint(o), Normalize(worldFromCamera_.ApplyVector(dir)));
+    return CameraRay{Ray(worldFromCamera_.ApplyPoint(o), Normalize(worldFromCamera_.ApplyVector(dir)))};
 }
 
 std::string PerspectiveCamera::ToString() const {
@@ -41,7 +43,7 @@ std::string PerspectiveCamera::ToString() const {
     return s.str();
 }
 
-std::optional<Ray> OrthographicCamera::GenerateRay(const CameraSample &s) const {
+std::optional<CameraRay> OrthographicCamera::GenerateRay(const CameraSample &s) const {
     Point2f sp = RasterToScreen(s.pFilm);
     Point3f o(sp.x, sp.y, 0);
     Vector3f dir(0, 0, 1);
@@ -51,15 +53,58 @@ std::optional<Ray> OrthographicCamera::GenerateRay(const CameraSample &s) const 
         o = Point3f(o.x + lens.x, o.y + lens.y, 0);
         dir = Normalize(pFocus - o);
     }
-    return Ray(worldFromCamera_.ApplyPoint(o), Normalize(worldFromCamera_.ApplyVector(dir)));
+    return CameraRay{Ray(worldFromCamera_.ApplyPoint(o), Normalize(worldFromCamera_.ApplyVector(dir)))};
 }
 
 std::string OrthographicCamera::ToString() const { return "orthographic"; }
 
+namespace {
+std::unique_ptr<Camera> CreateRealisticCamera(const ParameterDictionary &params, const FileLoc &loc,
+                                              const Transform &worldFromCamera, Point2i res, float diagonalMm,
+                                              const std::string &dir) {
+    std::string lensFile = params.GetOneString("lensfile", "");
+    if (lensFile.empty()) throw UserError(loc, "the realistic camera needs a \"lensfile\"");
+    float apertureDiameter = params.GetOneFloat("aperturediameter", 1);
+    float focusDistance = params.GetOneFloat("focusdistance", 10);
+    if (!(apertureDiameter > 0)) throw UserError(params.Find("aperturediameter")->loc, "\"aperturediameter\" must be positive");
+    if (!(focusDistance > 0)) throw UserError(params.Find("focusdistance")->loc, "\"focusdistance\" must be positive");
+    std::optional<ApertureMask> aperture;
+    if (std::string name = params.GetOneString("aperture", ""); !name.empty()) {
+        aperture = BuiltinAperture(name);
+        if (!aperture) {
+            try {
+                aperture = ApertureFromImage(ResolveFilePath(dir, name));
+            } catch (const UserError &e) {
+                throw UserError(params.Find("aperture")->loc, std::string("\"aperture\": ") + e.what() +
+                                                                  " (the built-in shapes: gaussian, square, pentagon, star)");
+            }
+        }
+    }
+    try {
+        return std::make_unique<RealisticCamera>(worldFromCamera, res, ReadLensFile(ResolveFilePath(dir, lensFile)),
+                                                 diagonalMm, focusDistance, apertureDiameter, std::move(aperture));
+    } catch (const UserError &e) {
+        throw UserError(loc, e.what());
+    }
+}
+}  // namespace
+
 std::unique_ptr<Camera> CreateCamera(const std::string &type, const ParameterDictionary &params, const FileLoc &loc,
-                                     const Transform &cameraFromWorld, Point2i res) {
-    if (type != "perspective" && type != "orthographic")
-        throw UserError(loc, "\"" + type + "\": camera type unknown (perspective and orthographic are supported).");
+                                     const Transform &cameraFromWorld, Point2i res, float filmDiagonalMm,
+                                     const std::string &searchDirectory) {
+    if (type != "perspective" && type != "orthographic" && type != "realistic")
+        throw UserError(loc, "\"" + type + "\": camera type unknown (perspective, orthographic and realistic are supported).");
+    // Read by the film as the exposure time; there is no motion blur.
+    params.Ignore("shutteropen", "no motion blur: every ray is traced at one instant (the interval sets the exposure)");
+    params.Ignore("shutterclose", "no motion blur: every ray is traced at one instant (the interval sets the exposure)");
+    if (cameraFromWorld.IsSingular())
+        throw UserError(loc, "the camera's transformation (the CTM at \"Camera\") is singular");
+    Transform worldFromCamera = Inverse(cameraFromWorld);
+    if (type == "realistic") {
+        auto cam = CreateRealisticCamera(params, loc, worldFromCamera, res, filmDiagonalMm, searchDirectory);
+        params.ReportUnused();
+        return cam;
+    }
     float frame = params.GetOneFloat("frameaspectratio", float(res.x) / float(res.y));
     std::array<float, 4> screen;
     if (frame > 1) screen = {-frame, frame, -1, 1};
@@ -71,12 +116,6 @@ std::unique_ptr<Camera> CreateCamera(const std::string &type, const ParameterDic
     }
     float lensRadius = params.GetOneFloat("lensradius", 0);
     float focalDistance = params.GetOneFloat("focaldistance", 1e6f);
-    // Read by the film as the exposure time; there is no motion blur.
-    params.Ignore("shutteropen", "no motion blur: every ray is traced at one instant (the interval sets the exposure)");
-    params.Ignore("shutterclose", "no motion blur: every ray is traced at one instant (the interval sets the exposure)");
-    if (cameraFromWorld.IsSingular())
-        throw UserError(loc, "the camera's transformation (the CTM at \"Camera\") is singular");
-    Transform worldFromCamera = Inverse(cameraFromWorld);
     std::unique_ptr<Camera> cam;
     if (type == "perspective") {
         float fov = params.GetOneFloat("fov", 90);

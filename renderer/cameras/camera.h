@@ -17,13 +17,22 @@ struct CameraSample {
     Point2f pLens;  // [0,1)^2
 };
 
+// A camera ray and its weight: 1 for the ideal cameras; the realistic camera's carries the
+// radiometry of its lens system (cos^4 falloff over the exit pupil's solid angle, the aperture
+// image's transmission).
+struct CameraRay {
+    Ray ray;
+    float weight = 1;
+};
+
 class Camera {
   public:
     Camera(const Transform &worldFromCamera, Point2i resolution, std::array<float, 4> screenWindow,
            float lensRadius, float focalDistance);
     virtual ~Camera() = default;
-    // Returns a render-space ray with unit direction, or nullopt if none leaves the lens.
-    virtual std::optional<Ray> GenerateRay(const CameraSample &s) const = 0;
+    // Returns a render-space ray with unit direction, or nullopt if none leaves the lens (the
+    // sample then counts as black: vignetting darkens the image).
+    virtual std::optional<CameraRay> GenerateRay(const CameraSample &s) const = 0;
     virtual std::string ToString() const = 0;
     Point2i Resolution() const { return resolution_; }
     const Transform &WorldFromCamera() const { return worldFromCamera_; }
@@ -41,7 +50,7 @@ class PerspectiveCamera final : public Camera {
   public:
     PerspectiveCamera(const Transform &worldFromCamera, Point2i res, std::array<float, 4> screen, float fovDeg,
                       float lensRadius, float focalDistance);
-    std::optional<Ray> GenerateRay(const CameraSample &s) const override;
+    std::optional<CameraRay> GenerateRay(const CameraSample &s) const override;
     std::string ToString() const override;
 
   private:
@@ -51,12 +60,15 @@ class PerspectiveCamera final : public Camera {
 class OrthographicCamera final : public Camera {
   public:
     using Camera::Camera;
-    std::optional<Ray> GenerateRay(const CameraSample &s) const override;
+    std::optional<CameraRay> GenerateRay(const CameraSample &s) const override;
     std::string ToString() const override;
 };
 
 // Creates the camera of a scene's `Camera` directive (type, parameters, camera-from-world).
+// filmDiagonalMm is the film's "diagonal" (the realistic camera's sensor size); searchDirectory
+// resolves its lens and aperture files.
 std::unique_ptr<Camera> CreateCamera(const std::string &type, const ParameterDictionary &params, const FileLoc &loc,
-                                     const Transform &cameraFromWorld, Point2i resolution);
+                                     const Transform &cameraFromWorld, Point2i resolution, float filmDiagonalMm = 35,
+                                     const std::string &searchDirectory = ".");
 
 }  // namespace bendrt

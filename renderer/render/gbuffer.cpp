@@ -28,8 +28,8 @@ Hit Trace(const RenderScene &scene, float x, float y) {
     Hit h;
     auto ray = scene.GetCamera().GenerateRay(CameraSample{Point2f(x, y), Point2f(0.5f, 0.5f)});
     if (!ray) return h;
-    h.ray = *ray;
-    if (auto si = scene.Intersect(*ray)) {
+    h.ray = ray->ray;
+    if (auto si = scene.Intersect(ray->ray)) {
         h.si = *si;
         h.valid = true;
     }

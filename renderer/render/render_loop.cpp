@@ -52,8 +52,11 @@ RenderStats RenderImage(const RenderScene &scene, Film &film, int threads, bool 
                     CameraSample cs{Point2f(x + 0.5f + fs.p.x, y + 0.5f + fs.p.y), sampler.Get2D()};
                     ++ts.samples;
                     auto ray = scene.GetCamera().GenerateRay(cs);
-                    if (!ray) continue;
-                    RGB L = PathLi(scene, *ray, sampler, *ts.scratch, ts.rays);
+                    if (!ray) {  // vignetted: a black sample, as pbrt-v4
+                        film.AddSample(x, y, RGB(0.f), fs.weight);
+                        continue;
+                    }
+                    RGB L = PathLi(scene, ray->ray, sampler, *ts.scratch, ts.rays) * ray->weight;
                     ts.scratch->Reset();
                     if (!L.IsFinite()) {
                         ++ts.nonFinite;

@@ -78,6 +78,7 @@ RenderScene::RenderScene(const SceneDescription &desc, const RenderOptions &opti
 void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const RenderOptions &options,
                                           ErrorCollector *errors) {
     const auto &fp = desc.film.params;
+    float filmDiagonal = 35;
     Collect(errors, desc.film.loc, [&] {
         if (desc.film.type == "gbuffer") {
             gbuffer_ = true;
@@ -106,13 +107,14 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
             throw UserError(cp.Find("shutterclose") ? cp.Find("shutterclose")->loc : desc.camera.loc,
                             "the exposure time (\"shutterclose\" - \"shutteropen\") must be positive");
         integrator_.sensor = CreatePixelSensor(fp, exposure, desc.film.loc);
-        fp.Ignore("diagonal", "the sensor size only matters for the realistic camera, which bendrt lacks");
+        filmDiagonal = fp.GetOneFloat("diagonal", 35);  // mm; the realistic camera's sensor
+        if (!(filmDiagonal > 0)) throw UserError(fp.Find("diagonal")->loc, "\"diagonal\" must be positive");
         fp.Ignore("savefp16", "EXR output is always 32-bit float");
         fp.ReportUnused();
     });
     Collect(errors, desc.camera.loc, [&] {
         camera_ = CreateCamera(desc.camera.type, desc.camera.params, desc.camera.loc, desc.camera.cameraFromWorld,
-                               resolution_);
+                               resolution_, filmDiagonal, desc.searchDirectory);
     });
     Collect(errors, desc.sampler.loc, [&] {
         sampler_ = CreateSampler(desc.sampler.type, desc.sampler.params, desc.sampler.loc, resolution_, options.spp,

@@ -7,6 +7,7 @@
 
 #include "renderer/core/file_bytes.h"
 #include "renderer/core/file_path.h"
+#include "renderer/core/float_file.h"
 #include "renderer/core/spectrum.h"
 #include "renderer/scene/scene_builder.h"
 #include "renderer/scene/tokenizer.h"
@@ -245,31 +246,8 @@ void Parser::ReadSpectrumFile(ParsedParameter *p) {
         throw UserError(p->loc, "\"" + p->name + "\": \"" + file +
                                     "\" is neither a named spectrum nor a readable spectrum file (" + path + ")");
     }
-    std::vector<double> numbers;
-    size_t i = 0;
-    int line = 1;
-    while (i < text.size()) {
-        char c = text[i];
-        if (c == '\n') ++line;
-        if (c == '#') {
-            while (i < text.size() && text[i] != '\n') ++i;
-            continue;
-        }
-        if (std::isspace(static_cast<unsigned char>(c)) || c == ',') {
-            ++i;
-            continue;
-        }
-        size_t end = i;
-        while (end < text.size() && !std::isspace(static_cast<unsigned char>(text[end])) && text[end] != '#' &&
-               text[end] != ',')
-            ++end;
-        double v;
-        if (!ParseNumber(std::string_view(text).substr(i, end - i), &v))
-            throw UserError(path + ":" + std::to_string(line) + ": \"" + text.substr(i, end - i) +
-                            "\": not a number (spectrum file for \"" + p->name + "\" at " + p->loc.ToString() + ")");
-        numbers.push_back(v);
-        i = end;
-    }
+    std::vector<double> numbers =
+        ParseFloatFile(text, path, "spectrum file for \"" + p->name + "\" at " + p->loc.ToString());
     if (numbers.empty() || numbers.size() % 2)
         throw UserError(p->loc, "\"" + p->name + "\": spectrum file \"" + file + "\" has " +
                                     std::to_string(numbers.size()) + " numbers; expected wavelength/value pairs");
