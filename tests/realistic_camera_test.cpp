@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "renderer/cameras/realistic_camera.h"
 #include "renderer/core/rng.h"
@@ -40,6 +41,15 @@ TEST(RealisticCamera, FocalLengthAndBackFocusMatchTheLensmakersEquation) {
     EXPECT_NEAR(cam.EffectiveFocalLength(), f, 1e-3 * f);
     EXPECT_NEAR(cam.FilmDistance() + 0.002, backFocus, 1e-3 * backFocus);  // stop to film, plus 2 mm of air
     EXPECT_NEAR(cam.FrontZ(), cam.FilmDistance() + 0.007, 1e-6);
+}
+
+TEST(RealisticCamera, TheDoubleGaussIsAFiftyMillimetreLens) {
+    // The shipped prescription (scenes/lenses/dgauss.50mm.dat) is scaled to f = 50 mm.
+    RealisticCamera cam(Transform(), {48, 32}, ReadLensFile(test::SourceDir() + "/scenes/lenses/dgauss.50mm.dat"), 43.3f,
+                        1e3f, 17.1f);
+    std::printf("double Gauss: focal length %.3f mm, film %.3f mm behind the last vertex\n",
+                1000 * cam.EffectiveFocalLength(), 1000 * cam.FilmDistance());
+    EXPECT_NEAR(cam.EffectiveFocalLength(), 0.050f, 0.001f);
 }
 
 TEST(RealisticCamera, RaysFromAFilmPointMeetOnThePlaneInFocus) {
