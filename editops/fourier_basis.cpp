@@ -26,6 +26,14 @@ class PlanCache {
         static PlanCache cache;
         return cache;
     }
+    // At exit: the plans, then FFTW's own planner state (what LeakSanitizer would report).
+    ~PlanCache() {
+        for (auto &[size, p] : plans_) {
+            fftwf_destroy_plan(p.forward);
+            fftwf_destroy_plan(p.inverse);
+        }
+        fftwf_cleanup();
+    }
     Plans For(int rows, int cols) {
         std::lock_guard<std::mutex> lock(mutex_);
         auto key = std::make_pair(rows, cols);

@@ -9,9 +9,9 @@ source "$ROOT/scripts/asan_env.sh"
 asan_configure
 cmake --build "$ASAN_BUILD" -j "${BENDRT_JOBS:-2}" --target bendrt bendrt_tests fuzz_targets
 cd "$ASAN_BUILD"
-# Left out under the sanitizers (2-3x slower): the tests that take over 8 s in the Release run,
+# Left out under the sanitizers (3-6x slower): the tests that take over 9 s in the Release run,
 # which repeat at large sizes (bakes, learned banks, the cluster) code the others exercise.
-HEAVY='StrokeMaskBtf\.BakedMaterialAgainstTheMatgenMask|CortexSpotlight\.|Slurm\.|BtfGroundTruth\.|BtfBake\.ReliefShadows|CortexCli\.LearnBank|CortexOperators\.BandpassLearns|Compare\.SphereDisagrees'
+HEAVY='StrokeMaskBtf\.BakedMaterialAgainstTheMatgenMask|CortexSpotlight\.|StrokeMaskEvaluation\.|Slurm\.|BtfGroundTruth\.|BtfBake\.ReliefShadows|CortexCli\.LearnBank'
 ctest --output-on-failure -j "${BENDRT_JOBS:-2}" -E "$HEAVY"
 printf '%s\n' scene_parser ply dfmf gltf svbrdf_exr strokes measured |
   BENDRT_FUZZ_NO_BUILD=1 xargs -P "${BENDRT_JOBS:-2}" -I{} bash "$ROOT/scripts/fuzz.sh" {} "${BENDRT_FUZZ_SECONDS:-60}"

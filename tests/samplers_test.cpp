@@ -13,8 +13,8 @@ namespace {
 
 TEST(HaltonSampler, IndicesLandInTheirPixelAndDimensionsAreUniform) {
     for (auto r : {HaltonRandomization::None, HaltonRandomization::PermuteDigits, HaltonRandomization::Owen}) {
-        HaltonSampler s(32, Point2i(64, 50), r, 3);  // scales 2^6 = 64 and 3^4 = 81
-        for (Point2i p : {Point2i(5, 7), Point2i(63, 49), Point2i(0, 0), Point2i(200, 131)}) {
+        HaltonSampler s(32, Point2i{64, 50}, r, 3);  // scales 2^6 = 64 and 3^4 = 81
+        for (Point2i p : {Point2i{5, 7}, Point2i{63, 49}, Point2i{0, 0}, Point2i{200, 131}}) {
             std::vector<int> counts(10, 0);
             for (int i = 0; i < 32; ++i) {
                 s.StartPixelSample(p, i, 0);

@@ -25,6 +25,14 @@ uint16_t FloatToHalf(float v) { return Eigen::numext::bit_cast<uint16_t>(Eigen::
 
 namespace {
 
+// The file's halves need not be 2-byte aligned (a mapped file's fields start anywhere): loads go
+// through memcpy, which compiles to a plain unaligned load.
+inline uint16_t LoadHalfBits(const uint16_t *p) {
+    uint16_t v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
 // Half to float for n values, stopping at the first non-finite one; returns its index or n.
 // F16C (checked at run time) converts 8 at a time; elsewhere Eigen's portable conversion.
 __attribute__((target("f16c,avx"))) size_t HalfsToFloatsF16c(const uint16_t *in, float *out, size_t n) {
@@ -34,19 +42,21 @@ __attribute__((target("f16c,avx"))) size_t HalfsToFloatsF16c(const uint16_t *in,
         _mm256_storeu_ps(out + i, _mm256_cvtph_ps(h));
         // A half is non-finite when its exponent bits are all ones.
         for (int j = 0; j < 8; ++j)
-            if ((in[i + j] & 0x7c00) == 0x7c00) return i + j;
+            if ((LoadHalfBits(in + i + j) & 0x7c00) == 0x7c00) return i + j;
     }
     for (; i < n; ++i) {
-        if ((in[i] & 0x7c00) == 0x7c00) return i;
-        out[i] = HalfToFloat(in[i]);
+        uint16_t bits = LoadHalfBits(in + i);
+        if ((bits & 0x7c00) == 0x7c00) return i;
+        out[i] = HalfToFloat(bits);
     }
     return n;
 }
 
 size_t HalfsToFloatsPortable(const uint16_t *in, float *out, size_t n) {
     for (size_t i = 0; i < n; ++i) {
-        if ((in[i] & 0x7c00) == 0x7c00) return i;
-        out[i] = HalfToFloat(in[i]);
+        uint16_t bits = LoadHalfBits(in + i);
+        if ((bits & 0x7c00) == 0x7c00) return i;
+        out[i] = HalfToFloat(bits);
     }
     return n;
 }
