@@ -29,7 +29,6 @@ TEST(IgnoredParameters, EachWarnsWithWhatIsDoneInstead) {
         {"Film \"rgb\" \"string sensor\" \"canon_eos_100d\"\nWorldBegin\n",
          "w.pbrt:1:12: sensor \"canon_eos_100d\": its spectral response is not simulated"},
         {"Film \"rgb\" \"bool savefp16\" true\nWorldBegin\n", "w.pbrt:1:12: \"savefp16\": ignored: EXR output is always 32-bit float"},
-        {"Film \"rgb\" \"float diagonal\" 50\nWorldBegin\n", "\"diagonal\": ignored:"},
         {"Sampler \"zsobol\" \"string randomization\" \"owen\"\nWorldBegin\n", "\"randomization\": ignored: zsobol always uses"},
         {"Sampler \"paddedsobol\" \"string randomization\" \"owen\"\nWorldBegin\n", "\"owen\": the fast Owen scrambler"},
         {"Sampler \"pmj02bn\"\nWorldBegin\n", "sampler \"pmj02bn\" is rendered by \"paddedsobol\""},

@@ -5,6 +5,8 @@
 // ordinary chi-square test.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <complex>
 
 #include "materials/bxdfs/conductor_bxdf.h"
@@ -251,12 +253,30 @@ TEST_P(StochasticLayered, PdfIsADensityPositiveWhereFIs) {
 }
 
 TEST_P(StochasticLayered, ReciprocalWithinItsNoise) {
-    Layers l = GetParam().make(2048);
+    // f is a random walk seeded by its two directions, so one pair always gives the same
+    // estimate; directions moved by 1e-5 rad give independent ones of practically the same f.
+    // Both orders' means are compared against 4 standard errors of their difference.
+    Layers l = GetParam().make(512);
     RNG rng(5);
+    auto estimate = [&](const Vector3f &a, const Vector3f &b, double *se) {
+        const int k = 16;
+        double sum = 0, sum2 = 0;
+        for (int j = 0; j < k; ++j) {
+            Vector3f nudge(1e-5f * std::cos(float(j)), 1e-5f * std::sin(float(j)), 0);
+            double f = l.layered->f(Normalize(a + nudge), Normalize(b - nudge)).Average();
+            sum += f;
+            sum2 += f * f;
+        }
+        double mean = sum / k;
+        *se = std::sqrt(std::max(0.0, sum2 / k - mean * mean) / (k - 1));
+        return mean;
+    };
     for (int i = 0; i < 6; ++i) {
         Vector3f a = Dir(80 * rng.Uniform(), 360 * rng.Uniform()), b = Dir(80 * rng.Uniform(), 360 * rng.Uniform());
-        float fab = l.layered->f(a, b).Average(), fba = l.layered->f(b, a).Average();
-        EXPECT_NEAR(fab, fba, 0.04f * std::max(fab, fba) + 1e-4f);
+        double seAB, seBA;
+        double fab = estimate(a, b, &seAB), fba = estimate(b, a, &seBA);
+        if (i == 0) std::printf("f(a, b) %.4f +- %.4f, f(b, a) %.4f +- %.4f\n", fab, seAB, fba, seBA);
+        EXPECT_NEAR(fab, fba, 4 * std::sqrt(seAB * seAB + seBA * seBA) + 1e-4) << "standard errors " << seAB << ", " << seBA;
     }
 }
 
