@@ -27,7 +27,8 @@ namespace {
 const std::string kScenes = std::string(BENDRT_SOURCE_DIR) + "/scenes";
 
 // The benchmarked materials: 0 diffuse, 1 svbrdf (mesh.exr), 2 coateddiffuse (rough coat),
-// 3 coatedconductor (rough coat over rough gold), 4 hair — as the integrator gets them.
+// 3 coatedconductor (rough coat over rough gold), 4 hair, 5 measured (the RGL-format GGX test
+// file, tests/golden/measured_ggx.bsdf) — as the integrator gets them.
 std::shared_ptr<Material> BenchMaterial(int kind, NamedTextures *textures) {
     static FileLoc loc;
     static std::string dir = ".";
@@ -41,12 +42,15 @@ std::shared_ptr<Material> BenchMaterial(int kind, NamedTextures *textures) {
         ParameterDictionary params(pp);
         return CreateMaterial("svbrdf", MaterialCreateContext{params, loc, *textures, dir});
     }
-    const char *types[] = {"diffuse", "", "coateddiffuse", "coatedconductor", "hair"};
+    static const std::string measured =
+        "\"string filename\" \"" + std::string(BENDRT_SOURCE_DIR) + "/tests/golden/measured_ggx.bsdf\"";
+    const char *types[] = {"diffuse", "", "coateddiffuse", "coatedconductor", "hair", "measured"};
     const char *params[] = {"\"rgb reflectance\" [0.5 0.5 0.5]", "",
                             "\"rgb reflectance\" [0.5 0.5 0.5] \"float roughness\" 0.1",
                             "\"float interface.roughness\" 0.1 \"spectrum conductor.eta\" \"metal-Au-eta\" "
                             "\"spectrum conductor.k\" \"metal-Au-k\" \"float conductor.roughness\" 0.2",
-                            "\"float eumelanin\" 1.3"};
+                            "\"float eumelanin\" 1.3",
+                            measured.c_str()};
     ParameterDictionary pd = ParseParameterList(params[kind], "bench");
     return CreateMaterial(types[kind], MaterialCreateContext{pd, loc, *textures, dir});
 }
@@ -106,8 +110,8 @@ void BM_SvbrdfSphereRender(benchmark::State &state) {
     bench::RenderTimed(state, ParseSceneString(text, "svbrdf-sphere.pbrt", kScenes), 16);
 }
 
-BENCHMARK(BM_BsdfEval)->ArgsProduct({{0, 1, 2, 3, 4}, {1, 2}})->ArgNames({"material", "threads"})->UseRealTime();
-BENCHMARK(BM_BsdfSample)->ArgsProduct({{0, 1, 2, 3, 4}, {1, 2}})->ArgNames({"material", "threads"})->UseRealTime();
+BENCHMARK(BM_BsdfEval)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {1, 2}})->ArgNames({"material", "threads"})->UseRealTime();
+BENCHMARK(BM_BsdfSample)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {1, 2}})->ArgNames({"material", "threads"})->UseRealTime();
 BENCHMARK(BM_SvbrdfSphereRender)->Arg(0)->Arg(1)->ArgName("svbrdf")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
