@@ -109,6 +109,9 @@ TEST(TensorFile, MalformedFilesAreErrorsNamingTheFileAndField) {
     EXPECT_NE(cut[0].find("runs past the end of the file (20000 bytes)"), std::string::npos) << cut[0];
 
     std::vector<RawField> ok = {{"theta_i", 10, {2}, Floats({0, 1})}, {"phi_i", 10, {1}, Floats({0})}};
+    // Found by fuzzing: a field of zero elements (copying it passed a null pointer to memcpy).
+    EXPECT_EQ(ReadErrors(TensorBytes({{"theta_i", 10, {0}, ""}, {"phi_i", 10, {1}, Floats({0})}})),
+              (std::vector<std::string>{"bad.bsdf: field \"theta_i\" is empty"}));
     EXPECT_EQ(ReadErrors(TensorBytes(ok)).at(0).rfind("bad.bsdf: field \"ndf\" missing (the file has phi_i: float32[1], theta_i: float32[2])", 0), 0u);
     auto typed = ok;
     typed[0].type = 1;

@@ -93,6 +93,7 @@ std::shared_ptr<const MeasuredBrdf> ReadMeasuredBrdf(const std::string &path) {
     ExpectShape(tf, "vndf", {nPhi, nTheta, vs[2], vs[3]});
     ExpectShape(tf, "luminance", {nPhi, nTheta, ls[2], ls[2]});
     const uint64_t n = ls[2];
+    if (n < 2) tf.Fail("luminance", "needs a sample grid of at least 2 x 2");
     brdf->vndf = Warp(tf, "vndf", vndf, vs[3], vs[2], {phiI, thetaI}, true);
     brdf->luminance = Warp(tf, "luminance", luminance, n, n, {phiI, thetaI}, true);
 

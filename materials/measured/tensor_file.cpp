@@ -110,7 +110,7 @@ std::vector<float> TensorFile::Floats(const std::string &name, size_t ndim) cons
     if (f.shape.size() != ndim)
         Fail(name, "has " + std::to_string(f.shape.size()) + " dimensions, " + std::to_string(ndim) + " expected");
     std::vector<float> v(f.Count());
-    std::memcpy(v.data(), f.data, v.size() * sizeof(float));
+    if (!v.empty()) std::memcpy(v.data(), f.data, v.size() * sizeof(float));  // (an empty vector's data() is null)
     return v;
 }
 
