@@ -41,5 +41,8 @@ LOG="$B/logs/$TARGET.log"
 grep -E "^(==|SUMMARY|    #[0-9] )" "$LOG" | head -n 40 || true
 grep -E "^stat::|^Done " "$LOG" || true
 echo "fuzz: full log in $LOG"
-ls "$FINDINGS" | grep -q . && { echo "fuzz: findings in $FINDINGS" >&2; exit 1; }
+# Crashes, leaks, timeouts (> 30 s) and out-of-memory inputs are findings; libFuzzer's slow-unit-*
+# files (inputs over 10 s, e.g. on a loaded machine) are listed but do not fail the run.
+ls "$FINDINGS" | grep -q "^slow-unit-" && echo "fuzz: slow inputs (not findings): $(ls "$FINDINGS" | grep -c "^slow-unit-") in $FINDINGS"
+ls "$FINDINGS" | grep -v "^slow-unit-" | grep -q . && { echo "fuzz: findings in $FINDINGS" >&2; exit 1; }
 echo "fuzz: $TARGET ran ${SECONDS_EACH} s without findings"
