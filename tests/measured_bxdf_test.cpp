@@ -113,6 +113,12 @@ TEST(TensorFile, MalformedFilesAreErrorsNamingTheFileAndField) {
     EXPECT_EQ(ReadErrors(TensorBytes({{"theta_i", 10, {0}, ""}, {"phi_i", 10, {1}, Floats({0})}})),
               (std::vector<std::string>{"bad.bsdf: field \"theta_i\" is empty"}));
     EXPECT_EQ(ReadErrors(TensorBytes(ok)).at(0).rfind("bad.bsdf: field \"ndf\" missing (the file has phi_i: float32[1], theta_i: float32[2])", 0), 0u);
+    // Found by fuzzing: an anisotropic file whose azimuths span almost nothing (2 pi / span
+    // overflowed an int).
+    EXPECT_EQ(ReadErrors(TensorBytes({{"theta_i", 10, {2}, Floats({0, 1})}, {"phi_i", 10, {3}, Floats({0, 1e-30f, 2e-30f})}})),
+              (std::vector<std::string>{"bad.bsdf: field \"phi_i\" spans 0.000000 rad; only full-circle (2 pi) files are supported"}));
+    EXPECT_EQ(ReadErrors(TensorBytes({{"theta_i", 10, {2}, Floats({0, 1})}, {"phi_i", 10, {3}, Floats({0, 1, 3.14159f})}})),
+              (std::vector<std::string>{"bad.bsdf: field \"phi_i\" spans 3.141590 rad; only full-circle (2 pi) files are supported"}));
     auto typed = ok;
     typed[0].type = 1;
     typed[0].payload = "ab";

@@ -78,9 +78,10 @@ std::shared_ptr<const MeasuredBrdf> ReadMeasuredBrdf(const std::string &path) {
     brdf->isotropic = nPhi <= 2;
     if (!brdf->isotropic) {
         // Files may store a symmetric fraction of the azimuths; pbrt-v4 reads only full circles.
-        int reduction = int(std::rint(2 * Pi / (phiI.back() - phiI.front())));
-        if (reduction != 1)
-            tf.Fail("phi_i", "covers 1/" + std::to_string(reduction) + " of the circle; only full-circle files are supported");
+        // (The ratio stays a double: a fuzzed file's sliver of a span made its int conversion UB.)
+        double span = double(phiI.back()) - phiI.front(), reduction = 2 * Pi / span;
+        if (!(span > 0) || std::rint(reduction) != 1)
+            tf.Fail("phi_i", "spans " + std::to_string(span) + " rad; only full-circle (2 pi) files are supported");
     }
 
     std::vector<float> ndf = FiniteFloats(tf, "ndf", 2), sigma = FiniteFloats(tf, "sigma", 2);
