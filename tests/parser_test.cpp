@@ -210,6 +210,20 @@ TEST(ParserErrors, WrongParameterTypes) {
               (std::vector<std::string>{"t.pbrt:2:16: \"radius\": parameter has type \"integer\" but \"float\" is expected"}));
 }
 
+TEST(ParserErrors, IntegersOutsideTheIntRangeAreErrors) {
+    // Found by fuzzing: converting 1e51 to int was undefined behaviour.
+    for (const char *v : {"1e51", "-3e9", "2147483648", "1.5"}) {
+        auto desc = Parse(std::string("Film \"rgb\" \"integer xresolution\" ") + v + "\nWorldBegin\n");
+        EXPECT_EQ(ErrorsOf([&] { RenderScene scene(desc, RenderOptions{}); }),
+                  (std::vector<std::string>{"t.pbrt:1:12: \"xresolution\": value is not an integer"}))
+            << v;
+        auto arrays = Parse(std::string("WorldBegin\nShape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] \"integer indices\" [0 1 ") + v + "]\n");
+        EXPECT_EQ(ErrorsOf([&] { RenderScene scene(arrays, RenderOptions{}); }),
+                  (std::vector<std::string>{"t.pbrt:2:53: \"indices\": value is not an integer"}))
+            << v;
+    }
+}
+
 TEST(ParserErrors, MissingIncludeNamesTheDirective) {
     auto e = ErrorsOf([] { Parse("WorldBegin\nInclude \"nope/missing.pbrt\"\n", "/nonexistent-dir"); });
     ASSERT_EQ(e.size(), 1u);

@@ -1,10 +1,21 @@
 #include "renderer/core/paramdict.h"
 
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "renderer/core/spectrum.h"
 
 namespace bendrt {
+
+namespace {
+// A whole number that fits an int; tested before converting (converting 1e51 is undefined
+// behaviour: a fuzzed "integer" parameter found it).
+bool IsInt32(double v) {
+    return v >= double(std::numeric_limits<int>::min()) && v <= double(std::numeric_limits<int>::max()) &&
+           v == std::floor(v);
+}
+}  // namespace
 
 std::string ParsedParameter::ToString() const {
     std::ostringstream s;
@@ -69,7 +80,7 @@ int ParameterDictionary::GetOneInt(const std::string &name, int def) const {
     const ParsedParameter *p = Lookup(name, {"integer"}, "integer");
     if (!p) return def;
     double v = One(p, p->numbers, 0.0);
-    if (v != double(int(v))) throw UserError(p->loc, "\"" + name + "\": value is not an integer");
+    if (!IsInt32(v)) throw UserError(p->loc, "\"" + name + "\": value is not an integer");
     return int(v);
 }
 
@@ -162,8 +173,7 @@ std::vector<int> ParameterDictionary::GetIntArray(const std::string &name) const
     std::vector<int> r;
     r.reserve(n.size());
     for (double d : n) {
-        if (d != double(int(d)))
-            throw UserError(Find(name)->loc, "\"" + name + "\": value is not an integer");
+        if (!IsInt32(d)) throw UserError(Find(name)->loc, "\"" + name + "\": value is not an integer");
         r.push_back(int(d));
     }
     return r;
