@@ -3,7 +3,8 @@
 # under AddressSanitizer + UndefinedBehaviorSanitizer (the sanitizer build, build-asan/; see
 # scripts/asan_env.sh) and runs it for SECONDS, seeded from the project's own inputs (scenes,
 # meshes, generated assets: run the main build first). Findings land in
-# build-asan/findings/TARGET/; the exit status is non-zero when there are any.
+# build-asan/findings/TARGET/ (emptied at the start of each run: copy them out to keep them);
+# the exit status is non-zero when there are any.
 # BENDRT_FUZZ_NO_BUILD=1 skips the build (scripts/sanitize.sh has built every target).
 # Targets: scene_parser ply dfmf gltf svbrdf_exr strokes measured (or "all", each for SECONDS).
 set -euo pipefail
@@ -23,6 +24,8 @@ if [ -z "${BENDRT_FUZZ_NO_BUILD:-}" ]; then
 fi
 CORPUS="$B/corpus/$TARGET"
 FINDINGS="$B/findings/$TARGET"
+# Each run reports only its own findings (an earlier run's, in a reused build, would fail it).
+rm -rf "$FINDINGS"
 mkdir -p "$CORPUS" "$FINDINGS"
 seed() { for f in "$@"; do [ -f "$f" ] && cp -n "$f" "$CORPUS/" || true; done; }
 case "$TARGET" in
