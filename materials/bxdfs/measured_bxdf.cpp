@@ -16,19 +16,27 @@ Point2f MeasuredBxDF::NormalToUnit(const Vector3f &wm, float phiO) const {
     return Point2f(ThetaToU(thetaM), v - std::floor(v));
 }
 
+std::optional<MeasuredBxDF::HalfVector> MeasuredBxDF::Locate(const Vector3f &woIn, const Vector3f &wiIn) const {
+    if (!SameHemisphere(woIn, wiIn)) return std::nullopt;
+    HalfVector h;
+    h.wo = woIn.z < 0 ? -woIn : woIn;
+    h.wi = woIn.z < 0 ? -wiIn : wiIn;
+    h.wm = h.wo + h.wi;
+    if (LengthSquared(h.wm) == 0) return std::nullopt;
+    h.wm = Normalize(h.wm);
+    h.params[0] = std::atan2(h.wo.y, h.wo.x);
+    h.params[1] = SphericalTheta(h.wo);
+    h.um = NormalToUnit(h.wm, h.params[0]);
+    h.sample = brdf_->vndf.Invert(h.um, h.params);
+    return h;
+}
+
 RGB MeasuredBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode) const {
-    if (!SameHemisphere(woIn, wiIn)) return RGB(0.f);
-    Vector3f wo = woIn.z < 0 ? -woIn : woIn, wi = woIn.z < 0 ? -wiIn : wiIn;
-    Vector3f wm = wo + wi;
-    if (LengthSquared(wm) == 0) return RGB(0.f);
-    wm = Normalize(wm);
-    float thetaO = SphericalTheta(wo), phiO = std::atan2(wo.y, wo.x);
-    const float params[2] = {phiO, thetaO};
-    Point2f um = NormalToUnit(wm, phiO);
-    Point2f s = brdf_->vndf.Invert(um, params).p;
-    float denom = 4 * brdf_->sigma.Evaluate(Point2f(ThetaToU(thetaO), PhiToU(phiO))) * AbsCosTheta(wi);
+    auto h = Locate(woIn, wiIn);
+    if (!h) return RGB(0.f);
+    float denom = 4 * brdf_->sigma.Evaluate(Point2f(ThetaToU(h->params[1]), PhiToU(h->params[0]))) * AbsCosTheta(h->wi);
     if (!(denom > 0)) return RGB(0.f);
-    return Reflectance(s, params) * (brdf_->ndf.Evaluate(um) / denom);
+    return Reflectance(h->sample.p, h->params) * (brdf_->ndf.Evaluate(h->um) / denom);
 }
 
 std::optional<BSDFSample> MeasuredBxDF::Sample(const Vector3f &woIn, float, const Point2f &u, TransportMode,
@@ -55,18 +63,12 @@ std::optional<BSDFSample> MeasuredBxDF::Sample(const Vector3f &woIn, float, cons
 }
 
 float MeasuredBxDF::Pdf(const Vector3f &woIn, const Vector3f &wiIn, TransportMode, ReflTrans lobes) const {
-    if (!Has(lobes, ReflTrans::Reflection) || !SameHemisphere(woIn, wiIn)) return 0;
-    Vector3f wo = woIn.z < 0 ? -woIn : woIn, wi = woIn.z < 0 ? -wiIn : wiIn;
-    Vector3f wm = wo + wi;
-    if (LengthSquared(wm) == 0) return 0;
-    wm = Normalize(wm);
-    float thetaO = SphericalTheta(wo), phiO = std::atan2(wo.y, wo.x);
-    const float params[2] = {phiO, thetaO};
-    Point2f um = NormalToUnit(wm, phiO);
-    auto inv = brdf_->vndf.Invert(um, params);
-    float sinM = std::sqrt(wm.x * wm.x + wm.y * wm.y);
-    float jacobian = 4 * Dot(wo, wm) * DirectionJacobian(um.x, sinM);
-    return inv.pdf * brdf_->luminance.Evaluate(inv.p, params) / jacobian;
+    if (!Has(lobes, ReflTrans::Reflection)) return 0;
+    auto h = Locate(woIn, wiIn);
+    if (!h) return 0;
+    float sinM = std::sqrt(h->wm.x * h->wm.x + h->wm.y * h->wm.y);
+    float jacobian = 4 * Dot(h->wo, h->wm) * DirectionJacobian(h->um.x, sinM);
+    return h->sample.pdf * brdf_->luminance.Evaluate(h->sample.p, h->params) / jacobian;
 }
 
 }  // namespace bendrt

@@ -27,6 +27,16 @@ class MeasuredBxDF final : public BxDF {
     RGB Reflectance(Point2f s, std::span<const float> params) const;
     // wm's unit-square coordinates seen from wo (azimuth relative to wo's for isotropic data).
     Point2f NormalToUnit(const Vector3f &wm, float phiO) const;
+    // What f and the pdf share for a pair (both flipped above the surface when wo is below):
+    // the half vector, the conditioning (phi_o, theta_o), wm's unit coordinates and their
+    // sample-space point with the VNDF density; nullopt for opposite hemispheres or wi = -wo.
+    struct HalfVector {
+        Vector3f wo, wi, wm;
+        float params[2];
+        Point2f um;
+        PiecewiseLinear2D::Result sample;
+    };
+    std::optional<HalfVector> Locate(const Vector3f &wo, const Vector3f &wi) const;
 
     const MeasuredBrdf *brdf_;
 };

@@ -102,7 +102,8 @@ std::shared_ptr<const MeasuredBrdf> ReadMeasuredBrdf(const std::string &path) {
     const uint64_t slices = nPhi * nTheta, texels = n * n;
     std::array<std::vector<float>, 3> rgb;
     for (auto &c : rgb) c.assign(slices * texels, 0.f);
-    if (tf.Has("spectra") || !tf.Has("rgb")) {
+    const bool spectral = tf.Has("spectra") || !tf.Has("rgb");
+    if (spectral) {
         std::vector<float> lambda = FiniteFloats(tf, "wavelengths", 1), spectra = FiniteFloats(tf, "spectra", 5);
         ExpectShape(tf, "spectra", {nPhi, nTheta, lambda.size(), n, n});
         std::vector<RGB> w = SpectralWeights(tf, lambda);
@@ -120,7 +121,7 @@ std::shared_ptr<const MeasuredBrdf> ReadMeasuredBrdf(const std::string &path) {
                 std::memcpy(rgb[c].data() + s * texels, values.data() + (s * 3 + c) * texels, texels * sizeof(float));
     }
     for (int c = 0; c < 3; ++c)
-        brdf->rgb[c] = Warp(tf, tf.Has("spectra") || !tf.Has("rgb") ? "spectra" : "rgb", rgb[c], n, n, {phiI, thetaI}, false);
+        brdf->rgb[c] = Warp(tf, spectral ? "spectra" : "rgb", rgb[c], n, n, {phiI, thetaI}, false);
     return brdf;
 }
 

@@ -141,69 +141,63 @@ float RealisticCamera::FrontZ() const {
     return z;
 }
 
+// One interface crossed in lens space, the interface's vertex at z: the hit (plane for the
+// stop, sphere otherwise), its aperture (the stop's mask when there is one, its transmission
+// then multiplies *weight), refraction from etaFrom to etaTo. False when the ray is blocked.
+bool RealisticCamera::CrossInterface(const LensInterface &l, float z, float etaFrom, float etaTo, Ray *r,
+                                     float *weight) const {
+    const bool stop = l.curvatureRadius == 0;
+    float t;
+    Normal3f n;
+    if (stop) {
+        if (r->d.z == 0) return false;
+        t = (z - r->o.z) / r->d.z;
+        if (t < 0) return false;
+    } else if (!IntersectSphericalInterface(l.curvatureRadius, z + l.curvatureRadius, *r, &t, &n)) {
+        return false;
+    }
+    Point3f p = (*r)(t);
+    if (stop && aperture_ && weight) {
+        *weight *= aperture_->Lookup(p.x / l.apertureRadius, p.y / l.apertureRadius);
+        if (*weight <= 0) return false;
+    } else if (p.x * p.x + p.y * p.y > l.apertureRadius * l.apertureRadius) {
+        return false;
+    }
+    r->o = p;
+    if (stop) return true;
+    Vector3f w;
+    if (!Refract(Normalize(-r->d), n, etaTo / etaFrom, nullptr, &w)) return false;
+    r->d = w;
+    return true;
+}
+
+namespace {
+// Lens space is camera space with z negated: the film at 0 and the lens toward -z.
+Ray FlipZ(const Ray &r) { return Ray(Point3f(r.o.x, r.o.y, -r.o.z), Vector3f(r.d.x, r.d.y, -r.d.z)); }
+}  // namespace
+
 float RealisticCamera::TraceFromFilm(const Ray &rCamera, Ray *out) const {
-    // Lens space: camera space with z negated, the film at 0 and the lens toward -z.
-    Ray r(Point3f(rCamera.o.x, rCamera.o.y, -rCamera.o.z), Vector3f(rCamera.d.x, rCamera.d.y, -rCamera.d.z));
+    Ray r = FlipZ(rCamera);
     float z = 0, weight = 1;
     for (int i = int(lens_.size()) - 1; i >= 0; --i) {
-        const LensInterface &l = lens_[i];
-        z -= l.thickness;
-        const bool stop = l.curvatureRadius == 0;
-        float t;
-        Normal3f n;
-        if (stop) {
-            if (r.d.z == 0) return 0;
-            t = (z - r.o.z) / r.d.z;
-            if (t < 0) return 0;
-        } else if (!IntersectSphericalInterface(l.curvatureRadius, z + l.curvatureRadius, r, &t, &n)) {
-            return 0;
-        }
-        Point3f p = r(t);
-        if (stop && aperture_) {
-            weight = aperture_->Lookup(p.x / l.apertureRadius, p.y / l.apertureRadius);
-            if (weight <= 0) return 0;
-        } else if (p.x * p.x + p.y * p.y > l.apertureRadius * l.apertureRadius) {
-            return 0;
-        }
-        r.o = p;
-        if (!stop) {
-            float etaFrom = AirIfZero(l.eta), etaTo = i > 0 ? AirIfZero(lens_[i - 1].eta) : 1.f;
-            Vector3f w;
-            if (!Refract(Normalize(-r.d), n, etaTo / etaFrom, nullptr, &w)) return 0;
-            r.d = w;
-        }
+        z -= lens_[i].thickness;
+        float etaTo = i > 0 ? AirIfZero(lens_[i - 1].eta) : 1.f;
+        if (!CrossInterface(lens_[i], z, AirIfZero(lens_[i].eta), etaTo, &r, &weight)) return 0;
     }
-    if (out) *out = Ray(Point3f(r.o.x, r.o.y, -r.o.z), Vector3f(r.d.x, r.d.y, -r.d.z));
+    if (out) *out = FlipZ(r);
     return weight;
 }
 
 bool RealisticCamera::TraceFromScene(const Ray &rCamera, Ray *out) const {
-    Ray r(Point3f(rCamera.o.x, rCamera.o.y, -rCamera.o.z), Vector3f(rCamera.d.x, rCamera.d.y, -rCamera.d.z));
+    // (The aperture mask only weights film rays; from the scene the stop is its circle.)
+    Ray r = FlipZ(rCamera);
     float z = -FrontZ();
     for (size_t i = 0; i < lens_.size(); ++i) {
-        const LensInterface &l = lens_[i];
-        const bool stop = l.curvatureRadius == 0;
-        float t;
-        Normal3f n;
-        if (stop) {
-            if (r.d.z == 0) return false;
-            t = (z - r.o.z) / r.d.z;
-            if (t < 0) return false;
-        } else if (!IntersectSphericalInterface(l.curvatureRadius, z + l.curvatureRadius, r, &t, &n)) {
-            return false;
-        }
-        Point3f p = r(t);
-        if (p.x * p.x + p.y * p.y > l.apertureRadius * l.apertureRadius) return false;
-        r.o = p;
-        if (!stop) {
-            float etaFrom = i > 0 ? AirIfZero(lens_[i - 1].eta) : 1.f, etaTo = AirIfZero(l.eta);
-            Vector3f w;
-            if (!Refract(Normalize(-r.d), n, etaTo / etaFrom, nullptr, &w)) return false;
-            r.d = w;
-        }
-        z += l.thickness;
+        float etaFrom = i > 0 ? AirIfZero(lens_[i - 1].eta) : 1.f;
+        if (!CrossInterface(lens_[i], z, etaFrom, AirIfZero(lens_[i].eta), &r, nullptr)) return false;
+        z += lens_[i].thickness;
     }
-    if (out) *out = Ray(Point3f(r.o.x, r.o.y, -r.o.z), Vector3f(r.d.x, r.d.y, -r.d.z));
+    if (out) *out = FlipZ(r);
     return true;
 }
 

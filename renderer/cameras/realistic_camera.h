@@ -69,6 +69,7 @@ class RealisticCamera final : public Camera {
     // (index 0: the film side, from rays entering at the front).
     void CardinalPoints(float pz[2], float fz[2]) const;
     PupilBounds BoundExitPupil(float r0, float r1) const;
+    bool CrossInterface(const LensInterface &l, float z, float etaFrom, float etaTo, Ray *r, float *weight) const;
 
     std::vector<LensInterface> lens_;
     std::optional<ApertureMask> aperture_;
