@@ -1,12 +1,15 @@
 // BTF benchmarks (figures for the closing notes):
-//   BM_BtfLoad           read + prepare a random UBO2014-size DFMF (400x400, 151x151,
-//                        k = 100/64/64, half): seconds, file MB, resident MB (ratio to the file)
+//   BM_BtfLoad           DfmfBtf::Load of a random UBO2014-size DFMF (400x400, 151x151,
+//                        k = 100/64/64, half): seconds, file MB, resident MB (target ≤ 1.3x the file)
 //   BM_BtfReadHeaders    ReadBtfFile(HeadersOnly) of that file (what `bendrt btf info` reads)
 //   BM_BtfInfoProcess    `bendrt btf info` of that file, the whole process (target ≤ 50 ms)
-//   BM_BtfReadFull       ReadBtfFile of that file (mmap + parallel half conversion)
+//   BM_BtfReadFull       ReadBtfFile of that file (mmap + parallel half conversion to float: what
+//                        the compressor and the tests read; rendering and editing use Load)
 //   BM_NumpyPeer         the peer: python3 numpy fromfile(float16) + astype(float32) of the same
-//                        file, interpreter start included (target: BM_BtfReadFull no slower)
-//   BM_BtfEval           evaluations per second per core (9 direction pairs x 4 texels)
+//                        file, interpreter start included (target: BM_BtfLoad no slower)
+//   BM_BtfEval/lights:N  evaluations per second per core at random texels and directions, N light
+//                        directions per shading point (Prepare once, then N Evals; a path tracer
+//                        does 2: the light sample and the BSDF sample). Target ≥ 2 M/s at N = 2.
 //   BM_BtfSphereRender   scenes/btf-sphere.pbrt at 16 spp, btf (1) vs the same with diffuse (0)
 //   BM_BtfBake/<size>    bendrt btf bake of the matgen leather at 64 and 128 texels
 #include <benchmark/benchmark.h>
@@ -73,7 +76,7 @@ void BM_BtfLoad(benchmark::State &state) {
     double fileMB = double(std::filesystem::file_size(path)) / (1 << 20), before = 0, after = 0;
     for (auto _ : state) {
         before = ResidentMB();
-        auto btf = std::make_unique<DfmfBtf>(ReadBtfFile(path));
+        auto btf = DfmfBtf::Load(path);
         after = ResidentMB();
         benchmark::DoNotOptimize(btf.get());
     }
@@ -117,14 +120,19 @@ void BM_NumpyPeer(benchmark::State &state) {
 }
 
 void BM_BtfEval(benchmark::State &state) {
-    static DfmfBtf btf(ReadBtfFile(Ubo2014SizeFile()));
+    static std::shared_ptr<DfmfBtf> btf = DfmfBtf::Load(Ubo2014SizeFile());
+    const int lights = int(state.range(0));
     RNG rng(2);
     int64_t n = 0;
+    BtfShadingPoint sp;
     for (auto _ : state) {
-        Vector3f wi = SampleCosineHemisphere({rng.Uniform(), rng.Uniform()});
         Vector3f wo = SampleCosineHemisphere({rng.Uniform(), rng.Uniform()});
-        benchmark::DoNotOptimize(btf.Eval(Point2f(rng.Uniform(), rng.Uniform()), wi, wo));
-        ++n;
+        btf->Prepare(Point2f(rng.Uniform(), rng.Uniform()), wo, &sp);
+        for (int i = 0; i < lights; ++i) {
+            Vector3f wi = SampleCosineHemisphere({rng.Uniform(), rng.Uniform()});
+            benchmark::DoNotOptimize(btf->Eval(sp, wi));
+        }
+        n += lights;
     }
     state.counters["evals/s"] = benchmark::Counter(double(n), benchmark::Counter::kIsRate);
 }
@@ -149,7 +157,7 @@ BENCHMARK(BM_BtfReadHeaders)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BtfInfoProcess)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BtfReadFull)->Iterations(3)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_NumpyPeer)->Iterations(3)->UseManualTime()->Unit(benchmark::kSecond);
-BENCHMARK(BM_BtfEval)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BtfEval)->Arg(1)->Arg(2)->Arg(8)->ArgName("lights")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BtfSphereRender)->Arg(0)->Arg(1)->ArgName("btf")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_BtfBake)->Arg(64)->Arg(128)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 

@@ -44,8 +44,7 @@ TEST(DfmfBtf, ColourModel11DecodesLikeItsDefinition) {
             for (int t : {0, 5, 11}) {
                 float d[3];
                 btf.Stored(l, v, t % 4, t / 4, d);
-                const auto &f = btf.File().channels;
-                for (int c = 0; c < 3; ++c) ASSERT_FLOAT_EQ(d[c], f[c].U[v * 151 + l] * f[c].SxV[t]);
+                for (int c = 0; c < 3; ++c) ASSERT_FLOAT_EQ(d[c], btf.U(c).At(size_t(v) * 151 + l, 0) * btf.SxV(c).At(size_t(t), 0));
                 double Y = std::exp(double(d[0])) - 1e-5, U = d[1] * (Y + 1e-5), V = d[2] * (Y + 1e-5);
                 RGB rgb = btf.Sample(l, v, t % 4, t / 4);
                 EXPECT_NEAR(rgb.r, std::max(0.0, Y + 1.13983 * V), 1e-5);

@@ -1,17 +1,56 @@
 #include "materials/btf/dfmf_btf.h"
 
+#include <atomic>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <vector>
+
+#include "renderer/core/error.h"
+#include "renderer/core/mapped_file.h"
 
 namespace bendrt {
 
 namespace {
 constexpr float kEps = 1e-5f;
+
+uint64_t NextId() {
+    static std::atomic<uint64_t> next{1};
+    return next++;
+}
+
+// The factor groups of a file: DFMF one per channel, FMF one.
+std::vector<BtfFactors *> FactorsOf(BtfFile &f) {
+    std::vector<BtfFactors *> out;
+    if (f.format == BtfFormat::DFMF)
+        for (auto &c : f.channels) out.push_back(&c);
+    else
+        out.push_back(&f.fmf);
+    return out;
+}
+
 }  // namespace
 
-DfmfBtf::DfmfBtf(BtfFile file, bool nearest)
-    : file_(std::move(file)), lights_(file_.lights), views_(file_.views), nearest_(nearest) {
+DfmfBtf::DfmfBtf(BtfFile file, bool nearest) : DfmfBtf(std::move(file), {}, nearest) {}
+
+DfmfBtf::DfmfBtf(BtfFile header, std::vector<ChannelFactors> factors, bool nearest)
+    : file_(std::move(header)), lights_(file_.lights), views_(file_.views), nearest_(nearest), id_(NextId()) {
+    Check();
+    if (factors.empty())  // from a BtfFile with values: keep them as floats
+        for (BtfFactors *f : FactorsOf(file_)) {
+            factors.push_back({FactorMatrix::FromFloats(std::move(f->U), f->rows, f->k, FactorMatrix::Scalar::Float),
+                               FactorMatrix::FromFloats(std::move(f->SxV), f->cols, f->k, FactorMatrix::Scalar::Float)});
+            f->U.clear();
+            f->SxV.clear();
+        }
+    factors_ = std::move(factors);
+    for (BtfFactors *f : FactorsOf(file_)) {
+        f->U.shrink_to_fit();
+        f->SxV.shrink_to_fit();
+    }
+}
+
+void DfmfBtf::Check() const {
     if (file_.format == BtfFormat::DFMF && file_.channels.size() != 3)
         throw std::invalid_argument("DFMF with " + std::to_string(file_.channels.size()) +
                                     " channels: three are needed to decode colour");
@@ -20,35 +59,81 @@ DfmfBtf::DfmfBtf(BtfFile file, bool nearest)
                                     " channels: three are needed");
 }
 
-namespace {
-
-// Σ_j a[j] b[j] for AVX2+FMA or the baseline (chosen at load time), eight partial sums.
-__attribute__((target_clones("avx2,fma", "default"))) float Dot(const float *a, const float *b, uint32_t k) {
-    float acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    uint32_t j = 0;
-    for (; j + 8 <= k; j += 8)
-        for (int t = 0; t < 8; ++t) acc[t] += a[j + t] * b[j + t];
-    float sum = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
-    for (; j < k; ++j) sum += a[j] * b[j];
-    return sum;
+std::shared_ptr<DfmfBtf> DfmfBtf::Load(const std::string &path, bool nearest) {
+    BtfFile header = ReadBtfFile(path, BtfRead::HeadersOnly);
+    auto mapping = std::make_shared<MappedFile>(path);
+    const std::string_view bytes = mapping->Bytes();
+    std::vector<ChannelFactors> factors;
+    int index = 0;
+    for (BtfFactors *f : FactorsOf(header)) {
+        const std::string what = header.format == BtfFormat::DFMF ? "channel " + std::to_string(index++) : "FMF";
+        const size_t size = size_t(f->scalarSize);
+        auto matrix = [&](uint64_t offset, size_t rows, const char *name) {
+            const size_t n = rows * f->k;
+            if (offset + n * size > bytes.size())  // the file changed since its headers were read
+                throw UserError(path + ": byte offset " + std::to_string(offset) + ": " + what + " " + name + ": truncated");
+            const char *p = bytes.data() + offset;
+            if (size == 8) {  // doubles: converted (the kernels read half and float)
+                std::vector<float> v(n);
+                for (size_t i = 0; i < n; ++i) {
+                    double d;
+                    std::memcpy(&d, p + 8 * i, 8);
+                    v[i] = float(d);
+                    if (!std::isfinite(v[i]))
+                        throw UserError(path + ": byte offset " + std::to_string(offset + 8 * i) + ": " + what + " " + name +
+                                        ": non-finite value at element " + std::to_string(i));
+                }
+                return FactorMatrix::FromFloats(std::move(v), rows, f->k, FactorMatrix::Scalar::Float);
+            }
+            const auto scalar = size == 2 ? FactorMatrix::Scalar::Half : FactorMatrix::Scalar::Float;
+            if (size_t i = FirstNonFinite(p, n, scalar); i < n)
+                throw UserError(path + ": byte offset " + std::to_string(offset + size * i) + ": " + what + " " + name +
+                                ": non-finite value at element " + std::to_string(i));
+            return FactorMatrix::View(mapping, p, rows, f->k, scalar);
+        };
+        factors.push_back({matrix(f->offsetU, f->rows, "U"), matrix(f->offsetSxV, f->cols, "SxV")});
+        FactorMatrix S = matrix(f->offsetS, 1, "S");
+        f->S = S.ToFloats();
+    }
+    try {
+        return std::shared_ptr<DfmfBtf>(new DfmfBtf(std::move(header), std::move(factors), nearest));
+    } catch (const std::invalid_argument &e) {
+        throw UserError(path + ": " + e.what());
+    }
 }
 
-}  // namespace
+BtfFile DfmfBtf::ToFile() const {
+    BtfFile f = file_;
+    size_t i = 0;
+    for (BtfFactors *c : FactorsOf(f)) {
+        c->U = factors_[i].U.ToFloats();
+        c->SxV = factors_[i].SxV.ToFloats();
+        ++i;
+    }
+    return f;
+}
 
 void DfmfBtf::Stored(int l, int v, int x, int y, float d[3]) const {
     const size_t texel = size_t(y) * file_.width + x;
     const size_t nL = file_.lights.size();
+    const float one = 1;
+    thread_local std::vector<float> s;
     if (file_.format == BtfFormat::DFMF) {
         for (int c = 0; c < 3; ++c) {
-            const BtfFactors &f = file_.channels[c];
-            d[c] = Dot(&f.U[(size_t(v) * nL + l) * f.k], &f.SxV[texel * f.k], f.k);
+            const ChannelFactors &f = factors_[size_t(c)];
+            s.resize(f.SxV.K());
+            WeightedRowSum(f.SxV, &texel, &one, 1, s.data());
+            const size_t row = size_t(v) * nL + l;
+            d[c] = WeightedRowsDot(f.U, &row, &one, 1, s.data());
         }
         return;
     }
-    const BtfFactors &f = file_.fmf;
-    const float *s = &f.SxV[texel * f.k];
+    const ChannelFactors &f = factors_[0];
+    s.resize(f.SxV.K());
+    WeightedRowSum(f.SxV, &texel, &one, 1, s.data());
     for (int c = 0; c < 3; ++c) {
-        d[c] = Dot(&f.U[((size_t(v) * nL + l) * 3 + c) * f.k], s, f.k);
+        const size_t row = (size_t(v) * nL + l) * 3 + c;
+        d[c] = WeightedRowsDot(f.U, &row, &one, 1, s.data());
     }
 }
 
@@ -74,33 +159,36 @@ RGB DfmfBtf::Sample(int l, int v, int x, int y) const {
     return Decode(d);
 }
 
-namespace {
-
-// Σ_j (Σ_i wu_i u_i[j]) (Σ_t ws_t s_t[j]): the interpolated U row times the interpolated SxV row.
-// Compiled for AVX2+FMA and for the baseline, chosen at load time (glibc ifunc); the final sum is Dot.
-__attribute__((target_clones("avx2,fma", "default"))) float InterpolatedDot(const float *const *u, const float *wu, int nu,
-                                                                           const float *const *s, const float *ws,
-                                                                           uint32_t k, float *ua, float *sa) {
-    for (uint32_t j = 0; j < k; ++j) ua[j] = wu[0] * u[0][j];
-    for (int i = 1; i < nu; ++i)
-        for (uint32_t j = 0; j < k; ++j) ua[j] += wu[i] * u[i][j];
-    for (uint32_t j = 0; j < k; ++j) sa[j] = ws[0] * s[0][j] + ws[1] * s[1][j] + ws[2] * s[2][j] + ws[3] * s[3][j];
-    return Dot(ua, sa, k);
-}
-
-}  // namespace
 
 std::vector<RGB> DfmfBtf::Slice(const Vector3f &wi, const Vector3f &wo) const {
     const int w = Width(), h = Height();
     std::vector<RGB> out(size_t(w) * h);
+    BtfShadingPoint sp;
     for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) out[size_t(y) * w + x] = Eval(Point2f((x + 0.5f) / w, (y + 0.5f) / h), wi, wo);
+        for (int x = 0; x < w; ++x) {
+            Prepare(Point2f((x + 0.5f) / w, (y + 0.5f) / h), wo, &sp);
+            out[size_t(y) * w + x] = Eval(sp, wi);
+        }
     return out;
 }
 
-RGB DfmfBtf::Eval(Point2f st, const Vector3f &wi, const Vector3f &wo) const {
-    DirectionWeights L = nearest_ ? lights_.Nearest(wi) : lights_.Barycentric(wi);
+void DfmfBtf::Prepare(Point2f st, const Vector3f &wo, BtfShadingPoint *sp) const {
+    sp->btf = this;
+    sp->btfId = id_;
+    sp->st = st;
+    sp->wo = wo;
     DirectionWeights V = nearest_ ? views_.Nearest(wo) : views_.Barycentric(wo);
+    const size_t nL = file_.lights.size();
+    sp->nViews = 0;
+    sp->viewSum = 0;
+    for (int b = 0; b < 3; ++b) {
+        if (V.weight[b] == 0) continue;
+        sp->viewRows[sp->nViews] = size_t(V.index[b]) * nL;
+        sp->viewWeights[sp->nViews++] = V.weight[b];
+        sp->viewSum += V.weight[b];
+    }
+    for (int i = 0; i < sp->nViews; ++i) sp->viewWeights[i] /= sp->viewSum;
+    // The bilinear texel weights (with wrap), applied to each channel's SxV rows once.
     const int w = Width(), h = Height();
     float x = st.x * w - 0.5f, y = st.y * h - 0.5f;
     float fx0 = std::floor(x), fy0 = std::floor(y);
@@ -114,51 +202,74 @@ RGB DfmfBtf::Eval(Point2f st, const Vector3f &wi, const Vector3f &wo) const {
             texel[j * 2 + i] = size_t(ys[j]) * file_.width + xs[i];
             wt[j * 2 + i] = (i ? fx : 1 - fx) * (j ? fy : 1 - fy);
         }
-    size_t rowsLV[9];
-    float wlv[9];
-    int nlv = 0;
-    const size_t nL = file_.lights.size();
-    for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) {
-            float wgt = L.weight[a] * V.weight[b];
-            if (wgt == 0) continue;
-            rowsLV[nlv] = size_t(V.index[b]) * nL + L.index[a];
-            wlv[nlv++] = wgt;
-        }
-    if (nlv == 0) return RGB(0.f);
+    size_t total = 0;
+    for (const ChannelFactors &f : factors_) {
+        PrefetchRows(f.SxV, texel, 4);
+        total += f.SxV.K();
+    }
+    sp->texel.resize(total);
+    float *out = sp->texel.data();
+    for (const ChannelFactors &f : factors_) {
+        WeightedRowSum(f.SxV, texel, wt, 4, out);
+        out += f.SxV.K();
+    }
+}
+
+RGB DfmfBtf::Eval(Point2f st, const Vector3f &wi, const Vector3f &wo) const {
+    thread_local BtfShadingPoint sp;
+    Prepare(st, wo, &sp);
+    return Eval(sp, wi);
+}
+
+RGB DfmfBtf::Eval(const BtfShadingPoint &sp, const Vector3f &wi) const {
+    if (sp.nViews == 0) return RGB(0.f);
+    DirectionWeights L = nearest_ ? lights_.Nearest(wi) : lights_.Barycentric(wi);
+    int nl = 0;
+    int lights[3];
+    float wl[3], lightSum = 0;
+    for (int a = 0; a < 3; ++a) {
+        if (L.weight[a] == 0) continue;
+        lights[nl] = L.index[a];
+        wl[nl++] = L.weight[a];
+        lightSum += L.weight[a];
+    }
+    if (nl == 0) return RGB(0.f);
     // Between the lowest measured ring and the horizon the weights sum to W < 1 (the virtual ring
     // contributes nothing). The fade must act on the decoded value, not on the stored one: a
     // stored ln(Y + eps) faded towards 0 would decode towards Y = 1, brightening grazing angles.
     // So interpolate with normalised weights, decode, then scale by W.
-    float wsum = 0;
-    for (int i = 0; i < nlv; ++i) wsum += wlv[i];
-    for (int i = 0; i < nlv; ++i) wlv[i] /= wsum;
+    size_t rows[9];
+    float w[9];
+    int n = 0;
+    for (int b = 0; b < sp.nViews; ++b)
+        for (int a = 0; a < nl; ++a) {
+            rows[n] = sp.viewRows[b] + size_t(lights[a]);
+            w[n++] = sp.viewWeights[b] * wl[a] / lightSum;
+        }
     // The stored values are a bilinear form in (angular row, texel): interpolating over both is
     // exactly the dot product of the interpolated U row and the interpolated SxV row.
     float d[3];
-    thread_local std::vector<float> ua, sa;
-    auto dot = [&](const BtfFactors &f, size_t uOffset, size_t uStride, int c) {
-        const uint32_t k = f.k;
-        ua.resize(k);
-        sa.resize(k);
-        const float *u[9], *sv[4];
-        for (int i = 0; i < nlv; ++i) u[i] = &f.U[(rowsLV[i] * uStride + uOffset) * k];
-        for (int i = 0; i < 4; ++i) sv[i] = &f.SxV[texel[i] * k];
-        d[c] = InterpolatedDot(u, wlv, nlv, sv, wt, k, ua.data(), sa.data());
-    };
+    if (file_.format == BtfFormat::DFMF)
+        for (const ChannelFactors &f : factors_) PrefetchRows(f.U, rows, n);
     if (file_.format == BtfFormat::DFMF) {
-        for (int c = 0; c < 3; ++c) dot(file_.channels[c], 0, 1, c);
+        const float *s = sp.texel.data();
+        for (int c = 0; c < 3; ++c) {
+            d[c] = WeightedRowsDot(factors_[size_t(c)].U, rows, w, n, s);
+            s += factors_[size_t(c)].SxV.K();
+        }
     } else {
-        for (int c = 0; c < 3; ++c) dot(file_.fmf, size_t(c), 3, c);
+        for (int c = 0; c < 3; ++c) {
+            size_t rc[9];
+            for (int i = 0; i < n; ++i) rc[i] = rows[i] * 3 + size_t(c);
+            d[c] = WeightedRowsDot(factors_[0].U, rc, w, n, sp.texel.data());
+        }
     }
-    return Decode(d) * wsum;
+    return Decode(d) * (sp.viewSum * lightSum);
 }
 
 std::vector<float> DfmfBtf::EigenTexture(int c, uint32_t k) const {
-    const BtfFactors &f = Factors(c);
-    const size_t n = size_t(Width()) * Height();
-    std::vector<float> plane(n);
-    for (size_t t = 0; t < n; ++t) plane[t] = f.SxV[t * f.k + k];
+    std::vector<float> plane(size_t(Width()) * Height());
+    factors_[size_t(c)].SxV.Column(k, plane.data());
     return plane;
 }
 
@@ -167,27 +278,30 @@ TextureStack DfmfBtf::EigenTextures() const {
     const int channels = file_.format == BtfFormat::DFMF ? 3 : 1;
     for (int c = 0; c < channels; ++c) {
         const std::string group = file_.format == BtfFormat::DFMF ? kChannelGroups[c] : "RGB";
-        for (uint32_t k = 0; k < NumComponents(c); ++k)
-            s.AddPlane(group + "." + std::to_string(k), EigenTexture(c, k),
+        const FactorMatrix &m = factors_[size_t(c)].SxV;
+        std::vector<std::vector<float>> planes = m.Columns();
+        for (uint32_t k = 0; k < m.K(); ++k)
+            s.AddPlane(group + "." + std::to_string(k), std::move(planes[k]),
                        ChannelIsLog(c) ? PlaneEncoding::Log : PlaneEncoding::Linear);
     }
     return s;
 }
 
 void DfmfBtf::SetEigenTextures(const TextureStack &s) {
-    const size_t n = size_t(Width()) * Height();
-    auto put = [&](BtfFactors &f, const std::string &group) {
-        for (uint32_t k = 0; k < f.k; ++k) {
+    auto put = [&](FactorMatrix &m, const std::string &group) {
+        std::vector<const float *> columns(m.K());
+        for (uint32_t k = 0; k < m.K(); ++k) {
             int p = s.FindPlane(group + "." + std::to_string(k));
             if (p < 0) throw std::invalid_argument("eigen-texture \"" + group + "." + std::to_string(k) + "\" missing");
-            auto plane = s.Plane(p);
-            for (size_t t = 0; t < n; ++t) f.SxV[t * f.k + k] = plane[t];
+            columns[k] = s.Plane(p).data();
         }
+        m = FactorMatrix::FromColumns(columns, m.Rows(), m.Type());
     };
     if (file_.format == BtfFormat::DFMF)
-        for (int c = 0; c < 3; ++c) put(file_.channels[c], kChannelGroups[c]);
+        for (int c = 0; c < 3; ++c) put(factors_[size_t(c)].SxV, kChannelGroups[c]);
     else
-        put(file_.fmf, "RGB");
+        put(factors_[0].SxV, "RGB");
+    id_ = NextId();  // new values: shading points prepared for the old ones must not be reused
 }
 
 }  // namespace bendrt

@@ -6,23 +6,47 @@
 // Eval() interpolates the stored values d_c over 3 light x 3 view directions
 // (DirectionInterpolator) and bilinearly over texels with wrap, then decodes once: because d_c
 // is bilinear in (angular row, texel), that is one dot product of an interpolated U row and an
-// interpolated SxV row per channel (contiguous, vectorisable loops). Exact at the samples. The eigen-textures are exposed as a TextureStack for edit operators:
-// groups Y, U, V (Y log-encoded) holding SxV's components; ParametersChanged() reloads them.
+// interpolated SxV row per channel. The texel and view part (the SxV rows, the view weights) is
+// prepared once per shading point (BtfShadingPoint); each light direction then costs one pass
+// over 9 U rows per channel. Exact at the samples. The factors stay in the file's precision
+// (FactorMatrix: half rows read with F16C), mapped from the file when loaded with Load().
+// The eigen-textures are exposed as a TextureStack for edit operators: groups Y, U, V (Y
+// log-encoded) holding SxV's components.
 #pragma once
 #include <memory>
 
 #include "editops/texture_stack.h"
 #include "materials/editable_data.h"
 #include "materials/btf/direction_interpolator.h"
+#include "materials/btf/factor_matrix.h"
 #include "materials/btf/ubo2014_file.h"
 #include "renderer/core/color.h"
 
 namespace bendrt {
 
+class DfmfBtf;
+
+// What an evaluation needs from the texel and the view direction, for one BTF (see Prepare).
+struct BtfShadingPoint {
+    const DfmfBtf *btf = nullptr;
+    uint64_t btfId = 0;  // the BTF's identity, so that a cached point is never used for another
+    Point2f st;
+    Vector3f wo;
+    std::vector<float> texel;  // per stored channel the interpolated SxV row, channels concatenated
+    size_t viewRows[3];        // view index x number of lights
+    float viewWeights[3];      // normalised
+    float viewSum = 0;         // the view weights' sum before normalising (< 1 near the horizon)
+    int nViews = 0;
+};
+
 class DfmfBtf final : public EditableData {
   public:
-    // Throws std::invalid_argument for files it cannot evaluate (e.g. not three channels).
+    // Keeps the file's factor values as floats. Throws std::invalid_argument for files it cannot
+    // evaluate (e.g. not three channels).
     explicit DfmfBtf(BtfFile file, bool nearest = false);
+    // Reads a DFMF/FMF file: headers parsed and checked (ReadBtfFile), factors mapped in place
+    // in the file's precision and checked to be finite, nothing converted. Throws UserError.
+    static std::shared_ptr<DfmfBtf> Load(const std::string &path, bool nearest = false);
 
     int Width() const override { return int(file_.width); }
     int Height() const override { return int(file_.height); }
@@ -30,7 +54,12 @@ class DfmfBtf final : public EditableData {
     int NumViews() const { return int(file_.views.size()); }
     bool CosineIncluded() const { return file_.meta.cosineFlag != 0; }
     float MmPerTexel() const override { return file_.meta.ppmm > 0 ? 1 / file_.meta.ppmm : 0.f; }
+    // The file's headers and sampling; its factors' values are empty (see U, SxV and ToFile).
     const BtfFile &File() const { return file_; }
+    // The whole file, factors as floats, for writing (WriteDfmfFile).
+    BtfFile ToFile() const;
+    const FactorMatrix &U(int c) const { return factors_[size_t(c)].U; }
+    const FactorMatrix &SxV(int c) const { return factors_[size_t(c)].SxV; }
 
     // The stored channels d_0..d_2 (DFMF) or RGB (FMF, before the log decode) at a sample.
     void Stored(int light, int view, int x, int y, float d[3]) const;
@@ -40,6 +69,10 @@ class DfmfBtf final : public EditableData {
     // local directions wi (towards the light) and wo (towards the viewer), +z up. Zero below
     // the horizon.
     RGB Eval(Point2f st, const Vector3f &wi, const Vector3f &wo) const;
+    // The same in two steps: Prepare once per texel position and view, then Eval per light.
+    void Prepare(Point2f st, const Vector3f &wo, BtfShadingPoint *sp) const;
+    RGB Eval(const BtfShadingPoint &sp, const Vector3f &wi) const;
+    uint64_t Id() const { return id_; }
     // Eval at every texel centre (row-major, row 0 = file row 0): the texture for one pair of
     // directions, interpolated between the measured ones as rendering does.
     std::vector<RGB> Slice(const Vector3f &wi, const Vector3f &wo) const;
@@ -51,7 +84,7 @@ class DfmfBtf final : public EditableData {
     // Component k of stored channel c (DFMF: 0 Y, 1 U, 2 V; FMF: 0, the shared basis) as a plane,
     // and how many components channel c has; for readers that need a few, not all.
     std::vector<float> EigenTexture(int c, uint32_t k) const;
-    uint32_t NumComponents(int c) const { return Factors(c).k; }
+    uint32_t NumComponents(int c) const { return factors_[size_t(c)].SxV.K(); }
 
     // EditableData (dfmf_btf_edit.cpp): groups Y, U, V (FMF: RGB) of eigen-textures, edited as
     // components in their stored domain (Y of colour model 11 in log). The edited copy must have
@@ -71,13 +104,19 @@ class DfmfBtf final : public EditableData {
     bool ChannelIsLog(int c) const {
         return file_.format == BtfFormat::FMF ? file_.dynamicRangeReduction : c == 0 && file_.colorModel == 11;
     }
-    const BtfFactors &Factors(int c) const { return file_.format == BtfFormat::FMF ? file_.fmf : file_.channels[size_t(c)]; }
+    struct ChannelFactors {
+        FactorMatrix U, SxV;
+    };
+    DfmfBtf(BtfFile header, std::vector<ChannelFactors> factors, bool nearest);
+    void Check() const;
     static constexpr const char *kChannelGroups[3] = {"Y", "U", "V"};  // DFMF; FMF: one group "RGB"
     RGB Decode(const float d[3]) const;  // clamped at 0
     RGB DecodeUnclamped(const float d[3]) const;
-    BtfFile file_;
+    BtfFile file_;                          // headers; the factors' value vectors are empty
+    std::vector<ChannelFactors> factors_;  // DFMF: one per channel; FMF: one (rows channel-interleaved)
     DirectionInterpolator lights_, views_;
     bool nearest_;
+    uint64_t id_;
 };
 
 }  // namespace bendrt

@@ -42,19 +42,17 @@ size_t DfmfBtf::CountNegativeDecoded(size_t samples, size_t *examined) const {
     for (size_t t = 0; t < texels; t += stride) subset.push_back(t);
     const Eigen::Index T = Eigen::Index(subset.size());
     using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-    auto product = [&](const BtfFactors &f) {
-        Eigen::Map<const RowMajor> U(f.U.data(), f.rows, f.k);
-        RowMajor S(T, f.k);
-        for (Eigen::Index i = 0; i < T; ++i)
-            S.row(i) = Eigen::Map<const Eigen::RowVectorXf>(&f.SxV[subset[size_t(i)] * f.k], f.k);
+    auto product = [&](const ChannelFactors &f) {
+        const std::vector<float> u = f.U.ToFloats();
+        Eigen::Map<const RowMajor> U(u.data(), Eigen::Index(f.U.Rows()), f.U.K());
+        RowMajor S(T, f.SxV.K());
+        const float one = 1;
+        for (Eigen::Index i = 0; i < T; ++i) WeightedRowSum(f.SxV, &subset[size_t(i)], &one, 1, S.row(i).data());
         RowMajor D = U * S.transpose();  // rows x T
         return D;
     };
     std::vector<RowMajor> D;
-    if (file_.format == BtfFormat::DFMF)
-        for (int c = 0; c < 3; ++c) D.push_back(product(file_.channels[c]));
-    else
-        D.push_back(product(file_.fmf));
+    for (const ChannelFactors &f : factors_) D.push_back(product(f));
     const bool fmf = file_.format != BtfFormat::DFMF;
     const size_t count = tbb::parallel_reduce(
         tbb::blocked_range<size_t>(0, pairs, 64), size_t(0),

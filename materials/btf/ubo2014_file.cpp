@@ -1,7 +1,5 @@
 #include "materials/btf/ubo2014_file.h"
 
-#include <cpuid.h>
-
 #include <algorithm>
 #include <Eigen/Core>
 
@@ -14,6 +12,7 @@
 #include <fstream>
 #include <memory>
 
+#include "materials/btf/factor_matrix.h"
 #include "renderer/core/error.h"
 #include "renderer/core/mapped_file.h"
 #include "renderer/core/file_path.h"
@@ -59,14 +58,6 @@ size_t HalfsToFloatsPortable(const uint16_t *in, float *out, size_t n) {
         out[i] = HalfToFloat(bits);
     }
     return n;
-}
-
-// F16C and AVX from CPUID leaf 1 (ECX bits 29 and 28); clang's __builtin_cpu_supports does
-// not know "f16c".
-bool CpuHasF16c() {
-    unsigned eax, ebx, ecx, edx;
-    if (!__get_cpuid(1, &eax, &ebx, &ecx, &edx)) return false;
-    return (ecx & (1u << 29)) && (ecx & (1u << 28));
 }
 
 size_t HalfsToFloats(const uint16_t *in, float *out, size_t n) {
@@ -245,8 +236,11 @@ BtfFactors ReadFactors(ByteReader &r, int scalarSize, uint32_t k, const std::str
                          std::to_string(f.cols) + " need more bytes than the file has left (" +
                          std::to_string(r.Remaining()) + ")",
                at);
+    f.offsetS = r.Offset();
     f.S = r.Scalars(k, scalarSize, what + " S");
+    f.offsetU = r.Offset();
     f.U = r.Scalars(size_t(f.rows) * k, scalarSize, what + " U");
+    f.offsetSxV = r.Offset();
     f.SxV = r.Scalars(size_t(f.cols) * k, scalarSize, what + " SxV");
     return f;
 }

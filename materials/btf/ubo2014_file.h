@@ -31,6 +31,9 @@ struct BtfFactors {
     int scalarSize = 2;  // bytes per stored scalar: 2 (half), 4, 8
     uint32_t k = 0, rows = 0, cols = 0;
     std::vector<float> S, U, SxV;
+    // Where S, U and SxV start in the file they were read from (set by ReadBtfFile, also for
+    // HeadersOnly: DfmfBtf::Load maps the payloads in place).
+    uint64_t offsetS = 0, offsetU = 0, offsetSxV = 0;
 };
 
 enum class BtfFormat { DFMF, FMF };

@@ -11,7 +11,11 @@ RGB BtfBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode) con
         wo.z = -wo.z;
         wi.z = -wi.z;
     }
-    RGB v = btf_->Eval(st_, wi, wo);
+    // The texel and view part is prepared once per shading point (per thread, reused while the
+    // same BxDF asks for further light directions).
+    thread_local BtfShadingPoint sp;
+    if (sp.btf != btf_ || sp.btfId != btf_->Id() || sp.st.x != st_.x || sp.st.y != st_.y || sp.wo != wo) btf_->Prepare(st_, wo, &sp);
+    RGB v = btf_->Eval(sp, wi);
     if (btf_->CosineIncluded()) v /= std::max(wi.z, 1e-4f);
     return v;
 }

@@ -46,7 +46,7 @@ std::shared_ptr<Texture> CreateBtfTexture(const TextureCreateContext &ctx) {
     }
     if (!btf) {
         try {
-            btf = std::make_shared<DfmfBtf>(ReadBtfFile(path), interp == "nearest");
+            btf = DfmfBtf::Load(path, interp == "nearest");
         } catch (const UserError &e) {
             throw UserError(ctx.loc, e.what());
         } catch (const std::invalid_argument &e) {

@@ -80,7 +80,8 @@ int RunSlice(const SliceArgs &a) {
         if (byIndex == byDir || (byIndex && (a.light < 0 || a.view < 0)) || (byDir && (a.lightDir.empty() || a.viewDir.empty())))
             throw UserError("btf slice: give either --light L --view V (measured indices) or --light-dir θ φ --view-dir θ φ (degrees)");
         if (byDir && a.raw) throw UserError("--raw: only with --light/--view (the stored channels of a measured pair)");
-        DfmfBtf btf(ReadBtfFile(a.file));
+        std::shared_ptr<DfmfBtf> loaded = DfmfBtf::Load(a.file);
+        const DfmfBtf &btf = *loaded;
         if (byDir) {
             const Vector3f wi = DirectionOf(a.lightDir, "--light-dir"), wo = DirectionOf(a.viewDir, "--view-dir");
             std::vector<RGB> s = btf.Slice(wi, wo);
@@ -124,13 +125,12 @@ struct EditArgs {
 // bendrt btf edit IN.btf OUT.btf OP 'PARAMS' [--mask M.png]: the operator on the eigen-textures.
 int RunBtfEdit(const EditArgs &a) {
     try {
-        BtfFile file = ReadBtfFile(a.in);
-        if (file.format != BtfFormat::DFMF) throw UserError(a.in + ": only DFMF files can be written back (this is FMF)");
-        DfmfBtf btf(std::move(file));
-        EditedData r = RunCliEdit(btf, a.edit);
+        std::shared_ptr<DfmfBtf> btf = DfmfBtf::Load(a.in);
+        if (btf->File().format != BtfFormat::DFMF) throw UserError(a.in + ": only DFMF files can be written back (this is FMF)");
+        EditedData r = RunCliEdit(*btf, a.edit);
         std::filesystem::path dir = std::filesystem::path(a.out).parent_path();
         if (!dir.empty()) std::filesystem::create_directories(dir);
-        WriteDfmfFile(a.out, static_cast<const DfmfBtf &>(*r.data).File());
+        WriteDfmfFile(a.out, static_cast<const DfmfBtf &>(*r.data).ToFile());
         return 0;
     } catch (const std::exception &e) {
         return ReportUserError(e);
@@ -197,8 +197,7 @@ struct ExportArgs {
 
 int RunExport(const ExportArgs &a) {
     try {
-        DfmfBtf btf(ReadBtfFile(a.file));
-        auto files = ExportImageSet(btf, a.dir, a.lights, a.views);
+        auto files = ExportImageSet(*DfmfBtf::Load(a.file), a.dir, a.lights, a.views);
         std::printf("%s: %zu images (tl{θ}_pl{φ}_tv{θ}_pv{φ}.exr, linear RGB)\n", a.dir.c_str(), files.size());
         return 0;
     } catch (const std::exception &e) {

@@ -90,7 +90,8 @@ CortexTrainingSet SpotlightTrainingSet(const std::vector<std::string> &btfs, dou
     };
     const Vector3f zenith(0, 0, 1);
     for (const std::string &path : btfs) {
-        DfmfBtf btf(ReadBtfFile(path));
+        const std::shared_ptr<DfmfBtf> loaded = DfmfBtf::Load(path);
+        const DfmfBtf &btf = *loaded;
         if (set.pairs.empty()) {
             set.rows = btf.Height(), set.cols = btf.Width();
             set.texelsPerDegree = TexelsPerDegree(btf.MmPerTexel());

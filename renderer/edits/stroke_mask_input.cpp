@@ -109,7 +109,7 @@ MaskMaterial LoadMaskMaterial(const std::string &path) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     try {
-        if (ext == ".btf") return MaskMaterialFromBtf(DfmfBtf(ReadBtfFile(path)));
+        if (ext == ".btf") return MaskMaterialFromBtf(*DfmfBtf::Load(path));
         if (ext == ".exr") return MaskMaterialFromSvbrdf(*ReadSvbrdfExr(path));
     } catch (const UserError &) {
         throw;

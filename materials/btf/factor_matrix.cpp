@@ -1,0 +1,317 @@
+#include "materials/btf/factor_matrix.h"
+
+#include <cpuid.h>
+#include <immintrin.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstring>
+
+#include "materials/btf/ubo2014_file.h"
+
+namespace bendrt {
+
+bool CpuHasF16c() {
+    unsigned eax, ebx, ecx, edx;
+    if (!__get_cpuid(1, &eax, &ebx, &ecx, &edx)) return false;
+    return (ecx & (1u << 29)) && (ecx & (1u << 28));  // F16C, AVX
+}
+
+namespace {
+
+// AVX2 + FMA + F16C, checked once (clang's __builtin_cpu_supports does not know "f16c").
+bool CpuHasAvx2F16c() {
+    static const bool yes = CpuHasF16c() && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    return yes;
+}
+
+std::atomic<bool> forcePortable{false};
+
+bool UseAvx2() { return CpuHasAvx2F16c() && !forcePortable.load(std::memory_order_relaxed); }
+
+template <bool Half> inline float LoadScalar(const uint8_t *row, uint32_t j) {
+    if constexpr (Half) {
+        uint16_t h;
+        std::memcpy(&h, row + 2 * size_t(j), 2);
+        return HalfToFloat(h);
+    } else {
+        float f;
+        std::memcpy(&f, row + 4 * size_t(j), 4);
+        return f;
+    }
+}
+
+// Eight values from column j on; `left` < 8 reads only that many (the rest zero), so the tail of
+// a row needs no scalar loop.
+template <bool Half>
+__attribute__((target("avx2,fma,f16c"))) inline __m256 Load8(const uint8_t *row, uint32_t j, uint32_t left = 8) {
+    if (left < 8) {
+        alignas(32) uint8_t tmp[32] = {};
+        std::memcpy(tmp, row + (Half ? 2 : 4) * size_t(j), left * (Half ? 2 : 4));
+        return Load8<Half>(tmp, 0);
+    }
+    if constexpr (Half)
+        return _mm256_cvtph_ps(_mm_loadu_si128(reinterpret_cast<const __m128i *>(row + 2 * size_t(j))));
+    else
+        return _mm256_loadu_ps(reinterpret_cast<const float *>(row + 4 * size_t(j)));
+}
+
+__attribute__((target("avx2,fma,f16c"))) inline __m256 LoadFloats8(const float *s, uint32_t left) {
+    if (left >= 8) return _mm256_loadu_ps(s);
+    alignas(32) float tmp[8] = {};
+    std::memcpy(tmp, s, left * 4);
+    return _mm256_load_ps(tmp);
+}
+
+__attribute__((target("avx2,fma,f16c"))) inline float HorizontalSum(__m256 v) {
+    __m128 h = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+    h = _mm_add_ps(h, _mm_movehl_ps(h, h));
+    h = _mm_add_ss(h, _mm_shuffle_ps(h, h, 1));
+    return _mm_cvtss_f32(h);
+}
+
+template <bool Half>
+__attribute__((target("avx2,fma,f16c"))) void RowSumAvx2(const uint8_t *const *r, const float *w, int n, uint32_t k,
+                                                         float *out) {
+    for (uint32_t j = 0; j < k; j += 8) {
+        const uint32_t left = std::min<uint32_t>(8, k - j);
+        __m256 acc = _mm256_mul_ps(_mm256_set1_ps(w[0]), Load8<Half>(r[0], j, left));
+        for (int i = 1; i < n; ++i) acc = _mm256_fmadd_ps(_mm256_set1_ps(w[i]), Load8<Half>(r[i], j, left), acc);
+        if (left == 8) {
+            _mm256_storeu_ps(out + j, acc);
+        } else {
+            alignas(32) float tmp[8];
+            _mm256_store_ps(tmp, acc);
+            std::memcpy(out + j, tmp, left * 4);
+        }
+    }
+}
+
+// N rows, each dotted with s in its own accumulator (N independent FMA chains), weighted at the end.
+template <bool Half, int N>
+__attribute__((target("avx2,fma,f16c"))) float RowsDotAvx2N(const uint8_t *const *r, const float *w, uint32_t k,
+                                                            const float *s) {
+    __m256 acc[N];
+    for (int i = 0; i < N; ++i) acc[i] = _mm256_setzero_ps();
+    for (uint32_t j = 0; j < k; j += 8) {
+        const uint32_t left = std::min<uint32_t>(8, k - j);
+        const __m256 sv = LoadFloats8(s + j, left);
+        for (int i = 0; i < N; ++i) acc[i] = _mm256_fmadd_ps(Load8<Half>(r[i], j, left), sv, acc[i]);
+    }
+    __m256 total = _mm256_mul_ps(_mm256_set1_ps(w[0]), acc[0]);
+    for (int i = 1; i < N; ++i) total = _mm256_fmadd_ps(_mm256_set1_ps(w[i]), acc[i], total);
+    return HorizontalSum(total);
+}
+
+template <bool Half>
+__attribute__((target("avx2,fma,f16c"))) float RowsDotAvx2(const uint8_t *const *r, const float *w, int n, uint32_t k,
+                                                           const float *s) {
+    switch (n) {
+    case 1: return RowsDotAvx2N<Half, 1>(r, w, k, s);
+    case 2: return RowsDotAvx2N<Half, 2>(r, w, k, s);
+    case 3: return RowsDotAvx2N<Half, 3>(r, w, k, s);
+    case 4: return RowsDotAvx2N<Half, 4>(r, w, k, s);
+    case 6: return RowsDotAvx2N<Half, 6>(r, w, k, s);
+    case 9: return RowsDotAvx2N<Half, 9>(r, w, k, s);
+    default: {  // 5, 7, 8 and more: in groups
+        float sum = 0;
+        int i = 0;
+        for (; i + 3 <= n; i += 3) sum += RowsDotAvx2N<Half, 3>(r + i, w + i, k, s);
+        for (; i < n; ++i) sum += RowsDotAvx2N<Half, 1>(r + i, w + i, k, s);
+        return sum;
+    }
+    }
+}
+
+template <bool Half> void RowSumPortable(const uint8_t *const *r, const float *w, int n, uint32_t k, float *out) {
+    for (uint32_t j = 0; j < k; ++j) {
+        float a = 0;
+        for (int i = 0; i < n; ++i) a += w[i] * LoadScalar<Half>(r[i], j);
+        out[j] = a;
+    }
+}
+
+template <bool Half> float RowsDotPortable(const uint8_t *const *r, const float *w, int n, uint32_t k, const float *s) {
+    float sum = 0;
+    for (uint32_t j = 0; j < k; ++j) {
+        float u = 0;
+        for (int i = 0; i < n; ++i) u += w[i] * LoadScalar<Half>(r[i], j);
+        sum += u * s[j];
+    }
+    return sum;
+}
+
+constexpr int kMaxRows = 16;
+
+}  // namespace
+
+const char *FactorKernels() { return UseAvx2() ? "avx2-f16c" : "portable"; }
+
+void ForcePortableFactorKernels(bool portable) { forcePortable = portable; }
+
+FactorMatrix FactorMatrix::FromFloats(std::vector<float> values, size_t rows, uint32_t k, Scalar scalar) {
+    FactorMatrix m;
+    m.rows_ = rows;
+    m.k_ = k;
+    m.scalar_ = scalar;
+    if (scalar == Scalar::Float) {
+        auto owned = std::make_shared<std::vector<float>>(std::move(values));
+        m.bytes_ = reinterpret_cast<const uint8_t *>(owned->data());
+        m.owner_ = owned;
+    } else {
+        auto owned = std::make_shared<std::vector<uint16_t>>(values.size());
+        uint16_t *h = owned->data();
+        tbb::parallel_for(size_t(0), values.size(), size_t(1) << 16, [&](size_t i) {
+            for (size_t e = std::min(values.size(), i + (size_t(1) << 16)); i < e; ++i) h[i] = FloatToHalf(values[i]);
+        });
+        m.bytes_ = reinterpret_cast<const uint8_t *>(owned->data());
+        m.owner_ = owned;
+    }
+    return m;
+}
+
+FactorMatrix FactorMatrix::View(std::shared_ptr<const void> owner, const void *data, size_t rows, uint32_t k,
+                                Scalar scalar) {
+    FactorMatrix m;
+    m.owner_ = std::move(owner);
+    m.bytes_ = static_cast<const uint8_t *>(data);
+    m.rows_ = rows;
+    m.k_ = k;
+    m.scalar_ = scalar;
+    return m;
+}
+
+float FactorMatrix::At(size_t r, uint32_t j) const {
+    const uint8_t *row = static_cast<const uint8_t *>(Row(r));
+    return scalar_ == Scalar::Half ? LoadScalar<true>(row, j) : LoadScalar<false>(row, j);
+}
+
+std::vector<float> FactorMatrix::ToFloats() const {
+    std::vector<float> out(rows_ * k_);
+    tbb::parallel_for(size_t(0), rows_, [&](size_t r) {
+        for (uint32_t j = 0; j < k_; ++j) out[r * k_ + j] = At(r, j);
+    });
+    return out;
+}
+
+void FactorMatrix::Column(uint32_t j, float *out) const {
+    tbb::parallel_for(size_t(0), rows_, size_t(4096), [&](size_t r) {
+        for (size_t e = std::min(rows_, r + 4096); r < e; ++r) out[r] = At(r, j);
+    });
+}
+
+std::vector<std::vector<float>> FactorMatrix::Columns() const {
+    std::vector<std::vector<float>> out(k_, std::vector<float>(rows_));
+    // Row blocks in parallel; within a block each row is read once and scattered to the planes.
+    tbb::parallel_for(size_t(0), rows_, size_t(1024), [&](size_t r) {
+        for (size_t e = std::min(rows_, r + 1024); r < e; ++r) {
+            const uint8_t *row = static_cast<const uint8_t *>(Row(r));
+            if (scalar_ == Scalar::Half)
+                for (uint32_t j = 0; j < k_; ++j) out[j][r] = LoadScalar<true>(row, j);
+            else
+                for (uint32_t j = 0; j < k_; ++j) out[j][r] = LoadScalar<false>(row, j);
+        }
+    });
+    return out;
+}
+
+FactorMatrix FactorMatrix::FromColumns(const std::vector<const float *> &columns, size_t rows, Scalar scalar) {
+    const uint32_t k = uint32_t(columns.size());
+    FactorMatrix m;
+    m.rows_ = rows;
+    m.k_ = k;
+    m.scalar_ = scalar;
+    auto fill = [&](auto *data) {
+        tbb::parallel_for(size_t(0), rows, size_t(1024), [&](size_t r) {
+            for (size_t e = std::min(rows, r + 1024); r < e; ++r)
+                for (uint32_t j = 0; j < k; ++j) {
+                    if constexpr (sizeof(*data) == 2) data[r * k + j] = FloatToHalf(columns[j][r]);
+                    else data[r * k + j] = columns[j][r];
+                }
+        });
+    };
+    if (scalar == Scalar::Half) {
+        auto owned = std::make_shared<std::vector<uint16_t>>(rows * k);
+        fill(owned->data());
+        m.bytes_ = reinterpret_cast<const uint8_t *>(owned->data());
+        m.owner_ = owned;
+    } else {
+        auto owned = std::make_shared<std::vector<float>>(rows * k);
+        fill(owned->data());
+        m.bytes_ = reinterpret_cast<const uint8_t *>(owned->data());
+        m.owner_ = owned;
+    }
+    return m;
+}
+
+void PrefetchRows(const FactorMatrix &m, const size_t *rows, int n) {
+    const size_t bytes = m.K() * m.ScalarBytes();
+    for (int i = 0; i < n; ++i) {
+        const char *p = static_cast<const char *>(m.Row(rows[i]));
+        for (size_t b = 0; b < bytes; b += 64) __builtin_prefetch(p + b);
+        __builtin_prefetch(p + bytes - 1);
+    }
+}
+
+void WeightedRowSum(const FactorMatrix &m, const size_t *rows, const float *w, int n, float *out) {
+    const uint8_t *r[kMaxRows];
+    for (int i = 0; i < n; ++i) r[i] = static_cast<const uint8_t *>(m.Row(rows[i]));
+    const bool half = m.Type() == FactorMatrix::Scalar::Half;
+    if (UseAvx2()) half ? RowSumAvx2<true>(r, w, n, m.K(), out) : RowSumAvx2<false>(r, w, n, m.K(), out);
+    else half ? RowSumPortable<true>(r, w, n, m.K(), out) : RowSumPortable<false>(r, w, n, m.K(), out);
+}
+
+float WeightedRowsDot(const FactorMatrix &m, const size_t *rows, const float *w, int n, const float *s) {
+    const uint8_t *r[kMaxRows];
+    for (int i = 0; i < n; ++i) r[i] = static_cast<const uint8_t *>(m.Row(rows[i]));
+    const bool half = m.Type() == FactorMatrix::Scalar::Half;
+    if (UseAvx2()) return half ? RowsDotAvx2<true>(r, w, n, m.K(), s) : RowsDotAvx2<false>(r, w, n, m.K(), s);
+    return half ? RowsDotPortable<true>(r, w, n, m.K(), s) : RowsDotPortable<false>(r, w, n, m.K(), s);
+}
+
+size_t FirstNonFinite(const void *data, size_t n, FactorMatrix::Scalar scalar) {
+    const uint8_t *p = static_cast<const uint8_t *>(data);
+    const bool half = scalar == FactorMatrix::Scalar::Half;
+    constexpr size_t kChunk = size_t(1) << 18;
+    std::atomic<size_t> first{n};
+    tbb::parallel_for(size_t(0), (n + kChunk - 1) / kChunk, [&](size_t c) {
+        const size_t b = c * kChunk, e = std::min(n, b + kChunk);
+        // A branch-free pass (vectorised) finds whether the chunk has one; only then its index.
+        unsigned bad = 0;
+        if (half) {
+            for (size_t i = b; i < e; ++i) {
+                uint16_t h;
+                std::memcpy(&h, p + 2 * i, 2);
+                bad |= (h & 0x7c00u) == 0x7c00u;
+            }
+        } else {
+            for (size_t i = b; i < e; ++i) {
+                uint32_t f;
+                std::memcpy(&f, p + 4 * i, 4);
+                bad |= (f & 0x7f800000u) == 0x7f800000u;
+            }
+        }
+        if (!bad) return;
+        for (size_t i = b; i < e; ++i) {
+            bool nf;
+            if (half) {
+                uint16_t h;
+                std::memcpy(&h, p + 2 * i, 2);
+                nf = (h & 0x7c00u) == 0x7c00u;
+            } else {
+                uint32_t f;
+                std::memcpy(&f, p + 4 * i, 4);
+                nf = (f & 0x7f800000u) == 0x7f800000u;
+            }
+            if (nf) {
+                size_t cur = first.load();
+                while (i < cur && !first.compare_exchange_weak(cur, i)) {}
+                return;
+            }
+        }
+    });
+    return first.load();
+}
+
+}  // namespace bendrt

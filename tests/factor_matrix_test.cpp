@@ -1,0 +1,197 @@
+// FactorMatrix and the BTF evaluation kernels: both kernel sets (AVX2/F16C and portable) and
+// both precisions against double-precision sums; a loaded (memory-mapped, half) BTF against the
+// same file read and converted to floats by ReadBtfFile; the two-step evaluation against the
+// one-step; load errors; edits of a mapped BTF leave the file's mapping untouched.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "materials/btf/dfmf_btf.h"
+#include "materials/btf/dome1_sampling.h"
+#include "renderer/core/rng.h"
+#include "renderer/core/sampling.h"
+#include "tests/test_util.h"
+
+namespace bendrt {
+namespace {
+
+struct KernelSet {
+    bool portable;
+};
+
+class FactorKernelsTest : public ::testing::TestWithParam<KernelSet> {
+  protected:
+    void SetUp() override { ForcePortableFactorKernels(GetParam().portable); }
+    void TearDown() override { ForcePortableFactorKernels(false); }
+};
+
+TEST_P(FactorKernelsTest, WeightedRowsMatchDoubleSums) {
+    RNG rng(7);
+    for (uint32_t k : {1u, 5u, 8u, 13u, 64u, 100u}) {
+        const size_t rows = 40;
+        std::vector<float> v(rows * k);
+        for (float &x : v) x = rng.Uniform() * 2 - 1;
+        for (auto scalar : {FactorMatrix::Scalar::Half, FactorMatrix::Scalar::Float}) {
+            FactorMatrix m = FactorMatrix::FromFloats(v, rows, k, scalar);
+            std::vector<float> s(k);
+            for (float &x : s) x = rng.Uniform() * 2 - 1;
+            for (int n = 1; n <= 9; ++n) {
+                size_t idx[9];
+                float w[9];
+                for (int i = 0; i < n; ++i) idx[i] = size_t(rng.Uniform() * rows) % rows, w[i] = rng.Uniform();
+                std::vector<float> sum(k);
+                WeightedRowSum(m, idx, w, n, sum.data());
+                double dot = 0;
+                for (uint32_t j = 0; j < k; ++j) {
+                    double e = 0;
+                    for (int i = 0; i < n; ++i) e += double(w[i]) * m.At(idx[i], j);  // At: the stored value
+                    ASSERT_NEAR(sum[j], e, 1e-5) << "k " << k << " n " << n << " j " << j;
+                    dot += e * s[j];
+                }
+                EXPECT_NEAR(WeightedRowsDot(m, idx, w, n, s.data()), dot, 1e-4 * (1 + std::abs(dot))) << k << " " << n;
+            }
+            // Half storage rounds as the DFMF writer does.
+            for (size_t i = 0; i < v.size(); ++i)
+                ASSERT_EQ(m.At(i / k, uint32_t(i % k)),
+                          scalar == FactorMatrix::Scalar::Half ? HalfToFloat(FloatToHalf(v[i])) : v[i]);
+        }
+    }
+}
+
+TEST_P(FactorKernelsTest, ColumnsRoundTrip) {
+    std::vector<float> v(30 * 7);
+    for (size_t i = 0; i < v.size(); ++i) v[i] = float(i) * 0.25f - 9;
+    FactorMatrix m = FactorMatrix::FromFloats(v, 30, 7, FactorMatrix::Scalar::Half);
+    auto cols = m.Columns();
+    ASSERT_EQ(cols.size(), 7u);
+    std::vector<const float *> p;
+    for (auto &c : cols) p.push_back(c.data());
+    FactorMatrix back = FactorMatrix::FromColumns(p, 30, FactorMatrix::Scalar::Half);
+    EXPECT_EQ(back.ToFloats(), m.ToFloats());
+    std::vector<float> c3(30);
+    m.Column(3, c3.data());
+    EXPECT_EQ(c3, cols[3]);
+}
+
+TEST(FactorKernels, NonFiniteValuesAreFound) {
+    std::vector<uint16_t> h(1000, FloatToHalf(0.5f));
+    EXPECT_EQ(FirstNonFinite(h.data(), h.size(), FactorMatrix::Scalar::Half), h.size());
+    h[777] = 0x7c00;  // +inf
+    h[901] = 0x7e00;  // NaN
+    EXPECT_EQ(FirstNonFinite(h.data(), h.size(), FactorMatrix::Scalar::Half), 777u);
+    std::vector<float> f(600000, 1.f);
+    f[500001] = std::nanf("");
+    EXPECT_EQ(FirstNonFinite(f.data(), f.size(), FactorMatrix::Scalar::Float), 500001u);
+}
+
+// A random half DFMF over the Dome 1 sampling (k 9/5/4: every kernel tail), colour model 11.
+BtfFile RandomHalfBtf(int w, int h) {
+    BtfFile b;
+    b.views = b.lights = Dome1Directions();
+    b.width = w;
+    b.height = h;
+    RNG rng(3);
+    const uint32_t ks[3] = {9, 5, 4};
+    for (int c = 0; c < 3; ++c) {
+        BtfFactors f;
+        f.scalarSize = 2;
+        f.k = ks[c];
+        f.rows = 151 * 151;
+        f.cols = uint32_t(w * h);
+        f.S.assign(f.k, 1.f);
+        f.U.resize(size_t(f.rows) * f.k);
+        f.SxV.resize(size_t(f.cols) * f.k);
+        for (float &x : f.U) x = (rng.Uniform() - 0.5f) * 0.2f;
+        for (float &x : f.SxV) x = (rng.Uniform() - 0.5f) * (c == 0 ? 2.f : 0.5f);
+        b.channels.push_back(std::move(f));
+    }
+    return b;
+}
+
+TEST_P(FactorKernelsTest, LoadedHalfBtfEvaluatesAsTheFloatReadOfTheSameFile) {
+    const std::string dir = test::TempDir("factor-load");
+    WriteDfmfFile(dir + "/r.btf", RandomHalfBtf(6, 5));
+    std::shared_ptr<DfmfBtf> mapped = DfmfBtf::Load(dir + "/r.btf");
+    DfmfBtf floats(ReadBtfFile(dir + "/r.btf"));  // ReadBtfFile converts the halves exactly
+    EXPECT_EQ(mapped->U(0).Type(), FactorMatrix::Scalar::Half);
+    EXPECT_EQ(floats.U(0).Type(), FactorMatrix::Scalar::Float);
+    RNG rng(11);
+    BtfShadingPoint sp;
+    for (int i = 0; i < 300; ++i) {
+        Point2f st(rng.Uniform(), rng.Uniform());
+        Vector3f wo = SampleUniformHemisphere({rng.Uniform(), rng.Uniform()});
+        mapped->Prepare(st, wo, &sp);
+        for (int j = 0; j < 3; ++j) {
+            Vector3f wi = SampleUniformHemisphere({rng.Uniform(), rng.Uniform()});
+            RGB a = mapped->Eval(sp, wi), b = floats.Eval(st, wi, wo), c = mapped->Eval(st, wi, wo);
+            for (int ch = 0; ch < 3; ++ch) {
+                ASSERT_NEAR(a[ch], b[ch], 1e-4f * (1 + b[ch])) << i;
+                ASSERT_EQ(a[ch], c[ch]);  // two steps = one step
+            }
+        }
+    }
+    // The whole file back: byte-identical to what was written.
+    EXPECT_EQ(EncodeDfmf(mapped->ToFile()), EncodeDfmf(ReadBtfFile(dir + "/r.btf")));
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, FactorKernelsTest, ::testing::Values(KernelSet{false}, KernelSet{true}),
+                         [](const auto &info) { return info.param.portable ? "portable" : "native"; });
+
+TEST(DfmfBtfLoad, NonFinitePayloadAndTruncationAreErrorsNamingTheFieldAndOffset) {
+    const std::string dir = test::TempDir("factor-load-errors");
+    BtfFile b = RandomHalfBtf(4, 3);
+    WriteDfmfFile(dir + "/ok.btf", b);
+    BtfFile head = ReadBtfFile(dir + "/ok.btf", BtfRead::HeadersOnly);
+    std::vector<char> bytes;
+    {
+        std::ifstream in(dir + "/ok.btf", std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const uint64_t at = head.channels[1].offsetSxV + 2 * 4;  // element 4 of channel 1's SxV
+    std::vector<char> bad = bytes;
+    bad[at] = 0x00;
+    bad[at + 1] = 0x7c;  // +inf
+    {
+        std::ofstream out(dir + "/bad.btf", std::ios::binary);
+        out.write(bad.data(), std::streamsize(bad.size()));
+    }
+    auto e = test::ErrorsOf([&] { DfmfBtf::Load(dir + "/bad.btf"); });
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_NE(e[0].find("bad.btf: byte offset " + std::to_string(at) + ": channel 1 SxV: non-finite value at element 4"),
+              std::string::npos)
+        << e[0];
+    {
+        std::ofstream out(dir + "/cut.btf", std::ios::binary);
+        out.write(bytes.data(), std::streamsize(bytes.size() - 3));
+    }
+    e = test::ErrorsOf([&] { DfmfBtf::Load(dir + "/cut.btf"); });
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_NE(e[0].find("cut.btf: byte offset"), std::string::npos) << e[0];
+    EXPECT_NE(e[0].find("need more bytes than the file has left"), std::string::npos) << e[0];
+}
+
+TEST(DfmfBtfLoad, EditingAMappedBtfCopiesOnlyWhatChanges) {
+    const std::string dir = test::TempDir("factor-load-edit");
+    WriteDfmfFile(dir + "/r.btf", RandomHalfBtf(4, 4));
+    std::shared_ptr<DfmfBtf> btf = DfmfBtf::Load(dir + "/r.btf");
+    const RGB before = btf->Eval(Point2f(0.4f, 0.6f), Vector3f(0, 0, 1), Vector3f(0, 0, 1));
+    TextureStack s = btf->EigenTextures();
+    for (float &v : s.Plane(s.FindPlane("U.0"))) v *= 2;
+    EditedData edited = btf->WithEditedStack(s);
+    auto *out = static_cast<const DfmfBtf *>(edited.data.get());
+    EXPECT_EQ(out->U(1).Row(0), btf->U(1).Row(0));    // U is shared, not copied
+    EXPECT_NE(out->SxV(1).Row(0), btf->SxV(1).Row(0));  // SxV is new
+    EXPECT_EQ(out->SxV(1).Type(), FactorMatrix::Scalar::Half);  // in the file's precision
+    EXPECT_NE(out->Id(), btf->Id());
+    for (size_t t = 0; t < 16; ++t) {
+        EXPECT_EQ(out->SxV(1).At(t, 0), HalfToFloat(FloatToHalf(2 * btf->SxV(1).At(t, 0))));
+        EXPECT_EQ(out->SxV(1).At(t, 1), btf->SxV(1).At(t, 1));
+    }
+    const RGB after = btf->Eval(Point2f(0.4f, 0.6f), Vector3f(0, 0, 1), Vector3f(0, 0, 1));
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(before[c], after[c]);  // the source is unchanged
+}
+
+}  // namespace
+}  // namespace bendrt
