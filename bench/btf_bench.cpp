@@ -10,7 +10,8 @@
 //   BM_BtfEval/lights:N  evaluations per second per core at random texels and directions, N light
 //                        directions per shading point (Prepare once, then N Evals; a path tracer
 //                        does 2: the light sample and the BSDF sample). Target ≥ 2 M/s at N = 2.
-//   BM_BtfSphereRender   scenes/btf-sphere.pbrt at 16 spp, btf (1) vs the same with diffuse (0)
+//   BM_BtfSphereRender   scenes/btf-sphere.pbrt at 16 spp: material 0 diffuse, 1 the baked BTFs,
+//                        2 the UBO2014-size file on both spheres (target: 2 within 1.3x of 0)
 //   BM_BtfBake/<size>    bendrt btf bake of the matgen leather at 64 and 128 texels
 #include <benchmark/benchmark.h>
 
@@ -139,6 +140,8 @@ void BM_BtfEval(benchmark::State &state) {
 
 void BM_BtfSphereRender(benchmark::State &state) {
     std::string text = bench::ReadText(kScenes + "/btf-sphere.pbrt");
+    if (state.range(0) == 2)
+        for (const char *f : {"assets/knit.btf", "assets/leather.btf"}) text = bench::ReplaceAll(text, f, Ubo2014SizeFile());
     if (state.range(0) == 0)
         for (const char *m : {"Material \"btf\" \"texture btf\" \"knit\"", "Material \"btf\" \"texture btf\" \"leather\""})
             text = bench::ReplaceAll(text, m, "Material \"diffuse\" \"rgb reflectance\" [0.5 0.4 0.3]");
@@ -158,7 +161,7 @@ BENCHMARK(BM_BtfInfoProcess)->Iterations(5)->UseManualTime()->Unit(benchmark::kM
 BENCHMARK(BM_BtfReadFull)->Iterations(3)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_NumpyPeer)->Iterations(3)->UseManualTime()->Unit(benchmark::kSecond);
 BENCHMARK(BM_BtfEval)->Arg(1)->Arg(2)->Arg(8)->ArgName("lights")->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_BtfSphereRender)->Arg(0)->Arg(1)->ArgName("btf")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_BtfSphereRender)->Arg(0)->Arg(1)->Arg(2)->ArgName("material")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_BtfBake)->Arg(64)->Arg(128)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace

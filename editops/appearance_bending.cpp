@@ -45,21 +45,24 @@ std::vector<float> FourierTable(int rows, int cols, const BendSettings &s, const
     });
 }
 
-// The edited plane (in the range domain) for one plane of values.
-void EditPlane(std::vector<float> &v, int rows, int cols, const BendSettings &s, const ResolvedBend &r,
+// Edits one plane (in the range domain) in place.
+void EditPlane(std::span<float> v, int rows, int cols, const BendSettings &s, const ResolvedBend &r,
                const std::vector<float> *fourierTable = nullptr) {
     if (s.basis == BendBasis::Fourier) {
         if (fourierTable) ApplyGainTable(v, rows, cols, *fourierTable);
         else ApplyGainTable(v, rows, cols, FourierTable(rows, cols, s, r));
         return;
     }
-    auto f = DaubechiesFilters::Db(r.waveletOrder);
-    int levels = *std::max_element(r.octaves.begin(), r.octaves.end());
-    auto d = Wavedec2(v, rows, cols, f, s.boundary, levels);
+    const auto f = DaubechiesFilters::Db(r.waveletOrder);
+    const int levels = *std::max_element(r.octaves.begin(), r.octaves.end());
+    // Per thread and reused: fresh sub-band vectors for every plane cost page faults, which
+    // the kernel serialises across threads (measured in BM_Bend).
+    thread_local WaveletDecomposition d;
+    Wavedec2(v, rows, cols, f, s.boundary, levels, &d);
     for (int j : r.octaves)
         for (auto *band : {&d.details[j - 1].H, &d.details[j - 1].V, &d.details[j - 1].D})
             for (float &c : *band) c = float(c * r.gain);
-    v = Waverec2(d, f, s.boundary);
+    Waverec2(d, f, s.boundary, v);
 }
 }  // namespace
 
@@ -153,11 +156,7 @@ void BendPlanes(EditPlanes &p, const BendSettings &s) {
     ResolvedBend r = ResolveBend(s, p.rows, p.cols, p.mmPerTexel);
     const std::vector<float> table =
         s.basis == BendBasis::Fourier ? FourierTable(p.rows, p.cols, s, r) : std::vector<float>();
-    tbb::parallel_for(size_t(0), p.planes.size(), [&](size_t i) {
-        std::vector<float> v(p.planes[i].begin(), p.planes[i].end());
-        EditPlane(v, p.rows, p.cols, s, r, &table);
-        std::copy(v.begin(), v.end(), p.planes[i].begin());
-    });
+    tbb::parallel_for(size_t(0), p.planes.size(), [&](size_t i) { EditPlane(p.planes[i], p.rows, p.cols, s, r, &table); });
 }
 
 void ApplyBend(TextureStack &stack, const std::vector<int> &planes, const BendSettings &s, std::span<const float> mask,

@@ -1,5 +1,6 @@
 #include "editops/daubechies_wavelet.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -113,6 +114,69 @@ void Synthesize(const double *lo, const double *hi, int m, int n, const Daubechi
     // Samples of the period beyond n (the odd-length extension) are dropped, as before.
 }
 
+// The same steps along y for every column at once: output row k is a combination of input
+// rows, so each tap is one contiguous row update (vectorised) instead of a strided gather per
+// column. The row indices follow Analyze/Synthesize's boundary handling exactly.
+int AnalysisSourceRow(int k, int j, int n, int L, WaveletBoundary mode) {
+    if (mode == WaveletBoundary::Symmetric) return SymmetricIndex(2L * k + 1 - j, n);
+    const int M = n + (n & 1);
+    const int w = ((L / 2 + 2 * k - j) % M + M) % M;
+    return w < n ? w : n - 1;
+}
+
+// in: n rows of w values; lo, hi: DwtCoeffLength rows each.
+template <typename T>
+void AnalyzeRows(const T *in, int n, int w, const DaubechiesFilters &f, WaveletBoundary mode, double *lo, double *hi) {
+    const int L = f.Length(), m = DwtCoeffLength(n, L, mode);
+    for (int k = 0; k < m; ++k) {
+        double *a = lo + size_t(k) * w, *d = hi + size_t(k) * w;
+        {
+            const T *src = in + size_t(AnalysisSourceRow(k, 0, n, L, mode)) * w;
+            for (int x = 0; x < w; ++x) {
+                a[x] = f.decLo[0] * src[x];
+                d[x] = f.decHi[0] * src[x];
+            }
+        }
+        for (int j = 1; j < L; ++j) {
+            const T *src = in + size_t(AnalysisSourceRow(k, j, n, L, mode)) * w;
+            const double cl = f.decLo[j], ch = f.decHi[j];
+            for (int x = 0; x < w; ++x) {
+                a[x] += cl * src[x];
+                d[x] += ch * src[x];
+            }
+        }
+    }
+}
+
+// lo, hi: m rows of w values each; out: n rows.
+template <typename TL, typename TH>
+void SynthesizeRows(const TL *lo, const TH *hi, int m, int n, int w, const DaubechiesFilters &f, WaveletBoundary mode,
+                    double *out) {
+    const int L = f.Length();
+    std::fill(out, out + size_t(n) * w, 0.0);
+    auto add = [&](int t, int k, double cl, double ch) {
+        double *o = out + size_t(t) * w;
+        const TL *l = lo + size_t(k) * w;
+        const TH *h = hi + size_t(k) * w;
+        for (int x = 0; x < w; ++x) o[x] += cl * l[x] + ch * h[x];
+    };
+    if (mode == WaveletBoundary::Symmetric) {
+        for (int t = 0; t < n; ++t)
+            for (int j = 0; j < L; ++j) {
+                const int u = t + L - 2 - j;
+                if (u < 0 || (u & 1) || u / 2 >= m) continue;
+                add(t, u / 2, f.recLo[j], f.recHi[j]);
+            }
+        return;
+    }
+    const int M = 2 * m;
+    for (int k = 0; k < m; ++k)
+        for (int j = 0; j < L; ++j) {
+            const int t = ((L / 2 + 2 * k - j) % M + M) % M;
+            if (t < n) add(t, k, f.decLo[j], f.decHi[j]);
+        }
+}
+
 }  // namespace
 
 DaubechiesFilters DaubechiesFilters::Db(int order) {
@@ -151,16 +215,25 @@ int DwtMaxLevel(int n, int L) {
 
 WaveletDecomposition Wavedec2(std::span<const float> plane, int rows, int cols, const DaubechiesFilters &f,
                               WaveletBoundary mode, int levels) {
+    WaveletDecomposition d;
+    Wavedec2(plane, rows, cols, f, mode, levels, &d);
+    return d;
+}
+
+void Wavedec2(std::span<const float> plane, int rows, int cols, const DaubechiesFilters &f, WaveletBoundary mode,
+              int levels, WaveletDecomposition *out) {
     if (levels < 1) throw std::invalid_argument("wavelet decomposition needs at least one level");
     if (rows <= 0 || cols <= 0 || plane.size() != size_t(rows) * cols)
         throw std::invalid_argument("wavelet decomposition of an empty or mis-sized plane");
-    WaveletDecomposition d;
+    WaveletDecomposition &d = *out;
     d.rows = rows;
     d.cols = cols;
+    d.levelInputSize.clear();
+    d.details.resize(size_t(levels));
     // Scratch buffers are per thread and only grow: fresh multi-megabyte vectors per level and
     // plane cost page faults, which the kernel serialises across threads (measured: the db6 bend
     // of 228 planes ran on one core).
-    thread_local std::vector<double> a, lo, hi, col, outLo, outHi, ll, lh, hl, hh;
+    thread_local std::vector<double> a, lo, hi, ll, lh, hl, hh;
     a.assign(plane.begin(), plane.end());
     int r = rows, c = cols;
     const int L = f.Length();
@@ -171,33 +244,17 @@ WaveletDecomposition Wavedec2(std::span<const float> plane, int rows, int cols, 
         lo.resize(size_t(r) * mc);
         hi.resize(size_t(r) * mc);
         for (int y = 0; y < r; ++y) Analyze(&a[size_t(y) * c], c, f, mode, &lo[size_t(y) * mc], &hi[size_t(y) * mc]);
-        // Along y (axis 0) for every column of both halves.
-        col.resize(r);
-        outLo.resize(mr);
-        outHi.resize(mr);
+        // Along y (axis 0) for both halves.
         for (auto *v : {&ll, &lh, &hl, &hh}) v->resize(size_t(mr) * mc);
-        for (int x = 0; x < mc; ++x) {
-            for (int y = 0; y < r; ++y) col[y] = lo[size_t(y) * mc + x];
-            Analyze(col.data(), r, f, mode, outLo.data(), outHi.data());
-            for (int y = 0; y < mr; ++y) {
-                ll[size_t(y) * mc + x] = outLo[y];
-                lh[size_t(y) * mc + x] = outHi[y];  // low along x, high along y: pywt's cH
-            }
-            for (int y = 0; y < r; ++y) col[y] = hi[size_t(y) * mc + x];
-            Analyze(col.data(), r, f, mode, outLo.data(), outHi.data());
-            for (int y = 0; y < mr; ++y) {
-                hl[size_t(y) * mc + x] = outLo[y];  // high along x, low along y: cV
-                hh[size_t(y) * mc + x] = outHi[y];  // cD
-            }
-        }
-        WaveletDetail det;
+        AnalyzeRows(lo.data(), r, mc, f, mode, ll.data(), lh.data());  // lh: low along x, high along y: pywt's cH
+        AnalyzeRows(hi.data(), r, mc, f, mode, hl.data(), hh.data());  // hl: cV, hh: cD
+        WaveletDetail &det = d.details[size_t(level)];  // reused: its vectors keep their capacity
         det.rows = mr;
         det.cols = mc;
         const size_t nd = size_t(mr) * mc;
         det.H.assign(lh.begin(), lh.begin() + nd);
         det.V.assign(hl.begin(), hl.begin() + nd);
         det.D.assign(hh.begin(), hh.begin() + nd);
-        d.details.push_back(std::move(det));
         std::swap(a, ll);
         a.resize(nd);
         r = mr;
@@ -206,36 +263,27 @@ WaveletDecomposition Wavedec2(std::span<const float> plane, int rows, int cols, 
     d.approxRows = r;
     d.approxCols = c;
     d.approx.assign(a.begin(), a.begin() + size_t(r) * c);
-    return d;
 }
 
 std::vector<float> Waverec2(const WaveletDecomposition &d, const DaubechiesFilters &f, WaveletBoundary mode) {
-    thread_local std::vector<double> a, lo, hi, cl, ch, out, next;  // per thread, only grow (see Wavedec2)
+    std::vector<float> out(size_t(d.rows) * d.cols);
+    Waverec2(d, f, mode, out);
+    return out;
+}
+
+void Waverec2(const WaveletDecomposition &d, const DaubechiesFilters &f, WaveletBoundary mode, std::span<float> out) {
+    if (out.size() != size_t(d.rows) * d.cols) throw std::invalid_argument("wavelet reconstruction into a mis-sized plane");
+    thread_local std::vector<double> a, lo, hi, next;  // per thread, only grow (see Wavedec2)
     a.assign(d.approx.begin(), d.approx.end());
     for (int level = int(d.details.size()) - 1; level >= 0; --level) {
         const WaveletDetail &det = d.details[level];
         auto [r, c] = d.levelInputSize[level];
         const int mr = det.rows, mc = det.cols;
-        // Inverse along y for each column: (ll, lh) -> lo, (hl, hh) -> hi.
+        // Inverse along y: (ll, lh) -> lo, (hl, hh) -> hi.
         lo.resize(size_t(r) * mc);
         hi.resize(size_t(r) * mc);
-        cl.resize(mr);
-        ch.resize(mr);
-        out.resize(r);
-        for (int x = 0; x < mc; ++x) {
-            for (int y = 0; y < mr; ++y) {
-                cl[y] = a[size_t(y) * mc + x];
-                ch[y] = det.H[size_t(y) * mc + x];
-            }
-            Synthesize(cl.data(), ch.data(), mr, r, f, mode, out.data());
-            for (int y = 0; y < r; ++y) lo[size_t(y) * mc + x] = out[y];
-            for (int y = 0; y < mr; ++y) {
-                cl[y] = det.V[size_t(y) * mc + x];
-                ch[y] = det.D[size_t(y) * mc + x];
-            }
-            Synthesize(cl.data(), ch.data(), mr, r, f, mode, out.data());
-            for (int y = 0; y < r; ++y) hi[size_t(y) * mc + x] = out[y];
-        }
+        SynthesizeRows(a.data(), det.H.data(), mr, r, mc, f, mode, lo.data());
+        SynthesizeRows(det.V.data(), det.D.data(), mr, r, mc, f, mode, hi.data());
         // Inverse along x for each row.
         next.resize(size_t(r) * c);
         for (int y = 0; y < r; ++y)
@@ -243,7 +291,7 @@ std::vector<float> Waverec2(const WaveletDecomposition &d, const DaubechiesFilte
         std::swap(a, next);
         a.resize(size_t(r) * c);
     }
-    return std::vector<float>(a.begin(), a.end());
+    std::copy(a.begin(), a.begin() + out.size(), out.begin());
 }
 
 }  // namespace bendrt

@@ -48,7 +48,12 @@ struct WaveletDecomposition {
 // in double precision. Throws std::invalid_argument for levels < 1 or an empty plane.
 WaveletDecomposition Wavedec2(std::span<const float> plane, int rows, int cols, const DaubechiesFilters &f,
                               WaveletBoundary mode, int levels);
-// The inverse: a rows x cols plane (cropped like pywt's waverec2 for odd sizes).
+// The same into an existing decomposition, whose vectors are reused (no allocation once warm).
+void Wavedec2(std::span<const float> plane, int rows, int cols, const DaubechiesFilters &f, WaveletBoundary mode,
+              int levels, WaveletDecomposition *out);
+// The inverse: a rows x cols plane (cropped like pywt's waverec2 for odd sizes), returned or
+// written to `out` (rows x cols values).
 std::vector<float> Waverec2(const WaveletDecomposition &d, const DaubechiesFilters &f, WaveletBoundary mode);
+void Waverec2(const WaveletDecomposition &d, const DaubechiesFilters &f, WaveletBoundary mode, std::span<float> out);
 
 }  // namespace bendrt
