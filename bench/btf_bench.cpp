@@ -12,6 +12,9 @@
 //                        does 2: the light sample and the BSDF sample). Target ≥ 2 M/s at N = 2.
 //   BM_BtfSphereRender   scenes/btf-sphere.pbrt at 16 spp: material 0 diffuse, 1 the baked BTFs,
 //                        2 the UBO2014-size file on both spheres (target: 2 within 1.3x of 0)
+//   BM_BtfEditProcess/basis:B  `bendrt btf edit` of that file end to end (load, bend all 228
+//                        eigen-textures "roughen" gain 2, validate, write): B 0 Fourier (target
+//                        ≤ 1 s), 6 db6 (≤ 2 s); the process, start-up included
 //   BM_BtfBake/<size>    bendrt btf bake of the matgen leather at 64 and 128 texels
 #include <benchmark/benchmark.h>
 
@@ -51,6 +54,7 @@ const std::string &Ubo2014SizeFile() {
         BtfFile b;
         b.views = b.lights = Dome1Directions();
         b.width = b.height = 400;
+        b.meta.ppmm = 10;  // 0.1 mm texels, as UBO2014's materials
         const uint32_t ks[3] = {100, 64, 64};
         RNG rng(1);
         for (int c = 0; c < 3; ++c) {
@@ -148,6 +152,24 @@ void BM_BtfSphereRender(benchmark::State &state) {
     bench::RenderTimed(state, ParseSceneString(text, "btf-sphere.pbrt", kScenes), 16);
 }
 
+void BM_BtfEditProcess(benchmark::State &state) {
+    const std::string out = (std::filesystem::temp_directory_path() / "bendrt-bench-edited.btf").string();
+    const std::string params = state.range(0) == 0 ? "\"string band\" \"roughen\" \"float gain\" 2"
+                                                   : "\"string band\" \"roughen\" \"float gain\" 2 \"string basis\" "
+                                                     "\"wavelet\" \"string wavelet\" \"db6\"";
+    const std::string cmd = std::string(BENDRT_BINARY) + " btf edit " + Ubo2014SizeFile() + " " + out + " bend '" +
+                            params + "' >/dev/null";
+    for (auto _ : state) {
+        double s = SecondsOf(cmd);
+        if (s < 0) {
+            state.SkipWithError("btf edit failed");
+            break;
+        }
+        state.SetIterationTime(s);
+    }
+    std::filesystem::remove(out);
+}
+
 void BM_BtfBake(benchmark::State &state) {
     auto maps = ReadSvbrdfExr(kScenes + "/assets/leather.exr");
     BakeOptions o;
@@ -162,6 +184,7 @@ BENCHMARK(BM_BtfReadFull)->Iterations(3)->Unit(benchmark::kSecond)->UseRealTime(
 BENCHMARK(BM_NumpyPeer)->Iterations(3)->UseManualTime()->Unit(benchmark::kSecond);
 BENCHMARK(BM_BtfEval)->Arg(1)->Arg(2)->Arg(8)->ArgName("lights")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BtfSphereRender)->Arg(0)->Arg(1)->Arg(2)->ArgName("material")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_BtfEditProcess)->Arg(0)->Arg(6)->ArgName("basis")->Iterations(2)->UseManualTime()->Unit(benchmark::kSecond);
 BENCHMARK(BM_BtfBake)->Arg(64)->Arg(128)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace

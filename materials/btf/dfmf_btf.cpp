@@ -113,6 +113,13 @@ BtfFile DfmfBtf::ToFile() const {
     return f;
 }
 
+void DfmfBtf::WriteDfmf(const std::string &path) const {
+    if (file_.format != BtfFormat::DFMF) throw UserError(path + ": only DFMF files can be written (this BTF is FMF)");
+    std::vector<DfmfChannelValues> values;
+    for (const ChannelFactors &f : factors_) values.push_back({f.U, f.SxV});
+    WriteDfmfFile(path, file_, values);
+}
+
 void DfmfBtf::Stored(int l, int v, int x, int y, float d[3]) const {
     const size_t texel = size_t(y) * file_.width + x;
     const size_t nL = file_.lights.size();

@@ -56,8 +56,11 @@ class DfmfBtf final : public EditableData {
     float MmPerTexel() const override { return file_.meta.ppmm > 0 ? 1 / file_.meta.ppmm : 0.f; }
     // The file's headers and sampling; its factors' values are empty (see U, SxV and ToFile).
     const BtfFile &File() const { return file_; }
-    // The whole file, factors as floats, for writing (WriteDfmfFile).
+    // The whole file, factors as floats.
     BtfFile ToFile() const;
+    // Writes the BTF as a DFMF file (WriteDfmfFile), factors streamed from their storage.
+    // Throws UserError for FMF (DFMF only is written).
+    void WriteDfmf(const std::string &path) const;
     const FactorMatrix &U(int c) const { return factors_[size_t(c)].U; }
     const FactorMatrix &SxV(int c) const { return factors_[size_t(c)].SxV; }
 

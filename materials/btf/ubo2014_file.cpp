@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <memory>
 
 #include "materials/btf/factor_matrix.h"
@@ -357,18 +358,80 @@ class ByteWriter {
         data.insert(data.end(), s.begin(), s.end());
         for (size_t i = s.size(); i < padTo; ++i) data.push_back(0);
     }
+    // The factor payloads are most of a file: one resize, then converted in parallel in place.
     void Scalars(const std::vector<float> &v, int size) {
-        for (float x : v) {
-            if (size == 2) Put(FloatToHalf(x));
-            else if (size == 4) Put(x);
-            else Put(double(x));
-        }
+        const size_t at = data.size();
+        data.resize(at + v.size() * size_t(size));
+        uint8_t *out = data.data() + at;
+        constexpr size_t kChunk = size_t(1) << 16;
+        tbb::parallel_for(size_t(0), (v.size() + kChunk - 1) / kChunk, [&](size_t c) {
+            for (size_t i = c * kChunk, e = std::min(v.size(), i + kChunk); i < e; ++i) {
+                if (size == 2) {
+                    uint16_t h = FloatToHalf(v[i]);
+                    std::memcpy(out + 2 * i, &h, 2);
+                } else if (size == 4) {
+                    std::memcpy(out + 4 * i, &v[i], 4);
+                } else {
+                    double d = v[i];
+                    std::memcpy(out + 8 * i, &d, 8);
+                }
+            }
+        });
     }
     std::vector<uint8_t> data;
 };
 }  // namespace
 
-std::vector<uint8_t> EncodeDfmf(const BtfFile &b) {
+namespace {
+
+// Writes m's values as `size`-byte scalars: straight from its storage when the types agree (a
+// loaded half BTF goes from the mapped file to the output), else converted in parallel chunks.
+void StreamMatrix(std::ostream &out, const FactorMatrix &m, int size) {
+    const size_t n = m.Rows() * m.K();
+    if (n == 0) return;
+    if ((size == 2 && m.Type() == FactorMatrix::Scalar::Half) || (size == 4 && m.Type() == FactorMatrix::Scalar::Float)) {
+        out.write(static_cast<const char *>(m.Row(0)), std::streamsize(n * size_t(size)));
+        return;
+    }
+    constexpr size_t kRows = 4096;
+    std::vector<uint8_t> buf;
+    for (size_t r0 = 0; r0 < m.Rows(); r0 += kRows) {
+        const size_t r1 = std::min(m.Rows(), r0 + kRows);
+        buf.resize((r1 - r0) * m.K() * size_t(size));
+        tbb::parallel_for(r0, r1, size_t(256), [&](size_t r) {
+            for (size_t e = std::min(r1, r + 256); r < e; ++r)
+                for (uint32_t j = 0; j < m.K(); ++j) {
+                    const float v = m.At(r, j);
+                    uint8_t *p = buf.data() + ((r - r0) * m.K() + j) * size_t(size);
+                    if (size == 2) {
+                        uint16_t h = FloatToHalf(v);
+                        std::memcpy(p, &h, 2);
+                    } else if (size == 4) {
+                        std::memcpy(p, &v, 4);
+                    } else {
+                        double d = v;
+                        std::memcpy(p, &d, 8);
+                    }
+                }
+        });
+        out.write(reinterpret_cast<const char *>(buf.data()), std::streamsize(buf.size()));
+    }
+}
+
+bool ExceedsHalf(const FactorMatrix &m) {
+    if (m.Type() == FactorMatrix::Scalar::Half) return false;
+    std::atomic<bool> any{false};
+    tbb::parallel_for(size_t(0), m.Rows(), size_t(1024), [&](size_t r) {
+        for (size_t e = std::min(m.Rows(), r + 1024); r < e && !any; ++r)
+            for (uint32_t j = 0; j < m.K(); ++j)
+                if (!(std::abs(m.At(r, j)) <= 65504.f)) any = true;
+    });
+    return any;
+}
+
+}  // namespace
+
+void EncodeDfmf(const BtfFile &b, const std::vector<DfmfChannelValues> &values, std::ostream &out) {
     if (b.signature != "!DFMF08FCR") throw UserError("DFMF writer: signature must be !DFMF08FCR");
     if (b.colorModel != 0 && b.colorModel != 11)
         throw UserError("DFMF writer: colour model " + std::to_string(b.colorModel) + " is not supported");
@@ -382,6 +445,7 @@ std::vector<uint8_t> EncodeDfmf(const BtfFile &b) {
     for (const std::string *s : {&m.measurementSetup, &m.imageSensor, &m.lightSource})
         if (s->size() > 80) throw UserError("DFMF writer: meta strings hold at most 80 bytes");
     const uint64_t rows = uint64_t(b.lights.size()) * b.views.size(), cols = uint64_t(b.width) * b.height;
+    if (values.size() != b.channels.size()) throw UserError("DFMF writer: factor values for every channel are needed");
     ByteWriter w;
     w.Chars(b.signature);
     uint32_t metaSize = 4 + 4 + 240 + 4 + 12 + (m.version > 1 ? 4 : 0) + (m.version > 2 ? 4 + uint32_t(m.xml.size()) : 0);
@@ -429,38 +493,63 @@ std::vector<uint8_t> EncodeDfmf(const BtfFile &b) {
     w.Put(b.colorModel);
     for (float x : b.colorMean) w.Put(x);
     for (float x : b.colorTransform) w.Put(x);
-    for (const auto &c : b.channels) {
+    for (size_t ci = 0; ci < b.channels.size(); ++ci) {
+        const BtfFactors &c = b.channels[ci];
+        const FactorMatrix &U = values[ci].U, &SxV = values[ci].SxV;
         if (c.scalarSize != 2 && c.scalarSize != 4 && c.scalarSize != 8)
             throw UserError("DFMF writer: scalar size must be 2, 4 or 8");
-        if (c.rows != rows || c.cols != cols || c.S.size() != c.k || c.U.size() != size_t(rows) * c.k ||
-            c.SxV.size() != size_t(cols) * c.k)
+        if (c.rows != rows || c.cols != cols || c.S.size() != c.k || U.Rows() != rows || U.K() != c.k ||
+            SxV.Rows() != cols || SxV.K() != c.k)
             throw UserError("DFMF writer: a channel's factor sizes do not match its light x view x texel counts");
         // Halves reach 65504: a channel with a larger value (the leading singular value of a large
         // BTF's ln Y exceeds it from about 200 x 200 texels) is stored as floats, which btflib's
         // per-channel scalar size allows, rather than as infinities.
         int size = c.scalarSize;
-        auto exceeds = [](const std::vector<float> &v) {
-            return std::any_of(v.begin(), v.end(), [](float x) { return !(std::abs(x) <= 65504.f); });
-        };
-        if (size == 2 && (exceeds(c.S) || exceeds(c.U) || exceeds(c.SxV))) size = 4;
+        const bool sExceeds = std::any_of(c.S.begin(), c.S.end(), [](float x) { return !(std::abs(x) <= 65504.f); });
+        if (size == 2 && (sExceeds || ExceedsHalf(U) || ExceedsHalf(SxV))) size = 4;
         w.Put(uint8_t(size));
         w.Put(c.k);
         w.Put(c.rows);
         w.Put(c.cols);
         w.Scalars(c.S, size);
-        w.Scalars(c.U, size);
-        w.Scalars(c.SxV, size);
+        out.write(reinterpret_cast<const char *>(w.data.data()), std::streamsize(w.data.size()));
+        w.data.clear();
+        StreamMatrix(out, U, size);
+        StreamMatrix(out, SxV, size);
     }
-    return std::move(w.data);
+    out.write(reinterpret_cast<const char *>(w.data.data()), std::streamsize(w.data.size()));
 }
 
-void WriteDfmfFile(const std::string &path, const BtfFile &b) {
-    std::vector<uint8_t> bytes = EncodeDfmf(b);
+namespace {
+// A BtfFile's float factors as matrices (views of its vectors, no copies).
+std::vector<DfmfChannelValues> ValuesOf(const BtfFile &b) {
+    std::vector<DfmfChannelValues> v;
+    for (const auto &c : b.channels) {
+        if (c.U.size() != size_t(c.rows) * c.k || c.SxV.size() != size_t(c.cols) * c.k)
+            throw UserError("DFMF writer: a channel's factor sizes do not match its light x view x texel counts");
+        v.push_back({FactorMatrix::View(nullptr, c.U.data(), c.rows, c.k, FactorMatrix::Scalar::Float),
+                     FactorMatrix::View(nullptr, c.SxV.data(), c.cols, c.k, FactorMatrix::Scalar::Float)});
+    }
+    return v;
+}
+}  // namespace
+
+std::vector<uint8_t> EncodeDfmf(const BtfFile &b) {
+    std::ostringstream out(std::ios::binary);
+    EncodeDfmf(b, ValuesOf(b), out);
+    const std::string s = out.str();
+    return std::vector<uint8_t>(s.begin(), s.end());
+}
+
+void WriteDfmfFile(const std::string &path, const BtfFile &header, const std::vector<DfmfChannelValues> &values) {
     WriteAtomically(path, [&](const std::string &tmp) {
         std::ofstream out(tmp, std::ios::binary);
-        out.write(reinterpret_cast<const char *>(bytes.data()), std::streamsize(bytes.size()));
+        EncodeDfmf(header, values, out);
+        out.flush();
         if (!out) throw UserError(path + ": cannot write");
     });
 }
+
+void WriteDfmfFile(const std::string &path, const BtfFile &b) { WriteDfmfFile(path, b, ValuesOf(b)); }
 
 }  // namespace bendrt

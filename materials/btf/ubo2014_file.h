@@ -6,8 +6,11 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
+
+#include "materials/btf/factor_matrix.h"
 
 namespace bendrt {
 
@@ -69,6 +72,13 @@ BtfFile ReadBtfFile(const std::string &path, BtfRead mode = BtfRead::Full);
 void WriteDfmfFile(const std::string &path, const BtfFile &btf);
 // The bytes WriteDfmfFile would write.
 std::vector<uint8_t> EncodeDfmf(const BtfFile &btf);
+// The same with the factor values given apart from the headers (btf's U and SxV vectors are not
+// read; S is): a loaded BTF streams its mapped halves straight to the file.
+struct DfmfChannelValues {
+    FactorMatrix U, SxV;
+};
+void EncodeDfmf(const BtfFile &header, const std::vector<DfmfChannelValues> &values, std::ostream &out);
+void WriteDfmfFile(const std::string &path, const BtfFile &header, const std::vector<DfmfChannelValues> &values);
 
 // IEEE 754 binary16 conversions (through Eigen::half).
 float HalfToFloat(uint16_t bits);

@@ -130,7 +130,7 @@ int RunBtfEdit(const EditArgs &a) {
         EditedData r = RunCliEdit(*btf, a.edit);
         std::filesystem::path dir = std::filesystem::path(a.out).parent_path();
         if (!dir.empty()) std::filesystem::create_directories(dir);
-        WriteDfmfFile(a.out, static_cast<const DfmfBtf &>(*r.data).ToFile());
+        static_cast<const DfmfBtf &>(*r.data).WriteDfmf(a.out);
         return 0;
     } catch (const std::exception &e) {
         return ReportUserError(e);
