@@ -29,6 +29,7 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(PNG REQUIRED)
 pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 find_library(FFTW3F_THREADS_LIB fftw3f_threads REQUIRED)
 find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
@@ -43,20 +44,23 @@ add_link_options(-Wl,--as-needed)
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS renderer/core/*.cpp)
 add_library(bendrt_core STATIC ${CORE_SOURCES})
 target_include_directories(bendrt_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(bendrt_core PUBLIC ZLIB::ZLIB)
+target_link_libraries(bendrt_core PUBLIC ZLIB::ZLIB OpenEXR::OpenEXR PNG::PNG ${CMAKE_DL_LIBS})
+# The modules the binary links directly; the rest of OpenCV (optflow, ximgproc, quality, shape,
+# video, videoio, imgcodecs: ~250 libraries) and OpenImageIO load on demand from libbendrt_heavy.so.
+set(BENDRT_OPENCV_LIGHT opencv_core opencv_imgproc)
 
 # --- editops: pure functions over texture stacks; links neither renderer nor materials
 file(GLOB_RECURSE EDITOPS_SOURCES CONFIGURE_DEPENDS editops/*.cpp)
 add_library(bendrt_editops STATIC ${EDITOPS_SOURCES})
 target_include_directories(bendrt_editops PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(bendrt_editops PUBLIC Eigen3::Eigen PkgConfig::FFTW3F ${FFTW3F_THREADS_LIB} TBB::tbb nlohmann_json::nlohmann_json
-    ${OpenCV_LIBS} ${LIBSVM_LIB})
+target_link_libraries(bendrt_editops PUBLIC bendrt_core Eigen3::Eigen PkgConfig::FFTW3F ${FFTW3F_THREADS_LIB} TBB::tbb
+    nlohmann_json::nlohmann_json ${BENDRT_OPENCV_LIGHT} ${LIBSVM_LIB})
 target_include_directories(bendrt_editops PUBLIC ${LIBSVM_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 
 # --- materials: BSDFs, textures, measured-data classes ----------------------
 file(GLOB_RECURSE MATERIALS_SOURCES CONFIGURE_DEPENDS materials/*.cpp)
 add_library(bendrt_materials STATIC ${MATERIALS_SOURCES})
-target_link_libraries(bendrt_materials PUBLIC bendrt_core bendrt_editops OpenImageIO::OpenImageIO TBB::tbb Eigen3::Eigen ${OpenCV_LIBS})
+target_link_libraries(bendrt_materials PUBLIC bendrt_core bendrt_editops TBB::tbb Eigen3::Eigen ${BENDRT_OPENCV_LIGHT})
 
 # --- renderer: scene, geometry, Embree, lights, cameras, film, integrators --
 file(GLOB_RECURSE RENDERER_SOURCES CONFIGURE_DEPENDS
@@ -65,8 +69,7 @@ file(GLOB_RECURSE RENDERER_SOURCES CONFIGURE_DEPENDS
      renderer/integrators/*.cpp renderer/render/*.cpp renderer/edits/*.cpp renderer/bake/*.cpp)
 add_library(bendrt_renderer STATIC ${RENDERER_SOURCES})
 target_link_libraries(bendrt_renderer PUBLIC bendrt_core bendrt_materials bendrt_editops
-    embree TBB::tbb OpenImageIO::OpenImageIO OpenEXR::OpenEXR TinyGLTF::TinyGLTF
-    nlohmann_json::nlohmann_json ${OpenCV_LIBS} ${LIBSVM_LIB})
+    embree TBB::tbb TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${BENDRT_OPENCV_LIGHT} ${LIBSVM_LIB})
 target_include_directories(bendrt_renderer PUBLIC ${STB_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR})
 target_compile_definitions(bendrt_renderer PRIVATE BENDRT_VERSION_STRING="${PROJECT_VERSION}")
 
@@ -74,11 +77,18 @@ target_compile_definitions(bendrt_renderer PRIVATE BENDRT_VERSION_STRING="${PROJ
 file(READ ${CMAKE_SOURCE_DIR}/scenes/demo.pbrt DEMO_SCENE_TEXT)
 configure_file(renderer/cli/embedded_scene.h.in ${CMAKE_BINARY_DIR}/generated/embedded_scene.h @ONLY)
 
+# --- libbendrt_heavy.so: OpenImageIO and the slow-loading OpenCV modules, opened on demand ------
+add_library(bendrt_heavy MODULE plugins/bendrt_heavy.cpp)
+target_include_directories(bendrt_heavy PRIVATE ${CMAKE_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(bendrt_heavy PRIVATE OpenImageIO::OpenImageIO ${OpenCV_LIBS})
+set_target_properties(bendrt_heavy PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS renderer/cli/*.cpp)
 add_executable(bendrt ${CLI_SOURCES})
 target_include_directories(bendrt PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(bendrt PRIVATE BENDRT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(bendrt PRIVATE bendrt_renderer CLI11::CLI11)
+add_dependencies(bendrt bendrt_heavy)
 
 # --- libFuzzer targets (scripts/fuzz.sh and scripts/sanitize.sh build them with clang) -----
 option(BENDRT_FUZZ "Also build the libFuzzer targets in fuzz/ (clang; see scripts/fuzz.sh)" OFF)
@@ -87,11 +97,11 @@ if(BENDRT_FUZZ)
   foreach(src ${FUZZ_SOURCES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE bendrt_renderer)
+    target_link_libraries(${name} PRIVATE bendrt_renderer OpenImageIO::OpenImageIO)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
     list(APPEND FUZZ_TARGETS ${name})
   endforeach()
-  add_custom_target(fuzz_targets DEPENDS ${FUZZ_TARGETS})
+  add_custom_target(fuzz_targets DEPENDS ${FUZZ_TARGETS} bendrt_heavy)
 endif()
 
 # --- scene assets: procedural SVBRDFs (bendrt matgen) and an environment map --------
@@ -132,17 +142,19 @@ endif()
 enable_testing()
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(bendrt_tests ${TEST_SOURCES})
-target_link_libraries(bendrt_tests PRIVATE bendrt_renderer GTest::gtest GTest::gtest_main)
+# The tests read images through OpenImageIO as an independent reference, so they link it.
+target_link_libraries(bendrt_tests PRIVATE bendrt_renderer OpenImageIO::OpenImageIO ${OpenCV_LIBS} GTest::gtest GTest::gtest_main)
 target_compile_definitions(bendrt_tests PRIVATE
     BENDRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     BENDRT_BINARY="$<TARGET_FILE:bendrt>"
     BENDRT_TESTDATA_DIR="${CMAKE_SOURCE_DIR}/.cache")
-add_dependencies(bendrt_tests bendrt scene_assets)
+add_dependencies(bendrt_tests bendrt bendrt_heavy scene_assets)
 include(GoogleTest)
 gtest_discover_tests(bendrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # --- benchmarks ---------------------------------------------------------------
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 add_executable(bendrt_bench ${BENCH_SOURCES})
-target_link_libraries(bendrt_bench PRIVATE bendrt_renderer benchmark::benchmark)
+target_link_libraries(bendrt_bench PRIVATE bendrt_renderer ${OpenCV_LIBS} benchmark::benchmark)
+add_dependencies(bendrt_bench bendrt_heavy)
 target_compile_definitions(bendrt_bench PRIVATE BENDRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BENDRT_BINARY="$<TARGET_FILE:bendrt>")

@@ -1,33 +1,29 @@
 #include "materials/svbrdf_exr.h"
 
-#include <OpenImageIO/imageio.h>
 #include <map>
 #include <mutex>
 
 #include "renderer/core/error.h"
 #include "renderer/core/file_path.h"
+#include "renderer/core/image_file.h"
 
 namespace bendrt {
 
 std::shared_ptr<SvbrdfMaps> ReadSvbrdfExr(const std::string &path) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) throw UserError(path + ": cannot read SVBRDF EXR: " + OIIO::geterror());
-    const OIIO::ImageSpec &spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0) throw UserError(path + ": SVBRDF has no texels");
-    if (spec.format.basetype != OIIO::TypeDesc::FLOAT && spec.format.basetype != OIIO::TypeDesc::HALF)
-        throw UserError(path + ": SVBRDF channels must be float or half, not " + std::string(spec.format.c_str()));
-    std::vector<float> pixels(size_t(spec.width) * spec.height * spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data()))
-        throw UserError(path + ": cannot read SVBRDF EXR: " + in->geterror());
-    float mm = spec.get_float_attribute("mmPerTexel", 0.f);
+    ImageFile img = ReadImageFileAs(path, "SVBRDF EXR");
+    if (img.stored != StoredPixels::Float && img.stored != StoredPixels::Half)
+        throw UserError(path + ": SVBRDF channels must be float or half");
+    const auto mmIt = img.floats.find("mmPerTexel");
+    const float mm = mmIt == img.floats.end() ? 0.f : mmIt->second;
     if (mm == 0) Warning(path + ": no \"mmPerTexel\" attribute: the physical texel size is unknown");
     else if (!(mm > 0)) throw UserError(path + ": attribute \"mmPerTexel\" must be positive");
-    TextureStack stack(spec.width, spec.height, mm);
-    size_t n = size_t(spec.width) * spec.height;
-    for (int c = 0; c < spec.nchannels; ++c) {
+    TextureStack stack(img.width, img.height, mm);
+    const size_t n = size_t(img.width) * img.height;
+    const std::vector<float> &pixels = img.pixels;
+    for (int c = 0; c < img.channels; ++c) {
         std::vector<float> plane(n);
-        for (size_t i = 0; i < n; ++i) plane[i] = pixels[i * spec.nchannels + c];
-        std::string name = c < int(spec.channelnames.size()) ? spec.channelnames[c] : "channel" + std::to_string(c);
+        for (size_t i = 0; i < n; ++i) plane[i] = pixels[i * img.channels + c];
+        std::string name = c < int(img.channelNames.size()) ? img.channelNames[c] : "channel" + std::to_string(c);
         if (stack.FindPlane(name) >= 0) throw UserError(path + ": channel \"" + name + "\" appears twice");
         stack.AddPlane(name, std::move(plane));
     }
@@ -60,20 +56,14 @@ void WriteSvbrdfExr(const std::string &path, const SvbrdfMaps &maps) {
         auto plane = s.Plane(c);
         for (size_t i = 0; i < n; ++i) pixels[i * nc + c] = plane[i];
     }
-    WriteAtomically(path, [&](const std::string &tmp) {
-        auto out = OIIO::ImageOutput::create(path);
-        if (!out) throw UserError(path + ": cannot write EXR: " + OIIO::geterror());
-        OIIO::ImageSpec spec(s.Width(), s.Height(), nc, OIIO::TypeDesc::FLOAT);
-        spec.channelnames.clear();
-        for (int c = 0; c < nc; ++c) spec.channelnames.push_back(s.PlaneName(c));
-        spec.attribute("mmPerTexel", s.MmPerTexel());
-        spec.attribute("compression", "zip");
-        // OpenImageIO stamps the current time unless DateTime is given: data files carry none,
-        // so that the same maps always give the same bytes.
-        spec.attribute("DateTime", "");
-        if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close())
-            throw UserError(path + ": cannot write EXR: " + out->geterror());
-    });
+    ImageFile img;
+    img.width = s.Width();
+    img.height = s.Height();
+    img.channels = nc;
+    for (int c = 0; c < nc; ++c) img.channelNames.push_back(s.PlaneName(c));
+    img.pixels = std::move(pixels);
+    img.floats["mmPerTexel"] = s.MmPerTexel();
+    WriteImageFile(path, img);  // EXR, zip-compressed, no time stamp: the same maps give the same bytes
 }
 
 }  // namespace bendrt

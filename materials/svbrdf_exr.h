@@ -1,6 +1,6 @@
 // SVBRDF maps as one multi-channel float EXR: channels Rd.R Rd.G Rd.B Rs.R Rs.G Rs.B nu nv,
 // optionally N.X N.Y N.Z and H, and a float attribute "mmPerTexel". Read and written with
-// OpenImageIO (OpenEXR underneath); row 0 of the image is row 0 of every plane.
+// OpenEXR (ReadImageFile); row 0 of the image is row 0 of every plane.
 #pragma once
 #include <memory>
 #include <string>

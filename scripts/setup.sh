@@ -6,7 +6,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config ccache
   libembree-dev libtbb-dev
-  libopenimageio-dev openimageio-tools libopenexr-dev
+  libopenimageio-dev openimageio-tools libopenexr-dev libpng-dev
   libtinygltf-dev libstb-dev
   libeigen3-dev libfftw3-dev libsvm-dev
   libopencv-dev libopencv-contrib-dev

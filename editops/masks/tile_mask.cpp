@@ -1,14 +1,14 @@
 #include "editops/masks/tile_mask.h"
 
+
 #include <opencv2/imgproc.hpp>
-#include <opencv2/optflow.hpp>
-#include <opencv2/shape.hpp>
-#include <opencv2/video/tracking.hpp>
 #include <tbb/parallel_for.h>
 
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+
+#include "renderer/core/heavy_library.h"
 
 namespace bendrt {
 
@@ -25,18 +25,17 @@ const char *FlowMethodName(FlowMethod m) {
 std::vector<float> OpticalFlow(const std::vector<uint8_t> &a, const std::vector<uint8_t> &b, int s, FlowMethod m) {
     cv::Mat A(s, s, CV_8U, const_cast<uint8_t *>(a.data())), B(s, s, CV_8U, const_cast<uint8_t *>(b.data()));
     cv::Mat flow(s, s, CV_32FC2, cv::Scalar(0, 0));
+    // OpenCV's video and optflow modules, in the on-demand library (their ~150 dependencies
+    // would otherwise load with every bendrt command).
+    HeavyFlowMethod method = HeavyFlowMethod::Dis;
     switch (m) {
-    case FlowMethod::DIS: {
-        auto dis = cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM);
-        dis->setPatchSize(std::clamp(s / 8, 4, 8));
-        dis->setPatchStride(std::max(1, dis->getPatchSize() / 2));
-        dis->calc(A, B, flow);
-        break;
+    case FlowMethod::DIS: method = HeavyFlowMethod::Dis; break;
+    case FlowMethod::DeepFlow: method = HeavyFlowMethod::DeepFlow; break;
+    case FlowMethod::Farneback: method = HeavyFlowMethod::Farneback; break;
+    case FlowMethod::DualTVL1: method = HeavyFlowMethod::DualTvl1; break;
     }
-    case FlowMethod::DeepFlow: cv::optflow::createOptFlow_DeepFlow()->calc(A, B, flow); break;
-    case FlowMethod::Farneback: cv::calcOpticalFlowFarneback(A, B, flow, 0.5, 3, 9, 5, 5, 1.1, 0); break;
-    case FlowMethod::DualTVL1: cv::optflow::DualTVL1OpticalFlow::create()->calc(A, B, flow); break;
-    }
+    HeavyLibrary().OpticalFlow(A, B, method, &flow);
+    if (flow.type() != CV_32FC2 || flow.rows != s || flow.cols != s) throw std::runtime_error("optical flow: unexpected result");
     std::vector<float> f(size_t(s) * s * 2);
     std::memcpy(f.data(), flow.ptr<float>(), f.size() * sizeof(float));
     return f;
@@ -52,24 +51,20 @@ struct Cell {
 
 // The TPS warp out(p) = in(T(p)) with T(g) = g + flow(g) on the control grid (or the inverse).
 cv::Mat WarpByFlow(const cv::Mat &in, const std::vector<float> &flow, int s, const TileMaskOptions &o, bool inverse) {
-    std::vector<cv::Point2f> g, q;
-    std::vector<cv::DMatch> matches;
+    std::vector<float> g, q;  // (x, y) pairs
     for (int j = 0; j < o.controlGrid; ++j)
         for (int i = 0; i < o.controlGrid; ++i) {
             float x = (s - 1) * i / float(o.controlGrid - 1), y = (s - 1) * j / float(o.controlGrid - 1);
             size_t k = (size_t(std::lround(y)) * s + size_t(std::lround(x))) * 2;
-            g.push_back({x, y});
-            q.push_back({x + flow[k], y + flow[k + 1]});
-            matches.emplace_back(int(matches.size()), int(matches.size()), 0.f);
+            g.insert(g.end(), {x, y});
+            q.insert(q.end(), {x + flow[k], y + flow[k + 1]});
         }
-    auto tps = cv::createThinPlateSplineShapeTransformer(o.tpsRegularisation);
-    // estimateTransformation(a, b) makes T(a) = b, and warpImage samples out(p) = in(T(p)).
-    if (inverse)
-        tps->estimateTransformation(q, g, matches);
-    else
-        tps->estimateTransformation(g, q, matches);
+    // OpenCV shape's thin-plate spline (on demand): T(from) = to, out(p) = in(T(p)).
     cv::Mat out;
-    tps->warpImage(in, out, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    if (inverse)
+        HeavyLibrary().ThinPlateWarp(q, g, o.tpsRegularisation, in, &out);
+    else
+        HeavyLibrary().ThinPlateWarp(g, q, o.tpsRegularisation, in, &out);
     return out;
 }
 

@@ -1,6 +1,5 @@
 #include "materials/btf/btf_image_set.h"
 
-#include <OpenImageIO/imageio.h>
 
 #include <cmath>
 #include <cstdio>
@@ -16,6 +15,7 @@
 #include "materials/btf/dfmf_compress.h"
 #include "materials/textures/image.h"
 #include "renderer/core/error.h"
+#include "renderer/core/image_file.h"
 
 namespace bendrt {
 
@@ -40,16 +40,12 @@ struct RgbImage {
 };
 
 RgbImage ReadRgb(const std::string &path) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) throw UserError(path + ": cannot read image: " + OIIO::geterror());
-    const OIIO::ImageSpec &spec = in->spec();
+    const ImageFile file = ReadImageFile(path);
     RgbImage im;
-    im.w = spec.width, im.h = spec.height;
-    const int nc = spec.nchannels;
-    std::vector<float> px(size_t(im.w) * im.h * nc);
-    if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, px.data()))
-        throw UserError(path + ": cannot read image: " + in->geterror());
-    const bool encoded = spec.format.basetype == OIIO::TypeDesc::UINT8 || spec.format.basetype == OIIO::TypeDesc::UINT16;
+    im.w = file.width, im.h = file.height;
+    const int nc = file.channels;
+    const std::vector<float> &px = file.pixels;
+    const bool encoded = file.EightOrSixteenBit();
     im.rgb.resize(size_t(im.w) * im.h * 3);
     for (size_t i = 0; i < size_t(im.w) * im.h; ++i)
         for (int c = 0; c < 3; ++c) {

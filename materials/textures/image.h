@@ -1,4 +1,4 @@
-// A float RGB(A) image in memory, read through OpenImageIO, with pixel (0,0) at the top
+// A float RGB(A) image in memory, read through ReadImageFile, with pixel (0,0) at the top
 // left. Shared by image textures and environment lights; loads are cached by path+encoding.
 #pragma once
 #include <algorithm>
@@ -66,7 +66,7 @@ class Image {
 std::shared_ptr<const Image> ReadImageCached(const std::string &path, ColorEncoding encoding,
                                              float gamma = 2.2f);
 
-// Writes a float image (row-major, interleaved channels) through OpenImageIO, atomically
+// Writes a float image (row-major, interleaved channels) through WriteImageFile, atomically
 // (temporary file + rename), creating missing directories. Stores the file type the name's
 // extension asks for (8-bit formats get the values clamped to [0,1], unencoded), no DateTime
 // stamp (so the same data gives the same bytes), named channels when `channelNames` is given and

@@ -7,7 +7,7 @@
 namespace bendrt {
 
 const char kImagemapTextureDoc[] = R"doc(### texture `imagemap`
-An image file read through OpenImageIO (PNG, EXR, HDR, TIFF, JPEG, ...), bilinearly filtered.
+An image file (EXR and PNG read directly, HDR, TIFF, JPEG, ... through OpenImageIO), bilinearly filtered.
 As in pbrt-v4, t = 0 is the image's bottom row.
 
 | parameter | type | default | meaning |

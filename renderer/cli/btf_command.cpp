@@ -2,7 +2,6 @@
 //   format, width, height, lights, views, color_model, components (k per channel),
 //   scalar_bytes, ppmm, cosine_flag (and, for FMF, dynamic_range_reduction and height_map).
 // bendrt btf slice FILE (--light L --view V | --light-dir θ φ --view-dir θ φ) -o OUT.exr [--raw] — one texture.
-#include <OpenImageIO/imageio.h>
 
 #include <cmath>
 #include <cstdio>

@@ -5,7 +5,6 @@
 // Images: RGB edits act on luminance (chroma kept), one-channel images directly; 8-bit files are
 // decoded from sRGB and written back encoded. SVBRDF EXRs (Rd.R ... nv channels) are edited in
 // the group named by "string group" (default Rd) and written as SVBRDF EXRs.
-#include <OpenImageIO/imageio.h>
 
 #include <filesystem>
 #include <iostream>
@@ -14,6 +13,7 @@
 #include "renderer/cli/commands.h"
 #include "renderer/cli/edit_cli.h"
 #include "renderer/core/error.h"
+#include "renderer/core/image_file.h"
 #include "renderer/core/file_path.h"
 #include "renderer/edits/edit_registry.h"
 #include "renderer/edits/image_edit_data.h"
@@ -29,33 +29,29 @@ struct EditArgs {
     bool quiet = false;
 };
 
-bool IsSvbrdf(const OIIO::ImageSpec &spec) {
+bool IsSvbrdf(const ImageFile &img) {
     for (const char *c : SvbrdfMaps::kRequired)
-        if (spec.channelindex(c) < 0) return false;
+        if (std::find(img.channelNames.begin(), img.channelNames.end(), c) == img.channelNames.end()) return false;
     return true;
 }
 
 int RunEdit(const EditArgs &a) {
     try {
-        auto in = OIIO::ImageInput::open(a.in);
-        if (!in) throw UserError(a.in + ": cannot read image: " + OIIO::geterror());
-        OIIO::ImageSpec spec = in->spec();
-        float mm = a.mmPerTexel > 0 ? a.mmPerTexel : spec.get_float_attribute("mmPerTexel", 0.f);
+        ImageFile img = ReadImageFile(a.in);
+        const auto mmIt = img.floats.find("mmPerTexel");
+        float mm = a.mmPerTexel > 0 ? a.mmPerTexel : mmIt == img.floats.end() ? 0.f : mmIt->second;
         std::filesystem::path dir = std::filesystem::path(a.out).parent_path();
 
-        if (IsSvbrdf(spec)) {
-            in->close();
+        if (IsSvbrdf(img)) {
             auto maps = ReadSvbrdfExr(a.in);
             if (a.mmPerTexel > 0) maps->Stack().SetMmPerTexel(a.mmPerTexel);
             EditedData r = RunCliEdit(*maps, a.edit);
             if (!dir.empty()) std::filesystem::create_directories(dir);
             WriteSvbrdfExr(a.out, static_cast<const SvbrdfMaps &>(*r.data));
         } else {
-            const int w = spec.width, h = spec.height, nc = spec.nchannels;
-            std::vector<float> px(size_t(w) * h * nc);
-            if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, px.data()))
-                throw UserError(a.in + ": cannot read image: " + in->geterror());
-            bool encoded = spec.format.basetype == OIIO::TypeDesc::UINT8 || spec.format.basetype == OIIO::TypeDesc::UINT16;
+            const int w = img.width, h = img.height, nc = img.channels;
+            std::vector<float> &px = img.pixels;
+            bool encoded = img.EightOrSixteenBit();
             int colour = nc >= 3 ? 3 : 1;
             TextureStack stack(w, h, mm);
             for (int c = 0; c < colour; ++c) {
@@ -75,16 +71,15 @@ int RunEdit(const EditArgs &a) {
                 for (size_t i = 0; i < plane.size(); ++i)
                     px[i * nc + c] = floatOut ? plane[i] : LinearToSRGB(std::clamp(plane[i], 0.f, 1.f));
             }
-            if (!dir.empty()) std::filesystem::create_directories(dir);
-            WriteAtomically(a.out, [&](const std::string &tmp) {
-                auto out = OIIO::ImageOutput::create(a.out);
-                if (!out) throw UserError(a.out + ": cannot write: " + OIIO::geterror());
-                OIIO::ImageSpec os(w, h, nc, floatOut ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-                os.channelnames = spec.channelnames;
-                if (mm > 0) os.attribute("mmPerTexel", mm);
-                if (!out->open(tmp, os) || !out->write_image(OIIO::TypeDesc::FLOAT, px.data()) || !out->close())
-                    throw UserError(a.out + ": cannot write: " + out->geterror());
-            });
+            ImageFile out;
+            out.width = w;
+            out.height = h;
+            out.channels = nc;
+            out.channelNames = img.channelNames;
+            out.pixels = std::move(px);
+            out.stored = floatOut ? StoredPixels::Float : StoredPixels::UInt8;
+            if (mm > 0) out.floats["mmPerTexel"] = mm;
+            WriteImageFile(a.out, out);
         }
         if (!a.quiet) std::cerr << "bendrt: wrote " << a.out << "\n";
         return 0;

@@ -2,7 +2,6 @@
 // Writes an equirectangular environment map (2:1; +z up in light space, row 0 = zenith, as
 // LightSource "infinite" reads it) of a simple analytic sky: a zenith-to-horizon gradient, a
 // darker ground and a sun disk. It stands in for measured HDR skies when none is installed.
-#include <OpenImageIO/imageio.h>
 
 #include <filesystem>
 #include <iostream>

@@ -2,7 +2,6 @@
 //             [--flow deepflow|dis|farneback|dualtvl1] [--truth TRUE.png] [--quiet]
 // A mask from a few strokes (thesis Ch. 3): METHOD pushpins (the pipeline), svm (the raw
 // classification) or appprop (An & Pellacini 2008); MATERIAL an SVBRDF EXR or a .btf.
-#include <OpenImageIO/imageio.h>
 #include <opencv2/imgproc.hpp>
 
 #include <chrono>
@@ -13,6 +12,7 @@
 #include "materials/textures/image.h"
 #include "renderer/cli/commands.h"
 #include "renderer/core/error.h"
+#include "renderer/core/image_file.h"
 #include "renderer/core/file_path.h"
 #include "renderer/edits/mask_registry.h"
 #include "renderer/edits/stroke_mask_input.h"
@@ -31,16 +31,13 @@ struct MaskArgs {
 void WriteAlpha(const std::string &path, int w, int h, const std::vector<float> &a) {
     std::string ext = std::filesystem::path(path).extension().string();
     if (ext == ".exr" || ext == ".EXR") return WriteFloatImage(path, w, h, 1, a.data(), {"A"});
-    std::filesystem::path dir = std::filesystem::path(path).parent_path();
-    if (!dir.empty()) std::filesystem::create_directories(dir);
-    WriteAtomically(path, [&](const std::string &tmp) {
-        auto out = OIIO::ImageOutput::create(path);
-        if (!out) throw UserError(path + ": cannot write image: " + OIIO::geterror());
-        OIIO::ImageSpec spec(w, h, 1, OIIO::TypeDesc::UINT16);
-        spec.attribute("DateTime", "");
-        if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, a.data()) || !out->close())
-            throw UserError(path + ": cannot write image: " + out->geterror());
-    });
+    ImageFile img;
+    img.width = w;
+    img.height = h;
+    img.channels = 1;
+    img.pixels = a;
+    img.stored = StoredPixels::UInt16;
+    WriteImageFile(path, img);
 }
 
 // The lattice over the material's colour (sRGB, normalised to its 99th percentile): cells in

@@ -3,7 +3,6 @@
 // Writes OUT.exr (SVBRDF maps with H and N), OUT.mask.png (foreground coverage), OUT.strokes.png
 // (strokes drawn from the mask, for bendrt mask) and OUT.json
 // (the true lattice, deformation and region parameters).
-#include <OpenImageIO/imageio.h>
 
 #include <filesystem>
 #include <fstream>
@@ -15,6 +14,7 @@
 #include "materials/svbrdf_exr.h"
 #include "renderer/cli/commands.h"
 #include "renderer/core/error.h"
+#include "renderer/core/image_file.h"
 #include "renderer/core/file_path.h"
 #include "renderer/render/progress.h"
 
@@ -40,12 +40,17 @@ nlohmann::json Region(const RegionParams &r) {
 
 // An 8-bit PNG (w x w, `channels` per texel), atomically.
 void WritePng8(const std::string &path, int w, int channels, const std::vector<uint8_t> &px, const std::string &what) {
-    WriteAtomically(path, [&](const std::string &tmp) {
-        auto out = OIIO::ImageOutput::create(path);
-        OIIO::ImageSpec spec(w, w, channels, OIIO::TypeDesc::UINT8);
-        if (!out || !out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::UINT8, px.data()) || !out->close())
-            throw UserError(path + ": cannot write " + what);
-    });
+    ImageFile img;
+    img.width = img.height = w;
+    img.channels = channels;
+    img.stored = StoredPixels::UInt8;
+    img.pixels.resize(px.size());
+    for (size_t i = 0; i < px.size(); ++i) img.pixels[i] = px[i] / 255.f;  // the writer rounds back exactly
+    try {
+        WriteImageFile(path, img);
+    } catch (const UserError &e) {
+        throw UserError(path + ": cannot write " + what + " (" + e.what() + ")");
+    }
 }
 
 int RunMatgen(MatgenArgs &a) {

@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include <OpenImageIO/imageio.h>
 
 #include "renderer/cli/commands.h"
 #include "renderer/core/error.h"
+#include "renderer/core/image_file.h"
 #include "renderer/render/frame_sequence.h"
 #include "renderer/render/progress.h"
 #include "renderer/render/render_output.h"
@@ -40,11 +40,17 @@ struct TurntableArgs {
 // A frame file written completely by a render of frame i (files are renamed into place when
 // finished; an interrupted render writes .partial.exr instead).
 bool CompleteFrame(const std::string &path, int i) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) return false;
-    const auto &spec = in->spec();
-    return spec.get_string_attribute("bendrt:frame") == std::to_string(i) &&
-           spec.get_string_attribute("bendrt:interrupted").empty();
+    ImageFile img;
+    try {
+        img = ReadImageFile(path);
+    } catch (const UserError &) {
+        return false;
+    }
+    auto attribute = [&](const char *name) {
+        auto it = img.strings.find(name);
+        return it == img.strings.end() ? std::string() : it->second;
+    };
+    return attribute("bendrt:frame") == std::to_string(i) && attribute("bendrt:interrupted").empty();
 }
 
 std::string Num(float v) {

@@ -1,12 +1,12 @@
 #include "renderer/edits/cortex_training.h"
 
-#include <OpenImageIO/imageio.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "materials/btf/dfmf_btf.h"
 #include "renderer/core/error.h"
+#include "renderer/core/image_file.h"
 #include "renderer/edits/scene_edit_params.h"
 #include "renderer/edits/edit_registry.h"
 #include "renderer/scene/parser.h"
@@ -14,13 +14,9 @@
 namespace bendrt {
 
 std::vector<float> ReadTrainingTexture(const std::string &path, int size) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) throw UserError(path + ": cannot read the training image: " + OIIO::geterror());
-    const OIIO::ImageSpec spec = in->spec();
-    const int w = spec.width, h = spec.height, nc = spec.nchannels;
-    std::vector<float> px(size_t(w) * h * nc);
-    if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, px.data()))
-        throw UserError(path + ": cannot read the training image: " + in->geterror());
+    ImageFile img = ReadImageFileAs(path, "the training image");
+    const int w = img.width, h = img.height, nc = img.channels;
+    const std::vector<float> &px = img.pixels;
     const int f = std::max(1, std::min(w, h) / size);
     const int sw = w / f, sh = h / f;
     if (sw < size || sh < size)

@@ -43,7 +43,7 @@ extern const MaskType kAppPropMask;   // appprop_mask.cpp: An & Pellacini 2008
 // Creates a mask of `type`; unknown types, bad and unused parameters are UserErrors.
 MaskImage CreateMask(const std::string &type, const MaskCreateContext &ctx);
 
-// The first channel of an image file (any format OpenImageIO reads, linear), clamped to [0, 1].
+// The first channel of an image file (EXR, PNG or any format OpenImageIO reads, linear), clamped to [0, 1].
 MaskImage ReadMaskFile(const std::string &path);
 
 // Checks that a mask fits a texture of width x height; names the mask and both sizes.

@@ -1,6 +1,6 @@
+#include "renderer/core/image_file.h"
 #include "renderer/edits/stroke_mask_input.h"
 
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
@@ -120,15 +120,11 @@ MaskMaterial LoadMaskMaterial(const std::string &path) {
 }
 
 StrokeLabels ReadStrokes(const std::string &path, int width, int height) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) throw UserError(path + ": cannot read strokes (" + OIIO::geterror() + ")");
-    const OIIO::ImageSpec &spec = in->spec();
-    std::vector<float> px(size_t(spec.width) * spec.height * spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()))
-        throw UserError(path + ": cannot read strokes (" + in->geterror() + ")");
+    ImageFile img = ReadImageFileAs(path, "strokes");
+    std::vector<float> &px = img.pixels;
     for (float &v : px) v *= 255.f;  // 8- and 16-bit code values on one 0-255 scale
     try {
-        return LabelStrokes(px, spec.width, spec.height, spec.nchannels, width, height);
+        return LabelStrokes(px, img.width, img.height, img.channels, width, height);
     } catch (const std::invalid_argument &e) {
         throw UserError(path + ": " + e.what());
     }

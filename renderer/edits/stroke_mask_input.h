@@ -28,7 +28,7 @@ MaskMaterial MaskMaterialFrom(const EditableData &data, const std::string &what)
 // An SVBRDF EXR or a .btf file.
 MaskMaterial LoadMaskMaterial(const std::string &path);
 
-// Reads a strokes image (any format OpenImageIO reads, 8 or 16 bit) and labels it; errors
+// Reads a strokes image (PNG, EXR or any format OpenImageIO reads, 8 or 16 bit) and labels it; errors
 // name the file.
 StrokeLabels ReadStrokes(const std::string &path, int width, int height);
 

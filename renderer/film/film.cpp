@@ -1,12 +1,12 @@
 #include "renderer/film/film.h"
 
-#include <OpenImageIO/imageio.h>
 
 #include <cmath>
 #include <filesystem>
 
 #include "renderer/core/error.h"
 #include "renderer/core/file_path.h"
+#include "renderer/core/image_file.h"
 
 namespace bendrt {
 
@@ -43,24 +43,19 @@ void Film::WriteEXR(const std::string &path, const std::map<std::string, std::st
             for (int k = 0; k < 3; ++k) pixels[i * nc + k] = c[k];
             for (size_t a = 0; a < aovPlanes_.size(); ++a) pixels[i * nc + 3 + a] = aovPlanes_[a][i];
         }
-    WriteAtomically(path, [&](const std::string &tmp) {
-        auto out = OIIO::ImageOutput::create(path);  // format chosen from the real name
-        if (!out) throw UserError(path + ": cannot write image: " + OIIO::geterror());
-        OIIO::ImageSpec spec(w, h, nc, OIIO::TypeDesc::FLOAT);
-        spec.x = bounds_.x0;
-        spec.y = bounds_.y0;
-        spec.full_x = 0;
-        spec.full_y = 0;
-        spec.full_width = resolution_.x;
-        spec.full_height = resolution_.y;
-        spec.channelnames = {"R", "G", "B"};
-        for (const auto &n : aovNames_) spec.channelnames.push_back(n);
-        spec.attribute("compression", "zip");
-        for (const auto &[k, v] : metadata) spec.attribute(k, v);
-        if (!out->open(tmp, spec)) throw UserError(path + ": cannot write image: " + out->geterror());
-        if (!out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close())
-            throw UserError(path + ": cannot write image: " + out->geterror());
-    });
+    ImageFile img;
+    img.width = w;
+    img.height = h;
+    img.channels = nc;
+    img.x = bounds_.x0;
+    img.y = bounds_.y0;
+    img.fullWidth = resolution_.x;
+    img.fullHeight = resolution_.y;
+    img.channelNames = {"R", "G", "B"};
+    for (const auto &n : aovNames_) img.channelNames.push_back(n);
+    img.pixels = std::move(pixels);
+    img.strings = metadata;
+    WriteImageFile(path, img);  // the format the name asks for
 }
 
 float DisplaySrgb(float v) { return std::isfinite(v) ? LinearToSRGB(std::clamp(v, 0.f, 1.f)) : 0.f; }
@@ -81,13 +76,13 @@ void WriteSrgbPng(const std::string &path, int w, int h, const std::function<RGB
             RGB c = pixel(x, y);
             for (int k = 0; k < 3; ++k) pixels[(size_t(y) * w + x) * 3 + k] = SrgbByte(c[k]);
         }
-    WriteAtomically(path, [&](const std::string &tmp) {
-        auto out = OIIO::ImageOutput::create(path);
-        if (!out) throw UserError(path + ": cannot write image: " + OIIO::geterror());
-        OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
-        if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) || !out->close())
-            throw UserError(path + ": cannot write image: " + out->geterror());
-    });
+    ImageFile img;
+    img.width = w;
+    img.height = h;
+    img.channels = 3;
+    img.pixels.resize(pixels.size());
+    for (size_t i = 0; i < pixels.size(); ++i) img.pixels[i] = pixels[i] / 255.f;  // the writer rounds back exactly
+    WriteImageFile(path, img);
 }
 
 void Film::WritePNG(const std::string &path) const {

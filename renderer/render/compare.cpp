@@ -1,7 +1,8 @@
+#include "renderer/core/heavy_library.h"
 #include "renderer/render/compare.h"
 
 #include <opencv2/core.hpp>
-#include <opencv2/quality/qualityssim.hpp>
+#include <opencv2/core.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -157,7 +158,7 @@ CompareResult RunComparison(const SceneDescription &desc, const CompareOptions &
             lc.at<float>(y, x) = DisplayLuminance(r.c[size_t(y) * bounds.Width() + x]);
         }
     cv::Mat ssim;
-    cv::quality::QualitySSIM::compute(lb, lc, ssim);
+    HeavyLibrary().Ssim(lb, lc, &ssim);  // OpenCV quality's SSIM, loaded on demand
     cv::Mat ssim1;
     if (ssim.channels() > 1) cv::extractChannel(ssim, ssim1, 0);
     else ssim1 = ssim;

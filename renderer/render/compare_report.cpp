@@ -1,7 +1,5 @@
 #include "renderer/render/compare_report.h"
 
-#include <OpenImageIO/imageio.h>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +8,7 @@
 #include <fstream>
 
 #include "renderer/core/file_path.h"
+#include "renderer/core/image_file.h"
 #include "renderer/render/render_output.h"
 
 namespace bendrt {
@@ -28,22 +27,32 @@ cv::Mat ToBgr8(const std::vector<RGB> &px, int w, int h) {
     return m;
 }
 
+// An 8-bit BGR image (OpenCV's order) as an RGB PNG.
 void WritePng(const std::string &path, const cv::Mat &m) {
-    WriteAtomically(path, [&](const std::string &tmp) {
-        if (!cv::imwrite(tmp, m)) throw UserError(path + ": cannot write");
-    });
+    ImageFile img;
+    img.width = m.cols;
+    img.height = m.rows;
+    img.channels = 3;
+    img.stored = StoredPixels::UInt8;
+    img.pixels.resize(size_t(m.cols) * m.rows * 3);
+    for (int y = 0; y < m.rows; ++y)
+        for (int x = 0; x < m.cols; ++x) {
+            const cv::Vec3b &b = m.at<cv::Vec3b>(y, x);
+            for (int c = 0; c < 3; ++c) img.pixels[(size_t(y) * m.cols + x) * 3 + c] = b[2 - c] / 255.f;
+        }
+    WriteImageFile(path, img);
 }
 
 void WriteExr(const std::string &path, const std::vector<RGB> &px, int w, int h) {
-    WriteAtomically(path, [&](const std::string &tmp) {
-        auto out = OIIO::ImageOutput::create(path);
-        if (!out) throw UserError(path + ": cannot write: " + OIIO::geterror());
-        OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::FLOAT);
-        spec.attribute("compression", "zip");
-        spec.attribute("Software", "bendrt compare");
-        if (!out->open(tmp, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, px.data()) || !out->close())
-            throw UserError(path + ": cannot write: " + out->geterror());
-    });
+    ImageFile img;
+    img.width = w;
+    img.height = h;
+    img.channels = 3;
+    img.pixels.resize(px.size() * 3);
+    for (size_t i = 0; i < px.size(); ++i)
+        for (int c = 0; c < 3; ++c) img.pixels[i * 3 + c] = px[i][c];
+    img.strings["Software"] = "bendrt compare";
+    WriteImageFile(path, img);
 }
 
 // |p - q| of the displayed luminance, scaled so that the 99th percentile over the texture's

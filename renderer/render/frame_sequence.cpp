@@ -1,20 +1,26 @@
 #include "renderer/render/frame_sequence.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "renderer/core/error.h"
 #include "renderer/core/file_path.h"
+#include "renderer/core/heavy_library.h"
+#include "renderer/core/image_file.h"
 
 namespace bendrt {
 
 namespace {
+// A frame's 8-bit RGB (the order is kept through to the sheet, so no BGR swap).
 cv::Mat Read(const std::string &png) {
-    cv::Mat m = cv::imread(png, cv::IMREAD_COLOR);
-    if (m.empty()) throw UserError(png + ": cannot read frame");
+    const ImageFile img = ReadImageFile(png);
+    cv::Mat m(img.height, img.width, CV_8UC3);
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                m.at<cv::Vec3b>(y, x)[c] = uint8_t(std::lround(std::clamp(img.At(x, y, std::min(c, img.channels - 1)), 0.f, 1.f) * 255));
     return m;
 }
 }  // namespace
@@ -33,35 +39,23 @@ void WriteContactSheet(const std::vector<std::string> &pngs, const std::string &
         const int r = int(i) / cols, c = int(i) % cols;
         thumb.copyTo(sheet(cv::Rect(gap + c * (tw + gap), gap + r * (th + gap), tw, th)));
     }
-    WriteAtomically(out, [&](const std::string &tmp) {
-        if (!cv::imwrite(tmp, sheet)) throw UserError(out + ": cannot write");
-    });
+    ImageFile img;
+    img.width = sheet.cols;
+    img.height = sheet.rows;
+    img.channels = 3;
+    img.stored = StoredPixels::UInt8;
+    img.pixels.resize(size_t(sheet.cols) * sheet.rows * 3);
+    for (int y = 0; y < sheet.rows; ++y)
+        for (int x = 0; x < sheet.cols; ++x)
+            for (int c = 0; c < 3; ++c) img.pixels[(size_t(y) * sheet.cols + x) * 3 + c] = sheet.at<cv::Vec3b>(y, x)[c] / 255.f;
+    WriteImageFile(out, img);
 }
 
 void WriteVideo(const std::vector<std::string> &pngs, const std::string &out, double fps) {
     if (pngs.empty()) throw UserError(out + ": no frames for a video");
-    cv::Mat first = Read(pngs[0]);
-    const cv::Size size(first.cols + first.cols % 2, first.rows + first.rows % 2);
-    WriteAtomically(out, [&](const std::string &tmp) {
-        cv::VideoWriter w(tmp, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, size);
-        if (!w.isOpened()) throw UserError(out + ": cannot open an H.264 writer (OpenCV's FFmpeg backend)");
-        for (const auto &p : pngs) {
-            cv::Mat f = Read(p), padded;
-            if (f.size() != first.size()) throw UserError(p + ": frame size differs from the first frame's");
-            cv::copyMakeBorder(f, padded, 0, size.height - f.rows, 0, size.width - f.cols, cv::BORDER_REPLICATE);
-            w.write(padded);
-        }
-        w.release();
-    });
+    WriteAtomically(out, [&](const std::string &tmp) { HeavyLibrary().WriteVideo(pngs, fps, tmp, out); });
 }
 
-int CountVideoFrames(const std::string &path) {
-    cv::VideoCapture c(path, cv::CAP_FFMPEG);
-    if (!c.isOpened()) return -1;
-    int n = 0;
-    cv::Mat f;
-    while (c.read(f)) ++n;
-    return n;
-}
+int CountVideoFrames(const std::string &path) { return HeavyLibrary().VideoFrameCount(path); }
 
 }  // namespace bendrt

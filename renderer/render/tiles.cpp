@@ -1,12 +1,12 @@
 #include "renderer/render/tiles.h"
 
-#include <OpenImageIO/imagebuf.h>
-
+#include <algorithm>
 #include <filesystem>
 #include <regex>
 
 #include "renderer/core/error.h"
 #include "renderer/core/file_path.h"
+#include "renderer/core/image_file.h"
 #include "renderer/film/film.h"
 #include "renderer/render/render_output.h"
 
@@ -33,12 +33,22 @@ std::string TileFileName(const std::string &out, int k) {
     return (p.parent_path() / (p.stem().string() + ".tile_" + std::to_string(k) + ".exr")).string();
 }
 
+namespace {
+std::string Attribute(const ImageFile &img, const std::string &name) {
+    auto it = img.strings.find(name);
+    return it == img.strings.end() ? std::string() : it->second;
+}
+}  // namespace
+
 bool CompleteTile(const std::string &path, const TileGrid &g, int k) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) return false;
-    const auto &s = in->spec();
-    return s.get_string_attribute("bendrt:tiles") == std::to_string(g.nx) + "x" + std::to_string(g.ny) &&
-           s.get_string_attribute("bendrt:tile") == std::to_string(k) && s.get_string_attribute("bendrt:interrupted").empty();
+    ImageFile img;
+    try {
+        img = ReadImageFile(path);
+    } catch (const UserError &) {
+        return false;
+    }
+    return Attribute(img, "bendrt:tiles") == std::to_string(g.nx) + "x" + std::to_string(g.ny) &&
+           Attribute(img, "bendrt:tile") == std::to_string(k) && Attribute(img, "bendrt:interrupted").empty();
 }
 
 void AssembleTiles(const std::string &dir, const std::string &out) {
@@ -55,10 +65,8 @@ void AssembleTiles(const std::string &dir, const std::string &out) {
     if (found.empty()) throw UserError(dir + ": no tiles " + stem + ".tile_K.exr to assemble");
     std::sort(found.begin(), found.end());
     // The grid and the image size from the first tile; every other tile must agree.
-    OIIO::ImageBuf first(found[0].second);
-    if (!first.init_spec(found[0].second, 0, 0)) throw UserError(found[0].second + ": cannot read: " + first.geterror());
-    const OIIO::ImageSpec ref = first.spec();
-    const std::string gridName = std::string(ref.get_string_attribute("bendrt:tiles"));
+    const ImageFile ref = ReadImageFile(found[0].second);
+    const std::string gridName = Attribute(ref, "bendrt:tiles");
     TileGrid g = ParseTileGrid(gridName);
     std::vector<std::string> byTile(g.Count());
     for (auto &[k, path] : found) {
@@ -70,40 +78,38 @@ void AssembleTiles(const std::string &dir, const std::string &out) {
     for (int k = 0; k < g.Count(); ++k)
         if (byTile[k].empty()) missing += (missing.empty() ? "" : ", ") + fs::path(TileFileName(out, k)).filename().string();
     if (!missing.empty()) throw UserError(dir + ": tiles missing: " + missing);
-    OIIO::ImageSpec full(ref.full_width, ref.full_height, ref.nchannels, OIIO::TypeDesc::FLOAT);
-    full.channelnames = ref.channelnames;
-    full.extra_attribs = ref.extra_attribs;
-    full.erase_attribute("bendrt:tile");
-    full.erase_attribute("bendrt:tiles");
-    full.attribute("bendrt:assembledFrom", std::to_string(g.nx) + "x" + std::to_string(g.ny) + " tiles");
-    OIIO::ImageBuf dst(full);
+    ImageFile full;
+    full.width = ref.fullWidth;
+    full.height = ref.fullHeight;
+    full.channels = ref.channels;
+    full.channelNames = ref.channelNames;
+    full.strings = ref.strings;
+    full.floats = ref.floats;
+    full.strings.erase("bendrt:tile");
+    full.strings.erase("bendrt:tiles");
+    full.strings["bendrt:assembledFrom"] = std::to_string(g.nx) + "x" + std::to_string(g.ny) + " tiles";
+    full.pixels.assign(size_t(full.width) * full.height * full.channels, 0.f);
     double seconds = 0;
     for (int k = 0; k < g.Count(); ++k) {
-        OIIO::ImageBuf tile(byTile[k]);
-        if (!tile.read(0, 0, true, OIIO::TypeDesc::FLOAT)) throw UserError(byTile[k] + ": cannot read: " + tile.geterror());
-        const auto &s = tile.spec();
-        if (s.full_width != ref.full_width || s.full_height != ref.full_height || s.nchannels != ref.nchannels ||
-            s.get_string_attribute("bendrt:scene") != ref.get_string_attribute("bendrt:scene") ||
-            s.get_string_attribute("bendrt:seed") != ref.get_string_attribute("bendrt:seed") ||
-            s.get_string_attribute("bendrt:spp") != ref.get_string_attribute("bendrt:spp"))
+        const ImageFile tile = ReadImageFile(byTile[k]);
+        if (tile.fullWidth != ref.fullWidth || tile.fullHeight != ref.fullHeight || tile.channels != ref.channels ||
+            Attribute(tile, "bendrt:scene") != Attribute(ref, "bendrt:scene") ||
+            Attribute(tile, "bendrt:seed") != Attribute(ref, "bendrt:seed") ||
+            Attribute(tile, "bendrt:spp") != Attribute(ref, "bendrt:spp"))
             throw UserError(byTile[k] + ": from another render than " + byTile[0] + " (size, channels, scene, seed or spp)");
-        seconds += std::atof(s.get_string_attribute("bendrt:renderTimeSeconds").c_str());
+        if (tile.x < 0 || tile.y < 0 || tile.x + tile.width > full.width || tile.y + tile.height > full.height)
+            throw UserError(byTile[k] + ": its data window lies outside the " + std::to_string(full.width) + "x" +
+                            std::to_string(full.height) + " image");
+        seconds += std::atof(Attribute(tile, "bendrt:renderTimeSeconds").c_str());
         // The tile's data window, copied to the same pixels of the full image.
-        const OIIO::ROI roi(s.x, s.x + s.width, s.y, s.y + s.height, 0, 1, 0, s.nchannels);
-        std::vector<float> buf(size_t(s.width) * s.height * s.nchannels);
-        if (!tile.get_pixels(roi, OIIO::TypeDesc::FLOAT, buf.data()) || !dst.set_pixels(roi, OIIO::TypeDesc::FLOAT, buf.data()))
-            throw UserError(byTile[k] + ": cannot copy its pixels: " + tile.geterror() + dst.geterror());
+        for (int y = 0; y < tile.height; ++y)
+            std::copy_n(&tile.pixels[size_t(y) * tile.width * tile.channels], size_t(tile.width) * tile.channels,
+                        &full.pixels[(size_t(tile.y + y) * full.width + tile.x) * full.channels]);
     }
-    dst.specmod().attribute("bendrt:renderTimeSeconds", std::to_string(seconds));
-    fs::path od = fs::path(out).parent_path();
-    if (!od.empty()) fs::create_directories(od);
-    WriteAtomically(out, [&](const std::string &tmp) {
-        if (!dst.write(tmp, OIIO::TypeDesc::FLOAT, "openexr")) throw UserError(out + ": cannot write: " + dst.geterror());
-    });
-    std::vector<float> px(size_t(full.width) * full.height * full.nchannels);
-    dst.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, px.data());
+    full.strings["bendrt:renderTimeSeconds"] = std::to_string(seconds);
+    WriteImageFile(out, full);
     WriteSrgbPng(WithExtension(out, ".png"), full.width, full.height, [&](int x, int y) {
-        const float *p = &px[(size_t(y) * full.width + x) * full.nchannels];
+        const float *p = &full.pixels[(size_t(y) * full.width + x) * full.channels];
         return RGB(p[0], p[1], p[2]);
     });
 }

@@ -9,7 +9,7 @@ namespace {
 
 const char kImageMaskDoc[] = R"(### mask `image`
 
-Alpha from the first channel of an image (any format OpenImageIO reads; 8- and 16-bit files are
+Alpha from the first channel of an image (EXR, PNG or any format OpenImageIO reads; 8- and 16-bit files are
 read as stored, 0–255 ↦ 0–1, no sRGB decoding), clamped to [0, 1]. Its size must equal the edited
 texture's; row 0 of the file is the texture's row 0 (as the texture's own image file).
 
