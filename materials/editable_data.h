@@ -28,8 +28,14 @@ class EditableData {
     // "SVBRDF maps", "BTF", "image": for messages.
     virtual std::string Kind() const = 0;
     virtual TextureStack EditStack() const = 0;
+    // The planes an edit of `group` needs, and the group's plane indices in that stack. By
+    // default the whole stack; large data (a BTF's eigen-textures) returns the group's planes
+    // alone, and WithEditedStack then replaces just those.
+    virtual std::pair<TextureStack, std::vector<int>> EditStackFor(const EditGroup &group) const {
+        return {EditStack(), group.planes};
+    }
     virtual std::vector<EditGroup> EditGroups() const = 0;  // the first is the default group
-    // A copy holding `edited` (same plane names and sizes as EditStack()), validated.
+    // A copy holding `edited` (the planes of EditStack(), or of EditStackFor(group)), validated.
     // Throws std::invalid_argument when the edit left the data unusable.
     virtual EditedData WithEditedStack(const TextureStack &edited) const = 0;
 

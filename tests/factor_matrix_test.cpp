@@ -193,5 +193,34 @@ TEST(DfmfBtfLoad, EditingAMappedBtfCopiesOnlyWhatChanges) {
     for (int c = 0; c < 3; ++c) EXPECT_EQ(before[c], after[c]);  // the source is unchanged
 }
 
+// An edit of one group copies out and replaces that group's planes only; the full-stack path
+// gives the same factors.
+TEST(DfmfBtfLoad, GroupEditsTouchOnlyTheirChannel) {
+    const std::string dir = test::TempDir("factor-group-edit");
+    WriteDfmfFile(dir + "/r.btf", RandomHalfBtf(4, 4));
+    std::shared_ptr<DfmfBtf> btf = DfmfBtf::Load(dir + "/r.btf");
+    const EditGroup group = btf->EditGroups()[1];  // U
+    auto [stack, planes] = btf->EditStackFor(group);
+    ASSERT_EQ(stack.NumPlanes(), 5);
+    ASSERT_EQ(planes, (std::vector<int>{0, 1, 2, 3, 4}));
+    EXPECT_EQ(stack.PlaneName(0), "U.0");
+    for (int p = 0; p < stack.NumPlanes(); ++p)
+        for (float &v : stack.Plane(p)) v = -v;
+    EditedData partial = btf->WithEditedStack(stack);
+    auto *a = static_cast<const DfmfBtf *>(partial.data.get());
+    EXPECT_EQ(a->SxV(0).Row(0), btf->SxV(0).Row(0));  // Y and V untouched: shared
+    EXPECT_EQ(a->SxV(2).Row(0), btf->SxV(2).Row(0));
+    TextureStack all = btf->EditStack();
+    for (int p : group.planes)
+        for (float &v : all.Plane(p)) v = -v;
+    EditedData full = btf->WithEditedStack(all);
+    auto *b = static_cast<const DfmfBtf *>(full.data.get());
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(a->SxV(c).ToFloats(), b->SxV(c).ToFloats()) << c;
+    EXPECT_EQ(a->SxV(1).At(3, 2), -btf->SxV(1).At(3, 2));
+    TextureStack missing(4, 4, 0);
+    missing.AddPlane("U.0", std::vector<float>(16, 0.f));  // U.1..U.4 missing
+    EXPECT_THROW(btf->WithEditedStack(missing), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace bendrt

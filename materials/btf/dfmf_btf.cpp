@@ -280,22 +280,39 @@ std::vector<float> DfmfBtf::EigenTexture(int c, uint32_t k) const {
     return plane;
 }
 
+namespace {
+void AddChannelPlanes(TextureStack &s, const std::string &group, const FactorMatrix &m, PlaneEncoding encoding) {
+    std::vector<std::vector<float>> planes = m.Columns();
+    for (uint32_t k = 0; k < m.K(); ++k) s.AddPlane(group + "." + std::to_string(k), std::move(planes[k]), encoding);
+}
+}  // namespace
+
 TextureStack DfmfBtf::EigenTextures() const {
     TextureStack s(Width(), Height(), MmPerTexel());
     const int channels = file_.format == BtfFormat::DFMF ? 3 : 1;
-    for (int c = 0; c < channels; ++c) {
-        const std::string group = file_.format == BtfFormat::DFMF ? kChannelGroups[c] : "RGB";
-        const FactorMatrix &m = factors_[size_t(c)].SxV;
-        std::vector<std::vector<float>> planes = m.Columns();
-        for (uint32_t k = 0; k < m.K(); ++k)
-            s.AddPlane(group + "." + std::to_string(k), std::move(planes[k]),
-                       ChannelIsLog(c) ? PlaneEncoding::Log : PlaneEncoding::Linear);
-    }
+    for (int c = 0; c < channels; ++c)
+        AddChannelPlanes(s, file_.format == BtfFormat::DFMF ? kChannelGroups[c] : "RGB", factors_[size_t(c)].SxV,
+                         ChannelIsLog(c) ? PlaneEncoding::Log : PlaneEncoding::Linear);
     return s;
+}
+
+std::pair<TextureStack, std::vector<int>> DfmfBtf::EditStackFor(const EditGroup &group) const {
+    const int channels = file_.format == BtfFormat::DFMF ? 3 : 1;
+    for (int c = 0; c < channels; ++c) {
+        const std::string name = file_.format == BtfFormat::DFMF ? kChannelGroups[c] : "RGB";
+        if (name != group.name) continue;
+        TextureStack s(Width(), Height(), MmPerTexel());
+        AddChannelPlanes(s, name, factors_[size_t(c)].SxV, ChannelIsLog(c) ? PlaneEncoding::Log : PlaneEncoding::Linear);
+        std::vector<int> planes(size_t(s.NumPlanes()));
+        for (int p = 0; p < s.NumPlanes(); ++p) planes[size_t(p)] = p;
+        return {std::move(s), std::move(planes)};
+    }
+    return EditableData::EditStackFor(group);
 }
 
 void DfmfBtf::SetEigenTextures(const TextureStack &s) {
     auto put = [&](FactorMatrix &m, const std::string &group) {
+        if (s.FindPlane(group + ".0") < 0) return;  // the stack leaves this channel as it is
         std::vector<const float *> columns(m.K());
         for (uint32_t k = 0; k < m.K(); ++k) {
             int p = s.FindPlane(group + "." + std::to_string(k));

@@ -81,7 +81,8 @@ class DfmfBtf final : public EditableData {
     std::vector<RGB> Slice(const Vector3f &wi, const Vector3f &wo) const;
 
     // The eigen-textures as a stack (planes "Y.0".."Y.k", "U.*", "V.*"; one plane per component),
-    // copied out; SetEigenTextures writes an edited stack back.
+    // copied out; SetEigenTextures writes an edited stack back: the channels whose planes it holds
+    // (all of a channel's or none).
     TextureStack EigenTextures() const;
     void SetEigenTextures(const TextureStack &stack);
     // Component k of stored channel c (DFMF: 0 Y, 1 U, 2 V; FMF: 0, the shared basis) as a plane,
@@ -96,11 +97,12 @@ class DfmfBtf final : public EditableData {
     // every pair at an even subset of texels (said in the warning).
     std::string Kind() const override { return "BTF"; }
     TextureStack EditStack() const override { return EigenTextures(); }
+    std::pair<TextureStack, std::vector<int>> EditStackFor(const EditGroup &group) const override;
     std::vector<EditGroup> EditGroups() const override;
     EditedData WithEditedStack(const TextureStack &edited) const override;
     // Decoded values below zero (before the clamp) over about `samples` (light, view, texel)
     // triples: every pair at an even subset of texels; returns the count and sets *examined.
-    size_t CountNegativeDecoded(size_t samples, size_t *examined) const;
+    size_t CountNegativeDecoded(size_t samples, size_t *examined) const { return CountNegativeDecoded(samples, examined, nullptr); }
 
   private:
     // DFMF channel c (or, for FMF, the shared basis) stores ln(x + eps) rather than x.
@@ -112,6 +114,9 @@ class DfmfBtf final : public EditableData {
     };
     DfmfBtf(BtfFile header, std::vector<ChannelFactors> factors, bool nearest);
     void Check() const;
+    // uFloats: the channels' U as floats when the caller has them (an edit counts before and
+    // after with the same U), else converted here.
+    size_t CountNegativeDecoded(size_t samples, size_t *examined, const std::vector<std::vector<float>> *uFloats) const;
     static constexpr const char *kChannelGroups[3] = {"Y", "U", "V"};  // DFMF; FMF: one group "RGB"
     RGB Decode(const float d[3]) const;  // clamped at 0
     RGB DecodeUnclamped(const float d[3]) const;

@@ -29,7 +29,7 @@ std::vector<EditGroup> DfmfBtf::EditGroups() const {
     return g;
 }
 
-size_t DfmfBtf::CountNegativeDecoded(size_t samples, size_t *examined) const {
+size_t DfmfBtf::CountNegativeDecoded(size_t samples, size_t *examined, const std::vector<std::vector<float>> *uFloats) const {
     const size_t nL = file_.lights.size(), nV = file_.views.size(), texels = size_t(Width()) * Height();
     const size_t pairs = nL * nV;
     // Every light/view pair at an even subset of texels (an odd stride, so that it does not alias
@@ -42,8 +42,10 @@ size_t DfmfBtf::CountNegativeDecoded(size_t samples, size_t *examined) const {
     for (size_t t = 0; t < texels; t += stride) subset.push_back(t);
     const Eigen::Index T = Eigen::Index(subset.size());
     using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-    auto product = [&](const ChannelFactors &f) {
-        const std::vector<float> u = f.U.ToFloats();
+    auto product = [&](const ChannelFactors &f, size_t c) {
+        std::vector<float> converted;
+        if (!uFloats) converted = f.U.ToFloats();
+        const std::vector<float> &u = uFloats ? (*uFloats)[c] : converted;
         Eigen::Map<const RowMajor> U(u.data(), Eigen::Index(f.U.Rows()), f.U.K());
         RowMajor S(T, f.SxV.K());
         const float one = 1;
@@ -52,7 +54,7 @@ size_t DfmfBtf::CountNegativeDecoded(size_t samples, size_t *examined) const {
         return D;
     };
     std::vector<RowMajor> D;
-    for (const ChannelFactors &f : factors_) D.push_back(product(f));
+    for (size_t c = 0; c < factors_.size(); ++c) D.push_back(product(factors_[c], c));
     const bool fmf = file_.format != BtfFormat::DFMF;
     const size_t count = tbb::parallel_reduce(
         tbb::blocked_range<size_t>(0, pairs, 64), size_t(0),
@@ -80,8 +82,10 @@ EditedData DfmfBtf::WithEditedStack(const TextureStack &edited) const {
     out->SetEigenTextures(edited);
     constexpr size_t kSamples = size_t(1) << 21;
     size_t seenBefore = 0, seenAfter = 0;
-    const size_t before = CountNegativeDecoded(kSamples, &seenBefore);
-    const size_t after = out->CountNegativeDecoded(kSamples, &seenAfter);
+    std::vector<std::vector<float>> u;  // an edit changes SxV only: both counts use this U
+    for (const ChannelFactors &f : factors_) u.push_back(f.U.ToFloats());
+    const size_t before = CountNegativeDecoded(kSamples, &seenBefore, &u);
+    const size_t after = out->CountNegativeDecoded(kSamples, &seenAfter, &u);
     EditedData r{out, ""};
     if (after > before) {
         const size_t all = size_t(NumLights()) * NumViews() * Width() * Height() * 3;

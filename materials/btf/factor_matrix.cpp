@@ -202,15 +202,20 @@ void FactorMatrix::Column(uint32_t j, float *out) const {
 }
 
 std::vector<std::vector<float>> FactorMatrix::Columns() const {
-    std::vector<std::vector<float>> out(k_, std::vector<float>(rows_));
-    // Row blocks in parallel; within a block each row is read once and scattered to the planes.
-    tbb::parallel_for(size_t(0), rows_, size_t(1024), [&](size_t r) {
-        for (size_t e = std::min(rows_, r + 1024); r < e; ++r) {
-            const uint8_t *row = static_cast<const uint8_t *>(Row(r));
+    std::vector<std::vector<float>> out(k_);
+    tbb::parallel_for(uint32_t(0), k_, [&](uint32_t j) { out[j].resize(rows_); });
+    // Blocks of rows small enough to stay in cache: read once (row by row), written column by
+    // column, so every store stream is sequential (row-outer order scattered each row's values
+    // over k pages: 4x slower, measured in BM_BtfEditProcess).
+    constexpr size_t kBlock = 64;
+    tbb::parallel_for(size_t(0), (rows_ + kBlock - 1) / kBlock, [&](size_t b) {
+        const size_t r0 = b * kBlock, r1 = std::min(rows_, r0 + kBlock);
+        for (uint32_t j = 0; j < k_; ++j) {
+            float *dst = out[j].data();
             if (scalar_ == Scalar::Half)
-                for (uint32_t j = 0; j < k_; ++j) out[j][r] = LoadScalar<true>(row, j);
+                for (size_t r = r0; r < r1; ++r) dst[r] = LoadScalar<true>(static_cast<const uint8_t *>(Row(r)), j);
             else
-                for (uint32_t j = 0; j < k_; ++j) out[j][r] = LoadScalar<false>(row, j);
+                for (size_t r = r0; r < r1; ++r) dst[r] = LoadScalar<false>(static_cast<const uint8_t *>(Row(r)), j);
         }
     });
     return out;
@@ -222,13 +227,17 @@ FactorMatrix FactorMatrix::FromColumns(const std::vector<const float *> &columns
     m.rows_ = rows;
     m.k_ = k;
     m.scalar_ = scalar;
-    auto fill = [&](auto *data) {
-        tbb::parallel_for(size_t(0), rows, size_t(1024), [&](size_t r) {
-            for (size_t e = std::min(rows, r + 1024); r < e; ++r)
-                for (uint32_t j = 0; j < k; ++j) {
-                    if constexpr (sizeof(*data) == 2) data[r * k + j] = FloatToHalf(columns[j][r]);
-                    else data[r * k + j] = columns[j][r];
+    auto fill = [&](auto *data) {  // in cache-sized row blocks, column by column (see Columns)
+        constexpr size_t kBlock = 64;
+        tbb::parallel_for(size_t(0), (rows + kBlock - 1) / kBlock, [&](size_t b) {
+            const size_t r0 = b * kBlock, r1 = std::min(rows, r0 + kBlock);
+            for (uint32_t j = 0; j < k; ++j) {
+                const float *src = columns[j];
+                for (size_t r = r0; r < r1; ++r) {
+                    if constexpr (sizeof(*data) == 2) data[r * k + j] = FloatToHalf(src[r]);
+                    else data[r * k + j] = src[r];
                 }
+            }
         });
     };
     if (scalar == Scalar::Half) {

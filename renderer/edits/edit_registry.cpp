@@ -69,9 +69,9 @@ const Registry<const EditOperator *> &EditOperatorRegistry() {
 EditedData EditMaterialData(const EditableData &data, const std::string &op, const ParameterDictionary &params,
                             const FileLoc &loc, std::span<const float> mask, const std::string &searchDirectory) {
     Resolved r = Resolve(data, op, params, loc, searchDirectory);
-    TextureStack stack = data.EditStack();
+    auto [stack, planes] = data.EditStackFor(r.group);  // a BTF copies out the edited group only
     try {
-        ApplyEdit(*r.op, *r.settings, stack, r.group.planes, r.group.mode, r.range, mask);
+        ApplyEdit(*r.op, *r.settings, stack, planes, r.group.mode, r.range, mask);
     } catch (const std::invalid_argument &e) {
         Rethrow(e, params, loc);
     }
