@@ -40,11 +40,16 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # Link only the shared libraries a binary really uses (OpenCV alone brings ~200 otherwise).
 add_link_options(-Wl,--as-needed)
 
+# --- platform: loading libbendrt_heavy.so on demand (below editops, materials and renderer) ---
+add_library(bendrt_platform STATIC platform/on_demand_library.cpp)
+target_include_directories(bendrt_platform PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(bendrt_platform PUBLIC ${CMAKE_DL_LIBS})
+
 # --- core math & sampling (shared by renderer and materials) ---------------
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS renderer/core/*.cpp)
 add_library(bendrt_core STATIC ${CORE_SOURCES})
 target_include_directories(bendrt_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(bendrt_core PUBLIC ZLIB::ZLIB OpenEXR::OpenEXR PNG::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(bendrt_core PUBLIC bendrt_platform ZLIB::ZLIB OpenEXR::OpenEXR PNG::PNG)
 # The modules the binary links directly; the rest of OpenCV (optflow, ximgproc, quality, shape,
 # video, videoio, imgcodecs: ~250 libraries) and OpenImageIO load on demand from libbendrt_heavy.so.
 set(BENDRT_OPENCV_LIGHT opencv_core opencv_imgproc)
@@ -53,7 +58,7 @@ set(BENDRT_OPENCV_LIGHT opencv_core opencv_imgproc)
 file(GLOB_RECURSE EDITOPS_SOURCES CONFIGURE_DEPENDS editops/*.cpp)
 add_library(bendrt_editops STATIC ${EDITOPS_SOURCES})
 target_include_directories(bendrt_editops PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(bendrt_editops PUBLIC bendrt_core Eigen3::Eigen PkgConfig::FFTW3F ${FFTW3F_THREADS_LIB} TBB::tbb
+target_link_libraries(bendrt_editops PUBLIC bendrt_platform Eigen3::Eigen PkgConfig::FFTW3F ${FFTW3F_THREADS_LIB} TBB::tbb
     nlohmann_json::nlohmann_json ${BENDRT_OPENCV_LIGHT} ${LIBSVM_LIB})
 target_include_directories(bendrt_editops PUBLIC ${LIBSVM_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 

@@ -13,8 +13,7 @@ std::shared_ptr<SvbrdfMaps> ReadSvbrdfExr(const std::string &path) {
     ImageFile img = ReadImageFileAs(path, "SVBRDF EXR");
     if (img.stored != StoredPixels::Float && img.stored != StoredPixels::Half)
         throw UserError(path + ": SVBRDF channels must be float or half");
-    const auto mmIt = img.floats.find("mmPerTexel");
-    const float mm = mmIt == img.floats.end() ? 0.f : mmIt->second;
+    const float mm = img.Float("mmPerTexel", 0.f);
     if (mm == 0) Warning(path + ": no \"mmPerTexel\" attribute: the physical texel size is unknown");
     else if (!(mm > 0)) throw UserError(path + ": attribute \"mmPerTexel\" must be positive");
     TextureStack stack(img.width, img.height, mm);

@@ -1,4 +1,5 @@
-// libbendrt_heavy.so: the functions of renderer/core/heavy_library.h, implemented with the
+// libbendrt_heavy.so: the functions of renderer/core/heavy_library.h and
+// editops/masks/tile_mask_vision.h, implemented with the
 // libraries that are slow to load (OpenImageIO, OpenCV optflow/shape/quality/video/videoio).
 // The bendrt binary opens it with dlopen on first use. Every function catches everything and
 // returns an error message: no exception crosses the library boundary.
@@ -15,6 +16,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "editops/masks/tile_mask.h"
+#include "editops/masks/tile_mask_vision.h"
 #include "renderer/core/heavy_library.h"
 
 namespace bendrt {
@@ -88,17 +91,17 @@ std::string WriteImage(const std::string &formatPath, const std::string &target,
 
 std::string OpticalFlow(const cv::Mat &A, const cv::Mat &B, int method, cv::Mat *flow) {
     return Guard([&]() -> std::string {
-        switch (HeavyFlowMethod(method)) {
-        case HeavyFlowMethod::Dis: {
+        switch (FlowMethod(method)) {
+        case FlowMethod::DIS: {
             auto dis = cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_MEDIUM);
             dis->setPatchSize(std::clamp(A.cols / 8, 4, 8));
             dis->setPatchStride(std::max(1, dis->getPatchSize() / 2));
             dis->calc(A, B, *flow);
             break;
         }
-        case HeavyFlowMethod::DeepFlow: cv::optflow::createOptFlow_DeepFlow()->calc(A, B, *flow); break;
-        case HeavyFlowMethod::Farneback: cv::calcOpticalFlowFarneback(A, B, *flow, 0.5, 3, 9, 5, 5, 1.1, 0); break;
-        case HeavyFlowMethod::DualTvl1: cv::optflow::DualTVL1OpticalFlow::create()->calc(A, B, *flow); break;
+        case FlowMethod::DeepFlow: cv::optflow::createOptFlow_DeepFlow()->calc(A, B, *flow); break;
+        case FlowMethod::Farneback: cv::calcOpticalFlowFarneback(A, B, *flow, 0.5, 3, 9, 5, 5, 1.1, 0); break;
+        case FlowMethod::DualTVL1: cv::optflow::DualTVL1OpticalFlow::create()->calc(A, B, *flow); break;
         }
         return "";
     });
@@ -168,12 +171,16 @@ std::string VideoFrameCount(const std::string &path, int *count) {
     });
 }
 
-const HeavyFunctions kFunctions = {kHeavyFunctionsVersion, ReadImage, WriteImage, OpticalFlow, ThinPlateWarp,
-                                   Ssim, WriteVideo, VideoFrameCount};
+const HeavyFunctions kFunctions = {kHeavyFunctionsVersion, ReadImage, WriteImage, Ssim, WriteVideo, VideoFrameCount};
+const TileMaskVision kVision = {kTileMaskVisionVersion, OpticalFlow, ThinPlateWarp};
 
 }  // namespace
 }  // namespace bendrt
 
 extern "C" __attribute__((visibility("default"))) const bendrt::HeavyFunctions *bendrt_heavy_functions() {
     return &bendrt::kFunctions;
+}
+
+extern "C" __attribute__((visibility("default"))) const bendrt::TileMaskVision *bendrt_tile_mask_vision() {
+    return &bendrt::kVision;
 }

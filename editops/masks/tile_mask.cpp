@@ -8,7 +8,8 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "renderer/core/heavy_library.h"
+#include "editops/masks/tile_mask_vision.h"
+#include "platform/on_demand_library.h"
 
 namespace bendrt {
 
@@ -22,19 +23,17 @@ const char *FlowMethodName(FlowMethod m) {
     return "?";
 }
 
+namespace {
+// OpenCV's flow and thin-plate splines, from the on-demand library.
+const TileMaskVision &Vision() {
+    return *static_cast<const TileMaskVision *>(OnDemandTable("bendrt_tile_mask_vision", kTileMaskVisionVersion));
+}
+}  // namespace
+
 std::vector<float> OpticalFlow(const std::vector<uint8_t> &a, const std::vector<uint8_t> &b, int s, FlowMethod m) {
     cv::Mat A(s, s, CV_8U, const_cast<uint8_t *>(a.data())), B(s, s, CV_8U, const_cast<uint8_t *>(b.data()));
     cv::Mat flow(s, s, CV_32FC2, cv::Scalar(0, 0));
-    // OpenCV's video and optflow modules, in the on-demand library (their ~150 dependencies
-    // would otherwise load with every bendrt command).
-    HeavyFlowMethod method = HeavyFlowMethod::Dis;
-    switch (m) {
-    case FlowMethod::DIS: method = HeavyFlowMethod::Dis; break;
-    case FlowMethod::DeepFlow: method = HeavyFlowMethod::DeepFlow; break;
-    case FlowMethod::Farneback: method = HeavyFlowMethod::Farneback; break;
-    case FlowMethod::DualTVL1: method = HeavyFlowMethod::DualTvl1; break;
-    }
-    HeavyLibrary().OpticalFlow(A, B, method, &flow);
+    if (std::string e = Vision().opticalFlow(A, B, int(m), &flow); !e.empty()) throw std::runtime_error(e);
     if (flow.type() != CV_32FC2 || flow.rows != s || flow.cols != s) throw std::runtime_error("optical flow: unexpected result");
     std::vector<float> f(size_t(s) * s * 2);
     std::memcpy(f.data(), flow.ptr<float>(), f.size() * sizeof(float));
@@ -61,10 +60,9 @@ cv::Mat WarpByFlow(const cv::Mat &in, const std::vector<float> &flow, int s, con
         }
     // OpenCV shape's thin-plate spline (on demand): T(from) = to, out(p) = in(T(p)).
     cv::Mat out;
-    if (inverse)
-        HeavyLibrary().ThinPlateWarp(q, g, o.tpsRegularisation, in, &out);
-    else
-        HeavyLibrary().ThinPlateWarp(g, q, o.tpsRegularisation, in, &out);
+    const std::string e = inverse ? Vision().thinPlateWarp(q, g, o.tpsRegularisation, in, &out)
+                                  : Vision().thinPlateWarp(g, q, o.tpsRegularisation, in, &out);
+    if (!e.empty()) throw std::runtime_error(e);
     return out;
 }
 

@@ -358,25 +358,13 @@ class ByteWriter {
         data.insert(data.end(), s.begin(), s.end());
         for (size_t i = s.size(); i < padTo; ++i) data.push_back(0);
     }
-    // The factor payloads are most of a file: one resize, then converted in parallel in place.
+    // The singular values (the factors are streamed, StreamMatrix).
     void Scalars(const std::vector<float> &v, int size) {
-        const size_t at = data.size();
-        data.resize(at + v.size() * size_t(size));
-        uint8_t *out = data.data() + at;
-        constexpr size_t kChunk = size_t(1) << 16;
-        tbb::parallel_for(size_t(0), (v.size() + kChunk - 1) / kChunk, [&](size_t c) {
-            for (size_t i = c * kChunk, e = std::min(v.size(), i + kChunk); i < e; ++i) {
-                if (size == 2) {
-                    uint16_t h = FloatToHalf(v[i]);
-                    std::memcpy(out + 2 * i, &h, 2);
-                } else if (size == 4) {
-                    std::memcpy(out + 4 * i, &v[i], 4);
-                } else {
-                    double d = v[i];
-                    std::memcpy(out + 8 * i, &d, 8);
-                }
-            }
-        });
+        for (float x : v) {
+            if (size == 2) Put(FloatToHalf(x));
+            else if (size == 4) Put(x);
+            else Put(double(x));
+        }
     }
     std::vector<uint8_t> data;
 };

@@ -38,8 +38,7 @@ bool IsSvbrdf(const ImageFile &img) {
 int RunEdit(const EditArgs &a) {
     try {
         ImageFile img = ReadImageFile(a.in);
-        const auto mmIt = img.floats.find("mmPerTexel");
-        float mm = a.mmPerTexel > 0 ? a.mmPerTexel : mmIt == img.floats.end() ? 0.f : mmIt->second;
+        float mm = a.mmPerTexel > 0 ? a.mmPerTexel : img.Float("mmPerTexel", 0.f);
         std::filesystem::path dir = std::filesystem::path(a.out).parent_path();
 
         if (IsSvbrdf(img)) {

@@ -40,14 +40,8 @@ nlohmann::json Region(const RegionParams &r) {
 
 // An 8-bit PNG (w x w, `channels` per texel), atomically.
 void WritePng8(const std::string &path, int w, int channels, const std::vector<uint8_t> &px, const std::string &what) {
-    ImageFile img;
-    img.width = img.height = w;
-    img.channels = channels;
-    img.stored = StoredPixels::UInt8;
-    img.pixels.resize(px.size());
-    for (size_t i = 0; i < px.size(); ++i) img.pixels[i] = px[i] / 255.f;  // the writer rounds back exactly
     try {
-        WriteImageFile(path, img);
+        WriteImageFile(path, ImageFromBytes(w, w, channels, px.data()));
     } catch (const UserError &e) {
         throw UserError(path + ": cannot write " + what + " (" + e.what() + ")");
     }

@@ -40,17 +40,12 @@ struct TurntableArgs {
 // A frame file written completely by a render of frame i (files are renamed into place when
 // finished; an interrupted render writes .partial.exr instead).
 bool CompleteFrame(const std::string &path, int i) {
-    ImageFile img;
     try {
-        img = ReadImageFile(path);
+        const ImageFile img = ReadImageFile(path);
+        return img.String("bendrt:frame") == std::to_string(i) && img.String("bendrt:interrupted").empty();
     } catch (const UserError &) {
         return false;
     }
-    auto attribute = [&](const char *name) {
-        auto it = img.strings.find(name);
-        return it == img.strings.end() ? std::string() : it->second;
-    };
-    return attribute("bendrt:frame") == std::to_string(i) && attribute("bendrt:interrupted").empty();
 }
 
 std::string Num(float v) {

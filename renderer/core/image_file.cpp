@@ -43,6 +43,17 @@ ImageFile ReadImageFile(const std::string &path) {
     }
 }
 
+ImageFile ImageFromBytes(int width, int height, int channels, const uint8_t *bytes) {
+    ImageFile img;
+    img.width = width;
+    img.height = height;
+    img.channels = channels;
+    img.stored = StoredPixels::UInt8;
+    img.pixels.resize(size_t(width) * height * channels);
+    for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = bytes[i] / 255.f;
+    return img;
+}
+
 ImageFile ReadImageFileAs(const std::string &path, const std::string &what) {
     try {
         return ReadImageFile(path);

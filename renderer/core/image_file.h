@@ -7,6 +7,7 @@
 // compares the two): 8- and 16-bit values scaled to [0, 1], no colour conversion, EXR channels
 // in OpenImageIO's order (R G B A first, then by layer), PNG alpha as stored (unassociated).
 #pragma once
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -27,7 +28,20 @@ struct ImageFile {
     std::map<std::string, float> floats;         // numeric attributes (e.g. mmPerTexel)
     float At(int px, int py, int c) const { return pixels[(size_t(py) * width + px) * channels + c]; }
     bool EightOrSixteenBit() const { return stored == StoredPixels::UInt8 || stored == StoredPixels::UInt16; }
+    // An attribute, or "" / `otherwise` when the file has none.
+    std::string String(const std::string &name) const {
+        auto it = strings.find(name);
+        return it == strings.end() ? std::string() : it->second;
+    }
+    float Float(const std::string &name, float otherwise) const {
+        auto it = floats.find(name);
+        return it == floats.end() ? otherwise : it->second;
+    }
 };
+
+// An 8-bit image (w x h x channels interleaved bytes) to write: values / 255, which the
+// writers round back exactly.
+ImageFile ImageFromBytes(int width, int height, int channels, const uint8_t *bytes);
 
 // Throws UserError "path: cannot read image: why".
 ImageFile ReadImageFile(const std::string &path);

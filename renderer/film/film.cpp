@@ -76,13 +76,7 @@ void WriteSrgbPng(const std::string &path, int w, int h, const std::function<RGB
             RGB c = pixel(x, y);
             for (int k = 0; k < 3; ++k) pixels[(size_t(y) * w + x) * 3 + k] = SrgbByte(c[k]);
         }
-    ImageFile img;
-    img.width = w;
-    img.height = h;
-    img.channels = 3;
-    img.pixels.resize(pixels.size());
-    for (size_t i = 0; i < pixels.size(); ++i) img.pixels[i] = pixels[i] / 255.f;  // the writer rounds back exactly
-    WriteImageFile(path, img);
+    WriteImageFile(path, ImageFromBytes(w, h, 3, pixels.data()));
 }
 
 void Film::WritePNG(const std::string &path) const {

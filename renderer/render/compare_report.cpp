@@ -28,19 +28,10 @@ cv::Mat ToBgr8(const std::vector<RGB> &px, int w, int h) {
 }
 
 // An 8-bit BGR image (OpenCV's order) as an RGB PNG.
-void WritePng(const std::string &path, const cv::Mat &m) {
-    ImageFile img;
-    img.width = m.cols;
-    img.height = m.rows;
-    img.channels = 3;
-    img.stored = StoredPixels::UInt8;
-    img.pixels.resize(size_t(m.cols) * m.rows * 3);
-    for (int y = 0; y < m.rows; ++y)
-        for (int x = 0; x < m.cols; ++x) {
-            const cv::Vec3b &b = m.at<cv::Vec3b>(y, x);
-            for (int c = 0; c < 3; ++c) img.pixels[(size_t(y) * m.cols + x) * 3 + c] = b[2 - c] / 255.f;
-        }
-    WriteImageFile(path, img);
+void WritePng(const std::string &path, const cv::Mat &bgr) {
+    cv::Mat rgb;
+    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+    WriteImageFile(path, ImageFromBytes(rgb.cols, rgb.rows, 3, rgb.ptr<uint8_t>()));
 }
 
 void WriteExr(const std::string &path, const std::vector<RGB> &px, int w, int h) {

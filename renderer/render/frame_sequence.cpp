@@ -39,16 +39,7 @@ void WriteContactSheet(const std::vector<std::string> &pngs, const std::string &
         const int r = int(i) / cols, c = int(i) % cols;
         thumb.copyTo(sheet(cv::Rect(gap + c * (tw + gap), gap + r * (th + gap), tw, th)));
     }
-    ImageFile img;
-    img.width = sheet.cols;
-    img.height = sheet.rows;
-    img.channels = 3;
-    img.stored = StoredPixels::UInt8;
-    img.pixels.resize(size_t(sheet.cols) * sheet.rows * 3);
-    for (int y = 0; y < sheet.rows; ++y)
-        for (int x = 0; x < sheet.cols; ++x)
-            for (int c = 0; c < 3; ++c) img.pixels[(size_t(y) * sheet.cols + x) * 3 + c] = sheet.at<cv::Vec3b>(y, x)[c] / 255.f;
-    WriteImageFile(out, img);
+    WriteImageFile(out, ImageFromBytes(sheet.cols, sheet.rows, 3, sheet.ptr<uint8_t>()));
 }
 
 void WriteVideo(const std::vector<std::string> &pngs, const std::string &out, double fps) {

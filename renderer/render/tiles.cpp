@@ -34,21 +34,18 @@ std::string TileFileName(const std::string &out, int k) {
 }
 
 namespace {
-std::string Attribute(const ImageFile &img, const std::string &name) {
-    auto it = img.strings.find(name);
-    return it == img.strings.end() ? std::string() : it->second;
+bool IsCompleteTile(const ImageFile &img, const TileGrid &g, int k) {
+    return img.String("bendrt:tiles") == std::to_string(g.nx) + "x" + std::to_string(g.ny) &&
+           img.String("bendrt:tile") == std::to_string(k) && img.String("bendrt:interrupted").empty();
 }
 }  // namespace
 
 bool CompleteTile(const std::string &path, const TileGrid &g, int k) {
-    ImageFile img;
     try {
-        img = ReadImageFile(path);
+        return IsCompleteTile(ReadImageFile(path), g, k);
     } catch (const UserError &) {
         return false;
     }
-    return Attribute(img, "bendrt:tiles") == std::to_string(g.nx) + "x" + std::to_string(g.ny) &&
-           Attribute(img, "bendrt:tile") == std::to_string(k) && Attribute(img, "bendrt:interrupted").empty();
 }
 
 void AssembleTiles(const std::string &dir, const std::string &out) {
@@ -65,14 +62,20 @@ void AssembleTiles(const std::string &dir, const std::string &out) {
     if (found.empty()) throw UserError(dir + ": no tiles " + stem + ".tile_K.exr to assemble");
     std::sort(found.begin(), found.end());
     // The grid and the image size from the first tile; every other tile must agree.
-    const ImageFile ref = ReadImageFile(found[0].second);
-    const std::string gridName = Attribute(ref, "bendrt:tiles");
+    // Each tile is read once: checked here, copied below.
+    std::vector<ImageFile> images;
+    for (const auto &[k, path] : found) images.push_back(ReadImageFile(path));
+    const ImageFile &ref = images[0];
+    const std::string gridName = ref.String("bendrt:tiles");
     TileGrid g = ParseTileGrid(gridName);
     std::vector<std::string> byTile(g.Count());
-    for (auto &[k, path] : found) {
+    std::vector<const ImageFile *> tileImages(g.Count(), nullptr);
+    for (size_t i = 0; i < found.size(); ++i) {
+        const auto &[k, path] = found[i];
         if (k >= g.Count()) throw UserError(path + ": tile " + std::to_string(k) + " is not part of a " + gridName + " grid");
-        if (!CompleteTile(path, g, k)) throw UserError(path + ": not a complete tile " + std::to_string(k) + " of the same " + gridName + " grid");
+        if (!IsCompleteTile(images[i], g, k)) throw UserError(path + ": not a complete tile " + std::to_string(k) + " of the same " + gridName + " grid");
         byTile[k] = path;
+        tileImages[k] = &images[i];
     }
     std::string missing;
     for (int k = 0; k < g.Count(); ++k)
@@ -91,16 +94,15 @@ void AssembleTiles(const std::string &dir, const std::string &out) {
     full.pixels.assign(size_t(full.width) * full.height * full.channels, 0.f);
     double seconds = 0;
     for (int k = 0; k < g.Count(); ++k) {
-        const ImageFile tile = ReadImageFile(byTile[k]);
+        const ImageFile &tile = *tileImages[k];
         if (tile.fullWidth != ref.fullWidth || tile.fullHeight != ref.fullHeight || tile.channels != ref.channels ||
-            Attribute(tile, "bendrt:scene") != Attribute(ref, "bendrt:scene") ||
-            Attribute(tile, "bendrt:seed") != Attribute(ref, "bendrt:seed") ||
-            Attribute(tile, "bendrt:spp") != Attribute(ref, "bendrt:spp"))
+            tile.String("bendrt:scene") != ref.String("bendrt:scene") || tile.String("bendrt:seed") != ref.String("bendrt:seed") ||
+            tile.String("bendrt:spp") != ref.String("bendrt:spp"))
             throw UserError(byTile[k] + ": from another render than " + byTile[0] + " (size, channels, scene, seed or spp)");
         if (tile.x < 0 || tile.y < 0 || tile.x + tile.width > full.width || tile.y + tile.height > full.height)
             throw UserError(byTile[k] + ": its data window lies outside the " + std::to_string(full.width) + "x" +
                             std::to_string(full.height) + " image");
-        seconds += std::atof(Attribute(tile, "bendrt:renderTimeSeconds").c_str());
+        seconds += std::atof(tile.String("bendrt:renderTimeSeconds").c_str());
         // The tile's data window, copied to the same pixels of the full image.
         for (int y = 0; y < tile.height; ++y)
             std::copy_n(&tile.pixels[size_t(y) * tile.width * tile.channels], size_t(tile.width) * tile.channels,
