@@ -177,10 +177,11 @@ const TileMaskVision kVision = {kTileMaskVisionVersion, OpticalFlow, ThinPlateWa
 }  // namespace
 }  // namespace bendrt
 
-extern "C" __attribute__((visibility("default"))) const bendrt::HeavyFunctions *bendrt_heavy_functions() {
+// Both return `const void *`: platform/on_demand_library calls them through that exact type.
+extern "C" __attribute__((visibility("default"))) const void *bendrt_heavy_functions() {
     return &bendrt::kFunctions;
 }
 
-extern "C" __attribute__((visibility("default"))) const bendrt::TileMaskVision *bendrt_tile_mask_vision() {
+extern "C" __attribute__((visibility("default"))) const void *bendrt_tile_mask_vision() {
     return &bendrt::kVision;
 }
