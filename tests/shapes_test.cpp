@@ -89,6 +89,16 @@ TEST(Ply, MalformedFilesAreCleanErrors) {
     for (int i = 0; i < 4; ++i) oob += "0 0 0 0 0 1 0 0\n";
     oob += "3 0 1 9\n";
     EXPECT_NE(err(oob).find("vertex index 9"), std::string::npos);
+    // Fuzz finding (UBSan, float-cast-overflow): an index or a list length that no int holds is an
+    // error, not an undefined conversion; and a fractional or negative count is rejected as well.
+    std::string huge = PlyHeader("ascii");
+    for (int i = 0; i < 4; ++i) huge += "0 0 0 0 0 1 0 0\n";
+    EXPECT_NE(err(huge + "3 0 1 1e300\n").find("face 0: index"), std::string::npos) << err(huge + "3 0 1 1e300\n");
+    EXPECT_NE(err(huge + "3 0 1 nan\n").find("out of range"), std::string::npos);
+    EXPECT_NE(err(huge + "-3 0 1 2\n").find("vertex count"), std::string::npos);
+    std::string listVertex = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                             "property float z\nproperty list uchar float extra\nend_header\n0 0 0 1e20 1\n";
+    EXPECT_NE(err(listVertex).find("list length"), std::string::npos) << err(listVertex);
 }
 
 TEST(Gltf, LoadsMeshesTransformsAndBaseColour) {

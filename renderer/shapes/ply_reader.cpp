@@ -60,6 +60,13 @@ class Reader {
         std::memcpy(&v, b, 8);
         return v;
     }
+    // A count or an index: converting an out-of-range double to int is undefined, so the range is
+    // checked first (a fuzzed index of 1e300 must be an error, not UB).
+    int ReadInt(const std::string &type, const std::string &what, double lo, double hi) {
+        double v = Read(type);
+        if (!(v >= lo && v <= hi)) Fail(what + " " + std::to_string(v) + " is out of range");
+        return int(v);
+    }
     [[noreturn]] void Fail(const std::string &msg) const {
         throw UserError(path_ + ": byte offset " + std::to_string(pos_) + ": " + msg);
     }
@@ -183,7 +190,7 @@ MeshData ReadPlyMesh(const std::string &path) {
             for (size_t k = 0; k < e.count; ++k) {
                 for (size_t i = 0; i < e.props.size(); ++i) {
                     if (!e.props[i].countType.empty()) {
-                        int c = int(r.Read(e.props[i].countType));
+                        int c = r.ReadInt(e.props[i].countType, "list length", 0, 1e6);
                         for (int j = 0; j < c; ++j) r.Read(e.props[i].type);
                         continue;
                     }
@@ -201,11 +208,9 @@ MeshData ReadPlyMesh(const std::string &path) {
                         r.Read(p.type);
                         continue;
                     }
-                    double cd = r.Read(p.countType);
-                    if (cd < 0 || cd > 1e6) r.Fail("face " + std::to_string(k) + ": bad vertex count");
-                    int c = int(cd);
+                    int c = r.ReadInt(p.countType, "face " + std::to_string(k) + ": vertex count", 0, 1e6);
                     std::vector<int> idx(c);
-                    for (int j = 0; j < c; ++j) idx[j] = int(r.Read(p.type));
+                    for (int j = 0; j < c; ++j) idx[j] = r.ReadInt(p.type, "face " + std::to_string(k) + ": index", -2147483648.0, 2147483647.0);
                     if (!isIndices) continue;
                     if (c < 3) r.Fail("face " + std::to_string(k) + " has fewer than 3 vertices");
                     for (int j = 1; j + 1 < c; ++j) {
@@ -222,7 +227,7 @@ MeshData ReadPlyMesh(const std::string &path) {
                         r.Read(p.type);
                         continue;
                     }
-                    int c = int(r.Read(p.countType));
+                    int c = r.ReadInt(p.countType, "list length", 0, 1e6);
                     for (int j = 0; j < c; ++j) r.Read(p.type);
                 }
         }
