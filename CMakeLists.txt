@@ -30,6 +30,8 @@ find_package(benchmark REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(PNG REQUIRED)
+# Boost.Random: Joe and Kuo's Sobol' direction numbers (header only).
+find_package(Boost 1.71 REQUIRED)
 pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
 find_library(FFTW3F_THREADS_LIB fftw3f_threads REQUIRED)
 find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
@@ -74,7 +76,7 @@ file(GLOB_RECURSE RENDERER_SOURCES CONFIGURE_DEPENDS
      renderer/integrators/*.cpp renderer/render/*.cpp renderer/edits/*.cpp renderer/bake/*.cpp)
 add_library(bendrt_renderer STATIC ${RENDERER_SOURCES})
 target_link_libraries(bendrt_renderer PUBLIC bendrt_core bendrt_materials bendrt_editops
-    embree TBB::tbb TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json ${BENDRT_OPENCV_LIGHT} ${LIBSVM_LIB})
+    embree TBB::tbb TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json Boost::headers ${BENDRT_OPENCV_LIGHT} ${LIBSVM_LIB})
 target_include_directories(bendrt_renderer PUBLIC ${STB_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR})
 target_compile_definitions(bendrt_renderer PRIVATE BENDRT_VERSION_STRING="${PROJECT_VERSION}")
 

@@ -10,7 +10,7 @@ PACKAGES=(
   libtinygltf-dev libstb-dev
   libeigen3-dev libfftw3-dev libsvm-dev
   libopencv-dev libopencv-contrib-dev
-  libcli11-dev nlohmann-json3-dev zlib1g-dev
+  libcli11-dev nlohmann-json3-dev zlib1g-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev
   python3-numpy

@@ -4,8 +4,13 @@
 // both samplers render the white furnace's exact value.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
 #include "renderer/samplers/halton_sampler.h"
 #include "renderer/samplers/padded_sobol_sampler.h"
+#include "renderer/samplers/sobol_sampler.h"
 #include "tests/test_util.h"
 
 namespace bendrt {
@@ -47,7 +52,8 @@ void ExpectZeroTwoNet(const std::vector<Point2f> &pts) {
 }
 
 TEST(PaddedSobolSampler, EveryDimensionPairIsAZeroTwoNet) {
-    for (auto r : {SobolRandomization::None, SobolRandomization::PermuteDigits, SobolRandomization::FastOwen}) {
+    for (auto r : {SobolRandomization::None, SobolRandomization::PermuteDigits, SobolRandomization::FastOwen,
+                   SobolRandomization::Owen}) {
         PaddedSobolSampler s(64, r, 9);
         for (int dim : {0, 2, 7}) {
             std::vector<Point2f> pts;
@@ -63,6 +69,64 @@ TEST(PaddedSobolSampler, EveryDimensionPairIsAZeroTwoNet) {
             for (int i = 0; i < 64; ++i) ASSERT_EQ(int(xs[size_t(i)] * 64), i);  // 1D: one per stratum
         }
     }
+}
+
+// The generator matrices against SciPy's Sobol' (tests/golden/make_sobol_golden.py): the first
+// 512 points in 13 dimensions up to 1023 are the same set (SciPy emits them in Gray-code order).
+TEST(SobolSequence, MatricesMatchSciPysJoeKuoPoints) {
+    std::ifstream in(test::SourceDir() + "/tests/golden/sobol_golden.json");
+    ASSERT_TRUE(in) << "tests/golden/sobol_golden.json";
+    auto golden = nlohmann::json::parse(in);
+    std::vector<int> dims = golden["dimensions"].get<std::vector<int>>();
+    std::multiset<std::vector<uint64_t>> expected, ours;
+    for (const auto &p : golden["points"]) expected.insert(p.get<std::vector<uint64_t>>());
+    for (uint64_t i = 0; i < golden["count"].get<uint64_t>(); ++i) {
+        std::vector<uint64_t> p;
+        for (int d : dims) p.push_back(SobolSampleBits(i, d));
+        ours.insert(p);
+    }
+    EXPECT_TRUE(ours == expected);
+    // A point of its own: index 5 (binary 101) is columns 0 and 2 of each matrix.
+    for (int d : {0, 1, 600})
+        EXPECT_EQ(SobolSampleBits(5, d), SobolMatrixColumn(d, 0) ^ SobolMatrixColumn(d, 2));
+    EXPECT_EQ(SobolMatrixColumn(0, 51), 0u);  // van der Corput: bit 51 is below 32-bit precision
+}
+
+// Over every pixel of an 8x5 image (scale 8) and 4 samples each, the sampler visits each of the
+// first 8*8*4 Sobol' indices exactly once where the pixel exists, each index's film position
+// lies in its pixel, and every dimension alone is stratified (one value per 1/256) over the
+// whole 8x8 square whatever the randomisation.
+TEST(SobolSampler, PixelsPartitionTheSequenceAndDimensionsStayStratified) {
+    for (auto r : {SobolRandomization::None, SobolRandomization::PermuteDigits, SobolRandomization::FastOwen,
+                   SobolRandomization::Owen}) {
+        SobolSampler s(4, Point2i{8, 5}, r, 11);
+        std::set<uint64_t> indices;
+        std::vector<std::vector<int>> strata(6, std::vector<int>(256, 0));
+        for (int y = 0; y < 8; ++y)
+            for (int x = 0; x < 8; ++x)
+                for (int i = 0; i < 4; ++i) {
+                    s.StartPixelSample({x, y}, i, 0);
+                    uint64_t idx = s.SobolIndex();
+                    ASSERT_LT(idx, 256u);
+                    indices.insert(idx);
+                    EXPECT_EQ(int(SobolSampleBits(idx, 0) >> 29), x);
+                    EXPECT_EQ(int(SobolSampleBits(idx, 1) >> 29), y);
+                    Point2f o = s.GetPixel2D();
+                    EXPECT_NEAR(o.x, SobolSampleBits(idx, 0) * 0x1p-32 * 8 - x, 1e-6);
+                    ASSERT_TRUE(o.y >= 0 && o.y < 1);
+                    for (int d = 0; d < 6; ++d) ++strata[size_t(d)][size_t(s.Get1D() * 256)];
+                }
+        EXPECT_EQ(indices.size(), 256u);
+        for (const auto &st : strata)
+            for (int c : st) ASSERT_EQ(c, 1);
+    }
+    // Dimensions wrap to 2 after 1023, as pbrt-v4's do; the index is 52 bits at most.
+    SobolSampler s(1, Point2i{4, 4}, SobolRandomization::None, 0);
+    s.StartPixelSample({1, 2}, 0, 1024);
+    float a = s.Get1D();
+    s.StartPixelSample({1, 2}, 0, 2);
+    EXPECT_EQ(a, s.Get1D());
+    EXPECT_THROW(SobolSampler(1 << 10, Point2i{1 << 22, 8}, SobolRandomization::None, 0), std::invalid_argument);
 }
 
 TEST(Samplers, HaltonAndPaddedSobolRenderTheFurnace) {

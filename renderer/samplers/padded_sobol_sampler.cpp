@@ -6,11 +6,7 @@ namespace bendrt {
 
 float PaddedSobolSampler::Dimension(int d, uint32_t index, uint32_t hash) const {
     uint32_t v = d == 0 ? ReverseBits32(index) : SobolDim1(index);
-    switch (randomization_) {
-    case SobolRandomization::None: break;
-    case SobolRandomization::PermuteDigits: v ^= hash; break;  // a random binary digit permutation
-    case SobolRandomization::FastOwen: v = FastOwenScrambleInline(v, hash); break;
-    }
+    v = RandomizeSobol(v, randomization_, hash);
     return std::min(v * 0x1p-32f, OneMinusEpsilon);
 }
 

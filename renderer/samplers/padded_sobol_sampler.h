@@ -3,10 +3,9 @@
 // (pixel, dimension, seed), so dimensions are decorrelated while each pair stays stratified.
 #pragma once
 #include "renderer/samplers/sampler.h"
+#include "renderer/samplers/sobol_sequence.h"
 
 namespace bendrt {
-
-enum class SobolRandomization { None, PermuteDigits, FastOwen };
 
 class PaddedSobolSampler final : public Sampler {
   public:

@@ -2,6 +2,7 @@
 
 #include "renderer/samplers/halton_sampler.h"
 #include "renderer/samplers/padded_sobol_sampler.h"
+#include "renderer/samplers/sobol_sampler.h"
 #include "renderer/samplers/sobol_2d.h"
 
 #include <array>
@@ -154,13 +155,6 @@ std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterD
     int seed = params.GetOneInt("seed", 0);
     if (seedOverride >= 0) seed = seedOverride;
     std::string t = type;
-    if (t == "sobol" || t == "pmj02bn") {
-        // Both are (0,2)-sequences in every 2D projection that the padded sampler also draws from.
-        Warning(&loc, "sampler \"" + t + "\" is rendered by \"paddedsobol\" (" +
-                          (t == "sobol" ? "the global Sobol' sampler needs pbrt-v4's 1024-dimension generator matrices"
-                                        : "pmj02bn needs pbrt-v4's precomputed point tables") + ")");
-        t = "paddedsobol";
-    }
     auto samples = [&](int def) {
         int spp = params.GetOneInt("pixelsamples", def);
         if (sppOverride > 0) spp = sppOverride;
@@ -184,15 +178,22 @@ std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterD
                                             : r == "owen" ? HaltonRandomization::Owen
                                                           : HaltonRandomization::PermuteDigits,
                                             seed);
-    } else if (t == "paddedsobol") {
+    } else if (t == "paddedsobol" || t == "sobol") {
         std::string r = randomization("fastowen");
-        if (r == "owen")
-            Warning(&params.Find("randomization")->loc, "\"owen\": the fast Owen scrambler (Laine-Karras hash) is used");
-        s = std::make_unique<PaddedSobolSampler>(samples(16),
-                                                 r == "none" ? SobolRandomization::None
-                                                 : r == "permutedigits" ? SobolRandomization::PermuteDigits
-                                                                        : SobolRandomization::FastOwen,
-                                                 seed);
+        SobolRandomization sr = r == "none"            ? SobolRandomization::None
+                                : r == "permutedigits" ? SobolRandomization::PermuteDigits
+                                : r == "owen"          ? SobolRandomization::Owen
+                                                       : SobolRandomization::FastOwen;
+        int spp = samples(16);
+        if (t == "paddedsobol") {
+            s = std::make_unique<PaddedSobolSampler>(spp, sr, seed);
+        } else {
+            try {
+                s = std::make_unique<SobolSampler>(spp, resolution, sr, seed);
+            } catch (const std::invalid_argument &e) {
+                throw UserError(loc, e.what());
+            }
+        }
     } else if (t == "independent") {
         int spp = params.GetOneInt("pixelsamples", 4);
         if (sppOverride > 0) spp = sppOverride;
@@ -218,7 +219,7 @@ std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterD
         }
         s = std::make_unique<ZSobolSampler>(spp, resolution, seed);
     } else {
-        throw UserError(loc, "\"" + type + "\": sampler type unknown (independent, stratified, zsobol, halton, paddedsobol; sobol and pmj02bn as paddedsobol).");
+        throw UserError(loc, "\"" + type + "\": sampler type unknown (independent, stratified, zsobol, halton, sobol, paddedsobol, pmj02bn).");
     }
     if (s->SamplesPerPixel() < 1) throw UserError(loc, "sampler needs at least one sample per pixel");
     params.ReportUnused();
