@@ -10,6 +10,9 @@
 
 #include "renderer/samplers/halton_sampler.h"
 #include "renderer/samplers/padded_sobol_sampler.h"
+#include "renderer/samplers/pmj02_construction.h"
+#include "renderer/samplers/pmj02bn_sampler.h"
+#include "renderer/samplers/pmj02bn_tables.h"
 #include "renderer/samplers/sobol_sampler.h"
 #include "tests/test_util.h"
 
@@ -40,13 +43,13 @@ TEST(HaltonSampler, IndicesLandInTheirPixelAndDimensionsAreUniform) {
     }
 }
 
-// Every elementary interval of volume 1/64 (shapes 1x64 ... 64x1) holds exactly one point.
-void ExpectZeroTwoNet(const std::vector<Point2f> &pts) {
+// Every elementary interval of volume 1/n (shapes 1xn ... nx1) holds exactly one point.
+template <typename P> void ExpectZeroTwoNet(const std::vector<P> &pts) {
     const int n = int(pts.size());
     for (int bx = 1; bx <= n; bx *= 2) {
         int by = n / bx;
         std::vector<int> cells(size_t(n), 0);
-        for (const Point2f &p : pts) ++cells[size_t(int(p.x * bx) * by + int(p.y * by))];
+        for (const P &p : pts) ++cells[size_t(int(p.x * bx) * by + int(p.y * by))];
         for (int c : cells) ASSERT_EQ(c, 1) << bx << "x" << by;
     }
 }
@@ -129,8 +132,89 @@ TEST(SobolSampler, PixelsPartitionTheSequenceAndDimensionsStayStratified) {
     EXPECT_THROW(SobolSampler(1 << 10, Point2i{1 << 22, 8}, SobolRandomization::None, 0), std::invalid_argument);
 }
 
+// Mean distance to the nearest neighbour (torus), in units of the mean spacing 1/sqrt(n).
+double MeanNearestNeighbour(const std::vector<FixedPoint2> &p, size_t n) {
+    double sum = 0;
+    for (size_t a = 0; a < n; ++a) {
+        double best = 1e9;
+        for (size_t b = 0; b < n; ++b) {
+            if (a == b) continue;
+            double dx = int32_t(p[a].x - p[b].x) * 0x1p-32, dy = int32_t(p[a].y - p[b].y) * 0x1p-32;
+            best = std::min(best, dx * dx + dy * dy);
+        }
+        sum += std::sqrt(best);
+    }
+    return sum / double(n) * std::sqrt(double(n));
+}
+
+// The construction with fresh seeds: every power-of-two prefix is a (0,2)-net, with and without
+// the blue-noise candidates, and the candidates push the nearest neighbours apart.
+TEST(Pmj02Construction, PrefixesAreNetsAndCandidatesSpreadThePoints) {
+    double plain = 0, blue = 0;
+    for (uint64_t seed : {1u, 2u, 3u, 4u}) {
+        auto p = GeneratePmj02bn(1024, seed, 1), q = GeneratePmj02bn(1024, seed, 12);
+        EXPECT_EQ(Pmj02NetPrefixLog2(p), 10);
+        EXPECT_EQ(Pmj02NetPrefixLog2(q), 10);
+        plain += MeanNearestNeighbour(p, 256);
+        blue += MeanNearestNeighbour(q, 256);
+    }
+    // Measured: 0.68 vs 0.63 mean spacings (the (0,2) conditions leave only the jitter free).
+    EXPECT_GT(blue, 1.04 * plain) << blue << " vs " << plain;
+    // The checker itself: a point moved into an occupied interval breaks the net from there on.
+    auto p = GeneratePmj02bn(64, 9, 1);
+    p[5] = p[4];
+    EXPECT_EQ(Pmj02NetPrefixLog2(p), 2);
+    EXPECT_THROW(GeneratePmj02bn(48, 1), std::invalid_argument);
+}
+
+// The build-time tables are (0,2)-sequences; a pixel tile's film samples are one net between
+// the tile's pixels and a net within each pixel; 1D samples are stratified.
+TEST(Pmj02bnSampler, PixelTilesAndPixelsAreNets) {
+    for (int set = 0; set < kPmj02bnSets; ++set) {
+        std::vector<FixedPoint2> pts(static_cast<size_t>(kPmj02bnSamplesPerSet));
+        for (int i = 0; i < kPmj02bnSamplesPerSet; ++i) pts[size_t(i)] = {kPmj02bnTables[set][i][0], kPmj02bnTables[set][i][1]};
+        EXPECT_EQ(1 << Pmj02NetPrefixLog2(pts), kPmj02bnSamplesPerSet) << "set " << set;
+    }
+    Pmj02bnSampler s(16, 5);
+    const int tile = s.PixelTileSize();
+    EXPECT_EQ(tile, 16);
+    struct Point2d {
+        double x, y;
+    };
+    std::vector<Point2d> all;  // in double: (py + u.y) / tile may round up to 1 in float
+    for (int py = 0; py < tile; ++py)
+        for (int px = 0; px < tile; ++px) {
+            std::vector<Point2f> pixel;
+            std::vector<float> xs;
+            for (int i = 0; i < 16; ++i) {
+                s.StartPixelSample({px + 3 * tile, py}, i, 0);  // tiles repeat across the image
+                Point2f u = s.GetPixel2D();
+                pixel.push_back(u);
+                all.push_back({(px + double(u.x)) / tile, (py + double(u.y)) / tile});
+                xs.push_back(s.Get1D());
+                ASSERT_TRUE(s.Get2D().x < 1);
+            }
+            ExpectZeroTwoNet(pixel);
+            std::sort(xs.begin(), xs.end());
+            for (int i = 0; i < 16; ++i) ASSERT_EQ(int(xs[size_t(i)] * 16), i);
+        }
+    ExpectZeroTwoNet(all);
+    EXPECT_THROW(Pmj02bnSampler(24, 0), std::invalid_argument);
+}
+
+TEST(Pmj02bnSampler, TheFactoryRoundsAndRefusesSampleCounts) {
+    test::CaptureDiagnostics diag;
+    auto s = CreateSampler("pmj02bn", ParameterDictionary(), FileLoc(), Point2i{8, 8}, 12, -1);
+    EXPECT_EQ(s->SamplesPerPixel(), 16);
+    ASSERT_EQ(diag.lines.size(), 1u);
+    EXPECT_NE(diag.lines[0].find("rounded up to 16"), std::string::npos) << diag.lines[0];
+    auto e = test::ErrorsOf([&] { CreateSampler("pmj02bn", ParameterDictionary(), FileLoc(), Point2i{8, 8}, 8192, -1); });
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_NE(e[0].find("sobol"), std::string::npos) << e[0];
+}
+
 TEST(Samplers, HaltonAndPaddedSobolRenderTheFurnace) {
-    for (const char *sampler : {"halton", "paddedsobol", "sobol"}) {
+    for (const char *sampler : {"halton", "paddedsobol", "sobol", "pmj02bn"}) {
         test::CaptureDiagnostics quiet;
         auto img = test::RenderSceneText(std::string("LookAt 0 0 -5 0 0 0 0 1 0\nCamera \"perspective\" \"float fov\" 30\n"
                                                      "Sampler \"") + sampler + "\" \"integer pixelsamples\" 16\n"

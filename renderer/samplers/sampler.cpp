@@ -2,6 +2,8 @@
 
 #include "renderer/samplers/halton_sampler.h"
 #include "renderer/samplers/padded_sobol_sampler.h"
+#include "renderer/samplers/pmj02bn_sampler.h"
+#include "renderer/samplers/pmj02bn_tables.h"
 #include "renderer/samplers/sobol_sampler.h"
 #include "renderer/samplers/sobol_2d.h"
 
@@ -194,6 +196,18 @@ std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterD
                 throw UserError(loc, e.what());
             }
         }
+    } else if (t == "pmj02bn") {
+        int spp = samples(16);
+        if (spp > kPmj02bnSamplesPerSet)
+            throw UserError(loc, "pmj02bn sampler: " + std::to_string(spp) + " samples per pixel; its point sets hold " +
+                                     std::to_string(kPmj02bnSamplesPerSet) + " (use \"sobol\" or \"zsobol\" for more)");
+        if (!std::has_single_bit(uint32_t(spp))) {
+            int rounded = int(std::bit_ceil(uint32_t(spp)));
+            Warning(&loc, "pmj02bn sampler: " + std::to_string(spp) + " samples rounded up to " + std::to_string(rounded) +
+                              " (its pixel samples are a (0,2)-net only for powers of two)");
+            spp = rounded;
+        }
+        s = std::make_unique<Pmj02bnSampler>(spp, seed);
     } else if (t == "independent") {
         int spp = params.GetOneInt("pixelsamples", 4);
         if (sppOverride > 0) spp = sppOverride;
