@@ -30,8 +30,8 @@ mkdir -p "$CORPUS" "$FINDINGS"
 seed() { for f in "$@"; do [ -f "$f" ] && cp -n "$f" "$CORPUS/" || true; done; }
 case "$TARGET" in
   scene_parser) seed "$ROOT"/scenes/*.pbrt "$ROOT"/scenes/tests/*.pbrt "$ROOT"/scenes/cortex/*.pbrt ;;
-  ply) seed "$ROOT"/scenes/meshes/*.ply ;;
-  dfmf) seed "$ROOT"/scenes/assets/*.btf ;;
+  ply) seed "$ROOT"/fuzz/seeds/ply/*.ply "$ROOT"/scenes/meshes/*.ply ;;
+  dfmf) seed "$ROOT"/fuzz/seeds/dfmf/*.btf "$ROOT"/scenes/assets/*.btf ;;
   gltf) seed "$ROOT"/tests/data/*.gltf "$ROOT"/tests/data/*.glb "$ROOT"/scenes/meshes/*.glb ;;
   svbrdf_exr) seed "$ROOT"/scenes/assets/mesh.exr ;;
   strokes) seed "$ROOT"/scenes/assets/*.strokes.png ;;
