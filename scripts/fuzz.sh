@@ -29,7 +29,7 @@ rm -rf "$FINDINGS"
 mkdir -p "$CORPUS" "$FINDINGS"
 seed() { for f in "$@"; do [ -f "$f" ] && cp -n "$f" "$CORPUS/" || true; done; }
 case "$TARGET" in
-  scene_parser) seed "$ROOT"/scenes/*.pbrt "$ROOT"/scenes/tests/*.pbrt "$ROOT"/scenes/cortex/*.pbrt ;;
+  scene_parser) seed "$ROOT"/fuzz/seeds/scene_parser/*.pbrt "$ROOT"/scenes/*.pbrt "$ROOT"/scenes/tests/*.pbrt "$ROOT"/scenes/cortex/*.pbrt ;;
   ply) seed "$ROOT"/fuzz/seeds/ply/*.ply "$ROOT"/scenes/meshes/*.ply ;;
   dfmf) seed "$ROOT"/fuzz/seeds/dfmf/*.btf "$ROOT"/scenes/assets/*.btf ;;
   gltf) seed "$ROOT"/tests/data/*.gltf "$ROOT"/tests/data/*.glb "$ROOT"/scenes/meshes/*.glb ;;
