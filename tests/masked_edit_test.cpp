@@ -227,5 +227,27 @@ TEST(MaskedEdit, NegativeDecodedCountMatchesABruteForceCount) {
     }
 }
 
+// The edit's warning reuses the decoded samples of the channels the edit left alone (here Y
+// and V) for its after-count: the figures it prints equal fresh counts of both BTFs.
+TEST(MaskedEdit, TheEditWarningsCountsEqualFreshCounts) {
+    const DfmfBtf original = RandomBtf();
+    auto result = EditMaterialData(original, "bend",
+                                   Params("\"float cycles_per_texel\" [0.02 0.5] \"float gain\" 50 \"string group\" \"U\""),
+                                   FileLoc{}, {});
+    auto edited = std::dynamic_pointer_cast<const DfmfBtf>(result.data);
+    ASSERT_TRUE(edited);
+    size_t after = 0, seen = 0, before = 0;
+    ASSERT_EQ(std::sscanf(result.warning.c_str(), "%zu of %zu", &after, &seen), 2) << result.warning;
+    const size_t beforeAt = result.warning.find(" before)");
+    ASSERT_NE(beforeAt, std::string::npos) << result.warning;
+    const size_t semicolon = result.warning.rfind("; ", beforeAt);
+    before = std::stoul(result.warning.substr(semicolon + 2));
+    size_t examined = 0;
+    EXPECT_EQ(edited->CountNegativeDecoded(size_t(1) << 21, &examined), after);
+    EXPECT_EQ(examined, seen);
+    EXPECT_EQ(original.CountNegativeDecoded(size_t(1) << 21, &examined), before);
+    EXPECT_GT(after, before);
+}
+
 }  // namespace
 }  // namespace bendrt

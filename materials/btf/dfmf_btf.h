@@ -102,7 +102,7 @@ class DfmfBtf final : public EditableData {
     EditedData WithEditedStack(const TextureStack &edited) const override;
     // Decoded values below zero (before the clamp) over about `samples` (light, view, texel)
     // triples: every pair at an even subset of texels; returns the count and sets *examined.
-    size_t CountNegativeDecoded(size_t samples, size_t *examined) const { return CountNegativeDecoded(samples, examined, nullptr); }
+    size_t CountNegativeDecoded(size_t samples, size_t *examined) const;
 
   private:
     // DFMF channel c (or, for FMF, the shared basis) stores ln(x + eps) rather than x.
@@ -114,9 +114,11 @@ class DfmfBtf final : public EditableData {
     };
     DfmfBtf(BtfFile header, std::vector<ChannelFactors> factors, bool nearest);
     void Check() const;
-    // uFloats: the channels' U as floats when the caller has them (an edit counts before and
-    // after with the same U), else converted here.
-    size_t CountNegativeDecoded(size_t samples, size_t *examined, const std::vector<std::vector<float>> *uFloats) const;
+    // What an edit's two counts (before and after) share: U as floats (an edit changes SxV only)
+    // and each channel's decoded sample, reused after the edit for the channels it left alone.
+    struct NegativeCountScratch;
+    size_t CountNegativeDecoded(size_t samples, size_t *examined, NegativeCountScratch &scratch,
+                                const std::vector<bool> &recompute) const;
     static constexpr const char *kChannelGroups[3] = {"Y", "U", "V"};  // DFMF; FMF: one group "RGB"
     RGB Decode(const float d[3]) const;  // clamped at 0
     RGB DecodeUnclamped(const float d[3]) const;

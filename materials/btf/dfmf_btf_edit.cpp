@@ -29,7 +29,20 @@ std::vector<EditGroup> DfmfBtf::EditGroups() const {
     return g;
 }
 
-size_t DfmfBtf::CountNegativeDecoded(size_t samples, size_t *examined, const std::vector<std::vector<float>> *uFloats) const {
+using RowMajorMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+struct DfmfBtf::NegativeCountScratch {
+    std::vector<std::vector<float>> u;  // per factor: U as floats
+    std::vector<RowMajorMatrix> decoded;  // per factor: rows x sampled texels
+};
+
+size_t DfmfBtf::CountNegativeDecoded(size_t samples, size_t *examined) const {
+    NegativeCountScratch scratch;
+    return CountNegativeDecoded(samples, examined, scratch, std::vector<bool>(factors_.size(), true));
+}
+
+size_t DfmfBtf::CountNegativeDecoded(size_t samples, size_t *examined, NegativeCountScratch &scratch,
+                                     const std::vector<bool> &recompute) const {
     const size_t nL = file_.lights.size(), nV = file_.views.size(), texels = size_t(Width()) * Height();
     const size_t pairs = nL * nV;
     // Every light/view pair at an even subset of texels (an odd stride, so that it does not alias
@@ -41,20 +54,21 @@ size_t DfmfBtf::CountNegativeDecoded(size_t samples, size_t *examined, const std
     std::vector<size_t> subset;
     for (size_t t = 0; t < texels; t += stride) subset.push_back(t);
     const Eigen::Index T = Eigen::Index(subset.size());
-    using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-    auto product = [&](const ChannelFactors &f, size_t c) {
-        std::vector<float> converted;
-        if (!uFloats) converted = f.U.ToFloats();
-        const std::vector<float> &u = uFloats ? (*uFloats)[c] : converted;
-        Eigen::Map<const RowMajor> U(u.data(), Eigen::Index(f.U.Rows()), f.U.K());
-        RowMajor S(T, f.SxV.K());
+    scratch.u.resize(factors_.size());
+    scratch.decoded.resize(factors_.size());
+    for (size_t c = 0; c < factors_.size(); ++c) {
+        const ChannelFactors &f = factors_[c];
+        RowMajorMatrix &D = scratch.decoded[c];
+        if (!recompute[c] && D.rows() == Eigen::Index(f.U.Rows()) && D.cols() == T) continue;
+        if (scratch.u[c].empty()) scratch.u[c] = f.U.ToFloats();
+        Eigen::Map<const RowMajorMatrix> U(scratch.u[c].data(), Eigen::Index(f.U.Rows()), f.U.K());
+        RowMajorMatrix S(T, f.SxV.K());
         const float one = 1;
         for (Eigen::Index i = 0; i < T; ++i) WeightedRowSum(f.SxV, &subset[size_t(i)], &one, 1, S.row(i).data());
-        RowMajor D = U * S.transpose();  // rows x T
-        return D;
-    };
-    std::vector<RowMajor> D;
-    for (size_t c = 0; c < factors_.size(); ++c) D.push_back(product(factors_[c], c));
+        D.resize(Eigen::Index(f.U.Rows()), T);  // the same size after the edit: its pages are reused
+        D.noalias() = U * S.transpose();
+    }
+    const std::vector<RowMajorMatrix> &D = scratch.decoded;
     const bool fmf = file_.format != BtfFormat::DFMF;
     const size_t count = tbb::parallel_reduce(
         tbb::blocked_range<size_t>(0, pairs, 64), size_t(0),
@@ -82,10 +96,13 @@ EditedData DfmfBtf::WithEditedStack(const TextureStack &edited) const {
     out->SetEigenTextures(edited);
     constexpr size_t kSamples = size_t(1) << 21;
     size_t seenBefore = 0, seenAfter = 0;
-    std::vector<std::vector<float>> u;  // an edit changes SxV only: both counts use this U
-    for (const ChannelFactors &f : factors_) u.push_back(f.U.ToFloats());
-    const size_t before = CountNegativeDecoded(kSamples, &seenBefore, &u);
-    const size_t after = out->CountNegativeDecoded(kSamples, &seenAfter, &u);
+    // The factors the edit replaced (SetEigenTextures replaces the channels the stack holds).
+    std::vector<bool> changed(factors_.size(), true);
+    if (file_.format == BtfFormat::DFMF)
+        for (size_t c = 0; c < factors_.size(); ++c) changed[c] = edited.FindPlane(std::string(kChannelGroups[c]) + ".0") >= 0;
+    NegativeCountScratch scratch;
+    const size_t before = CountNegativeDecoded(kSamples, &seenBefore, scratch, std::vector<bool>(factors_.size(), true));
+    const size_t after = out->CountNegativeDecoded(kSamples, &seenAfter, scratch, changed);
     EditedData r{out, ""};
     if (after > before) {
         const size_t all = size_t(NumLights()) * NumViews() * Width() * Height() * 3;
