@@ -79,14 +79,15 @@ target_link_libraries(bendrt_renderer PUBLIC bendrt_core bendrt_materials bendrt
     embree TBB::tbb TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json Boost::headers ${BENDRT_OPENCV_LIGHT} ${LIBSVM_LIB})
 target_include_directories(bendrt_renderer PUBLIC ${STB_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR})
 target_compile_definitions(bendrt_renderer PRIVATE BENDRT_VERSION_STRING="${PROJECT_VERSION}")
-# The pmj02bn sampler's point sets, generated at build time (tools/make_pmj02bn_tables.cpp).
-add_executable(bendrt_make_pmj02bn_tables tools/make_pmj02bn_tables.cpp renderer/samplers/pmj02_construction.cpp)
-target_include_directories(bendrt_make_pmj02bn_tables PRIVATE ${CMAKE_SOURCE_DIR})
-add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/generated/pmj02bn_tables.cpp
+# The pmj02bn sampler's point sets and blue-noise textures, generated at build time.
+add_executable(bendrt_make_sampler_tables tools/make_sampler_tables.cpp renderer/samplers/pmj02_construction.cpp
+    renderer/samplers/blue_noise_construction.cpp)
+target_include_directories(bendrt_make_sampler_tables PRIVATE ${CMAKE_SOURCE_DIR})
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/generated/sampler_tables.cpp
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/generated
-    COMMAND bendrt_make_pmj02bn_tables ${CMAKE_BINARY_DIR}/generated/pmj02bn_tables.cpp
-    DEPENDS bendrt_make_pmj02bn_tables COMMENT "Generating the pmj02bn sample tables")
-target_sources(bendrt_renderer PRIVATE ${CMAKE_BINARY_DIR}/generated/pmj02bn_tables.cpp)
+    COMMAND bendrt_make_sampler_tables ${CMAKE_BINARY_DIR}/generated/sampler_tables.cpp
+    DEPENDS bendrt_make_sampler_tables COMMENT "Generating the pmj02bn point sets and blue-noise textures")
+target_sources(bendrt_renderer PRIVATE ${CMAKE_BINARY_DIR}/generated/sampler_tables.cpp)
 
 # The default demo scene is embedded in the binary so `bendrt render` works anywhere.
 file(READ ${CMAKE_SOURCE_DIR}/scenes/demo.pbrt DEMO_SCENE_TEXT)

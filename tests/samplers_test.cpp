@@ -10,9 +10,10 @@
 
 #include "renderer/samplers/halton_sampler.h"
 #include "renderer/samplers/padded_sobol_sampler.h"
+#include "renderer/samplers/blue_noise_construction.h"
 #include "renderer/samplers/pmj02_construction.h"
 #include "renderer/samplers/pmj02bn_sampler.h"
-#include "renderer/samplers/pmj02bn_tables.h"
+#include "renderer/samplers/sampler_tables.h"
 #include "renderer/samplers/sobol_sampler.h"
 #include "tests/test_util.h"
 
@@ -200,6 +201,49 @@ TEST(Pmj02bnSampler, PixelTilesAndPixelsAreNets) {
         }
     ExpectZeroTwoNet(all);
     EXPECT_THROW(Pmj02bnSampler(24, 0), std::invalid_argument);
+}
+
+// The blue-noise textures rank every pixel once, and their low frequencies are suppressed: the
+// means of 8x8 blocks vary far less than the analytic 1/(12*64) of white noise. A fresh texture
+// from the construction behaves the same, and thresholded sparse it keeps its points apart.
+TEST(BlueNoise, TexturesRankEveryPixelOnceAndLackLowFrequencies) {
+    const int r = kBlueNoiseResolution;
+    auto blockMeanVariance = [&](auto value) {
+        double s = 0, s2 = 0;
+        int blocks = 0;
+        for (int by = 0; by < r; by += 8)
+            for (int bx = 0; bx < r; bx += 8) {
+                double m = 0;
+                for (int y = 0; y < 8; ++y)
+                    for (int x = 0; x < 8; ++x) m += value(bx + x, by + y);
+                m /= 64;
+                s += m;
+                s2 += m * m;
+                ++blocks;
+            }
+        s /= blocks;
+        return s2 / blocks - s * s;
+    };
+    const double white = 1.0 / (12.0 * 64);
+    for (int t = 0; t < kBlueNoiseTextures; ++t) {
+        std::set<float> values;
+        for (int y = 0; y < r; ++y)
+            for (int x = 0; x < r; ++x) values.insert(BlueNoise(t, {x, y}));
+        EXPECT_EQ(values.size(), size_t(r * r)) << t;
+        EXPECT_LT(blockMeanVariance([&](int x, int y) { return BlueNoise(t, {x, y}); }), 0.2 * white) << t;
+    }
+    auto ranks = VoidAndClusterRanks(32, 99);
+    EXPECT_EQ(std::set<uint32_t>(ranks.begin(), ranks.end()).size(), 1024u);
+    int minDist2 = 1 << 30;
+    for (int a = 0; a < 1024; ++a)
+        for (int b = a + 1; b < 1024; ++b)
+            if (ranks[size_t(a)] < 64 && ranks[size_t(b)] < 64) {  // 1/16 of the pixels: spacing 4
+                int dx = std::abs(a % 32 - b % 32), dy = std::abs(a / 32 - b / 32);
+                dx = std::min(dx, 32 - dx);
+                dy = std::min(dy, 32 - dy);
+                minDist2 = std::min(minDist2, dx * dx + dy * dy);
+            }
+    EXPECT_GE(minDist2, 4);  // white noise would put some at distance 1
 }
 
 TEST(Pmj02bnSampler, TheFactoryRoundsAndRefusesSampleCounts) {

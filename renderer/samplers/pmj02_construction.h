@@ -1,7 +1,7 @@
 // Progressive multi-jittered (0,2) sequences with blue-noise candidate selection ("pmj02bn",
 // Christensen, Kensler and Kilpatrick 2018), the point sets pbrt-v4's PMJ02BNSampler draws from.
 // pbrt-v4 ships precomputed tables; bendrt builds its own with this construction at build time
-// (tools/make_pmj02bn_tables.cpp), so the sets differ from pbrt-v4's point for point but have
+// (tools/make_sampler_tables.cpp), so the sets differ from pbrt-v4's point for point but have
 // the same structure: every prefix of 2^k points is a (0,2)-net (one point in each elementary
 // interval of area 2^-k, all shapes 1 x 2^k ... 2^k x 1), each new point of a level is jittered
 // in the subquadrant the pmj rule gives it, and among the valid positions the candidate farthest

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "renderer/samplers/pmj02bn_tables.h"
+#include "renderer/samplers/sampler_tables.h"
 
 namespace bendrt {
 
@@ -38,7 +38,11 @@ uint64_t Pmj02bnSampler::PixelHash() const {
 }
 
 float Pmj02bnSampler::Offset(int dimension) const {
-    return float(uint32_t(Hash(dimension, pixel_.x, pixel_.y, seed_)) * 0x1p-32);
+    // Dimension d reads texture d mod 16; each further round of 16 dimensions, and each seed,
+    // shifts the textures on the torus (a shifted blue-noise texture is still blue noise).
+    const uint64_t h = Hash(dimension / kBlueNoiseTextures, seed_);
+    const int r = kBlueNoiseResolution;
+    return BlueNoise(dimension, Point2i{pixel_.x + int(h % uint64_t(r)), pixel_.y + int((h >> 16) % uint64_t(r))});
 }
 
 float Pmj02bnSampler::Get1D() {

@@ -3,10 +3,11 @@
 // fit one set), so neighbouring pixels' samples are one (0,2)-net between them. Each further 2D
 // request uses the next set (wrapping, with the sample index permuted once the sets run out),
 // and 1D requests are stratified with a permuted stratum; both are offset per pixel and
-// dimension by a Cranley-Patterson rotation.
-// Differences from pbrt-v4: the point sets are bendrt's own (same construction, generated at
-// build time), and the rotation offsets are hashed white noise of (dimension, pixel, seed)
-// where pbrt-v4 looks them up in blue-noise textures.
+// dimension by a Cranley-Patterson rotation read from blue-noise textures, so neighbouring
+// pixels' rotations differ as much as they can.
+// Differences from pbrt-v4: the point sets and the textures are bendrt's own (the same
+// constructions, generated at build time: 16 textures of 64^2 where pbrt-v4 has 48 of 128^2),
+// and the seed shifts the textures (pbrt-v4's seed changes only the permutations).
 #pragma once
 #include <memory>
 #include <vector>

@@ -3,7 +3,7 @@
 #include "renderer/samplers/halton_sampler.h"
 #include "renderer/samplers/padded_sobol_sampler.h"
 #include "renderer/samplers/pmj02bn_sampler.h"
-#include "renderer/samplers/pmj02bn_tables.h"
+#include "renderer/samplers/sampler_tables.h"
 #include "renderer/samplers/sobol_sampler.h"
 #include "renderer/samplers/sobol_2d.h"
 
