@@ -1,8 +1,6 @@
 // bendrt: a pbrt-v4-compatible path tracer for measured, editable materials.
 #include <iostream>
-#include <string>
 
-#include "platform/huge_page_malloc.h"
 #include "renderer/cli/commands.h"
 #include "renderer/render/reference.h"
 #include "renderer/core/error.h"
@@ -22,11 +20,6 @@ int ReportUserError(const std::exception &e) {
 
 int main(int argc, char **argv) {
     using namespace bendrt;
-    // The BTF commands that build hundreds of megabytes of new factors (`btf info` and `slice`
-    // read the mapped file only, and the re-exec would cost them half their run time).
-    if (argc > 2 && std::string(argv[1]) == "btf" &&
-        (std::string(argv[2]) == "edit" || std::string(argv[2]) == "compress" || std::string(argv[2]) == "export"))
-        ReexecWithHugePageMalloc(argv);
     const CommandRegistrar commands[] = {AddRenderCommand, AddBsdfCommand, AddMatgenCommand, AddEnvmapCommand,
                                           AddEditCommand, AddBtfCommand, AddTurntableCommand,
                                           AddCompareCommand, AddCortexCommand, AddMaskCommand};
