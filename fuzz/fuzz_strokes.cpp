@@ -1,4 +1,5 @@
-// The mask tools' strokes image (PNG through OpenImageIO, labelled against a 64 x 64 material).
+// The mask tools' strokes image (PNG through libpng, other formats through the on-demand
+// library; labelled against a 64 x 64 material).
 #include "fuzz/fuzz_input.h"
 #include "renderer/edits/stroke_mask_input.h"
 

@@ -33,7 +33,7 @@ case "$TARGET" in
   ply) seed "$ROOT"/fuzz/seeds/ply/*.ply "$ROOT"/scenes/meshes/*.ply ;;
   dfmf) seed "$ROOT"/fuzz/seeds/dfmf/*.btf "$ROOT"/scenes/assets/*.btf ;;
   gltf) seed "$ROOT"/tests/data/*.gltf "$ROOT"/tests/data/*.glb "$ROOT"/scenes/meshes/*.glb ;;
-  svbrdf_exr) seed "$ROOT"/scenes/assets/mesh.exr ;;
+  svbrdf_exr) seed "$ROOT"/fuzz/seeds/svbrdf_exr/*.exr "$ROOT"/scenes/assets/mesh.exr ;;
   strokes) seed "$ROOT"/scenes/assets/*.strokes.png ;;
   measured) seed "$ROOT"/tests/golden/*.bsdf ;;
 esac
