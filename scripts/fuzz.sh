@@ -32,7 +32,10 @@ case "$TARGET" in
   scene_parser) seed "$ROOT"/fuzz/seeds/scene_parser/*.pbrt "$ROOT"/scenes/*.pbrt "$ROOT"/scenes/tests/*.pbrt "$ROOT"/scenes/cortex/*.pbrt ;;
   ply) seed "$ROOT"/fuzz/seeds/ply/*.ply "$ROOT"/scenes/meshes/*.ply ;;
   dfmf) seed "$ROOT"/fuzz/seeds/dfmf/*.btf "$ROOT"/scenes/assets/*.btf ;;
-  gltf) seed "$ROOT"/tests/data/*.gltf "$ROOT"/tests/data/*.glb "$ROOT"/scenes/meshes/*.glb ;;
+  # Debian's assimp-testmodels (scripts/setup.sh extracts them): self-contained .glb and .gltf
+  # files (embedded buffers); the others fail early but still exercise the JSON and schema.
+  gltf) seed $(find "$ROOT/.cache/assimp-testmodels/usr/share/assimp/models/glTF2" \( -name '*.glb' -size -300k \) \
+                 -o \( -name '*.gltf' -size -100k \) 2>/dev/null) ;;
   svbrdf_exr) seed "$ROOT"/fuzz/seeds/svbrdf_exr/*.exr "$ROOT"/scenes/assets/mesh.exr ;;
   strokes) seed "$ROOT"/scenes/assets/*.strokes.png ;;
   measured) seed "$ROOT"/tests/golden/*.bsdf ;;
