@@ -140,6 +140,7 @@ void BM_BtfEval(benchmark::State &state) {
         n += lights;
     }
     state.counters["evals/s"] = benchmark::Counter(double(n), benchmark::Counter::kIsRate);
+    state.SetLabel(FactorKernels());  // which kernels ran (the figures depend on it)
 }
 
 void BM_BtfSphereRender(benchmark::State &state) {
