@@ -13,7 +13,10 @@
 namespace bendrt::fuzz {
 
 inline std::string AsFile(const uint8_t *data, size_t size, const std::string &extension) {
-    static const std::string path = "/tmp/bendrt-fuzz-" + std::to_string(getpid()) + extension;
+    // In memory where there is a tmpfs: on a disk-backed /tmp the writes, not the reader, bound
+    // the execution rate (the glTF target spent 40 % of its time waiting on them).
+    static const std::string dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
+    static const std::string path = dir + "/bendrt-fuzz-" + std::to_string(getpid()) + extension;
     std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char *>(data), std::streamsize(size));
     return path;
 }
