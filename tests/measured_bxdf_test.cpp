@@ -4,6 +4,8 @@
 // from (tests/golden/make_measured_bsdf.py). Sampling, pdf and energy are also covered by the
 // shared harness in bsdf_test.cpp.
 #include <gtest/gtest.h>
+
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -186,6 +188,23 @@ TEST(PiecewiseLinear2D, SampleAndInvertAreInversesWithEvaluatesDensity) {
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) sum += w.Evaluate(Point2f((i + 0.5f) / n, (j + 0.5f) / n), param);
     EXPECT_NEAR(sum / (n * n), 1, 1e-4);
+}
+
+// Fuzz finding (UBSan, float-cast-overflow): a measured file's extreme values made a NaN
+// coordinate, and Evaluate converted NaN to a cell index. NaN coordinates and parameters now
+// clamp to the low end: Evaluate and Invert agree with the lookups at 0, Sample stays in [0, 1].
+TEST(PiecewiseLinear2D, NanCoordinatesClampToTheLowEnd) {
+    std::vector<float> data(2 * 3 * 4);
+    for (size_t i = 0; i < data.size(); ++i) data[i] = 0.5f + 0.1f * float(i % 7);
+    PiecewiseLinear2D w(data, 3, 4, {{0.f, 1.f}});
+    const float nan = std::numeric_limits<float>::quiet_NaN(), param[1] = {0.25f}, nanParam[1] = {nan};
+    EXPECT_EQ(w.Evaluate(Point2f(nan, 0.5f), param), w.Evaluate(Point2f(0, 0.5f), param));
+    EXPECT_EQ(w.Evaluate(Point2f(0.5f, nan), param), w.Evaluate(Point2f(0.5f, 0), param));
+    EXPECT_EQ(w.Invert(Point2f(nan, nan), param).pdf, w.Invert(Point2f(0, 0), param).pdf);
+    const float zeroParam[1] = {0.f};
+    EXPECT_EQ(w.Evaluate(Point2f(0.3f, 0.6f), nanParam), w.Evaluate(Point2f(0.3f, 0.6f), zeroParam));
+    auto s = w.Sample(Point2f(nan, nan), param);
+    EXPECT_TRUE(s.p.x >= 0 && s.p.x <= 1 && s.p.y >= 0 && s.p.y <= 1) << s.p.x << " " << s.p.y;
 }
 
 TEST(PiecewiseLinear2D, MatchesAnIndependentBisectionInversion) {

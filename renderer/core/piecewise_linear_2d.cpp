@@ -19,12 +19,16 @@ template <typename Pred> int LastTrue(int n, Pred pred) {
     return lo;
 }
 
+// v clamped to [lo, hi], NaN to lo: the coordinates come from tables a file supplies, where extreme
+// finite values can overflow to inf - inf, and a NaN cell index would be an undefined conversion.
+float ClampOrLow(float v, float lo, float hi) { return v > lo ? (v < hi ? v : hi) : lo; }
+
 // t in [0,1] with a t + (b - a) t^2 / 2 = u: the inverse CDF of the density (1-t) a + t b.
 float SolveLinearDensityCdf(float a, float b, float u) {
     float t;
     if (std::abs(a - b) < 1e-4f * (a + b)) t = a + b > 0 ? 2 * u / (a + b) : u;
     else t = (a - SafeSqrt(a * a - 2 * u * (a - b))) / (a - b);
-    return std::clamp(t, 0.f, 1.f);
+    return ClampOrLow(t, 0.f, 1.f);
 }
 }  // namespace
 
@@ -104,7 +108,7 @@ PiecewiseLinear2D::Blend PiecewiseLinear2D::BlendFor(std::span<const float> para
         if (g.size() == 1) continue;
         float x = param[d];
         int i = LastTrue(int(g.size()), [&](int k) { return g[k] <= x; });
-        float w1 = std::clamp((x - g[i]) / (g[i + 1] - g[i]), 0.f, 1.f);
+        float w1 = ClampOrLow((x - g[i]) / (g[i + 1] - g[i]), 0.f, 1.f);
         for (int k = b.count - 1; k >= 0; --k) {
             uint32_t s = b.slice[k];
             float w = b.weight[k];
@@ -120,8 +124,8 @@ PiecewiseLinear2D::Blend PiecewiseLinear2D::BlendFor(std::span<const float> para
 
 PiecewiseLinear2D::Result PiecewiseLinear2D::Sample(Point2f u, std::span<const float> param) const {
     assert(!marginalCdf_.empty());
-    u.x = std::clamp(u.x, 1 - OneMinusEpsilon, OneMinusEpsilon);
-    u.y = std::clamp(u.y, 1 - OneMinusEpsilon, OneMinusEpsilon);
+    u.x = ClampOrLow(u.x, 1 - OneMinusEpsilon, OneMinusEpsilon);
+    u.y = ClampOrLow(u.y, 1 - OneMinusEpsilon, OneMinusEpsilon);
     const Blend b = BlendFor(param);
     const size_t n = size_t(nx_) * ny_;
     const float k = 1 / (float(nx_ - 1) * float(ny_ - 1));  // density -> CDF (patch) units
@@ -154,7 +158,7 @@ PiecewiseLinear2D::Result PiecewiseLinear2D::Invert(Point2f p, std::span<const f
     const Blend b = BlendFor(param);
     const size_t n = size_t(nx_) * ny_;
     const float k = 1 / (float(nx_ - 1) * float(ny_ - 1));
-    float x = std::clamp(p.x, 0.f, 1.f) * (nx_ - 1), y = std::clamp(p.y, 0.f, 1.f) * (ny_ - 1);
+    float x = ClampOrLow(p.x, 0.f, 1.f) * (nx_ - 1), y = ClampOrLow(p.y, 0.f, 1.f) * (ny_ - 1);
     int col = std::min(int(x), nx_ - 2), row = std::min(int(y), ny_ - 2);
     float sx = x - col, sy = y - row;
     size_t i = size_t(row) * nx_ + col;
@@ -175,7 +179,7 @@ PiecewiseLinear2D::Result PiecewiseLinear2D::Invert(Point2f p, std::span<const f
 float PiecewiseLinear2D::Evaluate(Point2f p, std::span<const float> param) const {
     const Blend b = BlendFor(param);
     const size_t n = size_t(nx_) * ny_;
-    float x = std::clamp(p.x, 0.f, 1.f) * (nx_ - 1), y = std::clamp(p.y, 0.f, 1.f) * (ny_ - 1);
+    float x = ClampOrLow(p.x, 0.f, 1.f) * (nx_ - 1), y = ClampOrLow(p.y, 0.f, 1.f) * (ny_ - 1);
     int col = std::min(int(x), nx_ - 2), row = std::min(int(y), ny_ - 2);
     float sx = x - col, sy = y - row;
     size_t i = size_t(row) * nx_ + col;
