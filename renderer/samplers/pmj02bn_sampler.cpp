@@ -33,8 +33,7 @@ Pmj02bnSampler::Pmj02bnSampler(int spp, int seed) : spp_(spp), seed_(seed) {
 }
 
 uint64_t Pmj02bnSampler::PixelHash() const {
-    return MixBits((uint64_t(uint32_t(pixel_.x)) << 48) ^ (uint64_t(uint32_t(pixel_.y)) << 32) ^
-                   (uint64_t(uint32_t(dimension_)) << 16) ^ uint64_t(uint32_t(seed_)));
+    return Hash(pixel_.x, pixel_.y, dimension_, seed_);  // as the other samplers' permutations
 }
 
 float Pmj02bnSampler::Offset(int dimension) const {

@@ -170,6 +170,14 @@ std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterD
                             "\"" + r + "\": randomization unknown (none, permutedigits, fastowen, owen)");
         return r;
     };
+    // The next power of two, with a warning where that is not spp.
+    auto roundedUp = [&](int spp, const char *name, const char *why) {
+        int rounded = int(std::bit_ceil(uint32_t(spp)));
+        if (rounded != spp)
+            Warning(&loc, std::string(name) + " sampler: " + std::to_string(spp) + " samples rounded up to " +
+                              std::to_string(rounded) + why);
+        return rounded;
+    };
     std::unique_ptr<Sampler> s;
     if (t == "halton") {
         std::string r = randomization("permutedigits");
@@ -201,13 +209,8 @@ std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterD
         if (spp > kPmj02bnSamplesPerSet)
             throw UserError(loc, "pmj02bn sampler: " + std::to_string(spp) + " samples per pixel; its point sets hold " +
                                      std::to_string(kPmj02bnSamplesPerSet) + " (use \"sobol\" or \"zsobol\" for more)");
-        if (!std::has_single_bit(uint32_t(spp))) {
-            int rounded = int(std::bit_ceil(uint32_t(spp)));
-            Warning(&loc, "pmj02bn sampler: " + std::to_string(spp) + " samples rounded up to " + std::to_string(rounded) +
-                              " (its pixel samples are a (0,2)-net only for powers of two)");
-            spp = rounded;
-        }
-        s = std::make_unique<Pmj02bnSampler>(spp, seed);
+        s = std::make_unique<Pmj02bnSampler>(
+            roundedUp(spp, "pmj02bn", " (its pixel samples are a (0,2)-net only for powers of two)"), seed);
     } else if (t == "independent") {
         int spp = params.GetOneInt("pixelsamples", 4);
         if (sppOverride > 0) spp = sppOverride;
@@ -227,10 +230,7 @@ std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterD
         if (sppOverride > 0) spp = sppOverride;
         params.Ignore("randomization", "zsobol always uses its hashed Owen scrambling (pbrt-v4's fastowen)");
         if (spp < 1) throw UserError(loc, "\"pixelsamples\" must be positive");
-        if ((spp & (spp - 1)) != 0) {
-            int rounded = int(std::bit_ceil(uint32_t(spp)));
-            Warning(&loc, "zsobol sampler: " + std::to_string(spp) + " samples rounded up to " + std::to_string(rounded));
-        }
+        roundedUp(spp, "zsobol", "");  // ZSobolSampler rounds up itself
         s = std::make_unique<ZSobolSampler>(spp, resolution, seed);
     } else {
         throw UserError(loc, "\"" + type + "\": sampler type unknown (independent, stratified, zsobol, halton, sobol, paddedsobol, pmj02bn).");
