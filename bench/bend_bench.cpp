@@ -1,5 +1,7 @@
 // Appearance-bending throughput on UBO2014-size eigen-textures (400 x 400 planes):
-//   BM_Bend/<basis>/<planes>   bend on `planes` planes (basis 0 = Fourier, 2 = db2, 6 = db6)
+//   BM_Bend/<basis>/<planes>   bend on `planes` planes (basis 0 = Fourier, 2 = db2, 6 = db6),
+//                              labelled with the wavelet kernels that ran (avx2-fma or portable)
+//   BM_BendPortable/<planes>   the db6 bend with the portable wavelet kernels forced
 //   BM_RawFftw/<planes>        FFTW r2c + c2r on the same planes: the practical limit
 // Thesis figures (200 components, 4-core i5): 0.5 s Fourier, 1.2 s D1, 4.8 s D6.
 #include <benchmark/benchmark.h>
@@ -7,6 +9,7 @@
 #include <fftw3.h>
 
 #include "editops/appearance_bending.h"
+#include "editops/daubechies_wavelet.h"
 #include "renderer/core/rng.h"
 
 namespace bendrt {
@@ -35,6 +38,23 @@ void BM_Bend(benchmark::State &state) {
     for (int p = 0; p < n; ++p) all[p] = p;
     for (auto _ : state) ApplyBend(s, all, b, {}, EditRange::Log, EditMode::Components);  // 2 threads (TBB)
     state.counters["planes"] = n;
+    if (order > 0) state.SetLabel(WaveletKernels());
+}
+
+void BM_BendPortable(benchmark::State &state) {
+    ForcePortableWaveletKernels(true);
+    const int n = int(state.range(0));
+    TextureStack s = Planes(n);
+    BendSettings b;
+    b.basis = BendBasis::Wavelet;
+    b.waveletOrder = 6;
+    b.preset = "roughen";
+    b.gain = 1.5;
+    std::vector<int> all(n);
+    for (int p = 0; p < n; ++p) all[p] = p;
+    for (auto _ : state) ApplyBend(s, all, b, {}, EditRange::Log, EditMode::Components);
+    state.SetLabel(WaveletKernels());
+    ForcePortableWaveletKernels(false);
 }
 
 void BM_RawFftw(benchmark::State &state) {
@@ -59,6 +79,7 @@ void BM_RawFftw(benchmark::State &state) {
 
 BENCHMARK(BM_Bend)->ArgsProduct({{0, 2, 6}, {100, 228}})->ArgNames({"db", "planes"})->Unit(benchmark::kSecond)
     ->Iterations(1)->UseRealTime();
+BENCHMARK(BM_BendPortable)->Arg(228)->ArgName("planes")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_RawFftw)->Arg(100)->Arg(228)->ArgName("planes")->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace

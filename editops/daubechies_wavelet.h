@@ -56,4 +56,9 @@ void Wavedec2(std::span<const float> plane, int rows, int cols, const Daubechies
 std::vector<float> Waverec2(const WaveletDecomposition &d, const DaubechiesFilters &f, WaveletBoundary mode);
 void Waverec2(const WaveletDecomposition &d, const DaubechiesFilters &f, WaveletBoundary mode, std::span<float> out);
 
+// The filter-bank kernels in use: "avx2-fma" where the CPU has both, else "portable".
+// ForcePortableWaveletKernels(true) selects the portable ones (tests run both).
+const char *WaveletKernels();
+void ForcePortableWaveletKernels(bool portable);
+
 }  // namespace bendrt

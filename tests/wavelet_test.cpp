@@ -40,7 +40,17 @@ TEST(Daubechies, FiltersAreOrthonormalWithVanishingMoments) {
     EXPECT_THROW(ParseWaveletBoundary("zero"), std::invalid_argument);
 }
 
-TEST(Daubechies, PerfectReconstructionForEveryWaveletModeAndSize) {
+// The filter banks run as AVX2 + FMA or portable kernels (picked at run time): every test that
+// checks their results runs with both.
+class DaubechiesKernels : public ::testing::TestWithParam<bool> {
+  protected:
+    void SetUp() override { ForcePortableWaveletKernels(GetParam()); }
+    void TearDown() override { ForcePortableWaveletKernels(false); }
+};
+INSTANTIATE_TEST_SUITE_P(Kernels, DaubechiesKernels, ::testing::Values(false, true),
+                         [](const auto &info) { return info.param ? "portable" : "native"; });
+
+TEST_P(DaubechiesKernels, PerfectReconstructionForEveryWaveletModeAndSize) {
     RNG rng(3);
     for (auto [rows, cols] : {std::pair{37, 23}, {64, 64}, {17, 40}})
         for (int n = 1; n <= 6; ++n)
@@ -56,7 +66,7 @@ TEST(Daubechies, PerfectReconstructionForEveryWaveletModeAndSize) {
             }
 }
 
-TEST(Daubechies, PeriodizationIsOrthonormalParseval) {
+TEST_P(DaubechiesKernels, PeriodizationIsOrthonormalParseval) {
     RNG rng(5);
     std::vector<float> x(32 * 16);
     double e = 0;
@@ -73,7 +83,7 @@ TEST(Daubechies, PeriodizationIsOrthonormalParseval) {
     EXPECT_NEAR(ec, e, 1e-4 * e);
 }
 
-TEST(Daubechies, MatchesPyWaveletsWavedec2) {
+TEST_P(DaubechiesKernels, MatchesPyWaveletsWavedec2AndWaverec2) {
     std::ifstream in(test::SourceDir() + "/tests/golden/wavelet_golden.json");
     ASSERT_TRUE(in);
     auto j = nlohmann::json::parse(in);
@@ -105,9 +115,14 @@ TEST(Daubechies, MatchesPyWaveletsWavedec2) {
             near(d.details[l].V, gl["V"], "V" + std::to_string(l + 1));
             near(d.details[l].D, gl["D"], "D" + std::to_string(l + 1));
         }
-        // And the inverse gives the input back.
+        // The inverse gives the input back, and edited coefficients what pywt's waverec2 gives.
         auto y = Waverec2(d, f, mode);
         for (size_t i = 0; i < x.size(); ++i) ASSERT_NEAR(y[i], x[i], 1e-5f) << what;
+        for (auto *band : {&d.details[0].H, &d.details[0].V, &d.details[0].D})
+            for (float &v : *band) v *= 0.5f;
+        for (auto *band : {&d.details[1].H, &d.details[1].V, &d.details[1].D})
+            for (float &v : *band) v *= 2.f;
+        near(Waverec2(d, f, mode), c["edited"], "edited reconstruction");
         ++n;
     }
     EXPECT_EQ(n, 36);

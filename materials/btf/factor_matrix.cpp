@@ -1,6 +1,5 @@
 #include "materials/btf/factor_matrix.h"
 
-#include <cpuid.h>
 #include <immintrin.h>
 #include <tbb/parallel_for.h>
 
@@ -9,20 +8,15 @@
 #include <cstring>
 
 #include "materials/btf/ubo2014_file.h"
+#include "platform/cpu_features.h"
 
 namespace bendrt {
-
-bool CpuHasF16c() {
-    unsigned eax, ebx, ecx, edx;
-    if (!__get_cpuid(1, &eax, &ebx, &ecx, &edx)) return false;
-    return (ecx & (1u << 29)) && (ecx & (1u << 28));  // F16C, AVX
-}
 
 namespace {
 
 // AVX2 + FMA + F16C, checked once (clang's __builtin_cpu_supports does not know "f16c").
 bool CpuHasAvx2F16c() {
-    static const bool yes = CpuHasF16c() && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    static const bool yes = CpuHasF16c() && CpuHasAvx2Fma();
     return yes;
 }
 

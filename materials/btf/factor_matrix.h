@@ -50,8 +50,6 @@ void WeightedRowSum(const FactorMatrix &m, const size_t *rows, const float *w, i
 float WeightedRowsDot(const FactorMatrix &m, const size_t *rows, const float *w, int n, const float *s);
 // The index of the first non-finite value among n halves (or floats) at p, or n. In parallel.
 size_t FirstNonFinite(const void *p, size_t n, FactorMatrix::Scalar scalar);
-// F16C and AVX (CPUID leaf 1).
-bool CpuHasF16c();
 // The kernels in use: "avx2-f16c" where the CPU has AVX2, FMA and F16C, else "portable".
 // ForcePortableFactorKernels(true) selects the portable ones (tests run both).
 const char *FactorKernels();

@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "materials/btf/factor_matrix.h"
+#include "platform/cpu_features.h"
 #include "renderer/core/error.h"
 #include "renderer/core/mapped_file.h"
 #include "renderer/core/file_path.h"
