@@ -28,30 +28,35 @@ template <> struct Lanes<4> {
     using F = float __attribute__((vector_size(16)));
 };
 
-template <int W> BENDRT_WAVELET_KERNEL typename Lanes<W>::D Load(const double *p) {
-    typename Lanes<W>::D v;
+// Loads and stores through references: vector values passed to or returned from a function
+// compiled without AVX would change its ABI (clang warns), although these are always inlined.
+template <int W> BENDRT_WAVELET_KERNEL void Load(typename Lanes<W>::D &v, const double *p) {
     std::memcpy(&v, p, sizeof v);
-    return v;
 }
-template <int W> BENDRT_WAVELET_KERNEL typename Lanes<W>::D Load(const float *p) {
-    typename Lanes<W>::F v;
-    std::memcpy(&v, p, sizeof v);
-    return __builtin_convertvector(v, typename Lanes<W>::D);
+template <int W> BENDRT_WAVELET_KERNEL void Load(typename Lanes<W>::D &v, const float *p) {
+    typename Lanes<W>::F f;
+    std::memcpy(&f, p, sizeof f);
+    v = __builtin_convertvector(f, typename Lanes<W>::D);
 }
-template <int W> BENDRT_WAVELET_KERNEL void Store(double *p, typename Lanes<W>::D v) { std::memcpy(p, &v, sizeof v); }
+template <int W> BENDRT_WAVELET_KERNEL void Store(double *p, const typename Lanes<W>::D &v) {
+    std::memcpy(p, &v, sizeof v);
+}
 
 // lo[x] = sum_j cl[j] src[j][x] and hi[x] = sum_j ch[j] src[j][x] for x < count (taps >= 1):
 // one analysis step, a low-pass and a high-pass output from the same source runs.
 template <int W, typename T>
 BENDRT_WAVELET_KERNEL void TwoFilterSums(const T *const *src, const double *cl, const double *ch, int taps, int count,
                                          double *lo, double *hi) {
+    using D = typename Lanes<W>::D;
     int x = 0;
     for (; x + 2 * W <= count; x += 2 * W) {  // two blocks of W: four independent accumulator chains
-        typename Lanes<W>::D v0 = Load<W>(src[0] + x), v1 = Load<W>(src[0] + x + W);
-        typename Lanes<W>::D a0 = cl[0] * v0, a1 = cl[0] * v1, d0 = ch[0] * v0, d1 = ch[0] * v1;
+        D v0, v1;
+        Load<W>(v0, src[0] + x);
+        Load<W>(v1, src[0] + x + W);
+        D a0 = cl[0] * v0, a1 = cl[0] * v1, d0 = ch[0] * v0, d1 = ch[0] * v1;
         for (int j = 1; j < taps; ++j) {
-            v0 = Load<W>(src[j] + x);
-            v1 = Load<W>(src[j] + x + W);
+            Load<W>(v0, src[j] + x);
+            Load<W>(v1, src[j] + x + W);
             a0 += cl[j] * v0;
             a1 += cl[j] * v1;
             d0 += ch[j] * v0;
@@ -78,19 +83,28 @@ BENDRT_WAVELET_KERNEL void TwoFilterSums(const T *const *src, const double *cl, 
 template <int W, typename TL, typename TH>
 BENDRT_WAVELET_KERNEL void CombinedTapSums(const TL *const *lo, const TH *const *hi, const double *cl,
                                            const double *ch, int taps, int count, double *out) {
+    using D = typename Lanes<W>::D;
     if (taps == 0) {
         for (int x = 0; x < count; ++x) out[x] = 0.0;
         return;
     }
     int x = 0;
     for (; x + 2 * W <= count; x += 2 * W) {  // low and high kept apart: four chains
-        typename Lanes<W>::D a0 = cl[0] * Load<W>(lo[0] + x), a1 = cl[0] * Load<W>(lo[0] + x + W);
-        typename Lanes<W>::D b0 = ch[0] * Load<W>(hi[0] + x), b1 = ch[0] * Load<W>(hi[0] + x + W);
+        D l0, l1, h0, h1;
+        Load<W>(l0, lo[0] + x);
+        Load<W>(l1, lo[0] + x + W);
+        Load<W>(h0, hi[0] + x);
+        Load<W>(h1, hi[0] + x + W);
+        D a0 = cl[0] * l0, a1 = cl[0] * l1, b0 = ch[0] * h0, b1 = ch[0] * h1;
         for (int j = 1; j < taps; ++j) {
-            a0 += cl[j] * Load<W>(lo[j] + x);
-            a1 += cl[j] * Load<W>(lo[j] + x + W);
-            b0 += ch[j] * Load<W>(hi[j] + x);
-            b1 += ch[j] * Load<W>(hi[j] + x + W);
+            Load<W>(l0, lo[j] + x);
+            Load<W>(l1, lo[j] + x + W);
+            Load<W>(h0, hi[j] + x);
+            Load<W>(h1, hi[j] + x + W);
+            a0 += cl[j] * l0;
+            a1 += cl[j] * l1;
+            b0 += ch[j] * h0;
+            b1 += ch[j] * h1;
         }
         Store<W>(out + x, a0 + b0);
         Store<W>(out + x + W, a1 + b1);
