@@ -56,6 +56,22 @@ DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &di
         }
         if (ok) triangles_.push_back(idx);
     }
+    for (const auto &t : triangles_) {
+        const Point2f &a = points_[t[0]], &c1 = points_[t[1]], &c2 = points_[t[2]];
+        const double det = double(c1.y - c2.y) * (a.x - c2.x) + double(c2.x - c1.x) * (a.y - c2.y);
+        BarycentricMap m{};
+        m.valid = det != 0;
+        if (m.valid) {
+            // l0 = ((c1.y - c2.y)(x - c2.x) + (c2.x - c1.x)(y - c2.y)) / det, l1 likewise.
+            m.a0 = double(c1.y - c2.y) / det;
+            m.b0 = double(c2.x - c1.x) / det;
+            m.c0 = -(m.a0 * c2.x + m.b0 * c2.y);
+            m.a1 = double(c2.y - a.y) / det;
+            m.b1 = double(a.x - c2.x) / det;
+            m.c1 = -(m.a1 * c2.x + m.b1 * c2.y);
+        }
+        maps_.push_back(m);
+    }
     std::vector<std::vector<int>> cells(size_t(gridRes_) * gridRes_);
     auto cellOf = [&](float v) {
         return std::clamp(int((v + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
@@ -79,12 +95,9 @@ DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &di
 }
 
 bool DirectionInterpolator::Weights(int tri, Point2f p, float b[3]) const {
-    const Point2f &a = points_[triangles_[tri][0]], &c1 = points_[triangles_[tri][1]], &c2 = points_[triangles_[tri][2]];
-    double det = double(c1.y - c2.y) * (a.x - c2.x) + double(c2.x - c1.x) * (a.y - c2.y);
-    if (det == 0) return false;
-    double l0 = (double(c1.y - c2.y) * (p.x - c2.x) + double(c2.x - c1.x) * (p.y - c2.y)) / det;
-    double l1 = (double(c2.y - a.y) * (p.x - c2.x) + double(a.x - c2.x) * (p.y - c2.y)) / det;
-    double l2 = 1 - l0 - l1;
+    const BarycentricMap &m = maps_[size_t(tri)];
+    if (!m.valid) return false;
+    const double l0 = m.a0 * p.x + m.b0 * p.y + m.c0, l1 = m.a1 * p.x + m.b1 * p.y + m.c1, l2 = 1 - l0 - l1;
     const double eps = -1e-6;
     if (l0 < eps || l1 < eps || l2 < eps) return false;
     b[0] = float(std::max(l0, 0.0));

@@ -35,6 +35,14 @@ class DirectionInterpolator {
     std::vector<Vector3f> directions_;   // measured, Cartesian
     int numMeasured_ = 0;
     std::vector<std::array<int, 3>> triangles_;
+    // Per triangle, its first two barycentric coordinates as affine functions of the point,
+    // l_i = a_i x + b_i y + c_i (inverted once here: the per-query divisions were half the cost
+    // of a lookup in a render); degenerate triangles have none.
+    struct BarycentricMap {
+        double a0, b0, c0, a1, b1, c1;
+        bool valid;
+    };
+    std::vector<BarycentricMap> maps_;
     // A grid over [-R, R]^2 listing, per cell, the triangles whose bounding boxes overlap it
     // (cell c's entries are cellTriangles_[cellStart_[c] .. cellStart_[c + 1])).
     int gridRes_ = 64;

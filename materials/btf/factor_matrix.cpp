@@ -65,21 +65,37 @@ __attribute__((target("avx2,fma,f16c"))) inline float HorizontalSum(__m256 v) {
     return _mm_cvtss_f32(h);
 }
 
+// Lanes [0, 8 - left) zero and the last `left` set: the mask of a row's last block when it is
+// read as the 8 values ending at the row's end (overlapping the block before it).
+alignas(32) constexpr int32_t kTailMaskBits[16] = {0, 0, 0, 0, 0, 0, 0, 0, -1, -1, -1, -1, -1, -1, -1, -1};
+__attribute__((target("avx2,fma,f16c"))) inline __m256 TailMask(uint32_t left) {
+    return _mm256_castsi256_ps(_mm256_loadu_si256(reinterpret_cast<const __m256i *>(kTailMaskBits + left)));
+}
+
+// Why the tails overlap: a partial block copied through a zeroed buffer (memset: rep stos, slow
+// to start on AMD) was 13 % of the evaluation in a render; rows of k >= 8 values instead read
+// their last 8 values in place.
+template <bool Half>
+__attribute__((target("avx2,fma,f16c"))) inline __m256 WeightedBlock(const uint8_t *const *r, const float *w, int n,
+                                                                     uint32_t j, uint32_t left = 8) {
+    __m256 acc = _mm256_mul_ps(_mm256_set1_ps(w[0]), Load8<Half>(r[0], j, left));
+    for (int i = 1; i < n; ++i) acc = _mm256_fmadd_ps(_mm256_set1_ps(w[i]), Load8<Half>(r[i], j, left), acc);
+    return acc;
+}
+
 template <bool Half>
 __attribute__((target("avx2,fma,f16c"))) void RowSumAvx2(const uint8_t *const *r, const float *w, int n, uint32_t k,
                                                          float *out) {
-    for (uint32_t j = 0; j < k; j += 8) {
-        const uint32_t left = std::min<uint32_t>(8, k - j);
-        __m256 acc = _mm256_mul_ps(_mm256_set1_ps(w[0]), Load8<Half>(r[0], j, left));
-        for (int i = 1; i < n; ++i) acc = _mm256_fmadd_ps(_mm256_set1_ps(w[i]), Load8<Half>(r[i], j, left), acc);
-        if (left == 8) {
-            _mm256_storeu_ps(out + j, acc);
-        } else {
-            alignas(32) float tmp[8];
-            _mm256_store_ps(tmp, acc);
-            std::memcpy(out + j, tmp, left * 4);
-        }
+    uint32_t j = 0;
+    for (; j + 8 <= k; j += 8) _mm256_storeu_ps(out + j, WeightedBlock<Half>(r, w, n, j));
+    if (j == k) return;
+    if (k >= 8) {  // the last 8 columns again: the overlap is rewritten with the same values
+        _mm256_storeu_ps(out + k - 8, WeightedBlock<Half>(r, w, n, k - 8));
+        return;
     }
+    alignas(32) float tmp[8];
+    _mm256_store_ps(tmp, WeightedBlock<Half>(r, w, n, 0, k));
+    std::memcpy(out, tmp, k * 4);
 }
 
 // N rows, each dotted with s in its own accumulator (N independent FMA chains), weighted at the end.
@@ -87,13 +103,24 @@ template <bool Half, int N>
 __attribute__((target("avx2,fma,f16c"))) float RowsDotAvx2N(const uint8_t *const *r, const float *w, uint32_t k,
                                                             const float *s) {
     __m256 acc[N];
+#pragma GCC unroll 16
     for (int i = 0; i < N; ++i) acc[i] = _mm256_setzero_ps();
-    for (uint32_t j = 0; j < k; j += 8) {
-        const uint32_t left = std::min<uint32_t>(8, k - j);
-        const __m256 sv = LoadFloats8(s + j, left);
-        for (int i = 0; i < N; ++i) acc[i] = _mm256_fmadd_ps(Load8<Half>(r[i], j, left), sv, acc[i]);
+    uint32_t j = 0;
+    for (; j + 8 <= k; j += 8) {
+        const __m256 sv = _mm256_loadu_ps(s + j);
+#pragma GCC unroll 16
+        for (int i = 0; i < N; ++i) acc[i] = _mm256_fmadd_ps(Load8<Half>(r[i], j), sv, acc[i]);
+    }
+    if (j < k) {
+        const uint32_t left = k - j;
+        // k >= 8: the 8 values ending at k, with s masked to the `left` new ones.
+        const __m256 sv = k >= 8 ? _mm256_and_ps(_mm256_loadu_ps(s + k - 8), TailMask(left)) : LoadFloats8(s, left);
+        const uint32_t from = k >= 8 ? k - 8 : 0, count = k >= 8 ? 8 : left;
+#pragma GCC unroll 16
+        for (int i = 0; i < N; ++i) acc[i] = _mm256_fmadd_ps(Load8<Half>(r[i], from, count), sv, acc[i]);
     }
     __m256 total = _mm256_mul_ps(_mm256_set1_ps(w[0]), acc[0]);
+#pragma GCC unroll 16
     for (int i = 1; i < N; ++i) total = _mm256_fmadd_ps(_mm256_set1_ps(w[i]), acc[i], total);
     return HorizontalSum(total);
 }
