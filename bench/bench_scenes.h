@@ -39,6 +39,7 @@ inline RenderStats RenderTimed(benchmark::State &state, const SceneDescription &
         stats = RenderImage(scene, film, 2, true);
     }
     state.counters["seconds"] = stats.seconds;
+    state.counters["Mrays"] = double(stats.closestRays + stats.shadowRays) * 1e-6;
     return stats;
 }
 

@@ -11,7 +11,9 @@
 //                        directions per shading point (Prepare once, then N Evals; a path tracer
 //                        does 2: the light sample and the BSDF sample). Target ≥ 2 M/s at N = 2.
 //   BM_BtfSphereRender   scenes/btf-sphere.pbrt at 16 spp: material 0 diffuse, 1 the baked BTFs,
-//                        2 the UBO2014-size file on both spheres (target: 2 within 1.3x of 0)
+//                        2 the UBO2014-size file on both spheres (target: 2 within 1.3x of 0);
+//                        "Mrays" shows that the materials' light transport is alike (equal ray
+//                        counts): the ratio is the cost of evaluating the BTF
 //   BM_BtfEditProcess/basis:B  `bendrt btf edit` of that file end to end (load, bend all 228
 //                        eigen-textures "roughen" gain 2, validate, write): B 0 Fourier (target
 //                        ≤ 1 s), 6 db6 (≤ 2 s); the process, start-up included
