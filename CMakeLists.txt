@@ -105,6 +105,10 @@ target_include_directories(bendrt PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(bendrt PRIVATE BENDRT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(bendrt PRIVATE bendrt_renderer CLI11::CLI11)
 add_dependencies(bendrt bendrt_heavy)
+# Every command file includes CLI11, whose header defines its validators in each translation
+# unit: ~7 s of compiling per file. Compiled as two unity files instead (measured: the 13 files
+# took 150 s of the 870 s a cold Release build compiles).
+set_target_properties(bendrt PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
 
 # --- libFuzzer targets (scripts/fuzz.sh and scripts/sanitize.sh build them with clang) -----
 option(BENDRT_FUZZ "Also build the libFuzzer targets in fuzz/ (clang; see scripts/fuzz.sh)" OFF)

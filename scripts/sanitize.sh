@@ -10,8 +10,10 @@ asan_configure
 cmake --build "$ASAN_BUILD" -j "${BENDRT_JOBS:-2}" --target bendrt bendrt_tests fuzz_targets
 cd "$ASAN_BUILD"
 # Left out under the sanitizers (3-6x slower): the tests that take over 9 s in the Release run,
-# which repeat at large sizes (bakes, learned banks, the cluster) code the others exercise.
-HEAVY='StrokeMaskBtf\.BakedMaterialAgainstTheMatgenMask|CortexSpotlight\.|StrokeMaskEvaluation\.|Slurm\.|BtfGroundTruth\.|BtfBake\.ReliefShadows|CortexCli\.LearnBank'
+# which repeat at large sizes (bakes, learned banks, dense solves, the cluster) code the others
+# exercise. Kept although it takes 10 s: Parser.EveryProjectSceneParsesAndLoads, the one test
+# that loads every shipped scene.
+HEAVY='StrokeMaskBtf\.BakedMaterialAgainstTheMatgenMask|CortexSpotlight\.|StrokeMaskEvaluation\.|Slurm\.|BtfGroundTruth\.|BtfBake\.ReliefShadows|CortexCli\.LearnBank|CortexOperators\.BandpassLearnsBend|CortexOperators\.EdgeKernelIsTheMean|AppProp\.NystromWithEveryTexel'
 ctest --output-on-failure -j "${BENDRT_JOBS:-2}" -E "$HEAVY"
 printf '%s\n' scene_parser ply dfmf gltf svbrdf_exr strokes measured |
   BENDRT_FUZZ_NO_BUILD=1 xargs -P "${BENDRT_JOBS:-2}" -I{} bash "$ROOT/scripts/fuzz.sh" {} "${BENDRT_FUZZ_SECONDS:-60}"

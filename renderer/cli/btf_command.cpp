@@ -116,13 +116,13 @@ int RunSlice(const SliceArgs &a) {
     }
 }
 
-struct EditArgs {
+struct BtfEditArgs {
     std::string in, out;
     CliEditArgs edit;
 };
 
 // bendrt btf edit IN.btf OUT.btf OP 'PARAMS' [--mask M.png]: the operator on the eigen-textures.
-int RunBtfEdit(const EditArgs &a) {
+int RunBtfEdit(const BtfEditArgs &a) {
     try {
         std::shared_ptr<DfmfBtf> btf = DfmfBtf::Load(a.in);
         if (btf->File().format != BtfFormat::DFMF) throw UserError(a.in + ": only DFMF files can be written back (this is FMF)");
@@ -272,7 +272,7 @@ void AddBtfCommand(CLI::App &app, int *exitCode) {
     exp->add_option("--lights", xa->lights, "light indices (default: all)");
     exp->add_option("--views", xa->views, "view indices (default: all)");
     exp->callback([xa, exitCode] { *exitCode = RunExport(*xa); });
-    auto ea = std::make_shared<EditArgs>();
+    auto ea = std::make_shared<BtfEditArgs>();
     CLI::App *edit = btf->add_subcommand("edit", "Apply an edit operator (" + EditOperatorRegistry().NameList() +
                                                      ") to a DFMF file's eigen-textures");
     edit->add_option("input", ea->in, "input .btf (DFMF)")->required();

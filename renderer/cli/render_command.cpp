@@ -2,12 +2,12 @@
 // bendrt render --coverage DIR
 //     [--tiles NxM [--tile K] [--skip-existing] [--slurm ...]]
 // bendrt assemble DIR -o OUT.exr
-#include <csignal>
 #include <filesystem>
 #include <iostream>
 
 #include "embedded_scene.h"
 #include "renderer/cli/commands.h"
+#include "renderer/cli/interrupt_scope.h"
 #include "renderer/core/error.h"
 #include "renderer/film/film.h"
 #include "renderer/render/coverage_survey.h"
@@ -19,9 +19,6 @@
 namespace bendrt {
 
 namespace {
-
-std::atomic<bool> gInterrupted{false};
-void OnSigint(int) { gInterrupted = true; }
 
 struct RenderArgs {
     std::string scene;
@@ -74,7 +71,7 @@ int RunTiles(RenderArgs &args, const SceneDescription &desc) {
         RenderOptions o = args.options;
         o.crop = TileCrop(g, k);
         RenderScene scene(desc, o);
-        RenderedImageFiles r = RenderFilm(scene, o.threads, o.quiet, &gInterrupted);
+        RenderedImageFiles r = RenderFilm(scene, o.threads, o.quiet, InterruptScope::Flag());
         auto meta = RenderMetadata(args.scene, scene, desc, o, r.stats);
         if (r.stats.interrupted) {
             meta["bendrt:interrupted"] = "true";
@@ -99,12 +96,7 @@ int RunTiles(RenderArgs &args, const SceneDescription &desc) {
 
 int RunRender(RenderArgs &args) {
     // Ctrl-C from the start: an interrupt during loading still ends in a clean partial file.
-    gInterrupted = false;
-    auto previous = std::signal(SIGINT, OnSigint);
-    struct Restore {
-        decltype(previous) handler;
-        ~Restore() { std::signal(SIGINT, handler); }
-    } restore{previous};
+    InterruptScope interrupt;
     try {
         if (!args.coverage.empty()) {
             if (!args.scene.empty()) throw UserError("--coverage DIR surveys a directory; give no scene file");
@@ -130,7 +122,7 @@ int RunRender(RenderArgs &args) {
         std::string out = scene.OutputFilename();
         std::filesystem::path outDir = std::filesystem::path(out).parent_path();
         if (!outDir.empty()) std::filesystem::create_directories(outDir);
-        RenderedImageFiles r = RenderFilm(scene, args.options.threads, args.options.quiet, &gInterrupted);
+        RenderedImageFiles r = RenderFilm(scene, args.options.threads, args.options.quiet, InterruptScope::Flag());
         const Film &film = *r.film;
         const RenderStats &stats = r.stats;
         const int spp = scene.GetSampler().SamplesPerPixel();

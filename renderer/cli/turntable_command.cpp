@@ -4,13 +4,13 @@
 //     [--slurm [--partition P] [--time T] [--cpus-per-task N] [--sbatch-prologue FILE] [--submit]]
 // Frame i (DIR/frame_%04d.exr + .png) shows the scene turned by i * D / N degrees; then a contact
 // sheet (DIR/contact_sheet.png) and, with --video, an H.264 MP4 of the frames.
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 
 #include "renderer/cli/commands.h"
+#include "renderer/cli/interrupt_scope.h"
 #include "renderer/core/error.h"
 #include "renderer/core/image_file.h"
 #include "renderer/render/frame_sequence.h"
@@ -23,9 +23,6 @@
 namespace bendrt {
 
 namespace {
-
-std::atomic<bool> gStop{false};
-void OnSigint(int) { gStop = true; }
 
 struct TurntableArgs {
     std::string scene, dir, video, rotate = "objects";
@@ -89,12 +86,7 @@ std::string FrameName(const std::string &dir, int i, const char *ext) {
 }
 
 int RunTurntable(TurntableArgs &a) {
-    gStop = false;
-    auto previous = std::signal(SIGINT, OnSigint);
-    struct Restore {
-        decltype(previous) handler;
-        ~Restore() { std::signal(SIGINT, handler); }
-    } restore{previous};
+    InterruptScope interrupt;
     UniqueDiagnostics once;  // every frame loads the scene again: its warnings once
     try {
         if (a.frames < 1) throw UserError("--frames: must be at least 1");
@@ -141,7 +133,7 @@ int RunTurntable(TurntableArgs &a) {
             SceneDescription frameDesc = TurntableFrame(desc, spec, i);
             if (i == 0 && first) scene = std::move(first);
             else scene = std::make_unique<RenderScene>(frameDesc, options);
-            RenderedImageFiles r = RenderFilm(*scene, options.threads, /*quiet=*/true, &gStop);
+            RenderedImageFiles r = RenderFilm(*scene, options.threads, /*quiet=*/true, InterruptScope::Flag());
             auto meta = RenderMetadata(a.scene, *scene, frameDesc, options, r.stats);
             meta["bendrt:frame"] = std::to_string(i);
             meta["bendrt:angleDegrees"] = std::to_string(TurntableAngle(spec, i));
