@@ -95,7 +95,7 @@ BENDRT_WAVELET_KERNEL void Padded(const double *v, int m, int pad, std::vector<d
     for (int i = 0; i < m; ++i) out[size_t(pad + i)] = v[i];
 }
 
-// The taps of one output phase (every second tap from `first`), as source runs into the padded
+// The taps of one output phase (half of the filter's taps), as source runs into the padded
 // coefficients and their filter values.
 struct PhaseTaps {
     const double *lo[kMaxTaps / 2], *hi[kMaxTaps / 2];
