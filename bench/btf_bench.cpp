@@ -10,6 +10,8 @@
 //   BM_BtfEval/lights:N  evaluations per second per core at random texels and directions, N light
 //                        directions per shading point (Prepare once, then N Evals; a path tracer
 //                        does 2: the light sample and the BSDF sample). Target ≥ 2 M/s at N = 2.
+//   BM_DirectionLookup   barycentric weights over the Dome 1 directions (151 + the virtual ring)
+//                        at cosine-distributed directions: three per shading point
 //   BM_BtfSphereRender   scenes/btf-sphere.pbrt at 16 spp: material 0 diffuse, 1 the baked BTFs,
 //                        2 the UBO2014-size file on both spheres (target: 2 within 1.3x of 0);
 //                        "Mrays" shows that the materials' light transport is alike (equal ray
@@ -29,6 +31,7 @@
 
 #include "bench/bench_scenes.h"
 #include "materials/btf/dfmf_btf.h"
+#include "materials/btf/direction_interpolator.h"
 #include "materials/btf/dome1_sampling.h"
 #include "materials/svbrdf_exr.h"
 #include "renderer/bake/btf_baker.h"
@@ -145,6 +148,16 @@ void BM_BtfEval(benchmark::State &state) {
     state.SetLabel(FactorKernels());  // which kernels ran (the figures depend on it)
 }
 
+void BM_DirectionLookup(benchmark::State &state) {
+    const DirectionInterpolator dirs(Dome1Directions());
+    RNG rng(4);
+    std::vector<Vector3f> w(4096);
+    for (Vector3f &v : w) v = SampleCosineHemisphere({rng.Uniform(), rng.Uniform()});
+    size_t i = 0;
+    for (auto _ : state) benchmark::DoNotOptimize(dirs.Barycentric(w[i++ & 4095]));
+    state.counters["lookups/s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 void BM_BtfSphereRender(benchmark::State &state) {
     std::string text = bench::ReadText(kScenes + "/btf-sphere.pbrt");
     if (state.range(0) == 2)
@@ -186,6 +199,7 @@ BENCHMARK(BM_BtfInfoProcess)->Iterations(5)->UseManualTime()->Unit(benchmark::kM
 BENCHMARK(BM_BtfReadFull)->Iterations(3)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_NumpyPeer)->Iterations(3)->UseManualTime()->Unit(benchmark::kSecond);
 BENCHMARK(BM_BtfEval)->Arg(1)->Arg(2)->Arg(8)->ArgName("lights")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DirectionLookup);
 BENCHMARK(BM_BtfSphereRender)->Arg(0)->Arg(1)->Arg(2)->ArgName("material")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_BtfEditProcess)->Arg(0)->Arg(6)->ArgName("basis")->Iterations(2)->UseManualTime()->Unit(benchmark::kSecond);
 BENCHMARK(BM_BtfBake)->Arg(64)->Arg(128)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();

@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
@@ -59,9 +60,8 @@ DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &di
     for (const auto &t : triangles_) {
         const Point2f &a = points_[t[0]], &c1 = points_[t[1]], &c2 = points_[t[2]];
         const double det = double(c1.y - c2.y) * (a.x - c2.x) + double(c2.x - c1.x) * (a.y - c2.y);
-        BarycentricMap m{};
-        m.valid = det != 0;
-        if (m.valid) {
+        BarycentricMap m{0, 0, -1, 0, 0, -1};  // degenerate: l0 = -1 everywhere, never chosen
+        if (det != 0) {
             // l0 = ((c1.y - c2.y)(x - c2.x) + (c2.x - c1.x)(y - c2.y)) / det, l1 likewise.
             m.a0 = double(c1.y - c2.y) / det;
             m.b0 = double(c2.x - c1.x) / det;
@@ -94,35 +94,37 @@ DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &di
     }
 }
 
-bool DirectionInterpolator::Weights(int tri, Point2f p, float b[3]) const {
-    const BarycentricMap &m = maps_[size_t(tri)];
-    if (!m.valid) return false;
-    const double l0 = m.a0 * p.x + m.b0 * p.y + m.c0, l1 = m.a1 * p.x + m.b1 * p.y + m.c1, l2 = 1 - l0 - l1;
-    const double eps = -1e-6;
-    if (l0 < eps || l1 < eps || l2 < eps) return false;
-    b[0] = float(std::max(l0, 0.0));
-    b[1] = float(std::max(l1, 0.0));
-    b[2] = float(std::max(l2, 0.0));
-    return true;
-}
-
 DirectionWeights DirectionInterpolator::Barycentric(const Vector3f &w) const {
     DirectionWeights r;
     if (w.z <= 0) return r;
-    Point2f p = Parabolic(w);
-    float b[3];
-    int gx = std::clamp(int((p.x + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
-    int gy = std::clamp(int((p.y + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
-    size_t cell = size_t(gy) * gridRes_ + gx;
+    const Point2f p = Parabolic(w);
+    const int gx = std::clamp(int((p.x + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
+    const int gy = std::clamp(int((p.y + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
+    const size_t cell = size_t(gy) * gridRes_ + gx;
+    // Of the cell's candidates, the triangle whose smallest barycentric coordinate is largest:
+    // the one that contains p (on a shared edge either, with the same weights). Every candidate
+    // is tested, without an early exit: the branch on each test mispredicted, and a call per
+    // test made half of the lookup's cost.
     int tri = -1;
-    for (int i = cellStart_[cell]; i < cellStart_[cell + 1] && tri < 0; ++i)
-        if (Weights(cellTriangles_[i], p, b)) tri = cellTriangles_[i];
-    if (tri < 0) return r;  // outside the triangulated disk (beyond the virtual ring)
+    double best = -Infinity, l[3] = {0, 0, 0};
+    for (int i = cellStart_[cell]; i < cellStart_[cell + 1]; ++i) {
+        const BarycentricMap &m = maps_[size_t(cellTriangles_[i])];
+        const double l0 = m.a0 * p.x + m.b0 * p.y + m.c0, l1 = m.a1 * p.x + m.b1 * p.y + m.c1, l2 = 1 - l0 - l1;
+        const double smallest = std::min({l0, l1, l2});
+        if (smallest > best) {
+            best = smallest;
+            tri = cellTriangles_[i];
+            l[0] = l0;
+            l[1] = l1;
+            l[2] = l2;
+        }
+    }
+    if (tri < 0 || best < -1e-6) return r;  // outside the triangulated disk (beyond the virtual ring)
     for (int k = 0; k < 3; ++k) {
-        int v = triangles_[tri][k];
-        bool measured = v < numMeasured_;
+        const int v = triangles_[size_t(tri)][k];
+        const bool measured = v < numMeasured_;
         r.index[k] = measured ? v : 0;
-        r.weight[k] = measured ? b[k] : 0.f;  // the virtual ring contributes nothing
+        r.weight[k] = measured ? float(std::max(l[k], 0.0)) : 0.f;  // the virtual ring contributes nothing
     }
     return r;
 }

@@ -30,17 +30,15 @@ class DirectionInterpolator {
     size_t NumTriangles() const { return triangles_.size(); }
 
   private:
-    bool Weights(int tri, Point2f p, float b[3]) const;
     std::vector<Point2f> points_;        // parabolic coordinates; measured first, then the ring
     std::vector<Vector3f> directions_;   // measured, Cartesian
     int numMeasured_ = 0;
     std::vector<std::array<int, 3>> triangles_;
     // Per triangle, its first two barycentric coordinates as affine functions of the point,
     // l_i = a_i x + b_i y + c_i (inverted once here: the per-query divisions were half the cost
-    // of a lookup in a render); degenerate triangles have none.
+    // of a lookup in a render).
     struct BarycentricMap {
         double a0, b0, c0, a1, b1, c1;
-        bool valid;
     };
     std::vector<BarycentricMap> maps_;
     // A grid over [-R, R]^2 listing, per cell, the triangles whose bounding boxes overlap it
