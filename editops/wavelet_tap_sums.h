@@ -7,7 +7,7 @@
 // outputs stays in registers across all taps: one load per tap. A block is two vectors of W
 // doubles in GCC's portable vector type, W = 4 for AVX2 and 2 for SSE2, each one register (wider
 // types than the instruction set's registers were spilled to the stack: 8 doubles on AVX2 ran
-// 3x slower, 4 on SSE2 9x); the independent accumulator chains hide the multiply-add latency.
+// 3x slower, 4 on SSE2 8x); the independent accumulator chains hide the multiply-add latency.
 //
 // Only for inclusion by daubechies_wavelet.cpp: always inlined into its per-ISA entry points.
 #pragma once
