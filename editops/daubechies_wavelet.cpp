@@ -165,22 +165,17 @@ BENDRT_WAVELET_KERNEL void Synthesize(const double *lo, const double *hi, int m,
 
 // The same steps along y for every column at once: output row k is a combination of input
 // rows, so each tap is a contiguous row (vectorised) instead of a strided gather per column.
-// The row indices follow Analyze/Synthesize's boundary handling exactly.
-int AnalysisSourceRow(int k, int j, int n, int L, WaveletBoundary mode) {
-    if (mode == WaveletBoundary::Symmetric) return SymmetricIndex(2L * k + 1 - j, n);
-    const int M = n + (n & 1);
-    const int w = ((L / 2 + 2 * k - j) % M + M) % M;
-    return w < n ? w : n - 1;
-}
-
+// The rows are the ones Analyze's samples are (AnalysisBoundary), so both axes share one
+// boundary rule.
 // in: n rows of w values; lo, hi: DwtCoeffLength rows each.
 template <int W>
 BENDRT_WAVELET_KERNEL void AnalyzeRows(const double *in, int n, int w, const DaubechiesFilters &f,
                                        WaveletBoundary mode, double *lo, double *hi) {
     const int L = f.Length(), m = DwtCoeffLength(n, L, mode);
+    const AnalysisBoundary b{n, L, mode};
     const double *src[kMaxTaps];
     for (int k = 0; k < m; ++k) {
-        for (int j = 0; j < L; ++j) src[j] = in + size_t(AnalysisSourceRow(k, j, n, L, mode)) * w;
+        for (int j = 0; j < L; ++j) src[j] = in + size_t(b.Source(2L * k + b.Offset() - j)) * w;
         TwoFilterSums<W>(src, f.decLo.data(), f.decHi.data(), L, w, lo + size_t(k) * w, hi + size_t(k) * w);
     }
 }

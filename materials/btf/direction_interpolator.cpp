@@ -119,7 +119,7 @@ DirectionWeights DirectionInterpolator::Barycentric(const Vector3f &w) const {
             l[2] = l2;
         }
     }
-    if (tri < 0 || best < -1e-6) return r;  // outside the triangulated disk (beyond the virtual ring)
+    if (best < -1e-6) return r;  // outside the triangulated disk (beyond the virtual ring), or no candidate
     for (int k = 0; k < 3; ++k) {
         const int v = triangles_[size_t(tri)][k];
         const bool measured = v < numMeasured_;
