@@ -26,8 +26,8 @@ TextureStack Planes(int n) {
     return s;
 }
 
-void BM_Bend(benchmark::State &state) {
-    const int order = int(state.range(0)), n = int(state.range(1));
+// The "roughen" bend, gain 1.5, of n planes in the basis of `order` (0 = Fourier, else dbN).
+void RunBend(benchmark::State &state, int order, int n) {
     TextureStack s = Planes(n);
     BendSettings b;
     b.basis = order == 0 ? BendBasis::Fourier : BendBasis::Wavelet;
@@ -41,19 +41,11 @@ void BM_Bend(benchmark::State &state) {
     if (order > 0) state.SetLabel(WaveletKernels());
 }
 
+void BM_Bend(benchmark::State &state) { RunBend(state, int(state.range(0)), int(state.range(1))); }
+
 void BM_BendPortable(benchmark::State &state) {
     ForcePortableWaveletKernels(true);
-    const int n = int(state.range(0));
-    TextureStack s = Planes(n);
-    BendSettings b;
-    b.basis = BendBasis::Wavelet;
-    b.waveletOrder = 6;
-    b.preset = "roughen";
-    b.gain = 1.5;
-    std::vector<int> all(n);
-    for (int p = 0; p < n; ++p) all[p] = p;
-    for (auto _ : state) ApplyBend(s, all, b, {}, EditRange::Log, EditMode::Components);
-    state.SetLabel(WaveletKernels());
+    RunBend(state, 6, int(state.range(0)));
     ForcePortableWaveletKernels(false);
 }
 
