@@ -82,6 +82,25 @@ TEST(DfmfBtf, InterpolationIsExactAtSamplesSumsToOneAndIsContinuous) {
         auto r = interp.Barycentric(SphericalDirection(std::sin(theta), std::cos(theta), phi));
         ASSERT_NEAR(r.weight[0] + r.weight[1] + r.weight[2], 1, 1e-4) << theta << " " << phi;
     }
+    // The weights are those of a triangle that contains the point: non-negative, and in
+    // parabolic coordinates (x, y) / (1 + z) they reproduce it (checked without the lookup grid,
+    // which could miss a triangle and still return weights that sum to 1).
+    auto parabolic = [](const Vector3f &w) { return Point2f(w.x / (1 + w.z), w.y / (1 + w.z)); };
+    for (int i = 0; i < 20000; ++i) {
+        float theta = Radians(74.4f) * std::sqrt(rng.Uniform()), phi = 2 * Pi * rng.Uniform();
+        const Vector3f w = SphericalDirection(std::sin(theta), std::cos(theta), phi);
+        auto r = interp.Barycentric(w);
+        Point2f at(0, 0);
+        for (int k = 0; k < 3; ++k) {
+            ASSERT_GE(r.weight[k], 0.f);
+            const auto &d = dirs[size_t(r.index[k])];
+            const Point2f v = parabolic(SphericalDirection(std::sin(d.theta), std::cos(d.theta), d.phi));
+            at.x += r.weight[k] * v.x;
+            at.y += r.weight[k] * v.y;
+        }
+        ASSERT_NEAR(at.x, parabolic(w).x, 1e-5f) << theta << " " << phi;
+        ASSERT_NEAR(at.y, parabolic(w).y, 1e-5f) << theta << " " << phi;
+    }
     // ... they fade towards the horizon and vanish below it.
     auto low = interp.Barycentric(SphericalDirection(std::sin(Radians(89)), std::cos(Radians(89)), 0.3f));
     EXPECT_LT(low.weight[0] + low.weight[1] + low.weight[2], 0.3f);

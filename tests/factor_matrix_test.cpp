@@ -33,8 +33,15 @@ TEST_P(FactorKernelsTest, WeightedRowsMatchDoubleSums) {
         const size_t rows = 40;
         std::vector<float> v(rows * k);
         for (float &x : v) x = rng.Uniform() * 2 - 1;
-        for (auto scalar : {FactorMatrix::Scalar::Half, FactorMatrix::Scalar::Float}) {
+        for (auto scalar : {FactorMatrix::Scalar::Half, FactorMatrix::Scalar::Float})
+            for (bool interleaved : {false, true}) {
             FactorMatrix m = FactorMatrix::FromFloats(v, rows, k, scalar);
+            if (interleaved) {  // between two others (k 3 and 11): no kernel may read its neighbours
+                std::vector<float> a(rows * 3, 1e6f), b(rows * 11, -1e6f);
+                FactorMatrix before = FactorMatrix::FromFloats(a, rows, 3, scalar), after = FactorMatrix::FromFloats(b, rows, 11, scalar);
+                m = InterleaveRows({&before, &m, &after})[1];
+                ASSERT_EQ(m.Pitch(), (3 + k + 11) * m.ScalarBytes());
+            }
             std::vector<float> s(k);
             for (float &x : s) x = rng.Uniform() * 2 - 1;
             for (int n = 1; n <= 9; ++n) {
@@ -56,7 +63,7 @@ TEST_P(FactorKernelsTest, WeightedRowsMatchDoubleSums) {
             for (size_t i = 0; i < v.size(); ++i)
                 ASSERT_EQ(m.At(i / k, uint32_t(i % k)),
                           scalar == FactorMatrix::Scalar::Half ? HalfToFloat(FloatToHalf(v[i])) : v[i]);
-        }
+            }
     }
 }
 
@@ -132,8 +139,14 @@ TEST_P(FactorKernelsTest, LoadedHalfBtfEvaluatesAsTheFloatReadOfTheSameFile) {
             }
         }
     }
-    // The whole file back: byte-identical to what was written.
+    // The channels' rows are interleaved (what one evaluation reads lies side by side) ...
+    EXPECT_EQ(mapped->U(0).Pitch(), mapped->U(0).RowBytes() + mapped->U(1).RowBytes() + mapped->U(2).RowBytes());
+    EXPECT_EQ(mapped->SxV(1).Row(0), static_cast<const uint8_t *>(mapped->SxV(0).Row(0)) + mapped->SxV(0).RowBytes());
+    // ... and the whole file comes back byte-identical to what was written, from the values and
+    // from the storage (WriteDfmf gathers the interleaved rows).
     EXPECT_EQ(EncodeDfmf(mapped->ToFile()), EncodeDfmf(ReadBtfFile(dir + "/r.btf")));
+    mapped->WriteDfmf(dir + "/w.btf");
+    EXPECT_EQ(test::ReadFile(dir + "/w.btf"), test::ReadFile(dir + "/r.btf"));
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, FactorKernelsTest, ::testing::Values(KernelSet{false}, KernelSet{true}),
@@ -193,8 +206,8 @@ TEST(DfmfBtfLoad, EditingAMappedBtfCopiesOnlyWhatChanges) {
     for (int c = 0; c < 3; ++c) EXPECT_EQ(before[c], after[c]);  // the source is unchanged
 }
 
-// An edit of one group copies out and replaces that group's planes only; the full-stack path
-// gives the same factors.
+// An edit of one group copies out and replaces that group's planes only (the others keep their
+// values); the full-stack path gives the same factors.
 TEST(DfmfBtfLoad, GroupEditsTouchOnlyTheirChannel) {
     const std::string dir = test::TempDir("factor-group-edit");
     WriteDfmfFile(dir + "/r.btf", RandomHalfBtf(4, 4));
@@ -208,8 +221,13 @@ TEST(DfmfBtfLoad, GroupEditsTouchOnlyTheirChannel) {
         for (float &v : stack.Plane(p)) v = -v;
     EditedData partial = btf->WithEditedStack(stack);
     auto *a = static_cast<const DfmfBtf *>(partial.data.get());
-    EXPECT_EQ(a->SxV(0).Row(0), btf->SxV(0).Row(0));  // Y and V untouched: shared
-    EXPECT_EQ(a->SxV(2).Row(0), btf->SxV(2).Row(0));
+    // Y and V untouched: the same values, interleaved again with the edited U channel (one run of
+    // memory per texel for evaluation).
+    EXPECT_EQ(a->SxV(0).ToFloats(), btf->SxV(0).ToFloats());
+    EXPECT_EQ(a->SxV(2).ToFloats(), btf->SxV(2).ToFloats());
+    for (int c = 0; c < 2; ++c)
+        EXPECT_EQ(static_cast<const uint8_t *>(a->SxV(c).Row(0)) + a->SxV(c).RowBytes(), a->SxV(c + 1).Row(0));
+    EXPECT_EQ(a->SxV(0).Pitch(), a->SxV(0).RowBytes() + a->SxV(1).RowBytes() + a->SxV(2).RowBytes());
     TextureStack all = btf->EditStack();
     for (int p : group.planes)
         for (float &v : all.Plane(p)) v = -v;

@@ -77,6 +77,12 @@ void WriteFile(const std::string &path, const std::string &contents) {
     out << contents;
 }
 
+std::string ReadFile(const std::string &path) {
+    std::ifstream in(path, std::ios::binary);
+    EXPECT_TRUE(in.good()) << path << ": cannot be read";
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 RGB RenderedImage::Mean(int x0, int y0, int x1, int y1) const {
     RGB sum(0.f);
     for (int y = y0; y < y1; ++y)

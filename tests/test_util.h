@@ -42,6 +42,7 @@ std::string TwoSpheresScene(int w, int h);
 std::string TempDir(const std::string &name);
 std::string TempRoot();
 void WriteFile(const std::string &path, const std::string &contents);
+std::string ReadFile(const std::string &path);  // the bytes (empty, with a test failure, if unreadable)
 // Every channel of an image file as float, interleaved (empty, with a test failure, if unreadable).
 std::vector<float> ReadImagePixels(const std::string &path);
 // A w x h image of nc float channels (8-bit for .png names), interleaved.

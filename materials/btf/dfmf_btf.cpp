@@ -44,10 +44,46 @@ DfmfBtf::DfmfBtf(BtfFile header, std::vector<ChannelFactors> factors, bool neare
             f->SxV.clear();
         }
     factors_ = std::move(factors);
+    if (file_.format == BtfFormat::DFMF) {
+        InterleaveChannels(&ChannelFactors::U);
+        texelsInterleaved_ = InterleaveChannels(&ChannelFactors::SxV);
+    }
     for (BtfFactors *f : FactorsOf(file_)) {
         f->U.shrink_to_fit();
         f->SxV.shrink_to_fit();
     }
+}
+
+bool DfmfBtf::Interleaved(FactorMatrix ChannelFactors::*factor) const {
+    size_t pitch = 0;
+    for (const ChannelFactors &f : factors_) pitch += (f.*factor).RowBytes();
+    const uint8_t *next = static_cast<const uint8_t *>((factors_[0].*factor).Row(0));
+    for (const ChannelFactors &f : factors_) {
+        const FactorMatrix &m = f.*factor;
+        if (m.Pitch() != pitch || m.Row(0) != next) return false;
+        next += m.RowBytes();
+    }
+    return true;
+}
+
+bool DfmfBtf::InterleaveChannels(FactorMatrix ChannelFactors::*factor) {
+    std::vector<const FactorMatrix *> ms;
+    for (const ChannelFactors &f : factors_) {
+        ms.push_back(&(f.*factor));
+        if (ms.back()->Type() != ms[0]->Type()) return false;  // mixed precisions: left as they are
+    }
+    if (Interleaved(factor)) return true;
+    std::vector<FactorMatrix> out = InterleaveRows(ms);
+    for (size_t c = 0; c < factors_.size(); ++c) factors_[c].*factor = std::move(out[c]);
+    return true;
+}
+
+void DfmfBtf::PrefetchTexels(const size_t *texels, int n) const {
+    if (texelsInterleaved_) {
+        PrefetchRows(factors_[0].SxV, texels, n, factors_[0].SxV.Pitch());
+        return;
+    }
+    for (const ChannelFactors &f : factors_) PrefetchRows(f.SxV, texels, n, f.SxV.RowBytes());
 }
 
 void DfmfBtf::Check() const {
@@ -200,7 +236,12 @@ void DfmfBtf::Prepare(Point2f st, const Vector3f &wo, BtfShadingPoint *sp) const
     float x = st.x * w - 0.5f, y = st.y * h - 0.5f;
     float fx0 = std::floor(x), fy0 = std::floor(y);
     float fx = x - fx0, fy = y - fy0;
-    auto wrap = [](long c, int n) { return int(((c % n) + n) % n); };
+    auto wrap = [](long c, int n) {  // st in [0, 1) needs no division (c in [-1, n])
+        if (c >= 0 && c < n) return int(c);
+        if (c == -1) return n - 1;
+        if (c == n) return 0;
+        return int(((c % n) + n) % n);
+    };
     const int xs[2] = {wrap(long(fx0), w), wrap(long(fx0) + 1, w)}, ys[2] = {wrap(long(fy0), h), wrap(long(fy0) + 1, h)};
     size_t texel[4];
     float wt[4];
@@ -209,11 +250,9 @@ void DfmfBtf::Prepare(Point2f st, const Vector3f &wo, BtfShadingPoint *sp) const
             texel[j * 2 + i] = size_t(ys[j]) * file_.width + xs[i];
             wt[j * 2 + i] = (i ? fx : 1 - fx) * (j ? fy : 1 - fy);
         }
+    PrefetchTexels(texel, 4);
     size_t total = 0;
-    for (const ChannelFactors &f : factors_) {
-        PrefetchRows(f.SxV, texel, 4);
-        total += f.SxV.K();
-    }
+    for (const ChannelFactors &f : factors_) total += f.SxV.K();
     sp->texel.resize(total);
     float *out = sp->texel.data();
     for (const ChannelFactors &f : factors_) {
@@ -256,8 +295,9 @@ RGB DfmfBtf::Eval(const BtfShadingPoint &sp, const Vector3f &wi) const {
     // The stored values are a bilinear form in (angular row, texel): interpolating over both is
     // exactly the dot product of the interpolated U row and the interpolated SxV row.
     float d[3];
-    if (file_.format == BtfFormat::DFMF)
-        for (const ChannelFactors &f : factors_) PrefetchRows(f.U, rows, n);
+    // The U rows are not prefetched: the 9 rows' loads are independent already (RowsDot keeps
+    // one accumulator per row), and prefetching them made renders slower (3.37-3.50 s against
+    // 3.56-3.71 s, BM_BtfSphereRender/material:2, alternating runs).
     if (file_.format == BtfFormat::DFMF) {
         const float *s = sp.texel.data();
         for (int c = 0; c < 3; ++c) {
@@ -321,9 +361,10 @@ void DfmfBtf::SetEigenTextures(const TextureStack &s) {
         }
         m = FactorMatrix::FromColumns(columns, m.Rows(), m.Type());
     };
-    if (file_.format == BtfFormat::DFMF)
+    if (file_.format == BtfFormat::DFMF) {
         for (int c = 0; c < 3; ++c) put(factors_[size_t(c)].SxV, kChannelGroups[c]);
-    else
+        texelsInterleaved_ = InterleaveChannels(&ChannelFactors::SxV);
+    } else
         put(factors_[0].SxV, "RGB");
     id_ = NextId();  // new values: shading points prepared for the old ones must not be reused
 }

@@ -9,7 +9,10 @@
 // interpolated SxV row per channel. The texel and view part (the SxV rows, the view weights) is
 // prepared once per shading point (BtfShadingPoint); each light direction then costs one pass
 // over 9 U rows per channel. Exact at the samples. The factors stay in the file's precision
-// (FactorMatrix: half rows read with F16C), mapped from the file when loaded with Load().
+// (FactorMatrix: half rows read with F16C). For DFMF the three channels' rows are interleaved
+// (InterleaveRows: a U row of Y, U and V for one light x view pair, an SxV row of Y, U and V for
+// one texel), so that an evaluation reads 9 runs of memory instead of 27; Load() copies them so
+// from the mapped file, which it then releases (resident memory stays about the file size).
 // The eigen-textures are exposed as a TextureStack for edit operators: groups Y, U, V (Y
 // log-encoded) holding SxV's components.
 #pragma once
@@ -44,8 +47,10 @@ class DfmfBtf final : public EditableData {
     // Keeps the file's factor values as floats. Throws std::invalid_argument for files it cannot
     // evaluate (e.g. not three channels).
     explicit DfmfBtf(BtfFile file, bool nearest = false);
-    // Reads a DFMF/FMF file: headers parsed and checked (ReadBtfFile), factors mapped in place
-    // in the file's precision and checked to be finite, nothing converted. Throws UserError.
+    // Reads a DFMF/FMF file: headers parsed and checked (ReadBtfFile), the file mapped, its
+    // factors checked to be finite and, for DFMF, copied with the channels' rows interleaved in
+    // the file's precision (in parallel; nothing converted), the mapping then released. FMF
+    // factors are evaluated in place in the mapping. Throws UserError.
     static std::shared_ptr<DfmfBtf> Load(const std::string &path, bool nearest = false);
 
     int Width() const override { return int(file_.width); }
@@ -112,8 +117,15 @@ class DfmfBtf final : public EditableData {
     struct ChannelFactors {
         FactorMatrix U, SxV;
     };
+    // Interleaves the channels' factors (DFMF of one scalar type; those already interleaved,
+    // such as the U an edit's copy shares, are kept).
     DfmfBtf(BtfFile header, std::vector<ChannelFactors> factors, bool nearest);
     void Check() const;
+    // Returns whether the channels' rows of `factor` are interleaved now.
+    bool InterleaveChannels(FactorMatrix ChannelFactors::*factor);
+    bool Interleaved(FactorMatrix ChannelFactors::*factor) const;
+    // Prefetches every channel's SxV rows texels[0..n) (one run per texel when interleaved).
+    void PrefetchTexels(const size_t *texels, int n) const;
     // What an edit's two counts (before and after) share: U as floats (an edit changes SxV only)
     // and each channel's decoded sample, reused after the edit for the channels it left alone.
     struct NegativeCountScratch;
@@ -126,6 +138,7 @@ class DfmfBtf final : public EditableData {
     std::vector<ChannelFactors> factors_;  // DFMF: one per channel; FMF: one (rows channel-interleaved)
     DirectionInterpolator lights_, views_;
     bool nearest_;
+    bool texelsInterleaved_ = false;  // SxV: one run of memory per texel (PrefetchTexels)
     uint64_t id_;
 };
 

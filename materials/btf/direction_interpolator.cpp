@@ -63,12 +63,9 @@ DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &di
         BarycentricMap m{0, 0, -1, 0, 0, -1};  // degenerate: l0 = -1 everywhere, never chosen
         if (det != 0) {
             // l0 = ((c1.y - c2.y)(x - c2.x) + (c2.x - c1.x)(y - c2.y)) / det, l1 likewise.
-            m.a0 = double(c1.y - c2.y) / det;
-            m.b0 = double(c2.x - c1.x) / det;
-            m.c0 = -(m.a0 * c2.x + m.b0 * c2.y);
-            m.a1 = double(c2.y - a.y) / det;
-            m.b1 = double(a.x - c2.x) / det;
-            m.c1 = -(m.a1 * c2.x + m.b1 * c2.y);
+            const double a0 = double(c1.y - c2.y) / det, b0 = double(c2.x - c1.x) / det;
+            const double a1 = double(c2.y - a.y) / det, b1 = double(a.x - c2.x) / det;
+            m = {float(a0), float(b0), float(-(a0 * c2.x + b0 * c2.y)), float(a1), float(b1), float(-(a1 * c2.x + b1 * c2.y))};
         }
         maps_.push_back(m);
     }
@@ -76,6 +73,7 @@ DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &di
     auto cellOf = [&](float v) {
         return std::clamp(int((v + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
     };
+    const double cellSize = 2.0 * gridExtent_ / gridRes_, margin = 1e-3 * cellSize;
     for (int t = 0; t < int(triangles_.size()); ++t) {
         float x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
         for (int v : triangles_[t]) {
@@ -85,8 +83,27 @@ DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &di
             y1 = std::max(y1, points_[v].y);
         }
         for (int gy = cellOf(y0); gy <= cellOf(y1); ++gy)
-            for (int gx = cellOf(x0); gx <= cellOf(x1); ++gx) cells[size_t(gy) * gridRes_ + gx].push_back(t);
+            for (int gx = cellOf(x0); gx <= cellOf(x1); ++gx) {
+                // The cell (grown by a margin, so that rounding never loses a triangle) against
+                // each edge's line: the triangle misses the cell when all four corners lie outside
+                // one edge.
+                const double cx0 = -gridExtent_ + gx * cellSize - margin, cx1 = cx0 + cellSize + 2 * margin;
+                const double cy0 = -gridExtent_ + gy * cellSize - margin, cy1 = cy0 + cellSize + 2 * margin;
+                bool overlaps = true;
+                for (int e = 0; e < 3 && overlaps; ++e) {
+                    const Point2f &p = points_[triangles_[t][e]], &q = points_[triangles_[t][(e + 1) % 3]],
+                                  &r = points_[triangles_[t][(e + 2) % 3]];
+                    auto side = [&](double x, double y) { return double(q.x - p.x) * (y - p.y) - double(q.y - p.y) * (x - p.x); };
+                    const double inside = side(r.x, r.y);
+                    bool anyInside = false;
+                    for (double x : {cx0, cx1})
+                        for (double y : {cy0, cy1}) anyInside |= side(x, y) * inside >= 0;
+                    overlaps = anyInside;
+                }
+                if (overlaps) cells[size_t(gy) * gridRes_ + gx].push_back(t);
+            }
     }
+    if (triangles_.size() > 65535) throw std::invalid_argument("direction interpolation: over 65535 triangles");
     cellStart_.push_back(0);
     for (const auto &c : cells) {
         cellTriangles_.insert(cellTriangles_.end(), c.begin(), c.end());
@@ -106,11 +123,11 @@ DirectionWeights DirectionInterpolator::Barycentric(const Vector3f &w) const {
     // is tested, without an early exit: the branch on each test mispredicted, and a call per
     // test made half of the lookup's cost.
     int tri = -1;
-    double best = -Infinity, l[3] = {0, 0, 0};
+    float best = -Infinity, l[3] = {0, 0, 0};
     for (int i = cellStart_[cell]; i < cellStart_[cell + 1]; ++i) {
-        const BarycentricMap &m = maps_[size_t(cellTriangles_[i])];
-        const double l0 = m.a0 * p.x + m.b0 * p.y + m.c0, l1 = m.a1 * p.x + m.b1 * p.y + m.c1, l2 = 1 - l0 - l1;
-        const double smallest = std::min({l0, l1, l2});
+        const BarycentricMap &m = maps_[cellTriangles_[size_t(i)]];
+        const float l0 = m.a0 * p.x + m.b0 * p.y + m.c0, l1 = m.a1 * p.x + m.b1 * p.y + m.c1, l2 = 1 - l0 - l1;
+        const float smallest = std::min({l0, l1, l2});
         if (smallest > best) {
             best = smallest;
             tri = cellTriangles_[i];
@@ -119,12 +136,12 @@ DirectionWeights DirectionInterpolator::Barycentric(const Vector3f &w) const {
             l[2] = l2;
         }
     }
-    if (best < -1e-6) return r;  // outside the triangulated disk (beyond the virtual ring), or no candidate
+    if (best < -1e-5f) return r;  // outside the triangulated disk (beyond the virtual ring), or no candidate
     for (int k = 0; k < 3; ++k) {
         const int v = triangles_[size_t(tri)][k];
         const bool measured = v < numMeasured_;
         r.index[k] = measured ? v : 0;
-        r.weight[k] = measured ? float(std::max(l[k], 0.0)) : 0.f;  // the virtual ring contributes nothing
+        r.weight[k] = measured ? std::max(l[k], 0.f) : 0.f;  // the virtual ring contributes nothing
     }
     return r;
 }

@@ -8,6 +8,7 @@
 // log values). Below the horizon every weight is zero.
 #pragma once
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "materials/btf/ubo2014_file.h"
@@ -37,15 +38,20 @@ class DirectionInterpolator {
     // Per triangle, its first two barycentric coordinates as affine functions of the point,
     // l_i = a_i x + b_i y + c_i (inverted once here: the per-query divisions were half the cost
     // of a lookup in a render).
+    // In float: a lookup's coordinates are float, and the maps of all triangles (7 KB for Dome 1)
+    // stay in L1 beside a render's other data.
     struct BarycentricMap {
-        double a0, b0, c0, a1, b1, c1;
+        float a0, b0, c0, a1, b1, c1;
     };
     std::vector<BarycentricMap> maps_;
-    // A grid over [-R, R]^2 listing, per cell, the triangles whose bounding boxes overlap it
-    // (cell c's entries are cellTriangles_[cellStart_[c] .. cellStart_[c + 1])).
-    int gridRes_ = 64;
+    // A grid over [-R, R]^2 listing, per cell, the triangles that overlap it, exactly rather
+    // than by bounding box. For Dome 1 at cosine-distributed queries that is 1.65 candidates
+    // per lookup; bounding boxes on a 64^2 grid gave 3.59 (BM_DirectionLookup 64 -> 34 ns).
+    // Cell c's entries are cellTriangles_[cellStart_[c] .. cellStart_[c + 1]).
+    int gridRes_ = 128;
     float gridExtent_ = 1.2f;
-    std::vector<int> cellStart_, cellTriangles_;
+    std::vector<int> cellStart_;
+    std::vector<uint16_t> cellTriangles_;
 };
 
 }  // namespace bendrt

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstring>
+#include <stdexcept>
 
 #include "materials/btf/ubo2014_file.h"
 #include "platform/cpu_features.h"
@@ -176,6 +177,7 @@ FactorMatrix FactorMatrix::FromFloats(std::vector<float> values, size_t rows, ui
     m.rows_ = rows;
     m.k_ = k;
     m.scalar_ = scalar;
+    m.pitch_ = m.RowBytes();
     if (scalar == Scalar::Float) {
         auto owned = std::make_shared<std::vector<float>>(std::move(values));
         m.bytes_ = reinterpret_cast<const uint8_t *>(owned->data());
@@ -193,14 +195,43 @@ FactorMatrix FactorMatrix::FromFloats(std::vector<float> values, size_t rows, ui
 }
 
 FactorMatrix FactorMatrix::View(std::shared_ptr<const void> owner, const void *data, size_t rows, uint32_t k,
-                                Scalar scalar) {
+                                Scalar scalar, size_t pitch) {
     FactorMatrix m;
     m.owner_ = std::move(owner);
     m.bytes_ = static_cast<const uint8_t *>(data);
     m.rows_ = rows;
     m.k_ = k;
     m.scalar_ = scalar;
+    m.pitch_ = pitch ? pitch : m.RowBytes();
     return m;
+}
+
+std::vector<FactorMatrix> InterleaveRows(const std::vector<const FactorMatrix *> &ms) {
+    size_t pitch = 0;
+    for (const FactorMatrix *m : ms) {
+        if (m->Rows() != ms[0]->Rows() || m->Type() != ms[0]->Type())
+            throw std::invalid_argument("InterleaveRows: matrices of different row counts or types");
+        pitch += m->RowBytes();
+    }
+    const size_t rows = ms.empty() ? 0 : ms[0]->Rows();
+    auto owned = std::make_shared<std::vector<uint8_t>>(rows * pitch);
+    uint8_t *base = owned->data();
+    tbb::parallel_for(size_t(0), rows, size_t(1024), [&](size_t r) {
+        for (size_t e = std::min(rows, r + 1024); r < e; ++r) {
+            uint8_t *dst = base + r * pitch;
+            for (const FactorMatrix *m : ms) {
+                std::memcpy(dst, m->Row(r), m->RowBytes());
+                dst += m->RowBytes();
+            }
+        }
+    });
+    std::vector<FactorMatrix> out;
+    size_t offset = 0;
+    for (const FactorMatrix *m : ms) {
+        out.push_back(FactorMatrix::View(owned, base + offset, rows, m->K(), m->Type(), pitch));
+        offset += m->RowBytes();
+    }
+    return out;
 }
 
 float FactorMatrix::At(size_t r, uint32_t j) const {
@@ -248,6 +279,7 @@ FactorMatrix FactorMatrix::FromColumns(const std::vector<const float *> &columns
     m.rows_ = rows;
     m.k_ = k;
     m.scalar_ = scalar;
+    m.pitch_ = m.RowBytes();
     auto fill = [&](auto *data) {  // in cache-sized row blocks, column by column (see Columns)
         constexpr size_t kBlock = 64;
         tbb::parallel_for(size_t(0), (rows + kBlock - 1) / kBlock, [&](size_t b) {
@@ -275,8 +307,7 @@ FactorMatrix FactorMatrix::FromColumns(const std::vector<const float *> &columns
     return m;
 }
 
-void PrefetchRows(const FactorMatrix &m, const size_t *rows, int n) {
-    const size_t bytes = m.K() * m.ScalarBytes();
+void PrefetchRows(const FactorMatrix &m, const size_t *rows, int n, size_t bytes) {
     for (int i = 0; i < n; ++i) {
         const char *p = static_cast<const char *>(m.Row(rows[i]));
         for (size_t b = 0; b < bytes; b += 64) __builtin_prefetch(p + b);

@@ -1,7 +1,8 @@
 // FactorMatrix: one factor of a factorised BTF channel — U (one row per light x view pair) or
-// SxV (one row per texel) — k values per row, row-major as DFMF files store them, in the file's
-// precision (half or float). A loaded BTF's factors point into the memory-mapped file: nothing is
-// converted or copied, so a BTF occupies about its file size; built and edited BTFs own theirs.
+// SxV (one row per texel) — k values per row, row-major, in the file's precision (half or
+// float). Rows are Pitch() bytes apart: K() values as DFMF files store them, or more when the
+// rows of several channels' matrices are interleaved (InterleaveRows), so that what one
+// evaluation reads of all channels lies side by side. Matrices own or share their storage.
 // The kernels read half rows with F16C (checked at run time) and have a portable fallback.
 #pragma once
 #include <cstdint>
@@ -16,14 +17,19 @@ class FactorMatrix {
     FactorMatrix() = default;
     // Owned values, stored as `scalar` (Half rounds them as the DFMF writer would).
     static FactorMatrix FromFloats(std::vector<float> values, size_t rows, uint32_t k, Scalar scalar);
-    // A view of rows * k values at `data` (any alignment), kept alive by `owner`.
-    static FactorMatrix View(std::shared_ptr<const void> owner, const void *data, size_t rows, uint32_t k, Scalar scalar);
+    // A view of rows of k values at `data` (any alignment), `pitch` bytes apart (0: packed),
+    // kept alive by `owner`.
+    static FactorMatrix View(std::shared_ptr<const void> owner, const void *data, size_t rows, uint32_t k, Scalar scalar,
+                             size_t pitch = 0);
 
     size_t Rows() const { return rows_; }
     uint32_t K() const { return k_; }
     Scalar Type() const { return scalar_; }
     size_t ScalarBytes() const { return scalar_ == Scalar::Half ? 2 : 4; }
-    const void *Row(size_t r) const { return bytes_ + r * k_ * ScalarBytes(); }
+    size_t RowBytes() const { return k_ * ScalarBytes(); }
+    size_t Pitch() const { return pitch_; }
+    bool Packed() const { return pitch_ == RowBytes(); }  // rows back to back, as in a file
+    const void *Row(size_t r) const { return bytes_ + r * pitch_; }
     float At(size_t r, uint32_t j) const;
     // All values as floats (row-major); column j (Rows() values).
     std::vector<float> ToFloats() const;
@@ -38,12 +44,20 @@ class FactorMatrix {
     const uint8_t *bytes_ = nullptr;
     size_t rows_ = 0;
     uint32_t k_ = 0;
+    size_t pitch_ = 0;
     Scalar scalar_ = Scalar::Float;
 };
 
-// Asks the cache for rows[0..n) of m (issued for every row an evaluation reads before the
-// first is used, so that their misses overlap instead of queueing behind each other).
-void PrefetchRows(const FactorMatrix &m, const size_t *rows, int n);
+// The matrices (equal row counts and scalar types) copied into one buffer whose row r holds
+// each matrix's row r in turn; the results are views into it (in parallel). Evaluation reads
+// the same row of every channel: interleaved, that is one run of memory and one page instead
+// of three (BM_BtfEval, BM_BtfSphereRender).
+std::vector<FactorMatrix> InterleaveRows(const std::vector<const FactorMatrix *> &matrices);
+
+// Asks the cache for `bytes` from the start of rows[0..n) of m (issued for every row an
+// evaluation reads before the first is used, so that their misses overlap instead of queueing
+// behind each other); bytes = m.RowBytes(), or m.Pitch() for every channel interleaved with m.
+void PrefetchRows(const FactorMatrix &m, const size_t *rows, int n, size_t bytes);
 // out[j] = sum_i w[i] rows[i][j] for j < k: rows of one matrix, interpolated.
 void WeightedRowSum(const FactorMatrix &m, const size_t *rows, const float *w, int n, float *out);
 // sum_j (sum_i w[i] rows[i][j]) s[j]: interpolated rows of m dotted with a float row s.

@@ -373,12 +373,14 @@ class ByteWriter {
 
 namespace {
 
-// Writes m's values as `size`-byte scalars: straight from its storage when the types agree (a
-// loaded half BTF goes from the mapped file to the output), else converted in parallel chunks.
+// Writes m's values as `size`-byte scalars: straight from its storage when the types agree and
+// its rows are packed, gathered row by row when they are interleaved with other channels', else
+// converted; both in parallel chunks.
 void StreamMatrix(std::ostream &out, const FactorMatrix &m, int size) {
     const size_t n = m.Rows() * m.K();
     if (n == 0) return;
-    if ((size == 2 && m.Type() == FactorMatrix::Scalar::Half) || (size == 4 && m.Type() == FactorMatrix::Scalar::Float)) {
+    const bool sameType = (size == 2 && m.Type() == FactorMatrix::Scalar::Half) || (size == 4 && m.Type() == FactorMatrix::Scalar::Float);
+    if (sameType && m.Packed()) {
         out.write(static_cast<const char *>(m.Row(0)), std::streamsize(n * size_t(size)));
         return;
     }
@@ -388,7 +390,11 @@ void StreamMatrix(std::ostream &out, const FactorMatrix &m, int size) {
         const size_t r1 = std::min(m.Rows(), r0 + kRows);
         buf.resize((r1 - r0) * m.K() * size_t(size));
         tbb::parallel_for(r0, r1, size_t(256), [&](size_t r) {
-            for (size_t e = std::min(r1, r + 256); r < e; ++r)
+            for (size_t e = std::min(r1, r + 256); r < e; ++r) {
+                if (sameType) {  // interleaved rows: gathered as they are
+                    std::memcpy(buf.data() + (r - r0) * m.RowBytes(), m.Row(r), m.RowBytes());
+                    continue;
+                }
                 for (uint32_t j = 0; j < m.K(); ++j) {
                     const float v = m.At(r, j);
                     uint8_t *p = buf.data() + ((r - r0) * m.K() + j) * size_t(size);
@@ -402,6 +408,7 @@ void StreamMatrix(std::ostream &out, const FactorMatrix &m, int size) {
                         std::memcpy(p, &d, 8);
                     }
                 }
+            }
         });
         out.write(reinterpret_cast<const char *>(buf.data()), std::streamsize(buf.size()));
     }
