@@ -11,7 +11,8 @@
 //                        directions per shading point (Prepare once, then N Evals; a path tracer
 //                        does 2: the light sample and the BSDF sample). Target ≥ 2 M/s at N = 2.
 //   BM_DirectionLookup   barycentric weights over the Dome 1 directions (151 + the virtual ring)
-//                        at cosine-distributed directions: three per shading point
+//                        at cosine-distributed directions: three per shading point; coherent:1
+//                        in runs of 16 close directions with the last triangle as the hint
 //   BM_BtfSphereRender   scenes/btf-sphere.pbrt at 16 spp: material 0 diffuse, 1 the baked BTFs,
 //                        2 the UBO2014-size file on both spheres (target: 2 within 1.3x of 0);
 //                        "Mrays" shows that the materials' light transport is alike (equal ray
@@ -150,11 +151,17 @@ void BM_BtfEval(benchmark::State &state) {
 
 void BM_DirectionLookup(benchmark::State &state) {
     const DirectionInterpolator dirs(Dome1Directions());
+    const bool coherent = state.range(0) != 0;
     RNG rng(4);
     std::vector<Vector3f> w(4096);
-    for (Vector3f &v : w) v = SampleCosineHemisphere({rng.Uniform(), rng.Uniform()});
+    for (size_t j = 0; j < w.size(); ++j) {
+        w[j] = SampleCosineHemisphere({rng.Uniform(), rng.Uniform()});
+        if (coherent && j % 16)  // 16 directions 0.1 degree apart, as a pixel's view directions
+            w[j] = Normalize(w[j - 1] + 2e-3f * SampleUniformSphere({rng.Uniform(), rng.Uniform()}));
+    }
     size_t i = 0;
-    for (auto _ : state) benchmark::DoNotOptimize(dirs.Barycentric(w[i++ & 4095]));
+    int hint = -1;
+    for (auto _ : state) benchmark::DoNotOptimize(dirs.Barycentric(w[i++ & 4095], coherent ? &hint : nullptr));
     state.counters["lookups/s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
@@ -199,7 +206,7 @@ BENCHMARK(BM_BtfInfoProcess)->Iterations(5)->UseManualTime()->Unit(benchmark::kM
 BENCHMARK(BM_BtfReadFull)->Iterations(3)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_NumpyPeer)->Iterations(3)->UseManualTime()->Unit(benchmark::kSecond);
 BENCHMARK(BM_BtfEval)->Arg(1)->Arg(2)->Arg(8)->ArgName("lights")->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_DirectionLookup);
+BENCHMARK(BM_DirectionLookup)->Arg(0)->Arg(1)->ArgName("coherent");
 BENCHMARK(BM_BtfSphereRender)->Arg(0)->Arg(1)->Arg(2)->ArgName("material")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_BtfEditProcess)->Arg(0)->Arg(6)->ArgName("basis")->Iterations(2)->UseManualTime()->Unit(benchmark::kSecond);
 BENCHMARK(BM_BtfBake)->Arg(64)->Arg(128)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();

@@ -101,6 +101,20 @@ TEST(DfmfBtf, InterpolationIsExactAtSamplesSumsToOneAndIsContinuous) {
         ASSERT_NEAR(at.x, parabolic(w).x, 1e-5f) << theta << " " << phi;
         ASSERT_NEAR(at.y, parabolic(w).y, 1e-5f) << theta << " " << phi;
     }
+    // A hint (the last lookup's triangle, or any value) changes nothing, bit for bit, whether it
+    // is taken (nearby directions) or not (random ones, stale or invalid values).
+    int hint = -1;
+    Vector3f last(0, 0, 1);
+    for (int i = 0; i < 20000; ++i) {
+        float theta = Radians(89.9f) * rng.Uniform(), phi = 2 * Pi * rng.Uniform();
+        Vector3f w = SphericalDirection(std::sin(theta), std::cos(theta), phi);
+        if (i % 2) w = Normalize(last + 1e-3f * w);  // close to the previous one: the hint is taken
+        if (i % 97 == 0) hint = i % 3 == 0 ? 1 << 20 : -7;
+        const auto plain = interp.Barycentric(w), hinted = interp.Barycentric(w, &hint);
+        ASSERT_EQ(plain.index, hinted.index) << i;
+        ASSERT_EQ(plain.weight, hinted.weight) << i;
+        last = w;
+    }
     // ... they fade towards the horizon and vanish below it.
     auto low = interp.Barycentric(SphericalDirection(std::sin(Radians(89)), std::cos(Radians(89)), 0.3f));
     EXPECT_LT(low.weight[0] + low.weight[1] + low.weight[2], 0.3f);

@@ -220,7 +220,7 @@ void DfmfBtf::Prepare(Point2f st, const Vector3f &wo, BtfShadingPoint *sp) const
     sp->btfId = id_;
     sp->st = st;
     sp->wo = wo;
-    DirectionWeights V = nearest_ ? views_.Nearest(wo) : views_.Barycentric(wo);
+    DirectionWeights V = nearest_ ? views_.Nearest(wo) : views_.Barycentric(wo, &sp->viewTriangle);
     const size_t nL = file_.lights.size();
     sp->nViews = 0;
     sp->viewSum = 0;
@@ -269,7 +269,7 @@ RGB DfmfBtf::Eval(Point2f st, const Vector3f &wi, const Vector3f &wo) const {
 
 RGB DfmfBtf::Eval(const BtfShadingPoint &sp, const Vector3f &wi) const {
     if (sp.nViews == 0) return RGB(0.f);
-    DirectionWeights L = nearest_ ? lights_.Nearest(wi) : lights_.Barycentric(wi);
+    DirectionWeights L = nearest_ ? lights_.Nearest(wi) : lights_.Barycentric(wi, &sp.lightTriangle);
     int nl = 0;
     int lights[3];
     float wl[3], lightSum = 0;

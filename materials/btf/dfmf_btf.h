@@ -40,6 +40,11 @@ struct BtfShadingPoint {
     float viewWeights[3];      // normalised
     float viewSum = 0;         // the view weights' sum before normalising (< 1 near the horizon)
     int nViews = 0;
+    // The triangles of the last view and light lookups, tried first by the next ones (see
+    // DirectionInterpolator::Barycentric; results do not depend on them). The light's is
+    // updated by Eval, which takes the point as const: hence mutable (a point is per thread).
+    int viewTriangle = -1;
+    mutable int lightTriangle = -1;
 };
 
 class DfmfBtf final : public EditableData {

@@ -111,10 +111,32 @@ DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &di
     }
 }
 
-DirectionWeights DirectionInterpolator::Barycentric(const Vector3f &w) const {
+DirectionWeights DirectionInterpolator::WeightsOf(int tri, const float l[3]) const {
     DirectionWeights r;
-    if (w.z <= 0) return r;
+    for (int k = 0; k < 3; ++k) {
+        const int v = triangles_[size_t(tri)][k];
+        const bool measured = v < numMeasured_;
+        r.index[k] = measured ? v : 0;
+        r.weight[k] = measured ? std::max(l[k], 0.f) : 0.f;  // the virtual ring contributes nothing
+    }
+    return r;
+}
+
+DirectionWeights DirectionInterpolator::Barycentric(const Vector3f &w, int *hint) const {
+    if (w.z <= 0) return {};
     const Point2f p = Parabolic(w);
+    auto coordinates = [&](int tri, float l[3]) {
+        const BarycentricMap &m = maps_[size_t(tri)];
+        l[0] = m.a0 * p.x + m.b0 * p.y + m.c0;
+        l[1] = m.a1 * p.x + m.b1 * p.y + m.c1;
+        l[2] = 1 - l[0] - l[1];
+        return std::min({l[0], l[1], l[2]});
+    };
+    float l[3] = {0, 0, 0};
+    // The hinted triangle, when p lies inside it by a margin far above rounding: then no other
+    // triangle can have a larger smallest coordinate, so the grid search below would pick the
+    // same one, and the weights are bit for bit the same with or without the hint.
+    if (hint && *hint >= 0 && size_t(*hint) < triangles_.size() && coordinates(*hint, l) > 1e-4f) return WeightsOf(*hint, l);
     const int gx = std::clamp(int((p.x + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
     const int gy = std::clamp(int((p.y + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
     const size_t cell = size_t(gy) * gridRes_ + gx;
@@ -123,27 +145,21 @@ DirectionWeights DirectionInterpolator::Barycentric(const Vector3f &w) const {
     // is tested, without an early exit: the branch on each test mispredicted, and a call per
     // test made half of the lookup's cost.
     int tri = -1;
-    float best = -Infinity, l[3] = {0, 0, 0};
+    float best = -Infinity;
     for (int i = cellStart_[cell]; i < cellStart_[cell + 1]; ++i) {
-        const BarycentricMap &m = maps_[cellTriangles_[size_t(i)]];
-        const float l0 = m.a0 * p.x + m.b0 * p.y + m.c0, l1 = m.a1 * p.x + m.b1 * p.y + m.c1, l2 = 1 - l0 - l1;
-        const float smallest = std::min({l0, l1, l2});
+        float c[3];
+        const float smallest = coordinates(cellTriangles_[size_t(i)], c);
         if (smallest > best) {
             best = smallest;
-            tri = cellTriangles_[i];
-            l[0] = l0;
-            l[1] = l1;
-            l[2] = l2;
+            tri = cellTriangles_[size_t(i)];
+            l[0] = c[0];
+            l[1] = c[1];
+            l[2] = c[2];
         }
     }
-    if (best < -1e-5f) return r;  // outside the triangulated disk (beyond the virtual ring), or no candidate
-    for (int k = 0; k < 3; ++k) {
-        const int v = triangles_[size_t(tri)][k];
-        const bool measured = v < numMeasured_;
-        r.index[k] = measured ? v : 0;
-        r.weight[k] = measured ? std::max(l[k], 0.f) : 0.f;  // the virtual ring contributes nothing
-    }
-    return r;
+    if (best < -1e-5f) return {};  // outside the triangulated disk (beyond the virtual ring), or no candidate
+    if (hint) *hint = tri;
+    return WeightsOf(tri, l);
 }
 
 DirectionWeights DirectionInterpolator::Nearest(const Vector3f &w) const {

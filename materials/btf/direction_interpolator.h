@@ -24,8 +24,11 @@ struct DirectionWeights {
 class DirectionInterpolator {
   public:
     explicit DirectionInterpolator(const std::vector<BtfDirection> &directions);
-    // w: unit direction in the material's local frame (+z up).
-    DirectionWeights Barycentric(const Vector3f &w) const;
+    // w: unit direction in the material's local frame (+z up). `hint`, if given, is a triangle
+    // from an earlier lookup (any value; -1 for none), tried first and updated: consecutive
+    // lookups of nearly the same direction (a pixel's samples, for the view) skip the grid. The
+    // result does not depend on the hint.
+    DirectionWeights Barycentric(const Vector3f &w, int *hint = nullptr) const;
     // The measured direction nearest to w (weight 1), for "nearest" interpolation.
     DirectionWeights Nearest(const Vector3f &w) const;
     size_t NumTriangles() const { return triangles_.size(); }
@@ -44,6 +47,7 @@ class DirectionInterpolator {
         float a0, b0, c0, a1, b1, c1;
     };
     std::vector<BarycentricMap> maps_;
+    DirectionWeights WeightsOf(int triangle, const float l[3]) const;
     // A grid over [-R, R]^2 listing, per cell, the triangles that overlap it, exactly rather
     // than by bounding box. For Dome 1 at cosine-distributed queries that is 1.65 candidates
     // per lookup; bounding boxes on a 64^2 grid gave 3.59 (BM_DirectionLookup 64 -> 34 ns).
