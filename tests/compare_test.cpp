@@ -122,8 +122,7 @@ Shape "sphere"
     std::string cmd = "chromium " + flags + "--enable-logging=stderr --v=0 --dump-dom '" + page + "' >'" + dir +
                       "/dom.html' 2>'" + dir + "/console.txt'";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << "chromium failed: " << cmd;
-    std::ifstream dom(dir + "/dom.html"), console(dir + "/console.txt");
-    std::string domText((std::istreambuf_iterator<char>(dom)), {}), consoleText((std::istreambuf_iterator<char>(console)), {});
+    std::string domText = test::ReadFile(dir + "/dom.html"), consoleText = test::ReadFile(dir + "/console.txt");
     EXPECT_NE(domText.find("data-images-loaded=\"all\""), std::string::npos) << domText.substr(0, 400);
     EXPECT_EQ(consoleText.find(":CONSOLE"), std::string::npos) << consoleText;
     const std::string shot = std::filesystem::path(BENDRT_BINARY).parent_path().string() + "/test-artifacts/compare-report.png";

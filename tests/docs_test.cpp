@@ -3,8 +3,6 @@
 // (scripts/update-docs.sh), so docs cannot drift.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 
 #include "materials/material_registry.h"
 #include "materials/textures/texture_registry.h"
@@ -40,10 +38,7 @@ TEST(Docs, EveryRegisteredPluginHasADocumentationBlock) {
 }
 
 TEST(Docs, ReadmeReferenceIsGeneratedFromTheBlocks) {
-    std::ifstream in(test::SourceDir() + "/README.md");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string readme = ss.str();
+    std::string readme = test::ReadFile(test::SourceDir() + "/README.md");
     size_t b = readme.find("<!-- BEGIN generated reference");
     size_t e = readme.find("<!-- END generated reference -->");
     ASSERT_NE(b, std::string::npos);

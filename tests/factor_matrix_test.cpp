@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "materials/btf/dfmf_btf.h"
 #include "materials/btf/dome1_sampling.h"
@@ -157,28 +156,18 @@ TEST(DfmfBtfLoad, NonFinitePayloadAndTruncationAreErrorsNamingTheFieldAndOffset)
     BtfFile b = RandomHalfBtf(4, 3);
     WriteDfmfFile(dir + "/ok.btf", b);
     BtfFile head = ReadBtfFile(dir + "/ok.btf", BtfRead::HeadersOnly);
-    std::vector<char> bytes;
-    {
-        std::ifstream in(dir + "/ok.btf", std::ios::binary);
-        bytes.assign(std::istreambuf_iterator<char>(in), {});
-    }
+    const std::string bytes = test::ReadFile(dir + "/ok.btf");
     const uint64_t at = head.channels[1].offsetSxV + 2 * 4;  // element 4 of channel 1's SxV
-    std::vector<char> bad = bytes;
+    std::string bad = bytes;
     bad[at] = 0x00;
     bad[at + 1] = 0x7c;  // +inf
-    {
-        std::ofstream out(dir + "/bad.btf", std::ios::binary);
-        out.write(bad.data(), std::streamsize(bad.size()));
-    }
+    test::WriteFile(dir + "/bad.btf", bad);
     auto e = test::ErrorsOf([&] { DfmfBtf::Load(dir + "/bad.btf"); });
     ASSERT_EQ(e.size(), 1u);
     EXPECT_NE(e[0].find("bad.btf: byte offset " + std::to_string(at) + ": channel 1 SxV: non-finite value at element 4"),
               std::string::npos)
         << e[0];
-    {
-        std::ofstream out(dir + "/cut.btf", std::ios::binary);
-        out.write(bytes.data(), std::streamsize(bytes.size() - 3));
-    }
+    test::WriteFile(dir + "/cut.btf", bytes.substr(0, bytes.size() - 3));
     e = test::ErrorsOf([&] { DfmfBtf::Load(dir + "/cut.btf"); });
     ASSERT_EQ(e.size(), 1u);
     EXPECT_NE(e[0].find("cut.btf: byte offset"), std::string::npos) << e[0];

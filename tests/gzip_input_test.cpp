@@ -5,7 +5,6 @@
 
 #include <zlib.h>
 
-#include <fstream>
 
 #include "renderer/core/file_bytes.h"
 #include "tests/test_util.h"
@@ -52,8 +51,7 @@ TEST(GzipInput, CompressedIncludesImportsAndPlyMeshesReadAsTheirContents) {
 TEST(GzipInput, CorruptOrTruncatedDataIsAnErrorNamingTheFile) {
     std::string dir = test::TempDir("gzip-bad");
     WriteGzip(dir + "/ok.pbrt.gz", std::string(4000, '#') + "\nWorldBegin\n");
-    std::ifstream in(dir + "/ok.pbrt.gz", std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    std::string bytes = test::ReadFile(dir + "/ok.pbrt.gz");
     test::WriteFile(dir + "/truncated.pbrt.gz", bytes.substr(0, bytes.size() / 2));
     std::string flipped = bytes;
     flipped[bytes.size() / 2] ^= 0x5a;

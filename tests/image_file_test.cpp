@@ -202,8 +202,7 @@ TEST(ImageFile, UnreadableFilesAreErrorsNamingTheFile) {
     WriteImageFile(dir + "/ok.png", img);
     WriteImageFile(dir + "/ok.exr", img);
     for (const char *name : {"ok.png", "ok.exr"}) {
-        std::ifstream in(dir + "/" + name, std::ios::binary);
-        std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        std::string bytes = test::ReadFile(dir + "/" + name);
         std::ofstream(dir + "/cut-" + name, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size() / 2));
         e = test::ErrorsOf([&] { ReadImageFile(dir + "/cut-" + name); });
         ASSERT_EQ(e.size(), 1u) << name;

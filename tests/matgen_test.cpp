@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "materials/procedural/near_regular_pattern.h"
 #include "tests/test_util.h"
@@ -16,13 +15,6 @@ namespace bendrt {
 namespace {
 
 class MatgenTest : public ::testing::TestWithParam<std::string> {};
-
-std::string ReadBytes(const std::string &path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
 
 TEST_P(MatgenTest, SameSeedSameBytesAndOtherSeedOtherBytes) {
     std::string dir = test::TempDir("matgen-det-" + GetParam());
@@ -34,10 +26,10 @@ TEST_P(MatgenTest, SameSeedSameBytesAndOtherSeedOtherBytes) {
         ASSERT_EQ(r.exitCode, 0) << r.err;
     }
     for (const char *ext : {".exr", ".mask.png", ".json"}) {
-        EXPECT_TRUE(ReadBytes(dir + "/a/m" + ext) == ReadBytes(dir + "/b/m" + ext)) << ext << " differs";
-        EXPECT_FALSE(ReadBytes(dir + "/a/m" + ext).empty());
+        EXPECT_TRUE(test::ReadFile(dir + "/a/m" + ext) == test::ReadFile(dir + "/b/m" + ext)) << ext << " differs";
+        EXPECT_FALSE(test::ReadFile(dir + "/a/m" + ext).empty());
     }
-    EXPECT_TRUE(ReadBytes(dir + "/a/m.exr") != ReadBytes(dir + "/c/m.exr")) << "another seed gives the same maps";
+    EXPECT_TRUE(test::ReadFile(dir + "/a/m.exr") != test::ReadFile(dir + "/c/m.exr")) << "another seed gives the same maps";
 }
 
 TEST_P(MatgenTest, MaskIsConsistentWithTheMaps) {

@@ -85,8 +85,7 @@ std::vector<std::string> ReadErrors(const std::string &bytes) {
 }
 
 std::string GoldenBytes() {
-    std::ifstream in(GoldenBsdf(), std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
+    return test::ReadFile(GoldenBsdf());
 }
 
 TEST(TensorFile, ReadsTheGoldenFilesFields) {

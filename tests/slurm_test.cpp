@@ -6,7 +6,6 @@
 #include <OpenImageIO/imageio.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "renderer/render/frame_sequence.h"
 #include "tests/test_util.h"
@@ -22,8 +21,7 @@ TEST(Slurm, TurntableAndTilesOnARealClusterMatchLocalRenders) {
     const std::string cmd = "bash '" + test::SourceDir() + "/tests/slurm/submit_and_wait.sh' '" + BENDRT_BINARY + "' '" + dir +
                             "' >'" + dir + "/log.txt' 2>&1";
     int status = std::system(cmd.c_str());
-    std::ifstream log(dir + "/log.txt");
-    std::string text((std::istreambuf_iterator<char>(log)), {});
+    std::string text = test::ReadFile(dir + "/log.txt");
     ASSERT_EQ(status, 0) << text;
     std::cout << text;  // the timings, for the record
     for (int i = 0; i < 4; ++i) {
@@ -38,8 +36,7 @@ TEST(Slurm, TurntableAndTilesOnARealClusterMatchLocalRenders) {
     ASSERT_FALSE(tiled.empty());
     EXPECT_EQ(tiled, single);
     // The scripts were written where the README says, with the task command in them.
-    std::ifstream sb(dir + "/tt/turntable.sbatch");
-    std::string script((std::istreambuf_iterator<char>(sb)), {});
+    std::string script = test::ReadFile(dir + "/tt/turntable.sbatch");
     EXPECT_NE(script.find("#SBATCH --array=0-3"), std::string::npos) << script;
     EXPECT_NE(script.find("--frame \"$SLURM_ARRAY_TASK_ID\" --skip-existing"), std::string::npos) << script;
 }
@@ -75,8 +72,7 @@ TEST(Tiles, LocalTilesAssembleToTheSingleRenderAndMissingOnesAreNamed) {
     auto f = test::RunBendrt("render '" + dir + "/s.pbrt' -o '" + dir + "/j/full.exr' --tiles 2x2 --slurm --partition gpu "
                              "--time 00:10:00 --cpus-per-task 3");
     ASSERT_EQ(f.exitCode, 0) << f.err;
-    std::ifstream sb(dir + "/j/full.tiles.sbatch");
-    std::string script((std::istreambuf_iterator<char>(sb)), {});
+    std::string script = test::ReadFile(dir + "/j/full.tiles.sbatch");
     for (const char *line : {"#SBATCH --array=0-3", "#SBATCH --partition=gpu", "#SBATCH --time=00:10:00",
                              "#SBATCH --cpus-per-task=3", "--tile \"$SLURM_ARRAY_TASK_ID\""})
         EXPECT_NE(script.find(line), std::string::npos) << line << "\n" << script;

@@ -7,7 +7,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace bendrt::test {
 
@@ -115,13 +114,6 @@ RenderedImage RenderSceneFile(const std::string &path, int threads, int spp) {
     return Render(ParseSceneFile(path), threads, spp);
 }
 
-static std::string ReadAll(const std::string &path) {
-    std::ifstream in(path);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 CommandResult RunBendrt(const std::string &args) {
     std::string dir = TempDir("cli-run");
     std::string out = dir + "/stdout", err = dir + "/stderr";
@@ -131,8 +123,8 @@ CommandResult RunBendrt(const std::string &args) {
     if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
     else if (WIFSIGNALED(status)) r.exitCode = 128 + WTERMSIG(status);
     else r.exitCode = -1;
-    r.out = ReadAll(out);
-    r.err = ReadAll(err);
+    r.out = ReadFile(out);
+    r.err = ReadFile(err);
     return r;
 }
 

@@ -69,10 +69,8 @@ DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &di
         }
         maps_.push_back(m);
     }
+    if (triangles_.size() > 65535) throw std::invalid_argument("direction interpolation: over 65535 triangles");
     std::vector<std::vector<int>> cells(size_t(gridRes_) * gridRes_);
-    auto cellOf = [&](float v) {
-        return std::clamp(int((v + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
-    };
     const double cellSize = 2.0 * gridExtent_ / gridRes_, margin = 1e-3 * cellSize;
     for (int t = 0; t < int(triangles_.size()); ++t) {
         float x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
@@ -82,8 +80,8 @@ DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &di
             y0 = std::min(y0, points_[v].y);
             y1 = std::max(y1, points_[v].y);
         }
-        for (int gy = cellOf(y0); gy <= cellOf(y1); ++gy)
-            for (int gx = cellOf(x0); gx <= cellOf(x1); ++gx) {
+        for (int gy = CellOf(y0); gy <= CellOf(y1); ++gy)
+            for (int gx = CellOf(x0); gx <= CellOf(x1); ++gx) {
                 // The cell (grown by a margin, so that rounding never loses a triangle) against
                 // each edge's line: the triangle misses the cell when all four corners lie outside
                 // one edge.
@@ -103,12 +101,15 @@ DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &di
                 if (overlaps) cells[size_t(gy) * gridRes_ + gx].push_back(t);
             }
     }
-    if (triangles_.size() > 65535) throw std::invalid_argument("direction interpolation: over 65535 triangles");
     cellStart_.push_back(0);
     for (const auto &c : cells) {
         cellTriangles_.insert(cellTriangles_.end(), c.begin(), c.end());
         cellStart_.push_back(int(cellTriangles_.size()));
     }
+}
+
+int DirectionInterpolator::CellOf(float v) const {
+    return std::clamp(int((v + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
 }
 
 DirectionWeights DirectionInterpolator::WeightsOf(int tri, const float l[3]) const {
@@ -137,9 +138,7 @@ DirectionWeights DirectionInterpolator::Barycentric(const Vector3f &w, int *hint
     // triangle can have a larger smallest coordinate, so the grid search below would pick the
     // same one, and the weights are bit for bit the same with or without the hint.
     if (hint && *hint >= 0 && size_t(*hint) < triangles_.size() && coordinates(*hint, l) > 1e-4f) return WeightsOf(*hint, l);
-    const int gx = std::clamp(int((p.x + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
-    const int gy = std::clamp(int((p.y + gridExtent_) / (2 * gridExtent_) * gridRes_), 0, gridRes_ - 1);
-    const size_t cell = size_t(gy) * gridRes_ + gx;
+    const size_t cell = size_t(CellOf(p.y)) * gridRes_ + CellOf(p.x);
     // Of the cell's candidates, the triangle whose smallest barycentric coordinate is largest:
     // the one that contains p (on a shared edge either, with the same weights). Every candidate
     // is tested, without an early exit: the branch on each test mispredicted, and a call per

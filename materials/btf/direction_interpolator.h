@@ -54,6 +54,7 @@ class DirectionInterpolator {
     // Cell c's entries are cellTriangles_[cellStart_[c] .. cellStart_[c + 1]).
     int gridRes_ = 128;
     float gridExtent_ = 1.2f;
+    int CellOf(float v) const;  // the grid column (row) of parabolic coordinate x (y)
     std::vector<int> cellStart_;
     std::vector<uint16_t> cellTriangles_;
 };
