@@ -15,6 +15,16 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
+# Test data and assets extracted from Debian packages by scripts/setup.sh (outside the checkout).
+if(DEFINED ENV{BENDRT_CACHE_DIR})
+  set(BENDRT_DATA_DEFAULT "$ENV{BENDRT_CACHE_DIR}")
+elseif(DEFINED ENV{XDG_CACHE_HOME})
+  set(BENDRT_DATA_DEFAULT "$ENV{XDG_CACHE_HOME}/bendrt")
+else()
+  set(BENDRT_DATA_DEFAULT "$ENV{HOME}/.cache/bendrt")
+endif()
+set(BENDRT_DATA_DIR "${BENDRT_DATA_DEFAULT}" CACHE PATH "Packages extracted by scripts/setup.sh")
+
 # --- dependencies (the design card's table) --------------------------------
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
@@ -47,8 +57,8 @@ add_library(bendrt_platform STATIC platform/on_demand_library.cpp platform/cpu_f
 target_include_directories(bendrt_platform PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(bendrt_platform PUBLIC ${CMAKE_DL_LIBS})
 
-# --- core math & sampling (shared by renderer and materials) ---------------
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS renderer/core/*.cpp)
+# --- core: the ground floor (maths, sampling, errors, parameters, files, images, caches) -----
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 add_library(bendrt_core STATIC ${CORE_SOURCES})
 target_include_directories(bendrt_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(bendrt_core PUBLIC bendrt_platform ZLIB::ZLIB OpenEXR::OpenEXR PNG::PNG)
@@ -60,7 +70,7 @@ set(BENDRT_OPENCV_LIGHT opencv_core opencv_imgproc)
 file(GLOB_RECURSE EDITOPS_SOURCES CONFIGURE_DEPENDS editops/*.cpp)
 add_library(bendrt_editops STATIC ${EDITOPS_SOURCES})
 target_include_directories(bendrt_editops PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(bendrt_editops PUBLIC bendrt_platform Eigen3::Eigen PkgConfig::FFTW3F ${FFTW3F_THREADS_LIB} TBB::tbb
+target_link_libraries(bendrt_editops PUBLIC bendrt_core Eigen3::Eigen PkgConfig::FFTW3F ${FFTW3F_THREADS_LIB} TBB::tbb
     nlohmann_json::nlohmann_json ${BENDRT_OPENCV_LIGHT} ${LIBSVM_LIB})
 target_include_directories(bendrt_editops PUBLIC ${LIBSVM_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 
@@ -91,7 +101,7 @@ target_sources(bendrt_renderer PRIVATE ${CMAKE_BINARY_DIR}/generated/sampler_tab
 
 # The default demo scene is embedded in the binary so `bendrt render` works anywhere.
 file(READ ${CMAKE_SOURCE_DIR}/scenes/demo.pbrt DEMO_SCENE_TEXT)
-configure_file(renderer/cli/embedded_scene.h.in ${CMAKE_BINARY_DIR}/generated/embedded_scene.h @ONLY)
+configure_file(cli/embedded_scene.h.in ${CMAKE_BINARY_DIR}/generated/embedded_scene.h @ONLY)
 
 # --- libbendrt_heavy.so: OpenImageIO and the slow-loading OpenCV modules, opened on demand ------
 add_library(bendrt_heavy MODULE plugins/bendrt_heavy.cpp)
@@ -99,7 +109,7 @@ target_include_directories(bendrt_heavy PRIVATE ${CMAKE_SOURCE_DIR} ${OpenCV_INC
 target_link_libraries(bendrt_heavy PRIVATE OpenImageIO::OpenImageIO ${OpenCV_LIBS})
 set_target_properties(bendrt_heavy PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-file(GLOB CLI_SOURCES CONFIGURE_DEPENDS renderer/cli/*.cpp)
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(bendrt ${CLI_SOURCES})
 target_include_directories(bendrt PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(bendrt PRIVATE BENDRT_VERSION="${PROJECT_VERSION}")
@@ -125,12 +135,15 @@ if(BENDRT_FUZZ)
 endif()
 
 # --- scene assets: procedural SVBRDFs (bendrt matgen) and an environment map --------
-# A second build (the sanitizer build, scripts/sanitize.sh) uses the assets the main build made.
-option(BENDRT_ASSETS "Generate the scene assets in scenes/assets" ON)
-set(ASSET_DIR ${CMAKE_SOURCE_DIR}/scenes/assets)
+# Written into the build tree (<build>/scenes/assets), never the checkout: bendrt finds them through
+# its asset search path (core/file_path.h: <executable's directory>/scenes), so scenes/*.pbrt name
+# them as "assets/...", a read-only checkout builds, and each build tree has its own.
+option(BENDRT_ASSETS "Generate the scene assets in <build>/scenes/assets" ON)
+set(ASSET_DIR ${CMAKE_BINARY_DIR}/scenes/assets)
 set(SCENE_ASSETS ${ASSET_DIR}/sky.exr)
 foreach(pattern mesh knit steel leather tiles)
   add_custom_command(OUTPUT ${ASSET_DIR}/${pattern}.exr
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${ASSET_DIR}
     COMMAND bendrt matgen ${pattern} --quiet --size 256 --mm-per-texel 0.1 -o ${ASSET_DIR}/${pattern}.exr
     BYPRODUCTS ${ASSET_DIR}/${pattern}.mask.png ${ASSET_DIR}/${pattern}.strokes.png ${ASSET_DIR}/${pattern}.json
     DEPENDS bendrt COMMENT "matgen ${pattern}")
@@ -149,7 +162,7 @@ endforeach()
 add_custom_command(OUTPUT ${ASSET_DIR}/sky.exr
   COMMAND ${CMAKE_COMMAND} -E make_directory ${ASSET_DIR}
   COMMAND ${CMAKE_COMMAND}
-    -DHDR=${CMAKE_SOURCE_DIR}/.cache/blender-data/usr/share/blender/datafiles/studiolights/world/courtyard.exr
+    -DHDR=${BENDRT_DATA_DIR}/blender-data/usr/share/blender/datafiles/studiolights/world/courtyard.exr
     -DOUT=${ASSET_DIR}/sky.exr -DBENDRT=$<TARGET_FILE:bendrt> -P ${CMAKE_SOURCE_DIR}/scripts/sky_asset.cmake
   DEPENDS bendrt COMMENT "environment map")
 if(BENDRT_ASSETS)
@@ -167,7 +180,8 @@ target_link_libraries(bendrt_tests PRIVATE bendrt_renderer OpenImageIO::OpenImag
 target_compile_definitions(bendrt_tests PRIVATE
     BENDRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     BENDRT_BINARY="$<TARGET_FILE:bendrt>"
-    BENDRT_TESTDATA_DIR="${CMAKE_SOURCE_DIR}/.cache")
+    BENDRT_TESTDATA_DIR="${BENDRT_DATA_DIR}"
+    BENDRT_ASSET_DIR="${ASSET_DIR}")
 add_dependencies(bendrt_tests bendrt bendrt_heavy scene_assets)
 include(GoogleTest)
 gtest_discover_tests(bendrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
@@ -177,4 +191,5 @@ file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 add_executable(bendrt_bench ${BENCH_SOURCES})
 target_link_libraries(bendrt_bench PRIVATE bendrt_renderer ${OpenCV_LIBS} benchmark::benchmark)
 add_dependencies(bendrt_bench bendrt_heavy)
-target_compile_definitions(bendrt_bench PRIVATE BENDRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BENDRT_BINARY="$<TARGET_FILE:bendrt>")
+target_compile_definitions(bendrt_bench PRIVATE BENDRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BENDRT_BINARY="$<TARGET_FILE:bendrt>"
+    BENDRT_ASSET_DIR="${ASSET_DIR}")

@@ -10,7 +10,7 @@
 
 #include "editops/appearance_bending.h"
 #include "editops/daubechies_wavelet.h"
-#include "renderer/core/rng.h"
+#include "core/rng.h"
 
 namespace bendrt {
 namespace {

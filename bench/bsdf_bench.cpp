@@ -15,8 +15,8 @@
 #include "materials/svbrdf_exr.h"
 #include "materials/textures/svbrdf_texture.h"
 #include "bench/bench_scenes.h"
-#include "renderer/core/rng.h"
-#include "renderer/core/sampling.h"
+#include "core/rng.h"
+#include "core/sampling.h"
 #include "renderer/film/film.h"
 #include "renderer/render/render_loop.h"
 #include "renderer/scene/parser.h"
@@ -34,7 +34,7 @@ std::shared_ptr<Material> BenchMaterial(int kind, NamedTextures *textures) {
     static std::string dir = ".";
     if (kind == 1) {
         textures->spectra["m"] = std::make_shared<SvbrdfTexture>(
-            TextureMapping2D(), ReadSvbrdfExrCached(kScenes + "/assets/mesh.exr"), "mesh.exr");
+            TextureMapping2D(), ReadSvbrdfExrCached(std::string(BENDRT_ASSET_DIR) + "/mesh.exr"), "mesh.exr");
         std::vector<ParsedParameter> pp(1);
         pp[0].type = "texture";
         pp[0].name = "svbrdf";

@@ -36,8 +36,8 @@
 #include "materials/btf/dome1_sampling.h"
 #include "materials/svbrdf_exr.h"
 #include "renderer/bake/btf_baker.h"
-#include "renderer/core/rng.h"
-#include "renderer/core/sampling.h"
+#include "core/rng.h"
+#include "core/sampling.h"
 #include "renderer/film/film.h"
 #include "renderer/render/render_loop.h"
 #include "renderer/scene/parser.h"
@@ -194,7 +194,7 @@ void BM_BtfEditProcess(benchmark::State &state) {
 }
 
 void BM_BtfBake(benchmark::State &state) {
-    auto maps = ReadSvbrdfExr(kScenes + "/assets/leather.exr");
+    auto maps = ReadSvbrdfExr(std::string(BENDRT_ASSET_DIR) + "/leather.exr");
     BakeOptions o;
     o.size = int(state.range(0));
     for (auto _ : state) benchmark::DoNotOptimize(BakeBtf(*maps, o).rays);

@@ -10,7 +10,7 @@
 #include "editops/cortex/cortex_operator_file.h"
 #include "editops/edit_operator.h"
 #include "editops/fourier_basis.h"
-#include "renderer/core/rng.h"
+#include "core/rng.h"
 
 namespace bendrt {
 namespace {

@@ -10,8 +10,8 @@
 #include <tbb/task_arena.h>
 
 #include "bench/bench_scenes.h"
-#include "renderer/core/rng.h"
-#include "renderer/core/sampling.h"
+#include "core/rng.h"
+#include "core/sampling.h"
 #include "renderer/film/film.h"
 #include "renderer/render/render_loop.h"
 #include "renderer/scene/parser.h"

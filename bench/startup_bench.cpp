@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <map>
 
-#include "renderer/core/image_file.h"
+#include "core/image_file.h"
 
 namespace bendrt {
 namespace {

@@ -5,6 +5,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "core/luma.h"
+
 namespace bendrt {
 
 namespace {
@@ -75,7 +77,7 @@ void Image(const EditOperator &op, const EditOpSettings &settings, TextureStack 
     } else {
         auto R = stack.Plane(planes[0]), G = stack.Plane(planes[1]), B = stack.Plane(planes[2]);
         for (size_t i = 0; i < n; ++i) {
-            float y = float(0.299 * R[i] + 0.587 * G[i] + 0.114 * B[i]);
+            float y = float(Bt601Luma<double>(R[i], G[i], B[i]));
             d[i] = range == EditRange::Log ? ToLog(y) : y;
         }
     }
@@ -99,7 +101,7 @@ void Image(const EditOperator &op, const EditOpSettings &settings, TextureStack 
     auto R = stack.Plane(planes[0]), G = stack.Plane(planes[1]), B = stack.Plane(planes[2]);
     for (size_t i = 0; i < n; ++i) {
         if (Alpha(mask, i) == 0) continue;
-        const double y0 = 0.299 * R[i] + 0.587 * G[i] + 0.114 * B[i];
+        const double y0 = Bt601Luma<double>(R[i], G[i], B[i]);
         const double y1 = range == EditRange::Log ? FromLog(d[i]) : d[i];
         const double s = (y1 + kEditEps) / (y0 + kEditEps);
         for (auto *c : {&R, &G, &B}) (*c)[i] = float(s * ((*c)[i] + kEditEps) - kEditEps);

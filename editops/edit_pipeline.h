@@ -15,20 +15,11 @@
 #include <string>
 #include <vector>
 
+#include "editops/edit_domain.h"
 #include "editops/edit_operator.h"
 #include "editops/texture_stack.h"
 
 namespace bendrt {
-
-enum class EditRange { Log, Linear };
-enum class EditMode {
-    Image,       // one plane, or three RGB planes edited in luminance
-    Components,  // every plane independently (eigen-textures of a linear decomposition)
-};
-
-inline constexpr double kEditEps = 1e-5;  // the range transform's (and colour model 11's) epsilon
-
-const char *EditRangeName(EditRange r);
 
 // Applies `op` with `settings` to `planes` of `stack`. `mask` is H x W alpha in [0, 1] or empty.
 // Throws EditParamError: "range" for a component group whose stored domain is not the range,

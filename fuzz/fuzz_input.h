@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "renderer/core/error.h"
+#include "core/error.h"
 
 namespace bendrt::fuzz {
 

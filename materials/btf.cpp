@@ -24,7 +24,7 @@ class BtfMaterial final : public Material {
   public:
     explicit BtfMaterial(std::shared_ptr<const BtfTexture> tex) : tex_(std::move(tex)) {}
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
-        return scratch.Alloc<BtfBxDF>(&tex_->Btf(), tex_->St(ctx.tex));
+        return scratch.Alloc<BtfBxDF>(&tex_->Measured(), tex_->St(ctx.tex));
     }
     std::string ToString() const override { return "btf " + tex_->ToString(); }
 
@@ -36,17 +36,7 @@ class BtfMaterial final : public Material {
 }  // namespace
 
 std::shared_ptr<Material> CreateBtfMaterial(const MaterialCreateContext &ctx) {
-    std::string name = ctx.params.GetTexture("btf");
-    if (name.empty()) throw UserError(ctx.loc, "btf: \"texture btf\" must name a btf texture");
-    auto it = ctx.textures.spectra.find(name);
-    if (it == ctx.textures.spectra.end())
-        throw UserError(ctx.params.Find("btf")->loc,
-                        "\"" + name + "\": couldn't find spectrum texture named \"" + name + "\" for parameter \"btf\"");
-    auto tex = std::dynamic_pointer_cast<const BtfTexture>(it->second);
-    if (!tex)
-        throw UserError(ctx.params.Find("btf")->loc,
-                        "\"btf\": texture \"" + name + "\" is not a btf texture (" + it->second->ToString() + ")");
-    return std::make_shared<BtfMaterial>(tex);
+    return std::make_shared<BtfMaterial>(GetMeasuredTexture<BtfTexture>(ctx, "btf"));
 }
 
 }  // namespace bendrt

@@ -1,8 +1,8 @@
 #include "materials/bump_mapping.h"
 
 #include "materials/textures/image.h"
-#include "renderer/core/error.h"
-#include "renderer/core/file_path.h"
+#include "core/error.h"
+#include "core/file_path.h"
 
 namespace bendrt {
 

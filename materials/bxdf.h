@@ -4,8 +4,8 @@
 #include <optional>
 #include <string>
 
-#include "renderer/core/color.h"
-#include "renderer/core/vecmath.h"
+#include "core/color.h"
+#include "core/vecmath.h"
 
 namespace bendrt {
 

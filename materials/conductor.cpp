@@ -4,7 +4,7 @@
 #include "materials/bxdfs/conductor_bxdf.h"
 #include "materials/interface_parameters.h"
 #include "materials/material_registry.h"
-#include "renderer/core/spectrum.h"
+#include "core/spectrum.h"
 
 namespace bendrt {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "editops/edit_pipeline.h"
+#include "editops/edit_domain.h"
 #include "editops/texture_stack.h"
 
 namespace bendrt {

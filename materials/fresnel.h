@@ -3,8 +3,8 @@
 #pragma once
 #include <complex>
 
-#include "renderer/core/color.h"
-#include "renderer/core/vecmath.h"
+#include "core/color.h"
+#include "core/vecmath.h"
 
 namespace bendrt {
 

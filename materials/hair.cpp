@@ -3,7 +3,7 @@
 
 #include "materials/bxdfs/hair_bxdf.h"
 #include "materials/material_registry.h"
-#include "renderer/core/error.h"
+#include "core/error.h"
 
 namespace bendrt {
 

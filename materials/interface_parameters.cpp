@@ -1,8 +1,8 @@
 #include "materials/interface_parameters.h"
 
 #include "materials/material.h"
-#include "renderer/core/error.h"
-#include "renderer/core/spectrum.h"
+#include "core/error.h"
+#include "core/spectrum.h"
 
 namespace bendrt {
 

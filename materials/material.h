@@ -8,7 +8,7 @@
 
 #include "materials/bxdf.h"
 #include "materials/textures/texture.h"
-#include "renderer/core/scratch_buffer.h"
+#include "core/scratch_buffer.h"
 
 namespace bendrt {
 

@@ -31,7 +31,8 @@ std::shared_ptr<Material> CreateMaterial(const std::string &type, const Material
     if (type == "subsurface")
         throw UserError(ctx.loc, "\"subsurface\": material type not supported (pbrt-v4's subsurface scattering "
                                  "needs BSSRDF sampling, which bendrt does not have; \"coateddiffuse\" with an "
-                                 "albedo is the nearest)");
+                                 "albedo is the nearest)",
+                        {ErrorKind::UnknownType, "material \"subsurface\""});
     const MaterialType &t = MaterialRegistry().Get(type, ctx.loc);
     ctx.params.GetOneString("type", "");  // MakeNamedMaterial's own parameter
     auto m = WithBumpMapping(t.create(ctx), ctx);

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "materials/material.h"
-#include "renderer/core/registry.h"
+#include "core/registry.h"
 
 namespace bendrt {
 

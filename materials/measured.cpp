@@ -1,11 +1,9 @@
 // Material "measured": a tabulated BRDF from the RGL material database (pbrt-v4's `measured`).
-#include <map>
-#include <mutex>
 
 #include "materials/bxdfs/measured_bxdf.h"
 #include "materials/material_registry.h"
-#include "renderer/core/error.h"
-#include "renderer/core/file_path.h"
+#include "core/error.h"
+#include "core/file_path.h"
 
 namespace bendrt {
 
@@ -47,17 +45,11 @@ std::shared_ptr<Material> CreateMeasuredMaterial(const MaterialCreateContext &ct
     std::string filename = ctx.params.GetOneString("filename", "");
     if (filename.empty()) throw UserError(ctx.loc, "\"filename\" must be specified for the measured material");
     std::string path = ResolveFilePath(ctx.searchDirectory, filename);
-    static std::mutex mutex;
-    static std::map<std::string, std::shared_ptr<const MeasuredBrdf>> cache;
-    std::lock_guard<std::mutex> lock(mutex);
-    auto &brdf = cache[path];
-    if (!brdf) {
-        try {
-            brdf = ReadMeasuredBrdf(path);
-        } catch (const UserError &e) {
-            cache.erase(path);
-            throw UserError(ctx.loc, e.what());
-        }
+    std::shared_ptr<const MeasuredBrdf> brdf;
+    try {
+        brdf = ReadMeasuredBrdfCached(path);
+    } catch (const UserError &e) {
+        throw e.At(ctx.loc);
     }
     return std::make_shared<MeasuredMaterial>(brdf, filename);
 }

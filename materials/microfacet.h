@@ -1,7 +1,7 @@
 // Trowbridge-Reitz (GGX) microfacet distribution with visible-normal sampling
 // (Heitz 2018), anisotropic along the local x (tangent) and y axes.
 #pragma once
-#include "renderer/core/vecmath.h"
+#include "core/vecmath.h"
 
 namespace bendrt {
 

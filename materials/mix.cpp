@@ -4,8 +4,8 @@
 // the same material, and the image is the same on every run; over a pixel it averages to
 // (1 - amount) f_0 + amount f_1 without a stochastic BSDF.
 #include "materials/material_registry.h"
-#include "renderer/core/error.h"
-#include "renderer/core/rng.h"
+#include "core/error.h"
+#include "core/rng.h"
 
 namespace bendrt {
 

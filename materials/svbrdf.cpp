@@ -30,7 +30,7 @@ class SvbrdfMaterial final : public Material {
     explicit SvbrdfMaterial(std::shared_ptr<const SvbrdfTexture> maps) : maps_(std::move(maps)) {}
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
         AsParameters a = maps_->Parameters(ctx.tex);
-        if (maps_->Maps().HasNormalMap()) {
+        if (maps_->Measured().HasNormalMap()) {
             // Tangent-space normal: (N.X, N.Y, N.Z) in (tangent, bitangent, normal).
             Vector3f n = Normalize(ctx.shading.FromLocal(a.N));
             ctx.shading = Frame::FromNormalTangent(n, ctx.shading.x);
@@ -47,17 +47,7 @@ class SvbrdfMaterial final : public Material {
 }  // namespace
 
 std::shared_ptr<Material> CreateSvbrdfMaterial(const MaterialCreateContext &ctx) {
-    std::string name = ctx.params.GetTexture("svbrdf");
-    if (name.empty()) throw UserError(ctx.loc, "svbrdf: \"texture svbrdf\" must name an svbrdf texture");
-    auto it = ctx.textures.spectra.find(name);
-    if (it == ctx.textures.spectra.end())
-        throw UserError(ctx.params.Find("svbrdf")->loc, "\"" + name + "\": couldn't find spectrum texture named \"" +
-                                                            name + "\" for parameter \"svbrdf\"");
-    auto tex = std::dynamic_pointer_cast<const SvbrdfTexture>(it->second);
-    if (!tex)
-        throw UserError(ctx.params.Find("svbrdf")->loc,
-                        "\"svbrdf\": texture \"" + name + "\" is not an svbrdf texture (" + it->second->ToString() + ")");
-    return std::make_shared<SvbrdfMaterial>(tex);
+    return std::make_shared<SvbrdfMaterial>(GetMeasuredTexture<SvbrdfTexture>(ctx, "svbrdf"));
 }
 
 }  // namespace bendrt

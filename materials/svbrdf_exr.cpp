@@ -1,11 +1,10 @@
 #include "materials/svbrdf_exr.h"
 
-#include <map>
-#include <mutex>
 
-#include "renderer/core/error.h"
-#include "renderer/core/file_path.h"
-#include "renderer/core/image_file.h"
+#include "core/file_cache.h"
+#include "core/error.h"
+#include "core/file_path.h"
+#include "core/image_file.h"
 
 namespace bendrt {
 
@@ -34,16 +33,8 @@ std::shared_ptr<SvbrdfMaps> ReadSvbrdfExr(const std::string &path) {
 }
 
 std::shared_ptr<const SvbrdfMaps> ReadSvbrdfExrCached(const std::string &path) {
-    static std::mutex mutex;
-    static std::map<std::string, std::shared_ptr<const SvbrdfMaps>> cache;
-    {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (auto it = cache.find(path); it != cache.end()) return it->second;
-    }
-    auto maps = ReadSvbrdfExr(path);
-    std::lock_guard<std::mutex> lock(mutex);
-    cache[path] = maps;
-    return maps;
+    static FileCache<SvbrdfMaps> cache;
+    return cache.Get(path, "", [&] { return ReadSvbrdfExr(path); });
 }
 
 void WriteSvbrdfExr(const std::string &path, const SvbrdfMaps &maps) {

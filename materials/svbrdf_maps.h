@@ -10,8 +10,8 @@
 
 #include "editops/texture_stack.h"
 #include "materials/editable_data.h"
-#include "renderer/core/color.h"
-#include "renderer/core/vecmath.h"
+#include "core/color.h"
+#include "core/vecmath.h"
 
 namespace bendrt {
 

@@ -2,7 +2,7 @@
 // OpenCV's contrib and video modules; plugins/bendrt_heavy.cpp), opened with dlopen on first use.
 // It is looked for in $BENDRT_HEAVY_LIBRARY, next to the running executable, then in
 // ../lib/bendrt. Below renderer, materials and editops: each part declares the table of
-// functions it needs (renderer/core/heavy_library.h, editops/masks/tile_mask_vision.h).
+// functions it needs (core/heavy_library.h, editops/masks/tile_mask_vision.h).
 #pragma once
 
 namespace bendrt {

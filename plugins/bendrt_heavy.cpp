@@ -1,4 +1,4 @@
-// libbendrt_heavy.so: the functions of renderer/core/heavy_library.h and
+// libbendrt_heavy.so: the functions of core/heavy_library.h and
 // editops/masks/tile_mask_vision.h, implemented with the
 // libraries that are slow to load (OpenImageIO, OpenCV optflow/shape/quality/video/videoio).
 // The bendrt binary opens it with dlopen on first use. Every function catches everything and
@@ -18,7 +18,7 @@
 
 #include "editops/masks/tile_mask.h"
 #include "editops/masks/tile_mask_vision.h"
-#include "renderer/core/heavy_library.h"
+#include "core/heavy_library.h"
 
 namespace bendrt {
 namespace {

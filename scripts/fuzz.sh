@@ -31,13 +31,13 @@ seed() { for f in "$@"; do [ -f "$f" ] && cp -n "$f" "$CORPUS/" || true; done; }
 case "$TARGET" in
   scene_parser) seed "$ROOT"/fuzz/seeds/scene_parser/*.pbrt "$ROOT"/scenes/*.pbrt "$ROOT"/scenes/tests/*.pbrt "$ROOT"/scenes/cortex/*.pbrt ;;
   ply) seed "$ROOT"/fuzz/seeds/ply/*.ply "$ROOT"/scenes/meshes/*.ply ;;
-  dfmf) seed "$ROOT"/fuzz/seeds/dfmf/*.btf "$ROOT"/scenes/assets/*.btf ;;
+  dfmf) seed "$ROOT"/fuzz/seeds/dfmf/*.btf "$ROOT"/build/scenes/assets/*.btf ;;
   # Debian's assimp-testmodels (scripts/setup.sh extracts them): self-contained .glb and .gltf
   # files (embedded buffers); the others fail early but still exercise the JSON and schema.
-  gltf) seed $(find "$ROOT/.cache/assimp-testmodels/usr/share/assimp/models/glTF2" \( -name '*.glb' -size -300k \) \
+  gltf) seed $(find "${BENDRT_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/bendrt}/assimp-testmodels/usr/share/assimp/models/glTF2" \( -name '*.glb' -size -300k \) \
                  -o \( -name '*.gltf' -size -100k \) 2>/dev/null) ;;
-  svbrdf_exr) seed "$ROOT"/fuzz/seeds/svbrdf_exr/*.exr "$ROOT"/scenes/assets/mesh.exr ;;
-  strokes) seed "$ROOT"/scenes/assets/*.strokes.png ;;
+  svbrdf_exr) seed "$ROOT"/fuzz/seeds/svbrdf_exr/*.exr "$ROOT"/build/scenes/assets/mesh.exr ;;
+  strokes) seed "$ROOT"/build/scenes/assets/*.strokes.png ;;
   measured) seed "$ROOT"/tests/golden/*.bsdf ;;
 esac
 mkdir -p "$B/logs"

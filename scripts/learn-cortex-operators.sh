@@ -27,7 +27,7 @@ done
 # Spotlight: the build's leather BTF (matgen seed 1) and two more seeds, baked the same way.
 TMP="$(mktemp -d)"
 trap 'rm -rf "$TMP"' EXIT
-BTFS=("$ROOT/scenes/assets/leather.btf")
+BTFS=("$ROOT/build/scenes/assets/leather.btf")
 for seed in 2 3; do
   "$BENDRT" matgen leather --quiet --size 256 --seed "$seed" -o "$TMP/leather$seed.exr"
   "$BENDRT" btf bake "$TMP/leather$seed.exr" -o "$TMP/leather$seed.btf" --size 64 --components 40,16,16 --quiet

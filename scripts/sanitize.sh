@@ -7,6 +7,7 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$ROOT/scripts/asan_env.sh"
 asan_configure
+asan_copy_assets
 cmake --build "$ASAN_BUILD" -j "${BENDRT_JOBS:-2}" --target bendrt bendrt_tests fuzz_targets
 cd "$ASAN_BUILD"
 # Left out under the sanitizers (3-6x slower): the tests that take over 9 s in the Release run,

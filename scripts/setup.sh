@@ -33,10 +33,12 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-# Test data and scene assets from Debian packages, extracted (not installed) into .cache/:
+# Test data and scene assets from Debian packages, extracted (not installed) outside the checkout,
+# into $BENDRT_CACHE_DIR (default ${XDG_CACHE_HOME:-~/.cache}/bendrt; CMake's BENDRT_DATA_DIR
+# defaults to the same folder):
 #   assimp-testmodels: real and deliberately malformed glTF files for the loader tests.
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-CACHE="$ROOT/.cache"
+CACHE="${BENDRT_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/bendrt}"
+mkdir -p "$CACHE"
 extract_package() {  # extract_package PACKAGE MARKER_PATH [SUBDIR_TO_KEEP]
   local pkg="$1" marker="$2" keep="${3:-}" dest="$CACHE/$1"
   [ -e "$dest/$marker" ] && return 0

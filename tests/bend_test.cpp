@@ -6,7 +6,7 @@
 
 #include "editops/appearance_bending.h"
 #include "editops/fourier_basis.h"
-#include "renderer/core/rng.h"
+#include "core/rng.h"
 
 namespace bendrt {
 namespace {

@@ -12,7 +12,7 @@
 #include "materials/bxdfs/diffuse_bxdf.h"
 #include "materials/bxdfs/diffuse_transmission_bxdf.h"
 #include "materials/fresnel.h"
-#include "renderer/core/rng.h"
+#include "core/rng.h"
 #include "tests/chi2.h"
 #include "tests/test_util.h"
 

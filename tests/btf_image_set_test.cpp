@@ -10,7 +10,7 @@
 #include "materials/btf/btf_image_set.h"
 #include "materials/btf/color_model11.h"
 #include "materials/btf/dfmf_compress.h"
-#include "renderer/core/rng.h"
+#include "core/rng.h"
 #include "tests/test_util.h"
 
 namespace bendrt {
@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 const std::string &Exported() {
     static const std::string dir = [] {
         std::string d = TempDir("btf-export");
-        auto r = RunBendrt("btf export " + SourceDir() + "/scenes/assets/leather.btf " + d +
+        auto r = RunBendrt("btf export " + std::string(BENDRT_ASSET_DIR) + "/leather.btf " + d +
                            "/set --lights 0 7 19 33 60 101 --views 0 4 15 42 90");
         EXPECT_EQ(r.exitCode, 0) << r.err;
         return d + "/set";

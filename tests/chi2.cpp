@@ -6,7 +6,7 @@
 #include <sstream>
 #include <vector>
 
-#include "renderer/core/rng.h"
+#include "core/rng.h"
 
 namespace bendrt::test {
 

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "renderer/core/vecmath.h"
+#include "core/vecmath.h"
 
 namespace bendrt::test {
 

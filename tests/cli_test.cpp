@@ -50,6 +50,37 @@ TEST(Cli, VersionAndHelp) {
     EXPECT_NE(RunBendrt("nosuchcommand").exitCode, 0);
 }
 
+// The README's exit-code table: 0 ok, 1 user error, 2 usage, 130 interrupted (below).
+TEST(Cli, ExitCodesAreTheDocumentedOnes) {
+    EXPECT_EQ(RunBendrt("nosuchcommand").exitCode, 2);
+    EXPECT_EQ(RunBendrt("render --no-such-option").exitCode, 2);
+    EXPECT_EQ(RunBendrt("render --spp -3").exitCode, 2);
+    EXPECT_EQ(RunBendrt("help nosuchtopic").exitCode, 2);
+    EXPECT_EQ(RunBendrt("btf info").exitCode, 2);  // a required argument missing
+    auto missing = RunBendrt("btf info /nonexistent/x.btf");
+    EXPECT_EQ(missing.exitCode, 1) << missing.err;
+    EXPECT_NE(missing.err.find("Error: "), std::string::npos) << missing.err;
+}
+
+// Numbers in option text are parsed whole and range-checked (no bare std::stoi escapes).
+TEST(Cli, NumbersInOptionTextAreValidated) {
+    const std::string dir = test::TempDir("cli-numbers");
+    const std::string scene = test::SourceDir() + "/scenes/cornell.pbrt";
+    for (const char *tiles : {"99999999999x2", "2x99999999999", "0x2", "65x65"}) {
+        auto r = RunBendrt("render '" + scene + "' --tiles " + tiles + " -o '" + dir + "/t.exr' --quiet");
+        EXPECT_EQ(r.exitCode, 1) << tiles << ": " << r.err;
+        EXPECT_NE(r.err.find("Error: --tiles: \"" + std::string(tiles) + "\""), std::string::npos) << r.err;
+        EXPECT_EQ(r.err.find("stoi"), std::string::npos) << r.err;
+    }
+    for (const char *k : {"5x,4,4", "4,4", "4,4,4,4", "0,4,4", "4,,4", "99999999999,4,4"}) {
+        auto r = RunBendrt(std::string("btf bake '") + BENDRT_ASSET_DIR + "/knit.exr' -o '" + dir + "/k.btf' --components '" + k +
+                           "' --size 8 --quiet");
+        EXPECT_EQ(r.exitCode, 1) << k << ": " << r.err;
+        EXPECT_NE(r.err.find("--components"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(dir + "/k.btf"));
+    }
+}
+
 TEST(Cli, MalformedSceneReportsFileLineColumn) {
     std::string dir = test::TempDir("cli-malformed");
     WriteFile(dir + "/s.pbrt", std::string(kHeader) + "Shpae \"sphere\"\n");

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "core/file_bytes.h"
 #include "renderer/render/coverage_survey.h"
 #include "tests/test_util.h"
 
@@ -40,6 +41,42 @@ TEST(CoverageSurvey, FindsScenesRendersThemAndNamesWhatBlocksTheRest) {
     EXPECT_EQ(cli.exitCode, 0) << cli.err;
     EXPECT_NE(cli.out.find("rendered 1 of 4 scenes"), std::string::npos) << cli.out;
     EXPECT_NE(test::RunBendrt("render --coverage '" + dir + "/nope'").exitCode, 0);
+}
+
+// Blockers come from the cause the raiser recorded, never from the text: a message that reads like
+// an unknown type but was raised as a plain error stays a plain error, and a cause survives being
+// relocated to the directive that named the file.
+TEST(CoverageSurvey, ErrorsAreClassifiedByTheirCauseNotTheirText) {
+    const std::string lookalike = "s.pbrt:3:1: \"foo\": material type unknown (diffuse)";
+    EXPECT_EQ(ClassifyError(lookalike, {}), "error: \"foo\": material type unknown (diffuse)");
+    EXPECT_EQ(ClassifyError("anything", {ErrorKind::UnknownType, "camera \"fisheye\""}), "camera \"fisheye\"");
+    EXPECT_EQ(ClassifyError("anything", {ErrorKind::MissingFile, "/x.ply"}), "missing file");
+    EXPECT_EQ(ClassifyError("anything", {ErrorKind::UnusedParameter, "radiuss"}), "parameter \"radiuss\" (not read)");
+
+    const std::string dir = test::TempDir("coverage_causes");
+    try {
+        ReadFileBytes(dir + "/gone.ply");
+        FAIL() << "no error for a missing file";
+    } catch (const UserError &e) {
+        FileLoc loc{"s.pbrt", 7, 3};
+        UserError at = e.At(loc, "plymesh: ");
+        ASSERT_EQ(at.Causes().size(), 1u);
+        EXPECT_EQ(at.Causes()[0].kind, ErrorKind::MissingFile);
+        EXPECT_EQ(at.Messages()[0].rfind("s.pbrt:7:3: plymesh: ", 0), 0u) << at.Messages()[0];
+    }
+    test::WriteFile(dir + "/unreadable.ply", "ply");  // exists: a failure to parse is no missing file
+    ErrorCollector c;
+    c.Add(FileLoc{}, "one");
+    c.Add(UserError("two", {ErrorKind::UnusedParameter, "p"}));
+    try {
+        c.ThrowIfAny();
+    } catch (const UserError &e) {
+        ASSERT_EQ(e.Causes().size(), 2u);
+        EXPECT_EQ(e.Causes()[0].kind, ErrorKind::Other);
+        EXPECT_EQ(e.Causes()[1].kind, ErrorKind::UnusedParameter);
+    }
+    EXPECT_EQ(OpenFailureCause(dir + "/unreadable.ply").kind, ErrorKind::Other);
+    EXPECT_EQ(OpenFailureCause(dir + "/gone.ply").kind, ErrorKind::MissingFile);
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 
 #include "materials/btf/dfmf_btf.h"
 #include "materials/btf/dome1_sampling.h"
-#include "renderer/core/rng.h"
+#include "core/rng.h"
 #include "tests/test_util.h"
 
 namespace bendrt {

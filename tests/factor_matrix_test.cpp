@@ -9,8 +9,8 @@
 
 #include "materials/btf/dfmf_btf.h"
 #include "materials/btf/dome1_sampling.h"
-#include "renderer/core/rng.h"
-#include "renderer/core/sampling.h"
+#include "core/rng.h"
+#include "core/sampling.h"
 #include "tests/test_util.h"
 
 namespace bendrt {

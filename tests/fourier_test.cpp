@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "editops/fourier_basis.h"
-#include "renderer/core/rng.h"
+#include "core/rng.h"
 
 namespace bendrt {
 namespace {

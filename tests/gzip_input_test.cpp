@@ -6,7 +6,7 @@
 #include <zlib.h>
 
 
-#include "renderer/core/file_bytes.h"
+#include "core/file_bytes.h"
 #include "tests/test_util.h"
 
 namespace bendrt {

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "materials/bxdfs/hair_bxdf.h"
-#include "renderer/core/rng.h"
-#include "renderer/core/sampling.h"
+#include "core/rng.h"
+#include "core/sampling.h"
 #include "tests/test_util.h"
 
 namespace bendrt {

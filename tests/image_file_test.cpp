@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "renderer/core/error.h"
-#include "renderer/core/image_file.h"
-#include "renderer/core/rng.h"
+#include "core/error.h"
+#include "core/image_file.h"
+#include "core/rng.h"
 #include "tests/test_util.h"
 
 namespace bendrt {

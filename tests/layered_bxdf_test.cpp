@@ -14,8 +14,8 @@
 #include "materials/bxdfs/diffuse_bxdf.h"
 #include "materials/bxdfs/hg_phase_function.h"
 #include "materials/bxdfs/layered_bxdf.h"
-#include "renderer/core/rng.h"
-#include "renderer/core/sampling.h"
+#include "core/rng.h"
+#include "core/sampling.h"
 #include "tests/chi2.h"
 
 namespace bendrt {

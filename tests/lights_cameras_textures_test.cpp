@@ -6,7 +6,7 @@
 
 #include "materials/textures/texture_registry.h"
 #include "renderer/cameras/camera.h"
-#include "renderer/core/rng.h"
+#include "core/rng.h"
 #include "renderer/lights/diffuse_area_light.h"
 #include "renderer/lights/infinite_lights.h"
 #include "renderer/lights/point_lights.h"

@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "materials/svbrdf_exr.h"
+#include "core/file_bytes.h"
 #include "renderer/edits/mask_registry.h"
 #include "tests/test_util.h"
 
@@ -65,7 +66,7 @@ TEST(MaskDiskCache, ReturnsWhatWasStoredAndMissesOnChangedInputsOrCorruption) {
     setenv("BENDRT_CACHE_DIR", dir.c_str(), 1);
     EXPECT_EQ(MaskDiskCache::Directory(), dir + "/masks");
     test::WriteFile(dir + "/strokes.png", "stroke bytes v1");
-    const std::string k1 = MaskDiskCache::Key({"pushpins v1", MaskDiskCache::FileBytes(dir + "/strokes.png"), "seed 1"});
+    const std::string k1 = MaskDiskCache::Key({"pushpins v1", ReadFileBytes(dir + "/strokes.png"), "seed 1"});
     EXPECT_FALSE(MaskDiskCache::Load(k1));
     MaskImage m{3, 2, {0, 0.25f, 0.5f, 0.75f, 1, 0.125f}};
     MaskDiskCache::Store(k1, m);
@@ -76,7 +77,7 @@ TEST(MaskDiskCache, ReturnsWhatWasStoredAndMissesOnChangedInputsOrCorruption) {
     EXPECT_EQ(back->alpha, m.alpha);
     // Any change of an input is another key.
     test::WriteFile(dir + "/strokes.png", "stroke bytes v2");
-    EXPECT_NE(MaskDiskCache::Key({"pushpins v1", MaskDiskCache::FileBytes(dir + "/strokes.png"), "seed 1"}), k1);
+    EXPECT_NE(MaskDiskCache::Key({"pushpins v1", ReadFileBytes(dir + "/strokes.png"), "seed 1"}), k1);
     EXPECT_NE(MaskDiskCache::Key({"pushpins v1", "a", "bc"}), MaskDiskCache::Key({"pushpins v1", "ab", "c"}));
     // A truncated or out-of-range entry is a miss, not garbage.
     const std::string file = dir + "/masks/" + k1 + ".mask";

@@ -16,8 +16,8 @@
 #include "materials/bxdfs/measured_bxdf.h"
 #include "materials/measured/measured_brdf.h"
 #include "materials/measured/tensor_file.h"
-#include "renderer/core/rng.h"
-#include "renderer/core/spectrum.h"
+#include "core/rng.h"
+#include "core/spectrum.h"
 #include "tests/test_util.h"
 
 namespace bendrt {

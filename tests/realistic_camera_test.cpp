@@ -9,7 +9,7 @@
 #include <cstdio>
 
 #include "renderer/cameras/realistic_camera.h"
-#include "renderer/core/rng.h"
+#include "core/rng.h"
 #include "tests/test_util.h"
 
 namespace bendrt {

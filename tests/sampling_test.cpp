@@ -1,9 +1,9 @@
 // Sampling warps and distributions: each pdf integrates to 1 and matches a histogram.
 #include <gtest/gtest.h>
 
-#include "renderer/core/distribution.h"
-#include "renderer/core/rng.h"
-#include "renderer/core/sampling.h"
+#include "core/distribution.h"
+#include "core/rng.h"
+#include "core/sampling.h"
 #include "renderer/film/filter.h"
 #include "renderer/samplers/sampler.h"
 #include "tests/chi2.h"

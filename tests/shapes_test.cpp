@@ -12,7 +12,8 @@
 #include "renderer/render/shape_factory.h"
 #include "renderer/shapes/loop_subdivision.h"
 #include "renderer/shapes/ply_reader.h"
-#include "renderer/core/rng.h"
+#include "core/rng.h"
+#include "renderer/shapes/disk.h"
 #include "renderer/shapes/sphere.h"
 #include "tests/test_util.h"
 

@@ -33,13 +33,17 @@ TEST_P(StrokeMaskBtf, BakedMaterialAgainstTheMatgenMask) {
     double iou[3];
     for (StrokeMaskMethod method : {StrokeMaskMethod::Svm, StrokeMaskMethod::AppProp, StrokeMaskMethod::Pushpins}) {
         StrokeMaskResult r = ComputeStrokeMask(method, m, s, StrokeMaskOptions{});
-        if (method == StrokeMaskMethod::Pushpins) EXPECT_TRUE(r.warnings.empty()) << r.warnings[0];
+        if (method == StrokeMaskMethod::Pushpins) {
+            EXPECT_TRUE(r.warnings.empty()) << r.warnings[0];
+        }
         iou[int(method)] = MaskIoU(r.alpha, truth);
     }
     const int P = int(StrokeMaskMethod::Pushpins), S = int(StrokeMaskMethod::Svm), A = int(StrokeMaskMethod::AppProp);
     std::printf("| %s BTF 80² | %.4f | %.4f | %.4f |\n", p.c_str(), iou[P], iou[S], iou[A]);
     EXPECT_GE(iou[P], 0.7);  // the BTF path works: a broken one (flipped rows, wrong planes) scores far lower
-    if (p == "knit") EXPECT_GT(iou[P], iou[S]);
+    if (p == "knit") {
+        EXPECT_GT(iou[P], iou[S]);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Baked, StrokeMaskBtf, ::testing::Values("knit", "leather"));

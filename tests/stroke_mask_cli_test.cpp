@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Asset(const std::string &name) { return test::SourceDir() + "/scenes/assets/" + name; }
+std::string Asset(const std::string &name) { return std::string(BENDRT_ASSET_DIR) + "/" + name; }
 
 TEST(MaskCli, WritesTheMaskAndEveryStageImage) {
     const std::string dir = test::TempDir("mask-cli");
@@ -62,7 +62,10 @@ TEST(MaskCli, BadInputIsAOneLineErrorAndLeavesNoOutput) {
         {"mask svm " + mesh + " --strokes " + dir + "/fg-only.png", "fg-only.png: strokes: no background stroke"},
         {"mask appprop " + mesh + " --strokes " + dir + "/garbage.png", "garbage.png: cannot read strokes"},
         {"mask pushpins " + dir + "/missing.exr --strokes " + Asset("mesh.strokes.png"), "missing.exr"},
-        {"mask lasso " + mesh + " --strokes " + Asset("mesh.strokes.png"), "unknown method \"lasso\""},
+        {"mask lasso " + mesh + " --strokes " + Asset("mesh.strokes.png"),
+         "unknown method \"lasso\" (methods: pushpins, svm, appprop)"},
+        // A mask type that is not computed from strokes is no method of `bendrt mask`.
+        {"mask image " + mesh + " --strokes " + Asset("mesh.strokes.png"), "unknown method \"image\""},
     };
     for (const auto &[args, message] : cases) {
         auto r = test::RunBendrt(args + " -o " + dir + "/out.png");

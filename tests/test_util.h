@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/core/error.h"
+#include "core/error.h"
 #include "renderer/film/film.h"
 #include "renderer/render/render_loop.h"
 #include "renderer/render/render_scene.h"

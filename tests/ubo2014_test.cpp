@@ -7,7 +7,7 @@
 
 #include "materials/btf/dome1_sampling.h"
 #include "materials/btf/ubo2014_file.h"
-#include "renderer/core/rng.h"
+#include "core/rng.h"
 #include "tests/test_util.h"
 
 namespace bendrt {

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "editops/daubechies_wavelet.h"
-#include "renderer/core/rng.h"
+#include "core/rng.h"
 #include "tests/test_util.h"
 
 namespace bendrt {

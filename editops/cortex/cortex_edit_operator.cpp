@@ -54,16 +54,21 @@ struct CortexSettings final : EditOpSettings {
     mutable std::shared_ptr<const std::vector<std::complex<float>>> delta;
 
     std::shared_ptr<const std::vector<std::complex<float>>> Delta(int r, int c, double t) const {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (r == rows && c == cols && t == tpd) return delta;
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            if (r == rows && c == cols && t == tpd) return delta;
+        }
+        // Computed outside the lock: CortexTransfer runs parallel loops, whose work stealing may
+        // run another plane's Delta on this thread (a deadlock if the mutex were held).
         std::vector<double> diff(op.coefficients.size());
         for (size_t i = 0; i < diff.size(); ++i) diff[i] = op.coefficients[i] - identity[i];
         auto k = CortexTransfer(*bank, diff, r, c, t);
         auto d = std::make_shared<std::vector<std::complex<float>>>(k.size());
         const double norm = strength / (double(r) * c);
         for (size_t i = 0; i < k.size(); ++i) (*d)[i] = std::complex<float>(k[i] * norm);
+        std::lock_guard<std::mutex> lock(mutex);
         rows = r, cols = c, tpd = t, delta = d;
-        return delta;
+        return d;
     }
 };
 

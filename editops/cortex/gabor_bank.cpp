@@ -248,18 +248,30 @@ void GaborBank::Spectrum(int i, int rows, int cols, double tpd, std::complex<dou
 }
 
 std::shared_ptr<const std::vector<std::complex<double>>> GaborBank::Spectra(int rows, int cols, double tpd) const {
-    using Entry = std::tuple<uint64_t, int, int, double, std::shared_ptr<const std::vector<std::complex<double>>>>;
+    using Spectra = std::shared_ptr<const std::vector<std::complex<double>>>;
+    using Entry = std::tuple<uint64_t, int, int, double, Spectra>;
     static std::mutex mutex;
     static std::list<Entry> cache;
-    std::lock_guard<std::mutex> lock(mutex);
-    for (auto it = cache.begin(); it != cache.end(); ++it)
-        if (std::get<0>(*it) == seed_ && std::get<1>(*it) == rows && std::get<2>(*it) == cols && std::get<3>(*it) == tpd) {
-            cache.splice(cache.begin(), cache, it);
-            return std::get<4>(cache.front());
-        }
+    auto find = [&]() -> Spectra {
+        for (auto it = cache.begin(); it != cache.end(); ++it)
+            if (std::get<0>(*it) == seed_ && std::get<1>(*it) == rows && std::get<2>(*it) == cols && std::get<3>(*it) == tpd) {
+                cache.splice(cache.begin(), cache, it);
+                return std::get<4>(cache.front());
+            }
+        return nullptr;
+    };
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (Spectra hit = find()) return hit;
+    }
+    // Computed without the lock: parallel_for may run other tasks on this thread (work stealing),
+    // and one of them may ask for spectra too; holding the mutex here would deadlock it. Two
+    // threads that miss together both compute the same (deterministic) spectra; the first stored wins.
     const size_t block = size_t(rows) * (cols / 2 + 1);
     auto spectra = std::make_shared<std::vector<std::complex<double>>>(block * filters_.size());
     tbb::parallel_for(0, Size(), [&](int i) { Spectrum(i, rows, cols, tpd, spectra->data() + block * i); });
+    std::lock_guard<std::mutex> lock(mutex);
+    if (Spectra hit = find()) return hit;
     cache.emplace_front(seed_, rows, cols, tpd, spectra);
     if (cache.size() > 2) cache.pop_back();
     return spectra;

@@ -8,13 +8,6 @@
 
 namespace bendrt {
 
-std::optional<StrokeMaskMethod> ParseStrokeMaskMethod(const std::string &n) {
-    if (n == "pushpins") return StrokeMaskMethod::Pushpins;
-    if (n == "svm") return StrokeMaskMethod::Svm;
-    if (n == "appprop") return StrokeMaskMethod::AppProp;
-    return std::nullopt;
-}
-
 const char *StrokeMaskMethodName(StrokeMaskMethod m) {
     switch (m) {
     case StrokeMaskMethod::Pushpins: return "pushpins";

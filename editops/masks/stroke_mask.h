@@ -24,9 +24,8 @@
 
 namespace bendrt {
 
+// The stroke methods; the mask registry's rows (renderer/edits/mask_registry.cpp) name them.
 enum class StrokeMaskMethod { Pushpins, Svm, AppProp };
-// "pushpins" | "svm" | "appprop"; nullopt for anything else.
-std::optional<StrokeMaskMethod> ParseStrokeMaskMethod(const std::string &name);
 const char *StrokeMaskMethodName(StrokeMaskMethod m);
 
 struct StrokeMaskOptions {

@@ -14,8 +14,8 @@
 #include "materials/btf/color_model11.h"
 #include "materials/btf/dfmf_compress.h"
 #include "materials/textures/image.h"
-#include "renderer/core/error.h"
-#include "renderer/core/image_file.h"
+#include "core/error.h"
+#include "core/image_file.h"
 
 namespace bendrt {
 

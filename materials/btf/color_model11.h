@@ -4,13 +4,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "renderer/core/color.h"
+#include "core/luma.h"
+#include "core/color.h"
 
 namespace bendrt {
 
 inline void EncodeColorModel11(const RGB &c, float d[3]) {
     constexpr float kEps = 1e-5f;
-    const float Y = 0.299f * c.r + 0.587f * c.g + 0.114f * c.b;
+    const float Y = Bt601Luma(c.r, c.g, c.b);
     const float U = -0.14714f * c.r - 0.28886f * c.g + 0.436f * c.b;
     const float V = 0.615f * c.r - 0.51499f * c.g - 0.10001f * c.b;
     const float y = std::max(Y, 0.f) + kEps;

@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "renderer/core/error.h"
-#include "renderer/core/mapped_file.h"
+#include "core/error.h"
+#include "core/mapped_file.h"
 
 namespace bendrt {
 

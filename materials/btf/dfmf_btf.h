@@ -23,7 +23,7 @@
 #include "materials/btf/direction_interpolator.h"
 #include "materials/btf/factor_matrix.h"
 #include "materials/btf/ubo2014_file.h"
-#include "renderer/core/color.h"
+#include "core/color.h"
 
 namespace bendrt {
 

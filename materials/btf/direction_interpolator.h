@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "materials/btf/ubo2014_file.h"
-#include "renderer/core/vecmath.h"
+#include "core/vecmath.h"
 
 namespace bendrt {
 

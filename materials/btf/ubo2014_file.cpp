@@ -15,9 +15,9 @@
 
 #include "materials/btf/factor_matrix.h"
 #include "platform/cpu_features.h"
-#include "renderer/core/error.h"
-#include "renderer/core/mapped_file.h"
-#include "renderer/core/file_path.h"
+#include "core/error.h"
+#include "core/mapped_file.h"
+#include "core/file_path.h"
 
 namespace bendrt {
 
@@ -260,8 +260,8 @@ BtfFile ReadBtfFile(const std::string &path, BtfRead mode) {
     std::unique_ptr<MappedFile> file;
     try {
         file = std::make_unique<MappedFile>(path);
-    } catch (const UserError &) {
-        throw UserError(path + ": cannot open BTF file");
+    } catch (const UserError &e) {
+        throw UserError(path + ": cannot open BTF file", e.Causes()[0]);
     }
     const bool headersOnly = mode == BtfRead::HeadersOnly;
     ByteReader r(path, file->Bytes(), headersOnly);

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "renderer/core/sampling.h"
+#include "core/sampling.h"
 
 namespace bendrt {
 

@@ -1,6 +1,6 @@
 #include "materials/bxdfs/btf_bxdf.h"
 
-#include "renderer/core/sampling.h"
+#include "core/sampling.h"
 
 namespace bendrt {
 

@@ -1,7 +1,7 @@
 // Lambertian reflection R/pi with cosine-weighted sampling.
 #pragma once
 #include "materials/bxdf.h"
-#include "renderer/core/sampling.h"
+#include "core/sampling.h"
 
 namespace bendrt {
 

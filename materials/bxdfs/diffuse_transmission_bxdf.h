@@ -3,7 +3,7 @@
 // sampled cosine-weighted, chosen in proportion to max(R) and max(T).
 #pragma once
 #include "materials/bxdf.h"
-#include "renderer/core/sampling.h"
+#include "core/sampling.h"
 
 namespace bendrt {
 

@@ -4,7 +4,7 @@
 #pragma once
 #include <optional>
 
-#include "renderer/core/vecmath.h"
+#include "core/vecmath.h"
 
 namespace bendrt {
 

@@ -3,8 +3,8 @@
 #include <sstream>
 
 #include "materials/bxdfs/hg_phase_function.h"
-#include "renderer/core/rng.h"
-#include "renderer/core/sampling.h"
+#include "core/rng.h"
+#include "core/sampling.h"
 
 namespace bendrt {
 

@@ -5,8 +5,9 @@
 #include <stdexcept>
 
 #include "materials/measured/tensor_file.h"
-#include "renderer/core/error.h"
-#include "renderer/core/spectrum.h"
+#include "core/file_cache.h"
+#include "core/error.h"
+#include "core/spectrum.h"
 
 namespace bendrt {
 
@@ -123,6 +124,11 @@ std::shared_ptr<const MeasuredBrdf> ReadMeasuredBrdf(const std::string &path) {
     for (int c = 0; c < 3; ++c)
         brdf->rgb[c] = Warp(tf, spectral ? "spectra" : "rgb", rgb[c], n, n, {phiI, thetaI}, false);
     return brdf;
+}
+
+std::shared_ptr<const MeasuredBrdf> ReadMeasuredBrdfCached(const std::string &path) {
+    static FileCache<MeasuredBrdf> cache;
+    return cache.Get(path, "", [&] { return ReadMeasuredBrdf(path); });
 }
 
 }  // namespace bendrt

@@ -17,8 +17,8 @@
 #include <memory>
 #include <string>
 
-#include "renderer/core/color.h"
-#include "renderer/core/piecewise_linear_2d.h"
+#include "core/color.h"
+#include "core/piecewise_linear_2d.h"
 
 namespace bendrt {
 
@@ -33,6 +33,8 @@ struct MeasuredBrdf {
 // Reads and validates a .bsdf file: every field's type and shape, consistent resolutions,
 // finite values. Throws UserError "path: field \"name\": ..." on bad input.
 std::shared_ptr<const MeasuredBrdf> ReadMeasuredBrdf(const std::string &path);
+// The same through the one file cache (core/file_cache.h): read again when the file changed.
+std::shared_ptr<const MeasuredBrdf> ReadMeasuredBrdfCached(const std::string &path);
 
 // The parameterisation's maps between angles and unit-square coordinates, and the Jacobian
 // |d omega / d u| of a direction with unit-square x = ux and sin(theta) = sinTheta.

@@ -3,8 +3,8 @@
 #include <cstring>
 #include <sstream>
 
-#include "renderer/core/error.h"
-#include "renderer/core/mapped_file.h"
+#include "core/error.h"
+#include "core/mapped_file.h"
 
 namespace bendrt {
 

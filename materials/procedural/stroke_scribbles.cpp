@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "renderer/core/rng.h"
+#include "core/rng.h"
 
 namespace bendrt {
 

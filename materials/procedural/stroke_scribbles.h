@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "renderer/core/vecmath.h"
+#include "core/vecmath.h"
 
 namespace bendrt {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "renderer/core/rng.h"
+#include "core/rng.h"
 
 namespace bendrt {
 

@@ -1,8 +1,8 @@
 // Texture "btf": a UBO2014 BTF file.
-#include <map>
-#include <mutex>
 
 #include "materials/textures/btf_texture.h"
+
+#include "core/file_cache.h"
 #include "materials/textures/texture_registry.h"
 
 namespace bendrt {
@@ -25,37 +25,19 @@ Mapping parameters as for `imagemap` (t = 0 is the image's bottom row).
     Texture "wool" "spectrum" "btf" "string filename" "wool.btf" "float uscale" 4 "float vscale" 4
 )doc";
 
+std::shared_ptr<const DfmfBtf> LoadDfmfBtfCached(const std::string &path, bool nearest) {
+    static FileCache<DfmfBtf> cache;
+    return cache.Get(path, nearest ? "nearest" : "barycentric", [&] { return DfmfBtf::Load(path, nearest); });
+}
+
 std::shared_ptr<Texture> CreateBtfTexture(const TextureCreateContext &ctx) {
-    if (ctx.isFloat) throw UserError(ctx.loc, "btf: the texture must be declared \"spectrum\"");
-    std::string filename = ctx.params.GetOneString("filename", "");
-    if (filename.empty()) throw UserError(ctx.loc, "\"filename\" must be specified for btf texture");
     std::string interp = ctx.params.GetOneString("interpolation", "barycentric");
     if (interp != "barycentric" && interp != "nearest")
         throw UserError(ctx.params.Find("interpolation")->loc,
                         "\"interpolation\": \"" + interp + "\" unknown (barycentric, nearest)");
-    auto mapping = TextureMapping2D::Create(ctx.params, ctx.renderFromTexture, ctx.loc);
-    std::string path = ResolveFilePath(ctx.searchDirectory, filename);
-    // Measured data is cached by file (and interpolation mode): a scene may name it many times.
-    static std::mutex mutex;
-    static std::map<std::pair<std::string, bool>, std::shared_ptr<const DfmfBtf>> cache;
-    std::shared_ptr<const DfmfBtf> btf;
-    {
-        std::lock_guard<std::mutex> lock(mutex);
-        auto it = cache.find({path, interp == "nearest"});
-        if (it != cache.end()) btf = it->second;
-    }
-    if (!btf) {
-        try {
-            btf = DfmfBtf::Load(path, interp == "nearest");
-        } catch (const UserError &e) {
-            throw UserError(ctx.loc, e.what());
-        } catch (const std::invalid_argument &e) {
-            throw UserError(ctx.loc, path + ": " + e.what());
-        }
-        std::lock_guard<std::mutex> lock(mutex);
-        cache[{path, interp == "nearest"}] = btf;
-    }
-    return std::make_shared<BtfTexture>(mapping, btf, filename);
+    return CreateMeasuredTexture<BtfTexture>(ctx, [&](const std::string &path) {
+        return LoadDfmfBtfCached(path, interp == "nearest");
+    });
 }
 
 }  // namespace bendrt

@@ -1,8 +1,8 @@
 // Texture "directionmix": tex1 where the surface faces `dir`, tex2 where it turns away
 // (pbrt-v4's DirectionMixTexture).
 #include "materials/textures/texture_registry.h"
-#include "renderer/core/error.h"
-#include "renderer/core/transform.h"
+#include "core/error.h"
+#include "core/transform.h"
 
 namespace bendrt {
 

@@ -2,12 +2,11 @@
 
 #include <cmath>
 #include <filesystem>
-#include <map>
-#include <mutex>
 
-#include "renderer/core/error.h"
-#include "renderer/core/file_path.h"
-#include "renderer/core/image_file.h"
+#include "core/file_cache.h"
+#include "core/error.h"
+#include "core/file_path.h"
+#include "core/image_file.h"
 
 namespace bendrt {
 
@@ -48,18 +47,9 @@ void WriteFloatImage(const std::string &path, int width, int height, int channel
 }
 
 std::shared_ptr<const Image> ReadImageCached(const std::string &path, ColorEncoding encoding, float gamma) {
-    static std::mutex mutex;
-    static std::map<std::tuple<std::string, int, float>, std::shared_ptr<const Image>> cache;
-    auto key = std::make_tuple(path, int(encoding), gamma);
-    {
-        std::lock_guard<std::mutex> lock(mutex);
-        auto it = cache.find(key);
-        if (it != cache.end()) return it->second;
-    }
-    auto img = ReadImage(path, encoding, gamma);
-    std::lock_guard<std::mutex> lock(mutex);
-    cache[key] = img;
-    return img;
+    static FileCache<Image> cache;
+    const std::string variant = std::to_string(int(encoding)) + "/" + std::to_string(gamma);
+    return cache.Get(path, variant, [&] { return ReadImage(path, encoding, gamma); });
 }
 
 }  // namespace bendrt

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/core/color.h"
+#include "core/color.h"
 
 namespace bendrt {
 

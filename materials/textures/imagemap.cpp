@@ -86,7 +86,7 @@ std::shared_ptr<Texture> CreateImageTexture(const TextureCreateContext &ctx) {
     try {
         img = ReadImageCached(path, encoding, gamma);
     } catch (const UserError &e) {
-        throw UserError(ctx.loc, e.what());
+        throw e.At(ctx.loc);
     }
     return std::make_shared<ImageTexture>(mapping, img, wrap, filter == "point", scale, invert, filename);
 }

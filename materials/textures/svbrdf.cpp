@@ -25,17 +25,7 @@ Mapping parameters: `mapping` = `uv` (with `uscale`, `vscale`, `udelta`, `vdelta
 )doc";
 
 std::shared_ptr<Texture> CreateSvbrdfTexture(const TextureCreateContext &ctx) {
-    if (ctx.isFloat) throw UserError(ctx.loc, "svbrdf: the texture must be declared \"spectrum\"");
-    std::string filename = ctx.params.GetOneString("filename", "");
-    if (filename.empty()) throw UserError(ctx.loc, "\"filename\" must be specified for svbrdf texture");
-    auto mapping = TextureMapping2D::Create(ctx.params, ctx.renderFromTexture, ctx.loc);
-    std::shared_ptr<const SvbrdfMaps> maps;
-    try {
-        maps = ReadSvbrdfExrCached(ResolveFilePath(ctx.searchDirectory, filename));
-    } catch (const UserError &e) {
-        throw UserError(ctx.loc, e.what());
-    }
-    return std::make_shared<SvbrdfTexture>(mapping, maps, filename);
+    return CreateMeasuredTexture<SvbrdfTexture>(ctx, [](const std::string &path) { return ReadSvbrdfExrCached(path); });
 }
 
 }  // namespace bendrt

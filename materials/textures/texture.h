@@ -6,9 +6,9 @@
 #include <string>
 
 #include "materials/editable_data.h"
-#include "renderer/core/color.h"
-#include "renderer/core/paramdict.h"
-#include "renderer/core/transform.h"
+#include "core/color.h"
+#include "core/paramdict.h"
+#include "core/transform.h"
 
 namespace bendrt {
 

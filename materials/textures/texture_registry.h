@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "materials/textures/texture.h"
-#include "renderer/core/file_path.h"
-#include "renderer/core/registry.h"
+#include "core/file_path.h"
+#include "core/registry.h"
 
 namespace bendrt {
 

@@ -1,6 +1,6 @@
 #include "renderer/accel/embree_accel.h"
 
-#include "renderer/core/error.h"
+#include "core/error.h"
 
 namespace bendrt {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/core/transform.h"
+#include "core/transform.h"
 #include "renderer/shapes/interaction.h"
 
 namespace bendrt {

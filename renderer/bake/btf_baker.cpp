@@ -10,9 +10,9 @@
 #include "materials/btf/dome1_sampling.h"
 #include "materials/bxdfs/ashikhmin_shirley_bxdf.h"
 #include "renderer/accel/embree_accel.h"
-#include "renderer/core/error.h"
-#include "renderer/core/file_path.h"
-#include "renderer/core/rng.h"
+#include "core/error.h"
+#include "core/file_path.h"
+#include "core/rng.h"
 #include "renderer/shapes/triangle_mesh.h"
 
 namespace bendrt {

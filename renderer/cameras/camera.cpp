@@ -3,8 +3,8 @@
 #include <sstream>
 
 #include "renderer/cameras/realistic_camera.h"
-#include "renderer/core/file_path.h"
-#include "renderer/core/sampling.h"
+#include "core/file_path.h"
+#include "core/sampling.h"
 
 namespace bendrt {
 
@@ -84,7 +84,7 @@ std::unique_ptr<Camera> CreateRealisticCamera(const ParameterDictionary &params,
         return std::make_unique<RealisticCamera>(worldFromCamera, res, ReadLensFile(ResolveFilePath(dir, lensFile)),
                                                  diagonalMm, focusDistance, apertureDiameter, std::move(aperture));
     } catch (const UserError &e) {
-        throw UserError(loc, e.what());
+        throw e.At(loc);
     }
 }
 }  // namespace
@@ -93,7 +93,7 @@ std::unique_ptr<Camera> CreateCamera(const std::string &type, const ParameterDic
                                      const Transform &cameraFromWorld, Point2i res, float filmDiagonalMm,
                                      const std::string &searchDirectory) {
     if (type != "perspective" && type != "orthographic" && type != "realistic")
-        throw UserError(loc, "\"" + type + "\": camera type unknown (perspective, orthographic and realistic are supported).");
+        throw UnknownType(loc, "camera", type, " (perspective, orthographic and realistic are supported).");
     // Read by the film as the exposure time; there is no motion blur.
     params.Ignore("shutteropen", "no motion blur: every ray is traced at one instant (the interval sets the exposure)");
     params.Ignore("shutterclose", "no motion blur: every ray is traced at one instant (the interval sets the exposure)");

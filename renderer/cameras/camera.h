@@ -6,8 +6,8 @@
 #include <memory>
 #include <optional>
 
-#include "renderer/core/paramdict.h"
-#include "renderer/core/transform.h"
+#include "core/paramdict.h"
+#include "core/transform.h"
 #include "renderer/shapes/interaction.h"
 
 namespace bendrt {

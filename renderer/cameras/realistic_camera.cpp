@@ -7,9 +7,9 @@
 
 #include "materials/fresnel.h"
 #include "materials/textures/image.h"
-#include "renderer/core/error.h"
-#include "renderer/core/file_bytes.h"
-#include "renderer/core/float_file.h"
+#include "core/error.h"
+#include "core/file_bytes.h"
+#include "core/float_file.h"
 
 namespace bendrt {
 

@@ -4,9 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/luma.h"
 #include "materials/btf/dfmf_btf.h"
-#include "renderer/core/error.h"
-#include "renderer/core/image_file.h"
+#include "core/error.h"
+#include "core/image_file.h"
 #include "renderer/edits/scene_edit_params.h"
 #include "renderer/edits/edit_registry.h"
 #include "renderer/scene/parser.h"
@@ -26,7 +27,7 @@ std::vector<float> ReadTrainingTexture(const std::string &path, int size) {
     for (int j = 0; j < sh * f; ++j)
         for (int i = 0; i < sw * f; ++i) {
             const float *p = &px[(size_t(j) * w + i) * nc];
-            double lum = nc >= 3 ? 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2] : p[0];
+            double lum = nc >= 3 ? Bt601Luma<double>(p[0], p[1], p[2]) : p[0];
             y[size_t(j / f) * sw + i / f] += lum / (f * f);
         }
     std::vector<float> out(size_t(size) * size);
@@ -99,7 +100,7 @@ CortexTrainingSet SpotlightTrainingSet(const std::vector<std::string> &btfs, dou
         auto lnY = [](const std::vector<RGB> &s) {
             std::vector<float> y(s.size());
             for (size_t i = 0; i < s.size(); ++i)
-                y[i] = std::log(float(0.299 * s[i].r + 0.587 * s[i].g + 0.114 * s[i].b) + 1e-5f);
+                y[i] = std::log(float(Bt601Luma<double>(s[i].r, s[i].g, s[i].b)) + 1e-5f);
             return y;
         };
         CortexPair p;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "editops/edit_pipeline.h"
 #include "renderer/edits/scene_edit_params.h"
 
 namespace bendrt {

@@ -7,8 +7,8 @@
 
 #include "editops/edit_operator.h"
 #include "materials/editable_data.h"
-#include "renderer/core/paramdict.h"
-#include "renderer/core/registry.h"
+#include "core/paramdict.h"
+#include "core/registry.h"
 
 namespace bendrt {
 

@@ -5,9 +5,15 @@
 #include <fstream>
 #include <sstream>
 
-#include "renderer/core/file_path.h"
+#include "core/file_path.h"
 
 namespace bendrt {
+
+// The rows, one file each under renderer/edits/masks/: a new mask type is its file plus a line here.
+extern const MaskType kImageMask;     // image_mask.cpp: alpha from an image file
+extern const MaskType kPushpinsMask;  // pushpins_mask.cpp: the thesis' pipeline from strokes
+extern const MaskType kSvmMask;       // svm_mask.cpp: its classification step alone
+extern const MaskType kAppPropMask;   // appprop_mask.cpp: An & Pellacini 2008
 
 namespace {
 const MaskType *const kMaskTypes[] = {
@@ -21,6 +27,19 @@ const MaskType *const kMaskTypes[] = {
 const Registry<const MaskType *> &MaskTypeRegistry() {
     static const Registry<const MaskType *> r(kMaskTypes, "mask type");
     return r;
+}
+
+std::vector<const MaskType *> StrokeMaskTypes() {
+    std::vector<const MaskType *> rows;
+    for (const MaskType *t : kMaskTypes)
+        if (t->strokeMethod) rows.push_back(t);
+    return rows;
+}
+
+std::string StrokeMaskTypeList() {
+    std::string s;
+    for (const MaskType *t : StrokeMaskTypes()) s += (s.empty() ? "" : ", ") + std::string(t->name);
+    return s;
 }
 
 MaskImage CreateMask(const std::string &type, const MaskCreateContext &ctx) {
@@ -61,14 +80,6 @@ std::string MaskDiskCache::Key(const std::vector<std::string> &parts) {
     char buf[40];
     std::snprintf(buf, sizeof buf, "%016llx%016llx", (unsigned long long)a, (unsigned long long)b);
     return buf;
-}
-
-std::string MaskDiskCache::FileBytes(const std::string &path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw UserError(path + ": cannot read");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
 }
 
 std::string MaskDiskCache::Directory() {

@@ -8,9 +8,10 @@
 #include <string_view>
 #include <vector>
 
+#include "editops/masks/stroke_mask.h"
 #include "materials/textures/texture.h"
-#include "renderer/core/paramdict.h"
-#include "renderer/core/registry.h"
+#include "core/paramdict.h"
+#include "core/registry.h"
 
 namespace bendrt {
 
@@ -30,15 +31,15 @@ struct MaskType {
     const char *name;
     const char *doc;  // markdown, opens with "### mask `name`"
     MaskImage (*create)(const MaskCreateContext &ctx);
+    // Set for masks computed from strokes on a material: `bendrt mask NAME` offers exactly these.
+    std::optional<StrokeMaskMethod> strokeMethod = std::nullopt;
 };
 
+// The table (mask_registry.cpp); each row is defined in its own file under renderer/edits/masks/.
 const Registry<const MaskType *> &MaskTypeRegistry();
-
-// The rows, each defined in its own file under renderer/edits/masks/.
-extern const MaskType kImageMask;
-extern const MaskType kPushpinsMask;  // pushpins_mask.cpp: the thesis' pipeline from strokes
-extern const MaskType kSvmMask;       // svm_mask.cpp: its classification step alone
-extern const MaskType kAppPropMask;   // appprop_mask.cpp: An & Pellacini 2008
+// The rows with a stroke method, in table order ("pushpins, svm, appprop"), for the CLI.
+std::vector<const MaskType *> StrokeMaskTypes();
+std::string StrokeMaskTypeList();
 
 // Creates a mask of `type`; unknown types, bad and unused parameters are UserErrors.
 MaskImage CreateMask(const std::string &type, const MaskCreateContext &ctx);
@@ -55,9 +56,8 @@ void CheckMaskSize(const MaskImage &m, int width, int height, const std::string 
 // never returns a stale mask. Unreadable or corrupt entries count as misses.
 class MaskDiskCache {
   public:
-    // A key from the bytes of each part (use FileBytes() for input files).
+    // A key from the bytes of each part (input files: their bytes, core/file_bytes.h).
     static std::string Key(const std::vector<std::string> &parts);
-    static std::string FileBytes(const std::string &path);
     // `note` travels with the mask (a generator's warnings, repeated on a cache hit).
     static std::optional<MaskImage> Load(const std::string &key, std::string *note = nullptr);
     static void Store(const std::string &key, const MaskImage &mask, const std::string &note = "");  // never throws: a cache

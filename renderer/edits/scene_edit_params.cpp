@@ -1,6 +1,6 @@
 #include "renderer/edits/scene_edit_params.h"
 
-#include "renderer/core/file_path.h"
+#include "core/file_path.h"
 
 namespace bendrt {
 

@@ -2,7 +2,7 @@
 // include renderer code) read "float gain" 2 and report errors at the parameter's file location.
 #pragma once
 #include "editops/edit_operator.h"
-#include "renderer/core/paramdict.h"
+#include "core/paramdict.h"
 
 namespace bendrt {
 

@@ -1,4 +1,4 @@
-#include "renderer/core/image_file.h"
+#include "core/image_file.h"
 #include "renderer/edits/stroke_mask_input.h"
 
 
@@ -9,15 +9,13 @@
 #include "materials/btf/dfmf_btf.h"
 #include "materials/svbrdf_exr.h"
 #include "materials/svbrdf_maps.h"
-#include "renderer/core/error.h"
-#include "renderer/core/file_path.h"
+#include "core/error.h"
+#include "core/file_path.h"
 #include "renderer/edits/mask_registry.h"
 
 namespace bendrt {
 
 namespace {
-
-float Luminance(float r, float g, float b) { return 0.2126f * r + 0.7152f * g + 0.0722f * b; }
 
 double Deviation(const std::vector<float> &v) {
     double s = 0, q = 0;
@@ -49,7 +47,7 @@ MaskMaterial MaskMaterialFromSvbrdf(const SvbrdfMaps &maps) {
     auto lum = [&](const std::string &g) {
         auto r = plane(g + ".R"), gg = plane(g + ".G"), b = plane(g + ".B");
         std::vector<float> y(n);
-        for (size_t i = 0; i < n; ++i) y[i] = Luminance(r[i], gg[i], b[i]);
+        for (size_t i = 0; i < n; ++i) y[i] = RGB(r[i], gg[i], b[i]).Luminance();
         return y;
     };
     std::vector<float> y = lum("Rd");
@@ -93,7 +91,7 @@ MaskMaterial MaskMaterialFromBtf(const DfmfBtf &btf) {
     m.colour.resize(3 * n);
     // The frontal slice includes the cosine of a zenith light (1); its scale does not matter to L*'s shape.
     for (size_t i = 0; i < n; ++i) {
-        m.lightness[i] = LightnessFromLuminance(Luminance(slice[i].r, slice[i].g, slice[i].b));
+        m.lightness[i] = LightnessFromLuminance(slice[i].Luminance());
         for (int c = 0; c < 3; ++c) m.colour[3 * i + c] = slice[i][c];
     }
     return m;
@@ -178,13 +176,13 @@ MaskImage CreateStrokeMask(const MaskCreateContext &ctx, StrokeMaskMethod method
     try {
         m = MaskMaterialFrom(*data, "\"" + texture + "\"");
     } catch (const UserError &e) {
-        throw UserError(at("texture"), what + ": " + e.what());
+        throw e.At(at("texture"), what + ": ");
     }
     StrokeLabels labels;
     try {
         labels = ReadStrokes(ResolveFilePath(ctx.searchDirectory, strokes), m.features.Width(), m.features.Height());
     } catch (const UserError &e) {
-        throw UserError(at("strokes"), what + ": " + e.what());
+        throw e.At(at("strokes"), what + ": ");
     }
     bool cached = false;
     StrokeMaskResult r = CachedStrokeMask(method, m, labels, o, &cached);

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "renderer/core/error.h"
-#include "renderer/core/file_path.h"
-#include "renderer/core/image_file.h"
+#include "core/error.h"
+#include "core/file_path.h"
+#include "core/image_file.h"
 
 namespace bendrt {
 

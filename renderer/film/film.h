@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "renderer/core/color.h"
-#include "renderer/core/vecmath.h"
+#include "core/color.h"
+#include "core/vecmath.h"
 
 namespace bendrt {
 

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "renderer/core/sampling.h"
+#include "core/sampling.h"
 
 namespace bendrt {
 
@@ -100,7 +100,7 @@ std::unique_ptr<Filter> CreateFilter(const std::string &type, const ParameterDic
         Vector2f r = radius(4.f);
         f = std::make_unique<LanczosSincFilter>(r, params.GetOneFloat("tau", 3));
     } else {
-        throw UserError(loc, "\"" + type + "\": filter type unknown.");
+        throw UnknownType(loc, "filter", type, ".");
     }
     params.ReportUnused();
     return f;

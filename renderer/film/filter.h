@@ -5,8 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "renderer/core/distribution.h"
-#include "renderer/core/paramdict.h"
+#include "core/distribution.h"
+#include "core/paramdict.h"
 
 namespace bendrt {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "renderer/core/spectrum.h"
+#include "core/spectrum.h"
 
 namespace bendrt {
 

@@ -5,8 +5,8 @@
 #pragma once
 #include <array>
 
-#include "renderer/core/color.h"
-#include "renderer/core/paramdict.h"
+#include "core/color.h"
+#include "core/paramdict.h"
 
 namespace bendrt {
 

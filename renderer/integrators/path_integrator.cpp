@@ -1,6 +1,6 @@
 #include "renderer/integrators/path_integrator.h"
 
-#include "renderer/core/sampling.h"
+#include "core/sampling.h"
 
 namespace bendrt {
 

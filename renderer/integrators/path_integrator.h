@@ -5,7 +5,7 @@
 #pragma once
 #include <cstdint>
 
-#include "renderer/core/scratch_buffer.h"
+#include "core/scratch_buffer.h"
 #include "renderer/render/render_scene.h"
 
 namespace bendrt {

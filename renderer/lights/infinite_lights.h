@@ -15,7 +15,7 @@
 #include <span>
 
 #include "materials/textures/image.h"
-#include "renderer/core/distribution.h"
+#include "core/distribution.h"
 #include "renderer/lights/light.h"
 
 namespace bendrt {

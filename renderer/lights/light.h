@@ -5,8 +5,8 @@
 #include <optional>
 #include <string>
 
-#include "renderer/core/color.h"
-#include "renderer/core/transform.h"
+#include "core/color.h"
+#include "core/transform.h"
 #include "renderer/shapes/interaction.h"
 
 namespace bendrt {

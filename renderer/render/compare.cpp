@@ -1,4 +1,5 @@
-#include "renderer/core/heavy_library.h"
+#include "core/heavy_library.h"
+#include "core/luma.h"
 #include "renderer/render/compare.h"
 
 #include <opencv2/core.hpp>
@@ -76,7 +77,7 @@ RegionMetrics Metrics(const cv::Mat &b, const cv::Mat &c, const cv::Mat &ssim, c
 }  // namespace
 
 float DisplayLuminance(const RGB &c) {
-    return 255.f * float(0.299 * DisplaySrgb(c.r) + 0.587 * DisplaySrgb(c.g) + 0.114 * DisplaySrgb(c.b));
+    return 255.f * float(Bt601Luma<double>(DisplaySrgb(c.r), DisplaySrgb(c.g), DisplaySrgb(c.b)));
 }
 
 CompareResult RunComparison(const SceneDescription &desc, const CompareOptions &o) {

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "renderer/core/file_path.h"
-#include "renderer/core/image_file.h"
+#include "core/file_path.h"
+#include "core/image_file.h"
 #include "renderer/render/render_output.h"
 
 namespace bendrt {

@@ -6,8 +6,8 @@
 #include <regex>
 #include <sstream>
 
-#include "renderer/core/error.h"
-#include "renderer/core/file_bytes.h"
+#include "core/error.h"
+#include "core/file_bytes.h"
 #include "renderer/film/film.h"
 #include "renderer/render/render_loop.h"
 #include "renderer/render/render_scene.h"
@@ -39,17 +39,14 @@ bool IsSceneFile(const std::filesystem::path &p) {
 }
 }  // namespace
 
-std::string ClassifyError(const std::string &message) {
-    const std::string m = WithoutLocation(message);
-    static const std::regex unknown(R"re("([^"]*)": ([a-z ]+) type (unknown|not supported))re");
-    std::smatch g;
-    if (std::regex_search(m, g, unknown)) return g[2].str() + " \"" + g[1].str() + "\"";
-    static const std::regex unused(R"re("([^"]*)": unused parameter)re");
-    if (std::regex_search(m, g, unused)) return "parameter \"" + g[1].str() + "\" (not read)";
-    for (const char *missing : {"No such file", "cannot open", "cannot be opened", "cannot read", "could not open",
-                                "not found", "does not exist", "unable to open", "can't open"})
-        if (m.find(missing) != std::string::npos) return "missing file";
-    return "error: " + Shorten(m);
+std::string ClassifyError(const std::string &message, const ErrorCause &cause) {
+    switch (cause.kind) {
+    case ErrorKind::UnknownType: return cause.subject;
+    case ErrorKind::UnusedParameter: return "parameter \"" + cause.subject + "\" (not read)";
+    case ErrorKind::MissingFile: return "missing file";
+    case ErrorKind::Other: break;
+    }
+    return "error: " + Shorten(WithoutLocation(message));
 }
 
 std::string ClassifyWarning(const std::string &message) {
@@ -109,8 +106,8 @@ CoverageReport SurveyScenes(const std::string &dir, int threads) {
             RenderImage(scene, film, threads, true);
             c.rendered = true;
         } catch (const UserError &e) {
-            for (const auto &m : e.Messages()) {
-                std::string b = ClassifyError(m);
+            for (size_t i = 0; i < e.Messages().size(); ++i) {
+                std::string b = ClassifyError(e.Messages()[i], e.Causes()[i]);
                 if (std::find(c.blockers.begin(), c.blockers.end(), b) == c.blockers.end()) c.blockers.push_back(b);
             }
         } catch (const std::exception &e) {

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
+
 namespace bendrt {
 
 struct SceneCoverage {
@@ -27,8 +29,10 @@ struct CoverageReport {
 // fragments do not) is parsed, created and rendered at 1 spp on a central 10 % crop.
 CoverageReport SurveyScenes(const std::string &dir, int threads);
 
-// The blocking feature a UserError message names (location stripped, kinds merged).
-std::string ClassifyError(const std::string &message);
+// The blocking feature of one UserError message, from the cause its raiser recorded (unknown
+// types and unused parameters by name, missing files merged); other errors by their text.
+std::string ClassifyError(const std::string &message, const ErrorCause &cause);
+// A warning with its location stripped and its numbers replaced by N: one row per kind.
 std::string ClassifyWarning(const std::string &message);
 
 }  // namespace bendrt

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "renderer/core/error.h"
-#include "renderer/core/file_path.h"
-#include "renderer/core/heavy_library.h"
-#include "renderer/core/image_file.h"
+#include "core/error.h"
+#include "core/file_path.h"
+#include "core/heavy_library.h"
+#include "core/image_file.h"
 
 namespace bendrt {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "materials/material.h"
-#include "renderer/core/scratch_buffer.h"
+#include "core/scratch_buffer.h"
 
 namespace bendrt {
 

@@ -1,7 +1,7 @@
 #include "renderer/render/light_factory.h"
 
 #include "materials/textures/image.h"
-#include "renderer/core/file_path.h"
+#include "core/file_path.h"
 #include "renderer/lights/diffuse_area_light.h"
 #include "renderer/lights/infinite_lights.h"
 #include "renderer/lights/point_lights.h"
@@ -129,7 +129,7 @@ std::unique_ptr<Light> CreateInfinite(const LightCreateContext &c) {
     try {
         img = ReadImageCached(path, ColorEncoding::SRGB);
     } catch (const UserError &err) {
-        throw UserError(c.loc, err.what());
+        throw err.At(c.loc);
     }
     return std::make_unique<ImageInfiniteLight>(c.renderFromLight, img, c.scale, filename, portal);
 }

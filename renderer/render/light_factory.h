@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "renderer/core/registry.h"
+#include "core/registry.h"
 #include "renderer/lights/light.h"
 #include "renderer/scene/scene_description.h"
 #include "renderer/shapes/shape.h"

@@ -12,7 +12,7 @@
 #include "materials/material.h"
 #include "renderer/accel/embree_accel.h"
 #include "renderer/cameras/camera.h"
-#include "renderer/core/distribution.h"
+#include "core/distribution.h"
 #include "renderer/film/filter.h"
 #include "renderer/lights/light.h"
 #include "renderer/samplers/sampler.h"

@@ -1,11 +1,12 @@
 #include "renderer/render/shape_factory.h"
 
-#include "renderer/core/file_path.h"
+#include "core/file_path.h"
 #include "renderer/shapes/curves.h"
 #include "renderer/shapes/cylinder.h"
 #include "renderer/shapes/gltf_reader.h"
 #include "renderer/shapes/loop_subdivision.h"
 #include "renderer/shapes/ply_reader.h"
+#include "renderer/shapes/disk.h"
 #include "renderer/shapes/sphere.h"
 #include "renderer/shapes/triangle_mesh.h"
 
@@ -201,7 +202,7 @@ Created CreatePlyMesh(const ShapeEntity &e, const std::string &searchDir) {
     try {
         m = ReadPlyMesh(ResolveFilePath(searchDir, filename));
     } catch (const UserError &err) {
-        throw UserError(e.loc, err.what());
+        throw err.At(e.loc);
     }
     Created out;
     out.push_back({MakeMesh(e, std::move(m), e.renderFromObject), std::nullopt});
@@ -269,7 +270,7 @@ Created CreateGltf(const ShapeEntity &e, const std::string &searchDir) {
     try {
         prims = ReadGltf(ResolveFilePath(searchDir, filename));
     } catch (const UserError &err) {
-        throw UserError(e.loc, err.what());
+        throw err.At(e.loc);
     }
     Created out;
     for (auto &g : prims)

@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
-#include "renderer/core/color.h"
-#include "renderer/core/registry.h"
+#include "core/color.h"
+#include "core/registry.h"
 #include "renderer/scene/scene_description.h"
 #include "renderer/shapes/shape.h"
 

@@ -9,8 +9,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "renderer/core/error.h"
-#include "renderer/core/file_path.h"
+#include "core/error.h"
+#include "core/file_path.h"
 
 namespace bendrt {
 

@@ -4,9 +4,10 @@
 #include <filesystem>
 #include <regex>
 
-#include "renderer/core/error.h"
-#include "renderer/core/file_path.h"
-#include "renderer/core/image_file.h"
+#include "core/error.h"
+#include "core/file_path.h"
+#include "core/image_file.h"
+#include "core/parse_integer.h"
 #include "renderer/film/film.h"
 #include "renderer/render/render_output.h"
 
@@ -18,8 +19,10 @@ TileGrid ParseTileGrid(const std::string &text) {
     std::smatch m;
     static const std::regex re("([0-9]+)x([0-9]+)");
     if (!std::regex_match(text, m, re)) throw UserError("--tiles: \"" + text + "\": expected NxM, e.g. 2x2");
-    TileGrid g{std::stoi(m[1]), std::stoi(m[2])};
-    if (g.nx < 1 || g.ny < 1 || g.Count() > 4096) throw UserError("--tiles: " + text + ": 1x1 to 64x64");
+    auto nx = ParseInteger(m[1].str()), ny = ParseInteger(m[2].str());
+    if (!nx || !ny || *nx < 1 || *ny < 1 || *nx > 4096 || *ny > 4096 || *nx * *ny > 4096)
+        throw UserError("--tiles: \"" + text + "\": 1x1 to 4096 tiles in all (e.g. 64x64)");
+    TileGrid g{*nx, *ny};
     return g;
 }
 
@@ -56,7 +59,10 @@ void AssembleTiles(const std::string &dir, const std::string &out) {
         const std::string name = e.path().filename().string();
         std::smatch m;
         static const std::regex re("(.*)\\.tile_([0-9]+)\\.exr");
-        if (std::regex_match(name, m, re) && m[1] == stem) found.push_back({std::stoi(m[2]), e.path().string()});
+        if (!std::regex_match(name, m, re) || m[1] != stem) continue;
+        auto k = ParseInteger(m[2].str());
+        if (!k) throw UserError(e.path().string() + ": tile number out of range");
+        found.push_back({*k, e.path().string()});
     }
     if (ec) throw UserError(dir + ": cannot read the directory: " + ec.message());
     if (found.empty()) throw UserError(dir + ": no tiles " + stem + ".tile_K.exr to assemble");

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "renderer/core/error.h"
+#include "core/error.h"
 
 namespace bendrt {
 

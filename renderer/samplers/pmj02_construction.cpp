@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "renderer/core/rng.h"
+#include "core/rng.h"
 
 namespace bendrt {
 

@@ -233,7 +233,7 @@ std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterD
         roundedUp(spp, "zsobol", "");  // ZSobolSampler rounds up itself
         s = std::make_unique<ZSobolSampler>(spp, resolution, seed);
     } else {
-        throw UserError(loc, "\"" + type + "\": sampler type unknown (independent, stratified, zsobol, halton, sobol, paddedsobol, pmj02bn).");
+        throw UnknownType(loc, "sampler", type, " (independent, stratified, zsobol, halton, sobol, paddedsobol, pmj02bn).");
     }
     if (s->SamplesPerPixel() < 1) throw UserError(loc, "sampler needs at least one sample per pixel");
     params.ReportUnused();

@@ -4,8 +4,8 @@
 #include <memory>
 #include <string>
 
-#include "renderer/core/paramdict.h"
-#include "renderer/core/rng.h"
+#include "core/paramdict.h"
+#include "core/rng.h"
 
 namespace bendrt {
 

@@ -7,7 +7,7 @@
 #pragma once
 #include <cstdint>
 
-#include "renderer/core/vecmath.h"
+#include "core/vecmath.h"
 
 namespace bendrt {
 

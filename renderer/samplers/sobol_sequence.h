@@ -5,7 +5,7 @@
 #pragma once
 #include <cstdint>
 
-#include "renderer/core/rng.h"
+#include "core/rng.h"
 
 namespace bendrt {
 

@@ -5,10 +5,10 @@
 #include <functional>
 #include <map>
 
-#include "renderer/core/file_bytes.h"
-#include "renderer/core/file_path.h"
-#include "renderer/core/float_file.h"
-#include "renderer/core/spectrum.h"
+#include "core/file_bytes.h"
+#include "core/file_path.h"
+#include "core/float_file.h"
+#include "core/spectrum.h"
 #include "renderer/scene/scene_builder.h"
 #include "renderer/scene/tokenizer.h"
 

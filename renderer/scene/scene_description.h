@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "renderer/core/transform.h"
-#include "renderer/core/paramdict.h"
+#include "core/transform.h"
+#include "core/paramdict.h"
 
 namespace bendrt {
 

@@ -1,6 +1,6 @@
 #include "renderer/scene/tokenizer.h"
 
-#include "renderer/core/file_bytes.h"
+#include "core/file_bytes.h"
 
 #include <fstream>
 #include <sstream>
@@ -42,7 +42,7 @@ std::unique_ptr<Tokenizer> Tokenizer::FromFile(const std::string &path, const Fi
     try {
         text = ReadFileBytes(path);  // .pbrt.gz inflated, as pbrt-v4 does
     } catch (const UserError &e) {
-        if (includedFrom) throw UserError(*includedFrom, e.what());
+        if (includedFrom) throw e.At(*includedFrom);
         throw;
     }
     if (text.size() >= 2 && ((uint8_t(text[0]) == 0xFF && uint8_t(text[1]) == 0xFE) ||

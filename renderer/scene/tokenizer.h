@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "renderer/core/error.h"
+#include "core/error.h"
 
 namespace bendrt {
 

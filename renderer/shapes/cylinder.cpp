@@ -1,13 +1,13 @@
 #include "renderer/shapes/cylinder.h"
 
-#include <sstream>
-
 namespace bendrt {
 
 Cylinder::Cylinder(const Transform &renderFromObject, bool reverseOrientation, float radius, float zMin, float zMax,
                    float phiMaxDeg)
     : Quadric(renderFromObject, reverseOrientation), radius_(radius), zMin_(std::min(zMin, zMax)),
-      zMax_(std::max(zMin, zMax)), phiMax_(Radians(std::clamp(phiMaxDeg, 0.f, 360.f))) {}
+      zMax_(std::max(zMin, zMax)), phiMax_(Radians(std::clamp(phiMaxDeg, 0.f, 360.f))) {
+    objectBounds_ = AxisBox(radius_, zMin_, zMax_);
+}
 
 bool Cylinder::IntersectObject(const double o[3], const double d[3], double tMin, double tMax, double *tHit) const {
     // x^2 + y^2 = r^2 along the ray: a quadratic in t (the numerically stable form).
@@ -15,12 +15,8 @@ bool Cylinder::IntersectObject(const double o[3], const double d[3], double tMin
     if (a == 0) return false;  // parallel to the axis
     const double b = 2 * (d[0] * o[0] + d[1] * o[1]);
     const double c = o[0] * o[0] + o[1] * o[1] - double(radius_) * radius_;
-    const double disc = b * b - 4 * a * c;
-    if (disc < 0) return false;
-    const double root = std::sqrt(disc);
-    const double q = b < 0 ? -0.5 * (b - root) : -0.5 * (b + root);
-    double t0 = q / a, t1 = q != 0 ? c / q : t0;
-    if (t0 > t1) std::swap(t0, t1);
+    double t0, t1;
+    if (!SolveQuadratic(a, b, c, &t0, &t1)) return false;
     for (double t : {t0, t1}) {
         if (!(t > tMin && t < tMax)) continue;
         const double x = o[0] + t * d[0], y = o[1] + t * d[1], z = o[2] + t * d[2];
@@ -46,24 +42,13 @@ void Cylinder::SurfaceAt(Point3f p, SurfaceInteraction *si) const {
 
 float Cylinder::Area() const { return (zMax_ - zMin_) * radius_ * phiMax_ * AreaScale(); }
 
-ShapeSample Cylinder::SampleArea(float, const Point2f &u) const {
+Point3f Cylinder::AreaSamplePoint(const Point2f &u) const {
     const float z = Lerp(u.x, zMin_, zMax_), phi = u.y * phiMax_;
-    SurfaceInteraction si;
-    SurfaceAt(Point3f(radius_ * std::cos(phi), radius_ * std::sin(phi), z), &si);
-    return ShapeSample{si.p, si.n, si.uv, 1 / Area()};
+    return Point3f(radius_ * std::cos(phi), radius_ * std::sin(phi), z);
 }
 
-Bounds3f Cylinder::ObjectBounds() const {
-    Bounds3f b;
-    b.Extend(Point3f(-radius_, -radius_, zMin_));
-    b.Extend(Point3f(radius_, radius_, zMax_));
-    return b;
-}
-
-std::string Cylinder::ToString() const {
-    std::ostringstream s;
-    s << "cylinder radius=" << radius_ << " zmin=" << zMin_ << " zmax=" << zMax_ << " phimax=" << Degrees(phiMax_);
-    return s.str();
+std::pair<const char *, std::vector<std::pair<const char *, float>>> Cylinder::Description() const {
+    return {"cylinder", {{"radius", radius_}, {"zmin", zMin_}, {"zmax", zMax_}, {"phimax", Degrees(phiMax_)}}};
 }
 
 }  // namespace bendrt

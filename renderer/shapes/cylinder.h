@@ -11,11 +11,10 @@ class Cylinder final : public Quadric {
              float phiMaxDeg);
     bool IntersectObject(const double o[3], const double d[3], double tMin, double tMax, double *tHit) const override;
     float Area() const override;
-    ShapeSample SampleArea(float u0, const Point2f &u) const override;
-    std::string ToString() const override;
 
   protected:
-    Bounds3f ObjectBounds() const override;
+    Point3f AreaSamplePoint(const Point2f &u) const override;
+    std::pair<const char *, std::vector<std::pair<const char *, float>>> Description() const override;
     void SurfaceAt(Point3f pObj, SurfaceInteraction *si) const override;
 
   private:

@@ -4,7 +4,7 @@
 
 #include <functional>
 
-#include "renderer/core/error.h"
+#include "core/error.h"
 #include "renderer/shapes/gltf_schema.h"
 
 namespace bendrt {

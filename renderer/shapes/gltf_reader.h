@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "renderer/core/color.h"
-#include "renderer/core/transform.h"
+#include "core/color.h"
+#include "core/transform.h"
 #include "renderer/shapes/triangle_mesh.h"
 
 namespace bendrt {

@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "renderer/core/error.h"
+#include "core/error.h"
 
 namespace bendrt {
 
@@ -142,7 +142,7 @@ class Checker {
 
 void ValidateGltfSchema(const std::string &path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw UserError(path + ": cannot open glTF file");
+    if (!in) throw UserError(path + ": cannot open glTF file", OpenFailureCause(path));
     std::stringstream ss;
     ss << in.rdbuf();
     std::string data = ss.str();

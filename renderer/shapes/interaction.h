@@ -1,7 +1,7 @@
 // Rays and the local description of a ray-surface hit.
 #pragma once
 #include "materials/material.h"
-#include "renderer/core/vecmath.h"
+#include "core/vecmath.h"
 
 namespace bendrt {
 

@@ -1,13 +1,13 @@
 #include "renderer/shapes/ply_reader.h"
 
-#include "renderer/core/file_bytes.h"
+#include "core/file_bytes.h"
 
 #include <bit>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 
-#include "renderer/core/error.h"
+#include "core/error.h"
 
 namespace bendrt {
 

@@ -1,5 +1,7 @@
 #include "renderer/shapes/quadric.h"
 
+#include <sstream>
+
 namespace bendrt {
 
 namespace {
@@ -111,6 +113,27 @@ float Quadric::AreaScale() const {
                  m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
     float s = float(std::cbrt(std::abs(det)));
     return s * s;
+}
+
+ShapeSample Quadric::SampleArea(float, const Point2f &u) const {
+    SurfaceInteraction si;
+    SurfaceAt(AreaSamplePoint(u), &si);
+    return ShapeSample{si.p, si.n, si.uv, 1 / Area()};
+}
+
+std::string Quadric::ToString() const {
+    auto [type, params] = Description();
+    std::ostringstream s;
+    s << type;
+    for (const auto &[key, value] : params) s << " " << key << "=" << value;
+    return s.str();
+}
+
+Bounds3f Quadric::AxisBox(float radius, float z0, float z1) {
+    Bounds3f b;
+    b.Extend(Point3f(-radius, -radius, z0));
+    b.Extend(Point3f(radius, radius, z1));
+    return b;
 }
 
 }  // namespace bendrt

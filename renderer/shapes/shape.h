@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "renderer/core/rng.h"
-#include "renderer/core/transform.h"
+#include "core/rng.h"
+#include "core/transform.h"
 #include "renderer/shapes/interaction.h"
 
 namespace bendrt {

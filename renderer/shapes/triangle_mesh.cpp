@@ -3,7 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "renderer/core/sampling.h"
+#include "core/sampling.h"
 
 namespace bendrt {
 

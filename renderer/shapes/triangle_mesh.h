@@ -3,7 +3,7 @@
 #pragma once
 #include <vector>
 
-#include "renderer/core/distribution.h"
+#include "core/distribution.h"
 #include "renderer/shapes/shape.h"
 
 namespace bendrt {

@@ -22,6 +22,6 @@ MaskImage Create(const MaskCreateContext &ctx) { return CreateStrokeMask(ctx, St
 
 }  // namespace
 
-const MaskType kAppPropMask = {"appprop", kAppPropMaskDoc, Create};
+extern const MaskType kAppPropMask = {"appprop", kAppPropMaskDoc, Create, StrokeMaskMethod::AppProp};
 
 }  // namespace bendrt

@@ -1,6 +1,6 @@
 // Mask "image": alpha from an image file.
 #include "materials/textures/image.h"
-#include "renderer/core/file_path.h"
+#include "core/file_path.h"
 #include "renderer/edits/mask_registry.h"
 
 namespace bendrt {
@@ -29,7 +29,7 @@ MaskImage CreateImageMask(const MaskCreateContext &ctx) {
     try {
         return ReadMaskFile(ResolveFilePath(ctx.searchDirectory, file));
     } catch (const UserError &e) {
-        throw UserError(ctx.params.Find("filename")->loc, e.what());
+        throw e.At(ctx.params.Find("filename")->loc);
     }
 }
 
@@ -44,6 +44,6 @@ MaskImage ReadMaskFile(const std::string &path) {
     return m;
 }
 
-const MaskType kImageMask = {"image", kImageMaskDoc, CreateImageMask};
+extern const MaskType kImageMask = {"image", kImageMaskDoc, CreateImageMask};
 
 }  // namespace bendrt

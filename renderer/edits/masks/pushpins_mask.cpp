@@ -31,6 +31,6 @@ MaskImage Create(const MaskCreateContext &ctx) { return CreateStrokeMask(ctx, St
 
 }  // namespace
 
-const MaskType kPushpinsMask = {"pushpins", kPushpinsMaskDoc, Create};
+extern const MaskType kPushpinsMask = {"pushpins", kPushpinsMaskDoc, Create, StrokeMaskMethod::Pushpins};
 
 }  // namespace bendrt

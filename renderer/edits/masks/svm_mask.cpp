@@ -21,6 +21,6 @@ MaskImage Create(const MaskCreateContext &ctx) { return CreateStrokeMask(ctx, St
 
 }  // namespace
 
-const MaskType kSvmMask = {"svm", kSvmMaskDoc, Create};
+extern const MaskType kSvmMask = {"svm", kSvmMaskDoc, Create, StrokeMaskMethod::Svm};
 
 }  // namespace bendrt

@@ -1,0 +1,73 @@
+// The one parameter-dictionary type from scene text to every Create(): typed lookups with
+// defaults, each parameter remembers whether it was used, and ReportUnused() turns a
+// misspelt parameter into an error at its own location.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/color.h"
+#include "core/vecmath.h"
+#include "core/error.h"
+
+namespace bendrt {
+
+struct ParsedParameter {
+    std::string type, name;
+    FileLoc loc;
+    std::vector<double> numbers;
+    std::vector<std::string> strings;
+    std::vector<bool> bools;
+    mutable bool lookedUp = false;
+    std::string ToString() const;
+};
+
+class ParameterDictionary {
+  public:
+    ParameterDictionary() = default;
+    explicit ParameterDictionary(std::vector<ParsedParameter> params);
+
+    // Single values: the default when absent. A parameter of the same name but another
+    // type, or with the wrong number of values, is a UserError at the parameter.
+    float GetOneFloat(const std::string &name, float def) const;
+    int GetOneInt(const std::string &name, int def) const;
+    bool GetOneBool(const std::string &name, bool def) const;
+    std::string GetOneString(const std::string &name, const std::string &def) const;
+    Point2f GetOnePoint2f(const std::string &name, Point2f def) const;
+    Point3f GetOnePoint3f(const std::string &name, Point3f def) const;
+    Vector3f GetOneVector3f(const std::string &name, Vector3f def) const;
+    // rgb, blackbody or spectrum (pairs or a named spectrum); albedo-like values are
+    // checked to lie in [0,1] when `albedo` is true.
+    RGB GetOneRGB(const std::string &name, RGB def, bool albedo = false) const;
+    bool HasRGB(const std::string &name) const;
+
+    std::vector<float> GetFloatArray(const std::string &name) const;
+    std::vector<int> GetIntArray(const std::string &name) const;
+    std::vector<std::string> GetStringArray(const std::string &name) const;
+    std::vector<Point2f> GetPoint2fArray(const std::string &name) const;
+    std::vector<Point3f> GetPoint3fArray(const std::string &name) const;
+    std::vector<Normal3f> GetNormal3fArray(const std::string &name) const;
+    std::vector<Vector3f> GetVector3fArray(const std::string &name) const;
+    // The texture name of a "texture NAME" parameter, or "" when absent.
+    std::string GetTexture(const std::string &name) const;
+
+    // The parameter of that name (any type), or nullptr; does not mark it used.
+    const ParsedParameter *Find(const std::string &name) const;
+    // Adds parameters from `defaults` whose names are not already present.
+    void AddDefaults(const ParameterDictionary &defaults);
+    // A parameter bendrt reads but does not implement: when present, marks it used and warns
+    // once at its location, "\"name\": ignored: <instead>" (say what is done instead). Every
+    // accepted-but-unimplemented parameter goes through here, so none is silently dropped.
+    void Ignore(const std::string &name, const std::string &instead) const;
+    // Throws a UserError listing every parameter no lookup touched.
+    void ReportUnused() const;
+    const std::vector<ParsedParameter> &Parameters() const { return params_; }
+    std::string ToString() const;
+
+  private:
+    const ParsedParameter *Lookup(const std::string &name, std::initializer_list<const char *> types,
+                                  const char *wanted) const;
+    std::vector<double> Numbers(const std::string &name, const char *type, int groupSize) const;
+    std::vector<ParsedParameter> params_;
+};
+
+}  // namespace bendrt

@@ -1,0 +1,105 @@
+#include "core/spectrum.h"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace bendrt {
+
+namespace {
+// Multi-lobe Gaussian fit to the CIE 1931 colour matching functions
+// (Wyman, Sloan and Shirley, JCGT 2013); accurate to a few per mille for our purposes.
+double Lobe(double l, double mu, double s1, double s2) {
+    double t = (l - mu) / (l < mu ? s1 : s2);
+    return std::exp(-0.5 * t * t);
+}
+void CIE(double l, double *x, double *y, double *z) {
+    *x = 1.056 * Lobe(l, 599.8, 37.9, 31.0) + 0.362 * Lobe(l, 442.0, 16.0, 26.7) -
+         0.065 * Lobe(l, 501.1, 20.4, 26.2);
+    *y = 0.821 * Lobe(l, 568.8, 46.9, 40.5) + 0.286 * Lobe(l, 530.9, 16.3, 31.1);
+    *z = 1.217 * Lobe(l, 437.0, 11.8, 36.0) + 0.681 * Lobe(l, 459.0, 26.0, 13.8);
+}
+RGB XYZToLinearSRGB(double X, double Y, double Z) {
+    return {float(3.2404542 * X - 1.5371385 * Y - 0.4985314 * Z),
+            float(-0.9692660 * X + 1.8760108 * Y + 0.0415560 * Z),
+            float(0.0556434 * X - 0.2040259 * Y + 1.0572252 * Z)};
+}
+template <typename F> RGB Project(F spectrum) {
+    double X = 0, Y = 0, Z = 0;
+    for (double l = 360; l <= 830; l += 1) {
+        double x, y, z, s = spectrum(l);
+        CIE(l, &x, &y, &z);
+        X += s * x;
+        Y += s * y;
+        Z += s * z;
+    }
+    return XYZToLinearSRGB(X, Y, Z);
+}
+RGB WhiteRGB() {
+    static const RGB w = Project([](double) { return 1.0; });
+    return w;
+}
+}  // namespace
+
+RGB BlackbodyToRGB(float kelvin) {
+    if (!(kelvin > 0)) throw std::invalid_argument("blackbody temperature must be positive");
+    const double c = 299792458., h = 6.62606957e-34, kb = 1.3806488e-23;
+    RGB rgb = Project([&](double lnm) {
+        double l = lnm * 1e-9;
+        return (2 * h * c * c) / (std::pow(l, 5) * (std::exp((h * c) / (l * kb * kelvin)) - 1));
+    }) / WhiteRGB();
+    float lum = rgb.Luminance();
+    return lum > 0 ? rgb / lum : RGB(0.f);
+}
+
+RGB SampledSpectrumToRGB(std::span<const float> p) {
+    if (p.size() < 2 || p.size() % 2)
+        throw std::invalid_argument("spectrum needs (wavelength, value) pairs");
+    for (size_t i = 2; i < p.size(); i += 2)
+        if (p[i] <= p[i - 2]) throw std::invalid_argument("spectrum wavelengths must increase");
+    size_t n = p.size() / 2;
+    auto value = [&](double l) -> double {
+        if (l <= p[0]) return p[1];
+        if (l >= p[2 * (n - 1)]) return p[2 * n - 1];
+        size_t i = 0;
+        while (p[2 * (i + 1)] < l) ++i;
+        double t = (l - p[2 * i]) / (p[2 * i + 2] - p[2 * i]);
+        return (1 - t) * p[2 * i + 1] + t * p[2 * i + 3];
+    };
+    return Project(value) / WhiteRGB();
+}
+
+std::optional<RGB> NamedSpectrumRGB(const std::string &name) {
+    // Complex IORs sampled near 650/550/450 nm; glasses by their d-line index.
+    static const std::map<std::string, RGB> table = {
+        {"metal-Ag-eta", {0.155265f, 0.116723f, 0.138342f}},
+        {"metal-Ag-k", {4.82835f, 3.12225f, 2.14696f}},
+        {"metal-Al-eta", {1.65746f, 0.880369f, 0.521229f}},
+        {"metal-Al-k", {9.22387f, 6.26952f, 4.837f}},
+        {"metal-Au-eta", {0.143119f, 0.374957f, 1.44248f}},
+        {"metal-Au-k", {3.98316f, 2.38572f, 1.60322f}},
+        {"metal-Cu-eta", {0.200438f, 0.924033f, 1.10221f}},
+        {"metal-Cu-k", {3.91295f, 2.45285f, 2.14219f}},
+        {"metal-CuZn-eta", {0.444f, 0.527f, 1.094f}},
+        {"metal-CuZn-k", {3.695f, 2.765f, 1.829f}},
+        {"glass-BK7", RGB(1.5168f)},
+        {"glass-BAF10", RGB(1.6700f)},
+        {"glass-FK51A", RGB(1.4866f)},
+        {"glass-LASF9", RGB(1.8503f)},
+        {"glass-F5", RGB(1.6034f)},
+        {"glass-F10", RGB(1.6200f)},
+        {"glass-F11", RGB(1.6210f)},
+        {"fused-silica", RGB(1.4585f)},
+    };
+    auto it = table.find(name);
+    if (it != table.end()) return it->second;
+    // Standard illuminants, normalised to luminance 1 like pbrt-v4's light spectra. D65 is
+    // the working space's white point; the others are represented by their correlated
+    // colour temperature as a blackbody (CIE A is defined as one, at 2856 K).
+    if (name == "stdillum-D65") return RGB(1.f);
+    if (name == "stdillum-A") return BlackbodyToRGB(2856);
+    if (name == "stdillum-D50") return BlackbodyToRGB(5003);
+    return std::nullopt;
+}
+
+}  // namespace bendrt
