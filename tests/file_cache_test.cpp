@@ -81,9 +81,10 @@ TEST(FileCache, SvbrdfMapsAreReadAgainWhenTheirFileChanges) {
     write(0.2f);
     auto a = ReadSvbrdfExrCached(path);
     EXPECT_EQ(ReadSvbrdfExrCached(path), a);
-    EXPECT_FLOAT_EQ(a->Stack().Plane(0)[0], 0.2f);
+    EXPECT_FLOAT_EQ(a->Stack().Plane(a->Stack().FindPlane("Rd.R"))[0], 0.2f);
     write(0.4f);
-    EXPECT_FLOAT_EQ(ReadSvbrdfExrCached(path)->Stack().Plane(0)[0], 0.4f);
+    auto b = ReadSvbrdfExrCached(path);
+    EXPECT_FLOAT_EQ(b->Stack().Plane(b->Stack().FindPlane("Rd.R"))[0], 0.4f);
 }
 
 TEST(FileCache, BtfsAndMeasuredBrdfsAreLoadedAgainWhenTheirFileChanges) {

@@ -5,9 +5,13 @@
 // are meant for the ThreadSanitizer run (scripts/test.sh --full), where a race is a report.
 #include <gtest/gtest.h>
 
+#include <tbb/global_control.h>
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -29,7 +33,11 @@ namespace {
 
 // Runs `work` and fails (ending the process: the stuck threads cannot be joined) if it has not
 // finished within `limit`.
+// The deadlock needs a third thread: one holds the lock in its nested loop and then idles, one
+// blocks on the lock, one steals the nested loop's tasks, which lets the first steal an outer task
+// that takes the lock again. On a 2-core machine TBB would give the arena one worker only.
 void WithWatchdog(std::chrono::seconds limit, const char *what, std::function<void()> work) {
+    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 6);
     auto done = std::async(std::launch::async, std::move(work));
     if (done.wait_for(limit) == std::future_status::timeout) {
         std::fprintf(stderr, "%s did not finish within %lld s: deadlock\n", what, (long long)limit.count());
@@ -43,13 +51,27 @@ TEST(ThreadSafety, GaborSpectraRequestedFromInsideTbbTasks) {
     // A bank of its own seed: its spectra are in no cache yet, so every task computes.
     auto bank = GaborBank::Create(0x5eedf00dULL);
     WithWatchdog(std::chrono::seconds(120), "GaborBank::Spectra from TBB tasks", [&] {
-        tbb::task_arena arena(4);
+        tbb::task_arena arena(6);
         arena.execute([&] {
-            tbb::parallel_for(0, 16, [&](int i) {
-                const int n = 8 + 2 * i;  // distinct sizes: each task misses the cache
-                auto spectra = bank->Spectra(n, n, GaborBank::kRetinaTexelsPerDegree);
-                EXPECT_EQ(spectra->size(), size_t(n) * (n / 2 + 1) * bank->Size());
-            });
+            // One stealable task per index (simple_partitioner): half ask for spectra, in sizes
+            // that keep missing the two-entry cache; half are other work, whose threads then steal
+            // the nested loop's tasks while outer tasks still wait to be taken.
+            tbb::parallel_for(
+                tbb::blocked_range<int>(0, 64, 1),
+                [&](const tbb::blocked_range<int> &r) {
+                    for (int i = r.begin(); i < r.end(); ++i) {
+                        if (i % 2) {  // other work: its thread is then free to steal nested tasks
+                            auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(2);
+                            while (std::chrono::steady_clock::now() < until) {
+                            }
+                            continue;
+                        }
+                        const int n = 4 + i % 32;
+                        auto spectra = bank->Spectra(n, n, GaborBank::kRetinaTexelsPerDegree);
+                        EXPECT_EQ(spectra->size(), size_t(n) * (n / 2 + 1) * bank->Size());
+                    }
+                },
+                tbb::simple_partitioner());
         });
     });
     // The cache returns what a fresh computation gives.
@@ -58,30 +80,92 @@ TEST(ThreadSafety, GaborSpectraRequestedFromInsideTbbTasks) {
     EXPECT_EQ(*again, *fresh);
 }
 
-TEST(ThreadSafety, OneCortexEditAppliedFromInsideTbbTasks) {
+// Runs a on a thread and, 20 ms into it, b on this one: their durations in seconds. When b waits
+// for a lock that a holds while it computes, b takes about as long as the rest of a.
+std::pair<double, double> TimeAWhileB(const std::function<void()> &a, const std::function<void()> &b) {
+    using Clock = std::chrono::steady_clock;
+    double aSeconds = 0;
+    std::thread t([&] {
+        auto t0 = Clock::now();
+        a();
+        aSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    auto t0 = Clock::now();
+    b();
+    const double bSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    t.join();
+    return {aSeconds, bSeconds};
+}
+
+// The direct check that no lock is held while spectra are computed: a cached size is returned
+// while another size is still being computed (a held lock would make it wait for that).
+TEST(ThreadSafety, CachedGaborSpectraAreServedWhileOthersAreComputed) {
+    auto bank = GaborBank::Create(0x5eedf00eULL);
+    const double tpd = GaborBank::kRetinaTexelsPerDegree;
+    auto small = bank->Spectra(8, 8, tpd);
+    std::shared_ptr<const std::vector<std::complex<double>>> again;
+    auto [bigSeconds, smallSeconds] = TimeAWhileB([&] { bank->Spectra(256, 256, tpd); },
+                                                  [&] { again = bank->Spectra(8, 8, tpd); });
+    EXPECT_EQ(again, small);
+    EXPECT_LT(smallSeconds, bigSeconds / 4) << "the cached spectra waited for another size's computation";
+}
+
+// A cortex edit's parsed settings (the registry row's parse) for a small learned operator.
+std::shared_ptr<const EditOpSettings> CortexSettingsForTest(const EditOperator *op) {
     const std::string dir = test::TempDir("cortex_threads");
     CortexOperatorFile f;
     f.operatorName = "test";
     f.identityCoefficients = ReadCortexOperatorFile(test::SourceDir() + "/scenes/cortex/identity.json").coefficients;
     f.coefficients = f.identityCoefficients;
-    for (size_t i = 0; i < f.coefficients.size(); i += 7) f.coefficients[i] += 0.01;
+    for (double &c : f.coefficients) c += 0.001;  // every filter in the difference: a transfer that takes time
     test::WriteFile(dir + "/op.json", CortexOperatorJson(f));
+    auto dict = ParseParameterList("\"string operator\" \"" + dir + "/op.json\"", "<test>");
+    return op->parse(SceneEditParams(dict, FileLoc{}));
+}
+
+// Applying at a size whose transfer is cached does not wait for another size's computation.
+TEST(ThreadSafety, ACortexEditAtACachedSizeDoesNotWaitForAnotherSize) {
     const EditOperator *op = FindEditOperator("cortex");
     ASSERT_NE(op, nullptr);
-    auto dict = ParseParameterList("\"string operator\" \"" + dir + "/op.json\"", "<test>");
-    auto settings = op->parse(SceneEditParams(dict, FileLoc{}));
+    auto settings = CortexSettingsForTest(op);
+    auto apply = [&](int n) {
+        std::vector<float> plane(size_t(n) * n, 0.5f);
+        EditPlanes planes{{std::span<float>(plane)}, n, n, 0.1f};
+        op->apply(planes, *settings);
+    };
+    apply(8);
+    auto [bigSeconds, smallSeconds] = TimeAWhileB([&] { apply(512); }, [&] { apply(8); });
+    EXPECT_LT(smallSeconds, bigSeconds / 4) << "the cached transfer waited for another size's computation";
+}
+
+TEST(ThreadSafety, OneCortexEditAppliedFromInsideTbbTasks) {
+    const EditOperator *op = FindEditOperator("cortex");
+    ASSERT_NE(op, nullptr);
+    auto settings = CortexSettingsForTest(op);
     WithWatchdog(std::chrono::seconds(120), "one cortex edit from TBB tasks", [&] {
-        tbb::task_arena arena(4);
+        tbb::task_arena arena(6);
         arena.execute([&] {
             // Alternating sizes make each apply recompute the settings' cached transfer delta.
-            tbb::parallel_for(0, 16, [&](int i) {
-                const int n = i % 2 ? 12 : 16;
-                std::vector<float> plane(size_t(n) * n, 0.5f);
-                EditPlanes planes{{std::span<float>(plane)}, n, n, 0.1f};
-                op->apply(planes, *settings);
-                for (float v : plane) ASSERT_TRUE(std::isfinite(v));
-                EXPECT_NEAR(plane[0], 0.5f, 0.5f);  // a constant plane stays near itself
-            });
+            tbb::parallel_for(
+                tbb::blocked_range<int>(0, 32, 1),
+                [&](const tbb::blocked_range<int> &r) {
+                    for (int i = r.begin(); i < r.end(); ++i) {
+                        if (i % 3 == 2) {  // other work: its thread is then free to steal nested tasks
+                            auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(2);
+                            while (std::chrono::steady_clock::now() < until) {
+                            }
+                            continue;
+                        }
+                        const int n = i % 3 ? 12 : 16;
+                        std::vector<float> plane(size_t(n) * n, 0.5f);
+                        EditPlanes planes{{std::span<float>(plane)}, n, n, 0.1f};
+                        op->apply(planes, *settings);
+                        for (float v : plane) ASSERT_TRUE(std::isfinite(v));
+                        EXPECT_NEAR(plane[0], 0.5f, 0.5f);  // a constant plane stays near itself
+                    }
+                },
+                tbb::simple_partitioner());
         });
     });
 }
