@@ -159,12 +159,10 @@ void DrawKernel(const std::vector<float> &g, const std::vector<float> &d, int ro
     WriteFloatImage(path, w, side, 3, px.data());
 }
 
-int RunLearn(const LearnArgs &a) {
-    const auto t0 = std::chrono::steady_clock::now();
-    auto bank = GaborBank::Create();
+// The training pairs of operator `a.op`, and what the operator file records about them.
+CortexTrainingSet LearnTrainingSet(const LearnArgs &a, nlohmann::json &training) {
+    const std::string &op = a.op;
     CortexTrainingSet set;
-    nlohmann::json training;
-    const std::string op = a.op;
     auto needImages = [&] {
         if (a.train.empty()) throw UserError("cortex learn " + op + ": give the training images with --train IMAGE...");
     };
@@ -198,6 +196,69 @@ int RunLearn(const LearnArgs &a) {
     } else {
         throw UserError("cortex learn: operator \"" + op + "\" unknown (identity, edge, bandpass, spotlight)");
     }
+    return set;
+}
+
+// The operator file: the learned and identity coefficients with the training record.
+CortexOperatorFile WriteLearnedOperator(const LearnArgs &a, const GaborBank &bank, const CortexTrainingSet &set,
+                                        const CortexLearned &learned, nlohmann::json training) {
+    const std::string &op = a.op;
+    CortexOperatorFile file;
+    file.operatorName = op;
+    file.fit = a.pooled ? "pooled" : "svd";
+    file.bankSeed = bank.Seed();
+    file.texelsPerDegree = set.texelsPerDegree;
+    file.coefficients = learned.coefficients;
+    file.identityCoefficients = learned.identityCoefficients;
+    file.residual = learned.residual;
+    file.editResidual = learned.editResidual;
+    if (!learned.singularValues.empty()) training["singular_values"] = learned.singularValues;
+    file.training = training;
+    WriteAtomically(a.output, [&](const std::string &tmp) {
+        FILE *f = std::fopen(tmp.c_str(), "wb");
+        if (!f) throw UserError(a.output + ": cannot write");
+        std::string text = CortexOperatorJson(file);
+        bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+        ok &= std::fclose(f) == 0;
+        if (!ok) throw UserError(a.output + ": write failed");
+    });
+    return file;
+}
+
+// The learned kernels: the --kernel picture, and for `edge` their agreement with the example edits.
+void ReportLearnedKernels(const LearnArgs &a, const GaborBank &bank, const CortexOperatorFile &file,
+                          const CortexTrainingSet &set) {
+    const std::string &op = a.op;
+    if (!a.kernel.empty() || op == "edge") {
+        const int n = 128;
+        auto g = CortexKernelImage(CortexTransfer(bank, file.coefficients, n, n, set.texelsPerDegree), n, n);
+        std::vector<double> diff(file.coefficients);
+        for (size_t i = 0; i < diff.size(); ++i) diff[i] -= file.identityCoefficients[i];
+        auto d = CortexKernelImage(CortexTransfer(bank, diff, n, n, set.texelsPerDegree), n, n);
+        if (op == "edge") {
+            // The mean example edit's kernel minus the identity, and the sign-inverted Laplacian
+            // with diagonal weights (Fig. 5.8), against the learned (G − G_I) δ.
+            auto mean = MeanEdgeEnhancementTransfer(a.seed, int(set.pairs.size()), n, n);
+            std::vector<float> delta(size_t(n) * n, 0.f);
+            delta[size_t(n / 2) * n + n / 2] = 1;
+            std::vector<float> e = delta;
+            ApplyEdgeEnhancement(e, n, n, mean);
+            e[size_t(n / 2) * n + n / 2] -= 1;
+            std::vector<double> lap = {-1, -1, -1, -1, 8, -1, -1, -1, -1};
+            std::printf("edge kernel (G - G_I) vs the mean example edit: correlation %.3f (7x7); vs the sign-inverted "
+                        "Laplacian with diagonal weights: %.3f (3x3)\n",
+                        Correlation(CentreCrop(d, n, n, 3), CentreCrop(e, n, n, 3)), Correlation(CentreCrop(d, n, n, 1), lap));
+        }
+        if (!a.kernel.empty()) DrawKernel(g, d, n, n, a.kernel);
+    }
+}
+
+int RunLearn(const LearnArgs &a) {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto bank = GaborBank::Create();
+    const std::string &op = a.op;
+    nlohmann::json training;
+    const CortexTrainingSet set = LearnTrainingSet(a, training);
     if (!(a.ridge >= 0)) throw UserError("--ridge must be >= 0");
     if (a.mmPerTexel < 0 || !std::isfinite(a.mmPerTexel)) throw UserError("--mm-per-texel must be > 0");
     nlohmann::json sources = nlohmann::json::array();
@@ -221,53 +282,14 @@ int RunLearn(const LearnArgs &a) {
     }
     if (!a.quiet) std::fprintf(stderr, "\n");
 
-    CortexOperatorFile file;
-    file.operatorName = op;
-    file.fit = a.pooled ? "pooled" : "svd";
-    file.bankSeed = bank->Seed();
-    file.texelsPerDegree = set.texelsPerDegree;
-    file.coefficients = learned.coefficients;
-    file.identityCoefficients = learned.identityCoefficients;
-    file.residual = learned.residual;
-    file.editResidual = learned.editResidual;
-    if (!learned.singularValues.empty()) training["singular_values"] = learned.singularValues;
-    file.training = training;
-    WriteAtomically(a.output, [&](const std::string &tmp) {
-        FILE *f = std::fopen(tmp.c_str(), "wb");
-        if (!f) throw UserError(a.output + ": cannot write");
-        std::string text = CortexOperatorJson(file);
-        bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-        ok &= std::fclose(f) == 0;
-        if (!ok) throw UserError(a.output + ": write failed");
-    });
+    const CortexOperatorFile file = WriteLearnedOperator(a, *bank, set, learned, training);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("%s: %s operator, %s fit over %zu pairs, residual %.3g (relative to |E T|)", a.output.c_str(), op.c_str(),
                 file.fit.c_str(), set.pairs.size(), learned.residual);
     if (learned.editResidual > 0) std::printf(", %.3g relative to the edit |E T - T|", learned.editResidual);
     std::printf(", %.1f s\n", secs);
 
-    if (!a.kernel.empty() || op == "edge") {
-        const int n = 128;
-        auto g = CortexKernelImage(CortexTransfer(*bank, file.coefficients, n, n, set.texelsPerDegree), n, n);
-        std::vector<double> diff(file.coefficients);
-        for (size_t i = 0; i < diff.size(); ++i) diff[i] -= file.identityCoefficients[i];
-        auto d = CortexKernelImage(CortexTransfer(*bank, diff, n, n, set.texelsPerDegree), n, n);
-        if (op == "edge") {
-            // The mean example edit's kernel minus the identity, and the sign-inverted Laplacian
-            // with diagonal weights (Fig. 5.8), against the learned (G − G_I) δ.
-            auto mean = MeanEdgeEnhancementTransfer(a.seed, int(set.pairs.size()), n, n);
-            std::vector<float> delta(size_t(n) * n, 0.f);
-            delta[size_t(n / 2) * n + n / 2] = 1;
-            std::vector<float> e = delta;
-            ApplyEdgeEnhancement(e, n, n, mean);
-            e[size_t(n / 2) * n + n / 2] -= 1;
-            std::vector<double> lap = {-1, -1, -1, -1, 8, -1, -1, -1, -1};
-            std::printf("edge kernel (G - G_I) vs the mean example edit: correlation %.3f (7x7); vs the sign-inverted "
-                        "Laplacian with diagonal weights: %.3f (3x3)\n",
-                        Correlation(CentreCrop(d, n, n, 3), CentreCrop(e, n, n, 3)), Correlation(CentreCrop(d, n, n, 1), lap));
-        }
-        if (!a.kernel.empty()) DrawKernel(g, d, n, n, a.kernel);
-    }
+    ReportLearnedKernels(a, *bank, file, set);
     return 0;
 }
 

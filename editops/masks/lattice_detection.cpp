@@ -59,35 +59,25 @@ void Reduce(P *a, P *b) {
     if (Cross(*a, *b) < 0) *b = -1.f * *b;
 }
 
-}  // namespace
-
-std::optional<Lattice> DetectLattice(const std::vector<float> &response, const std::vector<float> &combined, int w,
-                                     int h, int px, int py, const LatticeOptions &o, std::string *whyNot) {
-    auto fail = [&](const std::string &why) -> std::optional<Lattice> {
-        if (whyNot) *whyNot = why;
-        return std::nullopt;
-    };
-    // Response normalised by its maximum near the puncture.
-    const float r0 = ResponseAtPuncture(response, w, h, px, py);
-    if (!(r0 > 0)) return fail("the pushpin gives no response at its own puncture");
-    cv::Mat R(h, w, CV_32F);
-    for (size_t i = 0; i < response.size(); ++i) R.ptr<float>()[i] = response[i] / r0;
-
-    // Peaks: local maxima over a 9 x 9 window above the threshold, first in raster order wins a plateau.
+// Local maxima of R over a 9 x 9 window at or above `threshold`; the first in raster order wins a plateau.
+std::vector<P> ResponsePeaks(const cv::Mat &R, float threshold) {
+    const int w = R.cols, h = R.rows;
     cv::Mat dil;
     cv::dilate(R, dil, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(9, 9)));
     std::vector<P> peaks;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             float v = R.at<float>(y, x);
-            if (v < o.peakThreshold || v < dil.at<float>(y, x)) continue;
+            if (v < threshold || v < dil.at<float>(y, x)) continue;
             bool dup = false;
             for (const P &q : peaks) dup |= std::abs(q.x - x) <= 4 && std::abs(q.y - y) <= 4;
             if (!dup) peaks.push_back({float(x), float(y)});
         }
-    if (peaks.size() < 5) return fail("the pushpin response has " + std::to_string(peaks.size()) + " peak(s), fewer than 5");
+    return peaks;
+}
 
-    // Differences to each peak's 6 nearest peaks, sign-canonical.
+// Each peak's differences to its 6 nearest peaks (at least 6 texels away), sign-canonical.
+std::vector<P> NeighbourDifferences(const std::vector<P> &peaks) {
     std::vector<P> diffs;
     for (const P &p : peaks) {
         std::vector<std::pair<float, P>> near;
@@ -100,29 +90,11 @@ std::optional<Lattice> DetectLattice(const std::vector<float> &response, const s
             diffs.push_back(d);
         }
     }
-    Lattice L;
-    L.peaks = int(peaks.size());
-    int s1 = Cluster(diffs, [](P) { return true; }, &L.t1);
-    int s2 = s1 ? Cluster(diffs, [&](P c) { return std::abs(Cross(L.t1, c)) > 0.5f * Len(L.t1) * Len(c); }, &L.t2) : 0;
-    if (s1 < 3 || s2 < 3) return fail("no two independent repeating translations among the pushpin peaks");
-    Reduce(&L.t1, &L.t2);
-    const float tmin = std::min(Len(L.t1), Len(L.t2)), tmax = std::max(Len(L.t1), Len(L.t2));
-    if (tmin < 4) return fail("the repetition is shorter than 4 texels");
+    return diffs;
+}
 
-    // Seed: the peak nearest the puncture.
-    P seed = peaks[0];
-    for (const P &p : peaks)
-        if (Len(p - P{float(px), float(py)}) < Len(seed - P{float(px), float(py)})) seed = p;
-
-    // Observation: NCC with the seed tile on the combined map (lightness + pushpin response).
-    const int dw = std::max(3, int(std::lround(0.5f * tmax)));
-    cv::Mat C(h, w, CV_32F, const_cast<float *>(combined.data())), Cp;
-    cv::copyMakeBorder(C, Cp, dw, dw, dw, dw, cv::BORDER_REFLECT);
-    cv::Mat tmpl = Cp(cv::Rect(int(seed.x), int(seed.y), 2 * dw + 1, 2 * dw + 1)).clone();
-    cv::Mat obs;
-    cv::matchTemplate(Cp, tmpl, obs, cv::TM_CCOEFF_NORMED);
-
-    // Vertex range: every vertex whose cell can touch the map.
+// The vertex index range of L: every vertex whose cell can touch the w x h map.
+void SetVertexRange(Lattice &L, P seed, int w, int h, float tmax) {
     const float det = Cross(L.t1, L.t2);
     float imin = 1e9f, imax = -1e9f, jmin = 1e9f, jmax = -1e9f;
     for (P c : {P{-tmax, -tmax}, P{w + tmax, -tmax}, P{-tmax, h + tmax}, P{w + tmax, h + tmax}}) {
@@ -132,6 +104,12 @@ std::optional<Lattice> DetectLattice(const std::vector<float> &response, const s
     }
     L.i0 = int(std::floor(imin)), L.j0 = int(std::floor(jmin));
     L.ni = int(std::ceil(imax)) - L.i0 + 1, L.nj = int(std::ceil(jmax)) - L.j0 + 1;
+}
+
+// Places every vertex of L from the seed outwards (breadth first in |i| + |j|), each at the best
+// match of `obs` near its prediction from placed neighbours, then refines them by ICM sweeps.
+void GrowLattice(Lattice &L, P seed, const cv::Mat &obs, float tmin, const LatticeOptions &o) {
+    const int w = obs.cols, h = obs.rows;
     const size_t nv = size_t(L.ni) * L.nj;
     L.vertex.assign(nv, P{});
     L.matched.assign(nv, 0);
@@ -204,6 +182,49 @@ std::optional<Lattice> DetectLattice(const std::vector<float> &response, const s
             L.matched[idx(i, j)] = match(pred, &x);
             L.vertex[idx(i, j)] = L.matched[idx(i, j)] ? x : pred;
         }
+}
+
+}  // namespace
+
+std::optional<Lattice> DetectLattice(const std::vector<float> &response, const std::vector<float> &combined, int w,
+                                     int h, int px, int py, const LatticeOptions &o, std::string *whyNot) {
+    auto fail = [&](const std::string &why) -> std::optional<Lattice> {
+        if (whyNot) *whyNot = why;
+        return std::nullopt;
+    };
+    // Response normalised by its maximum near the puncture.
+    const float r0 = ResponseAtPuncture(response, w, h, px, py);
+    if (!(r0 > 0)) return fail("the pushpin gives no response at its own puncture");
+    cv::Mat R(h, w, CV_32F);
+    for (size_t i = 0; i < response.size(); ++i) R.ptr<float>()[i] = response[i] / r0;
+    const std::vector<P> peaks = ResponsePeaks(R, o.peakThreshold);
+    if (peaks.size() < 5) return fail("the pushpin response has " + std::to_string(peaks.size()) + " peak(s), fewer than 5");
+
+    const std::vector<P> diffs = NeighbourDifferences(peaks);
+    Lattice L;
+    L.peaks = int(peaks.size());
+    int s1 = Cluster(diffs, [](P) { return true; }, &L.t1);
+    int s2 = s1 ? Cluster(diffs, [&](P c) { return std::abs(Cross(L.t1, c)) > 0.5f * Len(L.t1) * Len(c); }, &L.t2) : 0;
+    if (s1 < 3 || s2 < 3) return fail("no two independent repeating translations among the pushpin peaks");
+    Reduce(&L.t1, &L.t2);
+    const float tmin = std::min(Len(L.t1), Len(L.t2)), tmax = std::max(Len(L.t1), Len(L.t2));
+    if (tmin < 4) return fail("the repetition is shorter than 4 texels");
+
+    // Seed: the peak nearest the puncture.
+    P seed = peaks[0];
+    for (const P &p : peaks)
+        if (Len(p - P{float(px), float(py)}) < Len(seed - P{float(px), float(py)})) seed = p;
+
+    // Observation: NCC with the seed tile on the combined map (lightness + pushpin response).
+    const int dw = std::max(3, int(std::lround(0.5f * tmax)));
+    cv::Mat C(h, w, CV_32F, const_cast<float *>(combined.data())), Cp;
+    cv::copyMakeBorder(C, Cp, dw, dw, dw, dw, cv::BORDER_REFLECT);
+    cv::Mat tmpl = Cp(cv::Rect(int(seed.x), int(seed.y), 2 * dw + 1, 2 * dw + 1)).clone();
+    cv::Mat obs;
+    cv::matchTemplate(Cp, tmpl, obs, cv::TM_CCOEFF_NORMED);
+
+    SetVertexRange(L, seed, w, h, tmax);
+    GrowLattice(L, seed, obs, tmin, o);
     return L;
 }
 

@@ -66,12 +66,8 @@ cv::Mat WarpByFlow(const cv::Mat &in, const std::vector<float> &flow, int s, con
     return out;
 }
 
-}  // namespace
-
-TileMaskResult BuildTileMask(const Lattice &L, const std::vector<float> &lightness, const std::vector<float> &alpha,
-                             int w, int h, const TileMaskOptions &o) {
-    TileMaskResult r;
-    // Cells and the tile size.
+// The cells of L that touch the w x h map (H left empty), and the longest edge of a complete one.
+std::vector<Cell> CellsOnTheMap(const Lattice &L, int w, int h, float *longestEdge) {
     std::vector<Cell> cells;
     float longest = 0;
     for (int j = L.j0; j + 1 < L.j0 + L.nj; ++j)
@@ -88,6 +84,68 @@ TileMaskResult BuildTileMask(const Lattice &L, const std::vector<float> &lightne
                     longest = std::max(longest, std::hypot(a.x - b.x, a.y - b.y));
                 }
         }
+    *longestEdge = longest;
+    return cells;
+}
+
+// The model tile (Eq. 3.12): the complete cell whose lightness is nearest all other complete cells'.
+int ModelTile(const std::vector<Cell> &cells, const std::vector<cv::Mat> &tl) {
+    const size_t nc = cells.size();
+    int model = -1;
+    double best = 1e300;
+    for (size_t a = 0; a < nc; ++a) {
+        if (!cells[a].complete) continue;
+        double sum = 0;
+        for (size_t b = 0; b < nc; ++b)
+            if (cells[b].complete && a != b) sum += cv::norm(tl[a], tl[b], cv::NORM_L2);
+        if (sum < best) best = sum, model = int(a);
+    }
+    return model;
+}
+
+// Writes the square image B (S x S) onto the texels of `cell` not yet covered by an earlier cell.
+void PaintCellFromSquare(const Cell &cell, const cv::Mat &B, int S, int w, int h, std::vector<char> &covered,
+                         std::vector<float> &alpha) {
+    const cv::Point2f square[4] = {{0, 0}, {float(S), 0}, {float(S), float(S)}, {0, float(S)}};
+    cv::Mat Hinv = cell.H.inv();
+    std::vector<cv::Point2f> corners, pts, sq;
+    for (const auto &c : square) corners.push_back(c);
+    cv::perspectiveTransform(corners, pts, cell.H);
+    float minx = 1e9f, maxx = -1e9f, miny = 1e9f, maxy = -1e9f;
+    for (auto &p : pts) minx = std::min(minx, p.x), maxx = std::max(maxx, p.x), miny = std::min(miny, p.y), maxy = std::max(maxy, p.y);
+    int x0 = std::max(0, int(std::floor(minx)) - 1), x1 = std::min(w - 1, int(std::ceil(maxx)) + 1);
+    int y0 = std::max(0, int(std::floor(miny)) - 1), y1 = std::min(h - 1, int(std::ceil(maxy)) + 1);
+    if (x0 > x1 || y0 > y1) return;
+    std::vector<cv::Point2f> centres;
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) centres.push_back({float(x), float(y)});
+    cv::perspectiveTransform(centres, sq, Hinv);
+    size_t n = 0;
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x, ++n) {
+            float u = sq[n].x, v = sq[n].y;
+            // Cells share their edges; a texel on one belongs to the first cell that claims
+            // it (the tolerance keeps rounding from leaving it to neither).
+            const float eps = 1e-3f * S;
+            if (covered[size_t(y) * w + x] || u < -eps || v < -eps || u >= S + eps || v >= S + eps) continue;
+            float fx = std::min(u, S - 1.f), fy = std::min(v, S - 1.f);
+            int ix = std::min(int(fx), S - 2), iy = std::min(int(fy), S - 2);
+            float ax = fx - ix, ay = fy - iy;
+            float val = (1 - ay) * ((1 - ax) * B.at<float>(iy, ix) + ax * B.at<float>(iy, ix + 1)) +
+                        ay * ((1 - ax) * B.at<float>(iy + 1, ix) + ax * B.at<float>(iy + 1, ix + 1));
+            alpha[size_t(y) * w + x] = std::clamp(val, 0.f, 1.f);
+            covered[size_t(y) * w + x] = 1;
+        }
+}
+
+}  // namespace
+
+TileMaskResult BuildTileMask(const Lattice &L, const std::vector<float> &lightness, const std::vector<float> &alpha,
+                             int w, int h, const TileMaskOptions &o) {
+    TileMaskResult r;
+    // Cells and the tile size.
+    float longest = 0;
+    std::vector<Cell> cells = CellsOnTheMap(L, w, h, &longest);
     for (const Cell &c : cells) r.completeTiles += c.complete;
     if (r.completeTiles < 2) throw std::runtime_error("the lattice has fewer than two complete cells inside the map");
     const int S = std::max(8, int(std::ceil(longest)));
@@ -115,14 +173,7 @@ TileMaskResult BuildTileMask(const Lattice &L, const std::vector<float> &lightne
         cv::warpPerspective(ones, tv[k], M, cv::Size(S, S), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, 0);
     });
     // Model tile (Eq. 3.12) among the complete cells.
-    double best = 1e300;
-    for (size_t a = 0; a < nc; ++a) {
-        if (!cells[a].complete) continue;
-        double sum = 0;
-        for (size_t b = 0; b < nc; ++b)
-            if (cells[b].complete && a != b) sum += cv::norm(tl[a], tl[b], cv::NORM_L2);
-        if (sum < best) best = sum, r.modelTile = int(a);
-    }
+    r.modelTile = ModelTile(cells, tl);
     const cv::Mat &model = tl[size_t(r.modelTile)];
     r.modelLightness.assign(model.ptr<float>(), model.ptr<float>() + size_t(S) * S);
 
@@ -162,38 +213,7 @@ TileMaskResult BuildTileMask(const Lattice &L, const std::vector<float> &lightne
     std::vector<char> covered(size_t(w) * h, 0);
     std::vector<cv::Mat> back(nc);
     tbb::parallel_for(size_t(0), nc, [&](size_t k) { back[k] = WarpByFlow(avg, flows[k], S, o, true); });
-    for (size_t k = 0; k < nc; ++k) {
-        cv::Mat Hinv = cells[k].H.inv();
-        std::vector<cv::Point2f> corners, pts, sq;
-        for (const auto &c : square) corners.push_back(c);
-        cv::perspectiveTransform(corners, pts, cells[k].H);
-        float minx = 1e9f, maxx = -1e9f, miny = 1e9f, maxy = -1e9f;
-        for (auto &p : pts) minx = std::min(minx, p.x), maxx = std::max(maxx, p.x), miny = std::min(miny, p.y), maxy = std::max(maxy, p.y);
-        int x0 = std::max(0, int(std::floor(minx)) - 1), x1 = std::min(w - 1, int(std::ceil(maxx)) + 1);
-        int y0 = std::max(0, int(std::floor(miny)) - 1), y1 = std::min(h - 1, int(std::ceil(maxy)) + 1);
-        if (x0 > x1 || y0 > y1) continue;
-        std::vector<cv::Point2f> centres;
-        for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x) centres.push_back({float(x), float(y)});
-        cv::perspectiveTransform(centres, sq, Hinv);
-        const cv::Mat &B = back[k];
-        size_t n = 0;
-        for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x, ++n) {
-                float u = sq[n].x, v = sq[n].y;
-                // Cells share their edges; a texel on one belongs to the first cell that claims
-                // it (the tolerance keeps rounding from leaving it to neither).
-                const float eps = 1e-3f * S;
-                if (covered[size_t(y) * w + x] || u < -eps || v < -eps || u >= S + eps || v >= S + eps) continue;
-                float fx = std::min(u, S - 1.f), fy = std::min(v, S - 1.f);
-                int ix = std::min(int(fx), S - 2), iy = std::min(int(fy), S - 2);
-                float ax = fx - ix, ay = fy - iy;
-                float val = (1 - ay) * ((1 - ax) * B.at<float>(iy, ix) + ax * B.at<float>(iy, ix + 1)) +
-                            ay * ((1 - ax) * B.at<float>(iy + 1, ix) + ax * B.at<float>(iy + 1, ix + 1));
-                r.alpha[size_t(y) * w + x] = std::clamp(val, 0.f, 1.f);
-                covered[size_t(y) * w + x] = 1;
-            }
-    }
+    for (size_t k = 0; k < nc; ++k) PaintCellFromSquare(cells[k], back[k], S, w, h, covered, r.alpha);
     for (char c : covered) r.uncovered += !c;
     return r;
 }

@@ -23,22 +23,9 @@ namespace {
 constexpr int kSuper = 8;  // 8 x 8 subsamples per texel for coverage and height
 
 float Frac(float v) { return v - std::floor(v); }
-}  // namespace
-
-MatgenResult GenerateNearRegular(const NearRegularPattern &pattern, const MatgenOptions &o) {
-    if (o.size < 8 || o.size > 8192) throw std::invalid_argument("--size must lie in [8, 8192]");
-    if (!(o.mmPerTexel > 0)) throw std::invalid_argument("--mm-per-texel must be positive");
-    MatgenResult res;
-    if (o.customLattice) {
-        res.a1 = o.a1;
-        res.a2 = o.a2;
-    } else {
-        pattern.DefaultLattice(o.size, &res.a1, &res.a2);
-    }
-    float det = res.a1.x * res.a2.y - res.a1.y * res.a2.x;
-    if (std::abs(det) < 1) throw std::invalid_argument("lattice vectors are (nearly) parallel or shorter than a texel");
-    const float n = float(o.size);
-    Deformation &def = res.deformation;
+// The bulge and the fold, placed at random by the seed (amplitudes from the options when given).
+Deformation RandomDeformation(float n, const MatgenOptions &o) {
+    Deformation def;
     RNG rng(o.seed, 0x9e3779b97f4a7c15ull);
     def.bulgeCenter = Vector2f(n * (0.3f + 0.4f * rng.Uniform()), n * (0.3f + 0.4f * rng.Uniform()));
     def.bulgeSigma = n * 0.15f;
@@ -48,15 +35,15 @@ MatgenResult GenerateNearRegular(const NearRegularPattern &pattern, const Matgen
     def.foldOffset = n * (0.4f + 0.2f * rng.Uniform()) * (def.foldNormal.x + def.foldNormal.y);
     def.foldWidth = n * 0.05f;
     def.foldAmplitude = o.fold >= 0 ? o.fold : n / 64;
-    res.foreground = pattern.Foreground();
-    res.background = pattern.Background();
+    return def;
+}
 
+// Foreground coverage, relief height (mm) and exponent-swap share per texel, 8 x 8 subsamples of
+// the deformed lattice each.
+void SampleCells(const NearRegularPattern &pattern, MatgenResult &res, const MatgenOptions &o, float det,
+                 std::vector<float> &height, std::vector<float> &swapFrac) {
     const int w = o.size;
-    const size_t texels = size_t(w) * w;
-    std::vector<float> planes[14];
-    for (auto &p : planes) p.resize(texels);
-    res.mask.resize(texels);
-    std::vector<float> height(texels), swapFrac(texels);
+    const Deformation &def = res.deformation;
     // Inverse lattice: cell coordinates (u, v) of a texel-space point.
     const float i00 = res.a2.y / det, i01 = -res.a2.x / det, i10 = -res.a1.y / det, i11 = res.a1.x / det;
     // Rows are independent: parallel, and deterministic whatever the thread count.
@@ -82,6 +69,13 @@ MatgenResult GenerateNearRegular(const NearRegularPattern &pattern, const Matgen
         if (o.progress) o.progress(1);
     });
 
+}
+
+// The Ashikhmin-Shirley parameters (planes Rd.RGB, Rs.RGB, nu, nv) mixed by coverage, with the
+// pattern's colour and exponent noise.
+void MixRegionParameters(const NearRegularPattern &pattern, const MatgenResult &res, const MatgenOptions &o,
+                         const std::vector<float> &swapFrac, std::vector<float> *planes) {
+    const int w = o.size;
     ValueNoise colourNoise(o.seed * 7919u + 1), expNoiseFg(o.seed * 7919u + 2), expNoiseBg(o.seed * 7919u + 3);
     const float noiseScale = std::max(2.f, std::min(Length(Vector3f(res.a1.x, res.a1.y, 0)),
                                                     Length(Vector3f(res.a2.x, res.a2.y, 0))) / 4);
@@ -112,8 +106,10 @@ MatgenResult GenerateNearRegular(const NearRegularPattern &pattern, const Matgen
             planes[6][i] = std::max(nu, 0.f);
             planes[7][i] = std::max(nv, 0.f);
         }
-    // Tangent-space normals from the height field (central differences, wrap-around).
-    const float mm = o.mmPerTexel;
+}
+
+// Planes N.X, N.Y, N.Z and H from the height field (central differences, wrap-around).
+void NormalsFromHeight(const std::vector<float> &height, int w, float mm, std::vector<float> *planes) {
     for (int y = 0; y < w; ++y)
         for (int x = 0; x < w; ++x) {
             auto H = [&](int xx, int yy) { return height[size_t((yy + w) % w) * w + (xx + w) % w]; };
@@ -125,6 +121,36 @@ MatgenResult GenerateNearRegular(const NearRegularPattern &pattern, const Matgen
             planes[10][i] = nrm.z;
             planes[11][i] = height[i];
         }
+}
+
+}  // namespace
+
+MatgenResult GenerateNearRegular(const NearRegularPattern &pattern, const MatgenOptions &o) {
+    if (o.size < 8 || o.size > 8192) throw std::invalid_argument("--size must lie in [8, 8192]");
+    if (!(o.mmPerTexel > 0)) throw std::invalid_argument("--mm-per-texel must be positive");
+    MatgenResult res;
+    if (o.customLattice) {
+        res.a1 = o.a1;
+        res.a2 = o.a2;
+    } else {
+        pattern.DefaultLattice(o.size, &res.a1, &res.a2);
+    }
+    float det = res.a1.x * res.a2.y - res.a1.y * res.a2.x;
+    if (std::abs(det) < 1) throw std::invalid_argument("lattice vectors are (nearly) parallel or shorter than a texel");
+    const float n = float(o.size);
+    res.deformation = RandomDeformation(n, o);
+    res.foreground = pattern.Foreground();
+    res.background = pattern.Background();
+
+    const int w = o.size;
+    const size_t texels = size_t(w) * w;
+    std::vector<float> planes[14];
+    for (auto &p : planes) p.resize(texels);
+    res.mask.resize(texels);
+    std::vector<float> height(texels), swapFrac(texels);
+    SampleCells(pattern, res, o, det, height, swapFrac);
+    MixRegionParameters(pattern, res, o, swapFrac, planes);
+    NormalsFromHeight(height, w, o.mmPerTexel, planes);
     TextureStack stack(w, w, o.mmPerTexel);
     const char *names[12] = {"Rd.R", "Rd.G", "Rd.B", "Rs.R", "Rs.G", "Rs.B", "nu", "nv", "N.X", "N.Y", "N.Z", "H"};
     for (int k = 0; k < 12; ++k) stack.AddPlane(names[k], std::move(planes[k]));

@@ -109,17 +109,22 @@ std::string Cell(const RegionMetrics &m) {
 
 }  // namespace
 
-void WriteCompareReport(const CompareResult &r, const std::string &dir, const CompareReportInfo &info) {
-    fs::create_directories(dir);
-    const PixelBounds &b = r.a->Bounds();
-    const int w = b.Width(), h = b.Height();
-    const std::vector<RGB> A = r.a->Pixels(), B = r.b->Pixels(), &C = r.c;
-    const std::pair<const char *, const std::vector<RGB> *> images[] = {{"A", &A}, {"B", &B}, {"C", &C}};
-    for (auto [name, px] : images) {
-        WriteExr((fs::path(dir) / (std::string(name) + ".exr")).string(), *px, w, h);
-        WritePng((fs::path(dir) / (std::string(name) + ".png")).string(), ToBgr8(*px, w, h));
-    }
+namespace {
+
+// What the page shows besides A, B and C: the false-colour scales, the crop regions (pixel index,
+// -1 when there is none), the video's name in the report folder.
+struct ReportFigures {
     double scaleBA = 0, scaleCB = 0;
+    std::vector<std::pair<std::string, int>> crops;
+    std::string video;
+};
+using ReportImages = std::vector<std::pair<const char *, const std::vector<RGB> *>>;
+
+// The difference, SSIM and crop images.
+ReportFigures WriteComparisonImages(const CompareResult &r, const std::string &dir, const ReportImages &images, int w, int h) {
+    ReportFigures f;
+    double &scaleBA = f.scaleBA, &scaleCB = f.scaleCB;
+    const std::vector<RGB> &A = *images[0].second, &B = *images[1].second, &C = *images[2].second;
     WritePng((fs::path(dir) / "diff_BA.png").string(), FalseColourDiff(B, A, w, h, r.textureMask, &scaleBA));
     WritePng((fs::path(dir) / "diff_CB.png").string(), FalseColourDiff(C, B, w, h, r.textureMask, &scaleCB));
     {
@@ -133,7 +138,8 @@ void WriteCompareReport(const CompareResult &r, const std::string &dir, const Co
     }
     // Crops around a frontal and a grazing texture pixel, 4x nearest-neighbour.
     const int side = std::max(16, std::min(w, h) / 5);
-    std::vector<std::pair<std::string, int>> crops = {{"frontal", PickPixel(r, 1.f, 0.9f, 1.f)},
+    auto &crops = f.crops;
+    crops = {{"frontal", PickPixel(r, 1.f, 0.9f, 1.f)},
                                                       {"grazing", PickPixel(r, 0.35f, 0.f, 0.5f)}};
     for (auto &[region, at] : crops) {
         if (at < 0) continue;
@@ -146,16 +152,10 @@ void WriteCompareReport(const CompareResult &r, const std::string &dir, const Co
             WritePng((fs::path(dir) / ("crop_" + region + "_" + name + ".png")).string(), big);
         }
     }
-    std::string video;
-    if (!info.video.empty()) {
-        video = "turntable.mp4";
-        std::error_code ec;
-        const fs::path dst = fs::path(dir) / video;
-        if (!(fs::exists(dst) && fs::equivalent(info.video, dst)))
-            fs::copy_file(info.video, dst, fs::copy_options::overwrite_existing, ec);
-        if (ec) throw UserError(info.video + ": cannot copy the video into " + dir + ": " + ec.message());
-    }
+    return f;
+}
 
+void WriteMetricsJson(const CompareResult &r, const std::string &dir, const CompareReportInfo &info, const ReportFigures &f) {
     nlohmann::json m;
     m["scene"] = info.sceneName;
     m["texture"] = info.texture;
@@ -169,11 +169,18 @@ void WriteCompareReport(const CompareResult &r, const std::string &dir, const Co
     m["frontal"]["cos_view"] = "> 0.9";
     m["grazing"] = Json(r.grazing);
     m["grazing"]["cos_view"] = "< 0.5";
-    m["false_colour_scale"] = {{"diff_BA", scaleBA}, {"diff_CB", scaleCB}};
+    m["false_colour_scale"] = {{"diff_BA", f.scaleBA}, {"diff_CB", f.scaleCB}};
     WriteAtomically((fs::path(dir) / "metrics.json").string(), [&](const std::string &tmp) {
         std::ofstream(tmp) << m.dump(2) << "\n";
     });
 
+}
+
+std::string ComparisonHtml(const CompareResult &r, const CompareReportInfo &info, const ReportFigures &f,
+                           const ReportImages &images, int w, int h) {
+    const double scaleBA = f.scaleBA, scaleCB = f.scaleCB;
+    const auto &crops = f.crops;
+    const std::string &video = f.video;
     std::ostringstream html;
     html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>bendrt compare: " << Escape(info.edit)
          << "</title>\n<style>body{font-family:sans-serif;background:#1e1e1e;color:#ddd;margin:1.5em}"
@@ -216,7 +223,34 @@ void WriteCompareReport(const CompareResult &r, const std::string &dir, const Co
             "i.naturalWidth>0));document.body.dataset.imagesLoaded=bad.length?'broken:'+bad.length:'all';"
             "bad.forEach(i=>console.error('image did not load: '+i.getAttribute('src')));});</script>\n"
          << "</body></html>\n";
-    WriteAtomically((fs::path(dir) / "index.html").string(), [&](const std::string &tmp) { std::ofstream(tmp) << html.str(); });
+    return html.str();
+}
+
+}  // namespace
+
+void WriteCompareReport(const CompareResult &r, const std::string &dir, const CompareReportInfo &info) {
+    fs::create_directories(dir);
+    const PixelBounds &b = r.a->Bounds();
+    const int w = b.Width(), h = b.Height();
+    const std::vector<RGB> A = r.a->Pixels(), B = r.b->Pixels(), &C = r.c;
+    const ReportImages images = {{"A", &A}, {"B", &B}, {"C", &C}};
+    for (auto [name, px] : images) {
+        WriteExr((fs::path(dir) / (std::string(name) + ".exr")).string(), *px, w, h);
+        WritePng((fs::path(dir) / (std::string(name) + ".png")).string(), ToBgr8(*px, w, h));
+    }
+    ReportFigures figures = WriteComparisonImages(r, dir, images, w, h);
+    if (!info.video.empty()) {
+        figures.video = "turntable.mp4";
+        std::error_code ec;
+        const fs::path dst = fs::path(dir) / figures.video;
+        if (!(fs::exists(dst) && fs::equivalent(info.video, dst)))
+            fs::copy_file(info.video, dst, fs::copy_options::overwrite_existing, ec);
+        if (ec) throw UserError(info.video + ": cannot copy the video into " + dir + ": " + ec.message());
+    }
+
+    WriteMetricsJson(r, dir, info, figures);
+    const std::string html = ComparisonHtml(r, info, figures, images, w, h);
+    WriteAtomically((fs::path(dir) / "index.html").string(), [&](const std::string &tmp) { std::ofstream(tmp) << html; });
 }
 
 }  // namespace bendrt

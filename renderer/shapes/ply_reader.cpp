@@ -88,16 +88,15 @@ class Reader {
     Format format_;
 };
 
-}  // namespace
-
-MeshData ReadPlyMesh(const std::string &path) {
-    std::string data = ReadFileBytes(path);  // .ply.gz inflated, as pbrt-v4 does
-
-    if (data.compare(0, 4, "ply\n") != 0 && data.compare(0, 5, "ply\r\n") != 0)
-        throw UserError(path + ":1: not a PLY file (missing \"ply\" magic)");
-    // Header: text lines up to "end_header".
+struct PlyHeader {
     std::vector<Element> elements;
     Format format = Format::Ascii;
+    size_t bodyStart = 0;  // the byte after "end_header\n"
+};
+
+// The header: text lines up to "end_header"; errors name the header line.
+PlyHeader ParsePlyHeader(const std::string &path, const std::string &data) {
+    PlyHeader h;
     bool haveFormat = false;
     size_t pos = 0;
     int lineNo = 0;
@@ -126,9 +125,9 @@ MeshData ReadPlyMesh(const std::string &path) {
         if (word == "format") {
             std::string f, version;
             ls >> f >> version;
-            if (f == "ascii") format = Format::Ascii;
-            else if (f == "binary_little_endian") format = Format::BinaryLE;
-            else if (f == "binary_big_endian") format = Format::BinaryBE;
+            if (f == "ascii") h.format = Format::Ascii;
+            else if (f == "binary_little_endian") h.format = Format::BinaryLE;
+            else if (f == "binary_big_endian") h.format = Format::BinaryBE;
             else headerError("unknown PLY format \"" + f + "\"");
             haveFormat = true;
         } else if (word == "element") {
@@ -137,9 +136,9 @@ MeshData ReadPlyMesh(const std::string &path) {
             ls >> e.name >> count;
             if (!ls || count < 0) headerError("malformed element line");
             e.count = size_t(count);
-            elements.push_back(e);
+            h.elements.push_back(e);
         } else if (word == "property") {
-            if (elements.empty()) headerError("property before any element");
+            if (h.elements.empty()) headerError("property before any element");
             Property p;
             std::string t;
             ls >> t;
@@ -152,83 +151,104 @@ MeshData ReadPlyMesh(const std::string &path) {
                 if (!TypeSize(p.type)) headerError("unknown property type \"" + t + "\"");
             }
             if (!ls) headerError("malformed property line");
-            elements.back().props.push_back(p);
+            h.elements.back().props.push_back(p);
         } else {
             headerError("unexpected header keyword \"" + word + "\"");
         }
     }
     if (!haveFormat) headerError("PLY header has no format line");
+    h.bodyStart = pos;
+    return h;
+}
 
-    // Bound the counts by the bytes available, so a corrupt count cannot allocate gigabytes:
-    // each entry needs at least its scalar sizes (binary) or two characters per value (ASCII).
-    size_t remaining = data.size() - pos;
-    for (const auto &e : elements) {
+// Bounds the counts by the bytes available, so a corrupt count cannot allocate gigabytes:
+// each entry needs at least its scalar sizes (binary) or two characters per value (ASCII).
+void CheckElementCounts(const std::string &path, const PlyHeader &h, size_t fileSize) {
+    size_t remaining = fileSize - h.bodyStart;
+    for (const auto &e : h.elements) {
         size_t minBytes = 0;
         for (const auto &p : e.props)
-            minBytes += format == Format::Ascii ? 2 : size_t(TypeSize(p.countType.empty() ? p.type : p.countType));
+            minBytes += h.format == Format::Ascii ? 2 : size_t(TypeSize(p.countType.empty() ? p.type : p.countType));
         if (minBytes > 0 && e.count > remaining / minBytes)
             throw UserError(path + ": element \"" + e.name + "\" claims " + std::to_string(e.count) +
                             " entries, more than the file can hold");
         remaining -= std::min(remaining, e.count * minBytes);
     }
+}
 
+// Reads a list property's entries and drops them.
+void SkipList(Reader &r, const Property &p) {
+    int c = r.ReadInt(p.countType, "list length", 0, 1e6);
+    for (int j = 0; j < c; ++j) r.Read(p.type);
+}
+
+// Positions, and normals and uvs where the element has all their components.
+void ReadVertices(const std::string &path, Reader &r, const Element &e, MeshData *mesh) {
+    int ix = -1, iy = -1, iz = -1, inx = -1, iny = -1, inz = -1, iu = -1, iv = -1;
+    for (int i = 0; i < int(e.props.size()); ++i) {
+        const std::string &n = e.props[i].name;
+        if (n == "x") ix = i; else if (n == "y") iy = i; else if (n == "z") iz = i;
+        else if (n == "nx") inx = i; else if (n == "ny") iny = i; else if (n == "nz") inz = i;
+        else if (n == "u" || n == "s" || n == "texture_u" || n == "texture_s") iu = i;
+        else if (n == "v" || n == "t" || n == "texture_v" || n == "texture_t") iv = i;
+    }
+    if (ix < 0 || iy < 0 || iz < 0) throw UserError(path + ": vertex element lacks x, y or z");
+    bool hasN = inx >= 0 && iny >= 0 && inz >= 0, hasUV = iu >= 0 && iv >= 0;
+    std::vector<double> vals(e.props.size());
+    for (size_t k = 0; k < e.count; ++k) {
+        for (size_t i = 0; i < e.props.size(); ++i) {
+            if (!e.props[i].countType.empty()) SkipList(r, e.props[i]);
+            else vals[i] = r.Read(e.props[i].type);
+        }
+        mesh->p.emplace_back(float(vals[ix]), float(vals[iy]), float(vals[iz]));
+        if (hasN) mesh->n.emplace_back(float(vals[inx]), float(vals[iny]), float(vals[inz]));
+        if (hasUV) mesh->uv.emplace_back(float(vals[iu]), float(vals[iv]));
+    }
+}
+
+// Faces as triangle fans of their vertex_indices (vertex_index) lists; other properties skipped.
+void ReadFaces(Reader &r, const Element &e, MeshData *mesh) {
+    for (size_t k = 0; k < e.count; ++k) {
+        for (const auto &p : e.props) {
+            bool isIndices = p.name == "vertex_indices" || p.name == "vertex_index";
+            if (p.countType.empty()) {
+                r.Read(p.type);
+                continue;
+            }
+            int c = r.ReadInt(p.countType, "face " + std::to_string(k) + ": vertex count", 0, 1e6);
+            std::vector<int> idx(c);
+            for (int j = 0; j < c; ++j) idx[j] = r.ReadInt(p.type, "face " + std::to_string(k) + ": index", -2147483648.0, 2147483647.0);
+            if (!isIndices) continue;
+            if (c < 3) r.Fail("face " + std::to_string(k) + " has fewer than 3 vertices");
+            for (int j = 1; j + 1 < c; ++j) {
+                mesh->indices.push_back(idx[0]);
+                mesh->indices.push_back(idx[j]);
+                mesh->indices.push_back(idx[j + 1]);
+            }
+        }
+    }
+}
+
+}  // namespace
+
+MeshData ReadPlyMesh(const std::string &path) {
+    std::string data = ReadFileBytes(path);  // .ply.gz inflated, as pbrt-v4 does
+    if (data.compare(0, 4, "ply\n") != 0 && data.compare(0, 5, "ply\r\n") != 0)
+        throw UserError(path + ":1: not a PLY file (missing \"ply\" magic)");
+    const PlyHeader h = ParsePlyHeader(path, data);
+    CheckElementCounts(path, h, data.size());
     MeshData mesh;
-    Reader r(path, std::move(data), pos, format);
-    for (const auto &e : elements) {
+    Reader r(path, std::move(data), h.bodyStart, h.format);
+    for (const auto &e : h.elements) {
         if (e.name == "vertex") {
-            int ix = -1, iy = -1, iz = -1, inx = -1, iny = -1, inz = -1, iu = -1, iv = -1;
-            for (int i = 0; i < int(e.props.size()); ++i) {
-                const std::string &n = e.props[i].name;
-                if (n == "x") ix = i; else if (n == "y") iy = i; else if (n == "z") iz = i;
-                else if (n == "nx") inx = i; else if (n == "ny") iny = i; else if (n == "nz") inz = i;
-                else if (n == "u" || n == "s" || n == "texture_u" || n == "texture_s") iu = i;
-                else if (n == "v" || n == "t" || n == "texture_v" || n == "texture_t") iv = i;
-            }
-            if (ix < 0 || iy < 0 || iz < 0) throw UserError(path + ": vertex element lacks x, y or z");
-            bool hasN = inx >= 0 && iny >= 0 && inz >= 0, hasUV = iu >= 0 && iv >= 0;
-            std::vector<double> vals(e.props.size());
-            for (size_t k = 0; k < e.count; ++k) {
-                for (size_t i = 0; i < e.props.size(); ++i) {
-                    if (!e.props[i].countType.empty()) {
-                        int c = r.ReadInt(e.props[i].countType, "list length", 0, 1e6);
-                        for (int j = 0; j < c; ++j) r.Read(e.props[i].type);
-                        continue;
-                    }
-                    vals[i] = r.Read(e.props[i].type);
-                }
-                mesh.p.emplace_back(float(vals[ix]), float(vals[iy]), float(vals[iz]));
-                if (hasN) mesh.n.emplace_back(float(vals[inx]), float(vals[iny]), float(vals[inz]));
-                if (hasUV) mesh.uv.emplace_back(float(vals[iu]), float(vals[iv]));
-            }
+            ReadVertices(path, r, e, &mesh);
         } else if (e.name == "face") {
-            for (size_t k = 0; k < e.count; ++k) {
-                for (const auto &p : e.props) {
-                    bool isIndices = p.name == "vertex_indices" || p.name == "vertex_index";
-                    if (p.countType.empty()) {
-                        r.Read(p.type);
-                        continue;
-                    }
-                    int c = r.ReadInt(p.countType, "face " + std::to_string(k) + ": vertex count", 0, 1e6);
-                    std::vector<int> idx(c);
-                    for (int j = 0; j < c; ++j) idx[j] = r.ReadInt(p.type, "face " + std::to_string(k) + ": index", -2147483648.0, 2147483647.0);
-                    if (!isIndices) continue;
-                    if (c < 3) r.Fail("face " + std::to_string(k) + " has fewer than 3 vertices");
-                    for (int j = 1; j + 1 < c; ++j) {
-                        mesh.indices.push_back(idx[0]);
-                        mesh.indices.push_back(idx[j]);
-                        mesh.indices.push_back(idx[j + 1]);
-                    }
-                }
-            }
+            ReadFaces(r, e, &mesh);
         } else {
             for (size_t k = 0; k < e.count; ++k)
                 for (const auto &p : e.props) {
-                    if (p.countType.empty()) {
-                        r.Read(p.type);
-                        continue;
-                    }
-                    int c = r.ReadInt(p.countType, "list length", 0, 1e6);
-                    for (int j = 0; j < c; ++j) r.Read(p.type);
+                    if (p.countType.empty()) r.Read(p.type);
+                    else SkipList(r, p);
                 }
         }
     }
