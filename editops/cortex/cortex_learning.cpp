@@ -118,22 +118,81 @@ std::vector<float> CortexKernelImage(const std::vector<std::complex<double>> &tr
     return ApplyCortexTransfer(delta, rows, cols, transfer);
 }
 
-CortexLearned LearnCortexOperator(const GaborBank &bank, const CortexTrainingSet &set, const CortexLearnOptions &opt) {
+namespace {
+
+void CheckTrainingSet(const CortexTrainingSet &set) {
     if (set.pairs.empty()) throw std::invalid_argument("the training set is empty");
-    const int rows = set.rows, cols = set.cols;
-    const size_t texels = size_t(rows) * cols;
-    if (rows < 8 || cols < 8) throw std::invalid_argument("training textures must be at least 8 x 8 texels");
+    const size_t texels = size_t(set.rows) * set.cols;
+    if (set.rows < 8 || set.cols < 8) throw std::invalid_argument("training textures must be at least 8 x 8 texels");
     for (const auto &p : set.pairs) {
         if (p.source.size() != texels || p.target.size() != texels)
-            throw std::invalid_argument("training pair \"" + p.label + "\" is not " + std::to_string(cols) + " x " +
-                                        std::to_string(rows) + " like the first (all pairs must have one size)");
+            throw std::invalid_argument("training pair \"" + p.label + "\" is not " + std::to_string(set.cols) + " x " +
+                                        std::to_string(set.rows) + " like the first (all pairs must have one size)");
         CheckFinite(p.source, "training texture \"" + p.label + "\"");
         CheckFinite(p.target, "edited training texture \"" + p.label + "\"");
     }
+}
+
+// What one fit works on: the bank's resolvable filters, the pairs' half spectra and normal equations.
+struct FitInputs {
+    const GaborBank &bank;
+    const CortexTrainingSet &set;
+    const std::vector<int> &active;
+    const std::vector<Spectrum> &tHat;
+    const std::vector<PairSystem> &systems;
+};
+
+// One fit (Eq. 5.8–5.11, or the pooled Eq. 5.9) for the targets `y` with right-hand sides `rhs`:
+// the coefficients of every filter of the bank (0 for those not resolvable).
+std::vector<double> FitCoefficients(const FitInputs &in, const std::vector<Spectrum> &y, Eigen::VectorXd PairSystem::*rhs,
+                                    const CortexLearnOptions &opt, std::vector<double> *singular) {
+    const GaborBank &bank = in.bank;
+    const CortexTrainingSet &set = in.set;
+    const std::vector<int> &active = in.active;
+    const std::vector<Spectrum> &tHat = in.tHat;
+    const std::vector<PairSystem> &systems = in.systems;
+    const int rows = set.rows, cols = set.cols, n = int(active.size()), m = int(set.pairs.size());
+    Eigen::VectorXd a;
+    if (opt.fit == CortexFit::Pooled) {
+        Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
+        Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+        for (const PairSystem &sys : systems) normal += sys.normal, b += sys.*rhs;
+        a = Solve(normal, b, opt.ridge);
+    } else {
+        Eigen::MatrixXd coeffs(m, n);
+        tbb::parallel_for(0, m, [&](int i) { coeffs.row(i) = Solve(systems[i].normal, systems[i].*rhs, opt.ridge).transpose(); });
+        Eigen::BDCSVD<Eigen::MatrixXd> svd(coeffs, Eigen::ComputeThinV);
+        Eigen::VectorXd v = svd.matrixV().col(0);
+        if (singular)
+            for (int k = 0; k < std::min<int>(8, int(svd.singularValues().size())); ++k) singular->push_back(svd.singularValues()[k]);
+        // Sign and scale: least squares of s·G_v T_i against the targets over all pairs.
+        std::vector<double> full(bank.Size(), 0.0);
+        for (int k = 0; k < n; ++k) full[active[k]] = v[k];
+        Spectrum kv = CortexTransfer(bank, full, rows, cols, set.texelsPerDegree);
+        double num = 0, den = 0;
+        for (int i = 0; i < m; ++i)
+            for (size_t k = 0; k < kv.size(); ++k) {
+                double w = BinWeight(int(k % (cols / 2 + 1)), cols);
+                std::complex<double> g = kv[k] * tHat[i][k];
+                num += w * (y[i][k] * std::conj(g)).real();
+                den += w * std::norm(g);
+            }
+        a = v * (den > 0 ? num / den : 0.0);
+    }
+    std::vector<double> c(bank.Size(), 0.0);
+    for (int k = 0; k < n; ++k) c[active[k]] = a[k];
+    return c;
+}
+
+}  // namespace
+
+CortexLearned LearnCortexOperator(const GaborBank &bank, const CortexTrainingSet &set, const CortexLearnOptions &opt) {
+    CheckTrainingSet(set);
+    const int rows = set.rows, cols = set.cols;
     std::vector<int> active;
     for (int i = 0; i < bank.Size(); ++i)
         if (bank.Resolvable(i, set.texelsPerDegree)) active.push_back(i);
-    const int n = int(active.size()), m = int(set.pairs.size());
+    const int m = int(set.pairs.size());
     auto spectra = bank.Spectra(rows, cols, set.texelsPerDegree);
 
     std::vector<Spectrum> tHat(m), yHat(m);
@@ -149,43 +208,10 @@ CortexLearned LearnCortexOperator(const GaborBank &bank, const CortexTrainingSet
     double targetEnergy = 0, editEnergy = 0;
     for (const PairSystem &sys : systems) targetEnergy += sys.targetEnergy, editEnergy += sys.editEnergy;
 
-    // One fit (Eq. 5.8–5.11 or 5.9) for the targets `y` with right-hand sides `rhs`.
-    auto fit = [&](const std::vector<Spectrum> &y, Eigen::VectorXd PairSystem::*rhs, std::vector<double> *singular) {
-        Eigen::VectorXd a;
-        if (opt.fit == CortexFit::Pooled) {
-            Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
-            Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
-            for (const PairSystem &sys : systems) normal += sys.normal, b += sys.*rhs;
-            a = Solve(normal, b, opt.ridge);
-        } else {
-            Eigen::MatrixXd coeffs(m, n);
-            tbb::parallel_for(0, m, [&](int i) { coeffs.row(i) = Solve(systems[i].normal, systems[i].*rhs, opt.ridge).transpose(); });
-            Eigen::BDCSVD<Eigen::MatrixXd> svd(coeffs, Eigen::ComputeThinV);
-            Eigen::VectorXd v = svd.matrixV().col(0);
-            if (singular)
-                for (int k = 0; k < std::min<int>(8, int(svd.singularValues().size())); ++k) singular->push_back(svd.singularValues()[k]);
-            // Sign and scale: least squares of s·G_v T_i against the targets over all pairs.
-            std::vector<double> full(bank.Size(), 0.0);
-            for (int k = 0; k < n; ++k) full[active[k]] = v[k];
-            Spectrum kv = CortexTransfer(bank, full, rows, cols, set.texelsPerDegree);
-            double num = 0, den = 0;
-            for (int i = 0; i < m; ++i)
-                for (size_t k = 0; k < kv.size(); ++k) {
-                    double w = BinWeight(int(k % (cols / 2 + 1)), cols);
-                    std::complex<double> g = kv[k] * tHat[i][k];
-                    num += w * (y[i][k] * std::conj(g)).real();
-                    den += w * std::norm(g);
-                }
-            a = v * (den > 0 ? num / den : 0.0);
-        }
-        std::vector<double> c(bank.Size(), 0.0);
-        for (int k = 0; k < n; ++k) c[active[k]] = a[k];
-        return c;
-    };
-
+    const FitInputs in{bank, set, active, tHat, systems};
     CortexLearned out;
-    out.coefficients = fit(yHat, &PairSystem::rhs, &out.singularValues);
-    out.identityCoefficients = fit(tHat, &PairSystem::identityRhs, nullptr);
+    out.coefficients = FitCoefficients(in, yHat, &PairSystem::rhs, opt, &out.singularValues);
+    out.identityCoefficients = FitCoefficients(in, tHat, &PairSystem::identityRhs, opt, nullptr);
 
     Spectrum g = CortexTransfer(bank, out.coefficients, rows, cols, set.texelsPerDegree);
     double err = 0;

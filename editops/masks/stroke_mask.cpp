@@ -58,6 +58,74 @@ template <typename... T> std::string Str(const T &...parts) {
 
 }  // namespace
 
+namespace {
+
+// The pushpins pipeline after the SVM (r.stages.svmAlpha): periods, pushpin, lattice, tile mask,
+// boundary. Where a step finds no repetition, the result is the SVM's alpha with a warning.
+void PushpinsFromSvm(const MaskMaterial &m, const StrokeLabels &strokes, const StrokeMaskOptions &o, StageClock &clock,
+                     StrokeMaskResult &r) {
+    const int w = m.features.Width(), h = m.features.Height();
+    std::vector<float> L = m.lightness;
+    Standardise(L);
+    auto periods = EstimateRepetitionPeriods(L, w, h);
+    if (!periods) {
+        clock.Done("periods", "no repetition in the lightness autocorrelation");
+        r.warnings.push_back("pushpins: no repetition found in the lightness of " + m.lightnessSource +
+                             "; the mask is the SVM classification");
+        r.alpha = r.stages.svmAlpha;
+        return;
+    }
+    const float l1 = std::hypot(periods->p1.x, periods->p1.y), l2 = std::hypot(periods->p2.x, periods->p2.y);
+    clock.Done("periods", Str("(", periods->p1.x, ", ", periods->p1.y, ") and (", periods->p2.x, ", ", periods->p2.y,
+                              "), autocorrelation ", periods->value1, " and ", periods->value2));
+    r.stages.pushpin = SolvePushpin(L, w, h, strokes, int(std::ceil(std::max(l1, l2))) | 1, o.pushpin);
+    const Pushpin &pin = r.stages.pushpin;
+    r.stages.response = PushpinResponse(pin, L, w, h);
+    clock.Done("pushpin", Str("puncture (", pin.px, ", ", pin.py, "), nailhead ", 2 * pin.half + 1, " texels, ",
+                              pin.iterations, " CG iterations, residual ", pin.relativeResidual));
+
+    const float r0 = ResponseAtPuncture(r.stages.response, w, h, pin.px, pin.py);
+    r.stages.combined.resize(L.size());
+    for (size_t i = 0; i < L.size(); ++i)
+        r.stages.combined[i] = L[i] + o.responseWeight * std::max(0.f, r0 > 0 ? r.stages.response[i] / r0 : 0.f);
+    std::string why;
+    r.stages.lattice = DetectLattice(r.stages.response, r.stages.combined, w, h, pin.px, pin.py, o.lattice, &why);
+    if (!r.stages.lattice) {
+        clock.Done("lattice", "not found: " + why);
+        r.warnings.push_back("pushpins: no repetition found (" + why + "); the mask is the SVM classification");
+        r.alpha = r.stages.svmAlpha;
+        return;
+    }
+    const Lattice &lat = *r.stages.lattice;
+    size_t matched = 0;
+    for (char c : lat.matched) matched += c;
+    clock.Done("lattice", Str("t1 (", lat.t1.x, ", ", lat.t1.y, "), t2 (", lat.t2.x, ", ", lat.t2.y, "), ", matched,
+                              " vertices matched, ", lat.vertex.size() - matched, " extrapolated, from ", lat.peaks,
+                              " pushpin peaks"));
+    TileMaskResult t;
+    try {
+        t = BuildTileMask(lat, m.lightness, r.stages.svmAlpha, w, h, o.tiles);
+    } catch (const std::runtime_error &e) {
+        clock.Done("tiles", std::string("failed: ") + e.what());
+        r.warnings.push_back(std::string("pushpins: ") + e.what() + "; the mask is the SVM classification");
+        r.alpha = r.stages.svmAlpha;
+        return;
+    }
+    r.stages.tileSize = t.tileSize;
+    r.stages.modelTile = t.modelLightness;
+    r.stages.averageMask = t.averageMask;
+    clock.Done("flow+tps", Str(t.tiles, " cells (", t.completeTiles, " complete) of ", t.tileSize, "^2, model cell ",
+                               t.modelTile, ", flow ", FlowMethodName(o.tiles.flow)));
+    if (t.uncovered)
+        r.warnings.push_back(Str("pushpins: ", t.uncovered, " texel(s) outside every lattice cell keep the SVM alpha"));
+    AreaShareResult share = BoundaryAreaShare(t.alpha, m.areaMixture, m.mixtureChannels, w, h);
+    r.alpha = std::move(share.alpha);
+    clock.Done("boundary", Str("threshold 0.5; ", share.unmixed, " boundary texels unmixed to their area share, ",
+                               share.kept, " kept the recombined alpha"));
+}
+
+}  // namespace
+
 StrokeMaskResult ComputeStrokeMask(StrokeMaskMethod method, const MaskMaterial &m, const StrokeLabels &strokes,
                                    const StrokeMaskOptions &o) {
 
@@ -89,63 +157,7 @@ StrokeMaskResult ComputeStrokeMask(StrokeMaskMethod method, const MaskMaterial &
         return r;
     }
 
-    std::vector<float> L = m.lightness;
-    Standardise(L);
-    auto periods = EstimateRepetitionPeriods(L, w, h);
-    if (!periods) {
-        clock.Done("periods", "no repetition in the lightness autocorrelation");
-        r.warnings.push_back("pushpins: no repetition found in the lightness of " + m.lightnessSource +
-                             "; the mask is the SVM classification");
-        r.alpha = r.stages.svmAlpha;
-        return r;
-    }
-    const float l1 = std::hypot(periods->p1.x, periods->p1.y), l2 = std::hypot(periods->p2.x, periods->p2.y);
-    clock.Done("periods", Str("(", periods->p1.x, ", ", periods->p1.y, ") and (", periods->p2.x, ", ", periods->p2.y,
-                              "), autocorrelation ", periods->value1, " and ", periods->value2));
-    r.stages.pushpin = SolvePushpin(L, w, h, strokes, int(std::ceil(std::max(l1, l2))) | 1, o.pushpin);
-    const Pushpin &pin = r.stages.pushpin;
-    r.stages.response = PushpinResponse(pin, L, w, h);
-    clock.Done("pushpin", Str("puncture (", pin.px, ", ", pin.py, "), nailhead ", 2 * pin.half + 1, " texels, ",
-                              pin.iterations, " CG iterations, residual ", pin.relativeResidual));
-
-    const float r0 = ResponseAtPuncture(r.stages.response, w, h, pin.px, pin.py);
-    r.stages.combined.resize(L.size());
-    for (size_t i = 0; i < L.size(); ++i)
-        r.stages.combined[i] = L[i] + o.responseWeight * std::max(0.f, r0 > 0 ? r.stages.response[i] / r0 : 0.f);
-    std::string why;
-    r.stages.lattice = DetectLattice(r.stages.response, r.stages.combined, w, h, pin.px, pin.py, o.lattice, &why);
-    if (!r.stages.lattice) {
-        clock.Done("lattice", "not found: " + why);
-        r.warnings.push_back("pushpins: no repetition found (" + why + "); the mask is the SVM classification");
-        r.alpha = r.stages.svmAlpha;
-        return r;
-    }
-    const Lattice &lat = *r.stages.lattice;
-    size_t matched = 0;
-    for (char c : lat.matched) matched += c;
-    clock.Done("lattice", Str("t1 (", lat.t1.x, ", ", lat.t1.y, "), t2 (", lat.t2.x, ", ", lat.t2.y, "), ", matched,
-                              " vertices matched, ", lat.vertex.size() - matched, " extrapolated, from ", lat.peaks,
-                              " pushpin peaks"));
-    TileMaskResult t;
-    try {
-        t = BuildTileMask(lat, m.lightness, r.stages.svmAlpha, w, h, o.tiles);
-    } catch (const std::runtime_error &e) {
-        clock.Done("tiles", std::string("failed: ") + e.what());
-        r.warnings.push_back(std::string("pushpins: ") + e.what() + "; the mask is the SVM classification");
-        r.alpha = r.stages.svmAlpha;
-        return r;
-    }
-    r.stages.tileSize = t.tileSize;
-    r.stages.modelTile = t.modelLightness;
-    r.stages.averageMask = t.averageMask;
-    clock.Done("flow+tps", Str(t.tiles, " cells (", t.completeTiles, " complete) of ", t.tileSize, "^2, model cell ",
-                               t.modelTile, ", flow ", FlowMethodName(o.tiles.flow)));
-    if (t.uncovered)
-        r.warnings.push_back(Str("pushpins: ", t.uncovered, " texel(s) outside every lattice cell keep the SVM alpha"));
-    AreaShareResult share = BoundaryAreaShare(t.alpha, m.areaMixture, m.mixtureChannels, w, h);
-    r.alpha = std::move(share.alpha);
-    clock.Done("boundary", Str("threshold 0.5; ", share.unmixed, " boundary texels unmixed to their area share, ",
-                               share.kept, " kept the recombined alpha"));
+    PushpinsFromSvm(m, strokes, o, clock, r);
     return r;
 }
 

@@ -83,17 +83,29 @@ TexelSvm::TexelSvm(const TexelDescriptors &desc, const StrokeLabels &strokes, co
     const int l = int(texels.size());
     // Balanced classes: each class weighs half of the total.
     const double wFg = 0.5 * l / fg.size(), wBg = 0.5 * l / bg.size();
+    SelectParameters(StratifiedFolds(o.folds, rng), o.folds, wFg, wBg);
+    TrainModel(o.seed, wFg, wBg);
+}
 
-    // Folds: a seeded permutation dealt round-robin, stratified by class.
+// Folds: a seeded permutation dealt round-robin, stratified by class.
+std::vector<int> TexelSvm::StratifiedFolds(int folds, std::mt19937_64 &rng) const {
+    const int l = int(labels_.size());
     std::vector<int> fold(static_cast<size_t>(l));
     for (int cls = 0; cls < 2; ++cls) {
         std::vector<int> idx;
         for (int i = 0; i < l; ++i)
             if ((labels_[size_t(i)] > 0) == (cls == 0)) idx.push_back(i);
         std::shuffle(idx.begin(), idx.end(), rng);
-        for (size_t k = 0; k < idx.size(); ++k) fold[size_t(idx[k])] = int(k % size_t(o.folds));
+        for (size_t k = 0; k < idx.size(); ++k) fold[size_t(idx[k])] = int(k % size_t(folds));
     }
 
+    return fold;
+}
+
+// (C, gamma) by grid search over 2^-5..2^15 x 2^3..2^-15, scored by the balanced accuracy of the
+// cross-validation over `fold`.
+void TexelSvm::SelectParameters(const std::vector<int> &fold, int folds, double wFg, double wBg) {
+    const int l = int(labels_.size());
     std::vector<double> log2C, log2G;
     for (int c = -5; c <= 15; c += 2) log2C.push_back(c);
     for (int g = 3; g >= -15; g -= 2) log2G.push_back(g);
@@ -105,7 +117,7 @@ TexelSvm::TexelSvm(const TexelDescriptors &desc, const StrokeLabels &strokes, co
         PrecomputedRows(k, &nodes, &rows);
         tbb::parallel_for(size_t(0), log2C.size(), [&](size_t ci) {
             double correct[2] = {0, 0}, total[2] = {0, 0};
-            for (int f = 0; f < o.folds; ++f) {
+            for (int f = 0; f < folds; ++f) {
                 std::vector<svm_node *> x;
                 std::vector<double> y;
                 for (int i = 0; i < l; ++i)
@@ -140,13 +152,18 @@ TexelSvm::TexelSvm(const TexelDescriptors &desc, const StrokeLabels &strokes, co
     gamma_ = std::exp2(log2G[best / log2C.size()]);
     cvAccuracy_ = score[best];
 
+}
+
+// The final model with probability estimates (Platt scaling), and its support vectors as rows.
+void TexelSvm::TrainModel(uint64_t seed, double wFg, double wBg) {
+    const int l = int(labels_.size());
     PrecomputedRows(Kernel(samples_, gamma_), &nodes_, &rows_);
     svm_problem prob{l, labels_.data(), rows_.data()};
     int wl[2];
     double wv[2];
     svm_parameter p = Parameters(c_, true, wFg, wBg, wl, wv);
     if (const char *err = svm_check_parameter(&prob, &p)) throw std::runtime_error(std::string("libsvm: ") + err);
-    std::srand(unsigned(o.seed));  // libsvm's Platt scaling shuffles with rand()
+    std::srand(unsigned(seed));  // libsvm's Platt scaling shuffles with rand()
     model_ = svm_train(&prob, &p);
     if (!svm_check_probability_model(model_)) throw std::runtime_error("libsvm: no probability model");
     const int nsv = model_->l;

@@ -12,6 +12,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include "editops/masks/stroke_labels.h"
@@ -50,6 +51,10 @@ class TexelSvm {
 
   private:
     Eigen::MatrixXf Kernel(const Eigen::MatrixXf &a, double gamma) const;  // K(a_i, samples_j)
+    // The constructor's steps, in order.
+    std::vector<int> StratifiedFolds(int folds, std::mt19937_64 &rng) const;
+    void SelectParameters(const std::vector<int> &fold, int folds, double wFg, double wBg);
+    void TrainModel(uint64_t seed, double wFg, double wBg);
     Eigen::MatrixXf samples_;      // training descriptors, one row each
     std::vector<double> labels_;   // +1 / -1
     double c_ = 0, gamma_ = 0, cvAccuracy_ = 0;

@@ -17,6 +17,15 @@ Vector3f Cartesian(const BtfDirection &d) {
 
 DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &dirs) {
     if (dirs.size() < 3) throw std::invalid_argument("direction interpolation needs at least 3 directions");
+    AddPoints(dirs);
+    Triangulate();
+    InvertBarycentricMaps();
+    if (triangles_.size() > 65535) throw std::invalid_argument("direction interpolation: over 65535 triangles");
+    BuildCellGrid();
+}
+
+// The measured directions in parabolic coordinates, then a virtual ring just below the horizon.
+void DirectionInterpolator::AddPoints(const std::vector<BtfDirection> &dirs) {
     float maxTheta = 0;
     std::map<int, int> ringCount;  // theta in 0.1 degrees -> count
     for (const auto &d : dirs) {
@@ -33,6 +42,10 @@ DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &di
         float phi = 2 * Pi * (i + 0.5f) / n;
         points_.push_back(Parabolic(SphericalDirection(std::sin(thetaRing), std::cos(thetaRing), phi)));
     }
+}
+
+// Delaunay triangles of the points (OpenCV's Subdiv2D), without those touching its outer vertices.
+void DirectionInterpolator::Triangulate() {
     gridExtent_ = 0;
     for (const auto &p : points_) gridExtent_ = std::max({gridExtent_, std::abs(p.x), std::abs(p.y)});
     gridExtent_ *= 1.01f;
@@ -57,6 +70,9 @@ DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &di
         }
         if (ok) triangles_.push_back(idx);
     }
+}
+
+void DirectionInterpolator::InvertBarycentricMaps() {
     for (const auto &t : triangles_) {
         const Point2f &a = points_[t[0]], &c1 = points_[t[1]], &c2 = points_[t[2]];
         const double det = double(c1.y - c2.y) * (a.x - c2.x) + double(c2.x - c1.x) * (a.y - c2.y);
@@ -69,7 +85,9 @@ DirectionInterpolator::DirectionInterpolator(const std::vector<BtfDirection> &di
         }
         maps_.push_back(m);
     }
-    if (triangles_.size() > 65535) throw std::invalid_argument("direction interpolation: over 65535 triangles");
+}
+
+void DirectionInterpolator::BuildCellGrid() {
     std::vector<std::vector<int>> cells(size_t(gridRes_) * gridRes_);
     const double cellSize = 2.0 * gridExtent_ / gridRes_, margin = 1e-3 * cellSize;
     for (int t = 0; t < int(triangles_.size()); ++t) {

@@ -34,6 +34,12 @@ class DirectionInterpolator {
     size_t NumTriangles() const { return triangles_.size(); }
 
   private:
+    // The constructor's steps, in order.
+    void AddPoints(const std::vector<BtfDirection> &dirs);
+    void Triangulate();
+    void InvertBarycentricMaps();
+    void BuildCellGrid();
+
     std::vector<Point2f> points_;        // parabolic coordinates; measured first, then the ring
     std::vector<Vector3f> directions_;   // measured, Cartesian
     int numMeasured_ = 0;

@@ -256,16 +256,10 @@ int CheckScalarSize(ByteReader &r, const std::string &what) {
 
 }  // namespace
 
-BtfFile ReadBtfFile(const std::string &path, BtfRead mode) {
-    std::unique_ptr<MappedFile> file;
-    try {
-        file = std::make_unique<MappedFile>(path);
-    } catch (const UserError &e) {
-        throw UserError(path + ": cannot open BTF file", e.Causes()[0]);
-    }
-    const bool headersOnly = mode == BtfRead::HeadersOnly;
-    ByteReader r(path, file->Bytes(), headersOnly);
-    BtfFile b;
+namespace {
+
+// The signature at the start of the file: the format and the signature's length.
+size_t ReadSignature(ByteReader &r, const std::string &path, BtfFile &b) {
     const std::string head = r.Chars(std::min<size_t>(10, r.Remaining()), "signature");
     auto starts = [&](const char *sig) { return head.compare(0, std::strlen(sig), sig) == 0; };
     size_t sigLen;
@@ -288,6 +282,76 @@ BtfFile ReadBtfFile(const std::string &path, BtfRead mode) {
                         "\" is not a supported BTF signature (!DFMF08FCR, !FMF12FCER, !FMF06FCR, !FMF06FC)");
     }
     b.signature = head.substr(0, sigLen);
+    return sigLen;
+}
+
+// DFMF after the sampling: the colour model and one factorised matrix per channel.
+void ReadDfmfChannels(ByteReader &r, BtfFile &b, uint32_t nL, uint32_t nV, uint64_t texels) {
+    r.Get<uint32_t>("num_components_max");
+    size_t at = r.Offset();
+    b.colorModel = r.Get<int32_t>("color_model");
+    if (b.colorModel != 0 && b.colorModel != 11)
+        r.Fail("color_model", "colour model " + std::to_string(b.colorModel) +
+                                  " is not supported (0 = RGB and 11 = Ylog_UdivY_VdivY are)",
+               at);
+    for (float &x : b.colorMean) x = r.Get<float>("color_mean");
+    for (float &x : b.colorTransform) x = r.Get<float>("color_transform");
+    for (size_t c = 0; c < b.meta.channelNames.size(); ++c) {
+        std::string what = "channel " + std::to_string(c);
+        int size = CheckScalarSize(r, what + " scalar_size");
+        uint32_t k = r.Get<uint32_t>(what + " k");
+        size_t rat = r.Offset();
+        BtfFactors f = ReadFactors(r, size, k, what);
+        if (f.rows != uint64_t(nL) * nV || f.cols != texels)
+            r.Fail(what, "rows x cols = " + std::to_string(f.rows) + " x " + std::to_string(f.cols) + ", expected " +
+                             std::to_string(uint64_t(nL) * nV) + " x " + std::to_string(texels),
+                   rat);
+        b.channels.push_back(std::move(f));
+    }
+}
+
+// FMF after the sampling: the FMF12 header extension (height map) and the one factorised matrix.
+void ReadFmfMatrix(ByteReader &r, BtfFile &b, uint32_t nL, uint32_t nV, uint64_t texels) {
+    if (b.signature == "!FMF12FCER") {
+        size_t at = r.Offset();
+        b.headerVersion = r.Get<uint8_t>("header_version");
+        if (b.headerVersion >= 3) r.Fail("header_version", std::to_string(b.headerVersion) + " (< 3 expected)", at);
+        if (b.headerVersion >= 1) b.dynamicRangeReduction = r.Get<uint32_t>("dynamic_range_reduction_method");
+        if (b.headerVersion >= 2) {
+            b.heightMapWidth = r.Get<uint32_t>("hm_width");
+            b.heightMapHeight = r.Get<uint32_t>("hm_height");
+            uint64_t n = uint64_t(b.heightMapWidth) * b.heightMapHeight;
+            if (n * 2 > r.Remaining()) r.Fail("height map", "does not fit the file", r.Offset() - 8);
+            b.heightMap = r.Scalars(size_t(n), 2, "height map");
+        }
+    }
+    uint32_t k = r.Get<uint32_t>("num_components");
+    int size = CheckScalarSize(r, "scalar_size");
+    size_t at = r.Offset();
+    uint32_t k2 = r.Get<uint32_t>("num_components (again)");
+    if (k2 != k) r.Fail("num_components", std::to_string(k2) + " differs from " + std::to_string(k), at);
+    size_t fat = r.Offset();
+    b.fmf = ReadFactors(r, size, k, "FMF");
+    uint64_t nC = b.meta.channelNames.size();
+    if (b.fmf.rows != nC * nL * nV || b.fmf.cols != texels)
+        r.Fail("FMF", "rows x cols = " + std::to_string(b.fmf.rows) + " x " + std::to_string(b.fmf.cols) +
+                          ", expected " + std::to_string(nC * nL * nV) + " x " + std::to_string(texels),
+               fat);
+}
+
+}  // namespace
+
+BtfFile ReadBtfFile(const std::string &path, BtfRead mode) {
+    std::unique_ptr<MappedFile> file;
+    try {
+        file = std::make_unique<MappedFile>(path);
+    } catch (const UserError &e) {
+        throw UserError(path + ": cannot open BTF file", e.Causes()[0]);
+    }
+    const bool headersOnly = mode == BtfRead::HeadersOnly;
+    ByteReader r(path, file->Bytes(), headersOnly);
+    BtfFile b;
+    const size_t sigLen = ReadSignature(r, path, b);
     r = ByteReader(path, file->Bytes(), headersOnly);
     r.Chars(sigLen, "signature");
     ReadMeta(r, &b.meta);
@@ -295,53 +359,9 @@ BtfFile ReadBtfFile(const std::string &path, BtfRead mode) {
     const uint32_t nL = uint32_t(b.lights.size()), nV = uint32_t(b.views.size());
     const uint64_t texels = uint64_t(b.width) * b.height;
     if (b.format == BtfFormat::DFMF) {
-        r.Get<uint32_t>("num_components_max");
-        size_t at = r.Offset();
-        b.colorModel = r.Get<int32_t>("color_model");
-        if (b.colorModel != 0 && b.colorModel != 11)
-            r.Fail("color_model", "colour model " + std::to_string(b.colorModel) +
-                                      " is not supported (0 = RGB and 11 = Ylog_UdivY_VdivY are)",
-                   at);
-        for (float &x : b.colorMean) x = r.Get<float>("color_mean");
-        for (float &x : b.colorTransform) x = r.Get<float>("color_transform");
-        for (size_t c = 0; c < b.meta.channelNames.size(); ++c) {
-            std::string what = "channel " + std::to_string(c);
-            int size = CheckScalarSize(r, what + " scalar_size");
-            uint32_t k = r.Get<uint32_t>(what + " k");
-            size_t rat = r.Offset();
-            BtfFactors f = ReadFactors(r, size, k, what);
-            if (f.rows != uint64_t(nL) * nV || f.cols != texels)
-                r.Fail(what, "rows x cols = " + std::to_string(f.rows) + " x " + std::to_string(f.cols) + ", expected " +
-                                 std::to_string(uint64_t(nL) * nV) + " x " + std::to_string(texels),
-                       rat);
-            b.channels.push_back(std::move(f));
-        }
+        ReadDfmfChannels(r, b, nL, nV, texels);
     } else {
-        if (b.signature == "!FMF12FCER") {
-            size_t at = r.Offset();
-            b.headerVersion = r.Get<uint8_t>("header_version");
-            if (b.headerVersion >= 3) r.Fail("header_version", std::to_string(b.headerVersion) + " (< 3 expected)", at);
-            if (b.headerVersion >= 1) b.dynamicRangeReduction = r.Get<uint32_t>("dynamic_range_reduction_method");
-            if (b.headerVersion >= 2) {
-                b.heightMapWidth = r.Get<uint32_t>("hm_width");
-                b.heightMapHeight = r.Get<uint32_t>("hm_height");
-                uint64_t n = uint64_t(b.heightMapWidth) * b.heightMapHeight;
-                if (n * 2 > r.Remaining()) r.Fail("height map", "does not fit the file", r.Offset() - 8);
-                b.heightMap = r.Scalars(size_t(n), 2, "height map");
-            }
-        }
-        uint32_t k = r.Get<uint32_t>("num_components");
-        int size = CheckScalarSize(r, "scalar_size");
-        size_t at = r.Offset();
-        uint32_t k2 = r.Get<uint32_t>("num_components (again)");
-        if (k2 != k) r.Fail("num_components", std::to_string(k2) + " differs from " + std::to_string(k), at);
-        size_t fat = r.Offset();
-        b.fmf = ReadFactors(r, size, k, "FMF");
-        uint64_t nC = b.meta.channelNames.size();
-        if (b.fmf.rows != nC * nL * nV || b.fmf.cols != texels)
-            r.Fail("FMF", "rows x cols = " + std::to_string(b.fmf.rows) + " x " + std::to_string(b.fmf.cols) +
-                              ", expected " + std::to_string(nC * nL * nV) + " x " + std::to_string(texels),
-                   fat);
+        ReadFmfMatrix(r, b, nL, nV, texels);
     }
     if (r.Remaining() != 0)
         r.Fail("end of data", std::to_string(r.Remaining()) + " trailing bytes after the last matrix", r.Offset());
@@ -427,7 +447,10 @@ bool ExceedsHalf(const FactorMatrix &m) {
 
 }  // namespace
 
-void EncodeDfmf(const BtfFile &b, const std::vector<DfmfChannelValues> &values, std::ostream &out) {
+namespace {
+
+// What the writer refuses before writing a byte.
+void CheckDfmfWritable(const BtfFile &b) {
     if (b.signature != "!DFMF08FCR") throw UserError("DFMF writer: signature must be !DFMF08FCR");
     if (b.colorModel != 0 && b.colorModel != 11)
         throw UserError("DFMF writer: colour model " + std::to_string(b.colorModel) + " is not supported");
@@ -440,10 +463,10 @@ void EncodeDfmf(const BtfFile &b, const std::vector<DfmfChannelValues> &values, 
                         std::to_string(m.channelNames.size()) + " channel names");
     for (const std::string *s : {&m.measurementSetup, &m.imageSensor, &m.lightSource})
         if (s->size() > 80) throw UserError("DFMF writer: meta strings hold at most 80 bytes");
-    const uint64_t rows = uint64_t(b.lights.size()) * b.views.size(), cols = uint64_t(b.width) * b.height;
-    if (values.size() != b.channels.size()) throw UserError("DFMF writer: factor values for every channel are needed");
-    ByteWriter w;
-    w.Chars(b.signature);
+}
+
+// The meta block (versions 1 to 4) after the signature.
+void PutMeta(ByteWriter &w, const BtfMeta &m) {
     uint32_t metaSize = 4 + 4 + 240 + 4 + 12 + (m.version > 1 ? 4 : 0) + (m.version > 2 ? 4 + uint32_t(m.xml.size()) : 0);
     if (m.version > 3) {
         metaSize += 4;
@@ -468,6 +491,10 @@ void EncodeDfmf(const BtfFile &b, const std::vector<DfmfChannelValues> &values, 
             w.Chars(n);
         }
     }
+}
+
+// Views, each with the light list; the texel size; the rotations.
+void PutSampling(ByteWriter &w, const BtfFile &b) {
     w.Put(uint32_t(b.views.size()));
     for (const auto &v : b.views) {
         w.Put(v.theta);
@@ -483,6 +510,19 @@ void EncodeDfmf(const BtfFile &b, const std::vector<DfmfChannelValues> &values, 
     w.Put(uint32_t(b.rotations.size()));
     for (const auto &rot : b.rotations)
         for (float x : rot) w.Put(x);
+}
+
+}  // namespace
+
+void EncodeDfmf(const BtfFile &b, const std::vector<DfmfChannelValues> &values, std::ostream &out) {
+    CheckDfmfWritable(b);
+    const BtfMeta &m = b.meta;
+    const uint64_t rows = uint64_t(b.lights.size()) * b.views.size(), cols = uint64_t(b.width) * b.height;
+    if (values.size() != b.channels.size()) throw UserError("DFMF writer: factor values for every channel are needed");
+    ByteWriter w;
+    w.Chars(b.signature);
+    PutMeta(w, m);
+    PutSampling(w, b);
     uint32_t kMax = 0;
     for (const auto &c : b.channels) kMax = std::max(kMax, c.k);
     w.Put(kMax);

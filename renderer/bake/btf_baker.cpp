@@ -75,93 +75,70 @@ Vector3f Direction(const BtfDirection &d) {
     return SphericalDirection(std::sin(d.theta), std::cos(d.theta), d.phi);
 }
 
-}  // namespace
-
-BakeResult BakeBtf(const SvbrdfMaps &maps, const BakeOptions &o) {
-    if (!maps.HasHeight()) throw UserError("btf bake: the SVBRDF has no \"H\" (height) channel");
-    if (!(maps.MmPerTexel() > 0)) throw UserError("btf bake: the SVBRDF has no mmPerTexel attribute");
-    if (o.size < 2 || o.size > 1024) throw UserError("btf bake: --size must lie in [2, 1024]");
-    if (o.spp < 1) throw UserError("btf bake: --spp must be positive");
-    const int n = o.size;
-    // The BTF covers the same physical area as the maps.
-    const float mm = maps.MmPerTexel() * float(maps.Width()) / float(n);
-    MeshData tile = HeightFieldTile(maps, n, mm);
-    if (!o.exportMesh.empty()) WritePly(o.exportMesh, tile);
-    float hMin = Infinity, hMax = -Infinity;
-    for (const auto &p : tile.p) {
-        hMin = std::min(hMin, p.z);
-        hMax = std::max(hMax, p.z);
-    }
-    const float period = n * mm;
-    EmbreeAccel accel(true);
-    std::vector<std::unique_ptr<TriangleMesh>> copies;
-    for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-            copies.push_back(std::make_unique<TriangleMesh>(Translate(Vector3f(dx * period, dy * period, 0)), false, tile));
-            copies.back()->AddToEmbree(accel.Device(), accel.TopScene());
+// The tile and its eight periodic neighbours in one watertight Embree scene, so that rays and
+// shadow rays see the relief across the tile's borders.
+struct TiledHeightField {
+    TiledHeightField(const MeshData &tile, float period) : accel(true) {
+        for (const auto &p : tile.p) {
+            hMin = std::min(hMin, p.z);
+            hMax = std::max(hMax, p.z);
         }
-    accel.Commit();
-    const TriangleMesh &centre = *copies[4];
-
-    const auto dirs = Dome1Directions();
-    const int nD = int(dirs.size());
-    const uint32_t rows = uint32_t(nD * nD), cols = uint32_t(n * n);
-    std::vector<float> A[3];
-    for (auto &a : A) a.assign(size_t(rows) * cols, 0.f);
-    std::atomic<uint64_t> rays{0};
-    for (int v = 0; v < nD; ++v) {
-        const Vector3f wv = Direction(dirs[v]);
-        tbb::parallel_for(0, n, [&](int y) {
-            RNG rng(Hash(v, y), 0);
-            std::vector<RGB> acc(static_cast<size_t>(nD), RGB(0.f));
-            uint64_t local = 0;
-            for (int x = 0; x < n; ++x) {
-                std::fill(acc.begin(), acc.end(), RGB(0.f));
-                for (int s = 0; s < o.spp; ++s) {
-                    float jx = o.spp == 1 ? 0.5f : rng.Uniform(), jy = o.spp == 1 ? 0.5f : rng.Uniform();
-                    // Start above the texel's reference-plane point and travel along -v.
-                    Point3f ref((x + jx) * mm, (y + jy) * mm, 0);
-                    float lift = (hMax - hMin + mm) / std::max(wv.z, 0.05f) + (hMax > 0 ? hMax / wv.z : 0);
-                    Ray ray(ref + wv * lift, -wv);
-                    RayHit hit;
-                    ++local;
-                    if (!accel.Intersect(ray, Infinity, &hit)) continue;
-                    // Every copy shares the tile's parameterisation: shade with the centre tile.
-                    SurfaceInteraction si = centre.Interaction(
-                        ray, hit.t, hit.primID, hit.u, hit.v);
-                    Point3f p = ray(hit.t);
-                    // The maps' row at the hit: undo the texture convention (row = 1 - t).
-                    Point2f st(si.uv.x - std::floor(si.uv.x), 1 - si.uv.y);
-                    st.y -= std::floor(st.y);
-                    AsParameters a = maps.Lookup(st);
-                    AshikhminShirleyBxDF bxdf(a.Rd, a.Rs, a.nu, a.nv, a.specularWeight);
-                    Frame frame = Frame::FromNormalTangent(si.n, si.dpdu);
-                    Vector3f wo = frame.ToLocal(wv);
-                    for (int l = 0; l < nD; ++l) {
-                        const Vector3f wl = Direction(dirs[l]);
-                        float cosL = Dot(si.n, wl);
-                        if (cosL <= 0 || wo.z <= 0) continue;
-                        ++local;
-                        Ray shadow(OffsetRayOrigin(p, si.n, wl), wl);
-                        if (accel.Occluded(shadow, Infinity)) continue;
-                        // Unit irradiance from l: reflected radiance f cos(theta_local).
-                        acc[l] += bxdf.f(wo, frame.ToLocal(wl)) * cosL;
-                    }
-                }
-                for (int l = 0; l < nD; ++l) {
-                    RGB c = acc[l] / float(o.spp);
-                    float d[3];
-                    EncodeColorModel11(c, d);
-                    size_t at = size_t(y * n + x) * rows + size_t(v) * nD + l;  // column-major: texel columns
-                    for (int ch = 0; ch < 3; ++ch) A[ch][at] = d[ch];
-                }
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                copies.push_back(std::make_unique<TriangleMesh>(Translate(Vector3f(dx * period, dy * period, 0)), false, tile));
+                copies.back()->AddToEmbree(accel.Device(), accel.TopScene());
             }
-            rays += local;
-        });
-        if (o.progress) o.progress(1);
+        accel.Commit();
     }
-    BakeResult r;
-    r.rays = rays;
+    const TriangleMesh &Centre() const { return *copies[4]; }
+
+    EmbreeAccel accel;
+    std::vector<std::unique_ptr<TriangleMesh>> copies;
+    float hMin = Infinity, hMax = -Infinity;
+};
+
+// Adds to acc[l] the radiance towards view wv of texel (x, y) under unit irradiance from each
+// Dome 1 light l, over o.spp jittered rays; returns the number of rays traced.
+uint64_t ShadeTexel(const TiledHeightField &scene, const SvbrdfMaps &maps, const std::vector<BtfDirection> &dirs,
+                    const Vector3f &wv, int x, int y, float mm, int spp, RNG &rng, std::vector<RGB> &acc) {
+    uint64_t rays = 0;
+    for (int s = 0; s < spp; ++s) {
+        float jx = spp == 1 ? 0.5f : rng.Uniform(), jy = spp == 1 ? 0.5f : rng.Uniform();
+        // Start above the texel's reference-plane point and travel along -v.
+        Point3f ref((x + jx) * mm, (y + jy) * mm, 0);
+        float lift = (scene.hMax - scene.hMin + mm) / std::max(wv.z, 0.05f) + (scene.hMax > 0 ? scene.hMax / wv.z : 0);
+        Ray ray(ref + wv * lift, -wv);
+        RayHit hit;
+        ++rays;
+        if (!scene.accel.Intersect(ray, Infinity, &hit)) continue;
+        // Every copy shares the tile's parameterisation: shade with the centre tile.
+        SurfaceInteraction si = scene.Centre().Interaction(ray, hit.t, hit.primID, hit.u, hit.v);
+        Point3f p = ray(hit.t);
+        // The maps' row at the hit: undo the texture convention (row = 1 - t).
+        Point2f st(si.uv.x - std::floor(si.uv.x), 1 - si.uv.y);
+        st.y -= std::floor(st.y);
+        AsParameters a = maps.Lookup(st);
+        AshikhminShirleyBxDF bxdf(a.Rd, a.Rs, a.nu, a.nv, a.specularWeight);
+        Frame frame = Frame::FromNormalTangent(si.n, si.dpdu);
+        Vector3f wo = frame.ToLocal(wv);
+        for (size_t l = 0; l < dirs.size(); ++l) {
+            const Vector3f wl = Direction(dirs[l]);
+            float cosL = Dot(si.n, wl);
+            if (cosL <= 0 || wo.z <= 0) continue;
+            ++rays;
+            Ray shadow(OffsetRayOrigin(p, si.n, wl), wl);
+            if (scene.accel.Occluded(shadow, Infinity)) continue;
+            // Unit irradiance from l: reflected radiance f cos(theta_local).
+            acc[l] += bxdf.f(wo, frame.ToLocal(wl)) * cosL;
+        }
+    }
+    return rays;
+}
+
+// The file: Dome 1 directions, colour model 11, and each channel's truncated SVD of its matrix
+// (rows light x view pairs, columns texels), which is released once factorised.
+void FactoriseBake(std::vector<float> (&A)[3], uint32_t rows, uint32_t cols, const std::vector<BtfDirection> &dirs,
+                   int n, float mm, const BakeOptions &o, BakeResult &r) {
     BtfFile &b = r.btf;
     b.views = b.lights = dirs;
     b.width = b.height = uint32_t(n);
@@ -178,6 +155,52 @@ BakeResult BakeBtf(const SvbrdfMaps &maps, const BakeOptions &o) {
         b.channels.push_back(std::move(f.factors));
         std::vector<float>().swap(A[c]);
     }
+}
+
+}  // namespace
+
+BakeResult BakeBtf(const SvbrdfMaps &maps, const BakeOptions &o) {
+    if (!maps.HasHeight()) throw UserError("btf bake: the SVBRDF has no \"H\" (height) channel");
+    if (!(maps.MmPerTexel() > 0)) throw UserError("btf bake: the SVBRDF has no mmPerTexel attribute");
+    if (o.size < 2 || o.size > 1024) throw UserError("btf bake: --size must lie in [2, 1024]");
+    if (o.spp < 1) throw UserError("btf bake: --spp must be positive");
+    const int n = o.size;
+    // The BTF covers the same physical area as the maps.
+    const float mm = maps.MmPerTexel() * float(maps.Width()) / float(n);
+    MeshData tile = HeightFieldTile(maps, n, mm);
+    if (!o.exportMesh.empty()) WritePly(o.exportMesh, tile);
+    const TiledHeightField scene(tile, n * mm);
+
+    const auto dirs = Dome1Directions();
+    const int nD = int(dirs.size());
+    const uint32_t rows = uint32_t(nD * nD), cols = uint32_t(n * n);
+    std::vector<float> A[3];
+    for (auto &a : A) a.assign(size_t(rows) * cols, 0.f);
+    std::atomic<uint64_t> rays{0};
+    for (int v = 0; v < nD; ++v) {
+        const Vector3f wv = Direction(dirs[v]);
+        tbb::parallel_for(0, n, [&](int y) {
+            RNG rng(Hash(v, y), 0);
+            std::vector<RGB> acc(static_cast<size_t>(nD), RGB(0.f));
+            uint64_t local = 0;
+            for (int x = 0; x < n; ++x) {
+                std::fill(acc.begin(), acc.end(), RGB(0.f));
+                local += ShadeTexel(scene, maps, dirs, wv, x, y, mm, o.spp, rng, acc);
+                for (int l = 0; l < nD; ++l) {
+                    RGB c = acc[l] / float(o.spp);
+                    float d[3];
+                    EncodeColorModel11(c, d);
+                    size_t at = size_t(y * n + x) * rows + size_t(v) * nD + l;  // column-major: texel columns
+                    for (int ch = 0; ch < 3; ++ch) A[ch][at] = d[ch];
+                }
+            }
+            rays += local;
+        });
+        if (o.progress) o.progress(1);
+    }
+    BakeResult r;
+    r.rays = rays;
+    FactoriseBake(A, rows, cols, dirs, n, mm, o, r);
     return r;
 }
 

@@ -80,6 +80,86 @@ float DisplayLuminance(const RGB &c) {
     return 255.f * float(Bt601Luma<double>(DisplaySrgb(c.r), DisplaySrgb(c.g), DisplaySrgb(c.b)));
 }
 
+namespace {
+
+// Where the texture is seen (the pixels of every material that reads it) and the median footprint
+// of those pixels in mm: the texel size of the image-space edit.
+void FindTexturePixels(const RenderScene &sceneA, const Texture *tex, const std::string &name, CompareResult &r) {
+    const PixelBounds &bounds = r.a->Bounds();
+    // Where the texture is seen: the pixels of every material that reads it.
+    const auto &matId = r.gbuffer.Plane("materialId");
+    const auto &fp = r.gbuffer.Plane("footprint.mm");
+    const size_t n = bounds.Area();
+    r.textureMask.assign(n, 0);
+    for (size_t i = 0; i < n; ++i) {
+        const Material *m = sceneA.MaterialById(int(matId[i]));
+        r.textureMask[i] = m && m->MeasuredTexture() == tex;
+    }
+    std::vector<float> footprints;
+    for (size_t i = 0; i < n; ++i)
+        if (r.textureMask[i] && fp[i] > 0) footprints.push_back(fp[i]);
+    if (footprints.empty())
+        throw UserError("--texture: \"" + name + "\" is not visible in the image (or has no uv footprint in mm)");
+    std::nth_element(footprints.begin(), footprints.begin() + footprints.size() / 2, footprints.end());
+    r.mmPerPixel = footprints[footprints.size() / 2];
+
+}
+
+// C: A edited in image space with the same operator, composited by the texture mask.
+void EditInImageSpace(const std::string &op, const ParameterDictionary &params, float textureMm, const FileLoc &loc,
+                      const std::string &searchDirectory, CompareResult &r) {
+    const PixelBounds &bounds = r.a->Bounds();
+    const size_t n = bounds.Area();
+    // C: A edited in image space with the same operator, composited by the texture mask.
+    const std::vector<RGB> A = r.a->Pixels();
+    TextureStack img(bounds.Width(), bounds.Height(), float(r.mmPerPixel));
+    for (int c = 0; c < 3; ++c) {
+        std::vector<float> plane(n);
+        for (size_t i = 0; i < n; ++i) plane[i] = A[i][c];
+        img.AddPlane("c" + std::to_string(c), std::move(plane));
+    }
+    ParameterDictionary imgParams = ImageSpaceParams(params, textureMm);
+    r.imageEdit = op + " " + imgParams.ToString();
+    std::vector<float> alpha(r.textureMask.begin(), r.textureMask.end());
+    EditedData edited = EditMaterialData(ImageEditData(std::move(img)), op, imgParams, loc, alpha, searchDirectory);
+    const TextureStack &ci = static_cast<const ImageEditData &>(*edited.data).Stack();
+    r.c.resize(n);
+    for (size_t i = 0; i < n; ++i) r.c[i] = RGB(ci.Plane(0)[i], ci.Plane(1)[i], ci.Plane(2)[i]);
+
+}
+
+// SSIM and PSNR of C against B on the displayed luminance: over the texture, its frontal and its
+// grazing pixels.
+void MeasureImageSpaceEdit(CompareResult &r) {
+    const PixelBounds &bounds = r.a->Bounds();
+    const size_t n = bounds.Area();
+    const std::vector<RGB> B = r.b->Pixels();
+    cv::Mat lb(bounds.Height(), bounds.Width(), CV_32F), lc(bounds.Height(), bounds.Width(), CV_32F);
+    for (int y = 0; y < bounds.Height(); ++y)
+        for (int x = 0; x < bounds.Width(); ++x) {
+            lb.at<float>(y, x) = DisplayLuminance(B[size_t(y) * bounds.Width() + x]);
+            lc.at<float>(y, x) = DisplayLuminance(r.c[size_t(y) * bounds.Width() + x]);
+        }
+    cv::Mat ssim;
+    HeavyLibrary().Ssim(lb, lc, &ssim);  // OpenCV quality's SSIM, loaded on demand
+    cv::Mat ssim1;
+    if (ssim.channels() > 1) cv::extractChannel(ssim, ssim1, 0);
+    else ssim1 = ssim;
+    ssim1.convertTo(ssim1, CV_32F);
+    r.ssimMap.assign(ssim1.begin<float>(), ssim1.end<float>());
+    const auto &cosView = r.gbuffer.Plane("cosView");
+    std::vector<uint8_t> frontal(n), grazing(n);
+    for (size_t i = 0; i < n; ++i) {
+        frontal[i] = r.textureMask[i] && cosView[i] > 0.9f;
+        grazing[i] = r.textureMask[i] && cosView[i] < 0.5f;
+    }
+    r.all = Metrics(lb, lc, ssim1, r.textureMask);
+    r.frontal = Metrics(lb, lc, ssim1, frontal);
+    r.grazing = Metrics(lb, lc, ssim1, grazing);
+}
+
+}  // namespace
+
 CompareResult RunComparison(const SceneDescription &desc, const CompareOptions &o) {
     CompareResult r;
     auto [op, paramText] = SplitEdit(o.edit);
@@ -114,66 +194,12 @@ CompareResult RunComparison(const SceneDescription &desc, const CompareOptions &
     RenderedImageFiles ra = RenderFilm(sceneA, ro.threads, ro.quiet), rb = RenderFilm(sceneB, ro.threads, ro.quiet);
     r.a = std::move(ra.film);
     r.b = std::move(rb.film);
-    const PixelBounds &bounds = r.a->Bounds();
     // A `Film "gbuffer"` scene brought its G-buffer along; compute it only otherwise.
-    r.gbuffer = ra.gbuffer ? std::move(*ra.gbuffer) : ComputeGBuffer(sceneA, bounds, ro.threads);
+    r.gbuffer = ra.gbuffer ? std::move(*ra.gbuffer) : ComputeGBuffer(sceneA, r.a->Bounds(), ro.threads);
 
-    // Where the texture is seen: the pixels of every material that reads it.
-    const auto &matId = r.gbuffer.Plane("materialId");
-    const auto &fp = r.gbuffer.Plane("footprint.mm");
-    const size_t n = bounds.Area();
-    r.textureMask.assign(n, 0);
-    for (size_t i = 0; i < n; ++i) {
-        const Material *m = sceneA.MaterialById(int(matId[i]));
-        r.textureMask[i] = m && m->MeasuredTexture() == tex;
-    }
-    std::vector<float> footprints;
-    for (size_t i = 0; i < n; ++i)
-        if (r.textureMask[i] && fp[i] > 0) footprints.push_back(fp[i]);
-    if (footprints.empty())
-        throw UserError("--texture: \"" + o.texture + "\" is not visible in the image (or has no uv footprint in mm)");
-    std::nth_element(footprints.begin(), footprints.begin() + footprints.size() / 2, footprints.end());
-    r.mmPerPixel = footprints[footprints.size() / 2];
-
-    // C: A edited in image space with the same operator, composited by the texture mask.
-    const std::vector<RGB> A = r.a->Pixels(), B = r.b->Pixels();
-    TextureStack img(bounds.Width(), bounds.Height(), float(r.mmPerPixel));
-    for (int c = 0; c < 3; ++c) {
-        std::vector<float> plane(n);
-        for (size_t i = 0; i < n; ++i) plane[i] = A[i][c];
-        img.AddPlane("c" + std::to_string(c), std::move(plane));
-    }
-    ParameterDictionary imgParams = ImageSpaceParams(params, textureMm);
-    r.imageEdit = op + " " + imgParams.ToString();
-    std::vector<float> alpha(r.textureMask.begin(), r.textureMask.end());
-    EditedData edited = EditMaterialData(ImageEditData(std::move(img)), op, imgParams, loc, alpha, desc.searchDirectory);
-    const TextureStack &ci = static_cast<const ImageEditData &>(*edited.data).Stack();
-    r.c.resize(n);
-    for (size_t i = 0; i < n; ++i) r.c[i] = RGB(ci.Plane(0)[i], ci.Plane(1)[i], ci.Plane(2)[i]);
-
-    // Metrics on the displayed luminance.
-    cv::Mat lb(bounds.Height(), bounds.Width(), CV_32F), lc(bounds.Height(), bounds.Width(), CV_32F);
-    for (int y = 0; y < bounds.Height(); ++y)
-        for (int x = 0; x < bounds.Width(); ++x) {
-            lb.at<float>(y, x) = DisplayLuminance(B[size_t(y) * bounds.Width() + x]);
-            lc.at<float>(y, x) = DisplayLuminance(r.c[size_t(y) * bounds.Width() + x]);
-        }
-    cv::Mat ssim;
-    HeavyLibrary().Ssim(lb, lc, &ssim);  // OpenCV quality's SSIM, loaded on demand
-    cv::Mat ssim1;
-    if (ssim.channels() > 1) cv::extractChannel(ssim, ssim1, 0);
-    else ssim1 = ssim;
-    ssim1.convertTo(ssim1, CV_32F);
-    r.ssimMap.assign(ssim1.begin<float>(), ssim1.end<float>());
-    const auto &cosView = r.gbuffer.Plane("cosView");
-    std::vector<uint8_t> frontal(n), grazing(n);
-    for (size_t i = 0; i < n; ++i) {
-        frontal[i] = r.textureMask[i] && cosView[i] > 0.9f;
-        grazing[i] = r.textureMask[i] && cosView[i] < 0.5f;
-    }
-    r.all = Metrics(lb, lc, ssim1, r.textureMask);
-    r.frontal = Metrics(lb, lc, ssim1, frontal);
-    r.grazing = Metrics(lb, lc, ssim1, grazing);
+    FindTexturePixels(sceneA, tex, o.texture, r);
+    EditInImageSpace(op, params, textureMm, loc, desc.searchDirectory, r);
+    MeasureImageSpaceEdit(r);
     return r;
 }
 

@@ -152,88 +152,132 @@ Point2f ZSobolSampler::Get2D() {
 std::string ZSobolSampler::ToString() const { return "zsobol spp=" + std::to_string(SamplesPerPixel()); }
 
 // --- factory ---------------------------------------------------------------------------------
-std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterDictionary &params, const FileLoc &loc,
-                                       Point2i resolution, int sppOverride, int seedOverride) {
-    int seed = params.GetOneInt("seed", 0);
-    if (seedOverride >= 0) seed = seedOverride;
-    std::string t = type;
-    auto samples = [&](int def) {
+namespace {
+
+// What every sampler's creation reads: the scene's parameters with the command line's overrides.
+struct SamplerArgs {
+    const ParameterDictionary &params;
+    const FileLoc &loc;
+    Point2i resolution;
+    int sppOverride, seed;
+
+    int Samples(int def) const {
         int spp = params.GetOneInt("pixelsamples", def);
         if (sppOverride > 0) spp = sppOverride;
         if (spp < 1) throw UserError(loc, "\"pixelsamples\" must be positive");
         return spp;
-    };
-    auto randomization = [&](const std::string &def) {
+    }
+    std::string Randomization(const std::string &def) const {
         std::string r = params.GetOneString("randomization", def);
         if (r != "none" && r != "permutedigits" && r != "fastowen" && r != "owen")
             throw UserError(params.Find("randomization")->loc,
                             "\"" + r + "\": randomization unknown (none, permutedigits, fastowen, owen)");
         return r;
-    };
+    }
     // The next power of two, with a warning where that is not spp.
-    auto roundedUp = [&](int spp, const char *name, const char *why) {
+    int RoundedUp(int spp, const char *name, const char *why) const {
         int rounded = int(std::bit_ceil(uint32_t(spp)));
         if (rounded != spp)
             Warning(&loc, std::string(name) + " sampler: " + std::to_string(spp) + " samples rounded up to " +
                               std::to_string(rounded) + why);
         return rounded;
-    };
+    }
+};
+
+std::unique_ptr<Sampler> CreateHalton(const SamplerArgs &a) {
+    std::string r = a.Randomization("permutedigits");
+    if (r == "fastowen")
+        throw UserError(a.params.Find("randomization")->loc, "\"fastowen\" randomization is not supported by the Halton sampler");
+    return std::make_unique<HaltonSampler>(a.Samples(16), a.resolution,
+                                           r == "none"   ? HaltonRandomization::None
+                                           : r == "owen" ? HaltonRandomization::Owen
+                                                         : HaltonRandomization::PermuteDigits,
+                                           a.seed);
+}
+
+SobolRandomization SobolRandomizationOf(const SamplerArgs &a) {
+    std::string r = a.Randomization("fastowen");
+    return r == "none"            ? SobolRandomization::None
+           : r == "permutedigits" ? SobolRandomization::PermuteDigits
+           : r == "owen"          ? SobolRandomization::Owen
+                                  : SobolRandomization::FastOwen;
+}
+
+std::unique_ptr<Sampler> CreatePaddedSobol(const SamplerArgs &a) {
+    SobolRandomization sr = SobolRandomizationOf(a);
+    return std::make_unique<PaddedSobolSampler>(a.Samples(16), sr, a.seed);
+}
+
+std::unique_ptr<Sampler> CreateSobol(const SamplerArgs &a) {
+    SobolRandomization sr = SobolRandomizationOf(a);
+    const int spp = a.Samples(16);
+    try {
+        return std::make_unique<SobolSampler>(spp, a.resolution, sr, a.seed);
+    } catch (const std::invalid_argument &e) {
+        throw UserError(a.loc, e.what());
+    }
+}
+
+std::unique_ptr<Sampler> CreatePmj02bn(const SamplerArgs &a) {
+    int spp = a.Samples(16);
+    if (spp > kPmj02bnSamplesPerSet)
+        throw UserError(a.loc, "pmj02bn sampler: " + std::to_string(spp) + " samples per pixel; its point sets hold " +
+                                   std::to_string(kPmj02bnSamplesPerSet) + " (use \"sobol\" or \"zsobol\" for more)");
+    return std::make_unique<Pmj02bnSampler>(
+        a.RoundedUp(spp, "pmj02bn", " (its pixel samples are a (0,2)-net only for powers of two)"), a.seed);
+}
+
+std::unique_ptr<Sampler> CreateIndependent(const SamplerArgs &a) {
+    int spp = a.params.GetOneInt("pixelsamples", 4);
+    if (a.sppOverride > 0) spp = a.sppOverride;
+    return std::make_unique<IndependentSampler>(spp, a.seed);
+}
+
+std::unique_ptr<Sampler> CreateStratified(const SamplerArgs &a) {
+    int xs = a.params.GetOneInt("xsamples", 4), ys = a.params.GetOneInt("ysamples", 4);
+    bool jitter = a.params.GetOneBool("jitter", true);
+    if (a.sppOverride > 0) {
+        xs = int(std::sqrt(float(a.sppOverride)));
+        while (a.sppOverride % xs) --xs;
+        ys = a.sppOverride / xs;
+    }
+    if (xs < 1 || ys < 1) throw UserError(a.loc, "stratified sampler: xsamples and ysamples must be positive");
+    return std::make_unique<StratifiedSampler>(xs, ys, jitter, a.seed);
+}
+
+std::unique_ptr<Sampler> CreateZSobol(const SamplerArgs &a) {
+    int spp = a.params.GetOneInt("pixelsamples", 16);
+    if (a.sppOverride > 0) spp = a.sppOverride;
+    a.params.Ignore("randomization", "zsobol always uses its hashed Owen scrambling (pbrt-v4's fastowen)");
+    if (spp < 1) throw UserError(a.loc, "\"pixelsamples\" must be positive");
+    a.RoundedUp(spp, "zsobol", "");  // ZSobolSampler rounds up itself
+    return std::make_unique<ZSobolSampler>(spp, a.resolution, a.seed);
+}
+
+struct SamplerType {
+    const char *name;
+    std::unique_ptr<Sampler> (*create)(const SamplerArgs &a);
+};
+const SamplerType kSamplers[] = {
+    {"independent", CreateIndependent}, {"stratified", CreateStratified}, {"zsobol", CreateZSobol},
+    {"halton", CreateHalton},           {"sobol", CreateSobol},           {"paddedsobol", CreatePaddedSobol},
+    {"pmj02bn", CreatePmj02bn},
+};
+
+}  // namespace
+
+std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterDictionary &params, const FileLoc &loc,
+                                       Point2i resolution, int sppOverride, int seedOverride) {
+    int seed = params.GetOneInt("seed", 0);
+    if (seedOverride >= 0) seed = seedOverride;
+    const SamplerArgs args{params, loc, resolution, sppOverride, seed};
     std::unique_ptr<Sampler> s;
-    if (t == "halton") {
-        std::string r = randomization("permutedigits");
-        if (r == "fastowen")
-            throw UserError(params.Find("randomization")->loc, "\"fastowen\" randomization is not supported by the Halton sampler");
-        s = std::make_unique<HaltonSampler>(samples(16), resolution,
-                                            r == "none" ? HaltonRandomization::None
-                                            : r == "owen" ? HaltonRandomization::Owen
-                                                          : HaltonRandomization::PermuteDigits,
-                                            seed);
-    } else if (t == "paddedsobol" || t == "sobol") {
-        std::string r = randomization("fastowen");
-        SobolRandomization sr = r == "none"            ? SobolRandomization::None
-                                : r == "permutedigits" ? SobolRandomization::PermuteDigits
-                                : r == "owen"          ? SobolRandomization::Owen
-                                                       : SobolRandomization::FastOwen;
-        int spp = samples(16);
-        if (t == "paddedsobol") {
-            s = std::make_unique<PaddedSobolSampler>(spp, sr, seed);
-        } else {
-            try {
-                s = std::make_unique<SobolSampler>(spp, resolution, sr, seed);
-            } catch (const std::invalid_argument &e) {
-                throw UserError(loc, e.what());
-            }
-        }
-    } else if (t == "pmj02bn") {
-        int spp = samples(16);
-        if (spp > kPmj02bnSamplesPerSet)
-            throw UserError(loc, "pmj02bn sampler: " + std::to_string(spp) + " samples per pixel; its point sets hold " +
-                                     std::to_string(kPmj02bnSamplesPerSet) + " (use \"sobol\" or \"zsobol\" for more)");
-        s = std::make_unique<Pmj02bnSampler>(
-            roundedUp(spp, "pmj02bn", " (its pixel samples are a (0,2)-net only for powers of two)"), seed);
-    } else if (t == "independent") {
-        int spp = params.GetOneInt("pixelsamples", 4);
-        if (sppOverride > 0) spp = sppOverride;
-        s = std::make_unique<IndependentSampler>(spp, seed);
-    } else if (t == "stratified") {
-        int xs = params.GetOneInt("xsamples", 4), ys = params.GetOneInt("ysamples", 4);
-        bool jitter = params.GetOneBool("jitter", true);
-        if (sppOverride > 0) {
-            xs = int(std::sqrt(float(sppOverride)));
-            while (sppOverride % xs) --xs;
-            ys = sppOverride / xs;
-        }
-        if (xs < 1 || ys < 1) throw UserError(loc, "stratified sampler: xsamples and ysamples must be positive");
-        s = std::make_unique<StratifiedSampler>(xs, ys, jitter, seed);
-    } else if (t == "zsobol") {
-        int spp = params.GetOneInt("pixelsamples", 16);
-        if (sppOverride > 0) spp = sppOverride;
-        params.Ignore("randomization", "zsobol always uses its hashed Owen scrambling (pbrt-v4's fastowen)");
-        if (spp < 1) throw UserError(loc, "\"pixelsamples\" must be positive");
-        roundedUp(spp, "zsobol", "");  // ZSobolSampler rounds up itself
-        s = std::make_unique<ZSobolSampler>(spp, resolution, seed);
-    } else {
-        throw UnknownType(loc, "sampler", type, " (independent, stratified, zsobol, halton, sobol, paddedsobol, pmj02bn).");
+    for (const SamplerType &t : kSamplers)
+        if (type == t.name) s = t.create(args);
+    if (!s) {
+        std::string names;
+        for (const SamplerType &t : kSamplers) names += (names.empty() ? "" : ", ") + std::string(t.name);
+        throw UnknownType(loc, "sampler", type, " (" + names + ").");
     }
     if (s->SamplesPerPixel() < 1) throw UserError(loc, "sampler needs at least one sample per pixel");
     params.ReportUnused();

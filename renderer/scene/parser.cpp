@@ -127,6 +127,7 @@ class Parser {
     void ReadSpectrumFile(ParsedParameter *p);
     void Include(const Token &directive, bool isImport);
     void Dispatch(const Token &directive);
+    bool DispatchTransform(std::string_view directive, const FileLoc &loc);
 
     SceneDescription *scene_;
     SceneBuilder builder_;
@@ -294,19 +295,10 @@ void Parser::Run(std::unique_ptr<Tokenizer> main) {
     errors_.ThrowIfAny();
 }
 
-void Parser::Dispatch(const Token &tok) {
-    const FileLoc &loc = tok.loc;
-    std::string_view d = tok.text;
-    auto typeAndParams = [&](auto method) {
-        std::string type = ExpectString(loc);
-        ParameterDictionary params = ParseParameters();
-        (builder_.*method)(type, std::move(params), loc);
-    };
-
-    if (d == "AttributeBegin") builder_.AttributeBegin(loc);
-    else if (d == "AttributeEnd") builder_.AttributeEnd(loc);
-    else if (d == "Attribute") typeAndParams(&SceneBuilder::Attribute);
-    else if (d == "TransformBegin" || d == "TransformEnd") {
+// The transform directives (pbrt-v4's CTM and its deprecated and motion-blur forms): false
+// when `d` is none of them.
+bool Parser::DispatchTransform(std::string_view d, const FileLoc &loc) {
+    if (d == "TransformBegin" || d == "TransformEnd") {
         if (!warnedTransformBegin_)
             Warning(&loc, std::string(d) + " is deprecated and should be replaced with Attribute" +
                               (d == "TransformBegin" ? "Begin" : "End"));
@@ -339,7 +331,26 @@ void Parser::Dispatch(const Token &tok) {
         if (which.text != "StartTime" && which.text != "EndTime" && which.text != "All")
             throw UserError(which.loc, "Unknown ActiveTransform type \"" + std::string(which.text) + "\"");
         if (which.text != "All") Warning(&loc, "ActiveTransform: motion blur is not supported");
-    } else if (d == "WorldBegin") builder_.WorldBegin(loc);
+    } else {
+        return false;
+    }
+    return true;
+}
+
+void Parser::Dispatch(const Token &tok) {
+    const FileLoc &loc = tok.loc;
+    std::string_view d = tok.text;
+    auto typeAndParams = [&](auto method) {
+        std::string type = ExpectString(loc);
+        ParameterDictionary params = ParseParameters();
+        (builder_.*method)(type, std::move(params), loc);
+    };
+
+    if (d == "AttributeBegin") builder_.AttributeBegin(loc);
+    else if (d == "AttributeEnd") builder_.AttributeEnd(loc);
+    else if (d == "Attribute") typeAndParams(&SceneBuilder::Attribute);
+    else if (DispatchTransform(d, loc)) return;
+    else if (d == "WorldBegin") builder_.WorldBegin(loc);
     else if (d == "Camera") typeAndParams(&SceneBuilder::Camera);
     else if (d == "Film") typeAndParams(&SceneBuilder::Film);
     else if (d == "Sampler") typeAndParams(&SceneBuilder::Sampler);
