@@ -47,32 +47,39 @@ void WithWatchdog(std::chrono::seconds limit, const char *what, std::function<vo
     done.get();
 }
 
-TEST(ThreadSafety, GaborSpectraRequestedFromInsideTbbTasks) {
-    // A bank of its own seed: its spectra are in no cache yet, so every task computes.
-    auto bank = GaborBank::Create(0x5eedf00dULL);
-    WithWatchdog(std::chrono::seconds(120), "GaborBank::Spectra from TBB tasks", [&] {
+// Runs task(i) for i in [0, tasks) as one stealable TBB task each (simple_partitioner) in an arena
+// of 6 threads, under the watchdog; every `otherEvery`-th index is 2 ms of other work instead,
+// whose thread is then free to steal the nested loops' tasks while outer tasks still wait.
+void NestedTasksUnderWatchdog(const char *what, int tasks, int otherEvery, const std::function<void(int)> &task) {
+    WithWatchdog(std::chrono::seconds(120), what, [&] {
         tbb::task_arena arena(6);
         arena.execute([&] {
-            // One stealable task per index (simple_partitioner): half ask for spectra, in sizes
-            // that keep missing the two-entry cache; half are other work, whose threads then steal
-            // the nested loop's tasks while outer tasks still wait to be taken.
             tbb::parallel_for(
-                tbb::blocked_range<int>(0, 64, 1),
+                tbb::blocked_range<int>(0, tasks, 1),
                 [&](const tbb::blocked_range<int> &r) {
                     for (int i = r.begin(); i < r.end(); ++i) {
-                        if (i % 2) {  // other work: its thread is then free to steal nested tasks
+                        if (i % otherEvery == otherEvery - 1) {
                             auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(2);
                             while (std::chrono::steady_clock::now() < until) {
                             }
-                            continue;
+                        } else {
+                            task(i);
                         }
-                        const int n = 4 + i % 32;
-                        auto spectra = bank->Spectra(n, n, GaborBank::kRetinaTexelsPerDegree);
-                        EXPECT_EQ(spectra->size(), size_t(n) * (n / 2 + 1) * bank->Size());
                     }
                 },
                 tbb::simple_partitioner());
         });
+    });
+}
+
+TEST(ThreadSafety, GaborSpectraRequestedFromInsideTbbTasks) {
+    // A bank of its own seed: its spectra are in no cache yet, and the sizes keep missing the
+    // two-entry cache, so every task computes.
+    auto bank = GaborBank::Create(0x5eedf00dULL);
+    NestedTasksUnderWatchdog("GaborBank::Spectra from TBB tasks", 64, 2, [&](int i) {
+        const int n = 4 + i % 32;
+        auto spectra = bank->Spectra(n, n, GaborBank::kRetinaTexelsPerDegree);
+        EXPECT_EQ(spectra->size(), size_t(n) * (n / 2 + 1) * bank->Size());
     });
     // The cache returns what a fresh computation gives.
     auto again = bank->Spectra(10, 10, GaborBank::kRetinaTexelsPerDegree);
@@ -143,30 +150,14 @@ TEST(ThreadSafety, OneCortexEditAppliedFromInsideTbbTasks) {
     const EditOperator *op = FindEditOperator("cortex");
     ASSERT_NE(op, nullptr);
     auto settings = CortexSettingsForTest(op);
-    WithWatchdog(std::chrono::seconds(120), "one cortex edit from TBB tasks", [&] {
-        tbb::task_arena arena(6);
-        arena.execute([&] {
-            // Alternating sizes make each apply recompute the settings' cached transfer delta.
-            tbb::parallel_for(
-                tbb::blocked_range<int>(0, 32, 1),
-                [&](const tbb::blocked_range<int> &r) {
-                    for (int i = r.begin(); i < r.end(); ++i) {
-                        if (i % 3 == 2) {  // other work: its thread is then free to steal nested tasks
-                            auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(2);
-                            while (std::chrono::steady_clock::now() < until) {
-                            }
-                            continue;
-                        }
-                        const int n = i % 3 ? 12 : 16;
-                        std::vector<float> plane(size_t(n) * n, 0.5f);
-                        EditPlanes planes{{std::span<float>(plane)}, n, n, 0.1f};
-                        op->apply(planes, *settings);
-                        for (float v : plane) ASSERT_TRUE(std::isfinite(v));
-                        EXPECT_NEAR(plane[0], 0.5f, 0.5f);  // a constant plane stays near itself
-                    }
-                },
-                tbb::simple_partitioner());
-        });
+    // Alternating sizes make each apply recompute the settings' cached transfer delta.
+    NestedTasksUnderWatchdog("one cortex edit from TBB tasks", 32, 3, [&](int i) {
+        const int n = i % 3 ? 12 : 16;
+        std::vector<float> plane(size_t(n) * n, 0.5f);
+        EditPlanes planes{{std::span<float>(plane)}, n, n, 0.1f};
+        op->apply(planes, *settings);
+        for (float v : plane) ASSERT_TRUE(std::isfinite(v));
+        EXPECT_NEAR(plane[0], 0.5f, 0.5f);  // a constant plane stays near itself
     });
 }
 
