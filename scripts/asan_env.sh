@@ -3,6 +3,7 @@
 # build-asan/, and the sanitizers' run-time options. The scene assets are a copy of the main build's
 # (asan_copy_assets), made by the Release binaries: the sanitized ones would take minutes to bake them.
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export CCACHE_BASEDIR="$ROOT"
 ASAN_BUILD="$ROOT/build-asan"
 asan_configure() {
   local san="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"

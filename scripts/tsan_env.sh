@@ -1,6 +1,7 @@
 # Sourced by scripts/tsan.sh: the ThreadSanitizer build (clang-14, build-tsan/) and its run-time
 # options. Its scene assets are a copy of the main build's, like the ASan build's.
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export CCACHE_BASEDIR="$ROOT"
 TSAN_BUILD="$ROOT/build-tsan"
 tsan_configure() {
   local san="-fsanitize=thread -fno-omit-frame-pointer"
