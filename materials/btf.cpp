@@ -1,6 +1,7 @@
 // Material "btf": a measured BTF (the btf texture) as a BSDF.
 #include "materials/bxdfs/btf_bxdf.h"
 #include "materials/material_registry.h"
+#include "materials/measured_texture_material.h"
 #include "materials/textures/btf_texture.h"
 
 namespace bendrt {
@@ -20,23 +21,15 @@ cosine-weighted, with MIS against light sampling. Two-sided.
 )doc";
 
 namespace {
-class BtfMaterial final : public Material {
+class BtfMaterial final : public MeasuredTextureMaterial<BtfTexture> {
   public:
-    explicit BtfMaterial(std::shared_ptr<const BtfTexture> tex) : tex_(std::move(tex)) {}
+    using MeasuredTextureMaterial::MeasuredTextureMaterial;
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
         return scratch.Alloc<BtfBxDF>(&tex_->Measured(), tex_->St(ctx.tex));
     }
-    std::string ToString() const override { return "btf " + tex_->ToString(); }
-
-    const Texture *MeasuredTexture() const override { return tex_.get(); }
-
-  private:
-    std::shared_ptr<const BtfTexture> tex_;
 };
 }  // namespace
 
-std::shared_ptr<Material> CreateBtfMaterial(const MaterialCreateContext &ctx) {
-    return std::make_shared<BtfMaterial>(GetMeasuredTexture<BtfTexture>(ctx, "btf"));
-}
+std::shared_ptr<Material> CreateBtfMaterial(const MaterialCreateContext &ctx) { return std::make_shared<BtfMaterial>(ctx); }
 
 }  // namespace bendrt

@@ -3,6 +3,7 @@
 
 #include "materials/bxdfs/ashikhmin_shirley_bxdf.h"
 #include "materials/material_registry.h"
+#include "materials/measured_texture_material.h"
 #include "materials/textures/svbrdf_texture.h"
 
 namespace bendrt {
@@ -25,29 +26,23 @@ is two-sided.
 )doc";
 
 namespace {
-class SvbrdfMaterial final : public Material {
+class SvbrdfMaterial final : public MeasuredTextureMaterial<SvbrdfTexture> {
   public:
-    explicit SvbrdfMaterial(std::shared_ptr<const SvbrdfTexture> maps) : maps_(std::move(maps)) {}
+    using MeasuredTextureMaterial::MeasuredTextureMaterial;
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
-        AsParameters a = maps_->Parameters(ctx.tex);
-        if (maps_->Measured().HasNormalMap()) {
+        AsParameters a = tex_->Parameters(ctx.tex);
+        if (tex_->Measured().HasNormalMap()) {
             // Tangent-space normal: (N.X, N.Y, N.Z) in (tangent, bitangent, normal).
             Vector3f n = Normalize(ctx.shading.FromLocal(a.N));
             ctx.shading = Frame::FromNormalTangent(n, ctx.shading.x);
         }
         return scratch.Alloc<AshikhminShirleyBxDF>(a.Rd, a.Rs, a.nu, a.nv, a.specularWeight);
     }
-    std::string ToString() const override { return "svbrdf " + maps_->ToString(); }
-
-    const Texture *MeasuredTexture() const override { return maps_.get(); }
-
-  private:
-    std::shared_ptr<const SvbrdfTexture> maps_;
 };
 }  // namespace
 
 std::shared_ptr<Material> CreateSvbrdfMaterial(const MaterialCreateContext &ctx) {
-    return std::make_shared<SvbrdfMaterial>(GetMeasuredTexture<SvbrdfTexture>(ctx, "svbrdf"));
+    return std::make_shared<SvbrdfMaterial>(ctx);
 }
 
 }  // namespace bendrt

@@ -9,7 +9,6 @@
 #include "core/error.h"
 #include "core/file_path.h"
 #include "materials/editable_data.h"
-#include "materials/material.h"
 #include "materials/textures/texture.h"
 
 namespace bendrt {
@@ -59,23 +58,6 @@ std::shared_ptr<Texture> CreateMeasuredTexture(const TextureCreateContext &ctx, 
     } catch (const std::invalid_argument &e) {
         throw UserError(ctx.loc, path + ": " + e.what());
     }
-}
-
-// The texture a measured material names by `"texture <param>"`, which must be a T: errors name
-// the parameter and, for a texture of another kind, what it is.
-template <typename T> std::shared_ptr<const T> GetMeasuredTexture(const MaterialCreateContext &ctx, const char *param) {
-    const std::string type = T::kType, article = std::string(T::kArticle) + " ";
-    std::string name = ctx.params.GetTexture(param);
-    if (name.empty()) throw UserError(ctx.loc, type + ": \"texture " + param + "\" must name " + article + type + " texture");
-    auto it = ctx.textures.spectra.find(name);
-    if (it == ctx.textures.spectra.end())
-        throw UserError(ctx.params.Find(param)->loc, "\"" + name + "\": couldn't find spectrum texture named \"" + name +
-                                                         "\" for parameter \"" + param + "\"");
-    auto tex = std::dynamic_pointer_cast<const T>(it->second);
-    if (!tex)
-        throw UserError(ctx.params.Find(param)->loc, "\"" + std::string(param) + "\": texture \"" + name + "\" is not " +
-                                                         article + type + " texture (" + it->second->ToString() + ")");
-    return tex;
 }
 
 }  // namespace bendrt
