@@ -112,7 +112,7 @@ TEST(ThreadSafety, CachedGaborSpectraAreServedWhileOthersAreComputed) {
     const double tpd = GaborBank::kRetinaTexelsPerDegree;
     auto small = bank->Spectra(8, 8, tpd);
     std::shared_ptr<const std::vector<std::complex<double>>> again;
-    auto [bigSeconds, smallSeconds] = TimeAWhileB([&] { bank->Spectra(256, 256, tpd); },
+    auto [bigSeconds, smallSeconds] = TimeAWhileB([&] { bank->Spectra(128, 128, tpd); },
                                                   [&] { again = bank->Spectra(8, 8, tpd); });
     EXPECT_EQ(again, small);
     EXPECT_LT(smallSeconds, bigSeconds / 4) << "the cached spectra waited for another size's computation";
@@ -142,7 +142,7 @@ TEST(ThreadSafety, ACortexEditAtACachedSizeDoesNotWaitForAnotherSize) {
         op->apply(planes, *settings);
     };
     apply(8);
-    auto [bigSeconds, smallSeconds] = TimeAWhileB([&] { apply(512); }, [&] { apply(8); });
+    auto [bigSeconds, smallSeconds] = TimeAWhileB([&] { apply(256); }, [&] { apply(8); });
     EXPECT_LT(smallSeconds, bigSeconds / 4) << "the cached transfer waited for another size's computation";
 }
 
