@@ -70,8 +70,9 @@ UserError UserError::At(const FileLoc &loc, const std::string &prefix) const {
 }
 
 UserError UnknownType(const FileLoc &loc, const std::string &kind, const std::string &name, const std::string &detail) {
-    return UserError(loc, "\"" + name + "\": " + kind + " type unknown" + detail,
-                     {ErrorKind::UnknownType, kind + " \"" + name + "\""});
+    std::string subject = kind.ends_with(" type") ? kind.substr(0, kind.size() - 5) : kind;
+    return UserError(loc, "\"" + name + "\": " + kind + " unknown" + detail,
+                     {ErrorKind::UnknownType, subject + " \"" + name + "\""});
 }
 
 ErrorCause OpenFailureCause(const std::string &path) {

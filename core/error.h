@@ -71,7 +71,9 @@ class UserError : public std::runtime_error {
     std::vector<ErrorCause> causes_;
 };
 
-// "\"name\": <kind> type unknown<detail>" at loc, an UnknownType error (kind: "material", "camera").
+// "\"name\": <kind> unknown<detail>" at loc, an UnknownType error. `kind` names the plugin kind as
+// messages do ("material type", "edit operator"); the cause's subject drops a trailing " type"
+// (material "velvet"). Registry::Get and the factories without a registry all report through it.
 UserError UnknownType(const FileLoc &loc, const std::string &kind, const std::string &name, const std::string &detail);
 
 // The cause of failing to open `path`: MissingFile when it does not exist, else Other.

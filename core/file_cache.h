@@ -45,11 +45,6 @@ template <typename T> class FileCache {
         return value;
     }
 
-    void Clear() {
-        std::lock_guard<std::mutex> lock(mutex_);
-        entries_.clear();
-    }
-
   private:
     using Key = std::pair<std::string, std::string>;
     std::mutex mutex_;

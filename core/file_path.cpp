@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "platform/executable_path.h"
 
 namespace bendrt {
 
@@ -24,9 +25,7 @@ const std::vector<std::string> &AssetSearchPath() {
             for (std::string dir; std::getline(ss, dir, ':');)
                 if (!dir.empty()) dirs.push_back(dir);
         }
-        std::error_code ec;
-        fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-        if (!ec) dirs.push_back((exe.parent_path() / "scenes").string());
+        if (fs::path exe = ExecutablePath(); !exe.empty()) dirs.push_back((exe.parent_path() / "scenes").string());
         return dirs;
     }();
     return path;

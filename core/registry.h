@@ -32,10 +32,7 @@ class Registry {
     // The row of that name, or a UserError at `loc`: "\"x\": material type unknown (a, b, c)".
     const auto &Get(const std::string &name, const FileLoc &loc) const {
         if (const auto *r = Find(name)) return *r;
-        std::string kind = kind_;  // "material type" -> "material"
-        if (kind.size() > 5 && kind.ends_with(" type")) kind.resize(kind.size() - 5);
-        throw UserError(loc, "\"" + name + "\": " + kind_ + " unknown (" + NameList() + ")",
-                        {ErrorKind::UnknownType, kind + " \"" + name + "\""});
+        throw UnknownType(loc, kind_, name, " (" + NameList() + ")");
     }
     std::vector<std::string> Names() const {
         std::vector<std::string> n;

@@ -1,4 +1,5 @@
 #include "platform/on_demand_library.h"
+#include "platform/executable_path.h"
 
 #include <dlfcn.h>
 
@@ -24,9 +25,8 @@ const Loaded &Library() {
     std::call_once(once, [] {
         std::vector<std::string> candidates;
         if (const char *env = std::getenv("BENDRT_HEAVY_LIBRARY"); env && *env) candidates.push_back(env);
-        std::error_code ec;
-        const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-        if (!ec) {
+        const std::filesystem::path exe = ExecutablePath();
+        if (!exe.empty()) {
             candidates.push_back((exe.parent_path() / "libbendrt_heavy.so").string());
             candidates.push_back((exe.parent_path() / "../lib/bendrt/libbendrt_heavy.so").string());
         }

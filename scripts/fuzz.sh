@@ -34,7 +34,7 @@ case "$TARGET" in
   dfmf) seed "$ROOT"/fuzz/seeds/dfmf/*.btf "$ROOT"/build/scenes/assets/*.btf ;;
   # Debian's assimp-testmodels (scripts/setup.sh extracts them): self-contained .glb and .gltf
   # files (embedded buffers); the others fail early but still exercise the JSON and schema.
-  gltf) seed $(find "${BENDRT_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/bendrt}/assimp-testmodels/usr/share/assimp/models/glTF2" \( -name '*.glb' -size -300k \) \
+  gltf) seed $(find "$BENDRT_DATA/assimp-testmodels/usr/share/assimp/models/glTF2" \( -name '*.glb' -size -300k \) \
                  -o \( -name '*.gltf' -size -100k \) 2>/dev/null) ;;
   svbrdf_exr) seed "$ROOT"/fuzz/seeds/svbrdf_exr/*.exr "$ROOT"/build/scenes/assets/mesh.exr ;;
   strokes) seed "$ROOT"/build/scenes/assets/*.strokes.png ;;

@@ -37,7 +37,8 @@ fi
 # into $BENDRT_CACHE_DIR (default ${XDG_CACHE_HOME:-~/.cache}/bendrt; CMake's BENDRT_DATA_DIR
 # defaults to the same folder):
 #   assimp-testmodels: real and deliberately malformed glTF files for the loader tests.
-CACHE="${BENDRT_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/bendrt}"
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+CACHE="$BENDRT_DATA"
 mkdir -p "$CACHE"
 extract_package() {  # extract_package PACKAGE MARKER_PATH [SUBDIR_TO_KEEP]
   local pkg="$1" marker="$2" keep="${3:-}" dest="$CACHE/$1"

@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 const std::string &Exported() {
     static const std::string dir = [] {
         std::string d = TempDir("btf-export");
-        auto r = RunBendrt("btf export " + std::string(BENDRT_ASSET_DIR) + "/leather.btf " + d +
+        auto r = RunBendrt("btf export " + Asset("leather.btf") + " " + d +
                            "/set --lights 0 7 19 33 60 101 --views 0 4 15 42 90");
         EXPECT_EQ(r.exitCode, 0) << r.err;
         return d + "/set";

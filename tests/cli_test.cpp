@@ -73,7 +73,7 @@ TEST(Cli, NumbersInOptionTextAreValidated) {
         EXPECT_EQ(r.err.find("stoi"), std::string::npos) << r.err;
     }
     for (const char *k : {"5x,4,4", "4,4", "4,4,4,4", "0,4,4", "4,,4", "99999999999,4,4"}) {
-        auto r = RunBendrt(std::string("btf bake '") + BENDRT_ASSET_DIR + "/knit.exr' -o '" + dir + "/k.btf' --components '" + k +
+        auto r = RunBendrt("btf bake '" + test::Asset("knit.exr") + "' -o '" + dir + "/k.btf' --components '" + k +
                            "' --size 8 --quiet");
         EXPECT_EQ(r.exitCode, 1) << k << ": " << r.err;
         EXPECT_NE(r.err.find("--components"), std::string::npos) << r.err;

@@ -98,7 +98,7 @@ Integrator "path" "integer maxdepth" 1
 Film "rgb" "integer xresolution" 96 "integer yresolution" 96
 WorldBegin
 LightSource "infinite" "rgb L" [1 1 1]
-Texture "leather" "spectrum" "svbrdf" "string filename" ")") + BENDRT_ASSET_DIR + R"(/leather.exr"
+Texture "leather" "spectrum" "svbrdf" "string filename" ")") + test::Asset("leather.exr") + R"("
     "float uscale" 2 "float vscale" 1
 Material "svbrdf" "texture svbrdf" "leather"
 Rotate -90 1 0 0

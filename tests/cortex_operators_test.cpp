@@ -133,7 +133,7 @@ class CortexSpotlight : public ::testing::Test {
         for (int seed = 2; seed <= 4; ++seed) ASSERT_TRUE(std::filesystem::exists(Btf(seed))) << Btf(seed);
     }
     static std::string Btf(int seed) {
-        return seed == 1 ? std::string(BENDRT_ASSET_DIR) + "/leather.btf" : *dir_ + "/leather" + std::to_string(seed) + ".btf";
+        return seed == 1 ? Asset("leather.btf") : *dir_ + "/leather" + std::to_string(seed) + ".btf";
     }
     static std::string *dir_;
 };
@@ -206,7 +206,7 @@ namespace {
 
 // btf slice --light-dir/--view-dir at a measured pair's directions equals --light/--view.
 TEST(CortexCli, SliceAtMeasuredDirectionsEqualsTheMeasuredSlice) {
-    const std::string dir = TempDir("cortex_slice"), btf = std::string(BENDRT_ASSET_DIR) + "/leather.btf";
+    const std::string dir = TempDir("cortex_slice"), btf = Asset("leather.btf");
     BtfFile file = ReadBtfFile(btf);
     const int l = 37, v = 5;
     auto deg = [](float a) { return std::to_string(a * 180 / std::numbers::pi); };

@@ -90,7 +90,7 @@ TEST(FileCache, SvbrdfMapsAreReadAgainWhenTheirFileChanges) {
 TEST(FileCache, BtfsAndMeasuredBrdfsAreLoadedAgainWhenTheirFileChanges) {
     const std::string dir = test::TempDir("file_cache_measured");
     const std::string btf = dir + "/knit.btf", bsdf = dir + "/ggx.bsdf";
-    fs::copy_file(std::string(BENDRT_ASSET_DIR) + "/knit.btf", btf);
+    fs::copy_file(test::Asset("knit.btf"), btf);
     fs::copy_file(test::SourceDir() + "/tests/golden/measured_ggx.bsdf", bsdf);
     auto b1 = LoadDfmfBtfCached(btf);
     auto m1 = ReadMeasuredBrdfCached(bsdf);

@@ -70,7 +70,7 @@ TEST(AssetSearchPath, TheBuildsAssetsAreFoundFromTheCheckoutsScenesAndNotKeptInI
     // The build writes generated assets into its own tree; the checkout holds none.
     EXPECT_FALSE(fs::exists(test::SourceDir() + "/scenes/assets")) << "the build wrote into the source tree";
     const std::string found = ResolveFilePath(test::SourceDir() + "/scenes", "assets/sky.exr");
-    EXPECT_EQ(fs::path(found), fs::path(BENDRT_ASSET_DIR) / "sky.exr");
+    EXPECT_EQ(fs::path(found), fs::path(test::Asset("sky.exr")));
     // The scene's own directory comes first.
     const std::string dir = test::TempDir("asset_path");
     fs::create_directories(dir + "/assets");

@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Asset(const std::string &name) { return std::string(BENDRT_ASSET_DIR) + "/" + name; }
+using test::Asset;
 
 TEST(MaskCli, WritesTheMaskAndEveryStageImage) {
     const std::string dir = test::TempDir("mask-cli");

@@ -11,6 +11,7 @@
 namespace bendrt::test {
 
 std::string SourceDir() { return BENDRT_SOURCE_DIR; }
+std::string Asset(const std::string &name) { return std::string(BENDRT_ASSET_DIR) + "/" + name; }
 
 std::string TempRoot() {
     return (std::filesystem::temp_directory_path() / ("bendrt-test-" + std::to_string(getpid()))).string();

@@ -67,5 +67,7 @@ struct CommandResult {
 CommandResult RunBendrt(const std::string &args);
 
 std::string SourceDir();
+// A generated scene asset of this build (<build>/scenes/assets/NAME).
+std::string Asset(const std::string &name);
 
 }  // namespace bendrt::test

@@ -93,7 +93,7 @@ std::unique_ptr<Camera> CreateCamera(const std::string &type, const ParameterDic
                                      const Transform &cameraFromWorld, Point2i res, float filmDiagonalMm,
                                      const std::string &searchDirectory) {
     if (type != "perspective" && type != "orthographic" && type != "realistic")
-        throw UnknownType(loc, "camera", type, " (perspective, orthographic and realistic are supported).");
+        throw UnknownType(loc, "camera type", type, " (perspective, orthographic and realistic are supported).");
     // Read by the film as the exposure time; there is no motion blur.
     params.Ignore("shutteropen", "no motion blur: every ray is traced at one instant (the interval sets the exposure)");
     params.Ignore("shutterclose", "no motion blur: every ray is traced at one instant (the interval sets the exposure)");

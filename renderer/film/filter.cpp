@@ -100,7 +100,7 @@ std::unique_ptr<Filter> CreateFilter(const std::string &type, const ParameterDic
         Vector2f r = radius(4.f);
         f = std::make_unique<LanczosSincFilter>(r, params.GetOneFloat("tau", 3));
     } else {
-        throw UnknownType(loc, "filter", type, ".");
+        throw UnknownType(loc, "filter type", type, ".");
     }
     params.ReportUnused();
     return f;

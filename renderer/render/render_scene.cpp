@@ -86,7 +86,7 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
         } else if (desc.film.type == "spectral") {
             Warning(&desc.film.loc, "film \"spectral\" is written as \"rgb\"");
         } else if (desc.film.type != "rgb") {
-            throw UnknownType(desc.film.loc, "film", desc.film.type, " (rgb, gbuffer, spectral)");
+            throw UnknownType(desc.film.loc, "film type", desc.film.type, " (rgb, gbuffer, spectral)");
         }
         resolution_ = {fp.GetOneInt("xresolution", 1280), fp.GetOneInt("yresolution", 720)};
         if (resolution_.x <= 0 || resolution_.y <= 0 || resolution_.x > 65536 || resolution_.y > 65536)
@@ -137,7 +137,7 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
                                      "radius", "seed"})
                 ip.Ignore(name, std::string("a parameter of \"") + type + "\"'s own estimator");
         } else if (type != "path") {
-            throw UnknownType(desc.integrator.loc, "integrator", type, " (\"path\" is supported; \"volpath\", \"bdpt\", \"sppm\" render as \"path\").");
+            throw UnknownType(desc.integrator.loc, "integrator type", type, " (\"path\" is supported; \"volpath\", \"bdpt\", \"sppm\" render as \"path\").");
         }
         integrator_.maxDepth = ip.GetOneInt("maxdepth", 5);
         if (integrator_.maxDepth < 0) throw UserError(desc.integrator.loc, "\"maxdepth\" must be non-negative");

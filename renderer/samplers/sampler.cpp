@@ -1,5 +1,7 @@
 #include "renderer/samplers/sampler.h"
 
+#include "core/registry.h"
+
 #include "renderer/samplers/halton_sampler.h"
 #include "renderer/samplers/padded_sobol_sampler.h"
 #include "renderer/samplers/pmj02bn_sampler.h"
@@ -246,10 +248,8 @@ std::unique_ptr<Sampler> CreateStratified(const SamplerArgs &a) {
 }
 
 std::unique_ptr<Sampler> CreateZSobol(const SamplerArgs &a) {
-    int spp = a.params.GetOneInt("pixelsamples", 16);
-    if (a.sppOverride > 0) spp = a.sppOverride;
     a.params.Ignore("randomization", "zsobol always uses its hashed Owen scrambling (pbrt-v4's fastowen)");
-    if (spp < 1) throw UserError(a.loc, "\"pixelsamples\" must be positive");
+    const int spp = a.Samples(16);
     a.RoundedUp(spp, "zsobol", "");  // ZSobolSampler rounds up itself
     return std::make_unique<ZSobolSampler>(spp, a.resolution, a.seed);
 }
@@ -271,14 +271,10 @@ std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterD
     int seed = params.GetOneInt("seed", 0);
     if (seedOverride >= 0) seed = seedOverride;
     const SamplerArgs args{params, loc, resolution, sppOverride, seed};
-    std::unique_ptr<Sampler> s;
-    for (const SamplerType &t : kSamplers)
-        if (type == t.name) s = t.create(args);
-    if (!s) {
-        std::string names;
-        for (const SamplerType &t : kSamplers) names += (names.empty() ? "" : ", ") + std::string(t.name);
-        throw UnknownType(loc, "sampler", type, " (" + names + ").");
-    }
+    static const Registry<SamplerType> samplers(kSamplers, "sampler type");
+    const SamplerType *t = samplers.Find(type);
+    if (!t) throw UnknownType(loc, "sampler type", type, " (" + samplers.NameList() + ").");
+    std::unique_ptr<Sampler> s = t->create(args);
     if (s->SamplesPerPixel() < 1) throw UserError(loc, "sampler needs at least one sample per pixel");
     params.ReportUnused();
     return s;

@@ -150,7 +150,7 @@ void SceneBuilder::Integrator(const std::string &type, ParameterDictionary param
 }
 void SceneBuilder::Accelerator(const std::string &type, ParameterDictionary params, const FileLoc &loc) {
     VerifyOptions("Accelerator", loc);
-    if (type != "bvh" && type != "kdtree") throw UnknownType(loc, "accelerator", type, ".");
+    if (type != "bvh" && type != "kdtree") throw UnknownType(loc, "accelerator type", type, ".");
     // Embree builds the BVH; pbrt's tuning parameters have no meaning here.
     for (const auto &p : params.Parameters()) p.lookedUp = true;
 }
