@@ -35,8 +35,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs video videoio optflow shape quality ximgproc)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
+# Tests and benchmarks are built where their libraries are installed (scripts/setup.sh installs
+# them for `test` and `bench`; the demo needs neither).
+find_package(GTest)
+find_package(benchmark QUIET)
 find_package(PkgConfig REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(PNG REQUIRED)
@@ -89,6 +91,20 @@ target_link_libraries(bendrt_renderer PUBLIC bendrt_core bendrt_materials bendrt
     embree TBB::tbb TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json Boost::headers ${BENDRT_OPENCV_LIGHT} ${LIBSVM_LIB})
 target_include_directories(bendrt_renderer PUBLIC ${STB_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR})
 target_compile_definitions(bendrt_renderer PRIVATE BENDRT_VERSION_STRING="${PROJECT_VERSION}")
+# --- precompiled headers -----------------------------------------------------------
+# Measured per translation unit (the .ninja_log of a cold build, 2 cores): parsing the standard
+# library, the project's ground-floor headers and the big third-party headers (Eigen, OpenCV,
+# embree, GoogleTest, OpenImageIO) was 30-80 % of most files' compile time, repeated in every
+# file. Each library precompiles what most of its files include.
+set(BENDRT_PCH_STD <algorithm> <array> <atomic> <cmath> <cstdint> <cstring> <filesystem> <fstream>
+    <functional> <map> <memory> <mutex> <optional> <sstream> <string> <string_view> <unordered_map> <vector>)
+target_precompile_headers(bendrt_core PRIVATE ${BENDRT_PCH_STD} "core/error.h" "core/vecmath.h")
+target_precompile_headers(bendrt_editops PRIVATE ${BENDRT_PCH_STD} <tbb/parallel_for.h> "editops/texture_stack.h")
+target_precompile_headers(bendrt_materials PRIVATE ${BENDRT_PCH_STD} <tbb/parallel_for.h> "core/color.h"
+    "core/error.h" "core/transform.h" "core/vecmath.h" "materials/editable_data.h" "materials/textures/texture.h")
+target_precompile_headers(bendrt_renderer PRIVATE ${BENDRT_PCH_STD} <embree3/rtcore.h> <tbb/parallel_for.h>
+    "core/color.h" "core/error.h" "core/paramdict.h" "core/transform.h" "core/vecmath.h" "materials/editable_data.h")
+
 # The pmj02bn sampler's point sets and blue-noise textures, generated at build time.
 add_executable(bendrt_make_sampler_tables tools/make_sampler_tables.cpp renderer/samplers/pmj02_construction.cpp
     renderer/samplers/blue_noise_construction.cpp)
@@ -141,12 +157,16 @@ endif()
 option(BENDRT_ASSETS "Generate the scene assets in <build>/scenes/assets" ON)
 set(ASSET_DIR ${CMAKE_BINARY_DIR}/scenes/assets)
 set(SCENE_ASSETS ${ASSET_DIR}/sky.exr)
+# Each asset is remade when the code that makes it changes: the libraries and the command's own
+# source, not the bendrt executable, which a change to any other command relinks (COMMAND bendrt
+# alone only orders the build).
+set(ASSET_CODE bendrt_renderer bendrt_materials bendrt_editops bendrt_core bendrt_platform bendrt_heavy cli/main.cpp)
 foreach(pattern mesh knit steel leather tiles)
   add_custom_command(OUTPUT ${ASSET_DIR}/${pattern}.exr
     COMMAND ${CMAKE_COMMAND} -E make_directory ${ASSET_DIR}
     COMMAND bendrt matgen ${pattern} --quiet --size 256 --mm-per-texel 0.1 -o ${ASSET_DIR}/${pattern}.exr
     BYPRODUCTS ${ASSET_DIR}/${pattern}.mask.png ${ASSET_DIR}/${pattern}.strokes.png ${ASSET_DIR}/${pattern}.json
-    DEPENDS bendrt COMMENT "matgen ${pattern}")
+    DEPENDS ${ASSET_CODE} cli/matgen_command.cpp COMMENT "matgen ${pattern}")
   list(APPEND SCENE_ASSETS ${ASSET_DIR}/${pattern}.exr)
 endforeach()
 # Baked BTFs of two of them (small: the tests load every scene; leather finer, for bending).
@@ -156,7 +176,7 @@ foreach(spec "knit;32" "leather;64")
   add_custom_command(OUTPUT ${ASSET_DIR}/${pattern}.btf
     COMMAND bendrt btf bake ${ASSET_DIR}/${pattern}.exr -o ${ASSET_DIR}/${pattern}.btf --size ${size}
             --components 40,16,16 --quiet
-    DEPENDS bendrt ${ASSET_DIR}/${pattern}.exr COMMENT "btf bake ${pattern}")
+    DEPENDS ${ASSET_CODE} cli/btf_command.cpp ${ASSET_DIR}/${pattern}.exr COMMENT "btf bake ${pattern}")
   list(APPEND SCENE_ASSETS ${ASSET_DIR}/${pattern}.btf)
 endforeach()
 add_custom_command(OUTPUT ${ASSET_DIR}/sky.exr
@@ -164,7 +184,7 @@ add_custom_command(OUTPUT ${ASSET_DIR}/sky.exr
   COMMAND ${CMAKE_COMMAND}
     -DHDR=${BENDRT_DATA_DIR}/blender-data/usr/share/blender/datafiles/studiolights/world/courtyard.exr
     -DOUT=${ASSET_DIR}/sky.exr -DBENDRT=$<TARGET_FILE:bendrt> -P ${CMAKE_SOURCE_DIR}/scripts/sky_asset.cmake
-  DEPENDS bendrt COMMENT "environment map")
+  DEPENDS ${ASSET_CODE} cli/envmap_command.cpp scripts/sky_asset.cmake COMMENT "environment map")
 if(BENDRT_ASSETS)
   add_custom_target(scene_assets ALL DEPENDS ${SCENE_ASSETS})
 else()
@@ -173,23 +193,70 @@ endif()
 
 # --- tests ------------------------------------------------------------------
 enable_testing()
+if(GTest_FOUND)
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
-add_executable(bendrt_tests ${TEST_SOURCES})
-# The tests read images through OpenImageIO as an independent reference, so they link it.
-target_link_libraries(bendrt_tests PRIVATE bendrt_renderer OpenImageIO::OpenImageIO ${OpenCV_LIBS} GTest::gtest GTest::gtest_main)
-target_compile_definitions(bendrt_tests PRIVATE
+# Two test programs. CTest starts one process per test, and a program that links OpenImageIO
+# spends ~0.45 s of each start in the dynamic linker (~260 libraries): the files that use OIIO
+# as their independent reference (those that include it) are bendrt_oiio_tests, the rest
+# bendrt_tests, which starts in ~0.05 s.
+set(TEST_COMMON_SOURCES tests/test_util.cpp tests/chi2.cpp)
+set(OIIO_TEST_SOURCES)
+set(LIGHT_TEST_SOURCES)
+# BENDRT_TEST_FILES (a list of test file names without .cpp) builds only those: the
+# ThreadSanitizer build (scripts/tsan.sh) compiles the tests of concurrent code alone.
+set(BENDRT_TEST_FILES "" CACHE STRING "Only these test files (names without .cpp; empty: all)")
+foreach(src ${TEST_SOURCES})
+  get_filename_component(test_name ${src} NAME_WE)
+  if(src MATCHES "/tests/(test_util|chi2)\\.cpp$" OR (BENDRT_TEST_FILES AND NOT test_name IN_LIST BENDRT_TEST_FILES))
+    continue()
+  endif()
+  file(STRINGS ${src} uses_oiio REGEX "#include <OpenImageIO/")
+  if(uses_oiio)
+    list(APPEND OIIO_TEST_SOURCES ${src})
+  else()
+    list(APPEND LIGHT_TEST_SOURCES ${src})
+  endif()
+endforeach()
+add_library(bendrt_test_util OBJECT ${TEST_COMMON_SOURCES})
+target_link_libraries(bendrt_test_util PUBLIC bendrt_renderer GTest::gtest)
+target_compile_definitions(bendrt_test_util PUBLIC
     BENDRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     BENDRT_BINARY="$<TARGET_FILE:bendrt>"
     BENDRT_TESTDATA_DIR="${BENDRT_DATA_DIR}"
     BENDRT_ASSET_DIR="${ASSET_DIR}")
-add_dependencies(bendrt_tests bendrt bendrt_heavy scene_assets)
 include(GoogleTest)
-gtest_discover_tests(bendrt_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# GoogleTest and the helpers' headers (the renderer's scene, film and render loop) precompiled for
+# every test file; OpenImageIO too in the reference tests.
+set(bendrt_tests_SOURCES ${LIGHT_TEST_SOURCES})
+set(bendrt_tests_LIBS)
+set(bendrt_tests_PCH)
+set(bendrt_oiio_tests_SOURCES ${OIIO_TEST_SOURCES})
+set(bendrt_oiio_tests_LIBS OpenImageIO::OpenImageIO)
+set(bendrt_oiio_tests_PCH <OpenImageIO/imageio.h>)
+add_custom_target(bendrt_all_tests)
+foreach(t bendrt_tests bendrt_oiio_tests)
+  if(NOT ${t}_SOURCES)
+    continue()
+  endif()
+  add_executable(${t} ${${t}_SOURCES})
+  target_link_libraries(${t} PRIVATE bendrt_test_util ${${t}_LIBS} GTest::gtest_main)
+  target_precompile_headers(${t} PRIVATE <gtest/gtest.h> ${${t}_PCH} ${BENDRT_PCH_STD} "tests/test_util.h")
+  # The test files at -O1: 30-40 % less compile time than -O3 (GoogleTest's macros expand to much
+  # code), and their work is in the libraries, which stay at -O3.
+  target_compile_options(${t} PRIVATE -O1)
+  add_dependencies(${t} bendrt bendrt_heavy scene_assets)
+  add_dependencies(bendrt_all_tests ${t})
+  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
+
+endif()
 
 # --- benchmarks ---------------------------------------------------------------
+if(benchmark_FOUND)
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 add_executable(bendrt_bench ${BENCH_SOURCES})
 target_link_libraries(bendrt_bench PRIVATE bendrt_renderer ${OpenCV_LIBS} benchmark::benchmark)
 add_dependencies(bendrt_bench bendrt_heavy)
 target_compile_definitions(bendrt_bench PRIVATE BENDRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BENDRT_BINARY="$<TARGET_FILE:bendrt>"
     BENDRT_ASSET_DIR="${ASSET_DIR}")
+endif()

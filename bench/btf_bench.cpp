@@ -1,6 +1,7 @@
 // BTF benchmarks (figures for the closing notes):
 //   BM_BtfLoad           DfmfBtf::Load of a random UBO2014-size DFMF (400x400, 151x151,
-//                        k = 100/64/64, half): seconds, file MB, resident MB (target ≤ 1.3x the file)
+//                        k = 100/64/64, half): seconds, file MB, resident MB after it and
+//                        its peak during it (peak_over_file, target ≤ 1.3x the file)
 //   BM_BtfReadHeaders    ReadBtfFile(HeadersOnly) of that file (what `bendrt btf info` reads)
 //   BM_BtfInfoProcess    `bendrt btf info` of that file, the whole process (target ≤ 50 ms)
 //   BM_BtfReadFull       ReadBtfFile of that file (mmap + parallel half conversion to float: what
@@ -82,18 +83,38 @@ const std::string &Ubo2014SizeFile() {
     return path;
 }
 
+// The process's peak resident set since the last ResetPeakResident, in MB (VmHWM).
+double PeakResidentMB() {
+    std::ifstream in("/proc/self/status");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024;  // kB
+    return -1;
+}
+
+// Linux resets VmHWM to the current resident set on "5" written to clear_refs.
+bool ResetPeakResident() {
+    std::ofstream out("/proc/self/clear_refs");
+    out << "5";
+    return bool(out.flush());
+}
+
 void BM_BtfLoad(benchmark::State &state) {
     const std::string &path = Ubo2014SizeFile();
-    double fileMB = double(std::filesystem::file_size(path)) / (1 << 20), before = 0, after = 0;
+    double fileMB = double(std::filesystem::file_size(path)) / (1 << 20), before = 0, after = 0, peak = 0;
     for (auto _ : state) {
         before = ResidentMB();
+        const bool reset = ResetPeakResident();
         auto btf = DfmfBtf::Load(path);
         after = ResidentMB();
+        peak = reset ? PeakResidentMB() : -1;
         benchmark::DoNotOptimize(btf.get());
     }
     state.counters["file_MB"] = fileMB;
     state.counters["resident_MB"] = after - before;
     state.counters["resident_over_file"] = (after - before) / fileMB;
+    // The peak during the load, above what was resident before it (target ≤ 1.3x the file).
+    if (peak >= 0) state.counters["peak_over_file"] = (peak - before) / fileMB;
 }
 
 void BM_BtfReadHeaders(benchmark::State &state) {

@@ -5,7 +5,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstring>
+#include <stdexcept>
 #include <fstream>
 #include <sstream>
 
@@ -35,6 +37,17 @@ MappedFile::MappedFile(const std::string &path) {
         data_ = fallback_.data();
         size_ = fallback_.size();
     }
+}
+
+void MappedFile::Release(const void *p, size_t n) const {
+    if (!mapped_ || n == 0) return;
+    const auto page = uintptr_t(sysconf(_SC_PAGESIZE));
+    const auto b = reinterpret_cast<uintptr_t>(p), e = b + n;
+    const auto lo = reinterpret_cast<uintptr_t>(data_), hi = lo + size_;
+    if (b < lo || e > hi) throw std::logic_error("MappedFile::Release: range outside the mapping");
+    // Whole pages only: a page shared with bytes outside the range stays.
+    const uintptr_t first = (b + page - 1) / page * page, last = e / page * page;
+    if (first < last) ::madvise(reinterpret_cast<void *>(first), last - first, MADV_DONTNEED);
 }
 
 MappedFile::~MappedFile() {

@@ -15,6 +15,11 @@ class MappedFile {
     MappedFile(const MappedFile &) = delete;
     MappedFile &operator=(const MappedFile &) = delete;
     std::string_view Bytes() const { return {data_, size_}; }
+    // Tells the kernel that the whole pages of [p, p + n) (inside Bytes()) are not needed now:
+    // they leave the resident set and are read again from the page cache if touched. For a
+    // reader that copies a mapped file elsewhere (DfmfBtf's interleaving) and would otherwise
+    // hold both at once. A no-op for a file read into memory.
+    void Release(const void *p, size_t n) const;
 
   private:
     const char *data_ = nullptr;

@@ -8,17 +8,40 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BENDRT_DATA="${BENDRT_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/bendrt}"
 export CCACHE_BASEDIR="$ROOT"
 
-# The tests left out under every sanitizer (3-15x slower there): those over 9 s in the Release run,
-# which repeat at large sizes (bakes, learned banks, dense solves, the cluster) code the others
+# The tests over 10 s in Release (BTF bakes, learned banks, the 512² mask evaluations, the
+# cluster), which repeat at large sizes what the others exercise: run by `test.sh --full` only.
+SLOW_TESTS='StrokeMaskBtf\.BakedMaterialAgainstTheMatgenMask|CortexSpotlight\.|StrokeMaskEvaluation\.|Slurm\.|BtfGroundTruth\.'
+# What the quick run (test.sh) leaves to --full: the slow tests, and those that need what only
+# the full set-up installs (chromium for the report page).
+FULL_ONLY_TESTS="$SLOW_TESTS|Compare\.SphereDisagreesAtGrazingAnglesAndTheReportLoadsInChromium"
+# The tests left out under every sanitizer (3-15x slower there): the slow ones, and those over 3 s
+# in Release that repeat at large sizes (dense solves, bakes, learned banks) code the others
 # exercise. Kept under ASan although it takes 10 s: Parser.EveryProjectSceneParsesAndLoads.
-SANITIZER_SLOW_TESTS='StrokeMaskBtf\.BakedMaterialAgainstTheMatgenMask|CortexSpotlight\.|StrokeMaskEvaluation\.|Slurm\.|BtfGroundTruth\.|BtfBake\.ReliefShadows|CortexCli\.LearnBank|CortexOperators\.BandpassLearnsBend|CortexOperators\.EdgeKernelIsTheMean|AppProp\.NystromWithEveryTexel'
+SANITIZER_SLOW_TESTS="$SLOW_TESTS|BtfBake\.ReliefShadows|CortexCli\.LearnBank|CortexOperators\.BandpassLearnsBend|CortexOperators\.EdgeKernelIsTheMean|AppProp\.NystromWithEveryTexel"
+
+# configure_main_build: the Release build in build/ (Ninja for a new build tree; an existing one
+# keeps the generator it was made with).
+configure_main_build() {
+  local gen=()
+  [ -f "$ROOT/build/CMakeCache.txt" ] || gen=(-G Ninja)
+  cmake -S "$ROOT" -B "$ROOT/build" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release >/dev/null
+}
+
+# print_slowest BUILD_DIR: the ten slowest tests of the last ctest run there.
+print_slowest() {
+  echo "The ten slowest tests:"
+  awk '/^[0-9]+\/[0-9]+ Testing: /{sub(/^[0-9]+\/[0-9]+ Testing: /, ""); name=$0}
+       /^Test time = /{printf "%8.2f s  %s\n", $4, name}' "$1/Testing/Temporary/LastTest.log" | sort -rn | head -n 10
+}
 
 # sanitizer_configure BUILD_DIR COMPILE_FLAGS LINK_FLAGS [CMAKE_ARGS...]: a clang-14 build at -O1
 # with line tables, linking executables with LINK_FLAGS, no asset generation (copy_assets).
 sanitizer_configure() {
   local dir="$1" compile="$2" link="$3"
   shift 3
-  cmake -S "$ROOT" -B "$dir" -DBENDRT_ASSETS=OFF -DCMAKE_BUILD_TYPE=Release \
+  local gen=()
+  [ -f "$dir/CMakeCache.txt" ] || gen=(-G Ninja)
+  cmake -S "$ROOT" -B "$dir" "${gen[@]}" -DBENDRT_ASSETS=OFF -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_CXX_FLAGS_RELEASE="-O1 -gline-tables-only -DNDEBUG" \
     -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
     -DCMAKE_CXX_FLAGS="$compile" -DCMAKE_EXE_LINKER_FLAGS="$link" "$@" >/dev/null

@@ -5,7 +5,7 @@
 # out/demo/index.html (open it in a browser). Extra arguments go to both commands (e.g. --spp 64).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-bash "$ROOT/scripts/build.sh"
+bash "$ROOT/scripts/build.sh" demo
 cd "$ROOT"
 OUT=out/demo
 mkdir -p "$OUT"

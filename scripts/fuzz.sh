@@ -18,7 +18,7 @@ if [ "$TARGET" = all ]; then
   exit 0
 fi
 if [ -z "${BENDRT_FUZZ_NO_BUILD:-}" ]; then
-  bash "$ROOT/scripts/setup.sh"
+  bash "$ROOT/scripts/setup.sh" full
   asan_configure
   cmake --build "$B" -j "${BENDRT_JOBS:-2}" --target "fuzz_$TARGET"
 fi

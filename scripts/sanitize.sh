@@ -7,7 +7,7 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/asan_env.sh"
 asan_configure
 copy_assets "$ASAN_BUILD"
-cmake --build "$ASAN_BUILD" -j "${BENDRT_JOBS:-2}" --target bendrt bendrt_tests fuzz_targets
+cmake --build "$ASAN_BUILD" -j "${BENDRT_JOBS:-2}" --target bendrt bendrt_all_tests fuzz_targets
 cd "$ASAN_BUILD"
 # Left out: the slow tests (scripts/common.sh).
 ctest --output-on-failure -j "${BENDRT_JOBS:-2}" -E "$SANITIZER_SLOW_TESTS"

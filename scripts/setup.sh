@@ -1,22 +1,34 @@
 #!/usr/bin/env bash
-# Installs the Debian packages bendrt builds against, only those that are missing.
-# Idempotent: a machine that has everything runs no apt command at all.
+# scripts/setup.sh [demo|test|full|bench] — installs the Debian packages the chosen command needs,
+# only those that are missing, and extracts the Debian packages it uses as data. Idempotent: a
+# machine that has everything runs no apt command at all.
+#   demo   what builds bendrt and renders the demo (scripts/demo.sh)
+#   test   + GoogleTest and the tests' data (scripts/test.sh)
+#   full   + clang-14 (sanitizers, fuzzers), chromium (the report's page test), Slurm (the cluster
+#          test), Google Benchmark (the benchmarks are built) (scripts/test.sh --full, CI)
+#   bench  + Google Benchmark and numpy (the BTF benchmarks' peer)
 set -euo pipefail
+GROUP="${1:-test}"
 
-PACKAGES=(
-  build-essential cmake pkg-config ccache
+BUILD_PACKAGES=(
+  build-essential cmake ninja-build pkg-config ccache
   libembree-dev libtbb-dev
-  libopenimageio-dev openimageio-tools libopenexr-dev libpng-dev
+  libopenimageio-dev libopenexr-dev libpng-dev
   libtinygltf-dev libstb-dev
   libeigen3-dev libfftw3-dev libsvm-dev
   libopencv-dev libopencv-contrib-dev
   libcli11-dev nlohmann-json3-dev zlib1g-dev libboost-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
-  clang-14 libclang-rt-14-dev
-  python3-numpy
-  chromium
-  slurm-wlm munge
 )
+TEST_PACKAGES=(libgtest-dev)
+FULL_PACKAGES=(clang-14 libclang-rt-14-dev chromium slurm-wlm munge libbenchmark-dev)
+BENCH_PACKAGES=(libbenchmark-dev python3-numpy)
+case "$GROUP" in
+  demo) PACKAGES=("${BUILD_PACKAGES[@]}") ;;
+  test) PACKAGES=("${BUILD_PACKAGES[@]}" "${TEST_PACKAGES[@]}") ;;
+  full) PACKAGES=("${BUILD_PACKAGES[@]}" "${TEST_PACKAGES[@]}" "${FULL_PACKAGES[@]}") ;;
+  bench) PACKAGES=("${BUILD_PACKAGES[@]}" "${TEST_PACKAGES[@]}" "${BENCH_PACKAGES[@]}") ;;
+  *) echo "setup: unknown group \"$GROUP\" (demo, test, full, bench)" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -33,10 +45,9 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-# Test data and scene assets from Debian packages, extracted (not installed) outside the checkout,
+# Data and scene assets from Debian packages, extracted (not installed) outside the checkout,
 # into $BENDRT_CACHE_DIR (default ${XDG_CACHE_HOME:-~/.cache}/bendrt; CMake's BENDRT_DATA_DIR
 # defaults to the same folder):
-#   assimp-testmodels: real and deliberately malformed glTF files for the loader tests.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 CACHE="$BENDRT_DATA"
 mkdir -p "$CACHE"
@@ -47,7 +58,7 @@ extract_package() {  # extract_package PACKAGE MARKER_PATH [SUBDIR_TO_KEEP]
   tmp="$(mktemp -d)"
   if ! (cd "$tmp" && apt-get download "$pkg" >/dev/null 2>&1); then
     [ "$(id -u)" -eq 0 ] && apt-get update -qq && (cd "$tmp" && apt-get download "$pkg" >/dev/null 2>&1) || {
-      echo "setup: could not download $pkg (tests that need it will fail)" >&2; rm -rf "$tmp"; return 0; }
+      echo "setup: could not download $pkg (what needs it will fail)" >&2; rm -rf "$tmp"; return 0; }
   fi
   rm -rf "$dest" && mkdir -p "$dest"
   if [ -n "$keep" ]; then
@@ -58,10 +69,13 @@ extract_package() {  # extract_package PACKAGE MARKER_PATH [SUBDIR_TO_KEEP]
   fi
   rm -rf "$tmp"
 }
-extract_package assimp-testmodels usr/share/assimp/models/glTF2
-#   blender-data: measured HDR environment maps (studio lights), only the world maps kept.
+#   blender-data: measured HDR environment maps (studio lights; the scenes' sky), only the world
+#   maps kept.
 extract_package blender-data usr/share/blender/datafiles/studiolights/world/courtyard.exr \
   usr/share/blender/datafiles/studiolights/world
+[ "$GROUP" = demo ] && exit 0
+#   assimp-testmodels: real and deliberately malformed glTF files for the loader tests.
+extract_package assimp-testmodels usr/share/assimp/models/glTF2
 #   python3-skimage: photographs and textures (brick, grass, gravel, camera, …), the training and
 #   held-out images of the cortex operators (bendrt cortex learn); only its data folder kept.
 extract_package python3-skimage usr/lib/python3/dist-packages/skimage/data/brick.png \

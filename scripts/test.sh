@@ -1,9 +1,28 @@
 #!/usr/bin/env bash
-# Set up, build, and run every test (GoogleTest through CTest).
+# scripts/test.sh [--full] — sets up, builds and runs the tests (GoogleTest through CTest).
+#   (no option)  the Release suite, less the tests FULL_ONLY_TESTS names (scripts/common.sh: those
+#                over 10 s, and the one that needs chromium)
+#   --full       every test in Release, then the suite under AddressSanitizer + UBSan, then under
+#                ThreadSanitizer (the tests of concurrent code), then every fuzz target (CI)
+# Both print the ten slowest tests of the Release run.
 set -euo pipefail
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-bash "$ROOT/scripts/build.sh"
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+case "${1:-}" in
+  "") FULL=0 ;;
+  --full) FULL=1 ;;
+  *) echo "usage: scripts/test.sh [--full]" >&2; exit 2 ;;
+esac
+if [ "$FULL" = 1 ]; then bash "$ROOT/scripts/build.sh" full; else bash "$ROOT/scripts/build.sh" test; fi
 cd "$ROOT/build"
-ctest --output-on-failure -j "${BENDRT_JOBS:-2}"
-# The same suite under AddressSanitizer + UndefinedBehaviorSanitizer, then the fuzz targets.
-bash "$ROOT/scripts/sanitize.sh"
+status=0
+if [ "$FULL" = 1 ]; then
+  ctest --output-on-failure -j "${BENDRT_JOBS:-2}" || status=$?
+else
+  ctest --output-on-failure -j "${BENDRT_JOBS:-2}" -E "$FULL_ONLY_TESTS" || status=$?
+fi
+print_slowest "$ROOT/build"
+[ "$status" = 0 ] || exit "$status"
+if [ "$FULL" = 1 ]; then
+  bash "$ROOT/scripts/sanitize.sh"
+  bash "$ROOT/scripts/tsan.sh"
+fi

@@ -3,7 +3,6 @@
 // the report opens in headless Chromium with every image loaded and no console error; bad input.
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imageio.h>
 
 #include <nlohmann/json.hpp>
 

@@ -1,12 +1,17 @@
 // FactorMatrix and the BTF evaluation kernels: both kernel sets (AVX2/F16C and portable) and
 // both precisions against double-precision sums; a loaded (memory-mapped, half) BTF against the
 // same file read and converted to floats by ReadBtfFile; the two-step evaluation against the
-// one-step; load errors; edits of a mapped BTF leave the file's mapping untouched.
+// one-step; load errors; edits of a mapped BTF leave the file's mapping untouched; interleaving
+// releases the mapping's pages block by block.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
+#include "core/mapped_file.h"
 #include "materials/btf/dfmf_btf.h"
 #include "materials/btf/dome1_sampling.h"
 #include "core/rng.h"
@@ -150,6 +155,57 @@ TEST_P(FactorKernelsTest, LoadedHalfBtfEvaluatesAsTheFloatReadOfTheSameFile) {
 
 INSTANTIATE_TEST_SUITE_P(Kernels, FactorKernelsTest, ::testing::Values(KernelSet{false}, KernelSet{true}),
                          [](const auto &info) { return info.param.portable ? "portable" : "native"; });
+
+// The resident kB of this process's mappings of `path` (/proc/self/smaps), or -1 if none.
+long MappedResidentKb(const std::string &path) {
+    std::ifstream in("/proc/self/smaps");
+    std::string line;
+    long kb = -1;
+    bool inFile = false;
+    while (std::getline(in, line)) {
+        if (!line.empty() && std::isxdigit(static_cast<unsigned char>(line[0])) && line.find('-') < 16) {
+            inFile = line.size() >= path.size() && line.compare(line.size() - path.size(), path.size(), path) == 0;
+            continue;
+        }
+        if (inFile && line.rfind("Rss:", 0) == 0) kb = std::max(kb, 0L) + std::stol(line.substr(4));
+    }
+    return kb;
+}
+
+// Interleaving copies file-backed rows block by block and releases each block's source pages:
+// the copy holds every row of every matrix exactly, and the file's mapping is no longer resident.
+TEST(InterleaveRows, FileViewsAreCopiedInBlocksAndTheirPagesReleased) {
+    const std::string dir = test::TempDir("interleave-release");
+    const size_t rows = 20000;
+    const uint32_t ks[3] = {24, 8, 16};
+    std::vector<uint16_t> halves;
+    RNG rng(5);
+    for (uint32_t k : ks)
+        for (size_t i = 0; i < rows * k; ++i) halves.push_back(FloatToHalf(rng.Uniform() - 0.5f));
+    const std::string path = std::filesystem::weakly_canonical(dir + "/m.bin").string();
+    test::WriteFile(path, std::string(reinterpret_cast<const char *>(halves.data()), halves.size() * 2));
+    auto file = std::make_shared<MappedFile>(path);
+    std::vector<FactorMatrix> views;
+    size_t offset = 0;
+    for (uint32_t k : ks) {
+        views.push_back(FactorMatrix::FileView(file, file->Bytes().data() + offset, rows, k, FactorMatrix::Scalar::Half));
+        offset += rows * k * 2;
+    }
+    ASSERT_EQ(FirstNonFinite(file->Bytes().data(), halves.size(), FactorMatrix::Scalar::Half), halves.size());
+    ASSERT_GT(MappedResidentKb(path), long(halves.size() * 2 / 1024) * 9 / 10);  // all of it read
+    std::vector<const FactorMatrix *> ms = {&views[0], &views[1], &views[2]};
+    std::vector<FactorMatrix> out = InterleaveRows(ms, 64 << 10);  // 64 KB blocks: 30 of them
+    EXPECT_LE(MappedResidentKb(path), 3 * 2 * 4);  // at most each matrix's first and last (shared) page
+    size_t at = 0;
+    for (int m = 0; m < 3; ++m) {
+        EXPECT_EQ(out[size_t(m)].Pitch(), (24 + 8 + 16) * 2u);
+        for (size_t r = 0; r < rows; ++r)
+            for (uint32_t j = 0; j < ks[m]; ++j) ASSERT_EQ(out[size_t(m)].At(r, j), HalfToFloat(halves[at++])) << m << " " << r;
+    }
+    // The views still read the file (the pages come back from the page cache).
+    EXPECT_EQ(views[1].At(rows - 1, 7), out[1].At(rows - 1, 7));
+    EXPECT_THROW(file->Release(file->Bytes().data() + 1, file->Bytes().size()), std::logic_error);
+}
 
 TEST(DfmfBtfLoad, NonFinitePayloadAndTruncationAreErrorsNamingTheFieldAndOffset) {
     const std::string dir = test::TempDir("factor-load-errors");

@@ -3,7 +3,6 @@
 // behind the portal are dark, bad portals are errors at the parameter.
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imageio.h>
 
 #include "tests/test_util.h"
 

@@ -4,7 +4,6 @@
 // corrupt entries.
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imageio.h>
 
 #include <filesystem>
 #include <fstream>

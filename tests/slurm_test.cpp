@@ -3,7 +3,6 @@
 // bit for bit. If the daemons cannot start, the test fails with their logs; it is never skipped.
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imageio.h>
 
 #include <filesystem>
 

@@ -1,12 +1,13 @@
 #include "tests/test_util.h"
 
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+
+#include "core/image_file.h"
 
 namespace bendrt::test {
 
@@ -52,24 +53,31 @@ std::string TwoSpheresScene(int w, int h) {
            "  Shape \"sphere\" \"float radius\" 0.4\nAttributeEnd\n";
 }
 
+// Through the project's own readers and writers (OpenEXR, libpng), not OpenImageIO: loading OIIO
+// costs each test process ~0.45 s of dynamic linking. tests/image_file_test.cpp checks those
+// readers and writers against OpenImageIO, the independent reference.
 std::vector<float> ReadImagePixels(const std::string &path) {
-    auto in = OIIO::ImageInput::open(path);
-    EXPECT_TRUE(in) << path << ": " << OIIO::geterror();
-    if (!in) return {};
-    const auto &s = in->spec();
-    std::vector<float> px(size_t(s.width) * s.height * s.nchannels);
-    in->read_image(0, 0, 0, s.nchannels, OIIO::TypeDesc::FLOAT, px.data());
-    return px;
+    try {
+        return ReadImageFile(path).pixels;
+    } catch (const std::exception &e) {
+        ADD_FAILURE() << e.what();
+        return {};
+    }
 }
 
 void WriteImagePixels(const std::string &path, int w, int h, int nc, const std::vector<float> &px) {
-    auto out = OIIO::ImageOutput::create(path);
-    ASSERT_TRUE(out) << path;
+    ImageFile image;
+    image.width = w;
+    image.height = h;
+    image.channels = nc;
+    image.pixels = px;
     const bool png = path.size() > 4 && path.substr(path.size() - 4) == ".png";
-    OIIO::ImageSpec spec(w, h, nc, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
-    ASSERT_TRUE(out->open(path, spec)) << path;
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data())) << path;
-    out->close();
+    image.stored = png ? StoredPixels::UInt8 : StoredPixels::Float;
+    try {
+        WriteImageFile(path, image);
+    } catch (const std::exception &e) {
+        FAIL() << e.what();
+    }
 }
 
 void WriteFile(const std::string &path, const std::string &contents) {

@@ -3,7 +3,6 @@
 // and the video (decoded back to N frames), and bad input.
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imageio.h>
 
 #include <filesystem>
 

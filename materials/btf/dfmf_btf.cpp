@@ -1,5 +1,6 @@
 #include "materials/btf/dfmf_btf.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -122,10 +123,17 @@ std::shared_ptr<DfmfBtf> DfmfBtf::Load(const std::string &path, bool nearest) {
                 return FactorMatrix::FromFloats(std::move(v), rows, f->k, FactorMatrix::Scalar::Float);
             }
             const auto scalar = size == 2 ? FactorMatrix::Scalar::Half : FactorMatrix::Scalar::Float;
-            if (size_t i = FirstNonFinite(p, n, scalar); i < n)
-                throw UserError(path + ": byte offset " + std::to_string(offset + size * i) + ": " + what + " " + name +
-                                ": non-finite value at element " + std::to_string(i));
-            return FactorMatrix::View(mapping, p, rows, f->k, scalar);
+            // Checked in pieces, each released once read: the check alone would otherwise make
+            // the whole file resident before the interleaved copy is made beside it.
+            constexpr size_t kPiece = size_t(4) << 20;
+            for (size_t b = 0; b < n; b += kPiece) {
+                const size_t len = std::min(kPiece, n - b);
+                if (size_t i = FirstNonFinite(p + size * b, len, scalar); i < len)
+                    throw UserError(path + ": byte offset " + std::to_string(offset + size * (b + i)) + ": " + what + " " +
+                                    name + ": non-finite value at element " + std::to_string(b + i));
+                mapping->Release(p, size * (b + len));  // all read so far: no page left between pieces
+            }
+            return FactorMatrix::FileView(mapping, p, rows, f->k, scalar);
         };
         factors.push_back({matrix(f->offsetU, f->rows, "U"), matrix(f->offsetSxV, f->cols, "SxV")});
         FactorMatrix S = matrix(f->offsetS, 1, "S");

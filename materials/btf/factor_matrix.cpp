@@ -8,6 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "core/mapped_file.h"
 #include "materials/btf/ubo2014_file.h"
 #include "platform/cpu_features.h"
 
@@ -206,7 +207,19 @@ FactorMatrix FactorMatrix::View(std::shared_ptr<const void> owner, const void *d
     return m;
 }
 
-std::vector<FactorMatrix> InterleaveRows(const std::vector<const FactorMatrix *> &ms) {
+FactorMatrix FactorMatrix::FileView(std::shared_ptr<const MappedFile> file, const void *data, size_t rows, uint32_t k,
+                                    Scalar scalar) {
+    const MappedFile *f = file.get();
+    FactorMatrix m = View(std::move(file), data, rows, k, scalar);
+    m.file_ = f;
+    return m;
+}
+
+void FactorMatrix::ReleaseRows(size_t begin, size_t end) const {
+    if (file_ && begin < end) file_->Release(Row(begin), (end - begin) * pitch_);
+}
+
+std::vector<FactorMatrix> InterleaveRows(const std::vector<const FactorMatrix *> &ms, size_t blockBytes) {
     size_t pitch = 0;
     for (const FactorMatrix *m : ms) {
         if (m->Rows() != ms[0]->Rows() || m->Type() != ms[0]->Type())
@@ -216,15 +229,23 @@ std::vector<FactorMatrix> InterleaveRows(const std::vector<const FactorMatrix *>
     const size_t rows = ms.empty() ? 0 : ms[0]->Rows();
     auto owned = std::make_shared<std::vector<uint8_t>>(rows * pitch);
     uint8_t *base = owned->data();
-    tbb::parallel_for(size_t(0), rows, size_t(1024), [&](size_t r) {
-        for (size_t e = std::min(rows, r + 1024); r < e; ++r) {
-            uint8_t *dst = base + r * pitch;
-            for (const FactorMatrix *m : ms) {
-                std::memcpy(dst, m->Row(r), m->RowBytes());
-                dst += m->RowBytes();
+    // Blocks of blockBytes of output: what is resident of the sources at once (the copy's pages
+    // are all touched by the allocation above).
+    const size_t block = std::max<size_t>(1, blockBytes / std::max<size_t>(pitch, 1));
+    for (size_t b0 = 0; b0 < rows; b0 += block) {
+        const size_t b1 = std::min(rows, b0 + block);
+        tbb::parallel_for(b0, b1, size_t(1024), [&](size_t r) {
+            for (size_t e = std::min(b1, r + 1024); r < e; ++r) {
+                uint8_t *dst = base + r * pitch;
+                for (const FactorMatrix *m : ms) {
+                    std::memcpy(dst, m->Row(r), m->RowBytes());
+                    dst += m->RowBytes();
+                }
             }
-        }
-    });
+        });
+        // Every row copied so far, so that a page two blocks share goes with the second.
+        for (const FactorMatrix *m : ms) m->ReleaseRows(0, b1);
+    }
     std::vector<FactorMatrix> out;
     size_t offset = 0;
     for (const FactorMatrix *m : ms) {

@@ -11,6 +11,8 @@
 
 namespace bendrt {
 
+class MappedFile;
+
 class FactorMatrix {
   public:
     enum class Scalar : uint8_t { Half, Float };
@@ -21,6 +23,9 @@ class FactorMatrix {
     // kept alive by `owner`.
     static FactorMatrix View(std::shared_ptr<const void> owner, const void *data, size_t rows, uint32_t k, Scalar scalar,
                              size_t pitch = 0);
+    // A view of packed rows inside a mapped file: as View, and ReleaseRows can drop its pages.
+    static FactorMatrix FileView(std::shared_ptr<const MappedFile> file, const void *data, size_t rows, uint32_t k,
+                                 Scalar scalar);
 
     size_t Rows() const { return rows_; }
     uint32_t K() const { return k_; }
@@ -30,6 +35,9 @@ class FactorMatrix {
     size_t Pitch() const { return pitch_; }
     bool Packed() const { return pitch_ == RowBytes(); }  // rows back to back, as in a file
     const void *Row(size_t r) const { return bytes_ + r * pitch_; }
+    // Rows [begin, end) of a FileView leave the resident set (MappedFile::Release): for a reader
+    // done with them, as InterleaveRows is. The values stay readable. A no-op for other matrices.
+    void ReleaseRows(size_t begin, size_t end) const;
     float At(size_t r, uint32_t j) const;
     // All values as floats (row-major); column j (Rows() values).
     std::vector<float> ToFloats() const;
@@ -41,6 +49,7 @@ class FactorMatrix {
 
   private:
     std::shared_ptr<const void> owner_;
+    const MappedFile *file_ = nullptr;  // FileView: the mapping owner_ keeps alive
     const uint8_t *bytes_ = nullptr;
     size_t rows_ = 0;
     uint32_t k_ = 0;
@@ -51,8 +60,12 @@ class FactorMatrix {
 // The matrices (equal row counts and scalar types) copied into one buffer whose row r holds
 // each matrix's row r in turn; the results are views into it (in parallel). Evaluation reads
 // the same row of every channel: interleaved, that is one run of memory and one page instead
-// of three (BM_BtfEval, BM_BtfSphereRender).
-std::vector<FactorMatrix> InterleaveRows(const std::vector<const FactorMatrix *> &matrices);
+// of three (BM_BtfEval, BM_BtfSphereRender). Copied in blocks of rows, each block's source rows
+// released (ReleaseRows) once copied, so a file's mapping and its interleaved copy are not both
+// resident (BM_BtfLoad's peak).
+// blockBytes: the output copied per block (tests make it small to run several).
+std::vector<FactorMatrix> InterleaveRows(const std::vector<const FactorMatrix *> &matrices,
+                                         size_t blockBytes = size_t(16) << 20);
 
 // Asks the cache for `bytes` from the start of rows[0..n) of m (issued for every row an
 // evaluation reads before the first is used, so that their misses overlap instead of queueing
