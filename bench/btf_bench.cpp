@@ -8,6 +8,8 @@
 //                        the compressor and the tests read; rendering and editing use Load)
 //   BM_NumpyPeer         the peer: python3 numpy fromfile(float16) + astype(float32) of the same
 //                        file, interpreter start included (target: BM_BtfLoad no slower)
+//   BM_NumpyEditPeer     the same, then converted back to half and written (target:
+//                        BM_BtfEditProcess/basis:0 within 1.2x)
 //   BM_BtfEval/lights:N  evaluations per second per core at random texels and directions, N light
 //                        directions per shading point (Prepare once, then N Evals; a path tracer
 //                        does 2: the light sample and the BSDF sample). Target ≥ 2 M/s at N = 2.
@@ -138,9 +140,9 @@ void BM_BtfReadFull(benchmark::State &state) {
     for (auto _ : state) benchmark::DoNotOptimize(ReadBtfFile(path).channels.size());
 }
 
-void BM_NumpyPeer(benchmark::State &state) {
-    const std::string cmd = "/usr/bin/python3 -c \"import numpy as np; a = np.fromfile('" + Ubo2014SizeFile() +
-                            "', dtype=np.float16); b = a.astype(np.float32)\"";
+// Runs the numpy one-liner `code` (the file's path is `path`), or skips without numpy.
+void NumpyPeer(benchmark::State &state, const std::string &code) {
+    const std::string cmd = "/usr/bin/python3 -c \"import numpy as np; path = '" + Ubo2014SizeFile() + "'; " + code + "\"";
     for (auto _ : state) {
         double s = SecondsOf(cmd);
         if (s < 0) {
@@ -149,6 +151,17 @@ void BM_NumpyPeer(benchmark::State &state) {
         }
         state.SetIterationTime(s);
     }
+}
+
+void BM_NumpyPeer(benchmark::State &state) {
+    NumpyPeer(state, "a = np.fromfile(path, dtype=np.float16); b = a.astype(np.float32)");
+}
+
+// The peer of `btf edit`: read, convert to float, convert back and write the whole file.
+void BM_NumpyEditPeer(benchmark::State &state) {
+    const std::string out = (std::filesystem::temp_directory_path() / "bendrt-bench-numpy.btf").string();
+    NumpyPeer(state, "a = np.fromfile(path, dtype=np.float16); b = a.astype(np.float32); b.astype(np.float16).tofile('" +
+                         out + "')");
 }
 
 void BM_BtfEval(benchmark::State &state) {
@@ -226,6 +239,7 @@ BENCHMARK(BM_BtfReadHeaders)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BtfInfoProcess)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BtfReadFull)->Iterations(3)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_NumpyPeer)->Iterations(3)->UseManualTime()->Unit(benchmark::kSecond);
+BENCHMARK(BM_NumpyEditPeer)->Iterations(3)->UseManualTime()->Unit(benchmark::kSecond);
 BENCHMARK(BM_BtfEval)->Arg(1)->Arg(2)->Arg(8)->ArgName("lights")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DirectionLookup)->Arg(0)->Arg(1)->ArgName("coherent");
 BENCHMARK(BM_BtfSphereRender)->Arg(0)->Arg(1)->Arg(2)->ArgName("material")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();

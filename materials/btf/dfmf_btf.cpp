@@ -359,21 +359,35 @@ std::pair<TextureStack, std::vector<int>> DfmfBtf::EditStackFor(const EditGroup 
 }
 
 void DfmfBtf::SetEigenTextures(const TextureStack &s) {
-    auto put = [&](FactorMatrix &m, const std::string &group) {
-        if (s.FindPlane(group + ".0") < 0) return;  // the stack leaves this channel as it is
-        std::vector<const float *> columns(m.K());
+    // The planes of a channel's eigen-textures, or none when the stack leaves the channel as it is.
+    auto columnsOf = [&](const FactorMatrix &m, const std::string &group) {
+        std::vector<const float *> columns;
+        if (s.FindPlane(group + ".0") < 0) return columns;
         for (uint32_t k = 0; k < m.K(); ++k) {
             int p = s.FindPlane(group + "." + std::to_string(k));
             if (p < 0) throw std::invalid_argument("eigen-texture \"" + group + "." + std::to_string(k) + "\" missing");
-            columns[k] = s.Plane(p).data();
+            columns.push_back(s.Plane(p).data());
         }
-        m = FactorMatrix::FromColumns(columns, m.Rows(), m.Type());
+        return columns;
     };
     if (file_.format == BtfFormat::DFMF) {
-        for (int c = 0; c < 3; ++c) put(factors_[size_t(c)].SxV, kChannelGroups[c]);
-        texelsInterleaved_ = InterleaveChannels(&ChannelFactors::SxV);
-    } else
-        put(factors_[0].SxV, "RGB");
+        std::vector<std::vector<const float *>> columns;
+        bool all = true;
+        for (int c = 0; c < 3; ++c) {
+            columns.push_back(columnsOf(factors_[size_t(c)].SxV, kChannelGroups[c]));
+            all = all && !columns.back().empty() && factors_[size_t(c)].SxV.Type() == factors_[0].SxV.Type();
+        }
+        if (all) {  // every channel new: made interleaved
+            std::vector<FactorMatrix> m = InterleavedFromColumns(columns, factors_[0].SxV.Rows(), factors_[0].SxV.Type());
+            for (size_t c = 0; c < 3; ++c) factors_[c].SxV = std::move(m[c]);
+        } else {
+            for (size_t c = 0; c < 3; ++c)
+                if (!columns[c].empty())
+                    factors_[c].SxV = FactorMatrix::FromColumns(columns[c], factors_[c].SxV.Rows(), factors_[c].SxV.Type());
+        }
+        texelsInterleaved_ = InterleaveChannels(&ChannelFactors::SxV);  // a no-op when made interleaved
+    } else if (std::vector<const float *> c = columnsOf(factors_[0].SxV, "RGB"); !c.empty())
+        factors_[0].SxV = FactorMatrix::FromColumns(c, factors_[0].SxV.Rows(), factors_[0].SxV.Type());
     id_ = NextId();  // new values: shading points prepared for the old ones must not be reused
 }
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/mapped_file.h"
+#include "core/page_buffer.h"
 #include "materials/btf/ubo2014_file.h"
 #include "platform/cpu_features.h"
 
@@ -227,10 +228,11 @@ std::vector<FactorMatrix> InterleaveRows(const std::vector<const FactorMatrix *>
         pitch += m->RowBytes();
     }
     const size_t rows = ms.empty() ? 0 : ms[0]->Rows();
-    auto owned = std::make_shared<std::vector<uint8_t>>(rows * pitch);
-    uint8_t *base = owned->data();
-    // Blocks of blockBytes of output: what is resident of the sources at once (the copy's pages
-    // are all touched by the allocation above).
+    // Uninitialised: every byte is copied below, in parallel (zero-filling it first was 15 % of a
+    // `btf edit`, on one thread).
+    std::shared_ptr<uint8_t[]> owned = AllocatePageBuffer(rows * pitch);
+    uint8_t *base = owned.get();
+    // Blocks of blockBytes of output: what is resident of the sources at once.
     const size_t block = std::max<size_t>(1, blockBytes / std::max<size_t>(pitch, 1));
     for (size_t b0 = 0; b0 < rows; b0 += block) {
         const size_t b1 = std::min(rows, b0 + block);
@@ -295,37 +297,42 @@ std::vector<std::vector<float>> FactorMatrix::Columns() const {
 }
 
 FactorMatrix FactorMatrix::FromColumns(const std::vector<const float *> &columns, size_t rows, Scalar scalar) {
-    const uint32_t k = uint32_t(columns.size());
-    FactorMatrix m;
-    m.rows_ = rows;
-    m.k_ = k;
-    m.scalar_ = scalar;
-    m.pitch_ = m.RowBytes();
+    return InterleavedFromColumns({columns}, rows, scalar)[0];
+}
+
+std::vector<FactorMatrix> InterleavedFromColumns(const std::vector<std::vector<const float *>> &matrices, size_t rows,
+                                                 FactorMatrix::Scalar scalar) {
+    uint32_t pitchValues = 0;
+    std::vector<uint32_t> offsets;
+    for (const auto &columns : matrices) {
+        offsets.push_back(pitchValues);
+        pitchValues += uint32_t(columns.size());
+    }
+    const size_t bytes = scalar == FactorMatrix::Scalar::Half ? 2 : 4;
+    // Uninitialised: every value is written below, in parallel.
+    std::shared_ptr<uint8_t[]> owned = AllocatePageBuffer(rows * pitchValues * bytes);
     auto fill = [&](auto *data) {  // in cache-sized row blocks, column by column (see Columns)
         constexpr size_t kBlock = 64;
         tbb::parallel_for(size_t(0), (rows + kBlock - 1) / kBlock, [&](size_t b) {
             const size_t r0 = b * kBlock, r1 = std::min(rows, r0 + kBlock);
-            for (uint32_t j = 0; j < k; ++j) {
-                const float *src = columns[j];
-                for (size_t r = r0; r < r1; ++r) {
-                    if constexpr (sizeof(*data) == 2) data[r * k + j] = FloatToHalf(src[r]);
-                    else data[r * k + j] = src[r];
+            for (size_t m = 0; m < matrices.size(); ++m)
+                for (uint32_t j = 0; j < matrices[m].size(); ++j) {
+                    const float *src = matrices[m][j];
+                    auto *dst = data + offsets[m] + j;
+                    for (size_t r = r0; r < r1; ++r) {
+                        if constexpr (sizeof(*data) == 2) dst[r * pitchValues] = FloatToHalf(src[r]);
+                        else dst[r * pitchValues] = src[r];
+                    }
                 }
-            }
         });
     };
-    if (scalar == Scalar::Half) {
-        auto owned = std::make_shared<std::vector<uint16_t>>(rows * k);
-        fill(owned->data());
-        m.bytes_ = reinterpret_cast<const uint8_t *>(owned->data());
-        m.owner_ = owned;
-    } else {
-        auto owned = std::make_shared<std::vector<float>>(rows * k);
-        fill(owned->data());
-        m.bytes_ = reinterpret_cast<const uint8_t *>(owned->data());
-        m.owner_ = owned;
-    }
-    return m;
+    if (scalar == FactorMatrix::Scalar::Half) fill(reinterpret_cast<uint16_t *>(owned.get()));
+    else fill(reinterpret_cast<float *>(owned.get()));
+    std::vector<FactorMatrix> out;
+    for (size_t m = 0; m < matrices.size(); ++m)
+        out.push_back(FactorMatrix::View(owned, owned.get() + offsets[m] * bytes, rows, uint32_t(matrices[m].size()), scalar,
+                                         pitchValues * bytes));
+    return out;
 }
 
 void PrefetchRows(const FactorMatrix &m, const size_t *rows, int n, size_t bytes) {
