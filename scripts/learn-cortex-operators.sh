@@ -5,9 +5,9 @@
 # Training data: photographs and textures of Debian's python3-skimage (scripts/setup.sh extracts
 # them; the six in HELD_OUT are kept for the tests), and BTFs baked from bendrt matgen leathers.
 set -euo pipefail
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 BENDRT="${BENDRT:-$ROOT/build/bendrt}"
-D="$ROOT/.cache/python3-skimage/usr/lib/python3/dist-packages/skimage/data"
+D="$BENDRT_DATA/python3-skimage/usr/lib/python3/dist-packages/skimage/data"
 TRAIN=(astronaut.png brick.png camera.png chelsea.png coffee.png grass.png gravel.png moon.png
        motorcycle_right.png retina.jpg clock_motion.png color.png horse.png logo.png phantom.png bw_text.png)
 # HELD_OUT=(coins.png rocket.jpg hubble_deep_field.jpg motorcycle_left.png ihc.png cell.png)

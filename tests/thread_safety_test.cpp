@@ -142,7 +142,19 @@ TEST(ThreadSafety, ACortexEditAtACachedSizeDoesNotWaitForAnotherSize) {
         op->apply(planes, *settings);
     };
     apply(8);
-    auto [bigSeconds, smallSeconds] = TimeAWhileB([&] { apply(256); }, [&] { apply(8); });
+    // The other size: 256² takes over two minutes under ThreadSanitizer, 64² a few seconds, and
+    // either is many times the cached 8².
+#if defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define BENDRT_TEST_UNDER_TSAN 1
+#endif
+#endif
+#ifdef BENDRT_TEST_UNDER_TSAN
+    const int big = 64;
+#else
+    const int big = 256;
+#endif
+    auto [bigSeconds, smallSeconds] = TimeAWhileB([&, big] { apply(big); }, [&] { apply(8); });
     EXPECT_LT(smallSeconds, bigSeconds / 4) << "the cached transfer waited for another size's computation";
 }
 
