@@ -212,7 +212,7 @@ void SceneBuilder::Material(const std::string &type, ParameterDictionary params,
     // pbrt-v4: `Material ""` (or "none") is no surface at all, which is what "interface" is.
     const std::string t = type.empty() || type == "none" ? "interface" : type;
     scene_->materials.push_back(SceneEntity{t, std::move(params), loc});
-    state_.material = MaterialRef{int(scene_->materials.size()) - 1, ""};
+    state_.material = MaterialRef{int(scene_->materials.size()) - 1, "", FileLoc{}};
 }
 
 void SceneBuilder::MakeNamedMaterial(const std::string &name, ParameterDictionary params,
