@@ -199,7 +199,8 @@ file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
 # spends ~0.45 s of each start in the dynamic linker (~260 libraries): the files that use OIIO
 # as their independent reference (those that include it) are bendrt_oiio_tests, the rest
 # bendrt_tests, which starts in ~0.05 s.
-set(TEST_COMMON_SOURCES tests/test_util.cpp tests/chi2.cpp)
+set(TEST_COMMON_SOURCES ${CMAKE_SOURCE_DIR}/tests/test_util.cpp ${CMAKE_SOURCE_DIR}/tests/chi2.cpp)
+list(REMOVE_ITEM TEST_SOURCES ${TEST_COMMON_SOURCES})
 set(OIIO_TEST_SOURCES)
 set(LIGHT_TEST_SOURCES)
 # BENDRT_TEST_FILES (a list of test file names without .cpp) builds only those: the
@@ -207,7 +208,7 @@ set(LIGHT_TEST_SOURCES)
 set(BENDRT_TEST_FILES "" CACHE STRING "Only these test files (names without .cpp; empty: all)")
 foreach(src ${TEST_SOURCES})
   get_filename_component(test_name ${src} NAME_WE)
-  if(src MATCHES "/tests/(test_util|chi2)\\.cpp$" OR (BENDRT_TEST_FILES AND NOT test_name IN_LIST BENDRT_TEST_FILES))
+  if(BENDRT_TEST_FILES AND NOT test_name IN_LIST BENDRT_TEST_FILES)
     continue()
   endif()
   file(STRINGS ${src} uses_oiio REGEX "#include <OpenImageIO/")

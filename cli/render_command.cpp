@@ -12,6 +12,7 @@
 #include "renderer/film/film.h"
 #include "renderer/render/coverage_survey.h"
 #include "renderer/render/render_output.h"
+#include "platform/executable_path.h"
 #include "renderer/render/slurm_jobs.h"
 #include "renderer/render/tiles.h"
 #include "renderer/scene/parser.h"
@@ -36,7 +37,7 @@ struct RenderArgs {
 int WriteTileJobs(const RenderArgs &a, const std::string &out, const TileGrid &g) {
     namespace fs = std::filesystem;
     const std::string absOut = fs::absolute(out).string(), dir = fs::path(absOut).parent_path().string();
-    const std::string stem = fs::path(absOut).stem().string(), bin = ShellQuote(SelfExecutable());
+    const std::string stem = fs::path(absOut).stem().string(), bin = ShellQuote(ExecutablePath().string());
     std::string cmd = bin + " render " + ShellQuote(fs::absolute(a.scene).string()) + " -o " + ShellQuote(absOut) +
                       " --tiles " + a.tiles;
     if (a.options.spp > 0) cmd += " --spp " + std::to_string(a.options.spp);

@@ -16,6 +16,7 @@
 #include "renderer/render/frame_sequence.h"
 #include "renderer/render/progress.h"
 #include "renderer/render/render_output.h"
+#include "platform/executable_path.h"
 #include "renderer/render/slurm_jobs.h"
 #include "renderer/render/turntable.h"
 #include "renderer/scene/parser.h"
@@ -56,7 +57,7 @@ std::string Num(float v) {
 int WriteTurntableJobs(const TurntableArgs &a, const TurntableSpec &spec) {
     namespace fs = std::filesystem;
     const std::string dir = fs::absolute(a.dir).string(), scene = fs::absolute(a.scene).string();
-    const std::string bin = ShellQuote(SelfExecutable());
+    const std::string bin = ShellQuote(ExecutablePath().string());
     std::string common = "turntable " + ShellQuote(scene) + " -o " + ShellQuote(dir) + " --frames " + std::to_string(a.frames) +
                          " --degrees " + Num(a.degrees) + " --axis " + Num(spec.axis.x) + " " + Num(spec.axis.y) + " " +
                          Num(spec.axis.z) + " --center " + Num(spec.center.x) + " " + Num(spec.center.y) + " " +

@@ -7,9 +7,9 @@
 
 #include <cstdint>
 #include <cstring>
-#include <stdexcept>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/error.h"
 

@@ -6,21 +6,22 @@
 
 namespace bendrt {
 
-// Under AddressSanitizer the buffer comes from new[], so that reads and writes past it are reports.
+// Under AddressSanitizer every buffer comes from new[], so that reads and writes past it are reports.
 #if defined(__SANITIZE_ADDRESS__)
-#define BENDRT_PAGE_BUFFER_FROM_NEW 1
+constexpr bool kUnderAsan = true;
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
-#define BENDRT_PAGE_BUFFER_FROM_NEW 1
+constexpr bool kUnderAsan = true;
+#else
+constexpr bool kUnderAsan = false;
 #endif
+#else
+constexpr bool kUnderAsan = false;
 #endif
 
 std::shared_ptr<uint8_t[]> AllocatePageBuffer(size_t bytes) {
     constexpr size_t kHuge = size_t(2) << 20;
-#ifdef BENDRT_PAGE_BUFFER_FROM_NEW
-    if (true) return std::shared_ptr<uint8_t[]>(new uint8_t[bytes == 0 ? 1 : bytes]);
-#endif
-    if (bytes < kHuge) return std::shared_ptr<uint8_t[]>(new uint8_t[bytes == 0 ? 1 : bytes]);
+    if (kUnderAsan || bytes < kHuge) return std::shared_ptr<uint8_t[]>(new uint8_t[bytes == 0 ? 1 : bytes]);
     // Over-allocate by one huge page so the buffer can start on a huge-page boundary (the kernel
     // backs only aligned 2 MB ranges with huge pages), then give back the slack.
     const size_t mapped = bytes + kHuge;

@@ -32,7 +32,6 @@ template <typename T> class MeasuredTextureMaterial : public Material {
   public:
     explicit MeasuredTextureMaterial(const MaterialCreateContext &ctx)
         : tex_(GetMeasuredTexture<T>(ctx, T::kType)) {}
-    explicit MeasuredTextureMaterial(std::shared_ptr<const T> tex) : tex_(std::move(tex)) {}
     std::string ToString() const override { return std::string(T::kType) + " " + tex_->ToString(); }
     const Texture *MeasuredTexture() const override { return tex_.get(); }
 

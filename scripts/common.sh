@@ -19,13 +19,17 @@ FULL_ONLY_TESTS="$SLOW_TESTS|Compare\.SphereDisagreesAtGrazingAnglesAndTheReport
 # exercise. Kept under ASan although it takes 10 s: Parser.EveryProjectSceneParsesAndLoads.
 SANITIZER_SLOW_TESTS="$SLOW_TESTS|BtfBake\.ReliefShadows|CortexCli\.LearnBank|CortexOperators\.BandpassLearnsBend|CortexOperators\.EdgeKernelIsTheMean|AppProp\.NystromWithEveryTexel"
 
-# configure_main_build: the Release build in build/ (Ninja for a new build tree; an existing one
-# keeps the generator it was made with).
-configure_main_build() {
-  local gen=()
-  [ -f "$ROOT/build/CMakeCache.txt" ] || gen=(-G Ninja)
-  cmake -S "$ROOT" -B "$ROOT/build" "${gen[@]}" -DCMAKE_BUILD_TYPE=Release >/dev/null
+# cmake_configure BUILD_DIR [CMAKE_ARGS...]: Ninja for a new build tree; an existing one keeps the
+# generator it was made with.
+cmake_configure() {
+  local dir="$1" gen=()
+  shift
+  [ -f "$dir/CMakeCache.txt" ] || gen=(-G Ninja)
+  cmake -S "$ROOT" -B "$dir" "${gen[@]}" "$@" >/dev/null
 }
+
+# configure_main_build: the Release build in build/.
+configure_main_build() { cmake_configure "$ROOT/build" -DCMAKE_BUILD_TYPE=Release; }
 
 # print_slowest BUILD_DIR: the ten slowest tests of the last ctest run there.
 print_slowest() {
@@ -39,12 +43,10 @@ print_slowest() {
 sanitizer_configure() {
   local dir="$1" compile="$2" link="$3"
   shift 3
-  local gen=()
-  [ -f "$dir/CMakeCache.txt" ] || gen=(-G Ninja)
-  cmake -S "$ROOT" -B "$dir" "${gen[@]}" -DBENDRT_ASSETS=OFF -DCMAKE_BUILD_TYPE=Release \
+  cmake_configure "$dir" -DBENDRT_ASSETS=OFF -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_CXX_FLAGS_RELEASE="-O1 -gline-tables-only -DNDEBUG" \
     -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-    -DCMAKE_CXX_FLAGS="$compile" -DCMAKE_EXE_LINKER_FLAGS="$link" "$@" >/dev/null
+    -DCMAKE_CXX_FLAGS="$compile" -DCMAKE_EXE_LINKER_FLAGS="$link" "$@"
 }
 
 # copy_assets BUILD_DIR: the main build's scene assets into BUILD_DIR/scenes/assets, made by the

@@ -8,18 +8,14 @@
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 case "${1:-}" in
-  "") FULL=0 ;;
-  --full) FULL=1 ;;
+  "") FULL=0 GROUP=test EXCLUDE=(-E "$FULL_ONLY_TESTS") ;;
+  --full) FULL=1 GROUP=full EXCLUDE=() ;;
   *) echo "usage: scripts/test.sh [--full]" >&2; exit 2 ;;
 esac
-if [ "$FULL" = 1 ]; then bash "$ROOT/scripts/build.sh" full; else bash "$ROOT/scripts/build.sh" test; fi
+bash "$ROOT/scripts/build.sh" "$GROUP"
 cd "$ROOT/build"
 status=0
-if [ "$FULL" = 1 ]; then
-  ctest --output-on-failure -j "${BENDRT_JOBS:-2}" || status=$?
-else
-  ctest --output-on-failure -j "${BENDRT_JOBS:-2}" -E "$FULL_ONLY_TESTS" || status=$?
-fi
+ctest --output-on-failure -j "${BENDRT_JOBS:-2}" "${EXCLUDE[@]}" || status=$?
 print_slowest "$ROOT/build"
 [ "$status" = 0 ] || exit "$status"
 if [ "$FULL" = 1 ]; then

@@ -4,10 +4,8 @@
 #include "materials/btf/dfmf_btf.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
-#include <atomic>
 #include <functional>
 
 #include <Eigen/Dense>
@@ -90,17 +88,9 @@ size_t DfmfBtf::CountNegativeDecoded(size_t samples, size_t *examined, NegativeC
 }
 
 EditedData DfmfBtf::WithEditedStack(const TextureStack &edited) const {
-    std::atomic<int> nonFinite{edited.NumPlanes()};  // the first plane with one
-    tbb::parallel_for(0, edited.NumPlanes(), [&](int p) {
-        for (float v : edited.Plane(p))
-            if (!std::isfinite(v)) {
-                for (int seen = nonFinite.load(); p < seen && !nonFinite.compare_exchange_weak(seen, p);) {
-                }
-                return;
-            }
-    });
-    if (int p = nonFinite.load(); p < edited.NumPlanes())
-        throw std::invalid_argument("eigen-texture \"" + edited.PlaneName(p) + "\": non-finite value after the edit");
+    for (int p = 0; p < edited.NumPlanes(); ++p)  // FirstNonFinite checks each plane in parallel
+        if (FirstNonFinite(edited.Plane(p).data(), edited.Plane(p).size(), FactorMatrix::Scalar::Float) < edited.Plane(p).size())
+            throw std::invalid_argument("eigen-texture \"" + edited.PlaneName(p) + "\": non-finite value after the edit");
     auto out = std::make_shared<DfmfBtf>(*this);
     out->SetEigenTextures(edited);
     constexpr size_t kSamples = size_t(1) << 21;

@@ -62,15 +62,15 @@ class FactorMatrix {
 // the same row of every channel: interleaved, that is one run of memory and one page instead
 // of three (BM_BtfEval, BM_BtfSphereRender). Copied in blocks of rows, each block's source rows
 // released (ReleaseRows) once copied, so a file's mapping and its interleaved copy are not both
-// resident (BM_BtfLoad's peak).
+// resident (BM_BtfLoad's peak). blockBytes: the output copied per block (tests make it small to
+// run several).
+std::vector<FactorMatrix> InterleaveRows(const std::vector<const FactorMatrix *> &matrices,
+                                         size_t blockBytes = size_t(16) << 20);
 // Matrices from columns (each matrix k columns of `rows` values), written straight into one
 // buffer with their rows interleaved as InterleaveRows leaves them: an edit that replaces every
 // channel makes its factors in one pass instead of two.
 std::vector<FactorMatrix> InterleavedFromColumns(const std::vector<std::vector<const float *>> &matrices, size_t rows,
                                                  FactorMatrix::Scalar scalar);
-// blockBytes: the output copied per block (tests make it small to run several).
-std::vector<FactorMatrix> InterleaveRows(const std::vector<const FactorMatrix *> &matrices,
-                                         size_t blockBytes = size_t(16) << 20);
 
 // Asks the cache for `bytes` from the start of rows[0..n) of m (issued for every row an
 // evaluation reads before the first is used, so that their misses overlap instead of queueing

@@ -86,6 +86,4 @@ void SubmitOrShowJobs(const std::string &tasksScript, const std::string &assembl
     std::cout << label << " job " << jid << " (" << tasks << " tasks)\nassemble job " << aid << " (afterok:" << jid << ")\n";
 }
 
-std::string SelfExecutable() { return std::filesystem::read_symlink("/proc/self/exe").string(); }
-
 }  // namespace bendrt

@@ -38,7 +38,5 @@ std::string SubmitSbatch(const std::string &script, const std::string &afterOk =
 void SubmitOrShowJobs(const std::string &tasksScript, const std::string &assembleScript, bool submit,
                       const std::string &label, int tasks);
 
-// This executable's absolute path (for the scripts).
-std::string SelfExecutable();
 
 }  // namespace bendrt

@@ -272,9 +272,7 @@ std::unique_ptr<Sampler> CreateSampler(const std::string &type, const ParameterD
     if (seedOverride >= 0) seed = seedOverride;
     const SamplerArgs args{params, loc, resolution, sppOverride, seed};
     static const Registry<SamplerType> samplers(kSamplers, "sampler type");
-    const SamplerType *t = samplers.Find(type);
-    if (!t) throw UnknownType(loc, "sampler type", type, " (" + samplers.NameList() + ").");
-    std::unique_ptr<Sampler> s = t->create(args);
+    std::unique_ptr<Sampler> s = samplers.Get(type, loc).create(args);
     if (s->SamplesPerPixel() < 1) throw UserError(loc, "sampler needs at least one sample per pixel");
     params.ReportUnused();
     return s;
