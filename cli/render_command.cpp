@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "renderer/film/film.h"
 #include "renderer/render/coverage_survey.h"
+#include "renderer/render/live_scene.h"
 #include "renderer/render/render_output.h"
 #include "platform/executable_path.h"
 #include "renderer/render/slurm_jobs.h"
@@ -65,15 +66,17 @@ int RunTiles(RenderArgs &args, const SceneDescription &desc) {
         throw UserError("--tile: " + std::to_string(args.tile) + " is not a tile of 0.." + std::to_string(g.Count() - 1));
     const std::string out = RenderScene::OutputFilenameOf(desc, args.options);
     if (args.slurm.enabled) return WriteTileJobs(args, out, g);
+    // One load; each tile is the live scene rendered with its crop.
+    std::unique_ptr<LiveScene> live;
     for (int k = 0; k < g.Count(); ++k) {
         if (args.tile >= 0 && k != args.tile) continue;
         const std::string file = TileFileName(out, k);
         if (args.skipExisting && CompleteTile(file, g, k)) continue;
         RenderOptions o = args.options;
         o.crop = TileCrop(g, k);
-        RenderScene scene(desc, o);
-        RenderedImageFiles r = RenderFilm(scene, o.threads, o.quiet, InterruptScope::Flag());
-        auto meta = RenderMetadata(args.scene, scene, desc, o, r.stats);
+        if (!live) live = std::make_unique<LiveScene>(desc, o);
+        RenderedImageFiles r = live->Render(o, InterruptScope::Flag());
+        auto meta = RenderMetadata(args.scene, live->Scene(), desc, o, r.stats);
         if (r.stats.interrupted) {
             meta["bendrt:interrupted"] = "true";
             r.film->WriteEXR(WithExtension(file, ".partial.exr"), meta);
@@ -116,17 +119,19 @@ int RunRender(RenderArgs &args) {
     if (args.scene.empty() && args.options.output.empty()) args.options.output = "out/demo.exr";
     if (!args.tiles.empty()) return RunTiles(args, desc);
     if (args.tile >= 0 || args.slurm.enabled) throw UserError("--tile and --slurm need --tiles NxM");
-    RenderScene scene(desc, args.options);
+    LiveScene live(std::move(desc), args.options);
+    const RenderScene &scene = live.Scene();
     if (args.printScene) std::cout << scene.ToString();
 
     std::string out = scene.OutputFilename();
     std::filesystem::path outDir = std::filesystem::path(out).parent_path();
     if (!outDir.empty()) std::filesystem::create_directories(outDir);
-    RenderedImageFiles r = RenderFilm(scene, args.options.threads, args.options.quiet, InterruptScope::Flag());
+    RenderedImageFiles r = live.Render(args.options, InterruptScope::Flag());
     const Film &film = *r.film;
     const RenderStats &stats = r.stats;
     const int spp = scene.GetSampler().SamplesPerPixel();
-    auto meta = RenderMetadata(args.scene.empty() ? "<embedded demo scene>" : args.scene, scene, desc, args.options, stats);
+    auto meta = RenderMetadata(args.scene.empty() ? "<embedded demo scene>" : args.scene, scene, live.Description(),
+                               args.options, stats);
     if (stats.interrupted) {
         std::string partial = WithExtension(out, ".partial.exr");
         meta["bendrt:interrupted"] = "true";

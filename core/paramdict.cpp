@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string_view>
 
 #include "core/spectrum.h"
 
@@ -42,7 +43,8 @@ const ParsedParameter *ParameterDictionary::Lookup(const std::string &name,
     const ParsedParameter *p = Find(name);
     if (!p) return nullptr;
     for (const char *t : types)
-        if (p->type == t) {
+        if (p->type == t || (p->type == "number" && (std::string_view(t) == "float" || std::string_view(t) == "integer"))) {
+            // "number": a value from Python, which does not say float or integer.
             p->lookedUp = true;
             return p;
         }

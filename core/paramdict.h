@@ -12,6 +12,8 @@
 namespace bendrt {
 
 struct ParsedParameter {
+    // "float", "integer", "string", "rgb", ...; "number" (never parsed from scene text) is a value
+    // from Python, which does not say float or integer: it answers both lookups.
     std::string type, name;
     FileLoc loc;
     std::vector<double> numbers;

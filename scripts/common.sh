@@ -46,7 +46,7 @@ sanitizer_configure() {
   cmake_configure "$dir" -DBENDRT_ASSETS=OFF -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_CXX_FLAGS_RELEASE="-O1 -gline-tables-only -DNDEBUG" \
     -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-    -DCMAKE_CXX_FLAGS="$compile" -DCMAKE_EXE_LINKER_FLAGS="$link" "$@"
+    -DCMAKE_CXX_FLAGS="$compile" -DCMAKE_EXE_LINKER_FLAGS="$link" -DBENDRT_PYTHON=OFF "$@"
 }
 
 # copy_assets BUILD_DIR: the main build's scene assets into BUILD_DIR/scenes/assets, made by the

@@ -10,21 +10,19 @@
 #include "renderer/edits/edit_registry.h"
 #include "renderer/edits/mask_registry.h"
 #include "materials/textures/texture_registry.h"
+#include "renderer/render/collect_errors.h"
 #include "renderer/render/light_factory.h"
 #include "renderer/render/shape_factory.h"
 
 namespace bendrt {
 
 namespace {
-// Runs f; a UserError (or any exception, located at `loc`) is collected instead of thrown.
-template <typename F> void Collect(ErrorCollector *errors, const FileLoc &loc, F &&f) {
-    try {
-        f();
-    } catch (const UserError &e) {
-        errors->Add(e);
-    } catch (const std::exception &e) {
-        errors->Add(loc, e.what());
-    }
+// The textures a texture's or material's parameters name ("texture reflectance" "leather").
+std::set<std::string> TextureNamesIn(const ParameterDictionary &params) {
+    std::set<std::string> names;
+    for (const auto &p : params.Parameters())
+        if (p.type == "texture") names.insert(p.strings.begin(), p.strings.end());
+    return names;
 }
 }  // namespace
 
@@ -94,10 +92,10 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
         auto crop = fp.GetFloatArray("cropwindow");
         if (!crop.empty()) {
             if (crop.size() != 4) throw UserError(fp.Find("cropwindow")->loc, "\"cropwindow\" needs four values");
-            crop_ = {std::min(crop[0], crop[1]), std::max(crop[0], crop[1]), std::min(crop[2], crop[3]),
-                     std::max(crop[2], crop[3])};
+            filmCrop_ = {std::min(crop[0], crop[1]), std::max(crop[0], crop[1]), std::min(crop[2], crop[3]),
+                         std::max(crop[2], crop[3])};
         }
-        if (options.crop) crop_ = *options.crop;
+        crop_ = options.crop ? *options.crop : filmCrop_;
         outputFilename_ = OutputFilenameOf(desc, options);
         integrator_.maxComponentValue = fp.GetOneFloat("maxcomponentvalue", Infinity);
         // pbrt-v4's exposure time is the camera's shutter interval.
@@ -116,10 +114,7 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
         camera_ = CreateCamera(desc.camera.type, desc.camera.params, desc.camera.loc, desc.camera.cameraFromWorld,
                                resolution_, filmDiagonal, desc.searchDirectory);
     });
-    Collect(errors, desc.sampler.loc, [&] {
-        sampler_ = CreateSampler(desc.sampler.type, desc.sampler.params, desc.sampler.loc, resolution_, options.spp,
-                                 options.seed);
-    });
+    Collect(errors, desc.sampler.loc, [&] { MakeSampler(desc, options.spp, options.seed); });
     Collect(errors, desc.filter.loc,
             [&] { filter_ = CreateFilter(desc.filter.type, desc.filter.params, desc.filter.loc); });
     Collect(errors, desc.integrator.loc, [&] {
@@ -153,19 +148,41 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
 }
 
 void RenderScene::CreateMaterials(const SceneDescription &desc, ErrorCollector *errors) {
+    textureInputs_.clear();
     for (const auto &t : desc.textures) {
+        textureInputs_.push_back(TextureNamesIn(t.params));
         Collect(errors, t.loc, [&] {
             TextureCreateContext ctx{t.params, t.loc, t.renderFromObject, textures_, desc.searchDirectory, t.isFloat};
             auto tex = CreateTexture(t.type, ctx);
             (t.isFloat ? textures_.floats : textures_.spectra)[t.name] = tex;
+            if (!t.isFloat) {
+                if (tex->EditData()) editStacks_[t.name] = TextureEditStack{tex, {}, {}, {}};
+                else editStacks_.erase(t.name);
+            }
         });
     }
     ApplyEdits(desc, errors);
-    // Named materials are created on first request (a mix asks for the ones it mixes), each once;
-    // a failed one is reported once, at its definition, and mixes naming it fail quietly.
+    std::vector<size_t> anonymous(desc.materials.size());
+    for (size_t i = 0; i < anonymous.size(); ++i) anonymous[i] = i;
+    std::vector<std::string> named;
+    for (const auto &[name, m] : desc.namedMaterials) named.push_back(name);
+    materials_.assign(desc.materials.size(), nullptr);
+    materialInputs_.assign(desc.materials.size(), {});
+    CreateMaterialSet(desc, anonymous, named, errors);
+    materialsCreated_ = true;
+}
+
+// Named materials are created on first request (a mix asks for the ones it mixes), each once;
+// a failed one is reported once, at its definition, and mixes naming it fail quietly. Each
+// creation records the textures its parameters name and the named materials it asked for: what
+// a live edit re-creates it for.
+void RenderScene::CreateMaterialSet(const SceneDescription &desc, const std::vector<size_t> &anonymous,
+                                    const std::vector<std::string> &namedToCreate, ErrorCollector *errors) {
     std::set<std::string> creating, failed;
+    std::vector<MaterialInputs *> recording;  // the materials being created, innermost last
     std::function<std::shared_ptr<const Material>(const std::string &)> named = [&](const std::string &name)
         -> std::shared_ptr<const Material> {
+        if (!recording.empty()) recording.back()->named.insert(name);
         if (auto it = namedMaterials_.find(name); it != namedMaterials_.end()) return it->second;
         auto d = desc.namedMaterials.find(name);
         if (d == desc.namedMaterials.end()) return nullptr;
@@ -173,72 +190,35 @@ void RenderScene::CreateMaterials(const SceneDescription &desc, ErrorCollector *
         if (!creating.insert(name).second)
             throw UserError(d->second.loc, "mix: named material \"" + name + "\" contains itself");
         const SceneEntity &m = d->second;
+        MaterialInputs &inputs = namedMaterialInputs_[name];
+        inputs = MaterialInputs{TextureNamesIn(m.params), {}};
+        recording.push_back(&inputs);
         try {
             auto mat = CreateMaterial(m.type, MaterialCreateContext{m.params, m.loc, textures_, desc.searchDirectory, named});
+            recording.pop_back();
             creating.erase(name);
             namedMaterials_[name] = mat;
             return mat;
         } catch (...) {
+            recording.pop_back();
             creating.erase(name);
             failed.insert(name);
             throw;
         }
     };
-    for (const auto &m : desc.materials) {
+    for (size_t i : anonymous) {
+        const SceneEntity &m = desc.materials[i];
+        materialInputs_[i] = MaterialInputs{TextureNamesIn(m.params), {}};
+        recording.push_back(&materialInputs_[i]);
         std::shared_ptr<Material> mat;
         Collect(errors, m.loc, [&] {
             mat = CreateMaterial(m.type, MaterialCreateContext{m.params, m.loc, textures_, desc.searchDirectory, named});
         });
-        materials_.push_back(mat);
+        recording.pop_back();
+        materials_[i] = mat;
     }
-    for (const auto &[name, m] : desc.namedMaterials)
-        if (!failed.count(name)) Collect(errors, m.loc, [&, n = name] { named(n); });  // clang 14: no captured bindings
-}
-
-// Edit directives, in file order, on the measured textures created so far; the edited data
-// replaces the texture before any material reads it. Each Mask is computed once, at its first
-// use, and shared by every Edit naming it (a failed one is reported once).
-void RenderScene::ApplyEdits(const SceneDescription &desc, ErrorCollector *errors) {
-    std::map<std::string, std::optional<MaskImage>> masks;  // nullopt: creation failed
-    auto mask = [&](const ParsedParameter &ref) -> const MaskImage * {
-        const std::string name = ref.strings.empty() ? "" : ref.strings[0];
-        if (auto it = masks.find(name); it != masks.end()) return it->second ? &*it->second : nullptr;
-        auto m = std::find_if(desc.masks.begin(), desc.masks.end(), [&](const MaskEntity &x) { return x.name == name; });
-        if (m == desc.masks.end()) throw UserError(ref.loc, "\"" + name + "\": no mask of that name defined");
-        auto &slot = masks[name];
-        Collect(errors, m->loc, [&] {
-            slot = CreateMask(m->type, MaskCreateContext{m->params, m->loc, desc.searchDirectory, textures_});
-        });
-        return slot ? &*slot : nullptr;
-    };
-    for (const auto &e : desc.edits) {
-        Collect(errors, e.loc, [&] {
-            auto it = textures_.spectra.find(e.texture);
-            if (it == textures_.spectra.end())
-                throw UserError(e.loc, "\"" + e.texture + "\": no spectrum texture of that name to edit");
-            auto data = it->second->EditData();
-            if (!data)
-                throw UserError(e.loc, "\"" + e.texture + "\": only measured textures (svbrdf, btf) can be edited, not " +
-                                           it->second->ToString());
-            std::span<const float> alpha;
-            e.params.GetOneString("mask", "");
-            if (const ParsedParameter *ref = e.params.Find("mask")) {
-                const MaskImage *m = mask(*ref);
-                if (!m) return;  // its error is already reported at the Mask directive
-                try {
-                    CheckMaskSize(*m, data->Width(), data->Height(), "\"" + ref->strings[0] + "\"");
-                } catch (const UserError &err) {
-                    throw err.At(ref->loc);
-                }
-                alpha = m->alpha;
-            }
-            EditedData r = EditMaterialData(*data, e.type, e.params, e.loc, alpha, desc.searchDirectory);
-            if (!r.warning.empty()) Warning(&e.loc, r.warning);
-            it->second = it->second->WithEditData(r.data);
-        });
-    }
-    for (const auto &m : desc.masks)
-        if (!masks.count(m.name)) Warning(&m.loc, "mask \"" + m.name + "\" is not used by any Edit");
+    for (const std::string &name : namedToCreate)
+        if (!failed.count(name)) Collect(errors, desc.namedMaterials.at(name).loc, [&] { named(name); });
 }
 
 std::string RenderScene::OutputFilenameOf(const SceneDescription &desc, const RenderOptions &options) {

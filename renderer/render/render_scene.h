@@ -3,8 +3,10 @@
 // distribution, and the integrator settings.
 #pragma once
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,7 @@
 #include "core/distribution.h"
 #include "renderer/film/filter.h"
 #include "renderer/lights/light.h"
+#include "renderer/edits/mask_registry.h"
 #include "renderer/samplers/sampler.h"
 #include "renderer/scene/scene_description.h"
 #include "renderer/shapes/shape.h"
@@ -36,6 +39,16 @@ struct IntegratorSettings {
     float maxComponentValue = Infinity;  // film clamp of each sample's RGB
     PixelSensor sensor;                  // exposure and white balance, applied to each sample first
     bool uniformLightSampling = false;   // "lightsampler" "uniform"; else lights by power
+};
+
+// One editable texture's edit stack: the texture as its `Texture` directive made it, its edits
+// in order and what each produced, so that changing edit k re-applies edits k.. only.
+struct TextureEditStack {
+    std::shared_ptr<const Texture> base;
+    std::vector<EditEntity> edits;
+    std::vector<std::string> keys;  // everything result i depends on besides the texture before it
+    std::vector<std::shared_ptr<const Texture>> results;  // results[i]: base with edits[0..i] applied
+    const std::shared_ptr<const Texture> &Current() const { return results.empty() ? base : results.back(); }
 };
 
 class RenderScene {
@@ -82,6 +95,26 @@ class RenderScene {
     const Bounds3f &WorldBounds() const { return worldBounds_; }
     std::string ToString() const;
 
+    // --- The live scene (renderer/render/scene_edits.cpp; LiveScene is its owner) ---
+    // `desc` must be the description this scene was created from. Each change re-applies only
+    // what depends on it — the texture's edits from the first one that differs, the textures and
+    // materials that read the texture — and rebinds the shapes to the new materials: no parsing,
+    // no geometry, no BVH. A change that fails throws a UserError and leaves the scene as it was.
+
+    // Spectrum textures that can be edited (measured ones), in name order.
+    std::vector<std::string> EditableTextures() const;
+    // The texture's stack (its Edit directives in file order, or what SetEdits last set); throws
+    // a UserError for a texture that is not editable.
+    const TextureEditStack &EditStack(const std::string &texture) const;
+    void SetEdits(const SceneDescription &desc, const std::string &texture, std::vector<EditEntity> edits);
+    // Defines or replaces mask `name` (as a `Mask` directive would), for edits that name it;
+    // textures whose edits use it are edited again.
+    void SetMask(const SceneDescription &desc, const std::string &name, MaskImage mask);
+    // The mask `name` (a scene Mask computed now if it was not yet), or a UserError at `loc`.
+    std::shared_ptr<const MaskImage> Mask(const SceneDescription &desc, const std::string &name, const FileLoc &loc);
+    // Sampler spp/seed and the crop window for the next render (--spp, --seed, --crop).
+    void SetRenderOptions(const SceneDescription &desc, const RenderOptions &options);
+
   private:
     struct Instance {
         std::vector<const Shape *> shapes;  // by child geometry ID
@@ -94,6 +127,24 @@ class RenderScene {
     void CreateInstances(const SceneDescription &desc, ErrorCollector *errors);
     void CreateLights(const SceneDescription &desc, ErrorCollector *errors);
     const Material *ResolveMaterial(const MaterialRef &ref, const SceneDescription &desc) const;
+    // What a material read while it was created: texture names and named materials.
+    struct MaterialInputs {
+        std::set<std::string> textures, named;
+    };
+    // Creates the anonymous materials `anonymous` and the named ones in `named` (others already
+    // created are reused), recording their inputs.
+    void CreateMaterialSet(const SceneDescription &desc, const std::vector<size_t> &anonymous,
+                           const std::vector<std::string> &named, ErrorCollector *errors);
+    // The result of applying edit `e` to `input` (the texture before it).
+    std::shared_ptr<const Texture> ApplyEdit(const SceneDescription &desc, const EditEntity &e,
+                                             const std::shared_ptr<const Texture> &input);
+    std::string EditKey(const EditEntity &e) const;
+    // Publishes a changed texture: re-creates the textures that read it (and their edits) and the
+    // materials that read any of them, and points the shapes at the new materials.
+    void TexturesChanged(const SceneDescription &desc, std::set<std::string> changed);
+    void RebindMaterials(const std::map<const Material *, const Material *> &replaced);
+    void MakeSampler(const SceneDescription &desc, int spp, int seed);
+    bool materialsCreated_ = false;
 
     EmbreeAccel accel_;
     std::unique_ptr<Camera> camera_;
@@ -121,6 +172,16 @@ class RenderScene {
     std::vector<const Light *> infiniteLights_;
     PiecewiseConstant1D lightDistribution_;
     std::map<const Light *, int> lightIndex_;
+
+    // Live editing.
+    std::map<std::string, TextureEditStack> editStacks_;           // editable spectrum textures
+    std::vector<std::set<std::string>> textureInputs_;             // per desc.textures entry
+    std::vector<MaterialInputs> materialInputs_;                   // per anonymous material
+    std::map<std::string, MaterialInputs> namedMaterialInputs_;
+    std::map<std::string, std::shared_ptr<const MaskImage>> masks_;  // created (nullptr: failed)
+    std::map<std::string, uint64_t> maskVersions_;                   // bumped by SetMask
+    std::array<float, 4> filmCrop_{0, 1, 0, 1};                      // the Film's own cropwindow
+    int spp_ = 0, seed_ = -1;                                        // the sampler's overrides
 };
 
 }  // namespace bendrt

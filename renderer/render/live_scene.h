@@ -1,0 +1,47 @@
+// A scene loaded once and rendered many times (Mitsuba 3's traverse / parameters_changed): it owns
+// the parsed description and the created RenderScene, and changes go through the RenderScene's
+// live functions, which re-apply only what depends on the change. `bendrt render` is the same
+// code run once; the Python module (python/) and the studio keep one alive between renders.
+// Not thread-safe: one change or render at a time (the front ends serialise them).
+#pragma once
+#include <atomic>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "renderer/render/render_output.h"
+#include "renderer/render/render_scene.h"
+
+namespace bendrt {
+
+class LiveScene {
+  public:
+    // Creates every object of `desc` (all errors as one UserError). `options` are the first
+    // render's; Render() may change spp, seed and crop, never the output size.
+    LiveScene(SceneDescription desc, const RenderOptions &options);
+    static std::unique_ptr<LiveScene> Load(const std::string &path, const RenderOptions &options = {});
+
+    const SceneDescription &Description() const { return desc_; }
+    const RenderScene &Scene() const { return *scene_; }
+    const RenderOptions &Options() const { return options_; }
+
+    // Renders the crop window with `options` (spp, seed, crop and threads; output ignored).
+    RenderedImageFiles Render(const RenderOptions &options, const std::atomic<bool> *cancel = nullptr);
+    // The metadata of a render with `options` (as `bendrt render` writes it).
+    std::map<std::string, std::string> Metadata(const RenderOptions &options, const RenderStats &stats) const;
+
+    std::vector<std::string> EditableTextures() const { return scene_->EditableTextures(); }
+    const TextureEditStack &EditStack(const std::string &texture) const { return scene_->EditStack(texture); }
+    void SetEdits(const std::string &texture, std::vector<EditEntity> edits) {
+        scene_->SetEdits(desc_, texture, std::move(edits));
+    }
+    void SetMask(const std::string &name, MaskImage mask) { scene_->SetMask(desc_, name, std::move(mask)); }
+    std::shared_ptr<const MaskImage> Mask(const std::string &name) { return scene_->Mask(desc_, name, FileLoc{}); }
+
+  private:
+    SceneDescription desc_;
+    RenderOptions options_;
+    std::unique_ptr<RenderScene> scene_;
+};
+
+}  // namespace bendrt
