@@ -1,0 +1,152 @@
+// The live scene: a change through SetEdits renders exactly what the same Edit directive renders
+// when the scene is loaded afresh — also where the texture is read through another texture and
+// through a mix of named materials — only the changed part of a stack runs again, a failed change
+// leaves the scene as it was, and render options change between renders without a reload.
+#include <gtest/gtest.h>
+
+#include "renderer/render/live_scene.h"
+#include "renderer/scene/parser.h"
+#include "tests/test_util.h"
+
+namespace bendrt {
+namespace {
+
+// The matgen leather SVBRDF read directly by one quad and, on a second quad, through a `scale`
+// texture (its Rd as a diffuse reflectance) inside a mix of named materials.
+std::string Scene(const std::string &edits) {
+    return R"(LookAt 0 0 4  0 0 0  0 1 0
+Camera "perspective" "float fov" 50
+Sampler "zsobol" "integer pixelsamples" 4
+Film "rgb" "integer xresolution" 48 "integer yresolution" 32
+WorldBegin
+LightSource "distant" "point3 from" [1 2 3] "point3 to" [0 0 0] "rgb L" [3 3 3]
+Texture "maps" "spectrum" "svbrdf" "string filename" ")" + test::Asset("leather.exr") + R"("
+Texture "scaled" "spectrum" "scale" "texture tex" "maps" "float scale" 0.8
+)" + edits + R"(
+MakeNamedMaterial "measured" "string type" "svbrdf" "texture svbrdf" "maps"
+MakeNamedMaterial "through" "string type" "diffuse" "texture reflectance" "scaled"
+MakeNamedMaterial "both" "string type" "mix" "string materials" ["through" "measured"] "float amount" 0.5
+AttributeBegin
+  NamedMaterial "measured"
+  Shape "bilinearmesh" "point3 P" [-2 -1 0 0 -1 0 -2 1 0 0 1 0] "point2 uv" [0 0 1 0 0 1 1 1]
+AttributeEnd
+NamedMaterial "both"
+Shape "bilinearmesh" "point3 P" [0 -1 0 2 -1 0 0 1 0 2 1 0] "point2 uv" [0 0 1 0 0 1 1 1]
+)";
+}
+
+const char kUndulate[] = R"(Edit "maps" "bend" "string band" "undulate" "float gain" 2)";
+const char kThicken[] = R"(Edit "maps" "bend" "string band" "thicken" "float gain" 0.5 "string group" "Rs")";
+
+std::vector<RGB> Pixels(LiveScene &live, RenderOptions o = {}) {
+    o.quiet = true;
+    return live.Render(o).film->Pixels();
+}
+
+std::vector<RGB> Fresh(const std::string &edits, RenderOptions o = {}) {
+    o.quiet = true;
+    LiveScene live(ParseSceneString(Scene(edits), "fresh.pbrt", "."), o);
+    return Pixels(live, o);
+}
+
+// The edit entities of a directive, as the parser makes them.
+std::vector<EditEntity> EditsOf(const std::string &directives) {
+    return ParseSceneString(Scene(directives), "edits.pbrt", ".").edits;
+}
+
+bool Same(const std::vector<RGB> &a, const std::vector<RGB> &b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+        for (int c = 0; c < 3; ++c)
+            if (a[i][c] != b[i][c]) return false;
+    return true;
+}
+
+TEST(LiveScene, AnEditRendersWhatTheDirectiveRendersThroughTexturesAndMixes) {
+    LiveScene live(ParseSceneString(Scene(""), "live.pbrt", "."), RenderOptions{});
+    const auto plain = Pixels(live);
+    live.SetEdits("maps", EditsOf(kUndulate));
+    const auto edited = Pixels(live), reference = Fresh(kUndulate);
+    EXPECT_TRUE(Same(edited, reference));
+    EXPECT_FALSE(Same(edited, plain));
+    // The quad that sees the texture only through "scaled" inside the mix changed too.
+    const int w = 48;
+    double changedRight = 0;
+    for (int y = 0; y < 32; ++y)
+        for (int x = w / 2 + 4; x < w; ++x) changedRight += std::abs(edited[y * w + x].Average() - plain[y * w + x].Average());
+    EXPECT_GT(changedRight, 1e-3);
+    // Back to no edits: the unedited image, bit for bit.
+    live.SetEdits("maps", {});
+    EXPECT_TRUE(Same(Pixels(live), plain));
+}
+
+TEST(LiveScene, OnlyTheEditsFromTheFirstChangedOneRunAgain) {
+    LiveScene live(ParseSceneString(Scene(std::string(kUndulate) + "\n" + kThicken), "live.pbrt", "."), RenderOptions{});
+    const TextureEditStack &stack = live.EditStack("maps");
+    ASSERT_EQ(stack.results.size(), 2u);
+    const Texture *first = stack.results[0].get(), *second = stack.results[1].get();
+    // The same edits again (other locations): nothing runs.
+    live.SetEdits("maps", EditsOf(std::string(kUndulate) + "\n" + kThicken));
+    EXPECT_EQ(stack.results[0].get(), first);
+    EXPECT_EQ(stack.results[1].get(), second);
+    // The second changed: the first result is kept, the second made again.
+    live.SetEdits("maps", EditsOf(std::string(kUndulate) + "\n" +
+                                  R"(Edit "maps" "bend" "string band" "thicken" "float gain" 0.25 "string group" "Rs")"));
+    EXPECT_EQ(stack.results[0].get(), first);
+    EXPECT_NE(stack.results[1].get(), second);
+    EXPECT_TRUE(Same(Pixels(live), Fresh(std::string(kUndulate) + "\n" +
+                                         R"(Edit "maps" "bend" "string band" "thicken" "float gain" 0.25 "string group" "Rs")")));
+    // A gain that differs in the last bit is a change.
+    auto edits = EditsOf(kUndulate);
+    std::vector<ParsedParameter> params = edits[0].params.Parameters();
+    for (auto &p : params)
+        if (p.name == "gain") p.numbers[0] = std::nextafter(2.0, 3.0);
+    edits[0].params = ParameterDictionary(params);
+    live.SetEdits("maps", edits);
+    EXPECT_NE(live.EditStack("maps").results[0].get(), first);
+}
+
+TEST(LiveScene, AFailedChangeLeavesTheSceneAsItWas) {
+    LiveScene live(ParseSceneString(Scene(kUndulate), "live.pbrt", "."), RenderOptions{});
+    const auto before = Pixels(live);
+    const Texture *result = live.EditStack("maps").results[0].get();
+    auto errors = test::ErrorsOf([&] {
+        live.SetEdits("maps", EditsOf(std::string(kUndulate) + "\n" + R"(Edit "maps" "bend" "string band" "nope")"));
+    });
+    ASSERT_EQ(errors.size(), 1u);
+    EXPECT_NE(errors[0].find("edits.pbrt:10:20"), std::string::npos) << errors[0];  // at "band"
+    EXPECT_NE(errors[0].find("\"nope\""), std::string::npos) << errors[0];
+    EXPECT_EQ(live.EditStack("maps").edits.size(), 1u);
+    EXPECT_EQ(live.EditStack("maps").results[0].get(), result);
+    EXPECT_TRUE(Same(Pixels(live), before));
+    EXPECT_EQ(test::ErrorsOf([&] { live.SetEdits("scaled", {}); }),
+              std::vector<std::string>{"\"scaled\": no editable texture of that name (maps)"});
+}
+
+TEST(LiveScene, MasksSetLiveReapplyTheEditsThatNameThem) {
+    LiveScene live(ParseSceneString(Scene(""), "live.pbrt", "."), RenderOptions{});
+    const auto plain = Pixels(live);
+    MaskImage zero{256, 256, std::vector<float>(256 * 256, 0.f)}, one{256, 256, std::vector<float>(256 * 256, 1.f)};
+    live.SetMask("m", zero);
+    live.SetEdits("maps", EditsOf(std::string(kUndulate) + R"( "string mask" "m")"));
+    EXPECT_TRUE(Same(Pixels(live), plain));  // alpha 0: the stored values
+    live.SetMask("m", one);                   // the edit naming it runs again
+    EXPECT_TRUE(Same(Pixels(live), Fresh(kUndulate)));
+    EXPECT_FALSE(test::ErrorsOf([&] { live.SetMask("m", MaskImage{3, 3, std::vector<float>(9, 1.f)}); }).empty());
+    EXPECT_TRUE(Same(Pixels(live), Fresh(kUndulate)));  // the failed mask was not kept
+}
+
+TEST(LiveScene, RenderOptionsChangeBetweenRendersAsOnTheCommandLine) {
+    LiveScene live(ParseSceneString(Scene(""), "live.pbrt", "."), RenderOptions{});
+    RenderOptions o;
+    o.spp = 2;
+    o.seed = 7;
+    o.crop = std::array<float, 4>{0.25f, 0.75f, 0.5f, 1.f};
+    EXPECT_TRUE(Same(Pixels(live, o), Fresh("", o)));
+    EXPECT_EQ(live.Scene().GetSampler().SamplesPerPixel(), 2);
+    EXPECT_TRUE(Same(Pixels(live), Fresh("")));
+    EXPECT_EQ(live.Scene().GetSampler().SamplesPerPixel(), 4);
+}
+
+}  // namespace
+}  // namespace bendrt
