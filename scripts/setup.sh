@@ -2,8 +2,8 @@
 # scripts/setup.sh [demo|test|full|bench] — installs the Debian packages the chosen command needs,
 # only those that are missing, and extracts the Debian packages it uses as data. Idempotent: a
 # machine that has everything runs no apt command at all.
-#   demo   what builds bendrt and renders the demo (scripts/demo.sh)
-#   test   + GoogleTest and the tests' data (scripts/test.sh)
+#   demo   what builds bendrt (and its Python module) and renders the demo (scripts/demo.sh)
+#   test   + GoogleTest, pytest and the tests' data (scripts/test.sh)
 #   full   + clang-14 (sanitizers, fuzzers), chromium (the report's page test), Slurm (the cluster
 #          test), Google Benchmark (the benchmarks are built) (scripts/test.sh --full, CI)
 #   bench  + Google Benchmark and numpy (the BTF benchmarks' peer)
@@ -18,8 +18,9 @@ BUILD_PACKAGES=(
   libeigen3-dev libfftw3-dev libsvm-dev
   libopencv-dev libopencv-contrib-dev
   libcli11-dev nlohmann-json3-dev zlib1g-dev libboost-dev
+  pybind11-dev python3-dev python3-numpy
 )
-TEST_PACKAGES=(libgtest-dev)
+TEST_PACKAGES=(libgtest-dev python3-pytest)
 FULL_PACKAGES=(clang-14 libclang-rt-14-dev chromium slurm-wlm munge libbenchmark-dev)
 BENCH_PACKAGES=(libbenchmark-dev python3-numpy)
 case "$GROUP" in
