@@ -322,6 +322,49 @@ PYBIND11_MODULE(_bendrt, m) {
                      s.live->SetEdits(name, std::move(entities));
                  }, &where);
              })
+        .def("materials", [](PyScene &s) { return s.live->Materials(); })
+        .def("material",
+             [](PyScene &s, const std::string &id) {
+                 return Guarded([&] {
+                     const SceneEntity &m = s.live->Material(id);
+                     py::dict params, types;
+                     for (const auto &p : m.params.Parameters()) {
+                         params[py::str(p.name)] = PythonValueOf(p);
+                         types[py::str(p.name)] = p.type;
+                     }
+                     py::dict d;
+                     d["type"] = m.type;
+                     d["params"] = params;
+                     d["types"] = types;
+                     d["location"] = m.loc.ToString();
+                     return d;
+                 });
+             })
+        .def("set_material",
+             [](PyScene &s, const std::string &id, const py::dict &values) {
+                 PythonEditLocations where(id, true);
+                 std::vector<ParsedParameter> params;
+                 Guarded([&] {
+                     const SceneEntity &m = s.live->Material(id);
+                     size_t k = 0;
+                     for (auto [key, value] : values) {
+                         // "rgb reflectance" gives the type; a bare name keeps the parameter's own.
+                         std::string name = key.cast<std::string>(), type;
+                         if (auto sp = name.find(' '); sp != std::string::npos) {
+                             type = name.substr(0, sp);
+                             name = name.substr(sp + 1);
+                         } else if (const ParsedParameter *old = m.params.Find(name)) {
+                             type = old->type;
+                         }
+                         params.push_back(ParameterFromPython(name, value, where.Parameter(0, k++, name), type));
+                     }
+                 }, &where);
+                 std::lock_guard<std::mutex> lock(s.mutex);
+                 Guarded([&] {
+                     py::gil_scoped_release nogil;
+                     s.live->SetMaterialParameters(id, params);
+                 }, &where);
+             })
         .def("set_mask",
              [](PyScene &s, const std::string &name, py::array_t<float, py::array::c_style | py::array::forcecast> a) {
                  if (a.ndim() != 2) throw py::value_error("a mask is a 2-D array (rows x columns) of values in [0, 1]");

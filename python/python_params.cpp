@@ -6,8 +6,8 @@ namespace py = pybind11;
 
 namespace bendrt {
 
-PythonEditLocations::PythonEditLocations(std::string texture)
-    : texture_(std::move(texture)), file_(InternFilename("<python>")) {}
+PythonEditLocations::PythonEditLocations(std::string texture, bool material)
+    : texture_(std::move(texture)), material_(material), file_(InternFilename("<python>")) {}
 
 FileLoc PythonEditLocations::Directive(size_t edit) const { return FileLoc{file_, int(edit) + 1, 1}; }
 
@@ -24,7 +24,8 @@ std::string PythonEditLocations::Describe(const std::string &message, std::strin
     if (std::sscanf(message.c_str() + prefix.size(), "%d:%d: %n", &line, &column, &used) < 2 || used == 0)
         return message;
     if (auto it = names_.find({line, column}); it != names_.end() && parameter) *parameter = it->second;
-    return "edit " + std::to_string(line) + " of \"" + texture_ + "\": " + message.substr(prefix.size() + used);
+    const std::string where = material_ ? "material \"" + texture_ + "\"" : "edit " + std::to_string(line) + " of \"" + texture_ + "\"";
+    return where + ": " + message.substr(prefix.size() + used);
 }
 
 namespace {
@@ -41,7 +42,9 @@ Kind KindOf(py::handle v) {
     return Kind::Other;
 }
 
-ParsedParameter ParameterFromPython(const std::string &name, py::handle value, const FileLoc &loc) {
+}  // namespace
+
+ParsedParameter ParameterFromPython(const std::string &name, py::handle value, const FileLoc &loc, const std::string &type) {
     ParsedParameter p;
     p.name = name;
     p.loc = loc;
@@ -64,18 +67,27 @@ ParsedParameter ParameterFromPython(const std::string &name, py::handle value, c
         if (k == Kind::Float && kind == Kind::Int) kind = Kind::Float;
         else if (k != kind) kind = Kind::Other;
     }
+    if (!type.empty()) {
+        if (type == "bool") kind = kind == Kind::Bool ? Kind::Bool : Kind::Other;
+        else if (type == "string" || type == "texture") kind = kind == Kind::String ? Kind::String : Kind::Other;
+        else if (kind == Kind::Int || kind == Kind::Float) kind = Kind::Float;
+        else kind = Kind::Other;
+        if (kind == Kind::Other)
+            throw UserError(loc, "\"" + name + "\": a Python " + std::string(py::str(py::type::of(items[0]).attr("__name__"))) +
+                                     " is not a value of type \"" + type + "\"");
+    }
     switch (kind) {
         case Kind::Bool:
-            p.type = "bool";
+            p.type = type.empty() ? "bool" : type;
             for (py::handle h : items) p.bools.push_back(PyObject_IsTrue(h.ptr()) == 1);
             break;
         case Kind::String:
-            p.type = "string";
+            p.type = type.empty() ? "string" : type;
             for (py::handle h : items) p.strings.push_back(h.cast<std::string>());
             break;
         case Kind::Int:
         case Kind::Float:
-            p.type = kind == Kind::Int ? "number" : "float";
+            p.type = !type.empty() ? type : kind == Kind::Int ? "number" : "float";
             for (py::handle h : items) {
                 double d = py::reinterpret_borrow<py::object>(h).cast<double>();
                 if (!std::isfinite(d)) throw UserError(loc, "\"" + name + "\": values must be finite");
@@ -88,8 +100,6 @@ ParsedParameter ParameterFromPython(const std::string &name, py::handle value, c
     }
     return p;
 }
-
-}  // namespace
 
 EditEntity EditFromPython(py::handle edit, size_t index, PythonEditLocations *where) {
     EditEntity e;

@@ -13,11 +13,13 @@
 
 namespace bendrt {
 
-// Locations of a Python edit stack's edits and parameters: edit i is line i + 1 of "<python>",
-// its parameter k column k + 2, so an error's location says which parameter it is about.
+// Locations of Python values: edit i of a stack is line i + 1 of "<python>" (a material's
+// parameters line 1), parameter k column k + 2, so an error's location says which parameter it
+// is about.
 class PythonEditLocations {
   public:
-    explicit PythonEditLocations(std::string texture);
+    // `texture`: the stack's texture; `material`: instead, the material whose parameters these are.
+    explicit PythonEditLocations(std::string texture, bool material = false);
     FileLoc Directive(size_t edit) const;
     FileLoc Parameter(size_t edit, size_t k, const std::string &name);
     // "<python>:L:C: text" as `edit 1 of "leather": text`; *parameter (when given) is set to the
@@ -26,12 +28,18 @@ class PythonEditLocations {
 
   private:
     std::string texture_;
+    bool material_;
     std::string_view file_;
     std::map<std::pair<int, int>, std::string> names_;
 };
 
 // An (operator, {name: value}, mask name or None) tuple as edit `index` of the stack.
 EditEntity EditFromPython(pybind11::handle edit, size_t index, PythonEditLocations *where);
+
+// A Python value as parameter `name`: of `type` when given ("rgb", "texture", ...; pbrt's names),
+// else a bool, string, "number" (ints) or float (scalar or list) by the value's own kind.
+ParsedParameter ParameterFromPython(const std::string &name, pybind11::handle value, const FileLoc &loc,
+                                    const std::string &type = "");
 
 // A parameter's value as Python sees it: a scalar for one value, else a list.
 pybind11::object PythonValueOf(const ParsedParameter &p);

@@ -150,3 +150,61 @@ TEST(LiveScene, RenderOptionsChangeBetweenRendersAsOnTheCommandLine) {
 
 }  // namespace
 }  // namespace bendrt
+
+namespace bendrt {
+namespace {
+
+// A named diffuse material on the left quad, and an anonymous mix of it on the right one.
+std::string MaterialScene(const std::string &reflectance) {
+    return R"(LookAt 0 0 4  0 0 0  0 1 0
+Camera "perspective" "float fov" 50
+Sampler "zsobol" "integer pixelsamples" 4
+Film "rgb" "integer xresolution" 48 "integer yresolution" 32
+WorldBegin
+LightSource "distant" "point3 from" [1 2 3] "point3 to" [0 0 0] "rgb L" [3 3 3]
+MakeNamedMaterial "m" "string type" "diffuse" "rgb reflectance" )" + reflectance + R"(
+MakeNamedMaterial "other" "string type" "conductor" "float roughness" 0.3
+AttributeBegin
+  NamedMaterial "m"
+  Shape "bilinearmesh" "point3 P" [-2 -1 0 0 -1 0 -2 1 0 0 1 0]
+AttributeEnd
+Material "mix" "string materials" ["m" "other"] "float amount" 0.5
+Shape "bilinearmesh" "point3 P" [0 -1 0 2 -1 0 0 1 0 2 1 0]
+)";
+}
+
+ParsedParameter Rgb(const std::string &name, float r, float g, float b) {
+    ParsedParameter p;
+    p.type = "rgb";
+    p.name = name;
+    p.numbers = {r, g, b};
+    return p;
+}
+
+TEST(LiveScene, AMaterialParameterChangeRendersWhatTheSceneFileSays) {
+    LiveScene live(ParseSceneString(MaterialScene("[0.5 0.5 0.5]"), "m.pbrt", "."), RenderOptions{});
+    // "Material #1" is the default material in force before any Material directive.
+    EXPECT_EQ(live.Materials(), (std::vector<std::string>{"Material #1", "Material #2", "m", "other"}));
+    live.SetMaterialParameters("m", {Rgb("reflectance", 0.2f, 0.4f, 0.6f)});
+    LiveScene fresh(ParseSceneString(MaterialScene("[0.2 0.4 0.6]"), "f.pbrt", "."), RenderOptions{});
+    const auto changed = Pixels(live), reference = Pixels(fresh);
+    EXPECT_TRUE(Same(changed, reference));  // the mix on the right re-created with the new "m"
+    // A misspelt parameter is the parser's error and changes nothing.
+    auto errors = test::ErrorsOf([&] { live.SetMaterialParameters("m", {Rgb("reflectanse", 1, 1, 1)}); });
+    ASSERT_EQ(errors.size(), 1u);
+    EXPECT_NE(errors[0].find("reflectanse"), std::string::npos) << errors[0];
+    EXPECT_EQ(live.Material("m").params.Find("reflectanse"), nullptr);
+    EXPECT_TRUE(Same(Pixels(live), reference));
+    // The anonymous mix by its label.
+    ParsedParameter amount;
+    amount.type = "float";
+    amount.name = "amount";
+    amount.numbers = {1.0};
+    live.SetMaterialParameters("Material #2", {amount});
+    EXPECT_FALSE(Same(Pixels(live), reference));
+    EXPECT_FALSE(test::ErrorsOf([&] { live.SetMaterialParameters("Material #1", {amount}); }).empty());
+    EXPECT_FALSE(test::ErrorsOf([&] { live.SetMaterialParameters("Material #3", {amount}); }).empty());
+}
+
+}  // namespace
+}  // namespace bendrt

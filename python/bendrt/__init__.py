@@ -36,7 +36,7 @@ from ._bendrt import Error, read_image  # noqa: E402
 
 Warning = _bendrt.Warning
 __version__ = _bendrt.version
-__all__ = ["load", "loads", "Scene", "Texture", "Edit", "EditStack", "Image", "Error", "Warning",
+__all__ = ["load", "loads", "Scene", "Texture", "Material", "Edit", "EditStack", "Image", "Error", "Warning",
            "read_image", "mask", "compare", "turntable", "cortex", "help", "operators"]
 
 # name -> markdown documentation, from the edit-operator registry (as `bendrt help edits`).
@@ -237,6 +237,51 @@ Texture.edit.__doc__ = _edit_doc()
 Edit.__doc__ += "\n\n" + "\n\n".join(operators.values())
 
 
+class Material:
+    """A material of a live scene ("Material #N" for the N-th Material directive, or a named
+    one): its type and parameters as the scene file (and changes since) give them."""
+
+    def __init__(self, scene, name):
+        self._scene = scene
+        self.name = name
+
+    @property
+    def type(self):
+        return self._scene._live.material(self.name)["type"]
+
+    @property
+    def params(self):
+        """{name: value} (a copy: change them with set())."""
+        return self._scene._live.material(self.name)["params"]
+
+    def set(self, **params):
+        """Changes parameters and re-creates the material (and the mixes that read it); the
+        shapes use it at the next render. A name keeps its parameter's type (`roughness=0.2`);
+        for a new parameter or another type give "type name" keys:
+        `m.set(**{"rgb reflectance": [0.5, 0.2, 0.1]})`, `m.set(**{"texture reflectance": "t"})`.
+        Errors (bad or unused parameters) raise bendrt.Error and change nothing."""
+        self._scene._live.set_material(self.name, params)
+
+    def __repr__(self):
+        return "<bendrt.Material %r: %s %r>" % (self.name, self.type, self.params)
+
+
+class _Materials(Mapping):
+    def __init__(self, scene):
+        self._scene = scene
+
+    def __getitem__(self, name):
+        if name not in self._scene._live.materials():
+            raise KeyError("%r: no material of that name (%s)" % (name, ", ".join(self._scene._live.materials())))
+        return Material(self._scene, name)
+
+    def __iter__(self):
+        return iter(self._scene._live.materials())
+
+    def __len__(self):
+        return len(self._scene._live.materials())
+
+
 class _Textures(Mapping):
     def __init__(self, scene):
         self._scene = scene
@@ -265,6 +310,7 @@ class Scene:
         self._live = live
         self._masks_set = set()
         self.textures = _Textures(self)
+        self.materials = _Materials(self)
 
     @property
     def filename(self):

@@ -17,6 +17,8 @@ RenderedImageFiles LiveScene::Render(const RenderOptions &options, const std::at
     return RenderFilm(*scene_, options.threads, options.quiet, cancel);
 }
 
+const SceneEntity &LiveScene::Material(const std::string &id) const { return scene_->MaterialEntity(desc_, id); }
+
 std::map<std::string, std::string> LiveScene::Metadata(const RenderOptions &options, const RenderStats &stats) const {
     return RenderMetadata(desc_.filename, *scene_, desc_, options, stats);
 }

@@ -37,6 +37,12 @@ class LiveScene {
     }
     void SetMask(const std::string &name, MaskImage mask) { scene_->SetMask(desc_, name, std::move(mask)); }
     std::shared_ptr<const MaskImage> Mask(const std::string &name) { return scene_->Mask(desc_, name, FileLoc{}); }
+    std::vector<std::string> Materials() const { return scene_->LiveMaterials(desc_); }
+    // The material's entity as the scene file (and the changes since) define it.
+    const SceneEntity &Material(const std::string &id) const;
+    void SetMaterialParameters(const std::string &id, const std::vector<ParsedParameter> &params) {
+        scene_->SetMaterialParameters(desc_, id, params);
+    }
 
   private:
     SceneDescription desc_;

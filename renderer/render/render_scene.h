@@ -112,6 +112,15 @@ class RenderScene {
     void SetMask(const SceneDescription &desc, const std::string &name, MaskImage mask);
     // The mask `name` (a scene Mask computed now if it was not yet), or a UserError at `loc`.
     std::shared_ptr<const MaskImage> Mask(const SceneDescription &desc, const std::string &name, const FileLoc &loc);
+    // The materials parameters can be changed on: "Material #N" (the N-th Material directive)
+    // and the named ones.
+    std::vector<std::string> LiveMaterials(const SceneDescription &desc) const;
+    // Material `id`'s entity in `desc` (*anonymous: its index, or -1 for a named one).
+    const SceneEntity &MaterialEntity(const SceneDescription &desc, const std::string &id,
+                                      size_t *anonymous = nullptr) const;
+    // Replaces (or adds) parameters of material `id` in `desc` and re-creates it, the mixes that
+    // read it, and rebinds the shapes; errors (bad or unused parameters) leave both as they were.
+    void SetMaterialParameters(SceneDescription &desc, const std::string &id, const std::vector<ParsedParameter> &params);
     // Sampler spp/seed and the crop window for the next render (--spp, --seed, --crop).
     void SetRenderOptions(const SceneDescription &desc, const RenderOptions &options);
 
@@ -142,6 +151,8 @@ class RenderScene {
     // Publishes a changed texture: re-creates the textures that read it (and their edits) and the
     // materials that read any of them, and points the shapes at the new materials.
     void TexturesChanged(const SceneDescription &desc, std::set<std::string> changed);
+    void MaterialsChanged(const SceneDescription &desc, const std::set<std::string> &textures,
+                          std::set<std::string> named, std::set<size_t> anonymous);
     void RebindMaterials(const std::map<const Material *, const Material *> &replaced);
     void MakeSampler(const SceneDescription &desc, int spp, int seed);
     bool materialsCreated_ = false;

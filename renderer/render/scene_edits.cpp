@@ -3,6 +3,7 @@
 // re-creates what reads the texture — textures, materials, the mixes of those materials — and
 // points the shapes at the new materials. Geometry, lights and the BVH are never touched. The
 // scene's load runs the same functions: its Edit directives build the stacks edit by edit.
+#include <cctype>
 #include <cstdio>
 
 #include "materials/material_registry.h"
@@ -217,19 +218,23 @@ void RenderScene::TexturesChanged(const SceneDescription &desc, std::set<std::st
     }
     errors.ThrowIfAny();
     if (!materialsCreated_) return;  // the load creates the materials after its edits
+    MaterialsChanged(desc, changed, {}, {});
+}
 
-    // Named materials that read a changed texture, or (mixes) a re-created named material.
-    std::set<std::string> named;
+// Re-creates the anonymous materials `anonymous`, the named ones in `named`, those that read a
+// texture in `textures`, and (to a fixed point) the named materials and mixes that read any of
+// them; then points the shapes at the new ones. If any fails, the old ones stay and it throws.
+void RenderScene::MaterialsChanged(const SceneDescription &desc, const std::set<std::string> &textures,
+                                   std::set<std::string> named, std::set<size_t> anonymous) {
     for (bool grew = true; grew;) {
         grew = false;
         for (const auto &[name, in] : namedMaterialInputs_)
-            if (!named.count(name) && (Intersects(in.textures, changed) || Intersects(in.named, named)))
+            if (!named.count(name) && (Intersects(in.textures, textures) || Intersects(in.named, named)))
                 grew = named.insert(name).second;
     }
-    std::vector<size_t> anonymous;
     for (size_t i = 0; i < materialInputs_.size(); ++i)
-        if (Intersects(materialInputs_[i].textures, changed) || Intersects(materialInputs_[i].named, named))
-            anonymous.push_back(i);
+        if (Intersects(materialInputs_[i].textures, textures) || Intersects(materialInputs_[i].named, named))
+            anonymous.insert(i);
     // The old materials stay alive until the shapes point at their replacements.
     std::map<std::string, std::shared_ptr<Material>> oldNamed;
     for (const auto &n : named)
@@ -237,16 +242,76 @@ void RenderScene::TexturesChanged(const SceneDescription &desc, std::set<std::st
             oldNamed[n] = it->second;
             namedMaterials_.erase(it);
         }
+    const std::vector<size_t> anon(anonymous.begin(), anonymous.end());
     std::vector<std::shared_ptr<Material>> oldAnonymous;
-    for (size_t i : anonymous) oldAnonymous.push_back(materials_[i]);
-    CreateMaterialSet(desc, anonymous, std::vector<std::string>(named.begin(), named.end()), &errors);
+    for (size_t i : anon) oldAnonymous.push_back(materials_[i]);
+    const auto oldInputs = materialInputs_;
+    const auto oldNamedInputs = namedMaterialInputs_;
+    ErrorCollector errors;
+    CreateMaterialSet(desc, anon, std::vector<std::string>(named.begin(), named.end()), &errors);
+    if (!errors.Empty()) {
+        for (const auto &n : named) namedMaterials_.erase(n);
+        for (auto &[n, m] : oldNamed) namedMaterials_[n] = m;
+        for (size_t k = 0; k < anon.size(); ++k) materials_[anon[k]] = oldAnonymous[k];
+        materialInputs_ = oldInputs;
+        namedMaterialInputs_ = oldNamedInputs;
+        errors.ThrowIfAny();
+    }
     std::map<const Material *, const Material *> replaced;
     for (const auto &[n, m] : oldNamed)
         if (auto it = namedMaterials_.find(n); it != namedMaterials_.end()) replaced[m.get()] = it->second.get();
-    for (size_t k = 0; k < anonymous.size(); ++k)
-        if (oldAnonymous[k]) replaced[oldAnonymous[k].get()] = materials_[anonymous[k]].get();
+    for (size_t k = 0; k < anon.size(); ++k)
+        if (oldAnonymous[k]) replaced[oldAnonymous[k].get()] = materials_[anon[k]].get();
     RebindMaterials(replaced);
-    errors.ThrowIfAny();
+}
+
+std::vector<std::string> RenderScene::LiveMaterials(const SceneDescription &desc) const {
+    std::vector<std::string> ids;
+    for (size_t i = 0; i < desc.materials.size(); ++i) ids.push_back("Material #" + std::to_string(i + 1));
+    for (const auto &[name, m] : desc.namedMaterials) ids.push_back(name);
+    return ids;
+}
+
+const SceneEntity &RenderScene::MaterialEntity(const SceneDescription &desc, const std::string &id,
+                                               size_t *anonymous) const {
+    size_t unused;
+    if (!anonymous) anonymous = &unused;
+    *anonymous = size_t(-1);
+    if (auto it = desc.namedMaterials.find(id); it != desc.namedMaterials.end()) return it->second;
+    if (id.rfind("Material #", 0) == 0) {
+        const std::string digits = id.substr(10);
+        size_t i = 0;
+        for (char c : digits) i = std::isdigit((unsigned char)c) ? i * 10 + size_t(c - '0') : 0;
+        if (!digits.empty() && digits.size() < 9 && i >= 1 && i <= desc.materials.size()) {
+            *anonymous = i - 1;
+            return desc.materials[i - 1];
+        }
+    }
+    std::string all;
+    for (const auto &n : LiveMaterials(desc)) all += (all.empty() ? "" : ", ") + ("\"" + n + "\"");
+    throw UserError("\"" + id + "\": no material of that name (" + (all.empty() ? "none" : all) + ")");
+}
+
+void RenderScene::SetMaterialParameters(SceneDescription &desc, const std::string &id,
+                                        const std::vector<ParsedParameter> &changes) {
+    size_t anonymous;
+    SceneEntity &entity = const_cast<SceneEntity &>(MaterialEntity(desc, id, &anonymous));  // desc is ours to change
+    ParameterDictionary old = entity.params;
+    std::vector<ParsedParameter> params = old.Parameters();
+    for (const ParsedParameter &c : changes) {
+        auto it = std::find_if(params.begin(), params.end(), [&](const ParsedParameter &p) { return p.name == c.name; });
+        if (it != params.end()) *it = c;
+        else params.push_back(c);
+    }
+    for (auto &p : params) p.lookedUp = false;
+    entity.params = ParameterDictionary(std::move(params));
+    try {
+        if (anonymous != size_t(-1)) MaterialsChanged(desc, {}, {}, {anonymous});
+        else MaterialsChanged(desc, {}, {id}, {});
+    } catch (...) {
+        entity.params = std::move(old);
+        throw;
+    }
 }
 
 void RenderScene::RebindMaterials(const std::map<const Material *, const Material *> &replaced) {

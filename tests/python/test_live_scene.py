@@ -219,3 +219,24 @@ def test_the_clis_mask_and_compare_as_functions(demo):
     r = bendrt.compare(DEMO, "leather", 'bend "string band" "roughen" "float gain" 2.5', spp=1, seed=0)
     assert r["a"].shape == r["b"].shape == r["c"].shape
     assert 0 < r["all"]["ssim"] <= 1 and r["all"]["pixels"] > 0
+
+
+def test_material_parameters_change_live():
+    text = """LookAt 0 0 4  0 0 0  0 1 0
+Camera "perspective" "float fov" 50
+Film "rgb" "integer xresolution" 40 "integer yresolution" 30
+WorldBegin
+LightSource "distant" "point3 from" [1 2 3] "point3 to" [0 0 0] "rgb L" [3 3 3]
+MakeNamedMaterial "m" "string type" "conductor" "float roughness" %s
+NamedMaterial "m"
+Shape "sphere"
+"""
+    scene = bendrt.loads(text % "0.1")
+    m = scene.materials["m"]
+    assert m.type == "conductor" and m.params["roughness"] == pytest.approx(0.1)
+    m.set(roughness=0.4)
+    assert np.array_equal(scene.render(seed=1), bendrt.loads(text % "0.4").render(seed=1))
+    with pytest.raises(bendrt.Error) as e:
+        m.set(roughnes=0.2)
+    assert e.value.parameter == "roughnes"
+    assert "roughnes" not in m.params
