@@ -107,6 +107,15 @@ struct PyScene {
     std::mutex mutex;  // one change or render at a time, even from several Python threads
 };
 
+// The scene's lock, taken without the GIL: a thread that holds it may need the GIL (to raise, to
+// check signals), so no thread may wait for it while holding the GIL.
+std::unique_lock<std::mutex> Lock(PyScene &s) {
+    std::unique_lock<std::mutex> lock(s.mutex, std::defer_lock);
+    py::gil_scoped_release nogil;
+    lock.lock();
+    return lock;
+}
+
 std::shared_ptr<const EditableData> DataOf(PyScene &s, const std::string &texture, bool edited) {
     const TextureEditStack &st = s.live->EditStack(texture);
     return (edited ? st.Current() : st.base)->EditData();
@@ -150,9 +159,9 @@ py::list PlaneViews(std::shared_ptr<const EditableData> data, const std::string 
     return views;
 }
 
-RenderOptions OptionsFrom(const PyScene &s, std::optional<int> spp, std::optional<int> seed, std::optional<int> threads,
+RenderOptions OptionsFrom(std::optional<int> spp, std::optional<int> seed, std::optional<int> threads,
                           std::optional<std::array<float, 4>> crop, bool progress) {
-    RenderOptions o = s.live->Options();
+    RenderOptions o;  // the scene file's, unless given: not those of the last render
     if (spp) {
         if (*spp <= 0) throw UserError("render: spp must be positive");
         o.spp = *spp;
@@ -266,9 +275,13 @@ PYBIND11_MODULE(_bendrt, m) {
         .def_property_readonly("resolution",
                                [](PyScene &s) { return std::make_pair(s.live->Scene().Resolution().x, s.live->Scene().Resolution().y); })
         .def_property_readonly("spp", [](PyScene &s) { return s.live->Scene().GetSampler().SamplesPerPixel(); })
-        .def("editable_textures", [](PyScene &s) { return s.live->EditableTextures(); })
+        .def("editable_textures", [](PyScene &s) {
+            auto lock = Lock(s);
+            return s.live->EditableTextures();
+        })
         .def("texture_info",
              [](PyScene &s, const std::string &name) {
+                 auto lock = Lock(s);
                  return Guarded([&] {
                      auto d = DataOf(s, name, true);
                      py::dict info;
@@ -283,6 +296,7 @@ PYBIND11_MODULE(_bendrt, m) {
              })
         .def("planes",
              [](PyScene &s, const std::string &name, const std::string &group, bool edited) {
+                 auto lock = Lock(s);
                  return Guarded([&] {
                      auto d = DataOf(s, name, edited);
                      return PlaneViews(d, group.empty() ? d->EditGroups().front().name : group);
@@ -290,6 +304,7 @@ PYBIND11_MODULE(_bendrt, m) {
              })
         .def("data_address",  // where the C++ data of plane 0 of a group lies, for the zero-copy check
              [](PyScene &s, const std::string &name, const std::string &group) {
+                 auto lock = Lock(s);
                  return Guarded([&] {
                      auto d = DataOf(s, name, true);
                      auto groups = d->EditGroups();
@@ -303,6 +318,7 @@ PYBIND11_MODULE(_bendrt, m) {
              })
         .def("edits",
              [](PyScene &s, const std::string &name) {
+                 auto lock = Lock(s);
                  return Guarded([&] {
                      py::list l;
                      for (const auto &e : s.live->EditStack(name).edits) l.append(EditAsDict(e));
@@ -316,15 +332,19 @@ PYBIND11_MODULE(_bendrt, m) {
                  Guarded([&] {
                      for (size_t i = 0; i < edits.size(); ++i) entities.push_back(EditFromPython(edits[i], i, &where));
                  }, &where);
-                 std::lock_guard<std::mutex> lock(s.mutex);
+                 auto lock = Lock(s);
                  Guarded([&] {
                      py::gil_scoped_release nogil;
                      s.live->SetEdits(name, std::move(entities));
                  }, &where);
              })
-        .def("materials", [](PyScene &s) { return s.live->Materials(); })
+        .def("materials", [](PyScene &s) {
+            auto lock = Lock(s);
+            return s.live->Materials();
+        })
         .def("material",
              [](PyScene &s, const std::string &id) {
+                 auto lock = Lock(s);
                  return Guarded([&] {
                      const SceneEntity &m = s.live->Material(id);
                      py::dict params, types;
@@ -359,7 +379,7 @@ PYBIND11_MODULE(_bendrt, m) {
                          params.push_back(ParameterFromPython(name, value, where.Parameter(0, k++, name), type));
                      }
                  }, &where);
-                 std::lock_guard<std::mutex> lock(s.mutex);
+                 auto lock = Lock(s);
                  Guarded([&] {
                      py::gil_scoped_release nogil;
                      s.live->SetMaterialParameters(id, params);
@@ -372,7 +392,7 @@ PYBIND11_MODULE(_bendrt, m) {
                  mask.height = int(a.shape(0));
                  mask.width = int(a.shape(1));
                  mask.alpha.assign(a.data(), a.data() + a.size());
-                 std::lock_guard<std::mutex> lock(s.mutex);
+                 auto lock = Lock(s);
                  Guarded([&] {
                      py::gil_scoped_release nogil;
                      s.live->SetMask(name, std::move(mask));
@@ -380,6 +400,7 @@ PYBIND11_MODULE(_bendrt, m) {
              })
         .def("mask",
              [](PyScene &s, const std::string &name) {
+                 auto lock = Lock(s);
                  return Guarded([&] {
                      auto mk = s.live->Mask(name);
                      return ImageArray(mk->width, mk->height, 1, mk->alpha.data());
@@ -388,9 +409,9 @@ PYBIND11_MODULE(_bendrt, m) {
         .def("render",
              [](PyScene &s, std::optional<int> spp, std::optional<int> seed, std::optional<int> threads,
                 std::optional<std::array<float, 4>> crop, bool progress) {
-                 std::lock_guard<std::mutex> lock(s.mutex);
+                 auto lock = Lock(s);
                  return Guarded([&] {
-                     RenderOptions o = OptionsFrom(s, spp, seed, threads, crop, progress);
+                     RenderOptions o = OptionsFrom(spp, seed, threads, crop, progress);
                      s.last = RenderReleasingGil(*s.live, o);
                      s.lastOptions = o;
                      if (s.last->stats.nonFiniteSamples > 0)
@@ -403,6 +424,7 @@ PYBIND11_MODULE(_bendrt, m) {
         .def_property_readonly("last_render_seconds", [](PyScene &s) { return s.last ? s.last->stats.seconds : 0.0; })
         .def("write",
              [](PyScene &s, const std::string &path) {
+                 auto lock = Lock(s);
                  if (!s.last) throw py::value_error("write: nothing rendered yet (call render() first)");
                  Guarded([&] { WriteImageFiles(*s.last->film, path, s.live->Metadata(s.lastOptions, s.last->stats)); });
              });
@@ -482,6 +504,7 @@ PYBIND11_MODULE(_bendrt, m) {
                       mm = LoadMaskMaterial(material.cast<std::string>());
                   } else {
                       auto [scene, name] = material.cast<std::pair<std::shared_ptr<PyScene>, std::string>>();
+                      auto lock = Lock(*scene);
                       mm = MaskMaterialFrom(*DataOf(*scene, name, true), "\"" + name + "\"");
                   }
                   StrokeLabels labels = ReadStrokes(strokes, mm.features.Width(), mm.features.Height());

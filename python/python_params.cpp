@@ -50,7 +50,7 @@ ParsedParameter ParameterFromPython(const std::string &name, py::handle value, c
     p.loc = loc;
     std::vector<py::handle> items;
     py::object list;  // keeps a converted sequence alive
-    if (py::isinstance<py::str>(value) || !py::isinstance<py::sequence>(value) && !py::hasattr(value, "tolist")) {
+    if (py::isinstance<py::str>(value) || (!py::isinstance<py::sequence>(value) && !py::hasattr(value, "tolist"))) {
         items.push_back(value);
     } else {
         list = py::hasattr(value, "tolist") ? value.attr("tolist")() : py::reinterpret_borrow<py::object>(value);
@@ -138,7 +138,7 @@ py::object PythonValueOf(const ParsedParameter &p) {
             l.append(whole ? py::object(py::int_(int64_t(d))) : py::object(py::float_(d)));
         }
     if (l.size() == 1) return l[0];
-    return std::move(l);
+    return l;
 }
 
 }  // namespace bendrt

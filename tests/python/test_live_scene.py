@@ -240,3 +240,35 @@ Shape "sphere"
         m.set(roughnes=0.2)
     assert e.value.parameter == "roughnes"
     assert "roughnes" not in m.params
+
+
+def test_threads_share_a_scene_without_deadlock():
+    scene = bendrt.loads(svbrdf_scene())
+    tex = scene.textures["maps"]
+    errors = []
+
+    def renders():
+        try:
+            for i in range(15):
+                scene.render(spp=1, seed=i)
+                tex.planes("Rd")
+        except Exception as e:  # pragma: no cover - reported below
+            errors.append(e)
+
+    def edits():
+        try:
+            for i in range(15):
+                tex.edits = [bendrt.Edit("bend", band="undulate", gain=1 + 0.1 * i)]
+        except Exception as e:  # pragma: no cover
+            errors.append(e)
+
+    threads = [threading.Thread(target=renders), threading.Thread(target=edits)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=60)
+    assert not any(t.is_alive() for t in threads), "deadlock"
+    assert not errors
+    # The last edit won, and render() without spp is the scene file's spp again.
+    reference = bendrt.loads(svbrdf_scene('Edit "maps" "bend" "string band" "undulate" "float gain" %r' % (1 + 0.1 * 14)))
+    assert np.array_equal(scene.render(seed=3), reference.render(seed=3))
