@@ -31,11 +31,13 @@ cmake_configure() {
 # configure_main_build: the Release build in build/.
 configure_main_build() { cmake_configure "$ROOT/build" -DCMAKE_BUILD_TYPE=Release; }
 
-# print_slowest BUILD_DIR: the ten slowest tests of the last ctest run there.
+# print_slowest BUILD_DIR: the ten slowest tests of the last ctest run there. The last step reads
+# all its input: `head` would close the pipe early, and sort's SIGPIPE (141) fails the pipeline
+# under pipefail once the list outgrows one write.
 print_slowest() {
   echo "The ten slowest tests:"
   awk '/^[0-9]+\/[0-9]+ Testing: /{sub(/^[0-9]+\/[0-9]+ Testing: /, ""); name=$0}
-       /^Test time = /{printf "%8.2f s  %s\n", $4, name}' "$1/Testing/Temporary/LastTest.log" | sort -rn | head -n 10
+       /^Test time = /{printf "%8.2f s  %s\n", $4, name}' "$1/Testing/Temporary/LastTest.log" | sort -rn | awk 'NR <= 10'
 }
 
 # sanitizer_configure BUILD_DIR COMPILE_FLAGS LINK_FLAGS [CMAKE_ARGS...]: a clang-14 build at -O1
