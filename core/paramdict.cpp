@@ -1,6 +1,7 @@
 #include "core/paramdict.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <string_view>
@@ -28,6 +29,25 @@ std::string ParsedParameter::ToString() const {
     return s.str();
 }
 
+std::string ParsedParameter::ToSceneText() const {
+    std::string s = "\"" + std::string(type == "number" ? (readAs ? readAs : "float") : type) + " " + name + "\" [";
+    char buf[32];
+    for (double d : numbers) {
+        std::snprintf(buf, sizeof buf, " %.17g", d);
+        s += buf;
+    }
+    for (const auto &str : strings) {
+        s += " \"";
+        for (char c : str) {
+            if (c == '"' || c == '\\') s += '\\';
+            s += c;
+        }
+        s += "\"";
+    }
+    for (bool b : bools) s += b ? " true" : " false";
+    return s + " ]";
+}
+
 ParameterDictionary::ParameterDictionary(std::vector<ParsedParameter> params)
     : params_(std::move(params)) {}
 
@@ -45,6 +65,7 @@ const ParsedParameter *ParameterDictionary::Lookup(const std::string &name,
     for (const char *t : types)
         if (p->type == t || (p->type == "number" && (std::string_view(t) == "float" || std::string_view(t) == "integer"))) {
             // "number": a value from Python, which does not say float or integer.
+            if (p->type == "number") p->readAs = t;
             p->lookedUp = true;
             return p;
         }

@@ -20,7 +20,12 @@ struct ParsedParameter {
     std::vector<std::string> strings;
     std::vector<bool> bools;
     mutable bool lookedUp = false;
+    // For a "number": the type its reader asked for ("float", "integer"), once read; what a
+    // writer of scene text declares it as.
+    mutable const char *readAs = nullptr;
     std::string ToString() const;
+    // The parameter in scene syntax, every number exact ("float gain" [ 2.5 ]): for scene writers.
+    std::string ToSceneText() const;
 };
 
 class ParameterDictionary {

@@ -23,6 +23,7 @@
 #include "renderer/render/compare.h"
 #include "renderer/render/live_scene.h"
 #include "renderer/render/reference.h"
+#include "renderer/render/scene_save.h"
 #include "renderer/scene/parser.h"
 
 namespace py = pybind11;
@@ -422,6 +423,11 @@ PYBIND11_MODULE(_bendrt, m) {
              py::arg("spp") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = py::none(),
              py::arg("crop") = py::none(), py::arg("progress") = false)
         .def_property_readonly("last_render_seconds", [](PyScene &s) { return s.last ? s.last->stats.seconds : 0.0; })
+        .def("save",
+             [](PyScene &s, const std::string &path) {
+                 auto lock = Lock(s);
+                 return Guarded([&] { return SaveLiveScene(*s.live, path); });
+             })
         .def("write",
              [](PyScene &s, const std::string &path) {
                  auto lock = Lock(s);

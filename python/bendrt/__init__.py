@@ -341,6 +341,14 @@ class Scene:
         it, or only the PNG for a .png name; through a temporary file and a rename."""
         self._live.write(os.fspath(path))
 
+    def save(self, path):
+        """Writes the scene as scene text with its edits as they are now: the scene file with its
+        Edit directives replaced by the current stacks, changed materials rewritten, and masks
+        set from Python written beside it as EXR files (`Mask "name" "image"`). `bendrt render`
+        of the saved file gives this scene's image (same spp and seed). The file goes in the
+        scene file's directory, where its relative names resolve. Returns the files written."""
+        return self._live.save(os.fspath(path))
+
     def set_mask(self, name, alpha):
         """Defines or replaces mask `name` (rows x columns in [0, 1]) that edits can name;
         edits already naming it are applied again."""

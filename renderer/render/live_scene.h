@@ -7,12 +7,19 @@
 #include <atomic>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "renderer/render/render_output.h"
 #include "renderer/render/render_scene.h"
 
 namespace bendrt {
+
+// What was changed live besides the edit stacks (which are whole): for writing the scene back.
+struct LiveChanges {
+    std::set<std::string> materials;  // ids whose parameters were set
+    std::set<std::string> masks;      // names set by SetMask
+};
 
 class LiveScene {
   public:
@@ -35,19 +42,27 @@ class LiveScene {
     void SetEdits(const std::string &texture, std::vector<EditEntity> edits) {
         scene_->SetEdits(desc_, texture, std::move(edits));
     }
-    void SetMask(const std::string &name, MaskImage mask) { scene_->SetMask(desc_, name, std::move(mask)); }
+    void SetMask(const std::string &name, MaskImage mask) {
+        scene_->SetMask(desc_, name, std::move(mask));
+        changes_.masks.insert(name);
+    }
+    // A mask set by SetMask (nullptr if none).
+    std::shared_ptr<const MaskImage> LiveMask(const std::string &name) const { return scene_->FindMask(name); }
     std::shared_ptr<const MaskImage> Mask(const std::string &name) { return scene_->Mask(desc_, name, FileLoc{}); }
     std::vector<std::string> Materials() const { return scene_->LiveMaterials(desc_); }
     // The material's entity as the scene file (and the changes since) define it.
     const SceneEntity &Material(const std::string &id) const;
     void SetMaterialParameters(const std::string &id, const std::vector<ParsedParameter> &params) {
         scene_->SetMaterialParameters(desc_, id, params);
+        changes_.materials.insert(id);
     }
+    const LiveChanges &Changes() const { return changes_; }
 
   private:
     SceneDescription desc_;
     RenderOptions options_;
     std::unique_ptr<RenderScene> scene_;
+    LiveChanges changes_;
 };
 
 }  // namespace bendrt

@@ -121,6 +121,11 @@ class RenderScene {
     // Replaces (or adds) parameters of material `id` in `desc` and re-creates it, the mixes that
     // read it, and rebinds the shapes; errors (bad or unused parameters) leave both as they were.
     void SetMaterialParameters(SceneDescription &desc, const std::string &id, const std::vector<ParsedParameter> &params);
+    // A mask already created or set, or nullptr.
+    std::shared_ptr<const MaskImage> FindMask(const std::string &name) const {
+        auto it = masks_.find(name);
+        return it == masks_.end() ? nullptr : it->second;
+    }
     // Sampler spp/seed and the crop window for the next render (--spp, --seed, --crop).
     void SetRenderOptions(const SceneDescription &desc, const RenderOptions &options);
 

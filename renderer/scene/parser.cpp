@@ -16,17 +16,6 @@ namespace bendrt {
 
 namespace {
 
-bool ParseNumber(std::string_view s, double *v) {
-    if (!s.empty() && s[0] == '+') s.remove_prefix(1);
-    auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), *v);
-    return ec == std::errc() && ptr == s.data() + s.size();
-}
-
-bool IsDirectiveCandidate(const Token &t) {
-    if (t.IsQuoted() || t.text == "[" || t.text == "]") return false;
-    double v;
-    return !ParseNumber(t.text, &v) && t.text != "true" && t.text != "false";
-}
 
 // A stack of tokenizers (Include/Import push one) with one token of look-ahead.
 class TokenStream {

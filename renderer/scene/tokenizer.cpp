@@ -1,5 +1,7 @@
 #include "renderer/scene/tokenizer.h"
 
+#include <charconv>
+
 #include "core/file_bytes.h"
 
 #include <fstream>
@@ -104,6 +106,18 @@ std::optional<Token> Tokenizer::Next() {
         }
         return Token{std::string_view(contents_).substr(start, pos_ - start), startLoc};
     }
+}
+
+bool ParseNumber(std::string_view s, double *v) {
+    if (!s.empty() && s[0] == '+') s.remove_prefix(1);
+    auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), *v);
+    return ec == std::errc() && ptr == s.data() + s.size();
+}
+
+bool IsDirectiveCandidate(const Token &t) {
+    if (t.IsQuoted() || t.text == "[" || t.text == "]") return false;
+    double v;
+    return !ParseNumber(t.text, &v) && t.text != "true" && t.text != "false";
 }
 
 }  // namespace bendrt

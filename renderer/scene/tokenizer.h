@@ -37,4 +37,9 @@ class Tokenizer {
     FileLoc loc_;
 };
 
+// A number as scene text writes it (a leading '+' allowed), the whole token.
+bool ParseNumber(std::string_view s, double *v);
+// An unquoted word that is not a number, a bracket or a bare true/false: where a directive starts.
+bool IsDirectiveCandidate(const Token &t);
+
 }  // namespace bendrt

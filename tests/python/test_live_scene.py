@@ -272,3 +272,21 @@ def test_threads_share_a_scene_without_deadlock():
     # The last edit won, and render() without spp is the scene file's spp again.
     reference = bendrt.loads(svbrdf_scene('Edit "maps" "bend" "string band" "undulate" "float gain" %r' % (1 + 0.1 * 14)))
     assert np.array_equal(scene.render(seed=3), reference.render(seed=3))
+
+
+def test_save_writes_a_scene_that_renders_the_same(tmp_path):
+    scene_file = tmp_path / "scene.pbrt"
+    scene_file.write_text(svbrdf_scene('Edit "maps" "bend" "string band" "undulate" "float gain" 2'))
+    scene = bendrt.load(scene_file)
+    tex = scene.textures["maps"]
+    w, h = tex.size
+    tex.edits[0] = tex.edits[0].replace(gain=3)
+    tex.edit("bend", band="thicken", gain=0.5, group="Rs", mask=np.linspace(0, 1, w * h).reshape(h, w))
+    expected = scene.render(seed=6)
+    written = scene.save(tmp_path / "saved.pbrt")
+    assert len(written) == 2 and all(os.path.exists(f) for f in written)
+    subprocess.run([bendrt._executable(), "render", str(tmp_path / "saved.pbrt"), "--seed", "6", "-o",
+                    str(tmp_path / "saved.exr"), "--quiet"], check=True)
+    assert np.array_equal(bendrt.read_image(str(tmp_path / "saved.exr"))[..., :3], expected)
+    with pytest.raises(bendrt.Error):
+        scene.save(tmp_path / "scene.pbrt")

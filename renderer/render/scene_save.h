@@ -1,0 +1,20 @@
+// Writing a live scene back as scene text: the scene file as it was read, with its Edit
+// directives replaced by the edit stacks the live scene holds now (at the end of the file), the
+// directives of materials changed live rewritten in place, and masks set live written as EXR
+// files beside it with `Mask "name" "image"` directives. `bendrt render` of the saved file gives
+// the live scene's image (same spp and seed): every number is written exactly.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "renderer/render/live_scene.h"
+
+namespace bendrt {
+
+// Writes `path` (in the scene file's directory, where its file names resolve; not the scene file
+// itself) through a temporary file and a rename. Returns the files written, the scene first.
+// Throws UserError: a scene not read from a file, an Edit or changed directive in an included
+// file, a change to the default material.
+std::vector<std::string> SaveLiveScene(const LiveScene &live, const std::string &path);
+
+}  // namespace bendrt
