@@ -75,15 +75,17 @@ class Edit:
     """One edit of a texture's stack: an operator, its parameters and an optional mask.
 
     Parameters are the `Edit` directive's, as keyword arguments: `Edit("bend", band="roughen",
-    gain=2.0)` is `Edit "tex" "bend" "string band" "roughen" "float gain" 2`. `mask` is the name
+    gain=2.0)` is `Edit "tex" "bend" "string band" "roughen" "float gain" 2`; the operator is
+    positional, so `Edit("cortex", operator="edge.json")` names the cortex operator's file. `mask` is the name
     of a scene `Mask` or an array of alpha values (rows x columns of the texture, in [0, 1]).
     Edits are values: change one with replace() and assign it back into the stack.
     """
 
     __slots__ = ("operator", "params", "mask", "_mask_name")
 
-    def __init__(self, operator, mask=None, **params):
-        self.operator = str(operator)
+    def __init__(self, op, /, mask=None, **params):
+        # `op` positional-only: "operator" is a parameter name too (the cortex operator's file).
+        self.operator = str(op)
         self.params = dict(params)
         if mask is not None and not isinstance(mask, str):
             mask = np.array(mask, dtype=np.float32)  # a copy: the edit keeps the values it was given
@@ -215,8 +217,8 @@ class Texture:
     def edits(self, edits):
         self.edits.set(edits)
 
-    def edit(self, operator, mask=None, **params):
-        edit = Edit(operator, mask=mask, **params)
+    def edit(self, op, /, mask=None, **params):
+        edit = Edit(op, mask=mask, **params)
         self.edits.append(edit)
         return edit
 

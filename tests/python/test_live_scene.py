@@ -290,3 +290,21 @@ def test_save_writes_a_scene_that_renders_the_same(tmp_path):
     assert np.array_equal(bendrt.read_image(str(tmp_path / "saved.exr"))[..., :3], expected)
     with pytest.raises(bendrt.Error):
         scene.save(tmp_path / "scene.pbrt")
+
+
+def test_turntable_and_cortex_learn_run_the_cli(tmp_path):
+    frames = bendrt.turntable(DEMO, tmp_path / "tt", frames=2, spp=1, seed=0, rotate="environment")
+    assert len(frames) == 2 and frames[0].shape == (270, 480, 3)
+    # Frame 0 is the plain render (angle 0 returns the description untouched).
+    assert np.array_equal(frames[0], bendrt.load(DEMO).render(spp=1, seed=0))
+    assert not np.array_equal(frames[0], frames[1])
+    rng = np.random.default_rng(1)
+    train = tmp_path / "train.png"
+    bendrt.Image(rng.random((64, 64, 3))).write_png(train)
+    op = bendrt.cortex.learn("identity", tmp_path / "id.json", "--train", train, "--size", "64")
+    assert os.path.exists(op)
+    scene = bendrt.loads(svbrdf_scene())
+    scene.textures["maps"].edit("cortex", operator=str(op), strength=1)  # an operator file from Python
+    with pytest.raises(bendrt.Error) as e:
+        bendrt.cortex.learn("sharpen", tmp_path / "x.json", "--train", train)
+    assert "sharpen" in str(e.value)
