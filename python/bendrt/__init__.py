@@ -15,6 +15,7 @@ ValueError) with the same text as the scene parser's; an edit's error names its 
 (Error.parameter). Warnings of the renderer (clamped texels, ignored parameters) are Python
 warnings of class bendrt.Warning.
 """
+import contextlib
 import itertools
 import os
 import subprocess
@@ -350,6 +351,29 @@ class Scene:
         of the saved file gives this scene's image (same spp and seed). The file goes in the
         scene file's directory, where its relative names resolve. Returns the files written."""
         return self._live.save(os.fspath(path))
+
+    @contextlib.contextmanager
+    def _saved(self):
+        """The scene saved (with its live edits) to a hidden file beside its own, removed after."""
+        d = os.path.dirname(os.path.abspath(self.filename))
+        written = self.save(os.path.join(d, ".bendrt-live-%d-%x.pbrt" % (os.getpid(), id(self))))
+        try:
+            yield written[0]
+        finally:
+            for f in written:
+                with contextlib.suppress(OSError):
+                    os.remove(f)
+
+    def turntable(self, out_dir, **options):
+        """bendrt.turntable of this scene as it is now, live edits included (saved to a hidden
+        file beside the scene file for the CLI, then removed). Options as bendrt.turntable."""
+        with self._saved() as path:
+            return turntable(path, out_dir, **options)
+
+    def compare(self, texture, edit, spp=None, seed=None):
+        """bendrt.compare of this scene as it is now (live edits included) against one more edit."""
+        with self._saved() as path:
+            return compare(path, texture, edit, spp=spp, seed=seed)
 
     def set_mask(self, name, alpha):
         """Defines or replaces mask `name` (rows x columns in [0, 1]) that edits can name;

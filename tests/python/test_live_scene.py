@@ -308,3 +308,15 @@ def test_turntable_and_cortex_learn_run_the_cli(tmp_path):
     with pytest.raises(bendrt.Error) as e:
         bendrt.cortex.learn("sharpen", tmp_path / "x.json", "--train", train)
     assert "sharpen" in str(e.value)
+
+
+def test_turntable_and_compare_of_the_live_scene(tmp_path):
+    scene_file = tmp_path / "scene.pbrt"
+    scene_file.write_text(svbrdf_scene())
+    scene = bendrt.load(scene_file)
+    scene.textures["maps"].edit("bend", band="undulate", gain=2.5, mask=np.full((256, 256), 0.5))
+    frames = scene.turntable(tmp_path / "tt", frames=2, spp=1, seed=0)
+    assert np.array_equal(frames[0], scene.render(spp=1, seed=0))  # the live edit is in the turntable
+    r = scene.compare("maps", 'bend "string band" "thicken" "float gain" 2 "string group" "Rs"', spp=1, seed=0)
+    assert np.array_equal(r["a"], scene.render(spp=1, seed=0))
+    assert sorted(os.listdir(tmp_path)) == ["scene.pbrt", "tt"]  # the hidden saved files are gone
