@@ -24,7 +24,8 @@ TEST(HaltonSampler, IndicesLandInTheirPixelAndDimensionsAreUniform) {
     for (auto r : {HaltonRandomization::None, HaltonRandomization::PermuteDigits, HaltonRandomization::Owen}) {
         HaltonSampler s(32, Point2i{64, 50}, r, 3);  // scales 2^6 = 64 and 3^4 = 81
         for (Point2i p : {Point2i{5, 7}, Point2i{63, 49}, Point2i{0, 0}, Point2i{200, 131}}) {
-            std::vector<int> counts(10, 0);
+            // values[d][i]: dimension d (the 1D draws after the pixel's two) of sample i.
+            std::vector<std::vector<float>> values(20);
             for (int i = 0; i < 32; ++i) {
                 s.StartPixelSample(p, i, 0);
                 uint64_t h = s.HaltonIndex();
@@ -36,10 +37,20 @@ TEST(HaltonSampler, IndicesLandInTheirPixelAndDimensionsAreUniform) {
                 for (int d = 0; d < 20; ++d) {
                     float v = s.Get1D();
                     ASSERT_TRUE(v >= 0 && v < 1);
-                    ++counts[size_t(v * 10)];
+                    values[size_t(d)].push_back(v);
                 }
             }
-            for (int c : counts) EXPECT_NEAR(c, 64, 30);  // 640 values in 10 bins
+            // A pixel's sample indices step by 2^6 3^4, prime to dimension d's base b = Prime(d + 2):
+            // the first n = b^k <= 32 of them end in every k-digit suffix once, so their radical
+            // inverses — also digit-permuted or Owen-scrambled — fall one in each stratum of 1/n.
+            for (int d = 0; d < 20; ++d) {
+                const int b = HaltonSampler::Prime(d + 2);
+                int n = 1;
+                while (n * b <= 32) n *= b;
+                std::vector<int> strata(size_t(n), 0);
+                for (int i = 0; i < n; ++i) ++strata[size_t(values[size_t(d)][size_t(i)] * n)];
+                for (int c : strata) ASSERT_EQ(c, 1) << "dimension " << d << " (base " << b << "), " << n << " strata";
+            }
         }
     }
 }

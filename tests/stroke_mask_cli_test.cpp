@@ -4,6 +4,8 @@
 // "image" mask of the CLI's output) and served from the disk cache the second time.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <filesystem>
 
 #include "materials/svbrdf_maps.h"
@@ -26,7 +28,13 @@ TEST(MaskCli, WritesTheMaskAndEveryStageImage) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     for (const char *stage : {"descriptors", "svm", "periods", "pushpin", "lattice", "flow+tps", "boundary"})
         EXPECT_NE(r.err.find(std::string("  ") + stage), std::string::npos) << stage << " missing from:\n" << r.err;
-    EXPECT_NE(r.err.find("IoU 0.9"), std::string::npos) << r.err;
+    // The reported figures, parsed, against the same figures computed here from the written mask
+    // and the truth image (IoU of alpha >= 0.5 against truth > 0.5, texels of truth exactly 1/2
+    // skipped; mean absolute difference), and against what the pipeline measures on mesh (0.993).
+    double iou = -1, mae = -1;
+    const size_t at = r.err.find(": IoU ");
+    ASSERT_NE(at, std::string::npos) << r.err;
+    ASSERT_EQ(std::sscanf(r.err.c_str() + at, ": IoU %lf, mean |alpha - truth| %lf", &iou, &mae), 2) << r.err;
     for (const char *f : {"svm-alpha.png", "pushpin-response.png", "lattice-input.png", "lattice.png", "model-tile.png",
                           "average-tile-mask.png", "alpha.png", "error.png"})
         EXPECT_TRUE(fs::exists(dir + "/stages/" + f)) << f;
@@ -38,6 +46,20 @@ TEST(MaskCli, WritesTheMaskAndEveryStageImage) {
         fg += a >= 0.5f;
     }
     EXPECT_GT(fg, px.size() / 4);  // the threads are about half the mesh
+    auto truth = test::ReadImagePixels(Asset("mesh.mask.png"));
+    ASSERT_EQ(truth.size(), px.size());
+    size_t inter = 0, uni = 0;
+    double err = 0;
+    for (size_t i = 0; i < px.size(); ++i) {
+        err += std::abs(px[i] - truth[i]);
+        if (truth[i] == 0.5f) continue;
+        const bool a = px[i] >= 0.5f, t = truth[i] > 0.5f;
+        inter += a && t;
+        uni += a || t;
+    }
+    EXPECT_NEAR(iou, double(inter) / double(uni), 5e-5);  // printed with 4 decimals
+    EXPECT_NEAR(mae, err / double(px.size()), 5e-5);
+    EXPECT_GT(iou, 0.98);
     EXPECT_LT(fg, px.size() * 3 / 4);
     // Deterministic for a seed: a second run writes the same mask.
     auto again = test::RunBendrt("mask pushpins " + Asset("mesh.exr") + " --strokes " + Asset("mesh.strokes.png") + " -o " +
