@@ -1,6 +1,7 @@
 // bendrt turntable: N frames, frame 0 = `bendrt render` bit for bit, a quarter turn differs, a
 // full turn returns to frame 0 exactly, --frame I = frame I of the sequence, the contact sheet
-// and the video (decoded back to N frames), and bad input.
+// and the video (decoded back to N frames), each mode turning exactly what it names by the
+// frame's angle about the axis through the centre, and bad input.
 #include <gtest/gtest.h>
 
 
@@ -72,14 +73,37 @@ TEST(Turntable, EnvironmentAndCameraModes) {
     EXPECT_NEAR(eye.y, 1, 1e-4);
     EXPECT_NEAR(eye.z, 6, 1e-4);
     EXPECT_EQ(cam.shapes[0].renderFromObject, desc.shapes[0].renderFromObject);
+    // Frame 1 of 4 about +z through (1, 2, 0): every point turned by +90 degrees (pbrt's Rotate:
+    // counter-clockwise looking down the axis, x towards y) about that line; nothing else moves.
+    spec.axis = Vector3f(0, 0, 1);
+    spec.center = Point3f(1, 2, 0);
+    auto turned = [&](Point3f w) { return Point3f(spec.center.x - (w.y - spec.center.y), spec.center.y + (w.x - spec.center.x), w.z); };
+    const Point3f probe(0.3f, -0.2f, 0.5f);
     spec.rotate = TurntableRotate::Environment;
     auto env = TurntableFrame(desc, spec, 1);
-    EXPECT_NE(env.lights[0].renderFromObject, desc.lights[0].renderFromObject);  // infinite
+    const Vector3f d = desc.lights[0].renderFromObject.ApplyVector(Vector3f(0.6f, 0.0f, 0.8f));  // infinite
+    const Vector3f dTurned = env.lights[0].renderFromObject.ApplyVector(Vector3f(0.6f, 0.0f, 0.8f));
+    EXPECT_NEAR(dTurned.x, -d.y, 1e-5);
+    EXPECT_NEAR(dTurned.y, d.x, 1e-5);
+    EXPECT_NEAR(dTurned.z, d.z, 1e-5);
     EXPECT_EQ(env.lights[1].renderFromObject, desc.lights[1].renderFromObject);  // point: fixed
+    EXPECT_EQ(env.shapes[0].renderFromObject, desc.shapes[0].renderFromObject);
     spec.rotate = TurntableRotate::Objects;
     auto obj = TurntableFrame(desc, spec, 1);
-    EXPECT_NE(obj.shapes[0].renderFromObject, desc.shapes[0].renderFromObject);
+    for (size_t k = 0; k < desc.shapes.size(); ++k) {
+        const Point3f want = turned(desc.shapes[k].renderFromObject.ApplyPoint(probe));
+        const Point3f got = obj.shapes[k].renderFromObject.ApplyPoint(probe);
+        EXPECT_NEAR(got.x, want.x, 1e-4) << "shape " << k;
+        EXPECT_NEAR(got.y, want.y, 1e-4) << "shape " << k;
+        EXPECT_NEAR(got.z, want.z, 1e-4) << "shape " << k;
+    }
     EXPECT_EQ(obj.lights[1].renderFromObject, desc.lights[1].renderFromObject);
+    EXPECT_EQ(obj.camera.cameraFromWorld, desc.camera.cameraFromWorld);
+    // Frame 3 is 270 degrees: three quarter turns, i.e. one turned back.
+    const Point3f w = desc.shapes[0].renderFromObject.ApplyPoint(probe);
+    const Point3f back = TurntableFrame(desc, spec, 3).shapes[0].renderFromObject.ApplyPoint(probe);
+    EXPECT_NEAR(back.x, spec.center.x + (w.y - spec.center.y), 1e-4);
+    EXPECT_NEAR(back.y, spec.center.y - (w.x - spec.center.x), 1e-4);
 }
 
 TEST(Turntable, BadInputIsAOneLineError) {
