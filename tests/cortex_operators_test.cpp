@@ -3,6 +3,8 @@
 // against `bend`, spotlight against the true slice of a held-out baked BTF; and the CLI.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -60,6 +62,11 @@ std::vector<double> Crop(const std::vector<float> &img, int n, int r) {
     return out;
 }
 
+// Limits about 25 % above what is measured on this build (the printed figures): the edge
+// operator on held-out images (0.345-0.429 of doing nothing), and the learned spotlight on the
+// held-out leather relative to the identity baseline (0.33-0.37).
+constexpr double kEdgeHeldOutLimit = 0.5, kSpotlightLimit = 0.46;
+
 TEST(CortexOperators, EdgeKernelIsTheMeanEnhancementASignInvertedLaplacian) {
     const int n = 128;
     auto bank = GaborBank::Create();
@@ -87,13 +94,17 @@ TEST(CortexOperators, EdgeKernelIsTheMeanEnhancementASignInvertedLaplacian) {
         auto want = t;
         ApplyEdgeEnhancement(want, n, n, MeanEdgeEnhancementTransfer(1, int(set.pairs.size()), n, n));
         auto got = ApplyCortexTransfer(t, n, n, CortexTransfer(*bank, g.coefficients, n, n, set.texelsPerDegree));
-        EXPECT_LT(Rms(got, want), 0.5 * Rms(t, want)) << path;
+        const double rel = Rms(got, want) / Rms(t, want);
+        std::printf("edge on %s: |G T - mean edit T| / |mean edit T - T| = %.3f\n", path.c_str(), rel);
+        EXPECT_LT(rel, kEdgeHeldOutLimit) << path;
     }
 }
 
 TEST(CortexOperators, BandpassLearnsBendOnHeldOutTextures) {
     const int n = 128;
     auto bank = GaborBank::Create();
+    // Limits about 25 % above what is measured (worst held-out image): roughen 0.277, undulate 0.065.
+    const std::map<std::string, double> limit = {{"roughen", 0.35}, {"undulate", 0.085}};
     for (const char *band : {"roughen", "undulate"}) {
         const std::string params = std::string("\"string band\" \"") + band + "\" \"float gain\" 2";
         TextureEdit bend = OperatorEdit("bend", params);
@@ -108,7 +119,7 @@ TEST(CortexOperators, BandpassLearnsBendOnHeldOutTextures) {
             std::printf("bandpass %s gain 2 on %s: |G T - bend T| / |bend T - T| = %.3f\n", band, path.c_str(), rel);
             worst = std::max(worst, rel);
         }
-        EXPECT_LT(worst, 0.5) << band;
+        EXPECT_LT(worst, limit.at(band)) << band;
     }
 }
 
@@ -148,7 +159,7 @@ TEST_F(CortexSpotlight, MovesTheLightOnAHeldOutBtfBetterThanTheIdentity) {
         const auto &p = held.pairs[0];
         auto k = CortexTransfer(*bank, g.coefficients, held.rows, held.cols, held.texelsPerDegree);
         const double baseline = Rms(p.source, p.target), err = Rms(ApplyCortexTransfer(p.source, held.rows, held.cols, k), p.target);
-        EXPECT_LE(err, 0.7 * baseline) << degrees;
+        EXPECT_LE(err, kSpotlightLimit * baseline) << degrees;
         // The Edit's form, x + (G − G_I)x with the identity learned alongside, does as well.
         std::vector<double> diff = g.coefficients;
         for (size_t i = 0; i < diff.size(); ++i) diff[i] -= g.identityCoefficients[i];
@@ -159,7 +170,7 @@ TEST_F(CortexSpotlight, MovesTheLightOnAHeldOutBtfBetterThanTheIdentity) {
         std::printf("spotlight %+g deg on a held-out leather: |G T0 - T%+g| = %.4f, as the Edit |T0 + (G - G_I)T0 - T%+g| = "
                     "%.4f, identity baseline %.4f (%.0f%% / %.0f%% below)\n",
                     degrees, degrees, err, degrees, editErr, baseline, 100 * (1 - err / baseline), 100 * (1 - editErr / baseline));
-        EXPECT_LE(editErr, 0.7 * baseline) << degrees;
+        EXPECT_LE(editErr, kSpotlightLimit * baseline) << degrees;
     }
 }
 
