@@ -1,5 +1,5 @@
-// Appearance bending: identity at gain 1 (both bases, both ranges, grey and RGB), exact band
-// removal (Parseval), wavelet octave gains, chroma-preserving RGB edits, masks, band resolution.
+// Appearance bending: identity at gain 1 (both bases, both ranges, grey and RGB), a band's waves
+// scaled exactly by the gain (against the analytic output), wavelet octave gains, chroma-preserving RGB edits, masks, band resolution.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,25 +46,31 @@ TEST(Bend, GainOneIsTheIdentityForBothBasesRangesAndColour) {
             }
 }
 
-TEST(Bend, FourierZeroGainRemovesExactlyTheBandEnergy) {
+// Three waves, at |nu| = 4/64, 12/64 and 24/64 cycles/texel; the band (0.15, 0.25) holds the
+// middle one, well inside its transitions. Gain g must give exactly the same waves with the
+// middle one's amplitude times g: the analytic output, independent of the production code.
+TEST(Bend, FourierGainScalesExactlyTheWavesInTheBand) {
     const int rows = 64, cols = 64;
-    TextureStack s(cols, rows, 0.f);
-    std::vector<float> v(size_t(rows) * cols);
-    // Waves at |nu| = 4/64, 12/64 and 24/64 cycles/texel; the band (0.15, 0.25) holds the middle one.
-    for (int y = 0; y < rows; ++y)
-        for (int x = 0; x < cols; ++x)
-            v[size_t(y) * cols + x] = float(std::cos(2 * M_PI * 4 * x / cols) + 0.5 * std::cos(2 * M_PI * 12 * y / rows) +
-                                            0.25 * std::cos(2 * M_PI * 24 * x / cols));
-    s.AddPlane("Y", v);
-    double inside = BandEnergy(v, rows, cols, 0.15, 0.25), total = BandEnergy(v, rows, cols, -1, 1);
-    ASSERT_GT(inside, 0.1 * total);
-    BendSettings b;
-    b.cyclesPerTexel = std::make_pair(0.15, 0.25);
-    b.gain = 0;
-    ApplyBend(s, {0}, b, {}, EditRange::Linear);
-    std::vector<float> out(s.Plane(0).begin(), s.Plane(0).end());
-    EXPECT_NEAR(BandEnergy(out, rows, cols, 0.15, 0.25), 0, 1e-6 * total);
-    EXPECT_NEAR(BandEnergy(out, rows, cols, -1, 1), total - inside, 1e-4 * total);
+    auto waves = [&](double middle) {
+        std::vector<float> v(size_t(rows) * cols);
+        for (int y = 0; y < rows; ++y)
+            for (int x = 0; x < cols; ++x)
+                v[size_t(y) * cols + x] = float(std::cos(2 * M_PI * 4 * x / cols) + middle * std::cos(2 * M_PI * 12 * y / rows) +
+                                                0.25 * std::cos(2 * M_PI * 24 * x / cols));
+        return v;
+    };
+    for (double gain : {0.0, 0.5, 2.0, 3.0}) {
+        TextureStack s(cols, rows, 0.f);
+        s.AddPlane("Y", waves(0.5));
+        BendSettings b;
+        b.cyclesPerTexel = std::make_pair(0.15, 0.25);
+        b.gain = gain;
+        ApplyBend(s, {0}, b, {}, EditRange::Linear);
+        const auto want = waves(0.5 * gain);
+        double worst = 0;
+        for (size_t i = 0; i < want.size(); ++i) worst = std::max(worst, double(std::abs(s.Plane(0)[i] - want[i])));
+        EXPECT_LT(worst, 2e-6) << "gain " << gain;
+    }
 }
 
 TEST(Bend, WaveletGainScalesExactlyTheSelectedOctaves) {
