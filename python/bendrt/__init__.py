@@ -366,7 +366,8 @@ class Scene:
 
     def turntable(self, out_dir, **options):
         """bendrt.turntable of this scene as it is now, live edits included (saved to a hidden
-        file beside the scene file for the CLI, then removed). Options as bendrt.turntable."""
+        file beside the scene file for the CLI, then removed: the scene's directory must be
+        writable). Options as bendrt.turntable."""
         with self._saved() as path:
             return turntable(path, out_dir, **options)
 
