@@ -107,11 +107,8 @@ int RunRender(RenderArgs &args) {
         return 0;
     }
     if (!args.crop.empty()) {
-        for (float c : args.crop)
-            if (!(c >= 0 && c <= 1)) throw UserError("--crop: values must lie in [0, 1] (NDC, like pbrt's --cropwindow)");
-        if (args.crop[0] >= args.crop[1] || args.crop[2] >= args.crop[3])
-            throw UserError("--crop: expected X0 < X1 and Y0 < Y1");
         args.options.crop = std::array<float, 4>{args.crop[0], args.crop[1], args.crop[2], args.crop[3]};
+        CheckCropWindow(*args.options.crop, "--crop");
     }
     SceneDescription desc = args.scene.empty()
                                 ? ParseSceneString(kEmbeddedDemoScene, "<embedded demo scene>", ".")

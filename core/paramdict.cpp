@@ -29,6 +29,15 @@ std::string ParsedParameter::ToString() const {
     return s.str();
 }
 
+std::string SceneQuoted(const std::string &s) {
+    std::string q = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') q += '\\';
+        q += c;
+    }
+    return q + "\"";
+}
+
 std::string ParsedParameter::ToSceneText() const {
     std::string s = "\"" + std::string(type == "number" ? (readAs ? readAs : "float") : type) + " " + name + "\" [";
     char buf[32];
@@ -36,14 +45,7 @@ std::string ParsedParameter::ToSceneText() const {
         std::snprintf(buf, sizeof buf, " %.17g", d);
         s += buf;
     }
-    for (const auto &str : strings) {
-        s += " \"";
-        for (char c : str) {
-            if (c == '"' || c == '\\') s += '\\';
-            s += c;
-        }
-        s += "\"";
-    }
+    for (const auto &str : strings) s += " " + SceneQuoted(str);
     for (bool b : bools) s += b ? " true" : " false";
     return s + " ]";
 }

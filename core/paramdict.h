@@ -11,6 +11,9 @@
 
 namespace bendrt {
 
+// `s` as a quoted string of scene text ("a \"b\""), which the tokenizer reads back as `s`.
+std::string SceneQuoted(const std::string &s);
+
 struct ParsedParameter {
     // "float", "integer", "string", "rgb", ...; "number" (never parsed from scene text) is a value
     // from Python, which does not say float or integer: it answers both lookups.

@@ -20,6 +20,18 @@ struct EditGroup {
     EditRange defaultRange;   // the range an Edit uses unless "string range" says otherwise
 };
 
+// The index of group `name` in `groups`, or -1; the names joined ("Y, U, V"), for errors.
+inline int FindEditGroup(const std::vector<EditGroup> &groups, const std::string &name) {
+    for (size_t i = 0; i < groups.size(); ++i)
+        if (groups[i].name == name) return int(i);
+    return -1;
+}
+inline std::string EditGroupNames(const std::vector<EditGroup> &groups) {
+    std::string names;
+    for (const auto &g : groups) names += (names.empty() ? "" : ", ") + g.name;
+    return names;
+}
+
 struct EditedData;
 
 class EditableData {

@@ -19,15 +19,17 @@ namespace bendrt {
 
 namespace {
 
+// The index of a texture's group; a UserError (the Edit's own text) for another name.
+size_t GroupIndex(const EditableData &data, const std::vector<EditGroup> &groups, const std::string &group) {
+    const int g = FindEditGroup(groups, group);
+    if (g < 0) throw UserError("\"" + group + "\" is not a group of this " + data.Kind() + " (" + EditGroupNames(groups) + ")");
+    return size_t(g);
+}
+
 // Zero-copy read-only views of a group's planes, each kept alive by the data it views.
 py::list PlaneViews(std::shared_ptr<const EditableData> data, const std::string &group) {
-    auto groups = data->EditGroups();
-    auto it = std::find_if(groups.begin(), groups.end(), [&](const EditGroup &g) { return g.name == group; });
-    if (it == groups.end()) {
-        std::string names;
-        for (const auto &g : groups) names += (names.empty() ? "" : ", ") + g.name;
-        throw UserError("\"" + group + "\" is not a group of this " + data->Kind() + " (" + names + ")");
-    }
+    const auto groups = data->EditGroups();
+    const size_t g = GroupIndex(*data, groups, group);
     auto *holder = new std::shared_ptr<const EditableData>(data);
     py::capsule owner(holder, [](void *p) { delete static_cast<std::shared_ptr<const EditableData> *>(p); });
     const ssize_t w = data->Width(), h = data->Height();
@@ -35,7 +37,7 @@ py::list PlaneViews(std::shared_ptr<const EditableData> data, const std::string 
     if (auto *btf = dynamic_cast<const DfmfBtf *>(data.get())) {
         // Eigen-texture k of a channel is column k of its SxV factor: one row per texel, in the
         // file's precision, rows Pitch() bytes apart (channels interleaved).
-        const FactorMatrix &f = btf->SxV(int(it - groups.begin()));
+        const FactorMatrix &f = btf->SxV(int(g));
         const bool half = f.Type() == FactorMatrix::Scalar::Half;
         py::dtype dt = half ? py::dtype("float16") : py::dtype::of<float>();
         const ssize_t pitch = ssize_t(f.Pitch()), bytes = ssize_t(f.ScalarBytes());
@@ -48,7 +50,7 @@ py::list PlaneViews(std::shared_ptr<const EditableData> data, const std::string 
     }
     auto *maps = dynamic_cast<const SvbrdfMaps *>(data.get());
     if (!maps) throw UserError("planes: not available for " + data->Kind());
-    for (int i : it->planes) {
+    for (int i : groups[g].planes) {
         py::array_t<float> a({h, w}, {w * ssize_t(sizeof(float)), ssize_t(sizeof(float))}, maps->Stack().Plane(i).data(),
                              owner);
         py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
@@ -73,11 +75,8 @@ RenderOptions OptionsFrom(std::optional<int> spp, std::optional<int> seed, std::
         o.threads = *threads;
     }
     if (crop) {
-        const auto &c = *crop;
-        for (float v : c)
-            if (!(v >= 0 && v <= 1)) throw UserError("render: crop values must lie in [0, 1] (NDC, x0 x1 y0 y1)");
-        if (c[0] >= c[1] || c[2] >= c[3]) throw UserError("render: crop needs x0 < x1 and y0 < y1");
-        o.crop = c;
+        CheckCropWindow(*crop, "render: crop");
+        o.crop = crop;
     }
     o.quiet = !progress;
     return o;
@@ -180,10 +179,8 @@ void BindLiveScene(py::module_ &m) {
                  auto lock = Lock(s);
                  return Guarded([&] {
                      auto d = DataOf(s, name, true);
-                     auto groups = d->EditGroups();
-                     size_t g = 0;
-                     while (g < groups.size() && groups[g].name != group) ++g;
-                     if (g == groups.size()) throw UserError("\"" + group + "\": no such group");
+                     const auto groups = d->EditGroups();
+                     const size_t g = GroupIndex(*d, groups, group);
                      if (auto *btf = dynamic_cast<const DfmfBtf *>(d.get())) return uintptr_t(btf->SxV(int(g)).Row(0));
                      auto *maps = dynamic_cast<const SvbrdfMaps *>(d.get());
                      return uintptr_t(maps->Stack().Plane(groups[g].planes[0]).data());

@@ -14,13 +14,7 @@ namespace {
 // The matgen leather SVBRDF read directly by one quad and, on a second quad, through a `scale`
 // texture (its Rd as a diffuse reflectance) inside a mix of named materials.
 std::string Scene(const std::string &edits) {
-    return R"(LookAt 0 0 4  0 0 0  0 1 0
-Camera "perspective" "float fov" 50
-Sampler "zsobol" "integer pixelsamples" 4
-Film "rgb" "integer xresolution" 48 "integer yresolution" 32
-WorldBegin
-LightSource "distant" "point3 from" [1 2 3] "point3 to" [0 0 0] "rgb L" [3 3 3]
-Texture "maps" "spectrum" "svbrdf" "string filename" ")" + test::Asset("leather.exr") + R"("
+    return test::SmallLitSceneHead() + R"(Texture "maps" "spectrum" "svbrdf" "string filename" ")" + test::Asset("leather.exr") + R"("
 Texture "scaled" "spectrum" "scale" "texture tex" "maps" "float scale" 0.8
 )" + edits + R"(
 MakeNamedMaterial "measured" "string type" "svbrdf" "texture svbrdf" "maps"
@@ -148,21 +142,9 @@ TEST(LiveScene, RenderOptionsChangeBetweenRendersAsOnTheCommandLine) {
     EXPECT_EQ(live.Scene().GetSampler().SamplesPerPixel(), 4);
 }
 
-}  // namespace
-}  // namespace bendrt
-
-namespace bendrt {
-namespace {
-
 // A named diffuse material on the left quad, and an anonymous mix of it on the right one.
 std::string MaterialScene(const std::string &reflectance) {
-    return R"(LookAt 0 0 4  0 0 0  0 1 0
-Camera "perspective" "float fov" 50
-Sampler "zsobol" "integer pixelsamples" 4
-Film "rgb" "integer xresolution" 48 "integer yresolution" 32
-WorldBegin
-LightSource "distant" "point3 from" [1 2 3] "point3 to" [0 0 0] "rgb L" [3 3 3]
-MakeNamedMaterial "m" "string type" "diffuse" "rgb reflectance" )" + reflectance + R"(
+    return test::SmallLitSceneHead() + R"(MakeNamedMaterial "m" "string type" "diffuse" "rgb reflectance" )" + reflectance + R"(
 MakeNamedMaterial "other" "string type" "conductor" "float roughness" 0.3
 AttributeBegin
   NamedMaterial "m"

@@ -14,13 +14,7 @@ namespace bendrt {
 namespace {
 
 std::string SceneText() {
-    return R"(LookAt 0 0 4  0 0 0  0 1 0
-Camera "perspective" "float fov" 50
-Sampler "zsobol" "integer pixelsamples" 4
-Film "rgb" "integer xresolution" 48 "integer yresolution" 32
-WorldBegin
-LightSource "distant" "point3 from" [1 2 3] "point3 to" [0 0 0] "rgb L" [3 3 3]
-Texture "maps" "spectrum" "svbrdf" "string filename" ")" + test::Asset("leather.exr") + R"("
+    return test::SmallLitSceneHead() + R"(Texture "maps" "spectrum" "svbrdf" "string filename" ")" + test::Asset("leather.exr") + R"("
 Edit "maps" "bend" "string band" "undulate"
     "float gain" 2   # continues on a second line
 MakeNamedMaterial "m" "string type" "diffuse" "rgb reflectance" [0.5 0.5 0.5]

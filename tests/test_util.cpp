@@ -41,6 +41,16 @@ std::string TempDir(const std::string &name) {
     return p.string();
 }
 
+std::string SmallLitSceneHead() {
+    return R"(LookAt 0 0 4  0 0 0  0 1 0
+Camera "perspective" "float fov" 50
+Sampler "zsobol" "integer pixelsamples" 4
+Film "rgb" "integer xresolution" 48 "integer yresolution" 32
+WorldBegin
+LightSource "distant" "point3 from" [1 2 3] "point3 to" [0 0 0] "rgb L" [3 3 3]
+)";
+}
+
 std::string TwoSpheresScene(int w, int h) {
     return "LookAt 0 1 -6  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" 40\n"
            "Sampler \"zsobol\" \"integer pixelsamples\" 4\n"

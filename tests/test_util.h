@@ -36,6 +36,9 @@ template <typename F> std::vector<std::string> ErrorsOf(F &&f) {
 // A small scene for the frame-sequence tests: two diffuse spheres off the y axis, a sky and a
 // point light, 4 spp, at w x h pixels.
 std::string TwoSpheresScene(int w, int h);
+// The head of the small live-scene scenes: a 48x32 film at 4 spp looking down -z from (0, 0, 4),
+// WorldBegin and a distant light.
+std::string SmallLitSceneHead();
 
 // A fresh empty directory under this test process's temp root (TempRoot()), which is removed
 // when the test program ends, passed or failed.

@@ -39,12 +39,11 @@ Resolved Resolve(const EditableData &data, const std::string &opName, const Para
     Resolved r;
     r.op = &EditOperatorRegistry().Get(opName, loc);
     auto groups = data.EditGroups();
-    std::string names;
-    for (const auto &g : groups) names += (names.empty() ? "" : ", ") + g.name;
     std::string group = params.GetOneString("group", groups.front().name);
-    auto it = std::find_if(groups.begin(), groups.end(), [&](const EditGroup &g) { return g.name == group; });
-    if (it == groups.end()) p.Fail("group", "\"" + group + "\" is not a group of this " + data.Kind() + " (" + names + ")");
-    r.group = *it;
+    const int g = FindEditGroup(groups, group);
+    if (g < 0)
+        p.Fail("group", "\"" + group + "\" is not a group of this " + data.Kind() + " (" + EditGroupNames(groups) + ")");
+    r.group = groups[size_t(g)];
     std::string range = params.GetOneString("range", EditRangeName(r.group.defaultRange));
     if (range == "log") r.range = EditRange::Log;
     else if (range == "linear") r.range = EditRange::Linear;

@@ -5,7 +5,7 @@
 namespace bendrt {
 
 LiveScene::LiveScene(SceneDescription desc, const RenderOptions &options)
-    : desc_(std::move(desc)), options_(options), scene_(std::make_unique<RenderScene>(desc_, options)) {}
+    : desc_(std::move(desc)), scene_(std::make_unique<RenderScene>(desc_, options)) {}
 
 std::unique_ptr<LiveScene> LiveScene::Load(const std::string &path, const RenderOptions &options) {
     return std::make_unique<LiveScene>(ParseSceneFile(path), options);
@@ -13,7 +13,6 @@ std::unique_ptr<LiveScene> LiveScene::Load(const std::string &path, const Render
 
 RenderedImageFiles LiveScene::Render(const RenderOptions &options, const std::atomic<bool> *cancel) {
     scene_->SetRenderOptions(desc_, options);
-    options_ = options;
     return RenderFilm(*scene_, options.threads, options.quiet, cancel);
 }
 

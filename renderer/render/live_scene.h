@@ -30,7 +30,6 @@ class LiveScene {
 
     const SceneDescription &Description() const { return desc_; }
     const RenderScene &Scene() const { return *scene_; }
-    const RenderOptions &Options() const { return options_; }
 
     // Renders the crop window with `options` (spp, seed, crop and threads; output ignored).
     RenderedImageFiles Render(const RenderOptions &options, const std::atomic<bool> *cancel = nullptr);
@@ -60,7 +59,6 @@ class LiveScene {
 
   private:
     SceneDescription desc_;
-    RenderOptions options_;
     std::unique_ptr<RenderScene> scene_;
     LiveChanges changes_;
 };

@@ -26,6 +26,12 @@ std::set<std::string> TextureNamesIn(const ParameterDictionary &params) {
 }
 }  // namespace
 
+void CheckCropWindow(const std::array<float, 4> &crop, const std::string &option) {
+    for (float c : crop)
+        if (!(c >= 0 && c <= 1)) throw UserError(option + ": values must lie in [0, 1] (NDC, like pbrt's --cropwindow)");
+    if (crop[0] >= crop[1] || crop[2] >= crop[3]) throw UserError(option + ": expected X0 < X1 and Y0 < Y1");
+}
+
 RenderScene::~RenderScene() = default;
 
 RenderScene::RenderScene(const SceneDescription &desc, const RenderOptions &options) : sceneFile_(desc.filename) {

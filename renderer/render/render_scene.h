@@ -34,6 +34,10 @@ struct RenderOptions {
     bool quiet = false;
 };
 
+// Throws a UserError naming `option` unless the NDC crop window x0 x1 y0 y1 lies in [0, 1] with
+// x0 < x1 and y0 < y1 (`bendrt render --crop`, the Python render's crop).
+void CheckCropWindow(const std::array<float, 4> &crop, const std::string &option);
+
 struct IntegratorSettings {
     int maxDepth = 5;
     float maxComponentValue = Infinity;  // film clamp of each sample's RGB

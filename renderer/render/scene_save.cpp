@@ -17,15 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Quoted(const std::string &s) {
-    std::string q = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') q += '\\';
-        q += c;
-    }
-    return q + "\"";
-}
-
 std::string ParamsText(const ParameterDictionary &params) {
     std::string s;
     for (const auto &p : params.Parameters()) s += " " + p.ToSceneText();
@@ -111,8 +102,8 @@ std::vector<std::string> SaveLiveScene(const LiveScene &live, const std::string 
             throw UserError("save: \"" + id + "\" is the default material, which no directive defines; give the scene a Material directive to change");
         inMainFile(m.loc, "material \"" + id + "\"");
         auto [b, end] = spans.At(m.loc);
-        replace[b] = {end, anonymous != size_t(-1) ? "Material " + Quoted(m.type) + ParamsText(m.params)
-                                                   : "MakeNamedMaterial " + Quoted(id) + ParamsText(m.params)};
+        replace[b] = {end, anonymous != size_t(-1) ? "Material " + SceneQuoted(m.type) + ParamsText(m.params)
+                                                   : "MakeNamedMaterial " + SceneQuoted(id) + ParamsText(m.params)};
     }
     std::vector<std::string> written;
     std::string masks;
@@ -128,7 +119,7 @@ std::vector<std::string> SaveLiveScene(const LiveScene &live, const std::string 
         const std::string file = target.stem().string() + "." + FileSafe(name) + ".exr";
         WriteFloatImage((dir / file).string(), mask->width, mask->height, 1, mask->alpha.data(), {"A"});
         written.push_back((dir / file).string());
-        masks += "Mask " + Quoted(name) + " \"image\" \"string filename\" " + Quoted(file) + "\n";
+        masks += "Mask " + SceneQuoted(name) + " \"image\" \"string filename\" " + SceneQuoted(file) + "\n";
     }
 
     std::string out;
@@ -143,7 +134,7 @@ std::vector<std::string> SaveLiveScene(const LiveScene &live, const std::string 
     std::string edits;
     for (const auto &texture : live.EditableTextures())
         for (const auto &e : live.EditStack(texture).edits)
-            edits += "Edit " + Quoted(texture) + " " + Quoted(e.type) + ParamsText(e.params) + "\n";
+            edits += "Edit " + SceneQuoted(texture) + " " + SceneQuoted(e.type) + ParamsText(e.params) + "\n";
     if (!masks.empty() || !edits.empty())
         out += "\n# The edits (and the masks set live) as bendrt's live scene held them when it saved.\n" + masks + edits;
     WriteAtomically(target.string(), [&](const std::string &tmp) {
