@@ -125,11 +125,24 @@ target_include_directories(bendrt_heavy PRIVATE ${CMAKE_SOURCE_DIR} ${OpenCV_INC
 target_link_libraries(bendrt_heavy PRIVATE OpenImageIO::OpenImageIO ${OpenCV_LIBS})
 set_target_properties(bendrt_heavy PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# --- the studio (studio/): `bendrt studio`'s HTTP server (Debian's cpp-httplib) and its page,
+# whose files (studio/page) are embedded as string literals.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+file(GLOB STUDIO_PAGE_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/studio/page/*)
+string(REPLACE ";" "|" STUDIO_PAGE_LIST "${STUDIO_PAGE_FILES}")
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/generated/studio_page.cpp
+    COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_BINARY_DIR}/generated/studio_page.cpp -DFILES=${STUDIO_PAGE_LIST}
+            -P ${CMAKE_SOURCE_DIR}/studio/embed_page.cmake
+    DEPENDS ${STUDIO_PAGE_FILES} ${CMAKE_SOURCE_DIR}/studio/embed_page.cmake COMMENT "Embedding the studio's page" VERBATIM)
+file(GLOB STUDIO_SOURCES CONFIGURE_DEPENDS studio/*.cpp)
+add_library(bendrt_studio STATIC ${STUDIO_SOURCES} ${CMAKE_BINARY_DIR}/generated/studio_page.cpp)
+target_link_libraries(bendrt_studio PUBLIC bendrt_renderer PkgConfig::HTTPLIB)
+
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(bendrt ${CLI_SOURCES})
 target_include_directories(bendrt PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(bendrt PRIVATE BENDRT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(bendrt PRIVATE bendrt_renderer CLI11::CLI11)
+target_link_libraries(bendrt PRIVATE bendrt_renderer bendrt_studio CLI11::CLI11)
 add_dependencies(bendrt bendrt_heavy)
 # Every command file includes CLI11, whose header defines its validators in each translation
 # unit: ~7 s of compiling per file. Compiled as two unity files instead (measured: the 13 files

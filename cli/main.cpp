@@ -24,7 +24,7 @@ int main(int argc, char **argv) {
     using namespace bendrt;
     const CommandRegistrar commands[] = {AddRenderCommand, AddBsdfCommand, AddMatgenCommand, AddEnvmapCommand,
                                           AddEditCommand, AddBtfCommand, AddTurntableCommand,
-                                          AddCompareCommand, AddCortexCommand, AddMaskCommand};
+                                          AddCompareCommand, AddCortexCommand, AddMaskCommand, AddStudioCommand};
 
     CLI::App app{"bendrt " BENDRT_VERSION " - a pbrt-v4-compatible path tracer for measured, editable materials"};
     app.set_version_flag("--version", "bendrt " BENDRT_VERSION);

@@ -58,6 +58,9 @@ ImageFile ReadExrFile(const std::string &path);
 void WriteExrFile(const std::string &path, const ImageFile &image);
 ImageFile ReadPngFile(const std::string &path);
 void WritePngFile(const std::string &path, const ImageFile &image);
+// PNG in memory (the studio's previews and strokes): errors name `name`.
+ImageFile DecodePngBytes(const std::string &bytes, const std::string &name);
+std::string EncodePngBytes(const ImageFile &image);
 // The order OpenImageIO gives EXR channels (as far as tests/image_file_test.cpp compares): by
 // layer (the text before the last '.', the unlayered first), within a layer R/Red, G/Green,
 // B/Blue, X, Y (Z here too when X and Y are there), real, imag, A/Alpha, AR, AG, AB, Z, Depth,

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "core/error.h"
@@ -87,18 +88,19 @@ bool WritePng(FILE *f, png_uint_32 w, png_uint_32 h, int channels, int bitDepth,
 
 }  // namespace
 
-ImageFile ReadPngFile(const std::string &path) {
-    FILE *f = std::fopen(path.c_str(), "rb");
-    if (!f) throw UserError(path + ": cannot read image: " + std::strerror(errno), OpenFailureCause(path));
+namespace {
+
+// Reads a PNG from `f` (closed here); errors are "NAME: cannot read image: why".
+ImageFile ReadPngStream(FILE *f, const std::string &name) {
     PngErrorState state;
     PngHeader h;
     if (!ReadPng(f, &h, nullptr, &state)) {
         std::fclose(f);
-        throw UserError(path + ": cannot read image: " + state.message);
+        throw UserError(name + ": cannot read image: " + state.message);
     }
     if (h.width == 0 || h.height == 0 || uint64_t(h.width) * h.height > (uint64_t(1) << 31)) {
         std::fclose(f);
-        throw UserError(path + ": cannot read image: " + std::to_string(h.width) + "x" + std::to_string(h.height) + " pixels");
+        throw UserError(name + ": cannot read image: " + std::to_string(h.width) + "x" + std::to_string(h.height) + " pixels");
     }
     const size_t bytes = h.bitDepth / 8, rowBytes = size_t(h.width) * h.channels * bytes;
     std::vector<png_byte> data(rowBytes * h.height);
@@ -107,7 +109,7 @@ ImageFile ReadPngFile(const std::string &path) {
     std::rewind(f);
     const bool ok = ReadPng(f, &h, rows.data(), &state);
     std::fclose(f);
-    if (!ok) throw UserError(path + ": cannot read image: " + state.message);
+    if (!ok) throw UserError(name + ": cannot read image: " + state.message);
     ImageFile img;
     img.width = int(h.width);
     img.height = int(h.height);
@@ -127,9 +129,10 @@ ImageFile ReadPngFile(const std::string &path) {
     return img;
 }
 
-void WritePngFile(const std::string &path, const ImageFile &img) {
+// Writes `img` to `f` (not closed); errors are "NAME: cannot write image: why".
+void WritePngStream(FILE *f, const ImageFile &img, const std::string &name) {
     if (img.channels < 1 || img.channels > 4)
-        throw UserError(path + ": cannot write image: PNG holds 1 to 4 channels, not " + std::to_string(img.channels));
+        throw UserError(name + ": cannot write image: PNG holds 1 to 4 channels, not " + std::to_string(img.channels));
     const bool sixteen = img.stored == StoredPixels::UInt16;
     const size_t n = size_t(img.width) * img.height * img.channels, rowBytes = size_t(img.width) * img.channels * (sixteen ? 2 : 1);
     std::vector<png_byte> data(rowBytes * img.height);
@@ -144,13 +147,54 @@ void WritePngFile(const std::string &path, const ImageFile &img) {
     }
     std::vector<png_bytep> rows(size_t(img.height));
     for (int y = 0; y < img.height; ++y) rows[size_t(y)] = data.data() + size_t(y) * rowBytes;
+    PngErrorState state;
+    if (!WritePng(f, png_uint_32(img.width), png_uint_32(img.height), img.channels, sixteen ? 16 : 8, rows.data(), &state))
+        throw UserError(name + ": cannot write image: " + state.message);
+}
+
+}  // namespace
+
+ImageFile ReadPngFile(const std::string &path) {
+    FILE *f = std::fopen(path.c_str(), "rb");
+    if (!f) throw UserError(path + ": cannot read image: " + std::strerror(errno), OpenFailureCause(path));
+    return ReadPngStream(f, path);
+}
+
+void WritePngFile(const std::string &path, const ImageFile &img) {
     FILE *f = std::fopen(path.c_str(), "wb");
     if (!f) throw UserError(path + ": cannot write image: " + std::strerror(errno));
-    PngErrorState state;
-    const bool ok = WritePng(f, png_uint_32(img.width), png_uint_32(img.height), img.channels, sixteen ? 16 : 8, rows.data(), &state);
-    const bool closed = std::fclose(f) == 0;
-    if (!ok) throw UserError(path + ": cannot write image: " + state.message);
-    if (!closed) throw UserError(path + ": cannot write image: " + std::strerror(errno));
+    try {
+        WritePngStream(f, img, path);
+    } catch (...) {
+        std::fclose(f);
+        throw;
+    }
+    if (std::fclose(f) != 0) throw UserError(path + ": cannot write image: " + std::strerror(errno));
+}
+
+ImageFile DecodePngBytes(const std::string &bytes, const std::string &name) {
+    if (bytes.empty()) throw UserError(name + ": cannot read image: no data");
+    FILE *f = fmemopen(const_cast<char *>(bytes.data()), bytes.size(), "rb");
+    if (!f) throw UserError(name + ": cannot read image: " + std::strerror(errno));
+    return ReadPngStream(f, name);
+}
+
+std::string EncodePngBytes(const ImageFile &img) {
+    char *buffer = nullptr;
+    size_t size = 0;
+    FILE *f = open_memstream(&buffer, &size);
+    if (!f) throw UserError(std::string("cannot encode PNG: ") + std::strerror(errno));
+    try {
+        WritePngStream(f, img, "<png in memory>");
+    } catch (...) {
+        std::fclose(f);
+        std::free(buffer);
+        throw;
+    }
+    std::fclose(f);
+    std::string out(buffer, size);
+    std::free(buffer);
+    return out;
 }
 
 }  // namespace bendrt

@@ -40,6 +40,19 @@ Edit "leather" "bend" "string basis" "wavelet" "integer octaves" [2 3] "float ga
 ```
 )";
 
+const EditParamSpec kBendParams[] = {
+    {"string", "band", 1, "roughen", 0, 0, "undulate|thicken|roughen|sparkle", "preset band (Table 4.1)"},
+    {"float", "gain", 1, "1", 0, 4, "", "k >= 0: the band's coefficients are multiplied by k"},
+    {"string", "basis", 1, "fourier", 0, 0, "fourier|wavelet", "Fourier (global) or Daubechies wavelets (local)"},
+    {"string", "wavelet", 1, "", 0, 0, "db1|db2|db3|db4|db5|db6", "wavelet only: the Daubechies filter"},
+    {"string", "boundary", 1, "", 0, 0, "periodization|symmetric", "wavelet borders"},
+    {"float", "cpmm", 2, "", 0, 0, "", "instead of band: [lo hi] cycles per mm"},
+    {"float", "cycles_per_texel", 2, "", 0, 0.5, "", "instead of band: [lo hi] within (0, 0.5]"},
+    {"integer", "octaves", 0, "", 1, 8, "", "wavelet only, instead of band: octaves, 1 = finest"},
+    {"float", "fourier_gain", 1, "", 0, 4, "", "wavelet only, instead of gain: the Fourier gain it matches"},
+    {"float", "transition", 1, "", 0, 2, "", "Fourier: raised-cosine ring edges, in octaves"},
+};
+
 std::pair<double, double> Pair(const EditParams &p, const char *name) {
     auto v = p.Floats(name);
     if (v.size() != 2) p.Fail(name, "expected two values [lo hi]");
@@ -90,6 +103,6 @@ std::string ExplainBend(const EditOpSettings &s, int rows, int cols, float mm) {
 
 }  // namespace
 
-const EditOperator kBendOperator = {"bend", kBendDoc, /*linear=*/true, ParseBend, ApplyBendOp, ExplainBend};
+const EditOperator kBendOperator = {"bend", kBendDoc, /*linear=*/true, ParseBend, ApplyBendOp, ExplainBend, kBendParams};
 
 }  // namespace bendrt

@@ -61,6 +61,19 @@ struct EditPlanes {
     float mmPerTexel = 0;  // 0 when unknown
 };
 
+// One parameter of an operator as a front end shows it (the studio's controls are made from
+// these): a row of the doc's parameter table with what a control needs. tests/docs_test.cpp
+// checks that the rows and the doc's table name the same typed parameters.
+struct EditParamSpec {
+    const char *type;  // "float", "integer" or "string"
+    const char *name;
+    int count;              // values: 1, 2 for a [lo hi] pair, 0 for a list
+    const char *value;      // the control's first value ("" none: the parameter is left out)
+    double min, max;        // a slider's range (min < max); min == max: a number field
+    const char *choices;    // "a|b|c": the values a string takes ("" any text, e.g. a file)
+    const char *meaning;    // one line
+};
+
 struct EditOperator {
     const char *name;
     const char *doc;  // markdown, opens with "### edit `name`"
@@ -72,6 +85,7 @@ struct EditOperator {
     void (*apply)(EditPlanes &planes, const EditOpSettings &settings);
     // How the settings resolve for planes of this size (bands in cycles/texel, octaves, gains).
     std::string (*explain)(const EditOpSettings &settings, int rows, int cols, float mmPerTexel);
+    std::span<const EditParamSpec> params;  // in the doc table's order
 };
 
 // The registry: every operator, in documentation order.

@@ -6,31 +6,18 @@
 #pragma once
 #include <pybind11/pybind11.h>
 
-#include <map>
 #include <string>
 
+#include "renderer/edits/edit_locations.h"
 #include "renderer/scene/scene_description.h"
 
 namespace bendrt {
 
-// Locations of Python values: edit i of a stack is line i + 1 of "<python>" (a material's
-// parameters line 1), parameter k column k + 2, so an error's location says which parameter it
-// is about.
-class PythonEditLocations {
+// Python values' locations: EditLocations over "<python>".
+class PythonEditLocations : public EditLocations {
   public:
-    // `texture`: the stack's texture; `material`: instead, the material whose parameters these are.
-    explicit PythonEditLocations(std::string texture, bool material = false);
-    FileLoc Directive(size_t edit) const;
-    FileLoc Parameter(size_t edit, size_t k, const std::string &name);
-    // "<python>:L:C: text" as `edit 1 of "leather": text`; *parameter (when given) is set to the
-    // parameter the location names. Other messages are returned as they are.
-    std::string Describe(const std::string &message, std::string *parameter) const;
-
-  private:
-    std::string texture_;
-    bool material_;
-    std::string_view file_;
-    std::map<std::pair<int, int>, std::string> names_;
+    explicit PythonEditLocations(std::string texture, bool material = false)
+        : EditLocations("<python>", std::move(texture), material) {}
 };
 
 // An (operator, {name: value}, mask name or None) tuple as edit `index` of the stack.

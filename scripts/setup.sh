@@ -13,12 +13,13 @@ GROUP="${1:-test}"
 BUILD_PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache
   libembree-dev libtbb-dev
-  libopenimageio-dev libopenexr-dev libpng-dev
+  libopenimageio-dev openimageio-tools libopenexr-dev libpng-dev
   libtinygltf-dev libstb-dev
   libeigen3-dev libfftw3-dev libsvm-dev
   libopencv-dev libopencv-contrib-dev
   libcli11-dev nlohmann-json3-dev zlib1g-dev libboost-dev
   pybind11-dev python3-dev python3-numpy
+  libcpp-httplib-dev
 )
 TEST_PACKAGES=(libgtest-dev python3-pytest)
 FULL_PACKAGES=(clang-14 libclang-rt-14-dev chromium slurm-wlm munge libbenchmark-dev)

@@ -3,6 +3,8 @@
 // (scripts/update-docs.sh), so docs cannot drift.
 #include <gtest/gtest.h>
 
+#include <set>
+#include <sstream>
 
 #include "materials/material_registry.h"
 #include "materials/textures/texture_registry.h"
@@ -35,6 +37,35 @@ TEST(Docs, EveryRegisteredPluginHasADocumentationBlock) {
     ExpectBlocks(ShapeRegistry(), "### shape ");
     ExpectBlocks(LightRegistry(), "### light ");
     ExpectBlocks(AreaLightRegistry(), "### area light ");
+}
+
+// The "| `type name` |" rows of a markdown block's parameter table.
+std::set<std::string> TableParameters(const std::string &doc) {
+    std::set<std::string> names;
+    std::istringstream in(doc);
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind("| `", 0) == 0) names.insert(line.substr(3, line.find('`', 3) - 3));
+    return names;
+}
+
+std::set<std::string> SpecParameters(std::span<const EditParamSpec> specs) {
+    std::set<std::string> names;
+    for (const auto &p : specs) {
+        EXPECT_TRUE(std::string(p.type) == "float" || std::string(p.type) == "integer" || std::string(p.type) == "string") << p.name;
+        EXPECT_TRUE(p.min <= p.max) << p.name;
+        names.insert(std::string(p.type) + " " + p.name);
+    }
+    return names;
+}
+
+// The studio makes its controls from the rows' parameter specs; they must be the documented ones.
+TEST(Docs, EditOperatorParameterRowsAreTheDocumentedOnes) {
+    for (const EditOperator *op : EditOperators()) {
+        EXPECT_FALSE(op->params.empty()) << op->name;
+        EXPECT_EQ(SpecParameters(op->params), TableParameters(op->doc)) << op->name;
+    }
+    EXPECT_EQ(SpecParameters(EditCommonParams()), TableParameters(kEditCommonDoc));
+    EXPECT_EQ(TableParameters("| `float gain` | 1 |\n| x |\n"), std::set<std::string>{"float gain"});
 }
 
 TEST(Docs, ReadmeReferenceIsGeneratedFromTheBlocks) {

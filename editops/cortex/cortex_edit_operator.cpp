@@ -121,6 +121,14 @@ std::string ExplainCortex(const EditOpSettings &base, int rows, int cols, float 
 }  // namespace
 
 extern const EditOperator kCortexOperator;
-const EditOperator kCortexOperator = {"cortex", kCortexDoc, /*linear=*/true, ParseCortex, ApplyCortex, ExplainCortex};
+namespace {
+const EditParamSpec kCortexParams[] = {
+    {"string", "operator", 1, "", 0, 0, "", "the operator file (bendrt cortex learn), relative to the scene file"},
+    {"float", "strength", 1, "1", -1, 3, "", "r: the plane becomes x + r (G - G_I) x"},
+};
+}  // namespace
+
+const EditOperator kCortexOperator = {"cortex",      kCortexDoc,    /*linear=*/true, ParseCortex,
+                                      ApplyCortex,   ExplainCortex, kCortexParams};
 
 }  // namespace bendrt

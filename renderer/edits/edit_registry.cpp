@@ -25,6 +25,16 @@ counts decoded values the edit pushed below zero (the decode clamps them).
 )";
 
 namespace {
+const EditParamSpec kCommonParams[] = {
+    {"string", "group", 1, "", 0, 0, "", "which planes are edited (the texture's groups)"},
+    {"string", "range", 1, "", 0, 0, "log|linear", "the domain the operator sees (default: the group's)"},
+    {"string", "mask", 1, "", 0, 0, "", "a Mask name: alpha per texel"},
+};
+}  // namespace
+
+std::span<const EditParamSpec> EditCommonParams() { return kCommonParams; }
+
+namespace {
 
 struct Resolved {
     const EditOperator *op;

@@ -17,6 +17,8 @@ const Registry<const EditOperator *> &EditOperatorRegistry();
 // The parameters every Edit takes besides the operator's own, as a markdown block (README,
 // `bendrt help edits`).
 extern const char kEditCommonDoc[];
+// The same parameters as rows (the studio's controls; "group" takes the texture's groups).
+std::span<const EditParamSpec> EditCommonParams();
 
 // Applies operator `op` to a copy of `data`: reads "group" (default: the data's first group) and
 // "range" (default: the group's), the operator's parameters, reports unused ones, runs the edit

@@ -69,14 +69,18 @@ std::vector<RGB> Film::Pixels() const {
     return px;
 }
 
-void WriteSrgbPng(const std::string &path, int w, int h, const std::function<RGB(int, int)> &pixel) {
+ImageFile SrgbImage(int w, int h, const std::function<RGB(int, int)> &pixel) {
     std::vector<uint8_t> pixels(size_t(w) * h * 3);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             RGB c = pixel(x, y);
             for (int k = 0; k < 3; ++k) pixels[(size_t(y) * w + x) * 3 + k] = SrgbByte(c[k]);
         }
-    WriteImageFile(path, ImageFromBytes(w, h, 3, pixels.data()));
+    return ImageFromBytes(w, h, 3, pixels.data());
+}
+
+void WriteSrgbPng(const std::string &path, int w, int h, const std::function<RGB(int, int)> &pixel) {
+    WriteImageFile(path, SrgbImage(w, h, pixel));
 }
 
 void Film::WritePNG(const std::string &path) const {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/color.h"
+#include "core/image_file.h"
 #include "core/vecmath.h"
 
 namespace bendrt {
@@ -24,7 +25,9 @@ struct PixelBounds {
 float DisplaySrgb(float linear);
 uint8_t SrgbByte(float linear);
 
-// An sRGB-encoded, clamped 8-bit PNG of w x h linear RGB values (the previews beside every EXR).
+// An sRGB-encoded, clamped 8-bit PNG of w x h linear RGB values (the previews beside every EXR),
+// and the same image in memory (EncodePngBytes of it: the studio's previews).
+ImageFile SrgbImage(int w, int h, const std::function<RGB(int x, int y)> &pixel);
 void WriteSrgbPng(const std::string &path, int w, int h, const std::function<RGB(int x, int y)> &pixel);
 
 class Film {

@@ -24,14 +24,15 @@ struct LiveChanges {
 class LiveScene {
   public:
     // Creates every object of `desc` (all errors as one UserError). `options` are the first
-    // render's; Render() may change spp, seed and crop, never the output size.
+    // render's; Render() may change any of them (a resolution re-creates camera and sampler).
     LiveScene(SceneDescription desc, const RenderOptions &options);
     static std::unique_ptr<LiveScene> Load(const std::string &path, const RenderOptions &options = {});
 
     const SceneDescription &Description() const { return desc_; }
     const RenderScene &Scene() const { return *scene_; }
 
-    // Renders the crop window with `options` (spp, seed, crop and threads; output ignored).
+    // Renders the crop window with `options` (spp, seed, crop, resolution and threads; output
+    // ignored). Options left unset give the scene file's own values.
     RenderedImageFiles Render(const RenderOptions &options, const std::atomic<bool> *cancel = nullptr);
     // The metadata of a render with `options` (as `bendrt render` writes it).
     std::map<std::string, std::string> Metadata(const RenderOptions &options, const RenderStats &stats) const;

@@ -32,6 +32,11 @@ void CheckCropWindow(const std::array<float, 4> &crop, const std::string &option
     if (crop[0] >= crop[1] || crop[2] >= crop[3]) throw UserError(option + ": expected X0 < X1 and Y0 < Y1");
 }
 
+void CheckResolution(Point2i r) {
+    if (r.x <= 0 || r.y <= 0 || r.x > 65536 || r.y > 65536)
+        throw UserError("resolution " + std::to_string(r.x) + "x" + std::to_string(r.y) + ": must lie in [1, 65536]");
+}
+
 RenderScene::~RenderScene() = default;
 
 RenderScene::RenderScene(const SceneDescription &desc, const RenderOptions &options) : sceneFile_(desc.filename) {
@@ -95,6 +100,11 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
         resolution_ = {fp.GetOneInt("xresolution", 1280), fp.GetOneInt("yresolution", 720)};
         if (resolution_.x <= 0 || resolution_.y <= 0 || resolution_.x > 65536 || resolution_.y > 65536)
             throw UserError(desc.film.loc, "film resolution must lie in [1, 65536]");
+        filmResolution_ = resolution_;
+        if (options.resolution) {
+            CheckResolution(*options.resolution);
+            resolution_ = *options.resolution;
+        }
         auto crop = fp.GetFloatArray("cropwindow");
         if (!crop.empty()) {
             if (crop.size() != 4) throw UserError(fp.Find("cropwindow")->loc, "\"cropwindow\" needs four values");
@@ -113,6 +123,7 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
         integrator_.sensor = CreatePixelSensor(fp, exposure, desc.film.loc);
         filmDiagonal = fp.GetOneFloat("diagonal", 35);  // mm; the realistic camera's sensor
         if (!(filmDiagonal > 0)) throw UserError(fp.Find("diagonal")->loc, "\"diagonal\" must be positive");
+        filmDiagonal_ = filmDiagonal;
         fp.Ignore("savefp16", "EXR output is always 32-bit float");
         fp.ReportUnused();
     });

@@ -30,6 +30,9 @@ struct RenderOptions {
     int seed = -1;    // >= 0 overrides the sampler seed
     int threads = 0;  // 0 = all cores
     std::optional<std::array<float, 4>> crop;  // NDC x0 x1 y0 y1
+    // Replaces the Film's resolution (the studio's preview): the camera and sampler are made for
+    // it; the crop window stays in NDC.
+    std::optional<Point2i> resolution;
     std::string output;  // overrides Film "filename"
     bool quiet = false;
 };
@@ -37,6 +40,8 @@ struct RenderOptions {
 // Throws a UserError naming `option` unless the NDC crop window x0 x1 y0 y1 lies in [0, 1] with
 // x0 < x1 and y0 < y1 (`bendrt render --crop`, the Python render's crop).
 void CheckCropWindow(const std::array<float, 4> &crop, const std::string &option);
+// Throws a UserError unless both sides lie in [1, 65536] (a Film's, or RenderOptions::resolution).
+void CheckResolution(Point2i resolution);
 
 struct IntegratorSettings {
     int maxDepth = 5;
@@ -110,6 +115,7 @@ class RenderScene {
     // The texture's stack (its Edit directives in file order, or what SetEdits last set); throws
     // a UserError for a texture that is not editable.
     const TextureEditStack &EditStack(const std::string &texture) const;
+    bool HasEditStack(const std::string &texture) const { return editStacks_.count(texture) > 0; }
     void SetEdits(const SceneDescription &desc, const std::string &texture, std::vector<EditEntity> edits);
     // Defines or replaces mask `name` (as a `Mask` directive would), for edits that name it;
     // textures whose edits use it are edited again.
@@ -171,6 +177,8 @@ class RenderScene {
     std::unique_ptr<Sampler> sampler_;
     std::unique_ptr<Filter> filter_;
     Point2i resolution_{1280, 720};
+    Point2i filmResolution_{1280, 720};  // the Film directive's; resolution_ is what renders
+    float filmDiagonal_ = 35;
     std::array<float, 4> crop_{0, 1, 0, 1};
     std::string outputFilename_ = "pbrt.exr";
     std::string sceneFile_;

@@ -339,6 +339,14 @@ void RenderScene::MakeSampler(const SceneDescription &desc, int spp, int seed) {
 }
 
 void RenderScene::SetRenderOptions(const SceneDescription &desc, const RenderOptions &options) {
+    const Point2i resolution = options.resolution.value_or(filmResolution_);
+    if (resolution != resolution_) {
+        CheckResolution(resolution);
+        camera_ = CreateCamera(desc.camera.type, desc.camera.params, desc.camera.loc, desc.camera.cameraFromWorld,
+                               resolution, filmDiagonal_, desc.searchDirectory);
+        resolution_ = resolution;
+        MakeSampler(desc, options.spp, options.seed);
+    }
     if (options.spp != spp_ || options.seed != seed_) MakeSampler(desc, options.spp, options.seed);
     crop_ = options.crop ? *options.crop : filmCrop_;
 }

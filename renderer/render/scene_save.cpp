@@ -67,7 +67,7 @@ std::string FileSafe(const std::string &name) {
 
 }  // namespace
 
-std::vector<std::string> SaveLiveScene(const LiveScene &live, const std::string &path) {
+std::vector<std::string> SaveLiveScene(const LiveScene &live, const std::string &path, const SaveOptions &options) {
     const SceneDescription &desc = live.Description();
     const LiveChanges &changes = live.Changes();
     const std::string original = desc.filename;
@@ -119,6 +119,7 @@ std::vector<std::string> SaveLiveScene(const LiveScene &live, const std::string 
         const std::string file = target.stem().string() + "." + FileSafe(name) + ".exr";
         WriteFloatImage((dir / file).string(), mask->width, mask->height, 1, mask->alpha.data(), {"A"});
         written.push_back((dir / file).string());
+        if (auto note = options.maskNotes.find(name); note != options.maskNotes.end()) masks += "# " + note->second + "\n";
         masks += "Mask " + SceneQuoted(name) + " \"image\" \"string filename\" " + SceneQuoted(file) + "\n";
     }
 
@@ -132,9 +133,11 @@ std::vector<std::string> SaveLiveScene(const LiveScene &live, const std::string 
     out.append(text, pos, std::string::npos);
     if (!out.empty() && out.back() != '\n') out += '\n';
     std::string edits;
-    for (const auto &texture : live.EditableTextures())
-        for (const auto &e : live.EditStack(texture).edits)
+    for (const auto &texture : live.EditableTextures()) {
+        auto own = options.stacks.find(texture);
+        for (const auto &e : own != options.stacks.end() ? own->second : live.EditStack(texture).edits)
             edits += "Edit " + SceneQuoted(texture) + " " + SceneQuoted(e.type) + ParamsText(e.params) + "\n";
+    }
     if (!masks.empty() || !edits.empty())
         out += "\n# The edits (and the masks set live) as bendrt's live scene held them when it saved.\n" + masks + edits;
     WriteAtomically(target.string(), [&](const std::string &tmp) {

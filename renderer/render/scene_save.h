@@ -4,6 +4,7 @@
 // files beside it with `Mask "name" "image"` directives. `bendrt render` of the saved file gives
 // the live scene's image (same spp and seed): every number is written exactly.
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,13 @@ namespace bendrt {
 // itself) through a temporary file and a rename. Returns the files written, the scene first.
 // Throws UserError: a scene not read from a file, an Edit or changed directive in an included
 // file, a change to the default material.
-std::vector<std::string> SaveLiveScene(const LiveScene &live, const std::string &path);
+struct SaveOptions {
+    // Stacks to write instead of the live ones, by texture (the studio's while it shows a
+    // texture unedited, and the scene its judge compares against).
+    std::map<std::string, std::vector<EditEntity>> stacks;
+    // A comment line written above a live mask's directive (how the studio computed it).
+    std::map<std::string, std::string> maskNotes;
+};
+std::vector<std::string> SaveLiveScene(const LiveScene &live, const std::string &path, const SaveOptions &options = {});
 
 }  // namespace bendrt
