@@ -13,10 +13,11 @@ std::optional<std::string> EventStream::Subscriber::Next(int ms) {
     return e;
 }
 
-std::shared_ptr<EventStream::Subscriber> EventStream::Subscribe() {
+std::shared_ptr<EventStream::Subscriber> EventStream::Subscribe(const std::string &first) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (closed_ || subscribers_.size() >= kSubscriberLimit) return nullptr;
     auto s = std::make_shared<Subscriber>();
+    if (!first.empty()) s->queue_.push_back(first);
     subscribers_.insert(s);
     return s;
 }
@@ -26,8 +27,12 @@ void EventStream::Unsubscribe(const std::shared_ptr<Subscriber> &s) {
     subscribers_.erase(s);
 }
 
+std::string EventStream::Text(const std::string &event, const std::string &data) {
+    return "event: " + event + "\ndata: " + data + "\n\n";
+}
+
 void EventStream::Publish(const std::string &event, const std::string &data) {
-    const std::string text = "event: " + event + "\ndata: " + data + "\n\n";
+    const std::string text = Text(event, data);
     std::lock_guard<std::mutex> lock(mutex_);
     for (const auto &s : subscribers_) {
         {

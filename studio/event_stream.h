@@ -32,10 +32,13 @@ class EventStream {
     static constexpr size_t kQueueLimit = 64;   // events kept per subscriber
     static constexpr size_t kSubscriberLimit = 8;  // open pages
 
-    // nullptr when kSubscriberLimit pages are open already.
-    std::shared_ptr<Subscriber> Subscribe();
+    // nullptr when kSubscriberLimit pages are open already. `first` (SSE text, e.g. the latest
+    // frame's event) is the new subscriber's first event: a page that opens after the preview
+    // converged still sees it.
+    std::shared_ptr<Subscriber> Subscribe(const std::string &first = "");
     void Unsubscribe(const std::shared_ptr<Subscriber> &s);
     // `data` is one line of JSON.
+    static std::string Text(const std::string &event, const std::string &data);
     void Publish(const std::string &event, const std::string &data);
     // Wakes every subscriber for good (the server stops).
     void Close();

@@ -92,11 +92,14 @@ void Routes(httplib::Server &svr, StudioSession &session, const std::string &tok
     });
     for (const StudioPageFile &file : StudioPageFiles()) {
         const std::string route = std::string(file.name) == "index.html" ? "/" : "/" + std::string(file.name);
-        svr.Get(route, [file](const httplib::Request &, httplib::Response &res) {
+        // The page's own references carry the token ({{token}}: hex digits, nothing to escape).
+        std::string content(file.content, file.size);
+        for (size_t at; (at = content.find("{{token}}")) != std::string::npos;) content.replace(at, 9, token);
+        svr.Get(route, [file, content](const httplib::Request &, httplib::Response &res) {
             res.set_header("Content-Security-Policy",
                            "default-src 'self'; img-src 'self' blob: data:; style-src 'self'; script-src 'self'; connect-src 'self'");
             res.set_header("Cache-Control", "no-store");
-            res.set_content(std::string(file.content, file.size), file.mime);
+            res.set_content(content, file.mime);
         });
     }
     svr.Get("/api/state", Guard([&](const auto &, auto &res) { SendJson(res, session.State()); }));
@@ -136,7 +139,7 @@ void Routes(httplib::Server &svr, StudioSession &session, const std::string &tok
                 SendPng(res, ReadWhole(p));
             }));
     svr.Get("/api/events", [&](const httplib::Request &, httplib::Response &res) {
-        auto sub = session.Events().Subscribe();
+        auto sub = session.Events().Subscribe(session.LatestFrameEvent());
         if (!sub) {
             SendJson(res, {{"error", "too many open pages"}}, 503);
             return;

@@ -278,6 +278,11 @@ StudioFrame StudioSession::LatestFrame() {
     return frame_;
 }
 
+std::string StudioSession::LatestFrameEvent() {
+    std::lock_guard<std::mutex> l(frameMutex_);
+    return frameEvent_;
+}
+
 void StudioSession::PreviewLoop() {
     const int target = config_.previewSpp > 0 ? config_.previewSpp : sceneSpp_;
     std::vector<RGB> sum;
@@ -329,14 +334,14 @@ void StudioSession::PreviewLoop() {
             f.png = std::move(png);
             frame_ = f;
         }
-        events_.Publish("frame", json{{"id", f.id},
-                                      {"generation", f.generation},
-                                      {"spp", f.spp},
-                                      {"target", target},
-                                      {"seconds", f.seconds},
-                                      {"width", w},
-                                      {"height", h}}
-                                     .dump());
+        const std::string data = json{{"id", f.id},         {"generation", f.generation}, {"spp", f.spp}, {"target", target},
+                                      {"seconds", f.seconds}, {"width", w},                 {"height", h}}
+                                     .dump();
+        {
+            std::lock_guard<std::mutex> l(frameMutex_);
+            frameEvent_ = EventStream::Text("frame", data);
+        }
+        events_.Publish("frame", data);
     }
 }
 

@@ -69,6 +69,7 @@ class StudioSession {
     uint64_t SetUnedited(const std::string &texture, bool unedited);
 
     StudioFrame LatestFrame();
+    std::string LatestFrameEvent();  // its "frame" event as SSE text ("" before the first)
     std::string TexturePng(const std::string &texture);  // what strokes are painted on
     std::string MaskPng(const std::string &name);
 
@@ -144,6 +145,7 @@ class StudioSession {
     uint64_t generation_ = 1, frameId_ = 0;
     std::chrono::steady_clock::time_point changedAt_;
     StudioFrame frame_;
+    std::string frameEvent_;
     std::thread preview_;
 
     std::mutex jobsMutex_;

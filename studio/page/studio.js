@@ -284,7 +284,26 @@ strokeCanvas.addEventListener('pointerdown', (e) => { painting = true; last = nu
 strokeCanvas.addEventListener('pointermove', (e) => { if (painting) paintTo(canvasPoint(e)); });
 strokeCanvas.addEventListener('pointerup', () => { painting = false; last = null; });
 $('clear-strokes').addEventListener('click', () => strokeCanvas.getContext('2d').clearRect(0, 0, strokeCanvas.width, strokeCanvas.height));
-$('show-mask').addEventListener('change', () => { $('mask-overlay').hidden = !$('show-mask').checked || !$('mask-overlay').src; });
+$('show-mask').addEventListener('change', () => { $('mask-overlay').hidden = !$('show-mask').checked || !$('mask-overlay').dataset.mask; });
+
+// The mask (grey alpha from /api/mask.png) as a yellow tint over the texture: alpha 0.6 at α = 1.
+async function drawMask(name, version) {
+  const img = new Image();
+  await new Promise((ok, fail) => { img.onload = ok; img.onerror = fail; img.src = url('/api/mask.png', { name, v: version }); });
+  const o = $('mask-overlay');
+  o.width = img.naturalWidth;
+  o.height = img.naturalHeight;
+  const g = o.getContext('2d');
+  g.drawImage(img, 0, 0);
+  const d = g.getImageData(0, 0, o.width, o.height);
+  for (let i = 0; i < d.data.length; i += 4) {
+    const a = d.data[i];
+    d.data[i] = 255; d.data[i + 1] = 210; d.data[i + 2] = 0; d.data[i + 3] = Math.round(a * 0.6);
+  }
+  g.putImageData(d, 0, 0);
+  o.dataset.mask = name;
+  o.hidden = !$('show-mask').checked;
+}
 
 function loadStrokeTexture() {
   const name = $('stroke-texture').value;
@@ -295,7 +314,7 @@ function loadStrokeTexture() {
   img.onload = () => textureCanvas.getContext('2d').drawImage(img, 0, 0);
   img.src = url('/api/texture.png', { texture: name });
   $('mask-overlay').hidden = true;
-  $('mask-overlay').removeAttribute('src');
+  delete $('mask-overlay').dataset.mask;
 }
 $('stroke-texture').addEventListener('change', loadStrokeTexture);
 
@@ -309,10 +328,7 @@ $('compute-mask').addEventListener('click', async () => {
       blob, 'image/png');
     box.textContent = 'started';
     watchJob(job, box, async (r) => {
-      const o = $('mask-overlay');
-      o.src = url('/api/mask.png', { name, v: job });
-      o.hidden = !$('show-mask').checked;
-      o.dataset.mask = name;
+      await drawMask(name, job);
       box.textContent = `mask "${name}" ${r.width}×${r.height} in ${r.seconds.toFixed(2)} s${r.cached ? ' (cached)' : ''}` +
         (r.warnings.length ? '\n' + r.warnings.join('\n') : '');
       await refreshState();
