@@ -301,6 +301,15 @@ foreach(t bendrt_tests bendrt_oiio_tests)
   add_dependencies(bendrt_all_tests ${t})
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+# The studio's tests: its HTTP server through pytest (Debian's python3, standard library only),
+# and its page in headless Chromium through Node.js and puppeteer-core (scripts/setup.sh full
+# installs it into ${BENDRT_DATA_DIR}/npm-studio; the test is in the full run only).
+if(GTest_FOUND AND NOT BENDRT_TEST_FILES)
+  set(STUDIO_TEST_ENV "BENDRT_EXECUTABLE=$<TARGET_FILE:bendrt>;BENDRT_SOURCE_DIR=${CMAKE_SOURCE_DIR};BENDRT_NODE_PREFIX=${BENDRT_DATA_DIR}/npm-studio")
+  add_test(NAME Studio.test_studio_http COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/studio/test_studio_http.py)
+  add_test(NAME Studio.browser COMMAND node ${CMAKE_SOURCE_DIR}/tests/studio/browser_test.mjs)
+  set_tests_properties(Studio.test_studio_http Studio.browser PROPERTIES TIMEOUT 600 ENVIRONMENT "${STUDIO_TEST_ENV}")
+endif()
 # The Python module's tests (pytest from Debian's python3-pytest), one CTest test per file.
 if(BENDRT_PYTHON_BUILT AND NOT BENDRT_TEST_FILES)
   add_dependencies(bendrt_all_tests bendrt_python)

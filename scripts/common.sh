@@ -13,11 +13,11 @@ export CCACHE_BASEDIR="$ROOT"
 SLOW_TESTS='StrokeMaskBtf\.BakedMaterialAgainstTheMatgenMask|CortexSpotlight\.|StrokeMaskEvaluation\.|Slurm\.|BtfGroundTruth\.'
 # What the quick run (test.sh) leaves to --full: the slow tests, and those that need what only
 # the full set-up installs (chromium for the report page).
-FULL_ONLY_TESTS="$SLOW_TESTS|Compare\.SphereDisagreesAtGrazingAnglesAndTheReportLoadsInChromium"
+FULL_ONLY_TESTS="$SLOW_TESTS|Compare\.SphereDisagreesAtGrazingAnglesAndTheReportLoadsInChromium|Studio\.browser"
 # The tests left out under every sanitizer (3-15x slower there): the slow ones, and those over 3 s
 # in Release that repeat at large sizes (dense solves, bakes, learned banks) code the others
 # exercise. Kept under ASan although it takes 10 s: Parser.EveryProjectSceneParsesAndLoads.
-SANITIZER_SLOW_TESTS="$SLOW_TESTS|BtfBake\.ReliefShadows|CortexCli\.LearnBank|CortexOperators\.BandpassLearnsBend|CortexOperators\.EdgeKernelIsTheMean|AppProp\.NystromWithEveryTexel"
+SANITIZER_SLOW_TESTS="$SLOW_TESTS|Studio\.browser|BtfBake\.ReliefShadows|CortexCli\.LearnBank|CortexOperators\.BandpassLearnsBend|CortexOperators\.EdgeKernelIsTheMean|AppProp\.NystromWithEveryTexel"
 
 # cmake_configure BUILD_DIR [CMAKE_ARGS...]: Ninja for a new build tree; an existing one keeps the
 # generator it was made with.

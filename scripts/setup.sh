@@ -4,7 +4,8 @@
 # machine that has everything runs no apt command at all.
 #   demo   what builds bendrt (and its Python module) and renders the demo (scripts/demo.sh)
 #   test   + GoogleTest, pytest and the tests' data (scripts/test.sh)
-#   full   + clang-14 (sanitizers, fuzzers), chromium (the report's page test), Slurm (the cluster
+#   full   + clang-14 (sanitizers, fuzzers), chromium (the report's page test and the studio's
+#          browser test, with puppeteer-core from npm), Slurm (the cluster
 #          test), Google Benchmark (the benchmarks are built) (scripts/test.sh --full, CI)
 #   bench  + Google Benchmark and numpy (the BTF benchmarks' peer)
 set -euo pipefail
@@ -82,3 +83,20 @@ extract_package assimp-testmodels usr/share/assimp/models/glTF2
 #   held-out images of the cortex operators (bendrt cortex learn); only its data folder kept.
 extract_package python3-skimage usr/lib/python3/dist-packages/skimage/data/brick.png \
   usr/lib/python3/dist-packages/skimage/data
+#   puppeteer-core from the npm registry (the studio's browser test drives Debian's chromium with
+#   it), installed from tests/studio's lock file into $BENDRT_DATA/npm-studio, outside the checkout;
+#   again only when the lock file changed.
+if [ "$GROUP" = full ]; then
+  NPM_DIR="$CACHE/npm-studio"
+  LOCK="$ROOT/tests/studio/package-lock.json"
+  if ! cmp -s "$LOCK" "$NPM_DIR/package-lock.json" || [ ! -d "$NPM_DIR/node_modules/puppeteer-core" ]; then
+    if ! command -v npm >/dev/null; then  # Debian's Node.js where the machine has none of its own
+      SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+      $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
+    fi
+    echo "setup: npm ci puppeteer-core into $NPM_DIR" >&2
+    rm -rf "$NPM_DIR" && mkdir -p "$NPM_DIR"
+    cp "$ROOT/tests/studio/package.json" "$LOCK" "$NPM_DIR/"
+    (cd "$NPM_DIR" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+  fi
+fi

@@ -190,6 +190,7 @@ int StudioSession::StartMask(const std::string &texture, const std::string &meth
         bool cached = false;
         const auto start = std::chrono::steady_clock::now();
         StrokeMaskResult r = CachedStrokeMask(m, material, labels, options, &cached);
+        if (cached) JobStage(job, "read from the mask cache");
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         {
             SceneChange change(*this);

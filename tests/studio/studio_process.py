@@ -25,8 +25,10 @@ class Studio:
             with open(self.scene, "w") as f:
                 f.write(scene_text)
         self.output = os.path.join(self.dir, "out")
+        # A mask cache of its own: a first mask is computed, not read from an earlier run's.
+        env = dict(os.environ, BENDRT_CACHE_DIR=os.path.join(self.dir, "cache"))
         self.proc = subprocess.Popen([BENDRT, "studio", self.scene, "--port", "0", "--output", self.output] + list(args),
-                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
         line = self.proc.stdout.readline()
         m = re.search(r"(http://127\.0\.0\.1:(\d+))/\?token=([0-9a-f]+)", line)
         if not m:

@@ -147,7 +147,8 @@ def test_a_flood_neither_crashes_it_nor_grows_its_memory(studio):
     assert studio.proc.poll() is None
     assert studio.request("GET", "/api/jobs")[0] == 200
     print("RSS before %d kB, after 4000 requests %d kB" % (before, after))
-    assert after - before < 16 * 1024
+    if "ASAN_OPTIONS" not in os.environ:  # AddressSanitizer keeps freed memory in quarantine
+        assert after - before < 16 * 1024
 
 
 def test_frames_follow_a_change(studio):
@@ -187,7 +188,10 @@ def test_mask_from_strokes_is_set_live(studio):
     assert status == 200
     job = studio.wait_job(r["job"])
     assert job["state"] == "done", job
-    assert job["result"]["width"] == w and "svm" in job["stage"]
+    assert job["result"]["width"] == w and "svm" in job["stage"] and not job["result"]["cached"]
+    again = studio.wait_job(studio.json("POST", "/api/mask", png, content_type="image/png",
+                                        params={"texture": "leather", "method": "svm", "name": "cells"})[1]["job"])
+    assert again["result"]["cached"] and again["stage"] == "read from the mask cache"
     status, mask = studio.request("GET", "/api/mask.png", params={"name": "cells"})
     assert status == 200 and mask[:8] == b"\x89PNG\r\n\x1a\n"
     _, st = studio.json("GET", "/api/state")
