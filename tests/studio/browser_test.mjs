@@ -174,7 +174,7 @@ try {
 
   if (shots) {
     fs.mkdirSync(shots, { recursive: true });
-    await page.screenshot({ path: path.join(shots, 'studio.png'), fullPage: true });
+    await page.screenshot({ path: path.join(shots, 'studio.jpg'), type: 'jpeg', quality: 80, fullPage: true });
   }
   assert.deepEqual(pageErrors, []);
   console.log('browser test: passed');
