@@ -271,7 +271,7 @@ foreach(src ${TEST_SOURCES})
   endif()
 endforeach()
 add_library(bendrt_test_util OBJECT ${TEST_COMMON_SOURCES})
-target_link_libraries(bendrt_test_util PUBLIC bendrt_renderer GTest::gtest)
+target_link_libraries(bendrt_test_util PUBLIC bendrt_renderer bendrt_studio GTest::gtest)
 target_compile_definitions(bendrt_test_util PUBLIC
     BENDRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     BENDRT_BINARY="$<TARGET_FILE:bendrt>"

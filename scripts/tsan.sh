@@ -7,7 +7,7 @@
 # assets. Any report fails it. BENDRT_TSAN_TESTS=all builds and runs every test file instead.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/tsan_env.sh"
-FILES="thread_safety_test;file_cache_test;cli_test;factor_matrix_test;dfmf_btf_test;turntable_test"
+FILES="thread_safety_test;file_cache_test;cli_test;factor_matrix_test;dfmf_btf_test;turntable_test;studio_parts_test"
 [ "${BENDRT_TSAN_TESTS:-}" = all ] && FILES=""
 tsan_configure -DBENDRT_TEST_FILES="$FILES"
 copy_assets "$TSAN_BUILD"

@@ -142,6 +142,30 @@ TEST(LiveScene, RenderOptionsChangeBetweenRendersAsOnTheCommandLine) {
     EXPECT_EQ(live.Scene().GetSampler().SamplesPerPixel(), 4);
 }
 
+// The studio's preview: a resolution option renders what the scene file with that Film
+// resolution renders (camera and sampler made for it), and leaving it out returns to the Film's.
+TEST(LiveScene, AResolutionOptionRendersWhatThatFilmRenders) {
+    LiveScene live(ParseSceneString(Scene(""), "live.pbrt", "."), RenderOptions{});
+    RenderOptions o;
+    o.resolution = Point2i{24, 16};
+    o.spp = 2;
+    std::string text = Scene("");
+    const std::string film = R"(Film "rgb" "integer xresolution" 48 "integer yresolution" 32)";
+    ASSERT_NE(text.find(film), std::string::npos);
+    text.replace(text.find(film), film.size(), R"(Film "rgb" "integer xresolution" 24 "integer yresolution" 16)");
+    RenderOptions fo;
+    fo.spp = 2;
+    fo.quiet = true;
+    LiveScene small(ParseSceneString(text, "small.pbrt", "."), fo);
+    const auto preview = Pixels(live, o);
+    EXPECT_EQ(preview.size(), 24u * 16u);
+    EXPECT_TRUE(Same(preview, Pixels(small, fo)));
+    EXPECT_TRUE(Same(Pixels(live), Fresh("")));
+    EXPECT_EQ(live.Scene().Resolution().x, 48);
+    o.resolution = Point2i{0, 16};
+    EXPECT_THROW(Pixels(live, o), UserError);
+}
+
 // A named diffuse material on the left quad, and an anonymous mix of it on the right one.
 std::string MaterialScene(const std::string &reflectance) {
     return test::SmallLitSceneHead() + R"(MakeNamedMaterial "m" "string type" "diffuse" "rgb reflectance" )" + reflectance + R"(
