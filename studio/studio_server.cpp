@@ -173,6 +173,12 @@ int RunStudio(const StudioServerOptions &o) {
 
     httplib::Server svr;
     svr.new_task_queue = [] { return new BoundedThreadPool(kWorkerThreads, kQueuedConnections); };
+    // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a second studio on the
+    // same port would bind too and the kernel would share the connections between the two.
+    svr.set_socket_options([](socket_t sock) {
+        int yes = 1;
+        setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    });
     svr.set_payload_max_length(kMaxBody);
     svr.set_read_timeout(5, 0);
     svr.set_write_timeout(5, 0);

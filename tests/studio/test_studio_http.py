@@ -47,6 +47,13 @@ def test_every_request_needs_the_token(studio):
     assert urllib.request.urlopen(req).status == 200
 
 
+def test_a_port_in_use_is_an_error(studio):
+    p = subprocess.run([BENDRT, "studio", studio.scene, "--port", str(studio.port)], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 1
+    assert "cannot listen on 127.0.0.1:%d" % studio.port in p.stderr
+    assert studio.request("GET", "/api/jobs")[0] == 200
+
+
 def test_state_lists_textures_and_the_operators_rows(studio):
     status, st = studio.json("GET", "/api/state")
     assert status == 200
