@@ -55,7 +55,8 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 add_link_options(-Wl,--as-needed)
 
 # --- platform: loading libbendrt_heavy.so on demand (below editops, materials and renderer) ---
-add_library(bendrt_platform STATIC platform/on_demand_library.cpp platform/cpu_features.cpp platform/executable_path.cpp)
+add_library(bendrt_platform STATIC platform/on_demand_library.cpp platform/cpu_features.cpp platform/executable_path.cpp
+    platform/build_identity.cpp)
 target_include_directories(bendrt_platform PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(bendrt_platform PUBLIC ${CMAKE_DL_LIBS})
 

@@ -1,5 +1,5 @@
 // bendrt mask METHOD MATERIAL --strokes STROKES.png -o MASK.png [--stages DIR] [--seed S]
-//             [--flow deepflow|dis|farneback|dualtvl1] [--truth TRUE.png] [--quiet]
+//             [--flow deepflow|dis|farneback|dualtvl1] [--truth TRUE.png] [--fallback svm] [--quiet]
 // A mask from a few strokes (thesis Ch. 3): METHOD pushpins (the pipeline), svm (the raw
 // classification) or appprop (An & Pellacini 2008); MATERIAL an SVBRDF EXR or a .btf.
 #include <opencv2/imgproc.hpp>
@@ -22,7 +22,7 @@ namespace bendrt {
 namespace {
 
 struct MaskArgs {
-    std::string method, material, strokes, output, stages, flow = "deepflow", truth;
+    std::string method, material, strokes, output, stages, flow = "deepflow", truth, fallback;
     uint64_t seed = 1;
     bool quiet = false;
 };
@@ -110,6 +110,8 @@ int RunMask(const MaskArgs &a) {
         if (!a.quiet) std::fprintf(stderr, "  %-14s %7.2f s  %s\n", stage.c_str(), sec, summary.c_str());
     };
     StrokeMaskResult r = ComputeStrokeMask(method, m, s, o);
+    if (r.fallback && a.fallback != "svm")
+        throw UserError("mask: pushpins could not build a tile mask: " + *r.fallback + "; nothing written (--fallback svm writes the SVM mask instead)");
     for (const auto &wmsg : r.warnings) Warning(wmsg);
     WriteAlpha(a.output, w, h, r.alpha);
     if (!a.stages.empty()) {
@@ -166,6 +168,9 @@ void AddMaskCommand(CLI::App &app, int *exitCode) {
     cmd->add_option("--seed", a->seed, "seed of the SVM folds and sample choice, AppProp landmarks (default 1)");
     cmd->add_option("--flow", a->flow, "optical flow of pushpins: deepflow (default), dis, farneback, dualtvl1");
     cmd->add_option("--truth", a->truth, "ground-truth mask: print IoU and mean |alpha - truth|");
+    cmd->add_option("--fallback", a->fallback,
+                    "svm: where pushpins finds no lattice, write the SVM mask with a warning (default: an error)")
+        ->check(CLI::IsMember({"svm"}));
     cmd->add_flag("--quiet", a->quiet, "no progress");
     cmd->callback(GuardedCallback(exitCode, [a] { return RunMask(*a); }));
 }

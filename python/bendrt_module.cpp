@@ -66,7 +66,8 @@ PYBIND11_MODULE(_bendrt, m) {
         return l;
     });
     m.def("stroke_mask",
-          [](const std::string &method, py::object material, const std::string &strokes, uint64_t seed) {
+          [](const std::string &method, py::object material, const std::string &strokes, uint64_t seed,
+             const std::string &fallback) {
               return Guarded([&] {
                   const MaskType *type = MaskTypeRegistry().Find(method);
                   if (!type || !type->strokeMethod)
@@ -88,11 +89,14 @@ PYBIND11_MODULE(_bendrt, m) {
                       py::gil_scoped_release nogil;
                       r = CachedStrokeMask(*type->strokeMethod, mm, labels, options, &cached);
                   }
+                  if (r.fallback && fallback != "svm")
+                      throw UserError("mask: pushpins could not build a tile mask: " + *r.fallback +
+                                      " (fallback=\"svm\" returns the SVM mask instead)");
                   for (const auto &w : r.warnings) Warning("mask: " + w);
                   return ImageArray(mm.features.Width(), mm.features.Height(), 1, r.alpha.data());
               });
           },
-          py::arg("method"), py::arg("material"), py::arg("strokes"), py::arg("seed") = 1);
+          py::arg("method"), py::arg("material"), py::arg("strokes"), py::arg("seed") = 1, py::arg("fallback") = "");
     m.def("compare",
           [](const std::string &scene, const std::string &texture, const std::string &edit, std::optional<int> spp,
              std::optional<int> seed) {

@@ -149,8 +149,9 @@ int StudioSession::StartFullRender() {
 }
 
 int StudioSession::StartMask(const std::string &texture, const std::string &method, const std::string &name,
-                             const std::string &strokesPng) {
+                             const std::string &strokesPng, const std::string &fallback) {
     CheckName(name, "mask");
+    if (!fallback.empty() && fallback != "svm") throw StudioError(400, "mask: fallback \"" + fallback + "\": only \"svm\"", "fallback");
     const MaskType *type = MaskTypeRegistry().Find(method);
     if (!type || !type->strokeMethod)
         throw StudioError(400, "mask: unknown method \"" + method + "\" (methods: " + StrokeMaskTypeList() + ")", "method");
@@ -191,6 +192,9 @@ int StudioSession::StartMask(const std::string &texture, const std::string &meth
         const auto start = std::chrono::steady_clock::now();
         StrokeMaskResult r = CachedStrokeMask(m, material, labels, options, &cached);
         if (cached) JobStage(job, "read from the mask cache");
+        if (r.fallback && fallback != "svm")
+            throw UserError("mask: pushpins could not build a tile mask: " + *r.fallback +
+                            "; nothing set (tick \"fall back to svm\" to use the SVM mask instead)");
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         {
             SceneChange change(*this);

@@ -121,7 +121,8 @@ void Routes(httplib::Server &svr, StudioSession &session, const std::string &tok
     svr.Get("/api/mask.png", Guard([&](const auto &req, auto &res) { SendPng(res, session.MaskPng(Param(req, "name"))); }));
     svr.Post("/api/render", Guard([&](const auto &, auto &res) { SendJson(res, {{"job", session.StartFullRender()}}); }));
     svr.Post("/api/mask", Guard([&](const auto &req, auto &res) {
-                 SendJson(res, {{"job", session.StartMask(Param(req, "texture"), Param(req, "method"), Param(req, "name"), req.body)}});
+                 const std::string fallback = req.has_param("fallback") ? req.get_param_value("fallback") : "";
+                 SendJson(res, {{"job", session.StartMask(Param(req, "texture"), Param(req, "method"), Param(req, "name"), req.body, fallback)}});
              }));
     svr.Post("/api/judge", Guard([&](const auto &req, auto &res) { SendJson(res, {{"job", session.StartJudge(Body(req))}}); }));
     svr.Get("/api/jobs", Guard([&](const auto &, auto &res) { SendJson(res, session.Jobs()); }));

@@ -76,9 +76,10 @@ class StudioSession {
     // Jobs: each returns its id at once; "job" events report stages, the end, files and results.
     int StartFullRender();
     // Strokes (red foreground, blue background, as `bendrt mask`) on `texture` as a PNG; the
-    // mask is set live as `name` when done.
+    // mask is set live as `name` when done. Where pushpins finds no lattice the job fails with
+    // the reason, unless `fallback` is "svm" (then the SVM mask, with the reason as a warning).
     int StartMask(const std::string &texture, const std::string &method, const std::string &name,
-                  const std::string &strokesPng);
+                  const std::string &strokesPng, const std::string &fallback = "");
     int StartJudge(const nlohmann::json &request);  // {texture, edit: index}
     nlohmann::json Jobs();
     // Writes the scene (`name` in the scene's directory) as SaveLiveScene does; returns the files.

@@ -100,19 +100,34 @@ TEST(MaskCli, BadInputIsAOneLineErrorAndLeavesNoOutput) {
     EXPECT_NE(r.err.find("-o must name a .png"), std::string::npos) << r.err;
 }
 
-TEST(MaskCli, NoRepetitionFallsBackToTheSvmMaskWithAWarning) {
+TEST(MaskCli, NoLatticeIsAnErrorUnlessTheSvmFallbackIsAskedFor) {
     // Steel's R_d is zero and its R_s constant: the lightness has no pattern to find.
     const std::string dir = test::TempDir("mask-steel");
-    auto p = test::RunBendrt("mask pushpins " + Asset("steel.exr") + " --strokes " + Asset("steel.strokes.png") + " -o " + dir +
-                             "/p.exr --quiet");
+    const std::string args = "mask pushpins " + Asset("steel.exr") + " --strokes " + Asset("steel.strokes.png") + " -o " + dir;
+    auto refused = test::RunBendrt(args + "/p.exr --quiet");
+    EXPECT_EQ(refused.exitCode, 1);
+    EXPECT_NE(refused.err.find("Error: mask: pushpins could not build a tile mask: no repetition found in the lightness of R_s "
+                               "(R_d is constant); nothing written (--fallback svm writes the SVM mask instead)"),
+              std::string::npos)
+        << refused.err;
+    EXPECT_FALSE(fs::exists(dir + "/p.exr"));
+    auto p = test::RunBendrt(args + "/p.exr --quiet --fallback svm");
     auto s = test::RunBendrt("mask svm " + Asset("steel.exr") + " --strokes " + Asset("steel.strokes.png") + " -o " + dir +
                              "/s.exr --quiet");
     ASSERT_EQ(p.exitCode, 0) << p.err;
     ASSERT_EQ(s.exitCode, 0) << s.err;
-    EXPECT_NE(p.err.find("no repetition found in the lightness of R_s (R_d is constant); the mask is the SVM classification"),
+    EXPECT_NE(p.err.find("Warning: pushpins: no repetition found in the lightness of R_s (R_d is constant); the mask is the SVM "
+                         "classification"),
               std::string::npos)
         << p.err;
     EXPECT_EQ(test::ReadImagePixels(dir + "/p.exr"), test::ReadImagePixels(dir + "/s.exr"));
+    auto bad = test::RunBendrt(args + "/q.exr --quiet --fallback appprop");
+    EXPECT_EQ(bad.exitCode, 2) << bad.err;
+    // A material with a lattice needs no fallback: the flag changes nothing there.
+    auto mesh = test::RunBendrt("mask pushpins " + Asset("mesh.exr") + " --strokes " + Asset("mesh.strokes.png") + " -o " + dir +
+                                "/m.exr --quiet --fallback svm");
+    ASSERT_EQ(mesh.exitCode, 0) << mesh.err;
+    EXPECT_EQ(mesh.err.find("Warning"), std::string::npos) << mesh.err;
 }
 
 TEST(MaskScene, PushpinsRowEqualsTheCliMaskAndIsCachedOnDisk) {
@@ -150,16 +165,34 @@ TEST(MaskScene, PushpinsRowEqualsTheCliMaskAndIsCachedOnDisk) {
     EXPECT_TRUE(cached);
     CachedStrokeMask(StrokeMaskMethod::Svm, m, s, StrokeMaskOptions{}, &cached);
     EXPECT_FALSE(cached);
-    // A warning (steel: no repetition) comes back with the cached mask.
+    // A fallback (steel: no repetition) is never cached: the second call computes again.
     MaskMaterial steel = LoadMaskMaterial(Asset("steel.exr"));
     StrokeLabels ss = ReadStrokes(Asset("steel.strokes.png"), 256, 256);
+    const auto entries = count();
     auto first = CachedStrokeMask(StrokeMaskMethod::Pushpins, steel, ss, StrokeMaskOptions{}, &cached);
     EXPECT_FALSE(cached);
+    ASSERT_TRUE(first.fallback);
     auto again = CachedStrokeMask(StrokeMaskMethod::Pushpins, steel, ss, StrokeMaskOptions{}, &cached);
-    EXPECT_TRUE(cached);
+    EXPECT_FALSE(cached);
+    EXPECT_EQ(count(), entries);
     ASSERT_EQ(first.warnings.size(), 1u);
     EXPECT_EQ(again.warnings, first.warnings);
     EXPECT_EQ(again.alpha, first.alpha);
+    // In a scene the fallback renders, warned at its Mask directive.
+    {
+        fs::copy_file(Asset("steel.exr"), dir + "/steel.exr");
+        fs::copy_file(Asset("steel.strokes.png"), dir + "/steel-strokes.png");
+        test::CaptureDiagnostics diag;
+        RenderScene sc(ParseSceneString("WorldBegin\nTexture \"s\" \"spectrum\" \"svbrdf\" \"string filename\" \"steel.exr\"\n"
+                                        "Mask \"m\" \"pushpins\" \"string texture\" \"s\" \"string strokes\" \"steel-strokes.png\"\n"
+                                        "Edit \"s\" \"bend\" \"string band\" \"roughen\" \"float gain\" 2 \"string mask\" \"m\" \"string group\" \"Rs\"\n",
+                                        "steel.pbrt", dir),
+                       RenderOptions{});
+        bool warned = false;
+        for (const auto &line : diag.lines)
+            warned |= line.find("steel.pbrt:3:1: pushpins: no repetition found") != std::string::npos;
+        EXPECT_TRUE(warned);
+    }
     // Errors point at the parameter.
     auto e = test::ErrorsOf([&] {
         RenderScene sc(ParseSceneString(head + "Mask \"m\" \"pushpins\" \"string texture\" \"nope\" \"string strokes\" \"strokes.png\"\n" + edit,

@@ -45,11 +45,15 @@ TEST_P(StrokeMaskEvaluation, PushpinsBeatsTheBaselines) {
                 }
     double iou[3], mae[3];
     std::vector<std::string> warnings;
+    bool fellBack = false;
     for (StrokeMaskMethod method : {StrokeMaskMethod::Svm, StrokeMaskMethod::AppProp, StrokeMaskMethod::Pushpins}) {
         StrokeMaskResult res = ComputeStrokeMask(method, m, s, StrokeMaskOptions{});
         iou[int(method)] = MaskIoU(res.alpha, r.mask);
         mae[int(method)] = MaskMeanAbsoluteError(res.alpha, r.mask);
-        if (method == StrokeMaskMethod::Pushpins) warnings = res.warnings;
+        if (method == StrokeMaskMethod::Pushpins) {
+            warnings = res.warnings;
+            fellBack = res.fallback.has_value();
+        }
     }
     const int P = int(StrokeMaskMethod::Pushpins), S = int(StrokeMaskMethod::Svm), A = int(StrokeMaskMethod::AppProp);
     std::printf("| %s | %s | %.4f / %.4f | %.4f / %.4f | %.4f / %.4f |\n", c.pattern, c.deformed ? "bulge + fold" : "flat",
@@ -57,10 +61,12 @@ TEST_P(StrokeMaskEvaluation, PushpinsBeatsTheBaselines) {
     if (std::string(c.pattern) == "steel") {
         ASSERT_EQ(warnings.size(), 1u);
         EXPECT_NE(warnings[0].find("no repetition"), std::string::npos) << warnings[0];
+        EXPECT_TRUE(fellBack);
         EXPECT_EQ(iou[P], iou[S]);  // the fallback is the SVM mask
         return;
     }
     EXPECT_TRUE(warnings.empty()) << warnings[0];
+    EXPECT_FALSE(fellBack);
     EXPECT_GE(iou[P], 0.95);
     EXPECT_GT(iou[P], iou[S]);
     EXPECT_GT(iou[P], iou[A]);

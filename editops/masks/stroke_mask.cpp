@@ -70,8 +70,8 @@ void PushpinsFromSvm(const MaskMaterial &m, const StrokeLabels &strokes, const S
     auto periods = EstimateRepetitionPeriods(L, w, h);
     if (!periods) {
         clock.Done("periods", "no repetition in the lightness autocorrelation");
-        r.warnings.push_back("pushpins: no repetition found in the lightness of " + m.lightnessSource +
-                             "; the mask is the SVM classification");
+        r.fallback = "no repetition found in the lightness of " + m.lightnessSource;
+        r.warnings.push_back("pushpins: " + *r.fallback + "; the mask is the SVM classification");
         r.alpha = r.stages.svmAlpha;
         return;
     }
@@ -92,7 +92,8 @@ void PushpinsFromSvm(const MaskMaterial &m, const StrokeLabels &strokes, const S
     r.stages.lattice = DetectLattice(r.stages.response, r.stages.combined, w, h, pin.px, pin.py, o.lattice, &why);
     if (!r.stages.lattice) {
         clock.Done("lattice", "not found: " + why);
-        r.warnings.push_back("pushpins: no repetition found (" + why + "); the mask is the SVM classification");
+        r.fallback = "no lattice found (" + why + ")";
+        r.warnings.push_back("pushpins: " + *r.fallback + "; the mask is the SVM classification");
         r.alpha = r.stages.svmAlpha;
         return;
     }
@@ -105,12 +106,13 @@ void PushpinsFromSvm(const MaskMaterial &m, const StrokeLabels &strokes, const S
     TileMaskResult t;
     try {
         t = BuildTileMask(lat, m.lightness, r.stages.svmAlpha, w, h, o.tiles);
-    } catch (const std::runtime_error &e) {
+    } catch (const TooFewLatticeCells &e) {
         clock.Done("tiles", std::string("failed: ") + e.what());
-        r.warnings.push_back(std::string("pushpins: ") + e.what() + "; the mask is the SVM classification");
+        r.fallback = e.what();
+        r.warnings.push_back("pushpins: " + *r.fallback + "; the mask is the SVM classification");
         r.alpha = r.stages.svmAlpha;
         return;
-    }
+    }  // optical flow and thin-plate-spline failures are errors: they propagate
     r.stages.tileSize = t.tileSize;
     r.stages.modelTile = t.modelLightness;
     r.stages.averageMask = t.averageMask;

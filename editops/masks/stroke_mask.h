@@ -5,8 +5,10 @@
 //            lattice on lightness + pushpin response -> model tile -> optical flow + TPS ->
 //            average tile mask -> recombination -> threshold 0.5, boundary texels at their
 //            area share (Eqs. 3.8-3.11, boundary_area_share.h).
-// When pushpins finds no repetition it returns the SVM mask and says so in `warnings` (a
-// scene still renders; the CLI prints the warning).
+// When pushpins finds no lattice (no repetition, or too few cells of it on the map) it returns the
+// SVM mask, says why in `fallback` and warns; the front ends refuse such a result unless asked to
+// take it (`bendrt mask --fallback svm`), and the disk cache never keeps one. Any other failure
+// (optical flow, thin-plate spline, a missing libbendrt_heavy) is an error.
 #pragma once
 #include <functional>
 #include <optional>
@@ -52,6 +54,7 @@ struct StrokeMaskStages {
 struct StrokeMaskResult {
     std::vector<float> alpha;  // width x height in [0, 1]
     std::vector<std::string> warnings;
+    std::optional<std::string> fallback;  // pushpins only: why it found no lattice (alpha is the SVM's)
     StrokeMaskStages stages;
 };
 

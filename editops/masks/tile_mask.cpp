@@ -147,7 +147,7 @@ TileMaskResult BuildTileMask(const Lattice &L, const std::vector<float> &lightne
     float longest = 0;
     std::vector<Cell> cells = CellsOnTheMap(L, w, h, &longest);
     for (const Cell &c : cells) r.completeTiles += c.complete;
-    if (r.completeTiles < 2) throw std::runtime_error("the lattice has fewer than two complete cells inside the map");
+    if (r.completeTiles < 2) throw TooFewLatticeCells("the lattice has fewer than two complete cells inside the map");
     const int S = std::max(8, int(std::ceil(longest)));
     r.tileSize = S;
     r.tiles = int(cells.size());

@@ -7,6 +7,7 @@
 // model tile; their mean is the average tile mask. Recombination warps it back into every cell
 // (complete or cut by the map's border) and back through the cell's projective map.
 #pragma once
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,13 @@ struct TileMaskOptions {
     FlowMethod flow = FlowMethod::DeepFlow;  // the most accurate on cells (bench/mask_bench.cpp)
     int controlGrid = 7;             // TPS control points per side
     double tpsRegularisation = 50;   // OpenCV's TPS regularisation (texel^2 units)
+};
+
+// The lattice has too few complete cells inside the map to build a model tile: like finding no
+// lattice at all, a reason for pushpins to fall back to the SVM (other failures are errors).
+class TooFewLatticeCells : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
 };
 
 struct TileMaskResult {

@@ -408,21 +408,23 @@ def loads(text, directory="."):
     return Scene(_bendrt.load_string(text, os.fspath(directory)))
 
 
-def mask(method, material, strokes, seed=1):
+def mask(method, material, strokes, seed=1, fallback=None):
     """A mask from strokes (`bendrt mask METHOD MATERIAL --strokes S`): method pushpins, svm or
     appprop; material an SVBRDF EXR or .btf path, or a Texture of a live scene (as it is edited
     now); strokes a red (foreground) / blue (background) image path, or an H x W x 3 array in
-    [0, 1]. Returns alpha, rows x columns float32."""
+    [0, 1]. Returns alpha, rows x columns float32. Where pushpins finds no lattice it raises
+    bendrt.Error, unless fallback="svm" (then the SVM mask, with a bendrt.Warning saying why)."""
+    fallback = fallback or ""
     if isinstance(material, Texture):
         material = (material._scene._live, material.name)
     else:
         material = os.fspath(material)
     if isinstance(strokes, (str, os.PathLike)):
-        return _bendrt.stroke_mask(method, material, os.fspath(strokes), seed)
+        return _bendrt.stroke_mask(method, material, os.fspath(strokes), seed, fallback)
     with tempfile.TemporaryDirectory() as d:
         path = os.path.join(d, "strokes.png")
         _bendrt.write_png(path, np.asarray(strokes, dtype=np.float32))
-        return _bendrt.stroke_mask(method, material, path, seed)
+        return _bendrt.stroke_mask(method, material, path, seed, fallback)
 
 
 def compare(scene, texture, edit, spp=None, seed=None):

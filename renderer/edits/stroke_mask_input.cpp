@@ -1,6 +1,8 @@
 #include "core/image_file.h"
 #include "renderer/edits/stroke_mask_input.h"
 
+#include "platform/build_identity.h"
+
 
 #include <algorithm>
 #include <cmath>
@@ -131,7 +133,8 @@ StrokeLabels ReadStrokes(const std::string &path, int width, int height) {
 StrokeMaskResult CachedStrokeMask(StrokeMaskMethod method, const MaskMaterial &m, const StrokeLabels &s,
                                   const StrokeMaskOptions &o, bool *cached) {
     auto bytes = [](const void *p, size_t n) { return std::string(static_cast<const char *>(p), n); };
-    std::vector<std::string> parts = {"stroke-mask 1", StrokeMaskMethodName(method), std::to_string(o.seed),
+    // The build's identity in the key: a rebuilt pipeline never reads an older one's masks.
+    std::vector<std::string> parts = {"stroke-mask", BENDRT_VERSION_STRING, BuildIdentity(), StrokeMaskMethodName(method), std::to_string(o.seed),
                                       FlowMethodName(o.tiles.flow), std::to_string(s.width) + "x" + std::to_string(s.height),
                                       bytes(s.label.data(), s.label.size())};
     for (int p = 0; p < m.features.NumPlanes(); ++p) {
@@ -154,6 +157,7 @@ StrokeMaskResult CachedStrokeMask(StrokeMaskMethod method, const MaskMaterial &m
     }
     if (cached) *cached = false;
     StrokeMaskResult r = ComputeStrokeMask(method, m, s, o);
+    if (r.fallback) return r;  // a fallback is never kept: the next run tries again
     for (const auto &w : r.warnings) note += (note.empty() ? "" : "\n") + w;
     MaskDiskCache::Store(key, MaskImage{s.width, s.height, r.alpha}, note);
     return r;

@@ -32,9 +32,10 @@ MaskMaterial LoadMaskMaterial(const std::string &path);
 // name the file.
 StrokeLabels ReadStrokes(const std::string &path, int width, int height);
 
-// ComputeStrokeMask through MaskDiskCache: the key hashes the method, seed, strokes' labels
-// and the material's features and lightness, so a second run with the same inputs reads the
-// result. *cached says whether it did.
+// ComputeStrokeMask through MaskDiskCache: the key hashes the build (BuildIdentity), the method,
+// seed, strokes' labels and the material's features and lightness, so a second run with the
+// same inputs and binary reads the result. *cached says whether it did. A pushpins fallback is
+// returned but never stored.
 StrokeMaskResult CachedStrokeMask(StrokeMaskMethod method, const MaskMaterial &material, const StrokeLabels &strokes,
                                   const StrokeMaskOptions &options, bool *cached);
 

@@ -324,9 +324,11 @@ $('compute-mask').addEventListener('click', async () => {
     // Paint is fully opaque or absent: antialiased edges below half alpha are no paint.
     const blob = await new Promise((ok) => strokeCanvas.toBlob(ok, 'image/png'));
     const name = $('mask-name').value;
-    const { job } = await api('POST', '/api/mask', { texture: $('stroke-texture').value, method: $('mask-method').value, name },
-      blob, 'image/png');
+    const params = { texture: $('stroke-texture').value, method: $('mask-method').value, name };
+    if ($('mask-fallback').checked) params.fallback = 'svm';
+    const { job } = await api('POST', '/api/mask', params, blob, 'image/png');
     box.textContent = 'started';
+    box.classList.remove('error');
     watchJob(job, box, async (r) => {
       await drawMask(name, job);
       box.textContent = `mask "${name}" ${r.width}×${r.height} in ${r.seconds.toFixed(2)} s${r.cached ? ' (cached)' : ''}` +

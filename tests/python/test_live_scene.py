@@ -216,6 +216,14 @@ def test_the_clis_mask_and_compare_as_functions(demo):
     inter = np.logical_and(alpha >= 0.5, truth > 0.5).sum()
     union = np.logical_or(alpha >= 0.5, truth > 0.5).sum()
     assert inter / union > 0.8
+    # Where pushpins finds no lattice (steel: no pattern in its lightness) it raises, unless the
+    # SVM fallback is asked for, which then warns and gives the SVM's mask.
+    steel, steel_strokes = os.path.join(ASSETS, "steel.exr"), os.path.join(ASSETS, "steel.strokes.png")
+    with pytest.raises(bendrt.Error, match='no repetition found.*fallback="svm"'):
+        bendrt.mask("pushpins", steel, steel_strokes)
+    with pytest.warns(bendrt.Warning, match="the mask is the SVM classification"):
+        fallen = bendrt.mask("pushpins", steel, steel_strokes, fallback="svm")
+    assert np.array_equal(fallen, bendrt.mask("svm", steel, steel_strokes))
     r = bendrt.compare(DEMO, "leather", 'bend "string band" "roughen" "float gain" 2.5', spp=1, seed=0)
     assert r["a"].shape == r["b"].shape == r["c"].shape
     assert 0 < r["all"]["ssim"] <= 1 and r["all"]["pixels"] > 0

@@ -203,9 +203,43 @@ def test_mask_from_strokes_is_set_live(studio):
     assert status == 200 and mask[:8] == b"\x89PNG\r\n\x1a\n"
     _, st = studio.json("GET", "/api/state")
     assert "cells" in st["masks"]
+    assert studio.json("POST", "/api/mask", png, content_type="image/png",
+                       params={"texture": "leather", "method": "svm", "name": "m", "fallback": "appprop"})[0] == 400
     masked = bend(2.0)
     masked["params"].append({"type": "string", "name": "mask", "values": ["cells"]})
     assert studio.json("PUT", "/api/edits", {"edits": [masked]}, params={"texture": "leather"})[0] == 200
+
+
+def test_no_lattice_fails_the_mask_unless_the_svm_fallback_is_asked_for(tmp_path):
+    # Steel (matgen): R_d zero, R_s constant, so its lightness holds no pattern for pushpins.
+    scene = """LookAt 0 0 -4  0 0 0  0 1 0
+Camera "perspective" "float fov" [ 40 ]
+Sampler "zsobol" "integer pixelsamples" [ 2 ]
+Film "rgb" "integer xresolution" [ 64 ] "integer yresolution" [ 48 ]
+WorldBegin
+LightSource "infinite" "rgb L" [ 1 1 1 ]
+Texture "steel" "spectrum" "svbrdf" "string filename" "assets/steel.exr"
+Material "svbrdf" "texture svbrdf" "steel"
+Shape "sphere"
+"""
+    s = Studio(tmp_path, scene="steel.pbrt", scene_text=scene)
+    try:
+        assets = os.path.join(os.path.dirname(BENDRT), "scenes", "assets")
+        png = open(os.path.join(assets, "steel.strokes.png"), "rb").read()
+        q = {"texture": "steel", "method": "pushpins", "name": "pins"}
+        job = s.wait_job(s.json("POST", "/api/mask", png, content_type="image/png", params=q)[1]["job"])
+        assert job["state"] == "failed", job
+        assert "pushpins could not build a tile mask: no repetition found" in job["error"] and "fall back to svm" in job["error"]
+        assert "pins" not in s.json("GET", "/api/state")[1]["masks"]
+        job = s.wait_job(s.json("POST", "/api/mask", png, content_type="image/png", params=dict(q, fallback="svm"))[1]["job"])
+        assert job["state"] == "done", job
+        assert "the mask is the SVM classification" in " ".join(job["result"]["warnings"])
+        assert not job["result"]["cached"]  # and it was not cached: asked again, it is computed again
+        job = s.wait_job(s.json("POST", "/api/mask", png, content_type="image/png", params=dict(q, fallback="svm"))[1]["job"])
+        assert not job["result"]["cached"]
+        assert "pins" in s.json("GET", "/api/state")[1]["masks"]
+    finally:
+        s.close()
 
 
 def test_judge_compares_and_turns(studio):

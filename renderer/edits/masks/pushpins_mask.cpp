@@ -12,7 +12,8 @@ Alpha from a few strokes on a near-regular SVBRDF or BTF (thesis Ch. 3): texel d
 SVM → pushpin → lattice → model tile → optical flow and thin-plate splines → average tile mask →
 recombination, boundary texels at their foreground area share. Computed when an `Edit` first
 uses it and kept in the mask cache (keyed by the strokes and the material's data), so the next
-render reads it. When the material shows no repetition the SVM mask is used, with a warning.
+render reads it. When the material shows no lattice the SVM mask is used, with a warning at
+this directive (`bendrt mask pushpins` refuses unless `--fallback svm`), and is not cached.
 The same pipeline as `bendrt mask pushpins`, which also writes the intermediate images.
 
 | parameter | default | meaning |
