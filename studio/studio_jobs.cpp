@@ -324,7 +324,9 @@ json StudioSession::Save(const std::string &name) {
     SaveOptions so;
     so.stacks = UneditedOverrides();
     std::vector<std::string> extra;
-    for (const auto &[mask, origin] : maskOrigins_) {
+    for (const auto &entry : maskOrigins_) {
+        const std::string &mask = entry.first;  // (not a structured binding: the lambda below reads it)
+        const MaskOrigin &origin = entry.second;
         const std::string strokes = target.stem().string() + "." + mask + ".strokes.png";
         WriteAtomically((sceneDir / strokes).string(), [&](const std::string &tmp) {
             std::ofstream f(tmp, std::ios::binary);
