@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "materials/svbrdf_exr.h"
+#include "materials/textures/image.h"
 #include "tests/test_util.h"
 
 namespace bendrt {
@@ -86,6 +87,63 @@ Shape "trianglemesh" "integer indices" [0 1 2 0 2 3] "point3 P" [1 -1 0  -1 -1 0
     ASSERT_EQ(r2.exitCode, 0) << r2.err;
     auto C2 = ReadRgb(dir + "/out2/C.exr");
     for (size_t i = 0; i < C.size(); ++i) ASSERT_NEAR(C2[i], C[i], 1e-5 * std::abs(C[i]) + 1e-7);
+}
+
+// The same quad with a masked edit: a mask that is 0 on the file's bottom half and rises from 0
+// to 1 across the columns of its top half. Image space looks the mask up through each pixel's
+// uv, so C follows B per pixel as closely as unmasked (one pixel per texel), where alpha is 0
+// both equal A, and the edited region is the top half, not a flipped or mirrored one.
+TEST(Compare, AMaskedEditIsMaskedInImageSpaceThroughTheUvs) {
+    std::string dir = test::TempDir("compare-masked");
+    WriteWaves(dir);
+    std::vector<float> mask(64 * 64, 0.f);
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 64; ++x) mask[y * 64 + x] = float(x) / 63.f;
+    WriteFloatImage(dir + "/m.exr", 64, 64, 1, mask.data(), {"A"});
+    test::WriteFile(dir + "/q.pbrt", R"(LookAt 0 0 -5  0 0 0  0 1 0
+Camera "orthographic" "float screenwindow" [-1 1 -1 1]
+Sampler "independent" "integer pixelsamples" 1
+PixelFilter "box" "float xradius" 0.001 "float yradius" 0.001
+Integrator "path" "integer maxdepth" 1
+Film "rgb" "integer xresolution" 64 "integer yresolution" 64
+WorldBegin
+LightSource "distant" "point3 from" [0 0 -5] "point3 to" [0 0 0] "rgb L" [3.14159 3.14159 3.14159]
+Texture "w" "spectrum" "svbrdf" "string filename" "w.exr"
+Mask "m" "image" "string filename" "m.exr"
+Material "svbrdf" "texture svbrdf" "w"
+Shape "trianglemesh" "integer indices" [0 1 2 0 2 3] "point3 P" [1 -1 0  -1 -1 0  -1 1 0  1 1 0]
+    "point2 uv" [0 0 1 0 1 1 0 1]
+)");
+    auto r = test::RunBendrt("compare '" + dir + "/q.pbrt' --texture w --edit 'bend \"float cpmm\" [1.5 2.5] \"float gain\" 3 "
+                             "\"string mask\" \"m\"' -o '" + dir + "/out' --quiet");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto A = ReadRgb(dir + "/out/A.exr"), B = ReadRgb(dir + "/out/B.exr"), C = ReadRgb(dir + "/out/C.exr");
+    ASSERT_EQ(A.size(), 64u * 64u * 3u);
+    ASSERT_EQ(C.size(), A.size());
+    double changedTop = 0, changedBottom = 0, changedLeft = 0, changedRight = 0;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const size_t i = (size_t(y) * 64 + x) * 3 + c;
+                ASSERT_NEAR(C[i], B[i], 2e-3 * std::abs(B[i]) + 1e-6) << "pixel " << x << ", " << y;
+                const double d = std::abs(B[i] - A[i]);
+                (y < 32 ? changedTop : changedBottom) += d;
+                if (y < 32 && x < 8) changedLeft += d;
+                if (y < 32 && x >= 56) changedRight += d;
+            }
+    // The quad's v = 1 is the image's top, which is the file's row 0: the edit lands on the top
+    // half (B and C alike, C following B per pixel above); alpha's ramp across the columns shows.
+    EXPECT_GT(changedTop, 50 * changedBottom + 1e-9) << "the edit landed on the mask's top half";
+    EXPECT_GT(std::max(changedLeft, changedRight), 4 * std::min(changedLeft, changedRight)) << "alpha rises across the columns";
+    auto m = ReadJson(dir + "/out/metrics.json");
+    EXPECT_GT(m["frontal"]["ssim"].get<double>(), 0.999);
+    // A mask that is not the texture's size is refused, naming both sizes.
+    std::vector<float> small(32 * 32, 1.f);
+    WriteFloatImage(dir + "/m.exr", 32, 32, 1, small.data(), {"A"});
+    auto bad = test::RunBendrt("compare '" + dir + "/q.pbrt' --texture w --edit 'bend \"float cpmm\" [1.5 2.5] \"float gain\" 3 "
+                               "\"string mask\" \"m\"' -o '" + dir + "/bad' --quiet");
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.err.find("32x32"), std::string::npos) << bad.err;
 }
 
 TEST(Compare, SphereDisagreesAtGrazingAnglesAndTheReportLoadsInChromium) {

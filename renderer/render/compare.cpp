@@ -37,7 +37,7 @@ std::pair<std::string, std::string> SplitEdit(const std::string &edit) {
 ParameterDictionary ImageSpaceParams(const ParameterDictionary &p, float textureMm) {
     std::vector<ParsedParameter> out;
     for (const ParsedParameter &q : p.Parameters()) {
-        if (q.name == "group") continue;
+        if (q.name == "group" || q.name == "mask") continue;  // the mask reaches image space as per-pixel alpha
         if (q.name == "octaves")
             throw UserError(q.loc, "\"octaves\": octaves count texels; give the band in cycles/mm (cpmm) or as a preset "
                                    "for an image-space comparison");
@@ -105,9 +105,37 @@ void FindTexturePixels(const RenderScene &sceneA, const Texture *tex, const std:
 
 }
 
-// C: A edited in image space with the same operator, composited by the texture mask.
+// The alpha of the image-space edit: 1 where the texture is seen, 0 elsewhere; for a masked
+// edit, times the mask at the texture position each pixel's G-buffer hit has — the texture's own
+// mapping of (P, uv, Ng), flipped and looked up bilinearly with wrap as the texture looks up its
+// texels — so image space is masked where material space is.
+std::vector<float> ImageSpaceAlpha(const CompareResult &r, const Texture &tex, const MaskImage *mask, const std::string &name) {
+    std::vector<float> alpha(r.textureMask.begin(), r.textureMask.end());
+    if (!mask) return alpha;
+    const TextureMapping2D *mapping = tex.Mapping();
+    if (!mapping) throw UserError("--texture: \"" + name + "\" has no uv mapping to carry the mask into image space");
+    const auto &px = r.gbuffer.Plane("P.X"), &py = r.gbuffer.Plane("P.Y"), &pz = r.gbuffer.Plane("P.Z");
+    const auto &u = r.gbuffer.Plane("u"), &v = r.gbuffer.Plane("v");
+    const auto &nx = r.gbuffer.Plane("Ng.X"), &ny = r.gbuffer.Plane("Ng.Y"), &nz = r.gbuffer.Plane("Ng.Z");
+    const int w = mask->width, h = mask->height;
+    auto wrap = [](long q, int n) { return int(((q % n) + n) % n); };
+    auto at = [&](int x, int y) { return mask->alpha[size_t(wrap(y, h)) * w + wrap(x, w)]; };
+    for (size_t i = 0; i < alpha.size(); ++i) {
+        if (!r.textureMask[i]) continue;
+        TextureEvalContext ctx{Point3f(px[i], py[i], pz[i]), Point2f(u[i], v[i]), Normal3f(nx[i], ny[i], nz[i])};
+        const Point2f st = mapping->Map(ctx);
+        const float x = st.x * w - 0.5f, y = (1 - st.y) * h - 0.5f, x0 = std::floor(x), y0 = std::floor(y);
+        const float fx = x - x0, fy = y - y0;
+        const long ix = long(x0), iy = long(y0);
+        alpha[i] = (1 - fx) * (1 - fy) * at(int(ix), int(iy)) + fx * (1 - fy) * at(int(ix + 1), int(iy)) +
+                   (1 - fx) * fy * at(int(ix), int(iy + 1)) + fx * fy * at(int(ix + 1), int(iy + 1));
+    }
+    return alpha;
+}
+
+// C: A edited in image space with the same operator, composited by `alpha` (ImageSpaceAlpha).
 void EditInImageSpace(const std::string &op, const ParameterDictionary &params, float textureMm, const FileLoc &loc,
-                      const std::string &searchDirectory, CompareResult &r) {
+                      const std::string &searchDirectory, const std::vector<float> &alpha, CompareResult &r) {
     const PixelBounds &bounds = r.a->Bounds();
     const size_t n = bounds.Area();
     // C: A edited in image space with the same operator, composited by the texture mask.
@@ -120,7 +148,6 @@ void EditInImageSpace(const std::string &op, const ParameterDictionary &params, 
     }
     ParameterDictionary imgParams = ImageSpaceParams(params, textureMm);
     r.imageEdit = op + " " + imgParams.ToString();
-    std::vector<float> alpha(r.textureMask.begin(), r.textureMask.end());
     EditedData edited = EditMaterialData(ImageEditData(std::move(img)), op, imgParams, loc, alpha, searchDirectory);
     const TextureStack &ci = static_cast<const ImageEditData &>(*edited.data).Stack();
     r.c.resize(n);
@@ -168,8 +195,6 @@ CompareResult RunComparison(const SceneDescription &desc, const CompareOptions &
     FileLoc loc{InternFilename(where), 1, 1};
     EditOperatorRegistry().Get(op, loc);
     ParameterDictionary params = ParseParameterList(paramText, where);
-    if (const ParsedParameter *m = params.Find("mask"))
-        throw UserError(m->loc, "\"mask\": compare edits the whole texture (the image-space edit is masked by what shows it)");
 
     RenderOptions ro = o.render;
     ro.output.clear();
@@ -198,7 +223,13 @@ CompareResult RunComparison(const SceneDescription &desc, const CompareOptions &
     r.gbuffer = ra.gbuffer ? std::move(*ra.gbuffer) : ComputeGBuffer(sceneA, r.a->Bounds(), ro.threads);
 
     FindTexturePixels(sceneA, tex, o.texture, r);
-    EditInImageSpace(op, params, textureMm, loc, desc.searchDirectory, r);
+    std::shared_ptr<const MaskImage> mask;
+    if (const ParsedParameter *m = params.Find("mask")) {
+        if (m->type != "string" || m->strings.size() != 1) throw UserError(m->loc, "\"mask\": give one mask name as a string");
+        mask = sceneA.Mask(desc, m->strings[0], m->loc);
+        CheckMaskSize(*mask, tex->EditData()->Width(), tex->EditData()->Height(), "mask \"" + m->strings[0] + "\"");
+    }
+    EditInImageSpace(op, params, textureMm, loc, desc.searchDirectory, ImageSpaceAlpha(r, *tex, mask.get(), o.texture), r);
     MeasureImageSpaceEdit(r);
     return r;
 }
