@@ -59,7 +59,7 @@ def bend(gain):
 
 
 def latency(work):
-    s = studio_process.Studio(work)
+    s = studio_process.Studio(work, reduced=False)
     try:
         q = events(s)
         wait_for(q, lambda n, d: n == "frame")

@@ -3,7 +3,6 @@ directory of its own (a copy of the scene), its URL and token read from the line
 import json
 import os
 import re
-import shutil
 import signal
 import subprocess
 import time
@@ -16,11 +15,20 @@ SOURCE = os.environ.get("BENDRT_SOURCE_DIR", os.path.join(os.path.dirname(__file
 
 
 class Studio:
-    def __init__(self, workdir, scene="demo-edit.pbrt", args=(), scene_text=None):
+    def __init__(self, workdir, scene="demo-edit.pbrt", args=(), scene_text=None, reduced=True):
         self.dir = str(workdir)
         self.scene = os.path.join(self.dir, scene)
         if scene_text is None:
-            shutil.copy(os.path.join(SOURCE, "scenes", scene), self.scene)
+            # By default the project's scene at a quarter of its pixels and 4 spp: the full-size
+            # render and the judge stay quick (under AddressSanitizer too).
+            with open(os.path.join(SOURCE, "scenes", scene)) as f:
+                text = f.read()
+            if reduced:
+                text = text.replace('"integer pixelsamples" [ 32 ]', '"integer pixelsamples" [ 4 ]')
+                text = text.replace('"integer xresolution" [ 480 ] "integer yresolution" [ 270 ]',
+                                    '"integer xresolution" [ 240 ] "integer yresolution" [ 136 ]')
+            with open(self.scene, "w") as f:
+                f.write(text)
         else:
             with open(self.scene, "w") as f:
                 f.write(scene_text)
