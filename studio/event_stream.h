@@ -30,7 +30,8 @@ class EventStream {
     };
 
     static constexpr size_t kQueueLimit = 64;   // events kept per subscriber
-    static constexpr size_t kSubscriberLimit = 8;  // open pages
+    // Open pages; each holds one of the server's 8 worker threads, so half of them stay for requests.
+    static constexpr size_t kSubscriberLimit = 4;
 
     // nullptr when kSubscriberLimit pages are open already. `first` (SSE text, e.g. the latest
     // frame's event) is the new subscriber's first event: a page that opens after the preview

@@ -28,7 +28,7 @@ namespace {
 std::atomic<bool> gStop{false};
 extern "C" void OnStopSignal(int) { gStop = true; }
 
-constexpr size_t kWorkerThreads = 8;   // SSE pages hold one each (EventStream::kSubscriberLimit)
+constexpr size_t kWorkerThreads = 8;  // event-stream pages hold one each (at most EventStream::kSubscriberLimit)
 constexpr size_t kQueuedConnections = 64;
 constexpr size_t kMaxBody = 32u << 20;  // strokes PNGs of 4K textures fit
 

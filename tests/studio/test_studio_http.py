@@ -158,6 +158,31 @@ def test_a_flood_neither_crashes_it_nor_grows_its_memory(studio):
         assert after - before < 16 * 1024
 
 
+def test_open_pages_are_limited_and_leave_threads_for_requests(studio):
+    import urllib.request
+    streams = [urllib.request.urlopen(studio.base + "/api/events?token=" + studio.token, timeout=30) for _ in range(4)]
+    try:
+        assert studio.request("GET", "/api/events")[0] == 503  # a fifth page
+        t0 = time.time()
+        for _ in range(20):
+            assert studio.request("GET", "/api/jobs")[0] == 200
+        assert time.time() - t0 < 10
+    finally:
+        for s in streams:
+            s.close()
+    # Closed streams are noticed (the keep-alive write fails) and their places freed.
+    import urllib.error
+    end = time.time() + 10
+    while True:
+        try:
+            urllib.request.urlopen(studio.base + "/api/events?token=" + studio.token, timeout=30).close()
+            break
+        except urllib.error.HTTPError as e:
+            assert e.code == 503
+            assert time.time() < end, "closed event streams were not freed"
+            time.sleep(0.2)
+
+
 def test_frames_follow_a_change(studio):
     import urllib.request
     status, r = studio.json("PUT", "/api/edits", {"edits": [bend(3.0)]}, params={"texture": "leather"})
