@@ -158,11 +158,21 @@ std::map<std::string, std::vector<EditEntity>> StudioSession::UneditedOverrides(
 
 json StudioSession::StackJson(const std::string &texture) const {
     json edits = json::array();
+    auto data = live_->EditStack(texture).base->EditData();
     if (auto it = stacks_.find(texture); it != stacks_.end())
         for (const auto &row : it->second) {
             json params = json::array();
             for (const auto &p : row.entity.params.Parameters()) params.push_back(ParamJson(p));
-            edits.push_back({{"op", row.entity.type}, {"enabled", row.enabled}, {"params", params}});
+            // How the settings resolve on this texture (bands in cycles/texel, octaves, group,
+            // range), as `bendrt edit --explain` prints it; "" for an edit the parser refuses.
+            std::string explain;
+            try {
+                ParameterDictionary p = row.entity.params;
+                const bool masked = !p.GetOneString("mask", "").empty();
+                explain = ExplainEdit(*data, row.entity.type, p, row.entity.loc, masked, live_->Description().searchDirectory);
+            } catch (const UserError &) {
+            }
+            edits.push_back({{"op", row.entity.type}, {"enabled", row.enabled}, {"params", params}, {"explain", explain}});
         }
     return edits;
 }

@@ -135,6 +135,9 @@ function renderTextures() {
         el('button', { class: 'small', title: 'delete', 'data-role': 'delete',
           onclick: () => { stack.splice(i, 1); renderTextures(); sendStack(t.name); } }, '✕')));
       for (const spec of specsOf(edit.op)) e.append(paramControl(t, edit, i, spec));
+      const row = studio.state.operators.find((o) => o.name === edit.op);
+      if (edit.explain) e.append(el('details', { 'data-role': 'explain' }, el('summary', {}, 'how it resolves'), el('pre', {}, edit.explain)));
+      if (row) e.append(el('details', {}, el('summary', {}, `${edit.op}: documentation`), el('pre', {}, row.doc)));
       card.append(e);
     });
     const ops = el('select', { 'data-role': 'new-op' });
@@ -166,9 +169,19 @@ async function sendStack(texture) {
       const box = card && card.querySelector('[data-role=error]');
       card && card.querySelectorAll('.param.bad').forEach((p) => p.classList.remove('bad'));
       try {
-        const r = await api('PUT', '/api/edits', { texture }, { edits: studio.stacks[texture] });
+        const sent = studio.stacks[texture];
+        const r = await api('PUT', '/api/edits', { texture }, { edits: sent.map(({ explain, ...e }) => e) });
         if (box) box.textContent = '';
         markChange(r.generation);
+        // The answer's explanations, where the stack is still the one sent (no later change).
+        if (!sending[texture].again && r.edits.length === sent.length) {
+          r.edits.forEach((e, k) => { sent[k].explain = e.explain; });
+          const shown = document.querySelectorAll(`[data-texture="${CSS.escape(texture)}"] [data-edit]`);
+          shown.forEach((node, k) => {
+            const pre = node.querySelector('[data-role=explain] pre');
+            if (pre && r.edits[k]) pre.textContent = r.edits[k].explain;
+          });
+        }
       } catch (err) {
         if (box) box.textContent = err.message;
         const d = err.data || {};
@@ -216,14 +229,17 @@ function showFrame(f) {
 
 // ---- jobs -------------------------------------------------------------------------------------
 
-const jobHandlers = {};
+// Each job's latest event is kept: a job can end (a cached mask does at once) before the answer
+// that names it has reached the page and its handler is registered.
+const jobHandlers = {}, jobEvents = {};
 function onJob(j) {
+  jobEvents[j.id] = j;
   const h = jobHandlers[j.id];
   if (h) h(j);
 }
 
 function watchJob(id, box, done) {
-  jobHandlers[id] = (j) => {
+  const handler = (j) => {
     box.textContent = j.state === 'failed' ? `failed: ${j.error}` : `${j.state}: ${j.stage}`;
     box.classList.toggle('error', j.state === 'failed');
     if (j.state !== 'running') {
@@ -231,6 +247,8 @@ function watchJob(id, box, done) {
       if (j.state === 'done') done(j.result);
     }
   };
+  jobHandlers[id] = handler;
+  if (jobEvents[id]) handler(jobEvents[id]);
 }
 
 $('full-render').addEventListener('click', async () => {

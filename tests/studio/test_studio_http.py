@@ -62,6 +62,9 @@ def test_state_lists_textures_and_the_operators_rows(studio):
     rough = st["textures"][1]
     assert rough["edits"][0]["op"] == "bend"
     assert {"type": "float", "name": "gain", "values": [2.5]} in rough["edits"][0]["params"]
+    # How the edit resolves on this texture, as `bendrt edit --explain` prints it.
+    explain = rough["edits"][0]["explain"]
+    assert explain.startswith("operator: bend (linear)\ngroup: Y (40 planes of 64x64)") and "cycles/texel" in explain, explain
     bend_row = next(o for o in st["operators"] if o["name"] == "bend")
     gain = next(p for p in bend_row["params"] if p["name"] == "gain")
     assert gain["type"] == "float" and gain["min"] == 0 and gain["max"] > 0
