@@ -84,16 +84,9 @@ def latency(work):
 def pushpins(work):
     subprocess.run([studio_process.BENDRT, "matgen", "mesh", "--size", "512", "-o", os.path.join(work, "mesh512.exr"), "--quiet"],
                    check=True)
-    scene = """LookAt 0 0 -4  0 0 0  0 1 0
-Camera "perspective" "float fov" [ 40 ]
-Sampler "zsobol" "integer pixelsamples" [ 4 ]
-Film "rgb" "integer xresolution" [ 320 ] "integer yresolution" [ 240 ]
-WorldBegin
-LightSource "infinite" "rgb L" [ 1 1 1 ]
-Texture "mesh" "spectrum" "svbrdf" "string filename" "mesh512.exr"
-Material "svbrdf" "texture svbrdf" "mesh"
-Shape "bilinearmesh" "point3 P" [ -1 -1 0  1 -1 0  -1 1 0  1 1 0 ] "point2 uv" [ 0 0 1 0 0 1 1 1 ]
-"""
+    scene = studio_process.one_texture_scene(
+        "mesh", "mesh512.exr", 'Shape "bilinearmesh" "point3 P" [ -1 -1 0  1 -1 0  -1 1 0  1 1 0 ] "point2 uv" [ 0 0 1 0 0 1 1 1 ]',
+        spp=4, resolution=(320, 240))
     s = studio_process.Studio(work, scene="mesh512.pbrt", scene_text=scene)
     try:
         q = events(s)

@@ -41,11 +41,7 @@ json Metrics(const RegionMetrics &m) {
 }
 
 // The edit in scene syntax, as `bendrt compare --edit` takes it.
-std::string EditText(const EditEntity &e) {
-    std::string s = e.type;
-    for (const auto &p : e.params.Parameters()) s += " " + p.ToSceneText();
-    return s;
-}
+std::string EditText(const EditEntity &e) { return e.type + ParamsText(e.params); }
 
 }  // namespace
 

@@ -198,8 +198,8 @@ int RunStudio(const StudioServerOptions &o) {
     const std::string host = o.host.find(':') != std::string::npos ? "[" + o.host + "]" : o.host;
     const std::string url = "http://" + host + ":" + std::to_string(port) + "/?token=" + token;
     std::printf("bendrt studio: %s\n", url.c_str());
-    std::printf("  scene %s, preview %dx%d, output %s; Ctrl-C stops\n", o.scene.c_str(), session.State()["preview"][0].get<int>(),
-                session.State()["preview"][1].get<int>(), config.outputDir.string().c_str());
+    std::printf("  scene %s, preview %dx%d, output %s; Ctrl-C stops\n", o.scene.c_str(), session.PreviewResolution().x,
+                session.PreviewResolution().y, config.outputDir.string().c_str());
     std::fflush(stdout);
     if (o.open && std::system(("xdg-open '" + url + "' >/dev/null 2>&1 &").c_str()) != 0)
         Warning("studio: could not open a browser (xdg-open); open the URL above");

@@ -136,23 +136,21 @@ void StudioSession::Stop() {
     events_.Close();
 }
 
-std::vector<EditEntity> StudioSession::Applied(const std::string &texture) const {
+std::vector<EditEntity> StudioSession::EnabledEdits(const std::string &texture) const {
     std::vector<EditEntity> out;
-    if (unedited_.count(texture)) return out;
     if (auto it = stacks_.find(texture); it != stacks_.end())
         for (const auto &row : it->second)
             if (row.enabled) out.push_back(row.entity);
     return out;
 }
 
+std::vector<EditEntity> StudioSession::Applied(const std::string &texture) const {
+    return unedited_.count(texture) ? std::vector<EditEntity>{} : EnabledEdits(texture);
+}
+
 std::map<std::string, std::vector<EditEntity>> StudioSession::UneditedOverrides() const {
     std::map<std::string, std::vector<EditEntity>> o;
-    for (const auto &t : unedited_) {
-        auto &v = o[t];
-        if (auto it = stacks_.find(t); it != stacks_.end())
-            for (const auto &row : it->second)
-                if (row.enabled) v.push_back(row.entity);
-    }
+    for (const auto &t : unedited_) o[t] = EnabledEdits(t);
     return o;
 }
 

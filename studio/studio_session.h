@@ -86,6 +86,7 @@ class StudioSession {
     nlohmann::json Save(const std::string &name);
 
     const StudioConfig &Config() const { return config_; }
+    Point2i PreviewResolution() const { return previewResolution_; }  // fixed at start
     EventStream &Events() { return events_; }
     // Stops the preview and every job (Ctrl-C), then waits for them.
     void Stop();
@@ -112,7 +113,8 @@ class StudioSession {
         std::unique_lock<std::mutex> lock_;
     };
 
-    std::vector<EditEntity> Applied(const std::string &texture) const;  // under the scene lock
+    std::vector<EditEntity> EnabledEdits(const std::string &texture) const;  // under the scene lock
+    std::vector<EditEntity> Applied(const std::string &texture) const;       // none while shown unedited
     std::map<std::string, std::vector<EditEntity>> UneditedOverrides() const;
     nlohmann::json StackJson(const std::string &texture) const;
     nlohmann::json TextureJson(const std::string &texture) const;

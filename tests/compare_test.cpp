@@ -45,14 +45,11 @@ std::string WriteWaves(const std::string &dir) {
     return dir + "/w.exr";
 }
 
-// Frontal, orthographic, one pixel per texel with the pixel centre on the texel centre (a
-// 1e-3-pixel box filter), lit by a distant light along the view: A = k Rd exactly (f of the
-// diffuse AS lobe is proportional to Rd at fixed directions, Rs = 0), so bending A's log
-// luminance equals bending Rd's, up to the 1e-5 of the log range: |C - B| <= 1e-3 |B|.
-TEST(Compare, FrontalQuadAtOneTexelPerPixelMatchesTheMaterialEdit) {
-    std::string dir = test::TempDir("compare-quad");
-    WriteWaves(dir);
-    test::WriteFile(dir + "/q.pbrt", R"(LookAt 0 0 -5  0 0 0  0 1 0
+// The waves texture on a frontal quad, orthographic at one pixel per texel with the pixel centre
+// on the texel centre (a 1e-3-pixel box filter), lit by a distant light along the view;
+// `extra` goes between the Texture and the Material (a Mask).
+std::string FrontalQuadScene(const std::string &extra) {
+    return R"(LookAt 0 0 -5  0 0 0  0 1 0
 Camera "orthographic" "float screenwindow" [-1 1 -1 1]
 Sampler "independent" "integer pixelsamples" 1
 PixelFilter "box" "float xradius" 0.001 "float yradius" 0.001
@@ -61,10 +58,20 @@ Film "rgb" "integer xresolution" 64 "integer yresolution" 64
 WorldBegin
 LightSource "distant" "point3 from" [0 0 -5] "point3 to" [0 0 0] "rgb L" [3.14159 3.14159 3.14159]
 Texture "w" "spectrum" "svbrdf" "string filename" "w.exr"
-Material "svbrdf" "texture svbrdf" "w"
+)" + extra + R"(Material "svbrdf" "texture svbrdf" "w"
 Shape "trianglemesh" "integer indices" [0 1 2 0 2 3] "point3 P" [1 -1 0  -1 -1 0  -1 1 0  1 1 0]
     "point2 uv" [0 0 1 0 1 1 0 1]
-)");
+)";
+}
+
+// Frontal, orthographic, one pixel per texel with the pixel centre on the texel centre (a
+// 1e-3-pixel box filter), lit by a distant light along the view: A = k Rd exactly (f of the
+// diffuse AS lobe is proportional to Rd at fixed directions, Rs = 0), so bending A's log
+// luminance equals bending Rd's, up to the 1e-5 of the log range: |C - B| <= 1e-3 |B|.
+TEST(Compare, FrontalQuadAtOneTexelPerPixelMatchesTheMaterialEdit) {
+    std::string dir = test::TempDir("compare-quad");
+    WriteWaves(dir);
+    test::WriteFile(dir + "/q.pbrt", FrontalQuadScene(""));
     auto r = test::RunBendrt("compare '" + dir + "/q.pbrt' --texture w --edit 'bend \"float cpmm\" [1.5 2.5] \"float gain\" 2' "
                              "-o '" + dir + "/out' --quiet");
     ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -100,20 +107,7 @@ TEST(Compare, AMaskedEditIsMaskedInImageSpaceThroughTheUvs) {
     for (int y = 0; y < 32; ++y)
         for (int x = 0; x < 64; ++x) mask[y * 64 + x] = float(x) / 63.f;
     WriteFloatImage(dir + "/m.exr", 64, 64, 1, mask.data(), {"A"});
-    test::WriteFile(dir + "/q.pbrt", R"(LookAt 0 0 -5  0 0 0  0 1 0
-Camera "orthographic" "float screenwindow" [-1 1 -1 1]
-Sampler "independent" "integer pixelsamples" 1
-PixelFilter "box" "float xradius" 0.001 "float yradius" 0.001
-Integrator "path" "integer maxdepth" 1
-Film "rgb" "integer xresolution" 64 "integer yresolution" 64
-WorldBegin
-LightSource "distant" "point3 from" [0 0 -5] "point3 to" [0 0 0] "rgb L" [3.14159 3.14159 3.14159]
-Texture "w" "spectrum" "svbrdf" "string filename" "w.exr"
-Mask "m" "image" "string filename" "m.exr"
-Material "svbrdf" "texture svbrdf" "w"
-Shape "trianglemesh" "integer indices" [0 1 2 0 2 3] "point3 P" [1 -1 0  -1 -1 0  -1 1 0  1 1 0]
-    "point2 uv" [0 0 1 0 1 1 0 1]
-)");
+    test::WriteFile(dir + "/q.pbrt", FrontalQuadScene("Mask \"m\" \"image\" \"string filename\" \"m.exr\"\n"));
     auto r = test::RunBendrt("compare '" + dir + "/q.pbrt' --texture w --edit 'bend \"float cpmm\" [1.5 2.5] \"float gain\" 3 "
                              "\"string mask\" \"m\"' -o '" + dir + "/out' --quiet");
     ASSERT_EQ(r.exitCode, 0) << r.err;

@@ -17,11 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ParamsText(const ParameterDictionary &params) {
-    std::string s;
-    for (const auto &p : params.Parameters()) s += " " + p.ToSceneText();
-    return s;
-}
 
 // Byte ranges of directives in a scene file's text, found by its tokens: a directive runs from
 // its keyword to the end of its last token.
@@ -66,6 +61,12 @@ std::string FileSafe(const std::string &name) {
 }
 
 }  // namespace
+
+std::string ParamsText(const ParameterDictionary &params) {
+    std::string s;
+    for (const auto &p : params.Parameters()) s += " " + p.ToSceneText();
+    return s;
+}
 
 std::vector<std::string> SaveLiveScene(const LiveScene &live, const std::string &path, const SaveOptions &options) {
     const SceneDescription &desc = live.Description();

@@ -16,6 +16,9 @@ namespace bendrt {
 // itself) through a temporary file and a rename. Returns the files written, the scene first.
 // Throws UserError: a scene not read from a file, an Edit or changed directive in an included
 // file, a change to the default material.
+// " \"float gain\" [ 2.5 ] ...": the parameters in scene syntax, every number exact, each after a space.
+std::string ParamsText(const ParameterDictionary &params);
+
 struct SaveOptions {
     // Stacks to write instead of the live ones, by texture (the studio's while it shows a
     // texture unedited, and the scene its judge compares against).

@@ -99,6 +99,20 @@ class Studio:
             s.close()
 
 
+def one_texture_scene(texture, filename, shape, spp, resolution):
+    """A scene with one svbrdf texture (NAME, FILE) as the material of one shape, under a white sky."""
+    return """LookAt 0 0 -4  0 0 0  0 1 0
+Camera "perspective" "float fov" [ 40 ]
+Sampler "zsobol" "integer pixelsamples" [ %d ]
+Film "rgb" "integer xresolution" [ %d ] "integer yresolution" [ %d ]
+WorldBegin
+LightSource "infinite" "rgb L" [ 1 1 1 ]
+Texture "%s" "spectrum" "svbrdf" "string filename" "%s"
+Material "svbrdf" "texture svbrdf" "%s"
+%s
+""" % (spp, resolution[0], resolution[1], texture, filename, texture, shape)
+
+
 def strokes_png(w, h, fg_rows, bg_rows):
     """An RGBA PNG: red (foreground) across the left half of rows fg_rows, blue (background)
     across the right half of bg_rows, transparent elsewhere."""

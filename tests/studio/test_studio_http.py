@@ -11,7 +11,7 @@ import time
 import pytest
 
 sys.path.insert(0, os.path.dirname(__file__))
-from studio_process import BENDRT, Studio, strokes_png  # noqa: E402
+from studio_process import BENDRT, Studio, one_texture_scene, strokes_png  # noqa: E402
 
 GAIN = {"type": "float", "name": "gain", "values": [2.0]}
 BAND = {"type": "string", "name": "band", "values": ["roughen"]}
@@ -240,16 +240,7 @@ def test_mask_from_strokes_is_set_live(studio):
 
 def test_no_lattice_fails_the_mask_unless_the_svm_fallback_is_asked_for(tmp_path):
     # Steel (matgen): R_d zero, R_s constant, so its lightness holds no pattern for pushpins.
-    scene = """LookAt 0 0 -4  0 0 0  0 1 0
-Camera "perspective" "float fov" [ 40 ]
-Sampler "zsobol" "integer pixelsamples" [ 2 ]
-Film "rgb" "integer xresolution" [ 64 ] "integer yresolution" [ 48 ]
-WorldBegin
-LightSource "infinite" "rgb L" [ 1 1 1 ]
-Texture "steel" "spectrum" "svbrdf" "string filename" "assets/steel.exr"
-Material "svbrdf" "texture svbrdf" "steel"
-Shape "sphere"
-"""
+    scene = one_texture_scene("steel", "assets/steel.exr", 'Shape "sphere"', spp=2, resolution=(64, 48))
     s = Studio(tmp_path, scene="steel.pbrt", scene_text=scene)
     try:
         assets = os.path.join(os.path.dirname(BENDRT), "scenes", "assets")
