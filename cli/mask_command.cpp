@@ -1,5 +1,7 @@
 // bendrt mask METHOD MATERIAL --strokes STROKES.png -o MASK.png [--stages DIR] [--seed S]
-//             [--flow deepflow|dis|farneback|dualtvl1] [--truth TRUE.png] [--fallback svm] [--quiet]
+//             [--flow deepflow|dis|farneback|dualtvl1] [--pattern auto|lightness|pca|svm|PLANE]
+//             [--boundary area-share|recombined] [--truth TRUE.png]
+//             [--fallback svm] [--quiet]
 // A mask from a few strokes (thesis Ch. 3): METHOD pushpins (the pipeline), svm (the raw
 // classification) or appprop (An & Pellacini 2008); MATERIAL an SVBRDF EXR or a .btf.
 #include <opencv2/imgproc.hpp>
@@ -22,7 +24,7 @@ namespace bendrt {
 namespace {
 
 struct MaskArgs {
-    std::string method, material, strokes, output, stages, flow = "deepflow", truth, fallback;
+    std::string method, material, strokes, output, stages, flow = "deepflow", truth, fallback, pattern = "auto", boundary = "area-share";
     uint64_t seed = 1;
     bool quiet = false;
 };
@@ -86,6 +88,8 @@ int RunMask(const MaskArgs &a) {
     const StrokeMaskMethod method = *type->strokeMethod;
     StrokeMaskOptions o;
     o.seed = a.seed;
+    o.pattern = a.pattern;
+    o.areaShare = a.boundary != "recombined";
     bool flowOk = false;
     for (FlowMethod f : {FlowMethod::DIS, FlowMethod::DeepFlow, FlowMethod::Farneback, FlowMethod::DualTVL1})
         if (a.flow == FlowMethodName(f)) o.tiles.flow = f, flowOk = true;
@@ -109,7 +113,12 @@ int RunMask(const MaskArgs &a) {
     o.progress = [&](const std::string &stage, double sec, const std::string &summary) {
         if (!a.quiet) std::fprintf(stderr, "  %-14s %7.2f s  %s\n", stage.c_str(), sec, summary.c_str());
     };
-    StrokeMaskResult r = ComputeStrokeMask(method, m, s, o);
+    StrokeMaskResult r;
+    try {
+        r = ComputeStrokeMask(method, m, s, o);
+    } catch (const std::invalid_argument &e) {
+        throw UserError(std::string("mask: ") + e.what());
+    }
     if (r.fallback && a.fallback != "svm")
         throw UserError("mask: pushpins could not build a tile mask: " + *r.fallback + "; nothing written (--fallback svm writes the SVM mask instead)");
     for (const auto &wmsg : r.warnings) Warning(wmsg);
@@ -127,7 +136,8 @@ int RunMask(const MaskArgs &a) {
         }
         WriteLatticeImage(at("lattice.png"), m, st.lattice ? &*st.lattice : nullptr);
         if (st.tileSize) {
-            WriteGrey(at("model-tile.png"), st.tileSize, st.tileSize, st.modelTile, 0.f, 100.f);
+            auto [lo, hi] = std::minmax_element(st.modelTile.begin(), st.modelTile.end());
+            WriteGrey(at("model-tile.png"), st.tileSize, st.tileSize, st.modelTile, *lo, std::max(*hi, *lo + 1e-6f));
             WriteAlpha(at("average-tile-mask.png"), st.tileSize, st.tileSize, st.averageMask);
         }
         WriteAlpha(at("alpha.png"), w, h, r.alpha);
@@ -167,6 +177,13 @@ void AddMaskCommand(CLI::App &app, int *exitCode) {
     cmd->add_option("--stages", a->stages, "directory for the intermediate images");
     cmd->add_option("--seed", a->seed, "seed of the SVM folds and sample choice, AppProp landmarks (default 1)");
     cmd->add_option("--flow", a->flow, "optical flow of pushpins: deepflow (default), dis, farneback, dualtvl1");
+    cmd->add_option("--pattern", a->pattern,
+                    "the plane pushpins finds the repetition on: auto (default: the strongest periods), lightness, pca, "
+                    "svm or a plane (Rd.R, Rs.G, ln1p.nu, N.X, H, Y.0, ...)");
+    cmd->add_option("--boundary", a->boundary,
+                    "pushpins' boundary texels: area-share (default: unmixed from R_d and R_s, Eq. 3.8) or recombined "
+                    "(the tile mask's alpha, for materials whose parameters do not mix linearly with coverage)")
+        ->check(CLI::IsMember({"area-share", "recombined"}));
     cmd->add_option("--truth", a->truth, "ground-truth mask: print IoU and mean |alpha - truth|");
     cmd->add_option("--fallback", a->fallback,
                     "svm: where pushpins finds no lattice, write the SVM mask with a warning (default: an error)")

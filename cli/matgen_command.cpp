@@ -1,5 +1,6 @@
 // bendrt matgen PATTERN -o OUT.exr [--size N] [--mm-per-texel X] [--seed S]
-//        [--lattice A1X A1Y A2X A2Y] [--bulge TEXELS] [--fold TEXELS] [--noise K] [--quiet]
+//        [--lattice A1X A1Y A2X A2Y] [--bulge TEXELS] [--fold TEXELS] [--noise K] [--texel-noise S]
+//        [--boundary linear|shaded] [--contrast-only roughness|specular|height] [--quiet]
 // Writes OUT.exr (SVBRDF maps with H and N), OUT.mask.png (foreground coverage), OUT.strokes.png
 // (strokes drawn from the mask, for bendrt mask) and OUT.json
 // (the true lattice, deformation and region parameters).
@@ -26,6 +27,7 @@ struct MatgenArgs {
     std::string pattern, output;
     MatgenOptions options;
     std::vector<float> lattice;
+    std::string boundary = "linear";
     bool quiet = false;
 };
 
@@ -60,6 +62,7 @@ int RunMatgen(MatgenArgs &a) {
         a.options.a1 = Vector2f(a.lattice[0], a.lattice[1]);
         a.options.a2 = Vector2f(a.lattice[2], a.lattice[3]);
     }
+    a.options.boundary = a.boundary == "shaded" ? MatgenOptions::Boundary::Shaded : MatgenOptions::Boundary::Linear;
     MatgenResult r;
     {
         ProgressReporter progress(a.options.size, "matgen " + a.pattern, a.quiet);
@@ -99,6 +102,9 @@ int RunMatgen(MatgenArgs &a) {
         {"size", w},
         {"mmPerTexel", a.options.mmPerTexel},
         {"seed", a.options.seed},
+        {"texelNoise", a.options.texelNoise},
+        {"boundary", a.boundary},
+        {"contrastOnly", a.options.contrastOnly},
         {"lattice", {{"a1", {r.a1.x, r.a1.y}}, {"a2", {r.a2.x, r.a2.y}}, {"units", "texels"}}},
         {"deformation",
          {{"model", "texel x shows the undeformed pattern at x + bulge(x) + fold(x)"},
@@ -129,7 +135,7 @@ int RunMatgen(MatgenArgs &a) {
 void AddMatgenCommand(CLI::App &app, int *exitCode) {
     auto a = std::make_shared<MatgenArgs>();
     CLI::App *cmd = app.add_subcommand("matgen", "Generate a procedural near-regular SVBRDF with ground-truth mask");
-    cmd->add_option("pattern", a->pattern, "mesh | knit | steel | leather | tiles")->required();
+    cmd->add_option("pattern", a->pattern, "mesh | knit | steel | leather | tiles | bricks")->required();
     cmd->add_option("-o,--output", a->output, "output SVBRDF EXR (OUT.mask.png and OUT.json are written beside it)")
         ->required();
     cmd->add_option("--size", a->options.size, "width = height in texels (default 256)");
@@ -141,6 +147,14 @@ void AddMatgenCommand(CLI::App &app, int *exitCode) {
     cmd->add_option("--bulge", a->options.bulge, "bulge amplitude in texels (default size/40; 0 = none)");
     cmd->add_option("--fold", a->options.fold, "fold amplitude in texels (default size/64; 0 = none)");
     cmd->add_option("--noise", a->options.noise, "noise scale factor (default 1; 0 = none)");
+    cmd->add_option("--texel-noise", a->options.texelNoise,
+                    "relative deviation of independent per-texel noise on every channel (default 0)");
+    cmd->add_option("--boundary", a->boundary, "linear (default: parameters mix by coverage) | shaded (smoothstep of "
+                                              "coverage, darkened where the relief slopes)")
+        ->check(CLI::IsMember({"linear", "shaded"}));
+    cmd->add_option("--contrast-only", a->options.contrastOnly,
+                    "roughness | specular | height: the regions differ only in that channel")
+        ->check(CLI::IsMember({"roughness", "specular", "height"}));
     cmd->add_flag("--quiet", a->quiet, "no progress bar or summary");
     cmd->callback(GuardedCallback(exitCode, [a] { return RunMatgen(*a); }));
 }

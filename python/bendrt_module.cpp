@@ -67,7 +67,7 @@ PYBIND11_MODULE(_bendrt, m) {
     });
     m.def("stroke_mask",
           [](const std::string &method, py::object material, const std::string &strokes, uint64_t seed,
-             const std::string &fallback) {
+             const std::string &fallback, const std::string &pattern) {
               return Guarded([&] {
                   const MaskType *type = MaskTypeRegistry().Find(method);
                   if (!type || !type->strokeMethod)
@@ -83,11 +83,16 @@ PYBIND11_MODULE(_bendrt, m) {
                   StrokeLabels labels = ReadStrokes(strokes, mm.features.Width(), mm.features.Height());
                   StrokeMaskOptions options;
                   options.seed = seed;
+                  options.pattern = pattern;
                   bool cached = false;
                   StrokeMaskResult r;
                   {
                       py::gil_scoped_release nogil;
-                      r = CachedStrokeMask(*type->strokeMethod, mm, labels, options, &cached);
+                      try {
+                          r = CachedStrokeMask(*type->strokeMethod, mm, labels, options, &cached);
+                      } catch (const std::invalid_argument &e) {
+                          throw UserError(std::string("mask: ") + e.what());
+                      }
                   }
                   if (r.fallback && fallback != "svm")
                       throw UserError("mask: pushpins could not build a tile mask: " + *r.fallback +
@@ -96,7 +101,8 @@ PYBIND11_MODULE(_bendrt, m) {
                   return ImageArray(mm.features.Width(), mm.features.Height(), 1, r.alpha.data());
               });
           },
-          py::arg("method"), py::arg("material"), py::arg("strokes"), py::arg("seed") = 1, py::arg("fallback") = "");
+          py::arg("method"), py::arg("material"), py::arg("strokes"), py::arg("seed") = 1, py::arg("fallback") = "",
+          py::arg("pattern") = "auto");
     m.def("compare",
           [](const std::string &scene, const std::string &texture, const std::string &edit, std::optional<int> spp,
              std::optional<int> seed) {

@@ -4,6 +4,8 @@
 
 #include <fftw3.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -114,7 +116,113 @@ TEST_P(MatgenTest, LatticeReproducesTheAutocorrelationPeaks) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Patterns, MatgenTest, ::testing::Values("mesh", "knit", "steel", "leather", "tiles"));
+INSTANTIATE_TEST_SUITE_P(Patterns, MatgenTest, ::testing::Values("mesh", "knit", "steel", "leather", "tiles", "bricks"));
+
+// The evaluation sets our own pipeline's assumptions do not describe (stroke_mask_eval_test.cpp).
+MatgenResult Generate(const std::string &pattern, MatgenOptions o) {
+    o.size = o.size == 256 ? 128 : o.size;
+    return GenerateNearRegular(*CreatePattern(pattern), o);
+}
+
+std::vector<float> PlaneOf(const MatgenResult &r, const char *name) {
+    auto p = r.maps->Stack().Plane(r.maps->Stack().FindPlane(name));
+    return std::vector<float>(p.begin(), p.end());
+}
+
+TEST(Matgen, TexelNoiseIsIndependentPerTexelAndChannelWithTheAskedDeviation) {
+    MatgenOptions o;
+    o.noise = 0;  // no smooth noise: the per-texel factor is the only difference
+    MatgenResult clean = Generate("tiles", o);
+    o.texelNoise = 0.1f;
+    MatgenResult noisy = Generate("tiles", o);
+    // Relative deviation per channel (R_s: no clamping at this level), its mean and the
+    // correlation with the right neighbour and with another channel.
+    std::vector<std::vector<double>> ratio;
+    for (const char *c : {"Rs.R", "Rs.G", "nu"}) {
+        auto a = PlaneOf(clean, c), b = PlaneOf(noisy, c);
+        std::vector<double> q(a.size());
+        for (size_t i = 0; i < a.size(); ++i) q[i] = b[i] / a[i] - 1;
+        ratio.push_back(q);
+    }
+    auto mean = [](const std::vector<double> &v) { double s = 0; for (double x : v) s += x; return s / v.size(); };
+    auto corr = [&](const std::vector<double> &a, const std::vector<double> &b, size_t shift) {
+        double ma = mean(a), mb = mean(b), sab = 0, saa = 0, sbb = 0;
+        for (size_t i = 0; i + shift < a.size(); ++i) {
+            sab += (a[i] - ma) * (b[i + shift] - mb);
+            saa += (a[i] - ma) * (a[i] - ma);
+            sbb += (b[i + shift] - mb) * (b[i + shift] - mb);
+        }
+        return sab / std::sqrt(saa * sbb);
+    };
+    for (const auto &q : ratio) {
+        double m = mean(q), v = 0;
+        for (double x : q) v += (x - m) * (x - m);
+        EXPECT_NEAR(std::sqrt(v / q.size()), 0.1, 0.005);  // 128^2 samples: the deviation's error ~0.0006
+        EXPECT_NEAR(m, 0, 0.003);
+        EXPECT_LT(std::abs(corr(q, q, 1)), 0.03);  // independent of the neighbour
+    }
+    EXPECT_LT(std::abs(corr(ratio[0], ratio[1], 0)), 0.03);  // and of the other channels
+    EXPECT_LT(std::abs(corr(ratio[0], ratio[2], 0)), 0.03);
+    // The height's noise reaches the normals: a flat tile's centre is no longer exactly flat.
+    auto nz = PlaneOf(noisy, "N.Z");
+    size_t tilted = 0;
+    for (float z : nz) tilted += z < 1;
+    EXPECT_GT(tilted, nz.size() * 9 / 10);
+}
+
+TEST(Matgen, ContrastOnlyLeavesOneChannelToTellTheRegionsApart) {
+    MatgenOptions o;
+    o.noise = 0;
+    for (const char *channel : {"roughness", "specular", "height"}) {
+        SCOPED_TRACE(channel);
+        o.contrastOnly = channel;
+        MatgenResult r = Generate("bricks", o);
+        auto varies = [&](const char *plane) {
+            auto p = PlaneOf(r, plane);
+            auto [lo, hi] = std::minmax_element(p.begin(), p.end());
+            return *hi - *lo > 1e-5f;
+        };
+        const std::string c = channel;
+        EXPECT_FALSE(varies("Rd.R"));
+        EXPECT_FALSE(varies("Rd.B"));
+        EXPECT_EQ(varies("Rs.R"), c == "specular");
+        EXPECT_EQ(varies("nu"), c == "roughness");
+        EXPECT_EQ(varies("nv"), c == "roughness");
+        EXPECT_EQ(varies("H"), c == "height");
+        EXPECT_EQ(varies("N.X"), c == "height");
+    }
+    o.contrastOnly = "height";
+    EXPECT_THROW(Generate("steel", o), std::invalid_argument);  // steel has no relief
+    o.contrastOnly = "colour";
+    EXPECT_THROW(Generate("bricks", o), std::invalid_argument);
+}
+
+TEST(Matgen, AShadedBoundaryIsNotTheLinearMixTheUnmixingInverts) {
+    MatgenOptions o;
+    o.noise = 0;
+    MatgenResult linear = Generate("tiles", o);
+    o.boundary = MatgenOptions::Boundary::Shaded;
+    MatgenResult shaded = Generate("tiles", o);
+    auto rsL = PlaneOf(linear, "Rs.R"), rsS = PlaneOf(shaded, "Rs.R"), nz = PlaneOf(shaded, "N.Z");
+    const float F = shaded.foreground.Rs.r, B = shaded.background.Rs.r;
+    double worstLinear = 0, worstShaded = 0;
+    size_t boundary = 0;
+    for (size_t i = 0; i < rsL.size(); ++i) {
+        const float a = shaded.mask[i];
+        // Linear: R_s is the coverage mix exactly; unmixing it returns a.
+        worstLinear = std::max(worstLinear, double(std::abs((rsL[i] - B) / (F - B) - a)));
+        if (a > 0.2f && a < 0.8f) {
+            ++boundary;
+            worstShaded = std::max(worstShaded, double(std::abs((rsS[i] - B) / (F - B) - a)));
+        }
+        // Shaded: the smoothstep of the coverage, darkened by N.z^4 of the relief.
+        const float s = a * a * (3 - 2 * a);
+        ASSERT_NEAR(rsS[i], (s * F + (1 - s) * B) * std::pow(nz[i], 4.f), 1e-5f) << "texel " << i;
+    }
+    EXPECT_LT(worstLinear, 1e-4);
+    EXPECT_GT(boundary, 100u);
+    EXPECT_GT(worstShaded, 0.1);  // the unmixed area share misses the coverage by more than a tenth
+}
 
 TEST(Matgen, JsonRecordsLatticeAndDeformationAndBadInputFails) {
     std::string dir = test::TempDir("matgen-json");
@@ -130,7 +238,7 @@ TEST(Matgen, JsonRecordsLatticeAndDeformationAndBadInputFails) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/k.mask.png"));
     auto bad = test::RunBendrt("matgen velvet -o '" + dir + "/v.exr'");
     EXPECT_EQ(bad.exitCode, 1);
-    EXPECT_NE(bad.err.find("unknown pattern \"velvet\" (patterns: mesh, knit, steel, leather, tiles)"), std::string::npos);
+    EXPECT_NE(bad.err.find("unknown pattern \"velvet\" (patterns: mesh, knit, steel, leather, tiles, bricks)"), std::string::npos);
     auto parallel = test::RunBendrt("matgen mesh --lattice 10 0 20 0 -o '" + dir + "/p.exr'");
     EXPECT_EQ(parallel.exitCode, 1);
     EXPECT_FALSE(std::filesystem::exists(dir + "/p.exr"));

@@ -1,84 +1,135 @@
-// The evaluation of the stroke-driven masks against ground truth (thesis 3.4): matgen materials
-// of 512^2 with their exact masks and strokes drawn from them (never touching the other class),
-// with the default bulge and fold and without. Pushpins must reach IoU >= 0.95 on mesh, knit,
-// leather and tiles and beat both baselines (svm, appprop); steel, whose regions differ only in
-// the anisotropy of the exponent noise, is the thesis' hard case: every method is reported, and
-// pushpins falls back to the SVM mask with a warning (no repetition in R_s's lightness).
-// The table these tests print is the one in the README.
+// The evaluation of the stroke-driven masks against ground truth (thesis 3.4; the cases are in
+// mask_evaluation.cpp): matgen materials with their exact masks — the thesis-like set at 512²
+// and, at 256², sets our pipeline's assumptions do not describe (per-texel noise, a shaded
+// non-linear boundary, strong deformation, all three, contrast only in roughness, R_s or
+// relief) — and the skimage brick photograph with a mask constructed by morphology. Strokes are
+// drawn from each truth and never touch the other class. Each case checks the thesis' claim
+// where it makes one (pushpins beats svm and appprop in IoU and MAE) and that the README's row
+// for it is what the code measures now: scripts/readme-tables.sh writes those rows from these
+// same cases (BENDRT_README_TABLE_DIR).
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 
+#include "core/image_file.h"
 #include "editops/masks/stroke_mask.h"
-#include "materials/procedural/near_regular_pattern.h"
-#include "materials/procedural/stroke_scribbles.h"
-#include "renderer/edits/stroke_mask_input.h"
+#include "tests/mask_evaluation.h"
 
 namespace bendrt {
 namespace {
 
-struct Case {
-    const char *pattern;
-    bool deformed;
-};
+using test::MaskClaim;
+using test::MaskEvalCase;
 
-void PrintTo(const Case &c, std::ostream *os) { *os << c.pattern << (c.deformed ? " with bulge and fold" : " flat"); }
+void PrintTo(const MaskEvalCase &c, std::ostream *os) { *os << test::CaseLabel(c); }
 
-class StrokeMaskEvaluation : public ::testing::TestWithParam<Case> {};
+// The cells of the README's evaluation row for the case ("" when it has none).
+std::vector<std::string> ReadmeRow(const MaskEvalCase &c) {
+    std::ifstream in(std::string(BENDRT_SOURCE_DIR) + "/README.md");
+    std::string line;
+    bool inTable = false;
+    while (std::getline(in, line)) {
+        if (line.find("<!-- mask-evaluation:begin") != std::string::npos) inTable = true;
+        if (line.find("<!-- mask-evaluation:end") != std::string::npos) break;
+        if (!inTable || line.rfind("| ", 0) != 0) continue;
+        std::vector<std::string> cells;
+        for (size_t b = 2, e; b < line.size(); b = e + 3) {
+            e = line.find(" |", b);
+            if (e == std::string::npos) break;
+            cells.push_back(line.substr(b, e - b));
+        }
+        if (cells.size() == 7 && cells[0] == c.set && cells[1] == c.pattern && cells[2] == c.variant) return cells;
+    }
+    return {};
+}
 
-TEST_P(StrokeMaskEvaluation, PushpinsBeatsTheBaselines) {
-    const Case c = GetParam();
-    MatgenOptions o;
-    o.size = 512;
-    if (!c.deformed) o.bulge = o.fold = 0;
-    MatgenResult r = GenerateNearRegular(*CreatePattern(c.pattern), o);
-    MaskMaterial m = MaskMaterialFromSvbrdf(*r.maps);
-    auto rgb = DrawScribbles(r.mask, o.size, o.size, r.a1, r.a2, ScribbleOptions{});
-    StrokeLabels s = LabelStrokes(std::vector<float>(rgb.begin(), rgb.end()), o.size, o.size, 3, o.size, o.size);
+// "0.9967 / 0.0036" -> {0.9967, 0.0036}
+std::pair<double, double> Pair(const std::string &cell) {
+    double a = -1, b = -1;
+    std::sscanf(cell.c_str(), "%lf / %lf", &a, &b);
+    return {a, b};
+}
+
+class StrokeMaskEvaluation : public ::testing::TestWithParam<MaskEvalCase> {};
+
+TEST_P(StrokeMaskEvaluation, MatchesTheReadmeAndTheThesisClaim) {
+    const MaskEvalCase c = GetParam();
+    test::MaskEvalMaterial m = test::MakeEvalMaterial(c);
+    const int w = m.material.features.Width();
     // The strokes never touch the other class: every stroke texel's 3 x 3 neighbourhood is pure.
-    for (const auto *cls : {&s.foreground, &s.background})
+    for (const auto *cls : {&m.strokes.foreground, &m.strokes.background})
         for (int t : *cls)
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dx = -1; dx <= 1; ++dx) {
-                    float a = r.mask[size_t(t + dy * o.size + dx)];
-                    ASSERT_TRUE(cls == &s.foreground ? a == 1.f : a == 0.f) << "stroke texel " << t << " touches the other class";
+                    float a = m.truth[size_t(t + dy * w + dx)];
+                    ASSERT_TRUE(cls == &m.strokes.foreground ? a == 1.f : a == 0.f) << "stroke texel " << t << " touches the other class";
                 }
-    double iou[3], mae[3];
-    std::vector<std::string> warnings;
-    bool fellBack = false;
-    for (StrokeMaskMethod method : {StrokeMaskMethod::Svm, StrokeMaskMethod::AppProp, StrokeMaskMethod::Pushpins}) {
-        StrokeMaskResult res = ComputeStrokeMask(method, m, s, StrokeMaskOptions{});
-        iou[int(method)] = MaskIoU(res.alpha, r.mask);
-        mae[int(method)] = MaskMeanAbsoluteError(res.alpha, r.mask);
-        if (method == StrokeMaskMethod::Pushpins) {
-            warnings = res.warnings;
-            fellBack = res.fallback.has_value();
+    test::MaskEvalRow r = test::EvaluateMasks(m);
+    const std::string row = test::MarkdownRow(c, r);
+    std::printf("%s\n", row.c_str());
+    if (const char *dir = std::getenv("BENDRT_README_TABLE_DIR")) {
+        const auto cases = test::MaskEvaluationCases();
+        size_t index = 0;
+        while (index < cases.size() && test::CaseLabel(cases[index]) != test::CaseLabel(c)) ++index;
+        char name[32];
+        std::snprintf(name, sizeof name, "/mask-%03zu.md", index);
+        std::ofstream(std::string(dir) + name) << row << "\n";
+        if (c.photo) {  // the truth over the photograph, to check by eye: bricks tinted red
+            ImageFile img = ReadImageFileAs(test::BrickPhotoPath(), "photo");
+            ImageFile out;
+            out.width = img.width, out.height = img.height, out.channels = 3;
+            out.pixels.resize(size_t(img.width) * img.height * 3);
+            for (size_t i = 0; i < m.truth.size(); ++i) {
+                float v = img.pixels[i * img.channels];
+                out.pixels[3 * i] = m.truth[i] > 0.5f ? 0.5f + 0.5f * v : v;
+                out.pixels[3 * i + 1] = out.pixels[3 * i + 2] = m.truth[i] > 0.5f ? 0.6f * v : v;
+            }
+            WriteImageFile(std::string(dir) + "/brick-truth.png", out);
         }
     }
+
     const int P = int(StrokeMaskMethod::Pushpins), S = int(StrokeMaskMethod::Svm), A = int(StrokeMaskMethod::AppProp);
-    std::printf("| %s | %s | %.4f / %.4f | %.4f / %.4f | %.4f / %.4f |\n", c.pattern, c.deformed ? "bulge + fold" : "flat",
-                iou[P], mae[P], iou[S], mae[S], iou[A], mae[A]);
-    if (std::string(c.pattern) == "steel") {
-        ASSERT_EQ(warnings.size(), 1u);
-        EXPECT_NE(warnings[0].find("no repetition"), std::string::npos) << warnings[0];
-        EXPECT_TRUE(fellBack);
-        EXPECT_EQ(iou[P], iou[S]);  // the fallback is the SVM mask
-        return;
+    switch (c.claim) {
+    case MaskClaim::FallsBack:
+        EXPECT_TRUE(r.fellBack);
+        EXPECT_EQ(r.iou[P], r.iou[S]);  // the fallback is the SVM mask
+        break;
+    case MaskClaim::Beats:
+        EXPECT_FALSE(r.fellBack);
+        EXPECT_GT(r.iou[P], r.iou[S]);
+        EXPECT_GT(r.iou[P], r.iou[A]);
+        EXPECT_LT(r.mae[P], r.mae[S]);
+        EXPECT_LT(r.mae[P], r.mae[A]);
+        if (c.set == "linear") EXPECT_GE(r.iou[P], 0.95);
+        break;
+    case MaskClaim::Reported: break;  // the README says where pushpins loses
     }
-    EXPECT_TRUE(warnings.empty()) << warnings[0];
-    EXPECT_FALSE(fellBack);
-    EXPECT_GE(iou[P], 0.95);
-    EXPECT_GT(iou[P], iou[S]);
-    EXPECT_GT(iou[P], iou[A]);
-    EXPECT_LT(mae[P], mae[S]);
-    EXPECT_LT(mae[P], mae[A]);
+
+    // The README reports what the code measures (a tolerance for another CPU's vector paths).
+    auto cells = ReadmeRow(c);
+    ASSERT_EQ(cells.size(), 7u) << "README.md has no evaluation row for " << test::CaseLabel(c)
+                                << ": run scripts/readme-tables.sh\n  measured: " << row;
+    for (auto [cell, method] : {std::pair{3, P}, std::pair{5, S}, std::pair{6, A}}) {
+        auto [iou, mae] = Pair(cells[size_t(cell)]);
+        EXPECT_NEAR(iou, r.iou[method], 3e-3) << "README: " << cells[size_t(cell)] << "\n  measured: " << row;
+        EXPECT_NEAR(mae, r.mae[method], 3e-3) << "README: " << cells[size_t(cell)] << "\n  measured: " << row;
+    }
+    EXPECT_EQ(cells[4], r.fellBack ? "(SVM fallback)" : r.patternPlane) << "measured: " << row;
 }
 
-INSTANTIATE_TEST_SUITE_P(Matgen512, StrokeMaskEvaluation,
-                         ::testing::Values(Case{"mesh", true}, Case{"mesh", false}, Case{"knit", true}, Case{"knit", false},
-                                           Case{"leather", true}, Case{"leather", false}, Case{"tiles", true},
-                                           Case{"tiles", false}, Case{"steel", true}),
-                         [](const auto &info) { return std::string(info.param.pattern) + (info.param.deformed ? "Deformed" : "Flat"); });
+std::string CaseName(const ::testing::TestParamInfo<MaskEvalCase> &info) {
+    std::string n;
+    for (char ch : test::CaseLabel(info.param))
+        if (std::isalnum(static_cast<unsigned char>(ch))) n += ch;
+        else if (!n.empty() && n.back() != '_') n += '_';
+    return std::to_string(info.index) + "_" + n;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, StrokeMaskEvaluation, ::testing::ValuesIn(test::MaskEvaluationCases()), CaseName);
 
 }  // namespace
 }  // namespace bendrt

@@ -187,7 +187,8 @@ void GrowLattice(Lattice &L, P seed, const cv::Mat &obs, float tmin, const Latti
 }  // namespace
 
 std::optional<Lattice> DetectLattice(const std::vector<float> &response, const std::vector<float> &combined, int w,
-                                     int h, int px, int py, const LatticeOptions &o, std::string *whyNot) {
+                                     int h, int px, int py, const LatticeOptions &o, std::string *whyNot,
+                                     const LatticePoint *periods) {
     auto fail = [&](const std::string &why) -> std::optional<Lattice> {
         if (whyNot) *whyNot = why;
         return std::nullopt;
@@ -207,6 +208,23 @@ std::optional<Lattice> DetectLattice(const std::vector<float> &response, const s
     int s2 = s1 ? Cluster(diffs, [&](P c) { return std::abs(Cross(L.t1, c)) > 0.5f * Len(L.t1) * Len(c); }, &L.t2) : 0;
     if (s1 < 3 || s2 < 3) return fail("no two independent repeating translations among the pushpin peaks");
     Reduce(&L.t1, &L.t2);
+    if (periods) {
+        P p1 = periods[0], p2 = periods[1];
+        Reduce(&p1, &p2);
+        const float ratio = std::abs(Cross(p1, p2)) / std::max(1e-6f, std::abs(Cross(L.t1, L.t2)));
+        if (ratio > 1.25f || ratio < 0.8f) {
+            for (P *t : {&p1, &p2}) {
+                // The differences are sign-canonical (y >= 0): compare in the same convention.
+                const P want = t->y < 0 || (t->y == 0 && t->x < 0) ? -1.f * *t : *t;
+                P refined;
+                if (Cluster(diffs, [&](P c) { return Len(c - want) < 0.1f * Len(want) + 1; }, &refined) &&
+                    Len(refined - want) < 0.2f * Len(want) + 1)
+                    *t = refined;
+            }
+            Reduce(&p1, &p2);
+            L.t1 = p1, L.t2 = p2, L.fromPeriods = true;
+        }
+    }
     const float tmin = std::min(Len(L.t1), Len(L.t2)), tmax = std::max(Len(L.t1), Len(L.t2));
     if (tmin < 4) return fail("the repetition is shorter than 4 texels");
 

@@ -28,6 +28,7 @@ struct Lattice {
     std::vector<LatticePoint> vertex;    // ni * nj, index (j - j0) * ni + (i - i0); (0, 0) is the seed
     std::vector<char> matched;           // placed on an observation (inside the map), not extrapolated
     int peaks = 0;                       // pushpin peaks used for the basis
+    bool fromPeriods = false;            // the basis came from the autocorrelation periods
     const LatticePoint &At(int i, int j) const { return vertex[size_t(j - j0) * ni + (i - i0)]; }
     bool Matched(int i, int j) const { return matched[size_t(j - j0) * ni + (i - i0)]; }
 };
@@ -40,9 +41,16 @@ struct LatticeOptions {
 };
 
 // `response` is the pushpin response (any scale; normalised by its value at the puncture),
-// `combined` the map the vertices are matched on (lightness + response). Returns nullopt with a
-// reason when there is no repetition: fewer than 5 peaks or no two independent translations.
+// `combined` the map the vertices are matched on (pattern plane + response). Returns nullopt
+// with a reason when there is no repetition: fewer than 5 peaks or no two independent
+// translations. `periods` (may be null): the two autocorrelation periods of the pattern plane.
+// Where the peaks' basis spans a cell more than 25% smaller or larger than theirs, some peaks
+// sit at translations that are not periods of the pattern (a running bond's half-brick shift
+// matches its courses but not its joints; a strong bulge shears the neighbours) and the basis
+// is taken from the periods instead, refined to the mean of the peak differences near each
+// (Lattice::fromPeriods).
 std::optional<Lattice> DetectLattice(const std::vector<float> &response, const std::vector<float> &combined, int width,
-                                     int height, int px, int py, const LatticeOptions &options, std::string *whyNot);
+                                     int height, int px, int py, const LatticeOptions &options, std::string *whyNot,
+                                     const LatticePoint *periods = nullptr);
 
 }  // namespace bendrt

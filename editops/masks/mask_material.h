@@ -1,12 +1,14 @@
 // What the stroke-driven mask methods (pushpins, svm, appprop) see of a material: a stack of
-// per-texel feature planes for the descriptors and one lightness plane on which Gabor
-// responses, pushpins, the lattice and the optical flow work. The renderer fills it from an
+// per-texel feature planes for the descriptors and one lightness plane on which the Gabor
+// responses work; pushpins, the lattice and the optical flow work on whichever plane carries the
+// repetition (pattern_plane.h). The renderer fills it from an
 // SVBRDF (8 Ashikhmin-Shirley parameters + 2 normal components, lightness of R_d or R_s) or
 // a BTF (leading eigen-texture coefficients, lightness of a frontal slice); see
 // renderer/edits/stroke_mask_input.h. Pure data: the methods never see the material.
 #pragma once
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "editops/texture_stack.h"
@@ -26,6 +28,9 @@ struct MaskMaterial {
     // slice does not mix by area (slopes and shadows darken it).
     std::vector<float> areaMixture;
     int mixtureChannels = 0;
+    // Planes that may carry the repetition without being descriptor features (pattern_plane.h):
+    // an SVBRDF's height map. Named, row-major, same size.
+    std::vector<std::pair<std::string, std::vector<float>>> patternPlanes;
 };
 
 // CIE 1976 lightness L* of a relative luminance Y (white = 1).

@@ -65,18 +65,26 @@ namespace {
 void PushpinsFromSvm(const MaskMaterial &m, const StrokeLabels &strokes, const StrokeMaskOptions &o, StageClock &clock,
                      StrokeMaskResult &r) {
     const int w = m.features.Width(), h = m.features.Height();
-    std::vector<float> L = m.lightness;
-    Standardise(L);
-    auto periods = EstimateRepetitionPeriods(L, w, h);
-    if (!periods) {
-        clock.Done("periods", "no repetition in the lightness autocorrelation");
-        r.fallback = "no repetition found in the lightness of " + m.lightnessSource;
+    std::string whyNoPattern;
+    std::optional<PatternChoice> choice;
+    try {
+        choice = ChoosePatternPlane(PatternCandidates(m, r.stages.svmAlpha), o.pattern, w, h, &whyNoPattern);
+    } catch (const std::invalid_argument &e) {
+        throw std::invalid_argument(std::string("pushpins: ") + e.what());
+    }
+    if (!choice) {
+        clock.Done("periods", whyNoPattern);
+        r.fallback = whyNoPattern;
         r.warnings.push_back("pushpins: " + *r.fallback + "; the mask is the SVM classification");
         r.alpha = r.stages.svmAlpha;
         return;
     }
+    r.stages.patternPlane = choice->name;
+    r.stages.patternStrengths = choice->tried;
+    const std::vector<float> &L = choice->plane;
+    const RepetitionPeriods *periods = &choice->periods;
     const float l1 = std::hypot(periods->p1.x, periods->p1.y), l2 = std::hypot(periods->p2.x, periods->p2.y);
-    clock.Done("periods", Str("(", periods->p1.x, ", ", periods->p1.y, ") and (", periods->p2.x, ", ", periods->p2.y,
+    clock.Done("periods", Str("on ", choice->name, " (", choice->tried.size(), " candidate(s)): (", periods->p1.x, ", ", periods->p1.y, ") and (", periods->p2.x, ", ", periods->p2.y,
                               "), autocorrelation ", periods->value1, " and ", periods->value2));
     r.stages.pushpin = SolvePushpin(L, w, h, strokes, int(std::ceil(std::max(l1, l2))) | 1, o.pushpin);
     const Pushpin &pin = r.stages.pushpin;
@@ -89,7 +97,8 @@ void PushpinsFromSvm(const MaskMaterial &m, const StrokeLabels &strokes, const S
     for (size_t i = 0; i < L.size(); ++i)
         r.stages.combined[i] = L[i] + o.responseWeight * std::max(0.f, r0 > 0 ? r.stages.response[i] / r0 : 0.f);
     std::string why;
-    r.stages.lattice = DetectLattice(r.stages.response, r.stages.combined, w, h, pin.px, pin.py, o.lattice, &why);
+    const LatticePoint periodBasis[2] = {periods->p1, periods->p2};
+    r.stages.lattice = DetectLattice(r.stages.response, r.stages.combined, w, h, pin.px, pin.py, o.lattice, &why, periodBasis);
     if (!r.stages.lattice) {
         clock.Done("lattice", "not found: " + why);
         r.fallback = "no lattice found (" + why + ")";
@@ -102,10 +111,10 @@ void PushpinsFromSvm(const MaskMaterial &m, const StrokeLabels &strokes, const S
     for (char c : lat.matched) matched += c;
     clock.Done("lattice", Str("t1 (", lat.t1.x, ", ", lat.t1.y, "), t2 (", lat.t2.x, ", ", lat.t2.y, "), ", matched,
                               " vertices matched, ", lat.vertex.size() - matched, " extrapolated, from ", lat.peaks,
-                              " pushpin peaks"));
+                              " pushpin peaks", lat.fromPeriods ? " (basis from the autocorrelation periods)" : ""));
     TileMaskResult t;
     try {
-        t = BuildTileMask(lat, m.lightness, r.stages.svmAlpha, w, h, o.tiles);
+        t = BuildTileMask(lat, L, r.stages.svmAlpha, w, h, o.tiles);
     } catch (const TooFewLatticeCells &e) {
         clock.Done("tiles", std::string("failed: ") + e.what());
         r.fallback = e.what();
@@ -120,10 +129,13 @@ void PushpinsFromSvm(const MaskMaterial &m, const StrokeLabels &strokes, const S
                                t.modelTile, ", flow ", FlowMethodName(o.tiles.flow)));
     if (t.uncovered)
         r.warnings.push_back(Str("pushpins: ", t.uncovered, " texel(s) outside every lattice cell keep the SVM alpha"));
-    AreaShareResult share = BoundaryAreaShare(t.alpha, m.areaMixture, m.mixtureChannels, w, h);
+    AreaShareResult share = o.areaShare ? BoundaryAreaShare(t.alpha, m.areaMixture, m.mixtureChannels, w, h)
+                                        : BoundaryAreaShare(t.alpha, {}, 0, w, h);
     r.alpha = std::move(share.alpha);
     clock.Done("boundary", Str("threshold 0.5; ", share.unmixed, " boundary texels unmixed to their area share, ",
-                               share.kept, " kept the recombined alpha"));
+                               share.kept, " kept the recombined alpha; area-share model ",
+                               share.modelHolds ? "holds" : "rejected", " (mean share error ", share.modelError,
+                               " on pure texels beyond the boundary)"));
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 // The three stroke-driven mask methods behind one call (`bendrt mask`, `Mask "..." "pushpins"`):
 //   svm      alpha_svm of the classifier (thesis Fig. 3.4),
 //   appprop  AppProp on the same descriptors (the thesis' baseline),
-//   pushpins the thesis' pipeline (Ch. 3): descriptors -> SVM -> pushpin on the lightness ->
-//            lattice on lightness + pushpin response -> model tile -> optical flow + TPS ->
+//   pushpins the thesis' pipeline (Ch. 3): descriptors -> SVM -> the plane that carries the
+//            repetition (pattern_plane.h) -> pushpin on it -> lattice on it + pushpin
+//            response -> model tile -> optical flow + TPS ->
 //            average tile mask -> recombination -> threshold 0.5, boundary texels at their
 //            area share (Eqs. 3.8-3.11, boundary_area_share.h).
 // When pushpins finds no lattice (no repetition, or too few cells of it on the map) it returns the
@@ -18,6 +19,7 @@
 #include "editops/masks/appprop.h"
 #include "editops/masks/lattice_detection.h"
 #include "editops/masks/mask_material.h"
+#include "editops/masks/pattern_plane.h"
 #include "editops/masks/pushpin_filter.h"
 #include "editops/masks/repetition_periods.h"
 #include "editops/masks/stroke_labels.h"
@@ -37,7 +39,13 @@ struct StrokeMaskOptions {
     TileMaskOptions tiles;
     AppPropOptions appprop;
     SvmOptions svm;
-    float responseWeight = 2;  // pushpin response added to the standardised lightness for the lattice
+    float responseWeight = 2;  // pushpin response added to the standardised pattern plane for the lattice
+    // The plane pushpins, the lattice and the flow work on (pattern_plane.h): "auto", "lightness",
+    // "pca", "svm" or a feature or pattern plane's name.
+    std::string pattern = "auto";
+    // The boundary step: true unmixes boundary texels to their area share (Eq. 3.8: assumes the
+    // parameters mix linearly with coverage); false keeps the recombined alpha there (Eq. 3.11).
+    bool areaShare = true;
     // Called after each stage with its name, its time and a one-line summary.
     std::function<void(const std::string &stage, double seconds, const std::string &summary)> progress;
 };
@@ -46,6 +54,8 @@ struct StrokeMaskOptions {
 struct StrokeMaskStages {
     std::vector<float> svmAlpha, response, combined;  // width x height
     std::optional<Lattice> lattice;
+    std::string patternPlane;                          // the candidate pushpins worked on
+    std::vector<std::pair<std::string, float>> patternStrengths;  // every candidate tried
     int tileSize = 0;
     std::vector<float> modelTile, averageMask;  // tileSize^2
     Pushpin pushpin;

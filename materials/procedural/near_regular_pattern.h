@@ -62,8 +62,24 @@ struct MatgenOptions {
     Vector2f a1, a2;  // texels, used when customLattice
     float bulge = -1, fold = -1;  // amplitudes in texels; < 0: size / 40 and size / 64
     float noise = 1;              // scales the pattern's noise amplitudes
+    // Evaluation sets that our own pipeline's assumptions do not describe (stroke_mask_eval_test):
+    // independent per-texel noise of this relative deviation on every channel (R_d, R_s, the
+    // exponents and the height, hence the normals); 0 = none.
+    float texelNoise = 0;
+    // How a boundary texel's parameters follow its coverage a: Linear mixes the two regions by
+    // a (the model the boundary unmixing inverts); Shaded mixes by a smoothstep of a and darkens
+    // R_d and R_s where the relief slopes (by N.z^4, a cavity/bevel falloff), so the area share
+    // is no longer a linear function of the reflectance.
+    enum class Boundary { Linear, Shaded } boundary = Boundary::Linear;
+    // "" (default), "roughness", "specular" or "height": the two regions share every mean
+    // parameter but that one (height: they share all, the relief alone tells them apart; the
+    // others: no relief), so the pattern lives only in a non-colour channel.
+    std::string contrastOnly;
     std::function<void(int)> progress;  // called with a number of finished rows (any thread)
 };
+
+// The --contrast-only choices ("" first).
+const std::vector<std::string> &MatgenContrastChannels();
 
 struct MatgenResult {
     std::unique_ptr<SvbrdfMaps> maps;
@@ -73,7 +89,7 @@ struct MatgenResult {
     RegionParams foreground, background;
 };
 
-// The registered patterns: mesh, knit, steel, leather, tiles.
+// The registered patterns: mesh, knit, steel, leather, tiles, bricks.
 std::vector<std::string> MatgenPatterns();
 std::unique_ptr<NearRegularPattern> CreatePattern(const std::string &name);  // nullptr if unknown
 // Generates the maps; deterministic for the options. Throws std::invalid_argument for bad options.

@@ -1,6 +1,7 @@
 // The matgen patterns: one class each, one row each in the table at the end. Each is a
 // periodic in/out test over the unit lattice cell with a relief, and the mean
 // Ashikhmin-Shirley parameters of its foreground and background.
+#include <algorithm>
 #include <cmath>
 
 #include "materials/procedural/near_regular_pattern.h"
@@ -120,6 +121,31 @@ class TilesPattern final : public NearRegularPattern {
     float ReliefMm() const override { return 1.0f; }
 };
 
+// Running-bond bricks (the foreground) in mortar on the primitive lattice of the bond: a1 along
+// a course, a2 = a1 / 2 + one course up, so each cell holds one brick whose vertical joints stay
+// vertical (they lie at u + v / 2 = 0 mod 1). The bricks differ from the mortar in roughness,
+// specular level and relief; their diffuse colours are within 3% of each other, under a colour
+// noise of twice that: a pattern the lightness of R_d barely shows.
+class BricksPattern final : public NearRegularPattern {
+  public:
+    CellSample Sample(float u, float v) const override {
+        const float ju = 0.07f, jv = 0.15f, aspect = 0.455f;  // half joints (cell units); course height / a1
+        float col = u + 0.5f * v;
+        col -= std::floor(col);
+        float edge = std::min({col - ju, 1 - ju - col, (v - jv) * aspect, (1 - jv - v) * aspect});
+        if (edge <= 0) return {false, 0.f};
+        return {true, Smooth(0.f, 0.04f, edge)};
+    }
+    RegionParams Foreground() const override { return {RGB(0.40f, 0.23f, 0.17f), RGB(0.03f), 4, 4}; }
+    RegionParams Background() const override { return {RGB(0.412f, 0.237f, 0.175f), RGB(0.10f), 60, 60}; }
+    float ColourNoise() const override { return 0.06f; }
+    float ReliefMm() const override { return 0.8f; }
+    void DefaultLattice(int size, Vector2f *a1, Vector2f *a2) const override {
+        *a1 = Vector2f(size / 5.f, 0);
+        *a2 = Vector2f(size / 10.f, 0.455f * size / 5.f);
+    }
+};
+
 struct Entry {
     const char *name;
     std::unique_ptr<NearRegularPattern> (*create)();
@@ -131,6 +157,7 @@ const Entry kPatterns[] = {
     {"steel", Make<SteelPattern>},
     {"leather", Make<LeatherPattern>},
     {"tiles", Make<TilesPattern>},
+    {"bricks", Make<BricksPattern>},
 };
 
 }  // namespace

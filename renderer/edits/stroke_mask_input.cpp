@@ -68,6 +68,10 @@ MaskMaterial MaskMaterialFromSvbrdf(const SvbrdfMaps &maps) {
         auto p = plane(SvbrdfMaps::kRequired[c]);
         for (size_t i = 0; i < n; ++i) m.areaMixture[6 * i + c] = p[i];
     }
+    if (int hp = s.FindPlane("H"); hp >= 0) {
+        auto p = s.Plane(hp);
+        m.patternPlanes.push_back({"H", std::vector<float>(p.begin(), p.end())});
+    }
     m.colour.resize(3 * n);
     for (int c = 0; c < 3; ++c) {
         auto p = plane(std::string(colourGroup) + "." + "RGB"[c]);
@@ -135,13 +139,14 @@ StrokeMaskResult CachedStrokeMask(StrokeMaskMethod method, const MaskMaterial &m
     auto bytes = [](const void *p, size_t n) { return std::string(static_cast<const char *>(p), n); };
     // The build's identity in the key: a rebuilt pipeline never reads an older one's masks.
     std::vector<std::string> parts = {"stroke-mask", BENDRT_VERSION_STRING, BuildIdentity(), StrokeMaskMethodName(method), std::to_string(o.seed),
-                                      FlowMethodName(o.tiles.flow), std::to_string(s.width) + "x" + std::to_string(s.height),
+                                      FlowMethodName(o.tiles.flow), "pattern " + o.pattern, o.areaShare ? "area-share" : "recombined", std::to_string(s.width) + "x" + std::to_string(s.height),
                                       bytes(s.label.data(), s.label.size())};
     for (int p = 0; p < m.features.NumPlanes(); ++p) {
         auto pl = m.features.Plane(p);
         parts.push_back(m.features.PlaneName(p) + bytes(pl.data(), pl.size() * sizeof(float)));
     }
     parts.push_back(bytes(m.lightness.data(), m.lightness.size() * sizeof(float)));
+    for (const auto &[name, pl] : m.patternPlanes) parts.push_back(name + bytes(pl.data(), pl.size() * sizeof(float)));
     const std::string key = MaskDiskCache::Key(parts);
     std::string note;
     if (auto hit = MaskDiskCache::Load(key, &note); hit && hit->width == s.width && hit->height == s.height) {
@@ -171,6 +176,11 @@ MaskImage CreateStrokeMask(const MaskCreateContext &ctx, StrokeMaskMethod method
     if (strokes.empty()) throw UserError(ctx.loc, what + ": \"strokes\" must name the strokes image");
     StrokeMaskOptions o;
     o.seed = uint64_t(ctx.params.GetOneInt("seed", 1));
+    o.pattern = ctx.params.GetOneString("pattern", "auto");
+    const std::string boundary = ctx.params.GetOneString("boundary", "area-share");
+    if (boundary != "area-share" && boundary != "recombined")
+        throw UserError(at("boundary"), what + ": \"boundary\" must be \"area-share\" or \"recombined\", not \"" + boundary + "\"");
+    o.areaShare = boundary == "area-share";
     auto it = ctx.textures.spectra.find(texture);
     if (it == ctx.textures.spectra.end())
         throw UserError(at("texture"), what + ": \"" + texture + "\": no texture of that name defined before the Mask");
@@ -189,7 +199,12 @@ MaskImage CreateStrokeMask(const MaskCreateContext &ctx, StrokeMaskMethod method
         throw e.At(at("strokes"), what + ": ");
     }
     bool cached = false;
-    StrokeMaskResult r = CachedStrokeMask(method, m, labels, o, &cached);
+    StrokeMaskResult r;
+    try {
+        r = CachedStrokeMask(method, m, labels, o, &cached);
+    } catch (const std::invalid_argument &e) {
+        throw UserError(at("pattern"), what + ": " + e.what());
+    }
     for (const auto &w : r.warnings) Warning(&ctx.loc, w);
     return MaskImage{labels.width, labels.height, std::move(r.alpha)};
 }
