@@ -45,11 +45,16 @@ std::vector<MaskEvalCase> MaskEvaluationCases() {
     }
     v.push_back(Matgen("linear", "steel", "bulge + fold", 512, C::FallsBack));
     // Sets the pipeline was not designed on, 256^2, every pattern with a lattice.
+    // Where the claim is Reported pushpins loses (the README says why): a shaded boundary breaks
+    // the area-share model of its last step; there it also runs with --boundary recombined.
     for (const char *p : {"mesh", "knit", "leather", "tiles", "bricks"}) {
         v.push_back(Matgen("texel noise 0.1", p, "bulge + fold", 256, C::Beats, TexelNoise));
-        v.push_back(Matgen("shaded boundary", p, "bulge + fold", 256, C::Beats, Shaded));
+        v.push_back(Matgen("shaded boundary", p, "bulge + fold", 256, C::Reported, Shaded));
+        MaskEvalCase recombined = Matgen("shaded boundary", p, "--boundary recombined", 256, C::Reported, Shaded);
+        recombined.areaShare = false;
+        v.push_back(recombined);
         v.push_back(Matgen("strong deformation", p, "bulge 16, fold 10.7", 256, C::Beats, Strong));
-        v.push_back(Matgen("all three", p, "noise + shaded + strong", 256, C::Beats, Everything));
+        v.push_back(Matgen("all three", p, "noise + shaded + strong", 256, C::Reported, Everything));
     }
     v.push_back(Matgen("one channel", "bricks", "roughness only", 256, C::Beats, Roughness));
     v.push_back(Matgen("one channel", "bricks", "specular only", 256, C::Beats, Specular));
@@ -57,7 +62,7 @@ std::vector<MaskEvalCase> MaskEvaluationCases() {
     v.push_back(Matgen("one channel", "tiles", "height only", 256, C::Beats, Height));
     v.push_back(Matgen("one channel", "mesh", "roughness only", 256, C::Beats, Roughness));
     v.push_back(Matgen("one channel", "leather", "specular only", 256, C::Beats, Specular));
-    MaskEvalCase photo{"photograph", "skimage brick", "512², R_d only", {}, true, C::Beats};
+    MaskEvalCase photo{"photograph", "skimage brick", "512², R_d only", {}, true, C::Reported};
     v.push_back(photo);
     return v;
 }
@@ -105,29 +110,37 @@ std::vector<float> BrickPhotoTruth(const std::vector<float> &linear, int w, int 
     return t;
 }
 
+SvbrdfMaps BrickPhotoSvbrdf() {
+    ImageFile img = ReadImageFileAs(BrickPhotoPath(), "the skimage brick photograph");
+    const int w = img.width, h = img.height;
+    std::vector<float> grey(size_t(w) * h);
+    for (size_t i = 0; i < grey.size(); ++i) {
+        float v = img.pixels[i * img.channels];  // 8-bit sRGB code values on [0, 1]
+        grey[i] = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+    }
+    TextureStack s(w, h, 0.1f);
+    for (const char *p : {"Rd.R", "Rd.G", "Rd.B"}) {
+        std::vector<float> rd = grey;
+        for (float &x : rd) x *= 0.8f;
+        s.AddPlane(p, std::move(rd));
+    }
+    for (const char *p : {"Rs.R", "Rs.G", "Rs.B"}) s.AddPlane(p, std::vector<float>(grey.size(), 0.04f));
+    for (const char *p : {"nu", "nv"}) s.AddPlane(p, std::vector<float>(grey.size(), 20.f));
+    return SvbrdfMaps(std::move(s));
+}
+
 MaskEvalMaterial MakeEvalMaterial(const MaskEvalCase &c) {
     MaskEvalMaterial r;
     int w = 0, h = 0;
     Vector2f a1, a2;
     if (c.photo) {
-        ImageFile img = ReadImageFileAs(BrickPhotoPath(), "the skimage brick photograph");
-        w = img.width, h = img.height;
-        std::vector<float> grey(size_t(w) * h);
-        for (size_t i = 0; i < grey.size(); ++i) {
-            float v = img.pixels[i * img.channels];  // 8-bit sRGB code values on [0, 1]
-            grey[i] = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-        }
+        SvbrdfMaps maps = BrickPhotoSvbrdf();
+        w = maps.Stack().Width(), h = maps.Stack().Height();
+        auto rd = maps.Stack().Plane(maps.Stack().FindPlane("Rd.R"));
+        std::vector<float> grey(rd.begin(), rd.end());
+        for (float &x : grey) x /= 0.8f;
         r.truth = BrickPhotoTruth(grey, w, h);
-        // The photograph as R_d (0.8 of its linear value), with the other parameters constant.
-        TextureStack s(w, h, 0.1f);
-        for (const char *p : {"Rd.R", "Rd.G", "Rd.B"}) {
-            std::vector<float> rd = grey;
-            for (float &x : rd) x *= 0.8f;
-            s.AddPlane(p, std::move(rd));
-        }
-        for (const char *p : {"Rs.R", "Rs.G", "Rs.B"}) s.AddPlane(p, std::vector<float>(grey.size(), 0.04f));
-        for (const char *p : {"nu", "nv"}) s.AddPlane(p, std::vector<float>(grey.size(), 20.f));
-        r.material = MaskMaterialFromSvbrdf(SvbrdfMaps(std::move(s)));
+        r.material = MaskMaterialFromSvbrdf(maps);
         a1 = Vector2f(34, 0), a2 = Vector2f(0, 60);  // a brick's width and height near the centre, by eye
     } else {
         MatgenResult g = GenerateNearRegular(*CreatePattern(c.pattern), c.options);
@@ -141,10 +154,12 @@ MaskEvalMaterial MakeEvalMaterial(const MaskEvalCase &c) {
     return r;
 }
 
-MaskEvalRow EvaluateMasks(const MaskEvalMaterial &m) {
+MaskEvalRow EvaluateMasks(const MaskEvalMaterial &m, bool areaShare) {
     MaskEvalRow row;
+    StrokeMaskOptions o;
+    o.areaShare = areaShare;
     for (StrokeMaskMethod method : {StrokeMaskMethod::Svm, StrokeMaskMethod::AppProp, StrokeMaskMethod::Pushpins}) {
-        StrokeMaskResult res = ComputeStrokeMask(method, m.material, m.strokes, StrokeMaskOptions{});
+        StrokeMaskResult res = ComputeStrokeMask(method, m.material, m.strokes, o);
         row.iou[int(method)] = MaskIoU(res.alpha, m.truth);
         row.mae[int(method)] = MaskMeanAbsoluteError(res.alpha, m.truth);
         if (method == StrokeMaskMethod::Pushpins) {

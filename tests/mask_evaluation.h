@@ -11,6 +11,7 @@
 #include "editops/masks/mask_material.h"
 #include "editops/masks/stroke_labels.h"
 #include "materials/procedural/near_regular_pattern.h"
+#include "materials/svbrdf_maps.h"
 
 namespace bendrt::test {
 
@@ -22,6 +23,7 @@ struct MaskEvalCase {
     MatgenOptions options;              // matgen cases
     bool photo = false;                 // the skimage brick photograph instead of matgen
     MaskClaim claim = MaskClaim::Beats;
+    bool areaShare = true;              // pushpins' boundary step (StrokeMaskOptions::areaShare)
 };
 
 struct MaskEvalMaterial {
@@ -39,11 +41,13 @@ struct MaskEvalRow {
 std::vector<MaskEvalCase> MaskEvaluationCases();
 std::string CaseLabel(const MaskEvalCase &c);  // "set / pattern / variant"
 MaskEvalMaterial MakeEvalMaterial(const MaskEvalCase &c);
-MaskEvalRow EvaluateMasks(const MaskEvalMaterial &m);
+MaskEvalRow EvaluateMasks(const MaskEvalMaterial &m, bool areaShare);
 std::string MarkdownRow(const MaskEvalCase &c, const MaskEvalRow &r);
 
 // The photograph (grey, linear, 512^2) and the brick mask constructed from it (1 = brick).
 std::string BrickPhotoPath();
 std::vector<float> BrickPhotoTruth(const std::vector<float> &linear, int width, int height);
+// The photograph as an SVBRDF: R_d 0.8 of its linear grey, R_s 0.04, exponents 20.
+SvbrdfMaps BrickPhotoSvbrdf();
 
 }  // namespace bendrt::test

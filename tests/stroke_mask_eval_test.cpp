@@ -17,6 +17,8 @@
 
 #include "core/image_file.h"
 #include "editops/masks/stroke_mask.h"
+#include "materials/svbrdf_exr.h"
+#include "materials/svbrdf_maps.h"
 #include "tests/mask_evaluation.h"
 
 namespace bendrt {
@@ -68,7 +70,7 @@ TEST_P(StrokeMaskEvaluation, MatchesTheReadmeAndTheThesisClaim) {
                     float a = m.truth[size_t(t + dy * w + dx)];
                     ASSERT_TRUE(cls == &m.strokes.foreground ? a == 1.f : a == 0.f) << "stroke texel " << t << " touches the other class";
                 }
-    test::MaskEvalRow r = test::EvaluateMasks(m);
+    test::MaskEvalRow r = test::EvaluateMasks(m, c.areaShare);
     const std::string row = test::MarkdownRow(c, r);
     std::printf("%s\n", row.c_str());
     if (const char *dir = std::getenv("BENDRT_README_TABLE_DIR")) {
@@ -89,6 +91,16 @@ TEST_P(StrokeMaskEvaluation, MatchesTheReadmeAndTheThesisClaim) {
                 out.pixels[3 * i + 1] = out.pixels[3 * i + 2] = m.truth[i] > 0.5f ? 0.6f * v : v;
             }
             WriteImageFile(std::string(dir) + "/brick-truth.png", out);
+            // The material, its strokes and truth, for `bendrt mask ... --truth` by hand.
+            WriteSvbrdfExr(std::string(dir) + "/brick.exr", test::BrickPhotoSvbrdf());
+            ImageFile t;
+            t.width = img.width, t.height = img.height, t.channels = 1, t.pixels = m.truth;
+            WriteImageFile(std::string(dir) + "/brick.truth.png", t);
+            ImageFile st;
+            st.width = img.width, st.height = img.height, st.channels = 3, st.pixels.assign(size_t(img.width) * img.height * 3, 0.f);
+            for (int i : m.strokes.foreground) st.pixels[3 * size_t(i)] = 1;
+            for (int i : m.strokes.background) st.pixels[3 * size_t(i) + 2] = 1;
+            WriteImageFile(std::string(dir) + "/brick.strokes.png", st);
         }
     }
 
@@ -100,8 +112,8 @@ TEST_P(StrokeMaskEvaluation, MatchesTheReadmeAndTheThesisClaim) {
         break;
     case MaskClaim::Beats:
         EXPECT_FALSE(r.fellBack);
-        EXPECT_GT(r.iou[P], r.iou[S]);
-        EXPECT_GT(r.iou[P], r.iou[A]);
+        EXPECT_GE(r.iou[P], r.iou[S]);  // >=: on the flat mesh both reach 1
+        EXPECT_GE(r.iou[P], r.iou[A]);
         EXPECT_LT(r.mae[P], r.mae[S]);
         EXPECT_LT(r.mae[P], r.mae[A]);
         if (c.set == "linear") EXPECT_GE(r.iou[P], 0.95);

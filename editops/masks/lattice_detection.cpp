@@ -211,8 +211,14 @@ std::optional<Lattice> DetectLattice(const std::vector<float> &response, const s
     if (periods) {
         P p1 = periods[0], p2 = periods[1];
         Reduce(&p1, &p2);
-        const float ratio = std::abs(Cross(p1, p2)) / std::max(1e-6f, std::abs(Cross(L.t1, L.t2)));
-        if (ratio > 1.25f || ratio < 0.8f) {
+        // The same lattice when each basis' vectors are integer combinations of the other's.
+        auto integral = [](P a, P b, P t) {
+            const float d = Cross(a, b), u = Cross(t, b) / d, v = Cross(a, t) / d;
+            return std::abs(u - std::round(u)) < 0.2f && std::abs(v - std::round(v)) < 0.2f;
+        };
+        const bool same = integral(p1, p2, L.t1) && integral(p1, p2, L.t2) && integral(L.t1, L.t2, p1) &&
+                          integral(L.t1, L.t2, p2);
+        if (!same) {
             for (P *t : {&p1, &p2}) {
                 // The differences are sign-canonical (y >= 0): compare in the same convention.
                 const P want = t->y < 0 || (t->y == 0 && t->x < 0) ? -1.f * *t : *t;

@@ -44,8 +44,9 @@ struct LatticeOptions {
 // `combined` the map the vertices are matched on (pattern plane + response). Returns nullopt
 // with a reason when there is no repetition: fewer than 5 peaks or no two independent
 // translations. `periods` (may be null): the two autocorrelation periods of the pattern plane.
-// Where the peaks' basis spans a cell more than 25% smaller or larger than theirs, some peaks
-// sit at translations that are not periods of the pattern (a running bond's half-brick shift
+// Where the peaks' basis does not span the same lattice as theirs (a vector of either is not
+// within 0.2 of an integer combination of the other's), some peaks sit at translations that
+// are not periods of the pattern (a running bond's half-brick shift
 // matches its courses but not its joints; a strong bulge shears the neighbours) and the basis
 // is taken from the periods instead, refined to the mean of the peak differences near each
 // (Lattice::fromPeriods).

@@ -1,11 +1,16 @@
 #include "editops/masks/repetition_periods.h"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
 #include "editops/fourier_basis.h"
 
 namespace bendrt {
+
+namespace {
+constexpr float kRelativeStrength = 0.7f;
+}  // namespace
 
 std::optional<RepetitionPeriods> EstimateRepetitionPeriods(const std::vector<float> &plane, int w, int h, float threshold) {
     const int rows = 2 * h, cols = 2 * w;
@@ -48,6 +53,12 @@ std::optional<RepetitionPeriods> EstimateRepetitionPeriods(const std::vector<flo
             if (max) peaks.push_back({dx, dy, v, len});
         }
     if (peaks.empty()) return std::nullopt;
+    // Only peaks near the strongest are periods: a running bond shifted by one course matches
+    // its courses (autocorrelation ~0.55) but not its joints, the true period scores ~0.85.
+    float strongest = 0;
+    for (const Lag &l : peaks) strongest = std::max(strongest, l.v);
+    peaks.erase(std::remove_if(peaks.begin(), peaks.end(), [&](const Lag &l) { return l.v < kRelativeStrength * strongest; }),
+                peaks.end());
     auto shortest = [&](auto accept) -> const Lag * {
         const Lag *best = nullptr;
         for (const Lag &l : peaks)

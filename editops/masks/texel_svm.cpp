@@ -103,20 +103,20 @@ std::vector<int> TexelSvm::StratifiedFolds(int folds, std::mt19937_64 &rng) cons
 }
 
 // (C, gamma) by grid search over 2^-5..2^15 x 2^3..2^-15, scored by the balanced accuracy of the
-// cross-validation over `fold`.
+// cross-validation over `fold`, ties broken by its hinge loss.
 void TexelSvm::SelectParameters(const std::vector<int> &fold, int folds, double wFg, double wBg) {
     const int l = int(labels_.size());
     std::vector<double> log2C, log2G;
     for (int c = -5; c <= 15; c += 2) log2C.push_back(c);
     for (int g = 3; g >= -15; g -= 2) log2G.push_back(g);
-    std::vector<double> score(log2C.size() * log2G.size(), 0);
+    std::vector<double> score(log2C.size() * log2G.size(), 0), hinge(score.size(), 0);
     tbb::parallel_for(size_t(0), log2G.size(), [&](size_t gi) {
         Eigen::MatrixXf k = Kernel(samples_, std::exp2(log2G[gi]));
         std::vector<svm_node> nodes;
         std::vector<svm_node *> rows;
         PrecomputedRows(k, &nodes, &rows);
         tbb::parallel_for(size_t(0), log2C.size(), [&](size_t ci) {
-            double correct[2] = {0, 0}, total[2] = {0, 0};
+            double correct[2] = {0, 0}, total[2] = {0, 0}, loss[2] = {0, 0};
             for (int f = 0; f < folds; ++f) {
                 std::vector<svm_node *> x;
                 std::vector<double> y;
@@ -134,19 +134,30 @@ void TexelSvm::SelectParameters(const std::vector<int> &fold, int folds, double 
                     if (fold[size_t(i)] == f) {
                         int cls = labels_[size_t(i)] > 0 ? 0 : 1;
                         total[cls] += 1;
-                        correct[cls] += svm_predict(m, rows[size_t(i)]) == labels_[size_t(i)];
+                        double f = 0;
+                        const double predicted = svm_predict_values(m, rows[size_t(i)], &f);
+                        correct[cls] += predicted == labels_[size_t(i)];
+                        // f is the decision value of label[0]: signed towards this sample's label.
+                        const double yf = (m->label[0] == labels_[size_t(i)] ? 1 : -1) * f;
+                        loss[cls] += std::max(0.0, 1 - yf);
                     }
                 svm_free_and_destroy_model(&m);
             }
             score[gi * log2C.size() + ci] = 0.5 * (correct[0] / total[0] + correct[1] / total[1]);
+            hinge[gi * log2C.size() + ci] = 0.5 * (loss[0] / total[0] + loss[1] / total[1]);
         });
     });
-    // The best balanced accuracy; ties go to the smaller C, then the smaller gamma (smoother).
+    // The best balanced accuracy; ties (strokes are often separable at every grid point) go to
+    // the least held-out hinge loss, the SVM's own loss on samples it did not see — the
+    // smoothest models classify strokes right with decision values near 0, and Platt scaling
+    // then makes every texel's probability nearly the prior — then to the smaller C and gamma.
     size_t best = score.size();
     for (size_t ci = 0; ci < log2C.size(); ++ci)
         for (size_t gi = log2G.size(); gi-- > 0;) {
             size_t i = gi * log2C.size() + ci;
-            if (best == score.size() || score[i] > score[best] + 1e-12) best = i;
+            if (best == score.size() || score[i] > score[best] + 1e-12 ||
+                (score[i] > score[best] - 1e-12 && hinge[i] < hinge[best] - 1e-9))
+                best = i;
         }
     c_ = std::exp2(log2C[best % log2C.size()]);
     gamma_ = std::exp2(log2G[best / log2C.size()]);

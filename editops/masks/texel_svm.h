@@ -1,8 +1,9 @@
 // The classification step of the stroke-driven masks (thesis 3.3.2): a libsvm C-SVC with an
 // RBF kernel trained on the stroke texels' descriptors, (C, gamma) chosen by grid search with
 // 5-fold cross-validation over libsvm's grid.py grid (log2 C = -5, -3, ..., 15;
-// log2 gamma = 3, 1, ..., -15), class weights balancing unequal stroke areas, Platt
-// probabilities; the foreground probability of every texel is alpha_svm.
+// log2 gamma = 3, 1, ..., -15) scored by balanced accuracy, ties (separable strokes tie at 1
+// over much of the grid) to the least held-out hinge loss, class weights balancing unequal
+// stroke areas, Platt probabilities; the foreground probability of every texel is alpha_svm.
 //
 // The kernel is handed to libsvm precomputed (Eigen products, one Gram matrix per gamma): the
 // 110 x 5 trainings then cost milliseconds each instead of a sparse 450-dimensional dot product
