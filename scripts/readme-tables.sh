@@ -9,20 +9,25 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 # The cases fail their README check while the README is out of date: that is what this fixes.
-BENDRT_README_TABLE_DIR="$tmp" "$ROOT/build/bendrt_tests" --gtest_filter='*StrokeMaskEvaluation.*' >"$tmp/log" 2>&1 || true
+BENDRT_README_TABLE_DIR="$tmp" "$ROOT/build/bendrt_tests" --gtest_filter='*StrokeMaskEvaluation.*:*PatternSourceEvaluation.*' \
+  >"$tmp/log" 2>&1 || true
 ls "$tmp"/mask-*.md >/dev/null 2>&1 || { cat "$tmp/log" >&2; echo "readme-tables: no rows measured" >&2; exit 1; }
 /usr/bin/python3 - "$ROOT/README.md" "$tmp" <<'PY'
 import glob, os, sys
 readme, tmp = sys.argv[1], sys.argv[2]
-rows = [open(f).read().strip() for f in sorted(glob.glob(os.path.join(tmp, "mask-*.md")))]
-head = ["| set | pattern | variant | pushpins IoU / MAE | pushpins' pattern plane | svm | appprop |",
-        "|---|---|---|---|---|---|---|"]
 text = open(readme).read()
-b, e = "<!-- mask-evaluation:begin", "<!-- mask-evaluation:end -->"
-i, j = text.index(b), text.index(e)
-i = text.index("\n", i) + 1
-open(readme + ".tmp", "w").write(text[:i] + "\n".join(head + rows) + "\n" + text[j:])
+def splice(text, name, prefix, head):
+    rows = [open(f).read().strip() for f in sorted(glob.glob(os.path.join(tmp, prefix + "-*.md")))]
+    i, j = text.index("<!-- " + name + ":begin"), text.index("<!-- " + name + ":end -->")
+    i = text.index("\n", i) + 1
+    print(f"readme-tables: {len(rows)} rows of {name}")
+    return text[:i] + "\n".join(head + rows) + "\n" + text[j:]
+text = splice(text, "mask-evaluation", "mask",
+              ["| set | pattern | variant | pushpins IoU / MAE | pushpins' pattern plane | svm | appprop |",
+               "|---|---|---|---|---|---|---|"])
+text = splice(text, "pattern-sources", "pattern",
+              ["| pattern source | lattices found | mean pushpins IoU |", "|---|---|---|"])
+open(readme + ".tmp", "w").write(text)
 os.replace(readme + ".tmp", readme)
-print(f"readme-tables: {len(rows)} rows written to {readme}")
 PY
 [ -f "$tmp/brick-truth.png" ] && cp "$tmp/brick-truth.png" "$ROOT/docs/images/brick-truth.png"

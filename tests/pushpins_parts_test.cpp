@@ -257,3 +257,82 @@ TEST(BoundaryAreaShare, UnmixesAnEdgeAtItsSubTexelPosition) {
 
 }  // namespace
 }  // namespace bendrt
+
+namespace bendrt {
+namespace {
+
+// Thesis Ch. 3: "it suffices if one of the material's channels bears a near-regular pattern".
+// Bricks whose regions differ only in roughness, or only in relief, have a constant R_d: the
+// lightness has no repetition, and pushpins must find the lattice on another plane.
+TEST(PatternPlane, APatternOnlyInRoughnessOrHeightGetsALattice) {
+    for (const char *channel : {"roughness", "height"}) {
+        SCOPED_TRACE(channel);
+        MatgenOptions o;
+        o.size = 160;
+        o.contrastOnly = channel;
+        MatgenResult g = GenerateNearRegular(*CreatePattern("bricks"), o);
+        MaskMaterial m = MaskMaterialFromSvbrdf(*g.maps);
+        auto rgb = DrawScribbles(g.mask, o.size, o.size, g.a1, g.a2, ScribbleOptions{});
+        StrokeLabels s = LabelStrokes(std::vector<float>(rgb.begin(), rgb.end()), o.size, o.size, 3, o.size, o.size);
+        StrokeMaskResult r = ComputeStrokeMask(StrokeMaskMethod::Pushpins, m, s, StrokeMaskOptions{});
+        ASSERT_FALSE(r.fallback) << *r.fallback;
+        EXPECT_NE(r.stages.patternPlane, "lightness");
+        ASSERT_TRUE(r.stages.lattice);
+        // The lattice is the bond's: its basis spans the true one (each vector an integer
+        // combination of a1, a2 within a texel).
+        const Lattice &L = *r.stages.lattice;
+        const float det = g.a1.x * g.a2.y - g.a1.y * g.a2.x;
+        for (LatticePoint t : {L.t1, L.t2}) {
+            float u = (t.x * g.a2.y - t.y * g.a2.x) / det, v = (g.a1.x * t.y - g.a1.y * t.x) / det;
+            EXPECT_NEAR(u, std::round(u), 0.1f) << t.x << ", " << t.y;
+            EXPECT_NEAR(v, std::round(v), 0.1f) << t.x << ", " << t.y;
+        }
+        EXPECT_NEAR(std::abs(L.t1.x * L.t2.y - L.t1.y * L.t2.x), std::abs(det), 0.1f * std::abs(det));
+        EXPECT_GT(MaskIoU(r.alpha, g.mask), 0.7);
+        // The lightness named alone: it has no repetition, and the reason says which plane.
+        StrokeMaskOptions lightness;
+        lightness.pattern = "lightness";
+        StrokeMaskResult f = ComputeStrokeMask(StrokeMaskMethod::Pushpins, m, s, lightness);
+        ASSERT_TRUE(f.fallback);
+        EXPECT_EQ(*f.fallback, "no repetition found in the plane \"lightness\"");
+        EXPECT_EQ(f.alpha, f.stages.svmAlpha);
+    }
+}
+
+TEST(PatternPlane, AutoTakesTheStrongestPeriodsAndRefusesUnknownNames) {
+    // Two planes with the same periods: a strong grating and a weak one under noise.
+    const int w = 96;
+    std::vector<float> strong(size_t(w) * w), weak(strong.size());
+    std::mt19937 rng(3);
+    std::normal_distribution<float> noise(0, 1);
+    for (int y = 0; y < w; ++y)
+        for (int x = 0; x < w; ++x) {
+            float g = std::cos(2 * float(M_PI) * x / 12) + std::cos(2 * float(M_PI) * y / 16);
+            strong[size_t(y) * w + x] = g;
+            weak[size_t(y) * w + x] = 0.8f * g + noise(rng);  // autocorrelation peaks ~0.4
+        }
+    std::vector<PatternCandidate> c = {{"lightness", std::vector<float>(strong.size(), 0.f)}, {"weak", weak}, {"strong", strong}};
+    for (auto &p : c) Standardise(p.plane);
+    std::string why;
+    auto choice = ChoosePatternPlane(c, "auto", w, w, &why);
+    ASSERT_TRUE(choice) << why;
+    EXPECT_EQ(choice->name, "strong");
+    ASSERT_EQ(choice->tried.size(), 3u);
+    EXPECT_EQ(choice->tried[0].second, 0.f);  // the constant plane has none
+    EXPECT_GT(choice->tried[2].second, choice->tried[1].second);
+    EXPECT_NEAR(std::abs(choice->periods.p1.x) + std::abs(choice->periods.p1.y), 12, 1);
+    auto weakOnly = ChoosePatternPlane(c, "weak", w, w, &why);
+    ASSERT_TRUE(weakOnly);
+    EXPECT_EQ(weakOnly->name, "weak");
+    EXPECT_FALSE(ChoosePatternPlane(c, "lightness", w, w, &why));
+    EXPECT_EQ(why, "no repetition found in the plane \"lightness\"");
+    try {
+        ChoosePatternPlane(c, "roughness", w, w, &why);
+        ADD_FAILURE() << "no error";
+    } catch (const std::invalid_argument &e) {
+        EXPECT_STREQ(e.what(), "pattern \"roughness\": no such plane (auto, lightness, weak, strong)");
+    }
+}
+
+}  // namespace
+}  // namespace bendrt

@@ -101,13 +101,14 @@ TEST(MaskCli, BadInputIsAOneLineErrorAndLeavesNoOutput) {
 }
 
 TEST(MaskCli, NoLatticeIsAnErrorUnlessTheSvmFallbackIsAskedFor) {
-    // Steel's R_d is zero and its R_s constant: the lightness has no pattern to find.
+    // Steel's regions share every mean parameter: no plane has a pattern to find.
     const std::string dir = test::TempDir("mask-steel");
     const std::string args = "mask pushpins " + Asset("steel.exr") + " --strokes " + Asset("steel.strokes.png") + " -o " + dir;
     auto refused = test::RunBendrt(args + "/p.exr --quiet");
     EXPECT_EQ(refused.exitCode, 1);
-    EXPECT_NE(refused.err.find("Error: mask: pushpins could not build a tile mask: no repetition found in the lightness of R_s "
-                               "(R_d is constant); nothing written (--fallback svm writes the SVM mask instead)"),
+    EXPECT_NE(refused.err.find("Error: mask: pushpins could not build a tile mask: no repetition found in any of its 14 planes "
+                               "(the lightness, every feature, the height, their PCA, the SVM's alpha); nothing written "
+                               "(--fallback svm writes the SVM mask instead)"),
               std::string::npos)
         << refused.err;
     EXPECT_FALSE(fs::exists(dir + "/p.exr"));
@@ -116,13 +117,21 @@ TEST(MaskCli, NoLatticeIsAnErrorUnlessTheSvmFallbackIsAskedFor) {
                              "/s.exr --quiet");
     ASSERT_EQ(p.exitCode, 0) << p.err;
     ASSERT_EQ(s.exitCode, 0) << s.err;
-    EXPECT_NE(p.err.find("Warning: pushpins: no repetition found in the lightness of R_s (R_d is constant); the mask is the SVM "
-                         "classification"),
+    EXPECT_NE(p.err.find("Warning: pushpins: no repetition found in any of its 14 planes (the lightness, every feature, "
+                         "the height, their PCA, the SVM's alpha); the mask is the SVM classification"),
               std::string::npos)
         << p.err;
     EXPECT_EQ(test::ReadImagePixels(dir + "/p.exr"), test::ReadImagePixels(dir + "/s.exr"));
     auto bad = test::RunBendrt(args + "/q.exr --quiet --fallback appprop");
     EXPECT_EQ(bad.exitCode, 2) << bad.err;
+    // A pattern plane the material does not have: an error listing those it has, nothing written.
+    auto plane = test::RunBendrt(args + "/q.exr --quiet --pattern Rx.Q");
+    EXPECT_EQ(plane.exitCode, 1) << plane.err;
+    EXPECT_NE(plane.err.find("Error: mask: pushpins: pattern \"Rx.Q\": no such plane (auto, lightness, Rd.R, Rd.G, Rd.B, Rs.R, "
+                             "Rs.G, Rs.B, ln1p.nu, ln1p.nv, N.X, N.Y, H, pca, svm)"),
+              std::string::npos)
+        << plane.err;
+    EXPECT_FALSE(fs::exists(dir + "/q.exr"));
     // A material with a lattice needs no fallback: the flag changes nothing there.
     auto mesh = test::RunBendrt("mask pushpins " + Asset("mesh.exr") + " --strokes " + Asset("mesh.strokes.png") + " -o " + dir +
                                 "/m.exr --quiet --fallback svm");

@@ -12,7 +12,9 @@
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "core/image_file.h"
@@ -29,14 +31,24 @@ using test::MaskEvalCase;
 
 void PrintTo(const MaskEvalCase &c, std::ostream *os) { *os << test::CaseLabel(c); }
 
-// The cells of the README's evaluation row for the case ("" when it has none).
+std::vector<std::vector<std::string>> ReadmeTable(const std::string &name);
+
+// The cells of the README's evaluation row for the case (empty when it has none).
 std::vector<std::string> ReadmeRow(const MaskEvalCase &c) {
+    for (auto &cells : ReadmeTable("mask-evaluation"))
+        if (cells.size() == 7 && cells[0] == c.set && cells[1] == c.pattern && cells[2] == c.variant) return cells;
+    return {};
+}
+
+// The README's rows between <!-- NAME:begin and <!-- NAME:end, as cells.
+std::vector<std::vector<std::string>> ReadmeTable(const std::string &name) {
     std::ifstream in(std::string(BENDRT_SOURCE_DIR) + "/README.md");
+    std::vector<std::vector<std::string>> rows;
     std::string line;
     bool inTable = false;
     while (std::getline(in, line)) {
-        if (line.find("<!-- mask-evaluation:begin") != std::string::npos) inTable = true;
-        if (line.find("<!-- mask-evaluation:end") != std::string::npos) break;
+        if (line.find("<!-- " + name + ":begin") != std::string::npos) inTable = true;
+        if (line.find("<!-- " + name + ":end") != std::string::npos) break;
         if (!inTable || line.rfind("| ", 0) != 0) continue;
         std::vector<std::string> cells;
         for (size_t b = 2, e; b < line.size(); b = e + 3) {
@@ -44,9 +56,9 @@ std::vector<std::string> ReadmeRow(const MaskEvalCase &c) {
             if (e == std::string::npos) break;
             cells.push_back(line.substr(b, e - b));
         }
-        if (cells.size() == 7 && cells[0] == c.set && cells[1] == c.pattern && cells[2] == c.variant) return cells;
+        rows.push_back(cells);
     }
-    return {};
+    return rows;
 }
 
 // "0.9967 / 0.0036" -> {0.9967, 0.0036}
@@ -142,6 +154,51 @@ std::string CaseName(const ::testing::TestParamInfo<MaskEvalCase> &info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, StrokeMaskEvaluation, ::testing::ValuesIn(test::MaskEvaluationCases()), CaseName);
+
+// Which plane finds the lattice on the most materials: pushpins with each pattern source on
+// every 256² matgen case (the sets the pipeline was not designed on). "auto" must find at
+// least as many as any single source, and the README's table is what this measures.
+class PatternSourceEvaluation : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PatternSourceEvaluation, LatticesFoundAndMeanIoUMatchTheReadme) {
+    const std::string source = GetParam();
+    int found = 0, n = 0;
+    double sum = 0;
+    for (const MaskEvalCase &c : test::MaskEvaluationCases()) {
+        if (c.photo || c.options.size != 256 || !c.areaShare) continue;
+        test::MaskEvalMaterial m = test::MakeEvalMaterial(c);
+        StrokeMaskOptions o;
+        o.pattern = source;
+        StrokeMaskResult r = ComputeStrokeMask(StrokeMaskMethod::Pushpins, m.material, m.strokes, o);
+        found += !r.fallback;
+        ++n;
+        sum += MaskIoU(r.alpha, m.truth);
+    }
+    char row[256];
+    std::snprintf(row, sizeof row, "| %s | %d of %d | %.4f |", source.c_str(), found, n, sum / n);
+    std::printf("%s\n", row);
+    const std::vector<std::string> order = {"lightness", "pca", "svm", "auto"};
+    if (const char *dir = std::getenv("BENDRT_README_TABLE_DIR")) {
+        const size_t k = size_t(std::find(order.begin(), order.end(), source) - order.begin());
+        std::ofstream(std::string(dir) + "/pattern-" + std::to_string(k) + ".md") << row << "\n";
+    }
+    std::vector<std::string> cells;
+    for (auto &r : ReadmeTable("pattern-sources")) {
+        if (r.size() == 3 && r[0] == source) cells = r;
+        // The other sources' rows (each checked against its measurement by its own test).
+        int otherFound = -1;
+        if (source == "auto" && r.size() == 3 && std::sscanf(r[1].c_str(), "%d of", &otherFound) == 1)
+            EXPECT_GE(found, otherFound) << "auto finds fewer lattices than " << r[0];
+    }
+    ASSERT_EQ(cells.size(), 3u) << "README.md has no pattern-source row for " << source << ": run scripts/readme-tables.sh\n  measured: " << row;
+    int readmeFound = -1, readmeN = -1;
+    std::sscanf(cells[1].c_str(), "%d of %d", &readmeFound, &readmeN);
+    EXPECT_EQ(readmeFound, found) << "measured: " << row;
+    EXPECT_EQ(readmeN, n);
+    EXPECT_NEAR(std::atof(cells[2].c_str()), sum / n, 3e-3) << "measured: " << row;
+}
+
+INSTANTIATE_TEST_SUITE_P(Sources, PatternSourceEvaluation, ::testing::Values("lightness", "pca", "svm", "auto"));
 
 }  // namespace
 }  // namespace bendrt

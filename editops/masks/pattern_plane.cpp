@@ -86,8 +86,9 @@ std::optional<PatternChoice> ChoosePatternPlane(const std::vector<PatternCandida
     }
     if (!winner) {
         if (whyNot)
-            *whyNot = automatic ? "no repetition found in any channel (" + std::to_string(tryThese.size()) + " tried: lightness, features, pca, svm)"
-                                : "no repetition found in " + source;
+            *whyNot = automatic ? "no repetition found in any of its " + std::to_string(tryThese.size()) +
+                                      " planes (the lightness, every feature, the height, their PCA, the SVM's alpha)"
+                                : "no repetition found in the plane \"" + source + "\"";
         return std::nullopt;
     }
     best.name = winner->name;
