@@ -9,7 +9,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 # The cases fail their README check while the README is out of date: that is what this fixes.
-BENDRT_README_TABLE_DIR="$tmp" "$ROOT/build/bendrt_tests" --gtest_filter='*StrokeMaskEvaluation.*:*PatternSourceEvaluation.*' \
+BENDRT_README_TABLE_DIR="$tmp" "$ROOT/build/bendrt_tests" --gtest_filter='*StrokeMaskEvaluation.*:*PatternSourceEvaluation.*:*StrokeMaskBtf.*' \
   >"$tmp/log" 2>&1 || true
 ls "$tmp"/mask-*.md >/dev/null 2>&1 || { cat "$tmp/log" >&2; echo "readme-tables: no rows measured" >&2; exit 1; }
 /usr/bin/python3 - "$ROOT/README.md" "$tmp" <<'PY'
@@ -27,6 +27,8 @@ text = splice(text, "mask-evaluation", "mask",
                "|---|---|---|---|---|---|---|"])
 text = splice(text, "pattern-sources", "pattern",
               ["| pattern source | lattices found | mean pushpins IoU |", "|---|---|---|"])
+text = splice(text, "mask-btf", "btf",
+              ["| material | pushpins IoU / MAE | svm | appprop |", "|---|---|---|---|"])
 open(readme + ".tmp", "w").write(text)
 os.replace(readme + ".tmp", readme)
 PY
