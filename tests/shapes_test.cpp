@@ -366,25 +366,25 @@ AttributeEnd
     EXPECT_NEAR(blocked / 4000.0, 0.25, 0.03);
 }
 
-// Curves (pbrt-v4's "curves" through Embree's curve primitives): a straight Bézier along x at
+// Curves (pbrt-v4's "curve" through Embree's curve primitives): a straight Bézier along x at
 // z = 5 is hit where its ray-facing ribbon is, v runs across the width and u along the curve,
 // widths taper linearly, B-splines and quadratics convert to the same geometry, a ribbon
 // follows its normals, and bad control-point counts are errors at "P".
 TEST(Curves, FlatCylinderAndRibbonIntersections) {
     test::CaptureDiagnostics quiet;
     auto desc = ParseSceneString(R"(WorldBegin
-Shape "curves" "point3 P" [-1 0 5  -0.3333 0 5  0.3333 0 5  1 0 5] "float width0" 0.2 "float width1" 0.1
+Shape "curve" "point3 P" [-1 0 5  -0.3333 0 5  0.3333 0 5  1 0 5] "float width0" 0.2 "float width1" 0.1
 AttributeBegin
   Translate 0 2 0
-  Shape "curves" "point3 P" [-1.6667 0 5  -1 0 5  0 0 5  1 0 5  1.6667 0 5] "string basis" "bspline" "float width" 0.2
+  Shape "curve" "point3 P" [-1.6667 0 5  -1 0 5  0 0 5  1 0 5  1.6667 0 5] "string basis" "bspline" "float width" 0.2
 AttributeEnd
 AttributeBegin
   Translate 0 -2 0
-  Shape "curves" "point3 P" [-1 0 5  0 0 5  1 0 5] "integer degree" 2 "float width" 0.2 "string type" "cylinder"
+  Shape "curve" "point3 P" [-1 0 5  0 0 5  1 0 5] "integer degree" 2 "float width" 0.2 "string type" "cylinder"
 AttributeEnd
 AttributeBegin
   Translate 0 4 0
-  Shape "curves" "point3 P" [-1 0 5  -0.3333 0 5  0.3333 0 5  1 0 5] "float width" 0.2 "string type" "ribbon"
+  Shape "curve" "point3 P" [-1 0 5  -0.3333 0 5  0.3333 0 5  1 0 5] "float width" 0.2 "string type" "ribbon"
     "normal N" [0 1 0  0 1 0]
 AttributeEnd
 )", "curves.pbrt");
@@ -420,7 +420,7 @@ AttributeEnd
         auto d = ParseSceneString(text, "area.pbrt");
         return bendrt::CreateShapes(d.shapes.at(0), ".", none).at(0).shape->Area();
     };
-    const std::string straight = "Shape \"curves\" \"point3 P\" [-1 0 0  -0.3333 0 0  0.3333 0 0  1 0 0] "
+    const std::string straight = "Shape \"curve\" \"point3 P\" [-1 0 0  -0.3333 0 0  0.3333 0 0  1 0 0] "
                                  "\"float width0\" 0.2 \"float width1\" 0.1\n";
     EXPECT_NEAR(area("WorldBegin\n" + straight), 2 * 0.15, 1e-3);
     EXPECT_NEAR(area("WorldBegin\nScale 2 2 2\n" + straight), 4 * 2 * 0.15, 4e-3);
@@ -428,15 +428,15 @@ AttributeEnd
     auto errors = [](const std::string &shape) {
         return test::ErrorsOf([&] { RenderScene s(ParseSceneString("WorldBegin\n" + shape + "\n", "c.pbrt"), RenderOptions{}); });
     };
-    auto e = errors("Shape \"curves\" \"point3 P\" [0 0 0 1 0 0 2 0 0 3 0 0 4 0 0]");
+    auto e = errors("Shape \"curve\" \"point3 P\" [0 0 0 1 0 0 2 0 0 3 0 0 4 0 0]");
     ASSERT_EQ(e.size(), 1u);
-    EXPECT_EQ(e[0], "c.pbrt:2:16: curves: 5 control points; a degree-3 Bézier curve needs 4 + n × 3");
-    e = errors("Shape \"curves\" \"point3 P\" [0 0 0 1 0 0 2 0 0 3 0 0] \"string type\" \"ribbon\"");
+    EXPECT_EQ(e[0], "c.pbrt:2:15: curve: 5 control points; a degree-3 Bézier curve needs 4 + n × 3");
+    e = errors("Shape \"curve\" \"point3 P\" [0 0 0 1 0 0 2 0 0 3 0 0] \"string type\" \"ribbon\"");
     ASSERT_EQ(e.size(), 1u);
     EXPECT_NE(e[0].find("a ribbon needs 2 normals"), std::string::npos) << e[0];
-    e = errors("AttributeBegin\nAreaLightSource \"diffuse\"\nShape \"curves\" \"point3 P\" [0 0 0 1 0 0 2 0 0 3 0 0]\nAttributeEnd");
+    e = errors("AttributeBegin\nAreaLightSource \"diffuse\"\nShape \"curve\" \"point3 P\" [0 0 0 1 0 0 2 0 0 3 0 0]\nAttributeEnd");
     ASSERT_EQ(e.size(), 1u);
-    EXPECT_NE(e[0].find("curves cannot be area lights"), std::string::npos) << e[0];
+    EXPECT_NE(e[0].find("a curve cannot be an area light"), std::string::npos) << e[0];
 }
 
 // Loop subdivision (pbrt-v4's "loopsubdiv"): 4^levels triangles; the limit position of a

@@ -118,7 +118,7 @@ ends, its normals pointing away from the axis; uv = (φ/φmax, (z − zmin)/(zma
 | `phimax` | float | 360 | azimuth range kept (degrees) |
 )";
 
-const char kCurvesDoc[] = R"(### shape `curves`
+const char kCurvesDoc[] = R"(### shape `curve`
 
 pbrt-v4's curves (hair, fur, grass): cubic Bézier segments intersected by Embree's curve
 primitives. `flat` and `cylinder` face the ray (a `cylinder`'s shading normal sweeps across its
@@ -282,7 +282,7 @@ Created CreateGltf(const ShapeEntity &e, const std::string &searchDir) {
 Created CreateCurves(const ShapeEntity &e, const std::string &) {
     const auto &p = e.params;
     auto at = [&](const char *name) { return p.Find(name) ? p.Find(name)->loc : e.loc; };
-    if (e.areaLight >= 0) throw UserError(e.loc, "curves cannot be area lights (as in pbrt-v4)");
+    if (e.areaLight >= 0) throw UserError(e.loc, "a curve cannot be an area light (as in pbrt-v4)");
     const int degree = p.GetOneInt("degree", 3);
     if (degree != 2 && degree != 3) throw UserError(at("degree"), "\"degree\": curves have degree 2 or 3");
     const std::string basis = p.GetOneString("basis", "bezier");
@@ -293,13 +293,13 @@ Created CreateCurves(const ShapeEntity &e, const std::string &) {
     int nSegments;
     if (!bspline) {
         if (cp.size() < size_t(degree + 1) || (cp.size() - 1 - size_t(degree)) % size_t(degree) != 0)
-            throw UserError(at("P"), "curves: " + std::to_string(cp.size()) + " control points; a degree-" +
+            throw UserError(at("P"), "curve: " + std::to_string(cp.size()) + " control points; a degree-" +
                                          std::to_string(degree) + " Bézier curve needs " + std::to_string(degree + 1) +
                                          " + n × " + std::to_string(degree));
         nSegments = int((cp.size() - 1) / size_t(degree));
     } else {
         if (cp.size() < size_t(degree + 1))
-            throw UserError(at("P"), "curves: a degree-" + std::to_string(degree) + " B-spline needs at least " +
+            throw UserError(at("P"), "curve: a degree-" + std::to_string(degree) + " B-spline needs at least " +
                                          std::to_string(degree + 1) + " control points");
         nSegments = int(cp.size()) - degree;
     }
@@ -310,13 +310,13 @@ Created CreateCurves(const ShapeEntity &e, const std::string &) {
     const float width = p.GetOneFloat("width", 1);
     const float width0 = p.GetOneFloat("width0", width), width1 = p.GetOneFloat("width1", width);
     if (!(width0 >= 0 && width1 >= 0 && width0 + width1 > 0))
-        throw UserError(at("width"), "curves: widths must not be negative, and not both zero");
+        throw UserError(at("width"), "curve: widths must not be negative, and not both zero");
     std::vector<Normal3f> normals = p.GetNormal3fArray("N");
     if (type == CurveType::Ribbon && normals.size() != size_t(nSegments + 1))
-        throw UserError(at("N"), "curves: a ribbon needs " + std::to_string(nSegments + 1) +
+        throw UserError(at("N"), "curve: a ribbon needs " + std::to_string(nSegments + 1) +
                                      " normals \"N\" (one per segment end), got " + std::to_string(normals.size()));
     if (type != CurveType::Ribbon && !normals.empty()) {
-        Warning(&p.Find("N")->loc, "curves: \"N\" is only used by \"ribbon\" curves; ignored");
+        Warning(&p.Find("N")->loc, "curve: \"N\" is only used by \"ribbon\" curves; ignored");
         normals.clear();
     }
     p.GetOneInt("splitdepth", 3);  // pbrt-v4's own subdivision; Embree's intersector needs none
@@ -367,7 +367,7 @@ const ShapeType kShapes[] = {
     {"sphere", CreateSphere, kSphereDoc},
     {"disk", CreateDisk, kDiskDoc},
     {"cylinder", CreateCylinder, kCylinderDoc},
-    {"curves", CreateCurves, kCurvesDoc},
+    {"curve", CreateCurves, kCurvesDoc},
     {"loopsubdiv", CreateLoopSubdiv, kLoopSubdivDoc},
     {"bilinearmesh", CreateBilinearMesh, kBilinearMeshDoc},
     {"gltf", CreateGltf, kGltfDoc},

@@ -84,7 +84,7 @@ SurfaceInteraction Curves::Interaction(const Ray &ray, float t, unsigned primID,
     // The direction across the curve: facing the ray (flat, cylinder) or normal to the ribbon.
     Vector3f across;
     if (type_ == CurveType::Ribbon) across = Cross(Slerp(u, seg.n0, seg.n1), dc);
-    else across = Cross(dc, ray.d);
+    else across = Cross(ray.d, dc);  // pbrt-v4: v grows along ray x tangent
     if (!(LengthSquared(across) > 0)) {
         Vector3f unused;
         CoordinateSystem(Normalize(dc), &across, &unused);

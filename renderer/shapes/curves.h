@@ -1,4 +1,4 @@
-// pbrt-v4's "curves": cubic Bézier segments of a given width, intersected by Embree's native
+// pbrt-v4's "curve": cubic Bézier segments of a given width, intersected by Embree's native
 // curve primitives — ray-facing flat ribbons for "flat" and "cylinder" (the latter with its
 // shading normal swept across the width, as pbrt-v4 fakes a round fibre), normal-oriented
 // ribbons for "ribbon". uv = (position along the curve, position across it), which `hair` reads.
