@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -169,7 +170,10 @@ TEST_P(PatternSourceEvaluation, LatticesFoundAndMeanIoUMatchTheReadme) {
         test::MaskEvalMaterial m = test::MakeEvalMaterial(c);
         StrokeMaskOptions o;
         o.pattern = source;
+        const auto t0 = std::chrono::steady_clock::now();
         StrokeMaskResult r = ComputeStrokeMask(StrokeMaskMethod::Pushpins, m.material, m.strokes, o);
+        std::printf("  %s: %s, %.1f s\n", test::CaseLabel(c).c_str(), r.fallback ? "no lattice" : r.stages.patternPlane.c_str(),
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         found += !r.fallback;
         ++n;
         sum += MaskIoU(r.alpha, m.truth);

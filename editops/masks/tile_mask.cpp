@@ -70,6 +70,7 @@ cv::Mat WarpByFlow(const cv::Mat &in, const std::vector<float> &flow, int s, con
 std::vector<Cell> CellsOnTheMap(const Lattice &L, int w, int h, float *longestEdge) {
     std::vector<Cell> cells;
     float longest = 0;
+    const float t1 = std::hypot(L.t1.x, L.t1.y), t2 = std::hypot(L.t2.x, L.t2.y);
     for (int j = L.j0; j + 1 < L.j0 + L.nj; ++j)
         for (int i = L.i0; i + 1 < L.i0 + L.ni; ++i) {
             LatticePoint v[4] = {L.At(i, j), L.At(i + 1, j), L.At(i + 1, j + 1), L.At(i, j + 1)};
@@ -77,6 +78,14 @@ std::vector<Cell> CellsOnTheMap(const Lattice &L, int w, int h, float *longestEd
             for (auto &p : v) minx = std::min(minx, p.x), maxx = std::max(maxx, p.x), miny = std::min(miny, p.y), maxy = std::max(maxy, p.y);
             if (maxx < 0 || maxy < 0 || minx > w - 1 || miny > h - 1) continue;  // off the map
             bool complete = L.Matched(i, j) && L.Matched(i + 1, j) && L.Matched(i + 1, j + 1) && L.Matched(i, j + 1);
+            // A cell whose edges differ from the basis by more than half its length is a
+            // mismatched vertex, not the pattern: not a model for the others (and its size
+            // would set S: one such cell made every tile 231^2 and the flow take 100 s).
+            for (int k = 0; k < 4 && complete; ++k) {
+                LatticePoint a = v[k], b = v[(k + 1) % 4];
+                const float want = k % 2 == 0 ? t1 : t2, e = std::hypot(a.x - b.x, a.y - b.y);
+                complete = e > 0.5f * want && e < 1.5f * want;
+            }
             cells.push_back({i, j, cv::Mat(), complete});  // H once S is known
             if (complete)
                 for (int k = 0; k < 4; ++k) {

@@ -1,8 +1,9 @@
 // From a lattice and a per-texel alpha to one mask that repeats with the pattern (thesis
-// 3.3.6-3.3.8). Every lattice cell is resampled into an S x S square (S the longest cell
-// edge, a projective map from the square to the cell's four vertices): the model tile is the
-// complete cell with the least summed Euclidean distance to all others on the lightness
-// (Eq. 3.12); the optical flow from the model tile to each cell, sampled on a control grid and
+// 3.3.6-3.3.8). Every lattice cell is resampled into an S x S square (S the longest edge of a
+// complete cell, a projective map from the square to the cell's four vertices; complete: its
+// four vertices matched on the map and its edges within 0.5-1.5x the basis vectors): the model
+// tile is the complete cell with the least summed Euclidean distance to all others on the
+// pattern plane (Eq. 3.12); the optical flow from the model tile to each cell, sampled on a control grid and
 // smoothed by a regularised thin-plate spline (OpenCV shape), warps each cell's alpha into the
 // model tile; their mean is the average tile mask. Recombination warps it back into every cell
 // (complete or cut by the map's border) and back through the cell's projective map.
