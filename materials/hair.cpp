@@ -1,4 +1,4 @@
-// Material "hair": pbrt-v4's HairMaterial over HairBxDF (Chiang et al. 2016), for `curves`.
+// Material "hair": pbrt-v4's HairMaterial over HairBxDF (Chiang et al. 2016), for `curve`.
 #include <sstream>
 
 #include "materials/bxdfs/hair_bxdf.h"
@@ -10,7 +10,7 @@ namespace bendrt {
 const char kHairDoc[] = R"doc(### `hair`
 Hair and fur fibres (Chiang et al. 2016, as pbrt-v4's HairBxDF): a rough dielectric cylinder
 with a pigmented interior. The colour comes from one of `sigma_a`, `reflectance`, or the melanin
-concentrations (default: `eumelanin` 1.3, brown hair). Meant for the `curves` shape, whose v
+concentrations (default: `eumelanin` 1.3, brown hair). Meant for the `curve` shape, whose v
 coordinate runs across the fibre (the model needs where across its width a ray hit).
 
 | parameter | type | default | meaning |

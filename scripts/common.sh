@@ -8,9 +8,9 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BENDRT_DATA="${BENDRT_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/bendrt}"
 export CCACHE_BASEDIR="$ROOT"
 
-# The tests over 10 s in Release (BTF bakes, learned banks, the 512² mask evaluations, the
+# The tests over 10 s in Release (BTF bakes, learned banks, the mask evaluations, the
 # cluster), which repeat at large sizes what the others exercise: run by `test.sh --full` only.
-SLOW_TESTS='StrokeMaskBtf\.BakedMaterialAgainstTheMatgenMask|CortexSpotlight\.|StrokeMaskEvaluation\.|Slurm\.|BtfGroundTruth\.'
+SLOW_TESTS='StrokeMaskBtf\.BakedMaterialAgainstTheMatgenMask|CortexSpotlight\.|StrokeMaskEvaluation\.|PatternSourceEvaluation\.|Slurm\.|BtfGroundTruth\.'
 # What the quick run (test.sh) leaves to --full: the slow tests, and those that need what only
 # the full set-up installs (chromium for the report page).
 FULL_ONLY_TESTS="$SLOW_TESTS|Compare\.SphereDisagreesAtGrazingAnglesAndTheReportLoadsInChromium|Studio\.browser"

@@ -211,6 +211,28 @@ TEST(MaskScene, PushpinsRowEqualsTheCliMaskAndIsCachedOnDisk) {
     ASSERT_EQ(e.size(), 1u);
     EXPECT_EQ(e[0].rfind("m.pbrt:3:21: pushpins mask: \"nope\": no texture of that name defined before the Mask", 0), 0u)
         << "[" << e[0] << "]";
+    // The pattern plane and the boundary step as parameters: their own errors, at them; the other
+    // methods have neither (an unused parameter is an error).
+    auto errorsOf = [&](const std::string &params, const std::string &method = "pushpins") {
+        return test::ErrorsOf([&] {
+            RenderScene sc(ParseSceneString(head + "Mask \"m\" \"" + method + "\" \"string texture\" \"t\" \"string strokes\" \"strokes.png\" " +
+                                                params + "\n" + edit,
+                                            "m.pbrt", dir),
+                           RenderOptions{});
+        });
+    };
+    e = errorsOf("\"string boundary\" \"soft\"");
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_NE(e[0].find("m.pbrt:3:"), std::string::npos) << e[0];
+    EXPECT_NE(e[0].find("pushpins mask: \"boundary\" must be \"area-share\" or \"recombined\", not \"soft\""), std::string::npos) << e[0];
+    e = errorsOf("\"string pattern\" \"Rx.Q\"");
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_NE(e[0].find("pattern \"Rx.Q\": no such plane (auto, lightness, Rd.R"), std::string::npos) << e[0];
+    e = errorsOf("\"string pattern\" \"svm\"", "svm");
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_NE(e[0].find("\"pattern\""), std::string::npos) << e[0];
+    // A named plane is used: the lightness of the leather gives a mask of its own, not the auto one.
+    EXPECT_TRUE(errorsOf("\"string pattern\" \"lightness\" \"string boundary\" \"recombined\"").empty());
     setenv("BENDRT_CACHE_DIR", (test::TempRoot() + "/cache").c_str(), 1);
 }
 

@@ -408,23 +408,25 @@ def loads(text, directory="."):
     return Scene(_bendrt.load_string(text, os.fspath(directory)))
 
 
-def mask(method, material, strokes, seed=1, fallback=None):
+def mask(method, material, strokes, seed=1, fallback=None, pattern="auto"):
     """A mask from strokes (`bendrt mask METHOD MATERIAL --strokes S`): method pushpins, svm or
     appprop; material an SVBRDF EXR or .btf path, or a Texture of a live scene (as it is edited
     now); strokes a red (foreground) / blue (background) image path, or an H x W x 3 array in
     [0, 1]. Returns alpha, rows x columns float32. Where pushpins finds no lattice it raises
-    bendrt.Error, unless fallback="svm" (then the SVM mask, with a bendrt.Warning saying why)."""
+    bendrt.Error, unless fallback="svm" (then the SVM mask, with a bendrt.Warning saying why).
+    pattern: the plane pushpins finds the repetition on (`bendrt mask --pattern`): "auto",
+    "lightness", "pca", "svm" or a plane's name."""
     fallback = fallback or ""
     if isinstance(material, Texture):
         material = (material._scene._live, material.name)
     else:
         material = os.fspath(material)
     if isinstance(strokes, (str, os.PathLike)):
-        return _bendrt.stroke_mask(method, material, os.fspath(strokes), seed, fallback)
+        return _bendrt.stroke_mask(method, material, os.fspath(strokes), seed, fallback, pattern)
     with tempfile.TemporaryDirectory() as d:
         path = os.path.join(d, "strokes.png")
         _bendrt.write_png(path, np.asarray(strokes, dtype=np.float32))
-        return _bendrt.stroke_mask(method, material, path, seed, fallback)
+        return _bendrt.stroke_mask(method, material, path, seed, fallback, pattern)
 
 
 def compare(scene, texture, edit, spp=None, seed=None):

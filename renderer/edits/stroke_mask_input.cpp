@@ -176,11 +176,14 @@ MaskImage CreateStrokeMask(const MaskCreateContext &ctx, StrokeMaskMethod method
     if (strokes.empty()) throw UserError(ctx.loc, what + ": \"strokes\" must name the strokes image");
     StrokeMaskOptions o;
     o.seed = uint64_t(ctx.params.GetOneInt("seed", 1));
-    o.pattern = ctx.params.GetOneString("pattern", "auto");
-    const std::string boundary = ctx.params.GetOneString("boundary", "area-share");
-    if (boundary != "area-share" && boundary != "recombined")
-        throw UserError(at("boundary"), what + ": \"boundary\" must be \"area-share\" or \"recombined\", not \"" + boundary + "\"");
-    o.areaShare = boundary == "area-share";
+    if (method == StrokeMaskMethod::Pushpins) {  // the other methods have no pattern plane or boundary step
+        o.pattern = ctx.params.GetOneString("pattern", "auto");
+        const std::string boundary = ctx.params.GetOneString("boundary", "area-share");
+        if (boundary != "area-share" && boundary != "recombined")
+            throw UserError(at("boundary"), what + ": \"boundary\" must be \"area-share\" or \"recombined\", not \"" +
+                                                boundary + "\"");
+        o.areaShare = boundary == "area-share";
+    }
     auto it = ctx.textures.spectra.find(texture);
     if (it == ctx.textures.spectra.end())
         throw UserError(at("texture"), what + ": \"" + texture + "\": no texture of that name defined before the Mask");

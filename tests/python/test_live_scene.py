@@ -224,6 +224,11 @@ def test_the_clis_mask_and_compare_as_functions(demo):
     with pytest.warns(bendrt.Warning, match="the mask is the SVM classification"):
         fallen = bendrt.mask("pushpins", steel, steel_strokes, fallback="svm")
     assert np.array_equal(fallen, bendrt.mask("svm", steel, steel_strokes))
+    # The pattern plane: a name the material lacks is an error listing those it has.
+    with pytest.raises(bendrt.Error, match=r'pattern "nope": no such plane \(auto, lightness, Rd.R'):
+        bendrt.mask("pushpins", steel, steel_strokes, pattern="nope")
+    with pytest.raises(bendrt.Error, match='no repetition found in the plane "lightness"'):
+        bendrt.mask("pushpins", steel, steel_strokes, pattern="lightness")
     r = bendrt.compare(DEMO, "leather", 'bend "string band" "roughen" "float gain" 2.5', spp=1, seed=0)
     assert r["a"].shape == r["b"].shape == r["c"].shape
     assert 0 < r["all"]["ssim"] <= 1 and r["all"]["pixels"] > 0
