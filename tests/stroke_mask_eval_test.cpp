@@ -25,12 +25,15 @@
 #include "tests/mask_evaluation.h"
 
 namespace bendrt {
+namespace test {
+// Found by argument-dependent lookup: GoogleTest names each case by its label.
+void PrintTo(const MaskEvalCase &c, std::ostream *os) { *os << CaseLabel(c); }
+}  // namespace test
+
 namespace {
 
 using test::MaskClaim;
 using test::MaskEvalCase;
-
-void PrintTo(const MaskEvalCase &c, std::ostream *os) { *os << test::CaseLabel(c); }
 
 std::vector<std::vector<std::string>> ReadmeTable(const std::string &name);
 
