@@ -113,12 +113,9 @@ int RunMask(const MaskArgs &a) {
     o.progress = [&](const std::string &stage, double sec, const std::string &summary) {
         if (!a.quiet) std::fprintf(stderr, "  %-14s %7.2f s  %s\n", stage.c_str(), sec, summary.c_str());
     };
-    StrokeMaskResult r;
-    try {
-        r = ComputeStrokeMask(method, m, s, o);
-    } catch (const std::invalid_argument &e) {
-        throw UserError(std::string("mask: ") + e.what());
-    }
+    if (method == StrokeMaskMethod::Pushpins)
+        if (auto e = PatternSourceError(m, o.pattern)) throw UserError("mask: pushpins: " + *e);
+    StrokeMaskResult r = ComputeStrokeMask(method, m, s, o);
     if (r.fallback && a.fallback != "svm")
         throw UserError("mask: pushpins could not build a tile mask: " + *r.fallback + "; nothing written (--fallback svm writes the SVM mask instead)");
     for (const auto &wmsg : r.warnings) Warning(wmsg);

@@ -84,15 +84,13 @@ PYBIND11_MODULE(_bendrt, m) {
                   StrokeMaskOptions options;
                   options.seed = seed;
                   options.pattern = pattern;
+                  if (*type->strokeMethod == StrokeMaskMethod::Pushpins)
+                      if (auto e = PatternSourceError(mm, pattern)) throw UserError("mask: pushpins: " + *e);
                   bool cached = false;
                   StrokeMaskResult r;
                   {
                       py::gil_scoped_release nogil;
-                      try {
-                          r = CachedStrokeMask(*type->strokeMethod, mm, labels, options, &cached);
-                      } catch (const std::invalid_argument &e) {
-                          throw UserError(std::string("mask: ") + e.what());
-                      }
+                      r = CachedStrokeMask(*type->strokeMethod, mm, labels, options, &cached);
                   }
                   if (r.fallback && fallback != "svm")
                       throw UserError("mask: pushpins could not build a tile mask: " + *r.fallback +

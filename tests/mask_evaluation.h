@@ -6,6 +6,7 @@
 // strong deformation), and one photograph.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "editops/masks/mask_material.h"
@@ -43,6 +44,11 @@ std::string CaseLabel(const MaskEvalCase &c);  // "set / pattern / variant"
 MaskEvalMaterial MakeEvalMaterial(const MaskEvalCase &c);
 MaskEvalRow EvaluateMasks(const MaskEvalMaterial &m, bool areaShare);
 std::string MarkdownRow(const MaskEvalCase &c, const MaskEvalRow &r);
+
+// The README's rows between <!-- NAME:begin and <!-- NAME:end (scripts/readme-tables.sh writes
+// them), each as its cells; and a cell "0.9967 / 0.0036" as {IoU, MAE}.
+std::vector<std::vector<std::string>> ReadmeTable(const std::string &name);
+std::pair<double, double> IouMaePair(const std::string &cell);
 
 // The photograph (grey, linear, 512^2) and the brick mask constructed from it (1 = brick).
 std::string BrickPhotoPath();

@@ -120,7 +120,7 @@ INSTANTIATE_TEST_SUITE_P(Patterns, MatgenTest, ::testing::Values("mesh", "knit",
 
 // The evaluation sets our own pipeline's assumptions do not describe (stroke_mask_eval_test.cpp).
 MatgenResult Generate(const std::string &pattern, MatgenOptions o) {
-    o.size = o.size == 256 ? 128 : o.size;
+    o.size = 128;
     return GenerateNearRegular(*CreatePattern(pattern), o);
 }
 

@@ -15,6 +15,7 @@
 #include "editops/masks/stroke_mask.h"
 #include "renderer/edits/mask_registry.h"
 #include "renderer/edits/stroke_mask_input.h"
+#include "tests/mask_evaluation.h"
 #include "tests/test_util.h"
 
 namespace bendrt {
@@ -54,16 +55,16 @@ TEST_P(StrokeMaskBtf, BakedMaterialAgainstTheMatgenMask) {
     EXPECT_LT(mae[P], mae[S]);
     EXPECT_LT(mae[P], mae[A]);
     // The README's row is what this measures.
-    std::ifstream in(std::string(BENDRT_SOURCE_DIR) + "/README.md");
-    std::string line, want = "| " + p + " BTF 80² | ";
     bool found = false;
-    while (std::getline(in, line))
-        if (line.rfind(want, 0) == 0) {
+    for (const auto &cells : test::ReadmeTable("mask-btf"))
+        if (cells.size() == 4 && cells[0] == p + " BTF 80²") {
             found = true;
-            double v[6];
-            ASSERT_EQ(std::sscanf(line.c_str() + want.size(), "%lf / %lf | %lf / %lf | %lf / %lf", v, v + 1, v + 2, v + 3, v + 4, v + 5), 6) << line;
-            const double measured[6] = {iou[P], mae[P], iou[S], mae[S], iou[A], mae[A]};
-            for (int k = 0; k < 6; ++k) EXPECT_NEAR(v[k], measured[k], 3e-3) << "README: " << line << "\n  measured: " << row;
+            for (int k = 0; k < 3; ++k) {
+                auto [i, e] = test::IouMaePair(cells[size_t(k) + 1]);
+                const int method = k == 0 ? P : k == 1 ? S : A;
+                EXPECT_NEAR(i, iou[method], 3e-3) << "README: " << cells[size_t(k) + 1] << "\n  measured: " << row;
+                EXPECT_NEAR(e, mae[method], 3e-3) << "README: " << cells[size_t(k) + 1] << "\n  measured: " << row;
+            }
         }
     EXPECT_TRUE(found) << "README.md has no row for the " << p << " BTF: run scripts/readme-tables.sh\n  measured: " << row;
 }

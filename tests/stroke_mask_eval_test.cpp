@@ -35,41 +35,11 @@ namespace {
 using test::MaskClaim;
 using test::MaskEvalCase;
 
-std::vector<std::vector<std::string>> ReadmeTable(const std::string &name);
-
 // The cells of the README's evaluation row for the case (empty when it has none).
 std::vector<std::string> ReadmeRow(const MaskEvalCase &c) {
-    for (auto &cells : ReadmeTable("mask-evaluation"))
+    for (auto &cells : test::ReadmeTable("mask-evaluation"))
         if (cells.size() == 7 && cells[0] == c.set && cells[1] == c.pattern && cells[2] == c.variant) return cells;
     return {};
-}
-
-// The README's rows between <!-- NAME:begin and <!-- NAME:end, as cells.
-std::vector<std::vector<std::string>> ReadmeTable(const std::string &name) {
-    std::ifstream in(std::string(BENDRT_SOURCE_DIR) + "/README.md");
-    std::vector<std::vector<std::string>> rows;
-    std::string line;
-    bool inTable = false;
-    while (std::getline(in, line)) {
-        if (line.find("<!-- " + name + ":begin") != std::string::npos) inTable = true;
-        if (line.find("<!-- " + name + ":end") != std::string::npos) break;
-        if (!inTable || line.rfind("| ", 0) != 0) continue;
-        std::vector<std::string> cells;
-        for (size_t b = 2, e; b < line.size(); b = e + 3) {
-            e = line.find(" |", b);
-            if (e == std::string::npos) break;
-            cells.push_back(line.substr(b, e - b));
-        }
-        rows.push_back(cells);
-    }
-    return rows;
-}
-
-// "0.9967 / 0.0036" -> {0.9967, 0.0036}
-std::pair<double, double> Pair(const std::string &cell) {
-    double a = -1, b = -1;
-    std::sscanf(cell.c_str(), "%lf / %lf", &a, &b);
-    return {a, b};
 }
 
 class StrokeMaskEvaluation : public ::testing::TestWithParam<MaskEvalCase> {};
@@ -142,7 +112,7 @@ TEST_P(StrokeMaskEvaluation, MatchesTheReadmeAndTheThesisClaim) {
     ASSERT_EQ(cells.size(), 7u) << "README.md has no evaluation row for " << test::CaseLabel(c)
                                 << ": run scripts/readme-tables.sh\n  measured: " << row;
     for (auto [cell, method] : {std::pair{3, P}, std::pair{5, S}, std::pair{6, A}}) {
-        auto [iou, mae] = Pair(cells[size_t(cell)]);
+        auto [iou, mae] = test::IouMaePair(cells[size_t(cell)]);
         EXPECT_NEAR(iou, r.iou[method], 3e-3) << "README: " << cells[size_t(cell)] << "\n  measured: " << row;
         EXPECT_NEAR(mae, r.mae[method], 3e-3) << "README: " << cells[size_t(cell)] << "\n  measured: " << row;
     }
@@ -190,7 +160,7 @@ TEST_P(PatternSourceEvaluation, LatticesFoundAndMeanIoUMatchTheReadme) {
         std::ofstream(std::string(dir) + "/pattern-" + std::to_string(k) + ".md") << row << "\n";
     }
     std::vector<std::string> cells;
-    for (auto &r : ReadmeTable("pattern-sources")) {
+    for (auto &r : test::ReadmeTable("pattern-sources")) {
         if (r.size() == 3 && r[0] == source) cells = r;
         // The other sources' rows (each checked against its measurement by its own test).
         int otherFound = -1;

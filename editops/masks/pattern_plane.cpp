@@ -9,12 +9,23 @@
 
 namespace bendrt {
 
-const std::vector<std::string> &PatternSourceKeywords() {
-    static const std::vector<std::string> k = {"auto", "lightness", "pca", "svm"};
-    return k;
+namespace {
+
+// The candidates' names, in PatternCandidates' order (pushpins always has the SVM's alpha).
+std::vector<std::string> CandidateNames(const MaskMaterial &m, bool withSvm) {
+    std::vector<std::string> n = {"lightness"};
+    for (int p = 0; p < m.features.NumPlanes(); ++p) n.push_back(m.features.PlaneName(p));
+    for (const auto &pp : m.patternPlanes) n.push_back(pp.first);
+    if (m.features.NumPlanes() > 0) n.push_back("pca");
+    if (withSvm) n.push_back("svm");
+    return n;
 }
 
-namespace {
+std::string NoSuchPlane(const std::string &source, const std::vector<std::string> &names) {
+    std::string list;
+    for (const auto &n : names) list += ", " + n;
+    return "pattern \"" + source + "\": no such plane (auto" + list + ")";
+}
 
 std::vector<float> Standardised(std::vector<float> v) {
     Standardise(v);
@@ -22,10 +33,10 @@ std::vector<float> Standardised(std::vector<float> v) {
 }
 
 // The first principal component of the standardised planes (Eigen's symmetric eigensolver on
-// their correlation matrix), projected per texel.
-std::vector<float> FirstPrincipalComponent(const std::vector<std::vector<float>> &planes) {
+// their correlation matrix), projected per texel; zeros when there are none.
+std::vector<float> FirstPrincipalComponent(const std::vector<std::vector<float>> &planes, size_t n) {
+    if (planes.empty()) return std::vector<float>(n, 0.f);
     const int c = int(planes.size());
-    const size_t n = planes.front().size();
     Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(c, c);
     for (int a = 0; a < c; ++a)
         for (int b = a; b < c; ++b) {
@@ -58,9 +69,16 @@ std::vector<PatternCandidate> PatternCandidates(const MaskMaterial &m, const std
         c.push_back({m.features.PlaneName(p), std::move(s)});
     }
     for (const auto &[name, plane] : m.patternPlanes) c.push_back({name, Standardised(plane)});
-    if (!features.empty()) c.push_back({"pca", Standardised(FirstPrincipalComponent(features))});
+    if (m.features.NumPlanes() > 0) c.push_back({"pca", Standardised(FirstPrincipalComponent(features, m.lightness.size()))});
     if (!svmAlpha.empty()) c.push_back({"svm", Standardised(svmAlpha)});
     return c;
+}
+
+std::optional<std::string> PatternSourceError(const MaskMaterial &m, const std::string &source) {
+    if (source == "auto") return std::nullopt;
+    const auto names = CandidateNames(m, true);
+    if (std::find(names.begin(), names.end(), source) != names.end()) return std::nullopt;
+    return NoSuchPlane(source, names);
 }
 
 std::optional<PatternChoice> ChoosePatternPlane(const std::vector<PatternCandidate> &candidates, const std::string &source,
@@ -70,9 +88,9 @@ std::optional<PatternChoice> ChoosePatternPlane(const std::vector<PatternCandida
     for (const auto &c : candidates)
         if (automatic || c.name == source) tryThese.push_back(&c);
     if (tryThese.empty()) {
-        std::string names;
-        for (const auto &c : candidates) names += ", " + c.name;
-        throw std::invalid_argument("pattern \"" + source + "\": no such plane (auto" + names + ")");
+        std::vector<std::string> names;
+        for (const auto &c : candidates) names.push_back(c.name);
+        throw std::invalid_argument(NoSuchPlane(source, names));
     }
     PatternChoice best;
     float bestStrength = 0;

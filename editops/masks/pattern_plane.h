@@ -29,11 +29,12 @@ struct PatternChoice {
     std::vector<std::pair<std::string, float>> tried;
 };
 
-// The pattern sources a user may name besides a plane: "auto", "lightness", "pca", "svm".
-const std::vector<std::string> &PatternSourceKeywords();
-
 // Every candidate (svmAlpha may be empty: then no "svm" candidate).
 std::vector<PatternCandidate> PatternCandidates(const MaskMaterial &material, const std::vector<float> &svmAlpha);
+
+// Why `source` names no pattern plane of pushpins on this material (the message lists the ones
+// it has), or nullopt when it does: what the front ends check before any work is done.
+std::optional<std::string> PatternSourceError(const MaskMaterial &material, const std::string &source);
 
 // `source` is "auto" or a candidate's name. Returns nullopt, with a reason, when the named
 // candidate (or, for "auto", every candidate) shows no two independent periods; throws

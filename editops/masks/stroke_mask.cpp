@@ -66,12 +66,8 @@ void PushpinsFromSvm(const MaskMaterial &m, const StrokeLabels &strokes, const S
                      StrokeMaskResult &r) {
     const int w = m.features.Width(), h = m.features.Height();
     std::string whyNoPattern;
-    std::optional<PatternChoice> choice;
-    try {
-        choice = ChoosePatternPlane(PatternCandidates(m, r.stages.svmAlpha), o.pattern, w, h, &whyNoPattern);
-    } catch (const std::invalid_argument &e) {
-        throw std::invalid_argument(std::string("pushpins: ") + e.what());
-    }
+    std::optional<PatternChoice> choice =
+        ChoosePatternPlane(PatternCandidates(m, r.stages.svmAlpha), o.pattern, w, h, &whyNoPattern);
     if (!choice) {
         clock.Done("periods", whyNoPattern);
         r.fallback = whyNoPattern;
@@ -80,7 +76,6 @@ void PushpinsFromSvm(const MaskMaterial &m, const StrokeLabels &strokes, const S
         return;
     }
     r.stages.patternPlane = choice->name;
-    r.stages.patternStrengths = choice->tried;
     const std::vector<float> &L = choice->plane;
     const RepetitionPeriods *periods = &choice->periods;
     const float l1 = std::hypot(periods->p1.x, periods->p1.y), l2 = std::hypot(periods->p2.x, periods->p2.y);
@@ -145,6 +140,8 @@ StrokeMaskResult ComputeStrokeMask(StrokeMaskMethod method, const MaskMaterial &
 
     const int w = m.features.Width(), h = m.features.Height();
     if (strokes.width != w || strokes.height != h) throw std::invalid_argument("strokes and material differ in size");
+    if (method == StrokeMaskMethod::Pushpins)  // before any work (the front ends check it first, in their words)
+        if (auto e = PatternSourceError(m, o.pattern)) throw std::invalid_argument("pushpins: " + *e);
     StrokeMaskResult r;
     StageClock clock(o);
     TexelDescriptors desc(m);

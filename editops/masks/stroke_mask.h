@@ -55,7 +55,6 @@ struct StrokeMaskStages {
     std::vector<float> svmAlpha, response, combined;  // width x height
     std::optional<Lattice> lattice;
     std::string patternPlane;                          // the candidate pushpins worked on
-    std::vector<std::pair<std::string, float>> patternStrengths;  // every candidate tried
     int tileSize = 0;
     std::vector<float> modelTile, averageMask;  // tileSize^2
     Pushpin pushpin;

@@ -202,12 +202,9 @@ MaskImage CreateStrokeMask(const MaskCreateContext &ctx, StrokeMaskMethod method
         throw e.At(at("strokes"), what + ": ");
     }
     bool cached = false;
-    StrokeMaskResult r;
-    try {
-        r = CachedStrokeMask(method, m, labels, o, &cached);
-    } catch (const std::invalid_argument &e) {
-        throw UserError(at("pattern"), what + ": " + e.what());
-    }
+    if (method == StrokeMaskMethod::Pushpins)
+        if (auto e = PatternSourceError(m, o.pattern)) throw UserError(at("pattern"), what + ": " + *e);
+    StrokeMaskResult r = CachedStrokeMask(method, m, labels, o, &cached);
     for (const auto &w : r.warnings) Warning(&ctx.loc, w);
     return MaskImage{labels.width, labels.height, std::move(r.alpha)};
 }
