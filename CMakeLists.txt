@@ -326,6 +326,12 @@ endif()
 endif()
 
 # --- benchmarks ---------------------------------------------------------------
+# The pbrt-v4 comparison needs only the project (it runs both renderers as processes).
+add_executable(bendrt_pbrt_agreement bench/pbrt_agreement/pbrt_agreement.cpp)
+target_link_libraries(bendrt_pbrt_agreement PRIVATE bendrt_core)
+add_dependencies(bendrt_pbrt_agreement bendrt)
+target_compile_definitions(bendrt_pbrt_agreement PRIVATE BENDRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    BENDRT_BINARY="$<TARGET_FILE:bendrt>")
 if(benchmark_FOUND)
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 add_executable(bendrt_bench ${BENCH_SOURCES})

@@ -69,14 +69,17 @@ TEST(IgnoredParameters, UniformLightSamplerPicksEveryLightAlike) {
     auto pmfs = [](const RenderScene &s) {
         std::vector<float> r;
         for (float u : {0.05f, 0.95f}) {
-            float pmf = 0;
-            const Light *l = s.SampleLight(u, &pmf);
-            EXPECT_FLOAT_EQ(pmf, s.LightPMF(l));
-            r.push_back(pmf);
+            LightSampleContext ctx{Point3f(0, 0, 1), Normal3f(0, 0, 1), Normal3f(0, 0, 1)};
+            auto l = s.SampleLight(ctx, u);
+            EXPECT_TRUE(l.has_value());
+            if (!l) continue;
+            EXPECT_FLOAT_EQ(l->p, s.LightPMF(ctx, l->light));
+            r.push_back(l->p);
         }
         return r;
     };
     EXPECT_EQ(pmfs(uniform), (std::vector<float>{0.5f, 0.5f}));
+    // The default (bvh): both lights are at one point, so importance is in proportion to power.
     auto p = pmfs(power);  // u = 0.05 picks the dim light (pmf 0.1), 0.95 the bright one (0.9)
     EXPECT_NEAR(p[0], 0.1f, 1e-6f);
     EXPECT_NEAR(p[1], 0.9f, 1e-6f);

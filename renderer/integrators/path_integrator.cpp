@@ -8,14 +8,15 @@ namespace {
 
 RGB SampleLd(const RenderScene &scene, const SurfaceInteraction &si, const BSDF &bsdf, Sampler &sampler,
              RayCounter &counter) {
-    LightSampleContext ctx{si.p, si.n};
+    LightSampleContext ctx{si.p, si.n, si.ns};
     // Sample dimensions are drawn in pairs (one Sobol' index computation per pair):
     // (light choice, point choice on the light) and the 2D position on the light.
     Point2f uChoice = sampler.Get2D();
     Point2f uLight = sampler.Get2D();
-    float pmf;
-    const Light *light = scene.SampleLight(uChoice.x, &pmf);
-    if (!light || pmf == 0) return RGB(0.f);
+    std::optional<SampledLight> sampled = scene.SampleLight(ctx, uChoice.x);
+    if (!sampled || sampled->p == 0) return RGB(0.f);
+    const Light *light = sampled->light;
+    float pmf = sampled->p;
     auto ls = light->SampleLi(ctx, uLight, uChoice.y);
     if (!ls || ls->L.IsBlack() || ls->pdf == 0) return RGB(0.f);
     RGB f = bsdf.f(si.wo, ls->wi) * AbsDot(ls->wi, bsdf.ShadingFrame().z);
@@ -51,7 +52,7 @@ RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &s
                 if (depth == 0 || specularBounce) {
                     L += beta * Le;
                 } else {
-                    float p_l = scene.LightPMF(light) * light->PDF_Li(prevCtx, Normalize(ray.d), Point3f(), Normal3f());
+                    float p_l = scene.LightPMF(prevCtx, light) * light->PDF_Li(prevCtx, Normalize(ray.d), Point3f(), Normal3f());
                     L += beta * Le * PowerHeuristic(1, p_b, 1, p_l);
                 }
             }
@@ -63,7 +64,7 @@ RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &s
                 if (depth == 0 || specularBounce) {
                     L += beta * Le;
                 } else {
-                    float p_l = scene.LightPMF(si->areaLight) *
+                    float p_l = scene.LightPMF(prevCtx, si->areaLight) *
                                 si->areaLight->PDF_Li(prevCtx, Normalize(ray.d), si->p, si->n);
                     L += beta * Le * PowerHeuristic(1, p_b, 1, p_l);
                 }
@@ -91,7 +92,7 @@ RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &s
         p_b = bs->pdfIsProportional ? bsdf.PDF(si->wo, bs->wi) : bs->pdf;
         specularBounce = bs->specular;
         if (bs->transmission) etaScale *= Sqr(bs->eta);
-        prevCtx = LightSampleContext{si->p, si->n};
+        prevCtx = LightSampleContext{si->p, si->n, si->ns};
         ray = si->SpawnRay(bs->wi);
 
         RGB rrBeta = beta * etaScale;

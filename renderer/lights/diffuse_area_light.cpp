@@ -6,25 +6,29 @@ namespace bendrt {
 
 std::optional<LightLiSample> DiffuseAreaLight::SampleLi(const LightSampleContext &ctx, const Point2f &u,
                                                         float u0) const {
-    ShapeSample ss = shape_->SampleArea(u0, u);
-    Vector3f d = ss.p - ctx.p;
-    float d2 = LengthSquared(d);
-    if (d2 == 0 || ss.pdf == 0) return std::nullopt;
-    Vector3f wi = d / std::sqrt(d2);
-    float cosLight = AbsDot(ss.n, wi);
-    if (cosLight == 0) return std::nullopt;
-    float pdf = ss.pdf * d2 / cosLight;  // area -> solid angle
-    RGB Le = L(ss.p, ss.n, ss.uv, -wi);
-    if (Le.IsBlack() || !std::isfinite(pdf)) return std::nullopt;
-    return LightLiSample{Le, wi, pdf, ss.p, ss.n};
+    std::optional<ShapeSample> ss = shape_->SampleSeenFrom(ctx.p, u0, u);
+    if (!ss) return std::nullopt;
+    Vector3f wi = Normalize(ss->p - ctx.p);
+    RGB Le = L(ss->p, ss->n, ss->uv, -wi);
+    if (Le.IsBlack()) return std::nullopt;
+    return LightLiSample{Le, wi, ss->pdf, ss->p, ss->n};
 }
 
 float DiffuseAreaLight::PDF_Li(const LightSampleContext &ctx, const Vector3f &wi, const Point3f &pOnLight,
                                const Normal3f &nOnLight) const {
-    float d2 = DistanceSquared(ctx.p, pOnLight);
-    float cosLight = AbsDot(nOnLight, wi);
-    if (cosLight == 0) return 0;
-    return d2 / (cosLight * shape_->Area());
+    return shape_->PdfSeenFrom(ctx.p, wi, pOnLight, nOnLight);
+}
+
+std::optional<LightBounds> DiffuseAreaLight::Bounds() const {
+    LightBounds b;
+    b.bounds = shape_->Bounds();
+    DirectionCone normals = shape_->NormalBounds();
+    b.w = normals.w;
+    b.cosTheta_o = normals.cosTheta;
+    b.cosTheta_e = 0;  // a diffuse emitter: the hemisphere around each normal
+    b.twoSided = twoSided_;
+    b.phi = L_.MaxComponent() * shape_->Area() * Pi * (twoSided_ ? 2 : 1);
+    return b;
 }
 
 std::string DiffuseAreaLight::ToString() const {

@@ -18,6 +18,7 @@ class DiffuseAreaLight final : public Light {
         return L_;
     }
     float Power() const override { return Pi * (twoSided_ ? 2 : 1) * shape_->Area() * L_.Average(); }
+    std::optional<LightBounds> Bounds() const override;
     std::string ToString() const override;
 
   private:

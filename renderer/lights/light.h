@@ -7,6 +7,7 @@
 
 #include "core/color.h"
 #include "core/transform.h"
+#include "renderer/lights/light_bounds.h"
 #include "renderer/shapes/interaction.h"
 
 namespace bendrt {
@@ -15,7 +16,8 @@ enum class LightType { DeltaPosition, DeltaDirection, Area, Infinite };
 
 struct LightSampleContext {
     Point3f p;
-    Normal3f n;  // zero when not on a surface
+    Normal3f n;   // zero when not on a surface
+    Normal3f ns;  // the shading normal (the light BVH's importance uses it, as pbrt-v4)
 };
 
 struct LightLiSample {
@@ -46,6 +48,9 @@ class Light {
     virtual RGB Le(const Ray &ray) const { return RGB(0.f); }
     // Total emitted power (scalar), for choosing lights in proportion to it.
     virtual float Power() const = 0;
+    // Where the light is and which way it emits, for the light BVH; nullopt for lights at
+    // infinity (distant, infinite), which the BVH sampler chooses apart.
+    virtual std::optional<LightBounds> Bounds() const { return std::nullopt; }
     virtual std::string ToString() const = 0;
 
   private:

@@ -16,6 +16,14 @@ std::optional<LightLiSample> PointLight::SampleLi(const LightSampleContext &ctx,
     if (d2 == 0) return std::nullopt;
     return LightLiSample{I_ / d2, d / std::sqrt(d2), 1, p_, Normal3f()};
 }
+std::optional<LightBounds> PointLight::Bounds() const {
+    LightBounds b;
+    b.bounds.Extend(p_);
+    b.phi = 4 * Pi * I_.MaxComponent();
+    b.cosTheta_o = -1;  // every direction
+    b.cosTheta_e = 0;
+    return b;
+}
 std::string PointLight::ToString() const { return "point I=" + Str(I_); }
 
 SpotLight::SpotLight(const Point3f &p, const Vector3f &dir, const RGB &I, float coneAngleDeg, float coneDeltaDeg)
@@ -36,6 +44,18 @@ std::optional<LightLiSample> SpotLight::SampleLi(const LightSampleContext &ctx, 
     float f = Falloff(Dot(-wi, dir_));
     if (f == 0) return std::nullopt;
     return LightLiSample{I_ * (f / d2), wi, 1, p_, Normal3f()};
+}
+
+std::optional<LightBounds> SpotLight::Bounds() const {
+    LightBounds b;
+    b.bounds.Extend(p_);
+    b.w = dir_;
+    // pbrt-v4 bounds the spot by an isotropic point's power, its full-strength cone and the
+    // fall-off band beyond it.
+    b.phi = 4 * Pi * I_.MaxComponent();
+    b.cosTheta_o = cosFalloffStart_;
+    b.cosTheta_e = std::cos(SafeACos(cosFalloffEnd_) - SafeACos(cosFalloffStart_));
+    return b;
 }
 
 float SpotLight::Power() const {

@@ -10,6 +10,7 @@ class PointLight final : public Light {
     std::optional<LightLiSample> SampleLi(const LightSampleContext &ctx, const Point2f &, float) const override;
     float PDF_Li(const LightSampleContext &, const Vector3f &, const Point3f &, const Normal3f &) const override { return 0; }
     float Power() const override { return 4 * Pi * I_.Average(); }
+    std::optional<LightBounds> Bounds() const override;
     std::string ToString() const override;
 
   private:
@@ -23,6 +24,7 @@ class SpotLight final : public Light {
     std::optional<LightLiSample> SampleLi(const LightSampleContext &ctx, const Point2f &, float) const override;
     float PDF_Li(const LightSampleContext &, const Vector3f &, const Point3f &, const Normal3f &) const override { return 0; }
     float Power() const override;
+    std::optional<LightBounds> Bounds() const override;
     std::string ToString() const override;
     float Falloff(float cosTheta) const;
 

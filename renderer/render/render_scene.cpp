@@ -66,22 +66,12 @@ RenderScene::RenderScene(const SceneDescription &desc, const RenderOptions &opti
     for (size_t i = 0; i < materials_.size(); ++i) label(materials_[i], "Material #" + std::to_string(i + 1));
     for (const auto &[n, m] : namedMaterials_) label(m, "NamedMaterial \"" + n + "\"");
     for (const auto &m : extraMaterials_) label(m, "glTF base colour");
-    std::vector<float> power;
+    std::vector<const Light *> lights;
     for (const auto &l : lights_) {
         l->Preprocess(bounds);
-        power.push_back(std::max(l->Power(), 0.f));
+        lights.push_back(l.get());
     }
-    // Power can be zero or infinite for degenerate setups; fall back to uniform selection.
-    bool usable = !power.empty();
-    for (float p : power) usable &= std::isfinite(p);
-    if (usable) {
-        float sum = 0;
-        for (float p : power) sum += p;
-        usable = sum > 0;
-    }
-    if (!usable || integrator_.uniformLightSampling) std::fill(power.begin(), power.end(), 1.f);
-    lightDistribution_ = PiecewiseConstant1D(power);
-    for (size_t i = 0; i < lights_.size(); ++i) lightIndex_[lights_[i].get()] = int(i);
+    lightSampler_ = MakeLightSampler(integrator_.lightSampler, lights);
 }
 
 void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const RenderOptions &options,
@@ -153,12 +143,14 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
         }
         integrator_.maxDepth = ip.GetOneInt("maxdepth", 5);
         if (integrator_.maxDepth < 0) throw UserError(desc.integrator.loc, "\"maxdepth\" must be non-negative");
-        std::string ls = ip.GetOneString("lightsampler", "bvh");
-        if (ls == "uniform") integrator_.uniformLightSampling = true;
-        else if (ls == "bvh" && ip.Find("lightsampler"))
-            Warning(&ip.Find("lightsampler")->loc, "\"lightsampler\" \"bvh\": lights are chosen by power (no light BVH)");
-        else if (ls != "bvh" && ls != "power")
-            throw UserError(ip.Find("lightsampler")->loc, "\"" + ls + "\": unknown light sampler (uniform, power, bvh)");
+        integrator_.lightSampler = ip.GetOneString("lightsampler", "bvh");
+        const auto &names = LightSamplerNames();
+        if (std::find(names.begin(), names.end(), integrator_.lightSampler) == names.end()) {
+            std::string known;
+            for (const auto &n : names) known += (known.empty() ? "" : ", ") + n;
+            throw UserError(ip.Find("lightsampler")->loc,
+                            "\"" + integrator_.lightSampler + "\": unknown light sampler (" + known + ")");
+        }
         if (ip.GetOneBool("regularize", false)) Warning(&desc.integrator.loc, "\"regularize\" is not implemented");
         ip.ReportUnused();
     });
@@ -378,15 +370,12 @@ std::optional<SurfaceInteraction> RenderScene::Intersect(const Ray &ray, float t
     return topShapes_[hit.geomID]->Interaction(ray, hit.t, hit.primID, hit.u, hit.v);
 }
 
-const Light *RenderScene::SampleLight(float u, float *pmf) const {
-    if (lights_.empty()) return nullptr;
-    int i = lightDistribution_.SampleDiscrete(u, pmf);
-    return lights_[i].get();
+std::optional<SampledLight> RenderScene::SampleLight(const LightSampleContext &ctx, float u) const {
+    return lightSampler_ ? lightSampler_->Sample(ctx, u) : std::nullopt;
 }
 
-float RenderScene::LightPMF(const Light *light) const {
-    auto it = lightIndex_.find(light);
-    return it == lightIndex_.end() ? 0.f : lightDistribution_.DiscretePMF(it->second);
+float RenderScene::LightPMF(const LightSampleContext &ctx, const Light *light) const {
+    return lightSampler_ ? lightSampler_->PMF(ctx, light) : 0.f;
 }
 
 std::string RenderScene::ToString() const {

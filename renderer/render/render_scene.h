@@ -17,6 +17,7 @@
 #include "core/distribution.h"
 #include "renderer/film/filter.h"
 #include "renderer/lights/light.h"
+#include "renderer/lights/light_sampler.h"
 #include "renderer/edits/mask_registry.h"
 #include "renderer/samplers/sampler.h"
 #include "renderer/scene/scene_description.h"
@@ -47,7 +48,7 @@ struct IntegratorSettings {
     int maxDepth = 5;
     float maxComponentValue = Infinity;  // film clamp of each sample's RGB
     PixelSensor sensor;                  // exposure and white balance, applied to each sample first
-    bool uniformLightSampling = false;   // "lightsampler" "uniform"; else lights by power
+    std::string lightSampler = "bvh";    // "lightsampler": bvh, power or uniform
 };
 
 // One editable texture's edit stack: the texture as its `Texture` directive made it, its edits
@@ -69,9 +70,10 @@ class RenderScene {
     std::optional<SurfaceInteraction> Intersect(const Ray &ray, float tMax = Infinity) const;
     bool Occluded(const Ray &ray, float tMax) const { return accel_.Occluded(ray, tMax); }
 
-    // Picks a light with probability proportional to its power.
-    const Light *SampleLight(float u, float *pmf) const;
-    float LightPMF(const Light *light) const;
+    // Picks a light for next-event estimation at ctx (the Integrator's "lightsampler").
+    std::optional<SampledLight> SampleLight(const LightSampleContext &ctx, float u) const;
+    // The probability that SampleLight at ctx picks `light`.
+    float LightPMF(const LightSampleContext &ctx, const Light *light) const;
     const std::vector<const Light *> &InfiniteLights() const { return infiniteLights_; }
     size_t NumLights() const { return lights_.size(); }
 
@@ -198,8 +200,7 @@ class RenderScene {
     std::vector<std::unique_ptr<Instance>> instancesByGeom_;
     std::vector<std::unique_ptr<Light>> lights_;
     std::vector<const Light *> infiniteLights_;
-    PiecewiseConstant1D lightDistribution_;
-    std::map<const Light *, int> lightIndex_;
+    std::unique_ptr<LightSampler> lightSampler_;
 
     // Live editing.
     std::map<std::string, TextureEditStack> editStacks_;           // editable spectrum textures

@@ -13,6 +13,7 @@ class Disk final : public Quadric {
 
   protected:
     Point3f AreaSamplePoint(const Point2f &u) const override;
+    std::optional<Normal3f> ObjectNormal() const override { return Normal3f(0, 0, 1); }
     std::pair<const char *, std::vector<std::pair<const char *, float>>> Description() const override;
     void SurfaceAt(Point3f pObj, SurfaceInteraction *si) const override;
 

@@ -121,6 +121,13 @@ ShapeSample Quadric::SampleArea(float, const Point2f &u) const {
     return ShapeSample{si.p, si.n, si.uv, 1 / Area()};
 }
 
+DirectionCone Quadric::NormalBounds() const {
+    std::optional<Normal3f> n = ObjectNormal();
+    if (!n) return DirectionCone::EntireSphere();
+    Normal3f w = Normalize(renderFromObject_.ApplyNormal(*n));
+    return DirectionCone(flipNormal_ ? -w : w);
+}
+
 std::string Quadric::ToString() const {
     auto [type, params] = Description();
     std::ostringstream s;

@@ -4,6 +4,7 @@
 #pragma once
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,6 +43,7 @@ class Quadric : public Shape {
     Bounds3f Bounds() const override { return renderFromObject_.ApplyBounds(objectBounds_); }
     // Uniform in area: the surface at AreaSamplePoint(u), with pdf 1 / Area().
     ShapeSample SampleArea(float u0, const Point2f &u) const final;
+    DirectionCone NormalBounds() const final;
     // "type key=value ...": the shape as created, for --print-scene.
     std::string ToString() const final;
 
@@ -52,6 +54,8 @@ class Quadric : public Shape {
   protected:
     // The object-space point that uniform area sample u maps to.
     virtual Point3f AreaSamplePoint(const Point2f &u) const = 0;
+    // The outward object-space normal when the surface has only one (a disk); else nullopt.
+    virtual std::optional<Normal3f> ObjectNormal() const { return std::nullopt; }
     // The type name and the parameters as resolved (zmin/zmax clamped, phimax in degrees).
     virtual std::pair<const char *, std::vector<std::pair<const char *, float>>> Description() const = 0;
     // Fills p, n, ns, dpdu, uv (render space) for an object-space point on the surface;

@@ -8,6 +8,7 @@
 
 #include "core/rng.h"
 #include "core/transform.h"
+#include "renderer/lights/light_bounds.h"
 #include "renderer/shapes/interaction.h"
 
 namespace bendrt {
@@ -16,7 +17,7 @@ struct ShapeSample {
     Point3f p;
     Normal3f n;  // oriented like SurfaceInteraction::n
     Point2f uv;
-    float pdf;   // per unit area
+    float pdf;   // per unit area (SampleArea) or per unit solid angle at the reference point (SampleSeenFrom)
 };
 
 // Commits `geom`, attaches it to `scene` (which then holds the only reference) and returns its ID.
@@ -37,7 +38,16 @@ class Shape {
     virtual float Area() const = 0;
     // Samples a point uniformly by area.
     virtual ShapeSample SampleArea(float u0, const Point2f &u) const = 0;
+    // Samples a point as seen from `ref`, with its density per unit solid angle there (pbrt-v4's
+    // Shape::Sample(ctx, u)); nullopt when the sample is degenerate. By default uniform in area;
+    // a sphere samples the cone it subtends, so no sample lands on its far side.
+    virtual std::optional<ShapeSample> SampleSeenFrom(const Point3f &ref, float u0, const Point2f &u) const;
+    // The solid-angle density of SampleSeenFrom(ref) for the direction wi, which reaches the
+    // shape at pHit with normal nHit.
+    virtual float PdfSeenFrom(const Point3f &ref, const Vector3f &wi, const Point3f &pHit, const Normal3f &nHit) const;
     virtual Bounds3f Bounds() const = 0;
+    // The directions of the oriented surface normals (pbrt-v4's NormalBounds), for the light BVH.
+    virtual DirectionCone NormalBounds() const { return DirectionCone::EntireSphere(); }
     virtual std::string ToString() const = 0;
 
     const Material *material = nullptr;
@@ -69,6 +79,26 @@ inline void AlphaCutoutFilter(const RTCFilterFunctionNArguments *args) {
     const RTCHit *hit = reinterpret_cast<const RTCHit *>(args->hit);
     Ray r(Point3f(ray->org_x, ray->org_y, ray->org_z), Vector3f(ray->dir_x, ray->dir_y, ray->dir_z));
     if (shape->AlphaRejects(r, ray->tfar, hit->primID, hit->u, hit->v)) args->valid[0] = 0;
+}
+
+inline std::optional<ShapeSample> Shape::SampleSeenFrom(const Point3f &ref, float u0, const Point2f &u) const {
+    ShapeSample ss = SampleArea(u0, u);
+    Vector3f d = ss.p - ref;
+    float d2 = LengthSquared(d);
+    if (d2 == 0 || ss.pdf == 0) return std::nullopt;
+    float cosLight = AbsDot(ss.n, d / std::sqrt(d2));
+    if (cosLight == 0) return std::nullopt;
+    ss.pdf *= d2 / cosLight;  // area -> solid angle
+    if (!std::isfinite(ss.pdf)) return std::nullopt;
+    return ss;
+}
+
+inline float Shape::PdfSeenFrom(const Point3f &ref, const Vector3f &wi, const Point3f &pHit,
+                                const Normal3f &nHit) const {
+    float cosLight = AbsDot(nHit, wi);
+    float area = Area();
+    if (cosLight == 0 || area == 0) return 0;
+    return DistanceSquared(ref, pHit) / (cosLight * area);
 }
 
 inline void Shape::InstallAlphaFilter(RTCGeometry geom) const {

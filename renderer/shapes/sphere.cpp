@@ -11,6 +11,59 @@ Sphere::Sphere(const Transform &renderFromObject, bool reverseOrientation, float
       thetaZMax_(std::acos(std::clamp(std::max(zMin, zMax) / radius, -1.f, 1.f))),
       phiMax_(Radians(std::clamp(phiMaxDeg, 0.f, 360.f))) {
     objectBounds_ = AxisBox(radius_, zMin_, zMax_);
+    // Cone sampling needs the render-space shape to be a sphere: rotation, uniform scale and
+    // translation only.
+    Vector3f ax = renderFromObject.ApplyVector(Vector3f(1, 0, 0)), ay = renderFromObject.ApplyVector(Vector3f(0, 1, 0)),
+             az = renderFromObject.ApplyVector(Vector3f(0, 0, 1));
+    float s = Length(ax);
+    auto near = [&](float a, float b) { return std::abs(a - b) <= 1e-4f * s; };
+    bool similarity = s > 0 && near(Length(ay), s) && near(Length(az), s) && near(Dot(ax, ay) / s, 0) &&
+                      near(Dot(ax, az) / s, 0) && near(Dot(ay, az) / s, 0);
+    coneSampling_ = similarity && zMin_ <= -radius_ && zMax_ >= radius_ && phiMax_ >= 2 * Pi;
+    centerRender_ = renderFromObject.ApplyPoint(Point3f(0, 0, 0));
+    radiusRender_ = radius_ * s;
+}
+
+bool Sphere::SubtendedCone(const Point3f &ref, float *cosThetaMax, float *sin2ThetaMax) const {
+    if (!coneSampling_) return false;
+    float d2 = DistanceSquared(ref, centerRender_);
+    if (d2 <= Sqr(radiusRender_) * 1.0001f) return false;  // inside (or on): sample by area
+    *sin2ThetaMax = Sqr(radiusRender_) / d2;
+    *cosThetaMax = SafeSqrt(1 - *sin2ThetaMax);
+    return true;
+}
+
+// 1 - cos(thetaMax), accurate for small cones (where 1 - sqrt(1 - x) cancels).
+static float OneMinusCos(float cosThetaMax, float sin2ThetaMax) {
+    return sin2ThetaMax < 0.00068523f ? sin2ThetaMax / 2 : 1 - cosThetaMax;
+}
+
+std::optional<ShapeSample> Sphere::SampleSeenFrom(const Point3f &ref, float u0, const Point2f &u) const {
+    float cosThetaMax, sin2ThetaMax;
+    if (!SubtendedCone(ref, &cosThetaMax, &sin2ThetaMax)) return Shape::SampleSeenFrom(ref, u0, u);
+    // Uniform in the cone: theta from ref, then the point of the sphere that direction meets
+    // first, found as the angle alpha at the centre (pbrt-v4's construction, no ray test).
+    float sinThetaMax = std::sqrt(sin2ThetaMax);
+    float cosTheta = (cosThetaMax - 1) * u.x + 1, sin2Theta = 1 - cosTheta * cosTheta;
+    if (sin2ThetaMax < 0.00068523f) {
+        sin2Theta = sin2ThetaMax * u.x;
+        cosTheta = std::sqrt(1 - sin2Theta);
+    }
+    float cosAlpha = sin2Theta / sinThetaMax + cosTheta * SafeSqrt(1 - sin2Theta / sin2ThetaMax);
+    float sinAlpha = SafeSqrt(1 - cosAlpha * cosAlpha);
+    Frame frame = Frame::FromZ(Normalize(centerRender_ - ref));
+    Vector3f w = frame.FromLocal(SphericalDirection(sinAlpha, cosAlpha, 2 * Pi * u.y));
+    Point3f p = centerRender_ - w * radiusRender_;
+    SurfaceInteraction si;
+    SurfaceAt(objectFromRender_.ApplyPoint(p), &si);
+    float pdf = 1 / (2 * Pi * OneMinusCos(cosThetaMax, sin2ThetaMax));
+    return ShapeSample{p, si.n, si.uv, pdf};
+}
+
+float Sphere::PdfSeenFrom(const Point3f &ref, const Vector3f &wi, const Point3f &pHit, const Normal3f &nHit) const {
+    float cosThetaMax, sin2ThetaMax;
+    if (!SubtendedCone(ref, &cosThetaMax, &sin2ThetaMax)) return Shape::PdfSeenFrom(ref, wi, pHit, nHit);
+    return 1 / (2 * Pi * OneMinusCos(cosThetaMax, sin2ThetaMax));
 }
 
 bool Sphere::IntersectObject(const double o[3], const double d[3], double tMin, double tMax, double *tHit) const {

@@ -11,6 +11,8 @@ class Sphere final : public Quadric {
            float phiMaxDeg);
     bool IntersectObject(const double o[3], const double d[3], double tMin, double tMax, double *tHit) const override;
     float Area() const override;
+    std::optional<ShapeSample> SampleSeenFrom(const Point3f &ref, float u0, const Point2f &u) const override;
+    float PdfSeenFrom(const Point3f &ref, const Vector3f &wi, const Point3f &pHit, const Normal3f &nHit) const override;
 
   protected:
     Point3f AreaSamplePoint(const Point2f &u) const override;
@@ -18,7 +20,14 @@ class Sphere final : public Quadric {
     void SurfaceAt(Point3f pObj, SurfaceInteraction *si) const override;
 
   private:
+    // The cone from ref that the sphere subtends, when it is a whole sphere under a similarity
+    // transform and ref lies outside: cos of its half-angle and sin^2; false otherwise.
+    bool SubtendedCone(const Point3f &ref, float *cosThetaMax, float *sin2ThetaMax) const;
+
     float radius_, zMin_, zMax_, thetaZMin_, thetaZMax_, phiMax_;
+    bool coneSampling_ = false;  // whole sphere, similarity transform
+    Point3f centerRender_;
+    float radiusRender_ = 0;
 };
 
 }  // namespace bendrt

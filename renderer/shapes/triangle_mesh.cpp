@@ -160,6 +160,15 @@ Bounds3f TriangleMesh::Bounds() const {
     return b;
 }
 
+DirectionCone TriangleMesh::NormalBounds() const {
+    DirectionCone cone;
+    for (size_t t = 0; t < NumTriangles() && cone.cosTheta > -1; ++t) {
+        Normal3f n = OrientedNormal(int(t), 1.f / 3, 1.f / 3, 1.f / 3, nullptr);
+        if (IsFinite(n)) cone = Union(cone, DirectionCone(n));
+    }
+    return cone.IsEmpty() ? DirectionCone::EntireSphere() : cone;
+}
+
 std::string TriangleMesh::ToString() const {
     std::ostringstream s;
     s << "trianglemesh triangles=" << NumTriangles() << " vertices=" << p_.size() << " N=" << !n_.empty()

@@ -28,6 +28,8 @@ class TriangleMesh final : public Shape {
     float Area() const override { return area_; }
     ShapeSample SampleArea(float u0, const Point2f &u) const override;
     Bounds3f Bounds() const override;
+    // The union of every triangle's oriented normal (at its centroid).
+    DirectionCone NormalBounds() const override;
     std::string ToString() const override;
     size_t NumTriangles() const { return indices_.size() / 3; }
 
