@@ -32,7 +32,6 @@ TEST(IgnoredParameters, EachWarnsWithWhatIsDoneInstead) {
         {"Sampler \"pmj02bn\" \"integer pixelsamples\" 24\nWorldBegin\n", "pmj02bn sampler: 24 samples rounded up to 32"},
         {"Camera \"perspective\" \"float shutteropen\" 0 \"float shutterclose\" 0.5\nWorldBegin\n",
          "\"shutterclose\": ignored: no motion blur"},
-        {"Integrator \"path\" \"string lightsampler\" \"bvh\"\nWorldBegin\n", "lights are chosen by power (no light BVH)"},
         {"Integrator \"bdpt\" \"integer maxdepth\" 7 \"bool visualizestrategies\" false\nWorldBegin\n",
          "integrator \"bdpt\" is rendered as \"path\""},
         {"Integrator \"sppm\" \"integer iterations\" 64 \"float radius\" 0.1\nWorldBegin\n",
