@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(bendrt VERSION 0.1.0 LANGUAGES CXX)
+project(bendrt VERSION 0.1.0 LANGUAGES CXX ASM)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -105,6 +105,30 @@ target_precompile_headers(bendrt_materials PRIVATE ${BENDRT_PCH_STD} <tbb/parall
     "core/error.h" "core/transform.h" "core/vecmath.h" "materials/editable_data.h" "materials/textures/texture.h")
 target_precompile_headers(bendrt_renderer PRIVATE ${BENDRT_PCH_STD} <embree3/rtcore.h> <tbb/parallel_for.h>
     "core/color.h" "core/error.h" "core/paramdict.h" "core/transform.h" "core/vecmath.h" "materials/editable_data.h")
+
+# The RGB-to-spectrum coefficient tables (Jakob and Hanika 2019), fitted at build time by our
+# own Gauss-Newton optimiser and embedded in the core library by an .incbin.
+add_executable(bendrt_make_rgb_spectrum_tables tools/make_rgb_spectrum_tables.cpp core/rgb_to_spectrum_fit.cpp
+    core/cie_data.cpp core/color_space.cpp)
+target_include_directories(bendrt_make_rgb_spectrum_tables PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(bendrt_make_rgb_spectrum_tables PRIVATE TBB::tbb)
+set(SRGB_SPECTRUM_TABLE ${CMAKE_BINARY_DIR}/generated/srgb_spectrum_table.bin)
+add_custom_command(OUTPUT ${SRGB_SPECTRUM_TABLE}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/generated
+    COMMAND bendrt_make_rgb_spectrum_tables ${SRGB_SPECTRUM_TABLE}
+    DEPENDS bendrt_make_rgb_spectrum_tables COMMENT "Fitting the sRGB-to-spectrum table")
+file(WRITE ${CMAKE_BINARY_DIR}/generated/rgb_spectrum_tables.S
+"    .section .rodata
+    .balign 16
+    .global bendrt_srgb_spectrum_table
+bendrt_srgb_spectrum_table:
+    .incbin \"${SRGB_SPECTRUM_TABLE}\"
+    .global bendrt_srgb_spectrum_table_end
+bendrt_srgb_spectrum_table_end:
+    .section .note.GNU-stack,\"\",@progbits
+")
+set_source_files_properties(${CMAKE_BINARY_DIR}/generated/rgb_spectrum_tables.S PROPERTIES OBJECT_DEPENDS ${SRGB_SPECTRUM_TABLE})
+target_sources(bendrt_core PRIVATE ${CMAKE_BINARY_DIR}/generated/rgb_spectrum_tables.S)
 
 # The pmj02bn sampler's point sets and blue-noise textures, generated at build time.
 add_executable(bendrt_make_sampler_tables tools/make_sampler_tables.cpp renderer/samplers/pmj02_construction.cpp

@@ -1,0 +1,20 @@
+// The CIE tables the spectral renderer is built on: the CIE 1931 2-degree standard observer
+// (x-bar, y-bar, z-bar at 5 nm, 360-830 nm: CIE 015's table, whose 1 nm table is its
+// interpolation) and CIE standard illuminant D65 (5 nm, 300-830 nm). Between the nodes the
+// functions are linear; outside the tables they are zero.
+#pragma once
+#include <span>
+
+namespace bendrt {
+
+inline constexpr float kLambdaMin = 360, kLambdaMax = 830;
+
+float CieX(float lambdaNm);
+float CieY(float lambdaNm);
+float CieZ(float lambdaNm);
+// The integral of y-bar over kLambdaMin..kLambdaMax (1 nm sums, as every projection here uses).
+double CieYIntegral();
+// D65's relative spectral power (100 at 560 nm).
+float CieD65(float lambdaNm);
+
+}  // namespace bendrt

@@ -1,0 +1,64 @@
+#include "core/rgb_to_spectrum.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/vecmath.h"
+
+// The sRGB table, fitted at build time (tools/make_rgb_spectrum_tables.cpp) and embedded by
+// the generated rgb_spectrum_tables.S.
+extern "C" const float bendrt_srgb_spectrum_table[];
+extern "C" const float bendrt_srgb_spectrum_table_end[];
+
+namespace bendrt {
+
+float RGBSigmoidPolynomial::MaxValue() const {
+    // The sigmoid is monotone in x, so the maximum is at an end or at the parabola's vertex.
+    float m = std::max((*this)(360.f), (*this)(830.f));
+    if (c0 != 0) {
+        float vertex = -c1 / (2 * c0);
+        if (vertex >= 360 && vertex <= 830) m = std::max(m, (*this)(vertex));
+    }
+    return m;
+}
+
+RGBToSpectrumTable::RGBToSpectrumTable(std::span<const float> data) : data_(data) {
+    const size_t res = kRGBToSpectrumRes;
+    if (data.size() != 3 * res * res * res * 3) throw std::invalid_argument("RGB-to-spectrum table of the wrong size");
+}
+
+RGBSigmoidPolynomial RGBToSpectrumTable::operator()(RGB rgb) const {
+    for (int c = 0; c < 3; ++c) rgb[c] = std::clamp(rgb[c], 0.f, 1.f);
+    // Greys are exact without the table: the constant sigmoid of value v.
+    if (rgb.r == rgb.g && rgb.g == rgb.b) {
+        float v = rgb.r;
+        if (v <= 0) return {0, 0, -Infinity};
+        if (v >= 1) return {0, 0, Infinity};
+        return {0, 0, (v - 0.5f) / std::sqrt(v * (1 - v))};
+    }
+    const int res = kRGBToSpectrumRes;
+    int maxc = rgb.r > rgb.g ? (rgb.r > rgb.b ? 0 : 2) : (rgb.g > rgb.b ? 1 : 2);
+    float z = rgb[maxc];
+    float x = rgb[(maxc + 1) % 3] * (res - 1) / z, y = rgb[(maxc + 2) % 3] * (res - 1) / z;
+    int xi = std::min(int(x), res - 2), yi = std::min(int(y), res - 2);
+    int zi = 0;
+    while (zi < res - 2 && ZNode(zi + 1) < z) ++zi;
+    float dx = x - float(xi), dy = y - float(yi), dz = (z - ZNode(zi)) / (ZNode(zi + 1) - ZNode(zi));
+    float c[3] = {0, 0, 0};
+    for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b)
+            for (int d = 0; d < 2; ++d) {
+                float w = (a ? dz : 1 - dz) * (b ? dy : 1 - dy) * (d ? dx : 1 - dx);
+                const float *e = data_.data() + ((size_t(maxc * res + zi + a) * res + yi + b) * res + xi + d) * 3;
+                for (int i = 0; i < 3; ++i) c[i] += w * e[i];
+            }
+    return {c[0], c[1], c[2]};
+}
+
+const RGBToSpectrumTable &RGBToSpectrumTable::SRGB() {
+    static const RGBToSpectrumTable table(
+        std::span<const float>(bendrt_srgb_spectrum_table, bendrt_srgb_spectrum_table_end));
+    return table;
+}
+
+}  // namespace bendrt

@@ -1,0 +1,129 @@
+// A path's spectral quantities: values at the path's four wavelengths (pbrt-v4's
+// SampledSpectrum) and the wavelengths themselves with their sampling densities
+// (SampledWavelengths: a hero wavelength and three rotations of it, importance-sampled over the
+// visible range, so the four are stratified and XYZ estimates have low variance).
+#pragma once
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "core/cie_data.h"
+
+namespace bendrt {
+
+inline constexpr int kSpectrumSamples = 4;
+
+class SampledSpectrum {
+  public:
+    SampledSpectrum() { v_.fill(0.f); }
+    explicit SampledSpectrum(float c) { v_.fill(c); }
+    float operator[](int i) const { return v_[size_t(i)]; }
+    float &operator[](int i) { return v_[size_t(i)]; }
+
+#define BENDRT_SPECTRUM_OP(op)                                                       \
+    SampledSpectrum operator op(const SampledSpectrum &o) const {                    \
+        SampledSpectrum r;                                                           \
+        for (int i = 0; i < kSpectrumSamples; ++i) r.v_[size_t(i)] = v_[size_t(i)] op o.v_[size_t(i)]; \
+        return r;                                                                    \
+    }                                                                                \
+    SampledSpectrum &operator op##=(const SampledSpectrum &o) {                      \
+        for (int i = 0; i < kSpectrumSamples; ++i) v_[size_t(i)] op## = o.v_[size_t(i)]; \
+        return *this;                                                                \
+    }
+    BENDRT_SPECTRUM_OP(+)
+    BENDRT_SPECTRUM_OP(-)
+    BENDRT_SPECTRUM_OP(*)
+#undef BENDRT_SPECTRUM_OP
+    // Division by zero gives zero (pbrt-v4's SafeDiv; a zero-density wavelength carries nothing).
+    SampledSpectrum operator/(const SampledSpectrum &o) const {
+        SampledSpectrum r;
+        for (int i = 0; i < kSpectrumSamples; ++i) r.v_[size_t(i)] = o.v_[size_t(i)] != 0 ? v_[size_t(i)] / o.v_[size_t(i)] : 0;
+        return r;
+    }
+    SampledSpectrum &operator/=(const SampledSpectrum &o) { return *this = *this / o; }
+    SampledSpectrum operator*(float s) const {
+        SampledSpectrum r = *this;
+        for (float &x : r.v_) x *= s;
+        return r;
+    }
+    SampledSpectrum operator/(float s) const { return *this * (1 / s); }
+    SampledSpectrum &operator*=(float s) { return *this = *this * s; }
+    SampledSpectrum &operator/=(float s) { return *this = *this / s; }
+    SampledSpectrum operator-() const { return *this * -1.f; }
+    bool operator==(const SampledSpectrum &) const = default;
+
+    bool IsBlack() const {
+        return std::all_of(v_.begin(), v_.end(), [](float x) { return x == 0; });
+    }
+    float MaxComponent() const { return *std::max_element(v_.begin(), v_.end()); }
+    float MinComponent() const { return *std::min_element(v_.begin(), v_.end()); }
+    float Average() const { return (v_[0] + v_[1] + v_[2] + v_[3]) / kSpectrumSamples; }
+    bool IsFinite() const {
+        return std::all_of(v_.begin(), v_.end(), [](float x) { return std::isfinite(x); });
+    }
+
+  private:
+    std::array<float, kSpectrumSamples> v_;
+};
+inline SampledSpectrum operator*(float s, const SampledSpectrum &c) { return c * s; }
+template <typename F> SampledSpectrum Map(const SampledSpectrum &s, F f) {
+    SampledSpectrum r;
+    for (int i = 0; i < kSpectrumSamples; ++i) r[i] = f(s[i]);
+    return r;
+}
+inline SampledSpectrum Sqrt(const SampledSpectrum &s) { return Map(s, [](float x) { return std::sqrt(x); }); }
+inline SampledSpectrum Exp(const SampledSpectrum &s) { return Map(s, [](float x) { return std::exp(x); }); }
+inline SampledSpectrum ClampZero(const SampledSpectrum &s) { return Map(s, [](float x) { return std::max(0.f, x); }); }
+
+class SampledWavelengths {
+  public:
+    // pbrt-v4's visible-wavelength density, 0.0039398042 / cosh^2(0.0072 (lambda - 538)) over
+    // 360-830 nm: close to the sum of the colour-matching functions, so XYZ estimates are good.
+    static float VisiblePdf(float lambda) {
+        if (lambda < kLambdaMin || lambda > kLambdaMax) return 0;
+        return 0.0039398042f / Sqr(std::cosh(0.0072f * (lambda - 538)));
+    }
+    static float SampleVisible(float u) { return 538 - 138.888889f * std::atanh(0.85691062f - 1.82750197f * u); }
+    // The hero wavelength from u and three more from u + k/4 (mod 1).
+    static SampledWavelengths SampleVisibleHero(float u) {
+        SampledWavelengths w;
+        for (int i = 0; i < kSpectrumSamples; ++i) {
+            float up = u + float(i) / kSpectrumSamples;
+            if (up > 1) up -= 1;
+            w.lambda_[size_t(i)] = SampleVisible(up);
+            w.pdf_[size_t(i)] = VisiblePdf(w.lambda_[size_t(i)]);
+        }
+        return w;
+    }
+    // Fixed wavelengths with unit densities (tests, projections).
+    static SampledWavelengths At(const std::array<float, kSpectrumSamples> &lambda) {
+        SampledWavelengths w;
+        w.lambda_ = lambda;
+        w.pdf_.fill(1.f);
+        return w;
+    }
+    float operator[](int i) const { return lambda_[size_t(i)]; }
+    SampledSpectrum PDF() const {
+        SampledSpectrum p;
+        for (int i = 0; i < kSpectrumSamples; ++i) p[i] = pdf_[size_t(i)];
+        return p;
+    }
+    // Wavelength-dependent refraction: only the hero wavelength goes on, with all the density
+    // (pbrt-v4 terminates the others).
+    void TerminateSecondary() {
+        if (SecondaryTerminated()) return;
+        for (int i = 1; i < kSpectrumSamples; ++i) pdf_[size_t(i)] = 0;
+        pdf_[0] /= kSpectrumSamples;
+    }
+    bool SecondaryTerminated() const {
+        for (int i = 1; i < kSpectrumSamples; ++i)
+            if (pdf_[size_t(i)] != 0) return false;
+        return true;
+    }
+
+  private:
+    static float Sqr(float x) { return x * x; }
+    std::array<float, kSpectrumSamples> lambda_{}, pdf_{};
+};
+
+}  // namespace bendrt

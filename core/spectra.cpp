@@ -1,0 +1,91 @@
+#include "core/spectra.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace bendrt {
+
+PiecewiseLinearSpectrum::PiecewiseLinearSpectrum(std::span<const float> p, bool normalize) {
+    if (p.size() < 2 || p.size() % 2) throw std::invalid_argument("spectrum needs (wavelength, value) pairs");
+    for (size_t i = 0; i < p.size(); i += 2) {
+        if (i > 0 && p[i] <= p[i - 2]) throw std::invalid_argument("spectrum wavelengths must increase");
+        lambda_.push_back(p[i]);
+        value_.push_back(p[i + 1]);
+    }
+    if (normalize) {
+        double y = SpectrumToY(*this);
+        if (y > 0)
+            for (float &v : value_) v = float(v / y);
+    }
+}
+
+float PiecewiseLinearSpectrum::operator()(float l) const {
+    if (lambda_.empty() || l < lambda_.front() || l > lambda_.back()) return 0;
+    size_t i = size_t(std::upper_bound(lambda_.begin(), lambda_.end(), l) - lambda_.begin());
+    if (i >= lambda_.size()) return value_.back();
+    i = std::max<size_t>(i, 1) - 1;
+    float t = (l - lambda_[i]) / (lambda_[i + 1] - lambda_[i]);
+    return value_[i] + t * (value_[i + 1] - value_[i]);
+}
+
+float PiecewiseLinearSpectrum::MaxValue() const { return *std::max_element(value_.begin(), value_.end()); }
+
+double BlackbodySpectrum::Planck(double lambdaNm, double T) {
+    if (T <= 0) return 0;
+    const double c = 299792458., h = 6.62606957e-34, kb = 1.3806488e-23;
+    double l = lambdaNm * 1e-9;
+    return (2 * h * c * c) / (std::pow(l, 5) * (std::exp((h * c) / (l * kb * T)) - 1));
+}
+
+BlackbodySpectrum::BlackbodySpectrum(float kelvin) : T_(kelvin) {
+    if (!(kelvin > 0)) throw std::invalid_argument("blackbody temperature must be positive");
+    // Wien's displacement law gives the peak.
+    double peak = 2.8977721e-3 / kelvin * 1e9;
+    normalization_ = float(1 / Planck(peak, kelvin));
+}
+
+float BlackbodySpectrum::operator()(float lambda) const { return float(Planck(lambda, T_)) * normalization_; }
+
+const RGBToSpectrumTable &SpectrumTableOf(const RGBColorSpace &cs) {
+    if (&cs != &RGBColorSpace::SRGB()) throw std::invalid_argument("colour space \"" + cs.Name() + "\" has no spectrum table");
+    return RGBToSpectrumTable::SRGB();
+}
+
+RGBAlbedoSpectrum::RGBAlbedoSpectrum(const RGBColorSpace &cs, const RGB &rgb) : rsp_(SpectrumTableOf(cs)(rgb)) {}
+
+RGBUnboundedSpectrum::RGBUnboundedSpectrum(const RGBColorSpace &cs, const RGB &rgb) {
+    // Twice the largest component maps the colour to a half-bright albedo, where the table's
+    // spectra are smoothest (pbrt-v4).
+    float m = std::max({rgb.r, rgb.g, rgb.b});
+    scale_ = 2 * m;
+    rsp_ = SpectrumTableOf(cs)(scale_ > 0 ? rgb / scale_ : RGB(0.f));
+}
+
+RGBIlluminantSpectrum::RGBIlluminantSpectrum(const RGBColorSpace &cs, const RGB &rgb) : cs_(&cs) {
+    float m = std::max({rgb.r, rgb.g, rgb.b});
+    scale_ = 2 * m;
+    rsp_ = SpectrumTableOf(cs)(scale_ > 0 ? rgb / scale_ : RGB(0.f));
+}
+
+float RGBIlluminantSpectrum::MaxValue() const {
+    float m = 0;
+    for (int l = int(kLambdaMin); l <= int(kLambdaMax); ++l) m = std::max(m, (*this)(float(l)));
+    return m;
+}
+
+std::array<double, 3> SpectrumToXYZ(const Spectrum &s) {
+    double X = 0, Y = 0, Z = 0;
+    for (int l = int(kLambdaMin); l <= int(kLambdaMax); ++l) {
+        double v = s(float(l));
+        X += CieX(float(l)) * v;
+        Y += CieY(float(l)) * v;
+        Z += CieZ(float(l)) * v;
+    }
+    double n = CieYIntegral();
+    return {X / n, Y / n, Z / n};
+}
+
+double SpectrumToY(const Spectrum &s) { return SpectrumToXYZ(s)[1]; }
+
+}  // namespace bendrt

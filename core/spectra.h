@@ -1,0 +1,108 @@
+// Spectra as pbrt-v4's scene files give them, evaluated at any wavelength (nm): constants,
+// piecewise-linear tables (named spectra, "spectrum" parameters, .spd files), blackbodies, and
+// RGB lifted to spectra through a colour space's sigmoid-polynomial table: albedos (in [0, 1]),
+// unbounded values (a scaled albedo) and illuminants (an unbounded value times the space's
+// illuminant).
+#pragma once
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/color_space.h"
+#include "core/sampled_spectrum.h"
+
+namespace bendrt {
+
+class Spectrum {
+  public:
+    virtual ~Spectrum() = default;
+    virtual float operator()(float lambda) const = 0;
+    virtual float MaxValue() const = 0;
+    SampledSpectrum Sample(const SampledWavelengths &lambda) const {
+        SampledSpectrum s;
+        for (int i = 0; i < kSpectrumSamples; ++i) s[i] = (*this)(lambda[i]);
+        return s;
+    }
+};
+
+class ConstantSpectrum final : public Spectrum {
+  public:
+    explicit ConstantSpectrum(float c) : c_(c) {}
+    float operator()(float) const override { return c_; }
+    float MaxValue() const override { return c_; }
+
+  private:
+    float c_;
+};
+
+// Linear between (lambda, value) nodes, zero outside them (pbrt-v4).
+class PiecewiseLinearSpectrum final : public Spectrum {
+  public:
+    // Interleaved pairs with increasing wavelengths; throws std::invalid_argument otherwise.
+    // `normalize`: scaled to CIE Y = 1 (pbrt-v4 does so for its named illuminants).
+    explicit PiecewiseLinearSpectrum(std::span<const float> lambdaValuePairs, bool normalize = false);
+    float operator()(float lambda) const override;
+    float MaxValue() const override;
+
+  private:
+    std::vector<float> lambda_, value_;
+};
+
+// Planck's law at temperature T, divided by its peak (so its maximum is 1, as pbrt-v4).
+class BlackbodySpectrum final : public Spectrum {
+  public:
+    explicit BlackbodySpectrum(float kelvin);
+    float operator()(float lambda) const override;
+    float MaxValue() const override { return 1; }
+    static double Planck(double lambdaNm, double kelvin);
+
+  private:
+    float T_, normalization_;
+};
+
+class RGBAlbedoSpectrum final : public Spectrum {
+  public:
+    RGBAlbedoSpectrum(const RGBColorSpace &cs, const RGB &rgb);
+    float operator()(float lambda) const override { return rsp_(lambda); }
+    float MaxValue() const override { return rsp_.MaxValue(); }
+
+  private:
+    RGBSigmoidPolynomial rsp_;
+};
+
+class RGBUnboundedSpectrum final : public Spectrum {
+  public:
+    RGBUnboundedSpectrum(const RGBColorSpace &cs, const RGB &rgb);
+    float operator()(float lambda) const override { return scale_ * rsp_(lambda); }
+    float MaxValue() const override { return scale_ * rsp_.MaxValue(); }
+
+  private:
+    float scale_;
+    RGBSigmoidPolynomial rsp_;
+};
+
+class RGBIlluminantSpectrum final : public Spectrum {
+  public:
+    RGBIlluminantSpectrum(const RGBColorSpace &cs, const RGB &rgb);
+    float operator()(float lambda) const override {
+        return scale_ * rsp_(lambda) * float(cs_->Illuminant(lambda));
+    }
+    float MaxValue() const override;
+
+  private:
+    float scale_;
+    RGBSigmoidPolynomial rsp_;
+    const RGBColorSpace *cs_;
+};
+
+// The table of a colour space (only sRGB has one: other spaces are an error where used).
+const RGBToSpectrumTable &SpectrumTableOf(const RGBColorSpace &cs);
+
+// CIE XYZ of a spectrum (1 nm sums over 360-830 nm, divided by the y-bar integral: a spectrum
+// of constant 1 has Y = 1).
+std::array<double, 3> SpectrumToXYZ(const Spectrum &s);
+// Its Y alone.
+double SpectrumToY(const Spectrum &s);
+
+}  // namespace bendrt
