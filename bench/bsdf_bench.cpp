@@ -91,7 +91,7 @@ template <typename F> void RunOnBxdfs(benchmark::State &state, F &&use) {
 void BM_BsdfEval(benchmark::State &state) {
     RunOnBxdfs(state, [](const BxDF &b, const Vector3f &wo, RNG &rng) {
         Vector3f wi = SampleCosineHemisphere({rng.Uniform(), rng.Uniform()});
-        return b.f(wo, wi).g + b.PDF(wo, wi);
+        return b.f(wo, wi)[1] + b.PDF(wo, wi);
     });
 }
 

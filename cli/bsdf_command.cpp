@@ -56,7 +56,7 @@ int RunBsdf(const BsdfArgs &a) {
         for (int i = 0; i < a.samples; ++i) {
             auto s = bxdf->Sample_f(wo, rng.Uniform(), {rng.Uniform(), rng.Uniform()});
             if (!s || s->pdf == 0) continue;
-            sum += s->f * (std::abs(s->wi.z) / s->pdf);
+            sum += ToRGB(s->f) * (std::abs(s->wi.z) / s->pdf);  // the RGB basis
         }
         RGB r = sum / float(a.samples);
         std::cout << r.r << " " << r.g << " " << r.b << "\n";
@@ -66,7 +66,7 @@ int RunBsdf(const BsdfArgs &a) {
     if (a.pdf) {
         std::cout << bxdf->PDF(wo, wi) << "\n";
     } else {
-        RGB f = bxdf->f(wo, wi);
+        RGB f = ToRGB(bxdf->f(wo, wi));  // the RGB basis
         std::cout << f.r << " " << f.g << " " << f.b << "\n";
     }
     return 0;

@@ -70,6 +70,9 @@ void AddCompareCommand(CLI::App &app, int *exitCode) {
     cmd->add_option("--seed", a->options.render.seed, "sampler seed")->check(CLI::NonNegativeNumber);
     cmd->add_option("--video", a->video, "a turntable video to show in the report");
     cmd->add_flag("--quiet", a->options.render.quiet, "no progress bars or summary");
+    cmd->add_flag("--rgb-basis", a->options.render.rgbBasis,
+                  "render in RGB instead of sampled wavelengths: light transport linear in the texture's RGB, so a "
+                  "linear edit agrees per pixel in both spaces (renders are spectral otherwise)");
     cmd->callback(GuardedCallback(exitCode, [a] { return RunCompare(*a); }));
 }
 

@@ -1,5 +1,7 @@
 #include "core/paramdict.h"
 
+#include "core/spectra.h"
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -186,6 +188,16 @@ RGB ParameterDictionary::GetOneRGB(const std::string &name, RGB def, bool albedo
     if (albedo && (c.r < 0 || c.g < 0 || c.b < 0 || c.r > 1 || c.g > 1 || c.b > 1))
         throw UserError(p->loc, "\"" + name + "\": reflectance values must lie in [0, 1]");
     return c;
+}
+
+std::shared_ptr<const Spectrum> ParameterDictionary::GetOneSpectrum(const std::string &name) const {
+    const ParsedParameter *p = Lookup(name, {"rgb", "blackbody", "spectrum"}, "rgb");
+    if (!p || p->type == "rgb") return nullptr;
+    GetOneRGB(name, RGB());  // the same checks and messages
+    if (p->type == "blackbody") return std::make_shared<BlackbodySpectrum>(float(p->numbers[0]));
+    if (!p->strings.empty()) return NamedSpectrum(p->strings[0]);
+    std::vector<float> v(p->numbers.begin(), p->numbers.end());
+    return std::make_shared<PiecewiseLinearSpectrum>(v);
 }
 
 std::vector<float> ParameterDictionary::GetFloatArray(const std::string &name) const {

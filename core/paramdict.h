@@ -2,6 +2,7 @@
 // defaults, each parameter remembers whether it was used, and ReportUnused() turns a
 // misspelt parameter into an error at its own location.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,9 @@ class ParameterDictionary {
     // checked to lie in [0,1] when `albedo` is true.
     RGB GetOneRGB(const std::string &name, RGB def, bool albedo = false) const;
     bool HasRGB(const std::string &name) const;
+    // The same parameter as a spectrum where the file gave one (blackbody, a named spectrum
+    // bendrt has data for, wavelength-value pairs); nullptr for rgb or an absent parameter.
+    std::shared_ptr<const class Spectrum> GetOneSpectrum(const std::string &name) const;
 
     std::vector<float> GetFloatArray(const std::string &name) const;
     std::vector<int> GetIntArray(const std::string &name) const;

@@ -1,6 +1,7 @@
 #include "core/rgb_to_spectrum.h"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 
 #include "core/vecmath.h"
@@ -41,9 +42,14 @@ RGBSigmoidPolynomial RGBToSpectrumTable::operator()(RGB rgb) const {
     float z = rgb[maxc];
     float x = rgb[(maxc + 1) % 3] * (res - 1) / z, y = rgb[(maxc + 2) % 3] * (res - 1) / z;
     int xi = std::min(int(x), res - 2), yi = std::min(int(y), res - 2);
-    int zi = 0;
-    while (zi < res - 2 && ZNode(zi + 1) < z) ++zi;
-    float dx = x - float(xi), dy = y - float(yi), dz = (z - ZNode(zi)) / (ZNode(zi + 1) - ZNode(zi));
+    static const std::array<float, kRGBToSpectrumRes> zNodes = [] {
+        std::array<float, kRGBToSpectrumRes> n{};
+        for (int k = 0; k < kRGBToSpectrumRes; ++k) n[size_t(k)] = ZNode(k);
+        return n;
+    }();
+    // The last node below z (nodes increase).
+    int zi = int(std::upper_bound(zNodes.begin() + 1, zNodes.end() - 1, z) - zNodes.begin()) - 1;
+    float dx = x - float(xi), dy = y - float(yi), dz = (z - zNodes[size_t(zi)]) / (zNodes[size_t(zi + 1)] - zNodes[size_t(zi)]);
     float c[3] = {0, 0, 0};
     for (int a = 0; a < 2; ++a)
         for (int b = 0; b < 2; ++b)

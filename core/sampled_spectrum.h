@@ -2,12 +2,18 @@
 // SampledSpectrum) and the wavelengths themselves with their sampling densities
 // (SampledWavelengths: a hero wavelength and three rotations of it, importance-sampled over the
 // visible range, so the four are stratified and XYZ estimates have low variance).
+//
+// The same types also carry RGB: SampledWavelengths::RGB() stands for the three primaries
+// (values R, G, B and their mean in the fourth slot), and every lift from RGB is then the identity.
+// Renders are spectral; the tools that produce RGB data from BSDFs (bendrt bsdf, the BTF
+// baker, BSDF tests) evaluate the same BxDFs in this RGB basis, as bendrt did before spectra.
 #pragma once
 #include <algorithm>
 #include <array>
 #include <cmath>
 
 #include "core/cie_data.h"
+#include "core/color.h"
 
 namespace bendrt {
 
@@ -66,6 +72,15 @@ class SampledSpectrum {
     std::array<float, kSpectrumSamples> v_;
 };
 inline SampledSpectrum operator*(float s, const SampledSpectrum &c) { return c * s; }
+// An RGB value in the RGB basis (SampledWavelengths::RGB()): R, G, B and their mean, so that
+// Average() (lobe and light choices) is RGB's.
+inline SampledSpectrum FromRGB(const RGB &c) {
+    SampledSpectrum s;
+    s[0] = c.r, s[1] = c.g, s[2] = c.b, s[3] = c.Average();
+    return s;
+}
+// The RGB of a value in the RGB basis.
+inline RGB ToRGB(const SampledSpectrum &s) { return RGB(s[0], s[1], s[2]); }
 template <typename F> SampledSpectrum Map(const SampledSpectrum &s, F f) {
     SampledSpectrum r;
     for (int i = 0; i < kSpectrumSamples; ++i) r[i] = f(s[i]);
@@ -95,6 +110,14 @@ class SampledWavelengths {
         }
         return w;
     }
+    // The RGB basis (see the top of this file).
+    static SampledWavelengths RGB() {
+        SampledWavelengths w;
+        w.lambda_.fill(0.f);
+        w.pdf_.fill(1.f);
+        return w;
+    }
+    bool IsRGB() const { return lambda_[0] == 0; }
     // Fixed wavelengths with unit densities (tests, projections).
     static SampledWavelengths At(const std::array<float, kSpectrumSamples> &lambda) {
         SampledWavelengths w;

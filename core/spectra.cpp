@@ -74,6 +74,76 @@ float RGBIlluminantSpectrum::MaxValue() const {
     return m;
 }
 
+SampledSpectrum LiftRGB(const RGB &rgb, SpectrumKind kind, const SampledWavelengths &lambda) {
+    if (lambda.IsRGB()) {
+        if (kind != SpectrumKind::Albedo) return FromRGB(rgb);
+        return FromRGB(RGB(std::clamp(rgb.r, 0.f, 1.f), std::clamp(rgb.g, 0.f, 1.f), std::clamp(rgb.b, 0.f, 1.f)));
+    }
+    const RGBColorSpace &cs = RGBColorSpace::SRGB();
+    const RGBToSpectrumTable &table = RGBToSpectrumTable::SRGB();
+    SampledSpectrum s;
+    if (kind == SpectrumKind::Albedo) {
+        RGBSigmoidPolynomial p = table(rgb);
+        for (int i = 0; i < kSpectrumSamples; ++i) s[i] = p(lambda[i]);
+        return s;
+    }
+    RGB c = ClampZero(rgb);
+    float m = std::max({c.r, c.g, c.b});
+    if (m == 0) return s;
+    RGBSigmoidPolynomial p = table(c / (2 * m));
+    for (int i = 0; i < kSpectrumSamples; ++i) {
+        s[i] = 2 * m * p(lambda[i]);
+        if (kind == SpectrumKind::Illuminant) s[i] *= float(cs.Illuminant(lambda[i]));
+    }
+    return s;
+}
+
+namespace {
+// Sellmeier's equation n^2 = 1 + sum B_i l^2 / (l^2 - C_i), l in micrometres.
+class SellmeierSpectrum final : public Spectrum {
+  public:
+    SellmeierSpectrum(std::array<double, 3> B, std::array<double, 3> C) : B_(B), C_(C) {}
+    float operator()(float lambdaNm) const override {
+        double l2 = double(lambdaNm) * lambdaNm * 1e-6, n2 = 1;
+        for (int i = 0; i < 3; ++i) n2 += B_[size_t(i)] * l2 / (l2 - C_[size_t(i)]);
+        return float(std::sqrt(n2));
+    }
+    float MaxValue() const override { return (*this)(kLambdaMin); }
+
+  private:
+    std::array<double, 3> B_, C_;
+};
+
+class FunctionSpectrum final : public Spectrum {
+  public:
+    FunctionSpectrum(float (*f)(float), float scale) : f_(f), scale_(scale) {}
+    float operator()(float l) const override { return f_(l) * scale_; }
+    float MaxValue() const override {
+        float m = 0;
+        for (int l = int(kLambdaMin); l <= int(kLambdaMax); ++l) m = std::max(m, (*this)(float(l)));
+        return m;
+    }
+
+  private:
+    float (*f_)(float);
+    float scale_;
+};
+}  // namespace
+
+std::shared_ptr<const Spectrum> NamedSpectrum(const std::string &name) {
+    if (name == "glass-BK7")  // Schott N-BK7
+        return std::make_shared<SellmeierSpectrum>(std::array<double, 3>{1.03961212, 0.231792344, 1.01046945},
+                                                   std::array<double, 3>{0.00600069867, 0.0200179144, 103.560653});
+    if (name == "stdillum-D65") {
+        FunctionSpectrum d65(&CieD65, 1);
+        return std::make_shared<FunctionSpectrum>(&CieD65, float(1 / SpectrumToY(d65)));
+    }
+    if (name == "stdillum-A") {
+        return std::make_shared<BlackbodySpectrum>(2856);
+    }
+    return nullptr;
+}
+
 std::array<double, 3> SpectrumToXYZ(const Spectrum &s) {
     double X = 0, Y = 0, Z = 0;
     for (int l = int(kLambdaMin); l <= int(kLambdaMax); ++l) {

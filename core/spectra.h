@@ -96,6 +96,39 @@ class RGBIlluminantSpectrum final : public Spectrum {
     const RGBColorSpace *cs_;
 };
 
+class ScaledSpectrum final : public Spectrum {
+  public:
+    ScaledSpectrum(std::shared_ptr<const Spectrum> s, float scale) : s_(std::move(s)), scale_(scale) {}
+    float operator()(float lambda) const override { return scale_ * (*s_)(lambda); }
+    float MaxValue() const override { return scale_ * s_->MaxValue(); }
+
+  private:
+    std::shared_ptr<const Spectrum> s_;
+    float scale_;
+};
+
+// How an RGB value becomes a spectrum: a reflectance in [0, 1] (clamped), an unbounded
+// non-negative value (an IOR, an absorption), or an illuminant (times the colour space's own).
+enum class SpectrumKind { Albedo, Unbounded, Illuminant };
+// The RGB value at the path's wavelengths (sRGB); in the RGB basis, FromRGB(rgb) (clamped for
+// albedos).
+SampledSpectrum LiftRGB(const RGB &rgb, SpectrumKind kind, const SampledWavelengths &lambda);
+
+// A spectrum given in the scene file (named, blackbody, wavelength-value pairs) together with
+// its RGB, which the RGB basis uses.
+struct SpectralValue {
+    std::shared_ptr<const Spectrum> spectrum;
+    RGB rgb;
+    SampledSpectrum At(const SampledWavelengths &lambda) const {
+        return lambda.IsRGB() || !spectrum ? FromRGB(rgb) : spectrum->Sample(lambda);
+    }
+};
+
+// pbrt-v4's named spectra that bendrt has spectral data for (the D65 and A illuminants, and
+// glass-BK7 from its Sellmeier equation); nullptr for the others, whose RGB (NamedSpectrumRGB)
+// is lifted instead.
+std::shared_ptr<const Spectrum> NamedSpectrum(const std::string &name);
+
 // The table of a colour space (only sRGB has one: other spaces are an error where used).
 const RGBToSpectrumTable &SpectrumTableOf(const RGBColorSpace &cs);
 

@@ -1,5 +1,7 @@
 #include "core/spectrum.h"
 
+#include "core/spectra.h"
+
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -43,13 +45,11 @@ RGB WhiteRGB() {
 
 RGB BlackbodyToRGB(float kelvin) {
     if (!(kelvin > 0)) throw std::invalid_argument("blackbody temperature must be positive");
-    const double c = 299792458., h = 6.62606957e-34, kb = 1.3806488e-23;
-    RGB rgb = Project([&](double lnm) {
-        double l = lnm * 1e-9;
-        return (2 * h * c * c) / (std::pow(l, 5) * (std::exp((h * c) / (l * kb * kelvin)) - 1));
-    }) / WhiteRGB();
-    float lum = rgb.Luminance();
-    return lum > 0 ? rgb / lum : RGB(0.f);
+    // The colour a spectral render gives it: CIE 1931 XYZ to linear sRGB, no white division.
+    BlackbodySpectrum b(kelvin);
+    auto xyz = SpectrumToXYZ(b);
+    RGB rgb = RGBColorSpace::SRGB().ToRGB(xyz);
+    return xyz[1] > 0 ? rgb / float(xyz[1]) : RGB(0.f);
 }
 
 RGB SampledSpectrumToRGB(std::span<const float> p) {

@@ -25,7 +25,7 @@ class BtfMaterial final : public MeasuredTextureMaterial<BtfTexture> {
   public:
     using MeasuredTextureMaterial::MeasuredTextureMaterial;
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
-        return scratch.Alloc<BtfBxDF>(&tex_->Measured(), tex_->St(ctx.tex));
+        return scratch.Alloc<BtfBxDF>(&tex_->Measured(), tex_->St(ctx.tex), ctx.lambda);
     }
 };
 }  // namespace

@@ -1,16 +1,19 @@
 // BxDF: a BSDF in its local shading frame (+z = shading normal, +x = tangent dP/du).
-// Values exclude the cosine factor; pdfs are per unit solid angle.
+// Values exclude the cosine factor; pdfs are per unit solid angle. Values are spectra at the
+// wavelengths the material was evaluated for (MaterialEvalContext::lambda), or RGB in the RGB
+// basis (core/sampled_spectrum.h).
 #pragma once
 #include <optional>
 #include <string>
 
 #include "core/color.h"
+#include "core/sampled_spectrum.h"
 #include "core/vecmath.h"
 
 namespace bendrt {
 
 struct BSDFSample {
-    RGB f;
+    SampledSpectrum f;
     Vector3f wi;
     float pdf = 0;
     bool specular = false;      // a delta lobe: pdf and f are relative to a Dirac measure
@@ -38,7 +41,7 @@ inline bool Has(ReflTrans set, ReflTrans lobe) { return (unsigned(set) & unsigne
 class BxDF {
   public:
     virtual ~BxDF() = default;
-    RGB f(const Vector3f &wo, const Vector3f &wi, TransportMode mode = TransportMode::Radiance) const {
+    SampledSpectrum f(const Vector3f &wo, const Vector3f &wi, TransportMode mode = TransportMode::Radiance) const {
         return Eval(wo, wi, mode);
     }
     // Returns nullopt when sampling fails (e.g. wo below the surface for a reflector, or no
@@ -57,7 +60,7 @@ class BxDF {
     virtual std::string ToString() const = 0;
 
   private:
-    virtual RGB Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const = 0;
+    virtual SampledSpectrum Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const = 0;
     virtual std::optional<BSDFSample> Sample(const Vector3f &wo, float uc, const Point2f &u, TransportMode mode,
                                              ReflTrans lobes) const = 0;
     virtual float Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode mode, ReflTrans lobes) const = 0;
@@ -73,9 +76,9 @@ class BSDF {
     const Frame &ShadingFrame() const { return frame_; }
     bool IsSpecular() const { return bxdf_->IsSpecular(); }
 
-    RGB f(const Vector3f &woRender, const Vector3f &wiRender) const {
+    SampledSpectrum f(const Vector3f &woRender, const Vector3f &wiRender) const {
         Vector3f wo = frame_.ToLocal(woRender), wi = frame_.ToLocal(wiRender);
-        if (wo.z == 0) return RGB(0.f);
+        if (wo.z == 0) return SampledSpectrum(0.f);
         return bxdf_->f(wo, wi);
     }
     std::optional<BSDFSample> Sample_f(const Vector3f &woRender, float uc, const Point2f &u) const {

@@ -38,14 +38,14 @@ class CoatedConductorMaterial final : public Material {
         : interfaceEta_(interfaceEta), interfaceRoughness_(std::move(interfaceRoughness)), metal_(std::move(metal)),
           metalRoughness_(std::move(metalRoughness)), slab_(std::move(slab)) {}
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
-        RGB eta, k;
-        metal_.Evaluate(ctx.tex, &eta, &k);
+        SampledSpectrum eta, k;
+        metal_.Evaluate(ctx.tex, ctx.lambda, &eta, &k);
         // The metal borders the coat, not the outside.
         eta /= interfaceEta_;
         k /= interfaceEta_;
         const BxDF *top = scratch.Alloc<DielectricBxDF>(interfaceEta_, interfaceRoughness_.Evaluate(ctx.tex));
         const BxDF *bottom = scratch.Alloc<ConductorBxDF>(metalRoughness_.Evaluate(ctx.tex), eta, k);
-        return scratch.Alloc<LayeredBxDF>(top, bottom, slab_.Evaluate(ctx.tex));
+        return scratch.Alloc<LayeredBxDF>(top, bottom, slab_.Evaluate(ctx.tex, ctx.lambda));
     }
     std::string ToString() const override {
         return "coatedconductor interface.eta=" + std::to_string(interfaceEta_) + " interface." +

@@ -40,11 +40,10 @@ class CoatedDiffuseMaterial final : public Material {
                           CoatingSlab slab)
         : reflectance_(std::move(reflectance)), eta_(eta), roughness_(std::move(roughness)), slab_(std::move(slab)) {}
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
-        RGB r = reflectance_->Evaluate(ctx.tex);
-        r = RGB(std::clamp(r.r, 0.f, 1.f), std::clamp(r.g, 0.f, 1.f), std::clamp(r.b, 0.f, 1.f));
+        SampledSpectrum r = ClampZero(reflectance_->EvaluateSpectrum(ctx.tex, SpectrumKind::Albedo, ctx.lambda));
         const BxDF *top = scratch.Alloc<DielectricBxDF>(eta_, roughness_.Evaluate(ctx.tex));
-        const BxDF *bottom = scratch.Alloc<DiffuseBxDF>(r);
-        return scratch.Alloc<LayeredBxDF>(top, bottom, slab_.Evaluate(ctx.tex));
+        const BxDF *bottom = scratch.Alloc<DiffuseBxDF>(Map(r, [](float x) { return std::min(x, 1.f); }));
+        return scratch.Alloc<LayeredBxDF>(top, bottom, slab_.Evaluate(ctx.tex, ctx.lambda));
     }
     std::string ToString() const override {
         return "coateddiffuse reflectance=" + reflectance_->ToString() + " eta=" + std::to_string(eta_) + " " +

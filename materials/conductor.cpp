@@ -34,8 +34,8 @@ class ConductorMaterial final : public Material {
         : spectra_(std::move(spectra)), roughness_(std::move(roughness)) {}
 
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
-        RGB eta, k;
-        spectra_.Evaluate(ctx.tex, &eta, &k);
+        SampledSpectrum eta, k;
+        spectra_.Evaluate(ctx.tex, ctx.lambda, &eta, &k);
         return scratch.Alloc<ConductorBxDF>(roughness_.Evaluate(ctx.tex), eta, k);
     }
     std::string ToString() const override { return "conductor " + roughness_.ToString() + " " + spectra_.ToString(); }

@@ -19,9 +19,8 @@ class DiffuseMaterial final : public Material {
   public:
     explicit DiffuseMaterial(std::shared_ptr<const Texture> reflectance) : reflectance_(std::move(reflectance)) {}
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
-        RGB r = reflectance_->Evaluate(ctx.tex);
-        r = RGB(std::clamp(r.r, 0.f, 1.f), std::clamp(r.g, 0.f, 1.f), std::clamp(r.b, 0.f, 1.f));
-        return scratch.Alloc<DiffuseBxDF>(r);
+        SampledSpectrum r = ClampZero(reflectance_->EvaluateSpectrum(ctx.tex, SpectrumKind::Albedo, ctx.lambda));
+        return scratch.Alloc<DiffuseBxDF>(Map(r, [](float x) { return std::min(x, 1.f); }));
     }
     std::string ToString() const override { return "diffuse reflectance=" + reflectance_->ToString(); }
 

@@ -30,8 +30,10 @@ class DiffuseTransmissionMaterial final : public Material {
     DiffuseTransmissionMaterial(std::shared_ptr<const Texture> r, std::shared_ptr<const Texture> t, float scale)
         : r_(std::move(r)), t_(std::move(t)), scale_(scale) {}
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
-        return scratch.Alloc<DiffuseTransmissionBxDF>(Clamp01(r_->Evaluate(ctx.tex) * scale_),
-                                                      Clamp01(t_->Evaluate(ctx.tex) * scale_));
+        auto lift = [&](const Texture &t) {
+            return LiftRGB(Clamp01(t.Evaluate(ctx.tex) * scale_), SpectrumKind::Albedo, ctx.lambda);
+        };
+        return scratch.Alloc<DiffuseTransmissionBxDF>(lift(*r_), lift(*t_));
     }
     std::string ToString() const override {
         std::ostringstream s;

@@ -4,6 +4,7 @@
 #include <complex>
 
 #include "core/color.h"
+#include "core/sampled_spectrum.h"
 #include "core/vecmath.h"
 
 namespace bendrt {
@@ -34,9 +35,9 @@ inline float FrComplex(float cosTheta_i, std::complex<float> eta) {
     return (std::norm(r_parl) + std::norm(r_perp)) / 2;
 }
 
-inline RGB FrComplex(float cosTheta_i, const RGB &eta, const RGB &k) {
-    RGB r;
-    for (int c = 0; c < 3; ++c) r[c] = FrComplex(cosTheta_i, std::complex<float>(eta[c], k[c]));
+inline SampledSpectrum FrComplex(float cosTheta_i, const SampledSpectrum &eta, const SampledSpectrum &k) {
+    SampledSpectrum r;
+    for (int c = 0; c < kSpectrumSamples; ++c) r[c] = FrComplex(cosTheta_i, std::complex<float>(eta[c], k[c]));
     return r;
 }
 

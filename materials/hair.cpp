@@ -48,7 +48,8 @@ class HairMaterial final : public Material {
                                                    std::max(0.f, pheomelanin_->EvaluateFloat(ctx.tex)));
         // pbrt-v4: the offset across the fibre is the curve's v, from -1 to 1.
         float h = -1 + 2 * ctx.tex.uv.y;
-        return scratch.Alloc<HairBxDF>(h, eta_->EvaluateFloat(ctx.tex), sa, bm, bn, alpha_->EvaluateFloat(ctx.tex));
+        return scratch.Alloc<HairBxDF>(h, eta_->EvaluateFloat(ctx.tex), LiftRGB(sa, SpectrumKind::Unbounded, ctx.lambda),
+                                       bm, bn, alpha_->EvaluateFloat(ctx.tex));
     }
     std::string ToString() const override {
         std::ostringstream s;

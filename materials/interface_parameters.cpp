@@ -35,18 +35,19 @@ MicrofacetRoughness GetMicrofacetRoughness(const ParameterDictionary &params, co
     return {u ? u : rough, v ? v : rough, params.GetOneBool("remaproughness", true)};
 }
 
-void ConductorSpectra::Evaluate(const TextureEvalContext &ctx, RGB *eta, RGB *k) const {
+void ConductorSpectra::Evaluate(const TextureEvalContext &ctx, const SampledWavelengths &lambda, SampledSpectrum *eta,
+                                SampledSpectrum *k) const {
     if (reflectance) {
         // pbrt-v4: eta = 1 and k = 2 sqrt(r) / sqrt(1 - r) reproduce reflectance r at normal incidence.
-        RGB r = reflectance->Evaluate(ctx);
-        *eta = RGB(1.f);
-        for (int c = 0; c < 3; ++c) {
+        SampledSpectrum r = reflectance->EvaluateSpectrum(ctx, SpectrumKind::Albedo, lambda);
+        *eta = SampledSpectrum(1.f);
+        for (int c = 0; c < kSpectrumSamples; ++c) {
             float rc = std::clamp(r[c], 0.f, 0.9999f);
             (*k)[c] = 2 * std::sqrt(rc) / std::sqrt(1 - rc);
         }
     } else {
-        *eta = this->eta->Evaluate(ctx);
-        *k = this->k->Evaluate(ctx);
+        *eta = this->eta->EvaluateSpectrum(ctx, SpectrumKind::Unbounded, lambda);
+        *k = this->k->EvaluateSpectrum(ctx, SpectrumKind::Unbounded, lambda);
     }
 }
 
@@ -69,11 +70,11 @@ ConductorSpectra GetConductorSpectra(const MaterialCreateContext &ctx, const std
     return s;
 }
 
-LayerSlab CoatingSlab::Evaluate(const TextureEvalContext &ctx) const {
+LayerSlab CoatingSlab::Evaluate(const TextureEvalContext &ctx, const SampledWavelengths &lambda) const {
     LayerSlab s;
     s.thickness = std::max(thickness->EvaluateFloat(ctx), 0.f);
-    RGB a = albedo->Evaluate(ctx);
-    s.albedo = RGB(std::clamp(a.r, 0.f, 1.f), std::clamp(a.g, 0.f, 1.f), std::clamp(a.b, 0.f, 1.f));
+    s.albedo = Map(albedo->EvaluateSpectrum(ctx, SpectrumKind::Albedo, lambda),
+                   [](float a) { return std::clamp(a, 0.f, 1.f); });
     s.g = std::clamp(g->EvaluateFloat(ctx), -1.f, 1.f);
     s.maxDepth = maxDepth;
     s.nSamples = nSamples;

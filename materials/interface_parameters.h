@@ -30,7 +30,8 @@ MicrofacetRoughness GetMicrofacetRoughness(const ParameterDictionary &params, co
 // the colour at normal incidence (eta = 1, k fitted).
 struct ConductorSpectra {
     std::shared_ptr<const Texture> eta, k, reflectance;
-    void Evaluate(const TextureEvalContext &ctx, RGB *eta, RGB *k) const;
+    void Evaluate(const TextureEvalContext &ctx, const SampledWavelengths &lambda, SampledSpectrum *eta,
+                  SampledSpectrum *k) const;
     std::string ToString() const;
 };
 struct MaterialCreateContext;
@@ -41,7 +42,7 @@ ConductorSpectra GetConductorSpectra(const MaterialCreateContext &ctx, const std
 struct CoatingSlab {
     std::shared_ptr<const Texture> thickness, albedo, g;
     int maxDepth = 10, nSamples = 1;
-    LayerSlab Evaluate(const TextureEvalContext &ctx) const;
+    LayerSlab Evaluate(const TextureEvalContext &ctx, const SampledWavelengths &lambda) const;
     std::string ToString() const;
 };
 CoatingSlab GetCoatingSlab(const MaterialCreateContext &ctx);

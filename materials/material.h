@@ -25,6 +25,10 @@ struct MaterialEvalContext {
     Vector3f wo;    // render space, towards the viewer
     Frame shading;  // in: from the geometry (shading normal, dP/du); a normal map may change it
     SurfaceDifferentials geometry = {};
+    // The wavelengths the BxDF is for (the RGB basis by default). A material whose index of
+    // refraction varies with wavelength terminates the secondary ones here (pbrt-v4's
+    // dispersion); the integrator carries that on.
+    SampledWavelengths lambda = SampledWavelengths::RGB();
 };
 
 class Material {

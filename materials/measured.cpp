@@ -30,8 +30,8 @@ class MeasuredMaterial final : public Material {
   public:
     MeasuredMaterial(std::shared_ptr<const MeasuredBrdf> brdf, std::string filename)
         : brdf_(std::move(brdf)), filename_(std::move(filename)) {}
-    const BxDF *GetBxDF(MaterialEvalContext &, ScratchBuffer &scratch) const override {
-        return scratch.Alloc<MeasuredBxDF>(brdf_.get());
+    const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
+        return scratch.Alloc<MeasuredBxDF>(brdf_.get(), ctx.lambda);
     }
     std::string ToString() const override { return "measured \"" + filename_ + "\""; }
 

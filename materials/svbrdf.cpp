@@ -36,7 +36,10 @@ class SvbrdfMaterial final : public MeasuredTextureMaterial<SvbrdfTexture> {
             Vector3f n = Normalize(ctx.shading.FromLocal(a.N));
             ctx.shading = Frame::FromNormalTangent(n, ctx.shading.x);
         }
-        return scratch.Alloc<AshikhminShirleyBxDF>(a.Rd, a.Rs, a.nu, a.nv, a.specularWeight);
+        // The measured RGB, lifted per evaluation (unbounded: edits may leave [0, 1]).
+        return scratch.Alloc<AshikhminShirleyBxDF>(LiftRGB(a.Rd, SpectrumKind::Unbounded, ctx.lambda),
+                                                   LiftRGB(a.Rs, SpectrumKind::Unbounded, ctx.lambda), a.nu, a.nv,
+                                                   a.specularWeight);
     }
 };
 }  // namespace

@@ -40,17 +40,25 @@ std::vector<Expectation> ReadExpectations(const std::string &path) {
 
 class AnalyticScene : public ::testing::TestWithParam<std::string> {};
 
+// In the RGB basis the transport is exact to the stated tolerance. Spectrally, each sample
+// estimates XYZ from four wavelengths (colour noise) and RGB values pass through the
+// RGB-to-spectrum round trip (within 1% for saturated colours): measured at most 1.4% of the
+// value plus 6e-4 over these scenes, allowed 2% plus 2e-3.
 TEST_P(AnalyticScene, RegionsHaveTheirExpectedRadiance) {
     auto expectations = ReadExpectations(GetParam());
     ASSERT_FALSE(expectations.empty()) << "no '# expect' lines";
     test::CaptureDiagnostics quiet;
-    auto img = test::RenderSceneFile(GetParam(), 2);
-    EXPECT_EQ(img.stats.nonFiniteSamples, 0u);
-    for (const auto &e : expectations) {
-        RGB m = img.Mean(e.x0, e.y0, e.x1, e.y1);
-        for (int c = 0; c < 3; ++c)
-            EXPECT_NEAR(m[c], e.value[c], e.tolerance)
-                << "region " << e.x0 << " " << e.y0 << " " << e.x1 << " " << e.y1 << " channel " << c;
+    for (bool rgbBasis : {true, false}) {
+        auto img = test::RenderSceneFile(GetParam(), 2, 0, rgbBasis);
+        EXPECT_EQ(img.stats.nonFiniteSamples, 0u);
+        for (const auto &e : expectations) {
+            RGB m = img.Mean(e.x0, e.y0, e.x1, e.y1);
+            for (int c = 0; c < 3; ++c) {
+                float tolerance = e.tolerance + (rgbBasis ? 0.f : 0.02f * std::abs(e.value[c]) + 2e-3f);
+                EXPECT_NEAR(m[c], e.value[c], tolerance) << (rgbBasis ? "RGB basis" : "spectral") << ", region " << e.x0
+                                                         << " " << e.y0 << " " << e.x1 << " " << e.y1 << " channel " << c;
+            }
+        }
     }
 }
 

@@ -70,31 +70,31 @@ std::vector<BxdfCase> Cases() {
     std::vector<Vector3f> up = {Dir(10, 20), Dir(45, 200), Dir(80, 300)};
     std::vector<Vector3f> both = {Dir(30, 20), Dir(75, 100), Dir(150, 250)};
     return {
-        {"diffuse", [] { return std::make_unique<DiffuseBxDF>(RGB(0.5f, 0.8f, 1.f)); }, {Dir(10, 20), Dir(60, 90), Dir(120, 10)}},
-        {"diffusetransmission", [] { return std::make_unique<DiffuseTransmissionBxDF>(RGB(0.3f, 0.5f, 0.1f), RGB(0.6f, 0.2f, 0.4f)); }, both},
-        {"diffusetransmission_no_t", [] { return std::make_unique<DiffuseTransmissionBxDF>(RGB(0.7f), RGB(0.f)); }, {Dir(40, 0), Dir(130, 50)}},
-        {"conductor_iso_0.3", [=] { return std::make_unique<ConductorBxDF>(TR(0.3f, 0.3f), gold_eta, gold_k); }, up},
-        {"conductor_aniso_0.1_0.5", [=] { return std::make_unique<ConductorBxDF>(TR(0.1f, 0.5f), gold_eta, gold_k); }, up},
-        {"conductor_aniso_0.7_0.2", [=] { return std::make_unique<ConductorBxDF>(TR(0.7f, 0.2f), RGB(1.f), RGB(3.f)); }, up},
+        {"diffuse", [] { return std::make_unique<DiffuseBxDF>(FromRGB(RGB(0.5f, 0.8f, 1.f))); }, {Dir(10, 20), Dir(60, 90), Dir(120, 10)}},
+        {"diffusetransmission", [] { return std::make_unique<DiffuseTransmissionBxDF>(FromRGB(RGB(0.3f, 0.5f, 0.1f)), FromRGB(RGB(0.6f, 0.2f, 0.4f))); }, both},
+        {"diffusetransmission_no_t", [] { return std::make_unique<DiffuseTransmissionBxDF>(FromRGB(RGB(0.7f)), FromRGB(RGB(0.f))); }, {Dir(40, 0), Dir(130, 50)}},
+        {"conductor_iso_0.3", [=] { return std::make_unique<ConductorBxDF>(TR(0.3f, 0.3f), FromRGB(gold_eta), FromRGB(gold_k)); }, up},
+        {"conductor_aniso_0.1_0.5", [=] { return std::make_unique<ConductorBxDF>(TR(0.1f, 0.5f), FromRGB(gold_eta), FromRGB(gold_k)); }, up},
+        {"conductor_aniso_0.7_0.2", [=] { return std::make_unique<ConductorBxDF>(TR(0.7f, 0.2f), FromRGB(RGB(1.f)), FromRGB(RGB(3.f))); }, up},
         {"dielectric_1.5_0.3", [] { return std::make_unique<DielectricBxDF>(1.5f, TR(0.3f, 0.3f)); }, both},
         {"dielectric_1.33_aniso", [] { return std::make_unique<DielectricBxDF>(1.33f, TR(0.2f, 0.6f)); }, both},
         {"dielectric_0.67_0.5", [] { return std::make_unique<DielectricBxDF>(1 / 1.5f, TR(0.5f, 0.5f)); }, both},
         // Ashikhmin-Shirley: isotropic, strongly anisotropic both ways, sharp; diffuse- and
         // specular-dominated mixes, R_d = 0 (steel); below-surface wo exercises two-sidedness.
-        {"as_iso_10", [] { return std::make_unique<AshikhminShirleyBxDF>(RGB(0.5f), RGB(0.05f), 10, 10, 0.3f); }, both},
-        {"as_aniso_100_5", [] { return std::make_unique<AshikhminShirleyBxDF>(RGB(0.3f, 0.2f, 0.1f), RGB(0.4f), 100, 5, 0.6f); }, up},
-        {"as_aniso_3_400", [] { return std::make_unique<AshikhminShirleyBxDF>(RGB(0.1f), RGB(0.6f, 0.5f, 0.4f), 3, 400, 0.8f); }, up},
-        {"as_steel_1000_50", [] { return std::make_unique<AshikhminShirleyBxDF>(RGB(0.f), RGB(0.9f), 1000, 50, 0.9f); }, up},
+        {"as_iso_10", [] { return std::make_unique<AshikhminShirleyBxDF>(FromRGB(RGB(0.5f)), FromRGB(RGB(0.05f)), 10, 10, 0.3f); }, both},
+        {"as_aniso_100_5", [] { return std::make_unique<AshikhminShirleyBxDF>(FromRGB(RGB(0.3f, 0.2f, 0.1f)), FromRGB(RGB(0.4f)), 100, 5, 0.6f); }, up},
+        {"as_aniso_3_400", [] { return std::make_unique<AshikhminShirleyBxDF>(FromRGB(RGB(0.1f)), FromRGB(RGB(0.6f, 0.5f, 0.4f)), 3, 400, 0.8f); }, up},
+        {"as_steel_1000_50", [] { return std::make_unique<AshikhminShirleyBxDF>(FromRGB(RGB(0.f)), FromRGB(RGB(0.9f)), 1000, 50, 0.9f); }, up},
         // Hair: any wo (its frame is the fibre's), a rough and a sharp fibre (the sharp one takes
         // the small-variance branch of M_p). Not reciprocal in this parameterisation: h belongs
         // to the hit, and swapping wo and wi with h held fixed is not the reversed path.
-        {"hair_rough", [] { return std::make_unique<HairBxDF>(0.3f, 1.55f, RGB(0.2f, 0.5f, 1.f), 0.5f, 0.4f, 2.f); },
+        {"hair_rough", [] { return std::make_unique<HairBxDF>(0.3f, 1.55f, FromRGB(RGB(0.2f, 0.5f, 1.f)), 0.5f, 0.4f, 2.f); },
          {Dir(30, 20), Dir(90, 100), Dir(150, 250)}, "h is the hit's offset: swapping wo and wi at fixed h is not the reversed path"},
-        {"hair_sharp", [] { return std::make_unique<HairBxDF>(-0.6f, 1.55f, RGB(0.05f, 0.1f, 0.3f), 0.12f, 0.2f, 3.f); },
+        {"hair_sharp", [] { return std::make_unique<HairBxDF>(-0.6f, 1.55f, FromRGB(RGB(0.05f, 0.1f, 0.3f)), 0.12f, 0.2f, 3.f); },
          {Dir(60, 80), Dir(120, 300)}, "h is the hit's offset: swapping wo and wi at fixed h is not the reversed path"},
-        {"measured_ggx", [] { return std::make_unique<MeasuredBxDF>(GoldenMeasuredBrdf()); },
+        {"measured_ggx", [] { return std::make_unique<MeasuredBxDF>(GoldenMeasuredBrdf(), SampledWavelengths::RGB()); },
          {Dir(5, 20), Dir(50, 200), Dir(80, 300), Dir(130, 40)}, "tabulated per wo: reciprocal to interpolation error (measured_bxdf_test)"},
-        {"btf_lambertian", [] { return std::make_unique<BtfBxDF>(&LambertianBtf(), Point2f(0.3f, 0.6f)); }, up, "interpolated measured data is not exactly reciprocal"},
+        {"btf_lambertian", [] { return std::make_unique<BtfBxDF>(&LambertianBtf(), Point2f(0.3f, 0.6f), SampledWavelengths::RGB()); }, up, "interpolated measured data is not exactly reciprocal"},
     };
 }
 
@@ -131,7 +131,7 @@ TEST_P(BxdfTest, SampleAgreesWithPdfAndF) {
             auto s = bxdf->Sample_f(wo, rng.Uniform(), {rng.Uniform(), rng.Uniform()});
             if (!s) continue;
             float pdf = bxdf->PDF(wo, s->wi);
-            RGB f = bxdf->f(wo, s->wi);
+            RGB f = ToRGB(bxdf->f(wo, s->wi));
             ASSERT_NEAR(pdf, s->pdf, 2e-3f * std::max(1.f, s->pdf));
             for (int c = 0; c < 3; ++c) ASSERT_NEAR(f[c], s->f[c], 2e-3f * std::max(1.f, s->f[c]));
         }
@@ -149,7 +149,7 @@ TEST_P(BxdfTest, AlbedoAtMostOne) {
             // Radiance crossing an interface is scaled by 1/eta'^2; energy is conserved for
             // importance (flux), which undoes that factor.
             float toFlux = s->transmission ? Sqr(s->eta) : 1.f;
-            sum += s->f * (std::abs(s->wi.z) / s->pdf * toFlux);
+            sum += ToRGB(s->f) * (std::abs(s->wi.z) / s->pdf * toFlux);
         }
         RGB albedo = sum / float(n);
         EXPECT_LE(albedo.MaxComponent(), 1.01f) << "wo.z = " << wo.z;
@@ -165,7 +165,7 @@ TEST_P(BxdfTest, ReciprocityWhereItHolds) {
     RNG rng(3);
     for (int i = 0; i < 1000; ++i) {
         Vector3f a = Dir(89 * rng.Uniform(), 360 * rng.Uniform()), b = Dir(89 * rng.Uniform(), 360 * rng.Uniform());
-        RGB fab = bxdf->f(a, b), fba = bxdf->f(b, a);
+        RGB fab = ToRGB(bxdf->f(a, b)), fba = ToRGB(bxdf->f(b, a));
         for (int c = 0; c < 3; ++c) ASSERT_NEAR(fab[c], fba[c], 1e-4f * std::max(1.f, fab[c]));
     }
 }
@@ -179,7 +179,7 @@ INSTANTIATE_TEST_SUITE_P(AllBxdfs, BxdfTest, ::testing::ValuesIn(Cases()),
 
 TEST(SmoothBxdfs, ConductorMirrorReflectsFresnel) {
     RGB eta(0.2f, 0.9f, 1.1f), k(3.9f, 2.4f, 2.1f);
-    ConductorBxDF mirror(TrowbridgeReitzDistribution(0, 0), eta, k);
+    ConductorBxDF mirror(TrowbridgeReitzDistribution(0, 0), FromRGB(eta), FromRGB(k));
     ASSERT_TRUE(mirror.IsSpecular());
     Vector3f wo = Dir(40, 30);
     auto s = mirror.Sample_f(wo, 0.5f, {0.3f, 0.6f});
@@ -187,9 +187,9 @@ TEST(SmoothBxdfs, ConductorMirrorReflectsFresnel) {
     EXPECT_TRUE(s->specular);
     EXPECT_NEAR(s->wi.x, -wo.x, 1e-6);
     EXPECT_NEAR(s->wi.z, wo.z, 1e-6);
-    RGB expected = FrComplex(wo.z, eta, k);
+    RGB expected = ToRGB(FrComplex(wo.z, FromRGB(eta), FromRGB(k)));
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(s->f[c] * s->wi.z / s->pdf, expected[c], 1e-5);
-    EXPECT_EQ(mirror.f(wo, s->wi), RGB(0.f));  // delta lobes have no finite value
+    EXPECT_EQ(mirror.f(wo, s->wi), SampledSpectrum(0.f));  // delta lobes have no finite value
 }
 
 TEST(SmoothBxdfs, DielectricSplitsByFresnelAndObeysSnell) {
@@ -205,11 +205,11 @@ TEST(SmoothBxdfs, DielectricSplitsByFresnelAndObeysSnell) {
     EXPECT_FALSE(refl->transmission);
     EXPECT_TRUE(refr->transmission);
     EXPECT_NEAR(refl->pdf, R, 1e-6);
-    EXPECT_NEAR(refl->f.r * refl->wi.z / refl->pdf, 1, 1e-5);  // weight R/R
+    EXPECT_NEAR(refl->f[0] * refl->wi.z / refl->pdf, 1, 1e-5);  // weight R/R
     // Snell: sin(theta_o) = eta sin(theta_t); the transmitted weight is T/eta^2 / T.
     EXPECT_NEAR(SinTheta(wo), eta * SinTheta(refr->wi), 1e-5);
     EXPECT_LT(refr->wi.z, 0);
-    EXPECT_NEAR(refr->f.r * std::abs(refr->wi.z) / refr->pdf, 1 / Sqr(eta), 1e-5);
+    EXPECT_NEAR(refr->f[0] * std::abs(refr->wi.z) / refr->pdf, 1 / Sqr(eta), 1e-5);
     // Beyond the critical angle from inside: total internal reflection only.
     Vector3f inside = Dir(180 - 60, 0);
     EXPECT_EQ(FrDielectric(inside.z, eta), 1.f);
@@ -217,7 +217,7 @@ TEST(SmoothBxdfs, DielectricSplitsByFresnelAndObeysSnell) {
 
 // R + T reflect and transmit exactly their share: the albedo of each side, by sampling.
 TEST(DiffuseTransmission, SidesCarryRAndT) {
-    DiffuseTransmissionBxDF b(RGB(0.3f, 0.5f, 0.1f), RGB(0.6f, 0.2f, 0.4f));
+    DiffuseTransmissionBxDF b(FromRGB(RGB(0.3f, 0.5f, 0.1f)), FromRGB(RGB(0.6f, 0.2f, 0.4f)));
     RNG rng(4);
     RGB up(0.f), down(0.f);
     const int n = 400000;
@@ -226,7 +226,7 @@ TEST(DiffuseTransmission, SidesCarryRAndT) {
         auto s = b.Sample_f(wo, rng.Uniform(), {rng.Uniform(), rng.Uniform()});
         ASSERT_TRUE(s);
         EXPECT_EQ(s->transmission, s->wi.z < 0);
-        (s->wi.z > 0 ? up : down) += s->f * (std::abs(s->wi.z) / s->pdf);
+        (s->wi.z > 0 ? up : down) += ToRGB(s->f) * (std::abs(s->wi.z) / s->pdf);
     }
     for (int c = 0; c < 3; ++c) {
         EXPECT_NEAR(up[c] / n, (c == 0 ? 0.3f : c == 1 ? 0.5f : 0.1f), 0.005f);
@@ -240,7 +240,7 @@ TEST(Chi2Harness, RejectsAWrongPdf) {
     // A sampler of the cosine lobe checked against the uniform pdf must fail: the test can fail.
     auto res = test::Chi2Test(
         [](float, Point2f u) -> std::optional<test::DirectionSample> {
-            DiffuseBxDF d(RGB(1.f));
+            DiffuseBxDF d(FromRGB(RGB(1.f)));
             auto s = d.Sample_f(Vector3f(0, 0, 1), 0, u);
             return test::DirectionSample{s->wi, s->pdf};
         },

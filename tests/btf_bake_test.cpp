@@ -44,13 +44,13 @@ TEST(BtfBake, FlatMapsBakeToTheBrdfTimesTheLightCosine) {
     for (double e : r.relativeError) EXPECT_LT(e, 1e-4);  // every texel alike: rank one
     DfmfBtf btf(r.btf);
     EXPECT_TRUE(btf.CosineIncluded());
-    AshikhminShirleyBxDF as(RGB(0.6f, 0.4f, 0.2f), RGB(0.1f), 20, 20, 0.5f);
+    AshikhminShirleyBxDF as(FromRGB(RGB(0.6f, 0.4f, 0.2f)), FromRGB(RGB(0.1f)), 20, 20, 0.5f);
     auto dirs = Dome1Directions();
     for (int l : {0, 5, 40, 100, 150})
         for (int v : {0, 20, 77, 130}) {
             Vector3f wl = SphericalDirection(std::sin(dirs[l].theta), std::cos(dirs[l].theta), dirs[l].phi);
             Vector3f wv = SphericalDirection(std::sin(dirs[v].theta), std::cos(dirs[v].theta), dirs[v].phi);
-            RGB expected = as.f(wv, wl) * wl.z;
+            RGB expected = ToRGB(as.f(wv, wl)) * wl.z;
             RGB got = btf.Sample(l, v, 1, 2);
             for (int c = 0; c < 3; ++c)
                 EXPECT_NEAR(got[c], expected[c], 4e-3f * expected[c] + 1e-5f) << "l " << l << " v " << v;

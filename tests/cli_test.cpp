@@ -150,7 +150,10 @@ TEST(Cli, RendersEXRAndPNGWithMetadata) {
     EXPECT_FALSE(spec.get_string_attribute("bendrt:renderTimeSeconds").empty());
     std::vector<float> px(8 * 8 * 3);
     ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, px.data()));
-    EXPECT_NEAR(px[0], 0.5f, 1e-6);
+    // The light seen directly; spectral colour noise at 2 spp averages out over the image.
+    double mean = 0;
+    for (float v : px) mean += v / px.size();
+    EXPECT_NEAR(mean, 0.5, 0.02);
 }
 
 TEST(Cli, PngOutputNameGetsTheSrgbImageOnly) {
@@ -163,7 +166,11 @@ TEST(Cli, PngOutputNameGetsTheSrgbImageOnly) {
     ASSERT_TRUE(in);
     uint8_t px[8 * 8 * 3];
     ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px));
-    EXPECT_EQ(px[0], 188);  // sRGB encoding of 0.5 is 0.7354 -> 188
+    // sRGB encoding of 0.5 is 0.7354 -> 188; pixels carry spectral colour noise, so the decoded
+    // mean is checked.
+    double mean = 0;
+    for (uint8_t v : px) mean += SRGBToLinear(v / 255.f) / sizeof px;
+    EXPECT_NEAR(mean, 0.5, 0.02);
 }
 
 TEST(Cli, SameSeedGivesBitIdenticalExrPixelsWithOneAndTwoThreads) {

@@ -67,13 +67,14 @@ Shape "trianglemesh" "integer indices" [0 1 2 0 2 3] "point3 P" [1 -1 0  -1 -1 0
 // Frontal, orthographic, one pixel per texel with the pixel centre on the texel centre (a
 // 1e-3-pixel box filter), lit by a distant light along the view: A = k Rd exactly (f of the
 // diffuse AS lobe is proportional to Rd at fixed directions, Rs = 0), so bending A's log
-// luminance equals bending Rd's, up to the 1e-5 of the log range: |C - B| <= 1e-3 |B|.
+// luminance equals bending Rd's, up to the 1e-5 of the log range: |C - B| <= 1e-3 |B|. That
+// holds where transport is linear in RGB: the renders are in the RGB basis (--rgb-basis).
 TEST(Compare, FrontalQuadAtOneTexelPerPixelMatchesTheMaterialEdit) {
     std::string dir = test::TempDir("compare-quad");
     WriteWaves(dir);
     test::WriteFile(dir + "/q.pbrt", FrontalQuadScene(""));
     auto r = test::RunBendrt("compare '" + dir + "/q.pbrt' --texture w --edit 'bend \"float cpmm\" [1.5 2.5] \"float gain\" 2' "
-                             "-o '" + dir + "/out' --quiet");
+                             "-o '" + dir + "/out' --quiet --rgb-basis");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     auto m = ReadJson(dir + "/out/metrics.json");
     EXPECT_NEAR(m["mm_per_pixel"].get<double>(), 0.1, 1e-5);
@@ -90,7 +91,7 @@ TEST(Compare, FrontalQuadAtOneTexelPerPixelMatchesTheMaterialEdit) {
     EXPECT_EQ(m["frontal"]["pixels"].get<int>(), 64 * 64);
     // Bands given per texel are carried into image space through mm: the same result.
     auto r2 = test::RunBendrt("compare '" + dir + "/q.pbrt' --texture w --edit 'bend \"float cycles_per_texel\" [0.15 0.25] "
-                              "\"float gain\" 2' -o '" + dir + "/out2' --quiet");
+                              "\"float gain\" 2' -o '" + dir + "/out2' --quiet --rgb-basis");
     ASSERT_EQ(r2.exitCode, 0) << r2.err;
     auto C2 = ReadRgb(dir + "/out2/C.exr");
     for (size_t i = 0; i < C.size(); ++i) ASSERT_NEAR(C2[i], C[i], 1e-5 * std::abs(C[i]) + 1e-7);
@@ -109,7 +110,7 @@ TEST(Compare, AMaskedEditIsMaskedInImageSpaceThroughTheUvs) {
     WriteFloatImage(dir + "/m.exr", 64, 64, 1, mask.data(), {"A"});
     test::WriteFile(dir + "/q.pbrt", FrontalQuadScene("Mask \"m\" \"image\" \"string filename\" \"m.exr\"\n"));
     auto r = test::RunBendrt("compare '" + dir + "/q.pbrt' --texture w --edit 'bend \"float cpmm\" [1.5 2.5] \"float gain\" 3 "
-                             "\"string mask\" \"m\"' -o '" + dir + "/out' --quiet");
+                             "\"string mask\" \"m\"' -o '" + dir + "/out' --quiet --rgb-basis");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     auto A = ReadRgb(dir + "/out/A.exr"), B = ReadRgb(dir + "/out/B.exr"), C = ReadRgb(dir + "/out/C.exr");
     ASSERT_EQ(A.size(), 64u * 64u * 3u);

@@ -24,12 +24,12 @@ TEST(Hair, WhiteFurnaceConservesEnergy) {
             const int n = 60000;
             for (int i = 0; i < n; ++i) {
                 float h = -1 + 2 * rng.Uniform();
-                HairBxDF hair(h, 1.55f, RGB(0.f), beta_m, beta_n, 0.f);
+                HairBxDF hair(h, 1.55f, FromRGB(RGB(0.f)), beta_m, beta_n, 0.f);
                 Vector3f wo = SampleUniformSphere({rng.Uniform(), rng.Uniform()});
                 Vector3f wi = SampleUniformSphere({rng.Uniform(), rng.Uniform()});
-                byF += hair.f(wo, wi).g * std::abs(wi.z) / UniformSpherePDF();
+                byF += hair.f(wo, wi)[1] * std::abs(wi.z) / UniformSpherePDF();
                 auto s = hair.Sample_f(wo, rng.Uniform(), {rng.Uniform(), rng.Uniform()});
-                if (s && s->pdf > 0) bySamples += s->f.g * std::abs(s->wi.z) / s->pdf;
+                if (s && s->pdf > 0) bySamples += s->f[1] * std::abs(s->wi.z) / s->pdf;
             }
             EXPECT_NEAR(byF / n, 1, 0.05) << "beta_m " << beta_m << " beta_n " << beta_n;
             EXPECT_NEAR(bySamples / n, 1, 0.01) << "beta_m " << beta_m << " beta_n " << beta_n;
@@ -42,10 +42,10 @@ TEST(Hair, AbsorptionDarkensAndColours) {
     const RGB sigma = HairBxDF::SigmaAFromConcentration(1.3f, 0);  // brown: blue absorbed most
     const int n = 100000;
     for (int i = 0; i < n; ++i) {
-        HairBxDF hair(-1 + 2 * rng.Uniform(), 1.55f, sigma, 0.3f, 0.3f, 2.f);
+        HairBxDF hair(-1 + 2 * rng.Uniform(), 1.55f, FromRGB(sigma), 0.3f, 0.3f, 2.f);
         Vector3f wo = SampleUniformSphere({rng.Uniform(), rng.Uniform()});
         auto s = hair.Sample_f(wo, rng.Uniform(), {rng.Uniform(), rng.Uniform()});
-        if (s && s->pdf > 0) sum += s->f * (std::abs(s->wi.z) / s->pdf);
+        if (s && s->pdf > 0) sum += ToRGB(s->f) * (std::abs(s->wi.z) / s->pdf);
     }
     RGB albedo = sum / float(n);
     EXPECT_LT(albedo.MaxComponent(), 0.9f);

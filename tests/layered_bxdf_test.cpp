@@ -56,7 +56,7 @@ struct Layers {
 Layers CoatedDiffuse(float eta, float coatAlpha, float rho, LayerSlab slab) {
     Layers l;
     l.top = std::make_unique<DielectricBxDF>(eta, TR(coatAlpha, coatAlpha));
-    l.bottom = std::make_unique<DiffuseBxDF>(RGB(rho));
+    l.bottom = std::make_unique<DiffuseBxDF>(FromRGB(RGB(rho)));
     l.layered = std::make_unique<LayeredBxDF>(l.top.get(), l.bottom.get(), slab);
     return l;
 }
@@ -64,7 +64,7 @@ Layers CoatedDiffuse(float eta, float coatAlpha, float rho, LayerSlab slab) {
 Layers CoatedConductor(float eta, float coatAlpha, float metalAlpha, RGB metalEta, RGB metalK, LayerSlab slab) {
     Layers l;
     l.top = std::make_unique<DielectricBxDF>(eta, TR(coatAlpha, coatAlpha));
-    l.bottom = std::make_unique<ConductorBxDF>(TR(metalAlpha, metalAlpha), metalEta / eta, metalK / eta);
+    l.bottom = std::make_unique<ConductorBxDF>(TR(metalAlpha, metalAlpha), FromRGB(metalEta / eta), FromRGB(metalK / eta));
     l.layered = std::make_unique<LayeredBxDF>(l.top.get(), l.bottom.get(), slab);
     return l;
 }
@@ -72,7 +72,7 @@ Layers CoatedConductor(float eta, float coatAlpha, float metalAlpha, RGB metalEt
 LayerSlab ThinClearSlab(int maxDepth, int nSamples) {
     LayerSlab s;
     s.thickness = 1e-6f;  // no attenuation to speak of
-    s.albedo = RGB(0.f);
+    s.albedo = SampledSpectrum(0.f);
     s.maxDepth = maxDepth;
     s.nSamples = nSamples;
     return s;
@@ -84,7 +84,7 @@ RGB Albedo(const BxDF &b, const Vector3f &wo, int n, uint64_t seed = 1) {
     for (int i = 0; i < n; ++i) {
         auto s = b.Sample_f(wo, rng.Uniform(), {rng.Uniform(), rng.Uniform()});
         if (!s || s->pdf == 0) continue;
-        sum += s->f * (std::abs(s->wi.z) / s->pdf);
+        sum += ToRGB(s->f) * (std::abs(s->wi.z) / s->pdf);
     }
     return sum / float(n);
 }
@@ -101,11 +101,11 @@ TEST(CoatedDiffuse, SmoothClearCoatMatchesTheClosedForm) {
         Vector3f wo = Dir(to, 30), wi = Dir(ti, 200);
         double expected = (1 - Fresnel(wo.z, 1, eta)) * (1 - Fresnel(wi.z, 1, eta)) * rho /
                           (Pi * eta * eta * (1 - rho * Fi));
-        RGB f = l.layered->f(wo, wi);
+        RGB f = ToRGB(l.layered->f(wo, wi));
         EXPECT_NEAR(f.g, expected, 0.01 * expected) << "theta_o " << to << " theta_i " << ti;
         // Two-sided: the same from below.
-        EXPECT_NEAR(l.layered->f(-wo, -wi).g, expected, 0.01 * expected);
-        EXPECT_EQ(l.layered->f(wo, -wi), RGB(0.f));  // an opaque base transmits nothing
+        EXPECT_NEAR(l.layered->f(-wo, -wi)[1], expected, 0.01 * expected);
+        EXPECT_EQ(l.layered->f(wo, -wi), SampledSpectrum(0.f));  // an opaque base transmits nothing
     }
     // Directional albedo, specular coat reflection included:
     // A = F_o + (1 - F_o) rho (1 - Fi) / (1 - rho Fi).
@@ -166,10 +166,10 @@ TEST(CoatedConductor, SmoothCoatOverMirrorMatchesTheGeometricSeries) {
 TEST(CoatedConductor, IndexMatchedCoatIsTheBareMetal) {
     RGB metalEta(0.143119f, 0.374957f, 1.44248f), metalK(3.98316f, 2.38572f, 1.60322f);
     Layers l = CoatedConductor(1, 0, 0.3f, metalEta, metalK, ThinClearSlab(50, 64));
-    ConductorBxDF bare(TR(0.3f, 0.3f), metalEta, metalK);
+    ConductorBxDF bare(TR(0.3f, 0.3f), FromRGB(metalEta), FromRGB(metalK));
     for (auto [to, ti] : {std::pair{10.f, 20.f}, {45.f, 50.f}, {60.f, 30.f}, {30.f, 70.f}}) {
         Vector3f wo = Dir(to, 10), wi = Dir(ti, 170);
-        RGB a = l.layered->f(wo, wi), b = bare.f(wo, wi);
+        RGB a = ToRGB(l.layered->f(wo, wi)), b = ToRGB(bare.f(wo, wi));
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(a[c], b[c], 0.01f * b[c]) << to << " " << ti << " channel " << c;
     }
 }
@@ -183,7 +183,7 @@ struct StochasticCase {
 std::vector<StochasticCase> StochasticCases() {
     LayerSlab hazy;
     hazy.thickness = 0.3f;
-    hazy.albedo = RGB(0.8f, 0.5f, 0.2f);
+    hazy.albedo = FromRGB(RGB(0.8f, 0.5f, 0.2f));
     hazy.g = 0.4f;
     auto with = [](LayerSlab s, int n) {
         s.nSamples = n;
@@ -321,7 +321,7 @@ TEST(LayerBuildingBlocks, RestrictedDielectricLobesMatchTheirPdfs) {
             }
     // Importance is not scaled by 1/eta'^2 on refraction; radiance is.
     Vector3f wo = Dir(30, 20), wi = Dir(160, 190);
-    float fr = rough.f(wo, wi, TransportMode::Radiance).g, fi = rough.f(wo, wi, TransportMode::Importance).g;
+    float fr = rough.f(wo, wi, TransportMode::Radiance)[1], fi = rough.f(wo, wi, TransportMode::Importance)[1];
     ASSERT_GT(fr, 0);
     EXPECT_NEAR(fi / fr, 1.5f * 1.5f, 1e-4f);
     DielectricBxDF smooth(1.5f, TR(0, 0));
@@ -329,7 +329,7 @@ TEST(LayerBuildingBlocks, RestrictedDielectricLobesMatchTheirPdfs) {
     ASSERT_TRUE(refl);
     EXPECT_FALSE(refl->transmission);
     EXPECT_FLOAT_EQ(refl->pdf, 1);
-    auto none = DiffuseBxDF(RGB(0.5f)).Sample_f(wo, 0.5f, {0.5f, 0.5f}, TransportMode::Radiance, ReflTrans::Transmission);
+    auto none = DiffuseBxDF(FromRGB(RGB(0.5f))).Sample_f(wo, 0.5f, {0.5f, 0.5f}, TransportMode::Radiance, ReflTrans::Transmission);
     EXPECT_FALSE(none);
 }
 

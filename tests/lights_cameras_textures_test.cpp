@@ -51,8 +51,8 @@ TEST_P(EnvMapTest, SamplingMatchesPdfAndIntegratesToOne) {
     for (int i = 0; i < 100; ++i) {
         auto s = light.SampleLi(ctx, {rng.Uniform(), rng.Uniform()}, 0);
         ASSERT_TRUE(s);
-        RGB le = light.Le(Ray(Point3f(), s->wi));
-        EXPECT_NEAR(le.g, s->L.g, 1e-3f * std::max(1.f, s->L.g));
+        SampledSpectrum le = light.Le(Ray(Point3f(), s->wi), ctx.lambda);
+        EXPECT_NEAR(le[1], s->L[1], 1e-3f * std::max(1.f, s->L[1]));
     }
 }
 
@@ -71,16 +71,16 @@ TEST(EqualArea, RoundTripsAndIsUnitLength) {
 }
 
 TEST(Lights, SpotFalloffAndPointInverseSquare) {
-    SpotLight spot(Point3f(0, 0, 0), Vector3f(0, 0, 1), RGB(1.f), 30, 10);
+    SpotLight spot(Point3f(0, 0, 0), Vector3f(0, 0, 1), SpectralValue{nullptr, RGB(1.f)}, 30, 10);
     EXPECT_EQ(spot.Falloff(std::cos(Radians(10))), 1.f);
     EXPECT_EQ(spot.Falloff(std::cos(Radians(31))), 0.f);
     float mid = spot.Falloff(std::cos(Radians(25)));
     EXPECT_GT(mid, 0.f);
     EXPECT_LT(mid, 1.f);
-    PointLight point(Point3f(0, 0, 0), RGB(4.f));
+    PointLight point(Point3f(0, 0, 0), SpectralValue{nullptr, RGB(4.f)});
     auto s = point.SampleLi({Point3f(0, 0, 2), Normal3f()}, {0, 0}, 0);
     ASSERT_TRUE(s);
-    EXPECT_FLOAT_EQ(s->L.r, 1.f);
+    EXPECT_FLOAT_EQ(s->L[0], 1.f);
     EXPECT_NEAR(s->wi.z, -1, 1e-6);
 }
 
@@ -89,7 +89,7 @@ TEST(Lights, AreaLightPdfAgreesWithItsSamples) {
     m.p = {{-1, -1, 2}, {1, -1, 2}, {1, 1, 2}, {-1, 1, 2}};
     m.indices = {0, 1, 2, 0, 2, 3};
     TriangleMesh quad(Transform(), true, m);  // reversed: faces -z, towards the origin
-    DiffuseAreaLight light(&quad, RGB(1.f), false);
+    DiffuseAreaLight light(&quad, SpectralValue{nullptr, RGB(1.f)}, false);
     LightSampleContext ctx{Point3f(0.2f, 0.1f, 0), Normal3f(0, 0, 1)};
     RNG rng(8);
     for (int i = 0; i < 1000; ++i) {
@@ -98,9 +98,10 @@ TEST(Lights, AreaLightPdfAgreesWithItsSamples) {
         float pdf = light.PDF_Li(ctx, s->wi, s->pLight, s->nLight);
         ASSERT_NEAR(pdf, s->pdf, 1e-3f * pdf);
     }
-    DiffuseAreaLight back(&quad, RGB(1.f), false);
-    EXPECT_TRUE(back.L(Point3f(), Normal3f(0, 0, -1), {}, Vector3f(0, 0, 1)).IsBlack());
-    EXPECT_FALSE(back.L(Point3f(), Normal3f(0, 0, -1), {}, Vector3f(0, 0, -1)).IsBlack());
+    DiffuseAreaLight back(&quad, SpectralValue{nullptr, RGB(1.f)}, false);
+    const SampledWavelengths rgb = SampledWavelengths::RGB();
+    EXPECT_TRUE(back.L(Point3f(), Normal3f(0, 0, -1), {}, Vector3f(0, 0, 1), rgb).IsBlack());
+    EXPECT_FALSE(back.L(Point3f(), Normal3f(0, 0, -1), {}, Vector3f(0, 0, -1), rgb).IsBlack());
 }
 
 TEST(Cameras, FovSpansTheShorterAxisAndWorldXIsImageRight) {

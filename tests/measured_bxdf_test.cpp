@@ -226,15 +226,15 @@ TEST(MeasuredBxDF, ReproducesTheAnalyticBrdfItWasTabulatedFrom) {
     // The file tabulates a GGX conductor on 10 incident elevations and 32^2 grids; f between
     // them is interpolated, so agreement is to the tabulation's resolution, not exact.
     auto brdf = ReadMeasuredBrdf(GoldenBsdf());
-    MeasuredBxDF bxdf(brdf.get());
+    MeasuredBxDF bxdf(brdf.get(), SampledWavelengths::RGB());
     auto golden = Golden();
     std::vector<float> rel;
     for (const auto &p : golden["pairs"]) {
         Vector3f wo = Vec(p["wo"]), wi = Vec(p["wi"]);
-        RGB want = SpectrumRGB(golden["wavelengths"], p["f"]), got = bxdf.f(wo, wi);
+        RGB want = SpectrumRGB(golden["wavelengths"], p["f"]), got = ToRGB(bxdf.f(wo, wi));
         for (int c = 0; c < 3; ++c) rel.push_back(std::abs(got[c] - want[c]) / std::max(want[c], 0.05f));
         // Two-sided: the same values seen from below.
-        RGB below = bxdf.f(-wo, -wi);
+        RGB below = ToRGB(bxdf.f(-wo, -wi));
         for (int c = 0; c < 3; ++c) ASSERT_FLOAT_EQ(below[c], got[c]);
     }
     std::sort(rel.begin(), rel.end());
@@ -242,12 +242,12 @@ TEST(MeasuredBxDF, ReproducesTheAnalyticBrdfItWasTabulatedFrom) {
     std::printf("f vs the analytic BRDF: median relative error %.4f, 95th percentile %.4f\n", median, p95);
     EXPECT_LT(median, 0.005f);  // measured: 0.0008 and 0.0075
     EXPECT_LT(p95, 0.03f);
-    EXPECT_EQ(bxdf.f(Vector3f(0, 0, 1), Vector3f(0, 0, -1)), RGB(0.f));  // no transmission
+    EXPECT_EQ(bxdf.f(Vector3f(0, 0, 1), Vector3f(0, 0, -1)), SampledSpectrum(0.f));  // no transmission
 }
 
 TEST(MeasuredBxDF, SampledAlbedoMatchesTheAnalyticQuadrature) {
     auto brdf = ReadMeasuredBrdf(GoldenBsdf());
-    MeasuredBxDF bxdf(brdf.get());
+    MeasuredBxDF bxdf(brdf.get(), SampledWavelengths::RGB());
     auto golden = Golden();
     RNG rng(9);
     for (const auto &a : golden["albedos"]) {
@@ -256,7 +256,7 @@ TEST(MeasuredBxDF, SampledAlbedoMatchesTheAnalyticQuadrature) {
         const int n = 400000;
         for (int i = 0; i < n; ++i) {
             auto s = bxdf.Sample_f(wo, rng.Uniform(), {rng.Uniform(), rng.Uniform()});
-            if (s) sum += s->f * (s->wi.z / s->pdf);
+            if (s) sum += ToRGB(s->f) * (s->wi.z / s->pdf);
         }
         std::printf("albedo at wo.z %.3f: sampled %.4f %.4f %.4f, analytic %.4f %.4f %.4f\n", wo.z, sum.r / n, sum.g / n,
                     sum.b / n, want.r, want.g, want.b);
@@ -268,7 +268,7 @@ TEST(MeasuredBxDF, ReciprocalToTheTabulationsError) {
     // The data is conditioned on wo; the analytic BRDF behind it is reciprocal, so swapping the
     // directions changes f only by interpolation error.
     auto brdf = ReadMeasuredBrdf(GoldenBsdf());
-    MeasuredBxDF bxdf(brdf.get());
+    MeasuredBxDF bxdf(brdf.get(), SampledWavelengths::RGB());
     RNG rng(4);
     std::vector<float> rel;
     for (int i = 0; i < 2000; ++i) {
@@ -277,7 +277,7 @@ TEST(MeasuredBxDF, ReciprocalToTheTabulationsError) {
             return SphericalDirection(std::sin(t), std::cos(t), p);
         };
         Vector3f a = dir(), b = dir();
-        float fab = bxdf.f(a, b).g, fba = bxdf.f(b, a).g;
+        float fab = bxdf.f(a, b)[1], fba = bxdf.f(b, a)[1];
         rel.push_back(std::abs(fab - fba) / std::max(0.05f, 0.5f * (fab + fba)));
     }
     std::sort(rel.begin(), rel.end());

@@ -278,7 +278,9 @@ TEST(Samplers, HaltonAndPaddedSobolRenderTheFurnace) {
                                          "LightSource \"infinite\" \"rgb L\" [1 1 1]\n"
                                          "Material \"diffuse\" \"rgb reflectance\" [0.5 0.5 0.5]\nShape \"sphere\"\n");
         EXPECT_NEAR(img.Mean(24, 24, 40, 40).g, 0.5, 0.01) << sampler;
-        EXPECT_NEAR(img.Mean(0, 0, 6, 6).g, 1, 1e-6) << sampler;
+        // The background is the light itself, seen through four sampled wavelengths per sample
+        // (colour noise: at most 9e-4 measured over the four samplers).
+        EXPECT_NEAR(img.Mean(0, 0, 6, 6).g, 1, 2e-3) << sampler;
     }
 }
 

@@ -59,7 +59,7 @@ MakeNamedMaterial "c" "string type" "svbrdf" "texture svbrdf" "strong"
     auto f = [&](const char *mat, float u) {
         ScratchBuffer scratch;
         MaterialEvalContext ctx{TextureEvalContext{Point3f(), Point2f(u, 0.5f)}, Vector3f(0, 0, 1), Frame()};
-        return scene.FindNamedMaterial(mat)->GetBxDF(ctx, scratch)->f(Vector3f(0, 0, 1), Vector3f(0, 0, 1)).r;
+        return scene.FindNamedMaterial(mat)->GetBxDF(ctx, scratch)->f(Vector3f(0, 0, 1), Vector3f(0, 0, 1))[0];
     };
     // At a stripe peak (texel 0 centre) and a trough (texel 2 centre).
     float u0 = 0.5f / 32, u2 = 2.5f / 32;

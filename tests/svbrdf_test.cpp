@@ -25,8 +25,8 @@ TEST(AshikhminShirley, MatchesNumpyGoldensOfEquation2_6) {
     auto rgb = [](const nlohmann::json &a) { return RGB(a[0].get<float>(), a[1].get<float>(), a[2].get<float>()); };
     int n = 0;
     for (const auto &c : j["cases"]) {
-        AshikhminShirleyBxDF bxdf(rgb(c["Rd"]), rgb(c["Rs"]), c["nu"].get<float>(), c["nv"].get<float>(), 0.5f);
-        RGB f = bxdf.f(v3(c["wo"]), v3(c["wi"]));
+        AshikhminShirleyBxDF bxdf(FromRGB(rgb(c["Rd"])), FromRGB(rgb(c["Rs"])), c["nu"].get<float>(), c["nv"].get<float>(), 0.5f);
+        RGB f = ToRGB(bxdf.f(v3(c["wo"]), v3(c["wi"])));
         RGB g = rgb(c["f"]);
         for (int k = 0; k < 3; ++k) ASSERT_NEAR(f[k], g[k], 2e-4f * std::max(1.f, g[k])) << "case " << n;
         ++n;

@@ -108,10 +108,11 @@ RGB RenderedImage::Mean(int x0, int y0, int x1, int y1) const {
     return sum / float((x1 - x0) * (y1 - y0));
 }
 
-static RenderedImage Render(const SceneDescription &desc, int threads, int spp) {
+static RenderedImage Render(const SceneDescription &desc, int threads, int spp, bool rgbBasis = false) {
     RenderOptions opt;
     opt.spp = spp;
     opt.quiet = true;
+    opt.rgbBasis = rgbBasis;
     RenderScene scene(desc, opt);
     const float crop[4] = {scene.CropWindow()[0], scene.CropWindow()[1], scene.CropWindow()[2], scene.CropWindow()[3]};
     Film film(scene.Resolution(), crop);
@@ -129,8 +130,8 @@ RenderedImage RenderSceneText(const std::string &text, int threads, int spp, con
     return Render(ParseSceneString(text, "test.pbrt", dir), threads, spp);
 }
 
-RenderedImage RenderSceneFile(const std::string &path, int threads, int spp) {
-    return Render(ParseSceneFile(path), threads, spp);
+RenderedImage RenderSceneFile(const std::string &path, int threads, int spp, bool rgbBasis) {
+    return Render(ParseSceneFile(path), threads, spp, rgbBasis);
 }
 
 CommandResult RunBendrt(const std::string &args) {

@@ -60,7 +60,8 @@ struct RenderedImage {
 
 // Parses and renders a scene (text or file) on `threads` threads.
 RenderedImage RenderSceneText(const std::string &text, int threads = 2, int spp = 0, const std::string &dir = ".");
-RenderedImage RenderSceneFile(const std::string &path, int threads = 2, int spp = 0);
+// rgbBasis: transport in the RGB basis (RenderOptions::rgbBasis), exact where spectra are not.
+RenderedImage RenderSceneFile(const std::string &path, int threads = 2, int spp = 0, bool rgbBasis = false);
 
 struct CommandResult {
     int exitCode;      // the process's exit status, or 128 + signal

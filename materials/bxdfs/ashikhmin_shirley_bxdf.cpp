@@ -23,20 +23,20 @@ inline void Upper(Vector3f *wo, Vector3f *wi) {
 }
 }  // namespace
 
-RGB AshikhminShirleyBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode) const {
+SampledSpectrum AshikhminShirleyBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode) const {
     Vector3f wo = woIn, wi = wiIn;
     Upper(&wo, &wi);
-    if (wo.z <= 0 || wi.z <= 0) return RGB(0.f);
+    if (wo.z <= 0 || wi.z <= 0) return SampledSpectrum(0.f);
     Vector3f h = wo + wi;
-    if (LengthSquared(h) == 0) return RGB(0.f);
+    if (LengthSquared(h) == 0) return SampledSpectrum(0.f);
     h = Normalize(h);
     float hi = Dot(wi, h);
     float spec = std::sqrt((nu_ + 1) * (nv_ + 1)) / (8 * Pi) * std::pow(h.z, Exponent(h, nu_, nv_)) /
                  (hi * std::max(wi.z, wo.z));
     float schlick = Pow5(1 - hi);
     float diffuseShape = 28.f / (23.f * Pi) * (1 - Pow5(1 - wi.z / 2)) * (1 - Pow5(1 - wo.z / 2));
-    RGB r;
-    for (int c = 0; c < 3; ++c) {
+    SampledSpectrum r;
+    for (int c = 0; c < kSpectrumSamples; ++c) {
         float F = Rs_[c] + (1 - Rs_[c]) * schlick;
         r[c] = spec * F + Rd_[c] * (1 - Rs_[c]) * diffuseShape;
     }
@@ -104,8 +104,8 @@ float AshikhminShirleyBxDF::Pdf(const Vector3f &woIn, const Vector3f &wiIn, Tran
 
 std::string AshikhminShirleyBxDF::ToString() const {
     std::ostringstream s;
-    s << "AshikhminShirleyBxDF Rd=[" << Rd_.r << " " << Rd_.g << " " << Rd_.b << "] Rs=[" << Rs_.r << " " << Rs_.g
-      << " " << Rs_.b << "] nu=" << nu_ << " nv=" << nv_;
+    s << "AshikhminShirleyBxDF Rd=[" << Rd_[0] << " " << Rd_[1] << " " << Rd_[2] << "] Rs=[" << Rs_[0] << " " << Rs_[1]
+      << " " << Rs_[2] << "] nu=" << nu_ << " nv=" << nv_;
     return s.str();
 }
 

@@ -13,7 +13,7 @@ namespace bendrt {
 
 class AshikhminShirleyBxDF final : public BxDF {
   public:
-    AshikhminShirleyBxDF(const RGB &Rd, const RGB &Rs, float nu, float nv, float specularWeight)
+    AshikhminShirleyBxDF(const SampledSpectrum &Rd, const SampledSpectrum &Rs, float nu, float nv, float specularWeight)
         : Rd_(Rd), Rs_(Rs), nu_(nu), nv_(nv), ws_(specularWeight) {}
     std::string ToString() const override;
 
@@ -22,11 +22,11 @@ class AshikhminShirleyBxDF final : public BxDF {
     Vector3f SampleHalfVector(const Point2f &u) const;
 
   private:
-    RGB Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
+    SampledSpectrum Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
     std::optional<BSDFSample> Sample(const Vector3f &wo, float uc, const Point2f &u, TransportMode mode,
                                      ReflTrans lobes) const override;
     float Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode mode, ReflTrans lobes) const override;
-    RGB Rd_, Rs_;
+    SampledSpectrum Rd_, Rs_;
     float nu_, nv_, ws_;
 };
 

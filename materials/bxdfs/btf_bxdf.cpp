@@ -4,8 +4,8 @@
 
 namespace bendrt {
 
-RGB BtfBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode) const {
-    if (!SameHemisphere(woIn, wiIn)) return RGB(0.f);
+SampledSpectrum BtfBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode) const {
+    if (!SameHemisphere(woIn, wiIn)) return SampledSpectrum(0.f);
     Vector3f wo = woIn, wi = wiIn;
     if (wo.z < 0) {
         wo.z = -wo.z;
@@ -17,7 +17,7 @@ RGB BtfBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode) con
     if (sp.btf != btf_ || sp.btfId != btf_->Id() || sp.st.x != st_.x || sp.st.y != st_.y || sp.wo != wo) btf_->Prepare(st_, wo, &sp);
     RGB v = btf_->Eval(sp, wi);
     if (btf_->CosineIncluded()) v /= std::max(wi.z, 1e-4f);
-    return v;
+    return LiftRGB(v, SpectrumKind::Unbounded, lambda_);
 }
 
 std::optional<BSDFSample> BtfBxDF::Sample(const Vector3f &wo, float, const Point2f &u, TransportMode,

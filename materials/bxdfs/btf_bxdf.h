@@ -10,16 +10,18 @@ namespace bendrt {
 
 class BtfBxDF final : public BxDF {
   public:
-    BtfBxDF(const DfmfBtf *btf, Point2f st) : btf_(btf), st_(st) {}
+    // The BTF's RGB is lifted to `lambda` per evaluation (one table lookup).
+    BtfBxDF(const DfmfBtf *btf, Point2f st, const SampledWavelengths &lambda) : btf_(btf), st_(st), lambda_(lambda) {}
     std::string ToString() const override { return "BtfBxDF"; }
 
   private:
-    RGB Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
+    SampledSpectrum Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
     std::optional<BSDFSample> Sample(const Vector3f &wo, float uc, const Point2f &u, TransportMode mode,
                                      ReflTrans lobes) const override;
     float Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode mode, ReflTrans lobes) const override;
     const DfmfBtf *btf_;
     Point2f st_;
+    SampledWavelengths lambda_;
 };
 
 }  // namespace bendrt

@@ -8,9 +8,9 @@
 
 namespace bendrt {
 
-static std::string Str(const RGB &c) {
+static std::string Str(const SampledSpectrum &c) {
     std::ostringstream s;
-    s << "[" << c.r << " " << c.g << " " << c.b << "]";
+    s << "[" << c[0] << " " << c[1] << " " << c[2] << " " << c[3] << "]";
     return s.str();
 }
 
@@ -20,14 +20,14 @@ std::string DiffuseTransmissionBxDF::ToString() const {
 }
 
 // --- conductor ---------------------------------------------------------------------------
-RGB ConductorBxDF::Eval(const Vector3f &wo, const Vector3f &wi, TransportMode) const {
-    if (!SameHemisphere(wo, wi) || distrib_.EffectivelySmooth()) return RGB(0.f);
+SampledSpectrum ConductorBxDF::Eval(const Vector3f &wo, const Vector3f &wi, TransportMode) const {
+    if (!SameHemisphere(wo, wi) || distrib_.EffectivelySmooth()) return SampledSpectrum(0.f);
     float cosO = AbsCosTheta(wo), cosI = AbsCosTheta(wi);
-    if (cosI == 0 || cosO == 0) return RGB(0.f);
+    if (cosI == 0 || cosO == 0) return SampledSpectrum(0.f);
     Vector3f wm = wi + wo;
-    if (LengthSquared(wm) == 0) return RGB(0.f);
+    if (LengthSquared(wm) == 0) return SampledSpectrum(0.f);
     wm = Normalize(wm);
-    RGB F = FrComplex(AbsDot(wo, wm), eta_, k_);
+    SampledSpectrum F = FrComplex(AbsDot(wo, wm), eta_, k_);
     return F * (distrib_.D(wm) * distrib_.G(wo, wi) / (4 * cosI * cosO));
 }
 
@@ -36,7 +36,7 @@ std::optional<BSDFSample> ConductorBxDF::Sample(const Vector3f &wo, float, const
     if (!Has(lobes, ReflTrans::Reflection)) return std::nullopt;
     if (distrib_.EffectivelySmooth()) {
         Vector3f wi(-wo.x, -wo.y, wo.z);
-        RGB f = FrComplex(AbsCosTheta(wi), eta_, k_) / AbsCosTheta(wi);
+        SampledSpectrum f = FrComplex(AbsCosTheta(wi), eta_, k_) / AbsCosTheta(wi);
         return BSDFSample{f, wi, 1, true};
     }
     if (wo.z == 0) return std::nullopt;
@@ -46,8 +46,8 @@ std::optional<BSDFSample> ConductorBxDF::Sample(const Vector3f &wo, float, const
     float pdf = distrib_.PDF(wo, wm) / (4 * AbsDot(wo, wm));
     float cosO = AbsCosTheta(wo), cosI = AbsCosTheta(wi);
     if (cosI == 0 || cosO == 0) return std::nullopt;
-    RGB F = FrComplex(AbsDot(wo, wm), eta_, k_);
-    RGB f = F * (distrib_.D(wm) * distrib_.G(wo, wi) / (4 * cosI * cosO));
+    SampledSpectrum F = FrComplex(AbsDot(wo, wm), eta_, k_);
+    SampledSpectrum f = F * (distrib_.D(wm) * distrib_.G(wo, wi) / (4 * cosI * cosO));
     return BSDFSample{f, wi, pdf};
 }
 
@@ -83,14 +83,14 @@ std::optional<BSDFSample> DielectricBxDF::Sample(const Vector3f &wo, float uc, c
         if (!LobeProbabilities(R, lobes, &pr, &pt)) return std::nullopt;
         if (uc < pr / (pr + pt)) {
             Vector3f wi(-wo.x, -wo.y, wo.z);
-            return BSDFSample{RGB(R / AbsCosTheta(wi)), wi, pr / (pr + pt), true, false};
+            return BSDFSample{SampledSpectrum(R / AbsCosTheta(wi)), wi, pr / (pr + pt), true, false};
         }
         Vector3f wi;
         float etap;
         if (!Refract(wo, Normal3f(0, 0, 1), eta_, &etap, &wi)) return std::nullopt;
         float ft = T / AbsCosTheta(wi);
         if (mode == TransportMode::Radiance) ft /= Sqr(etap);
-        return BSDFSample{RGB(ft), wi, pt / (pr + pt), true, true, etap};
+        return BSDFSample{SampledSpectrum(ft), wi, pt / (pr + pt), true, true, etap};
     }
     Vector3f wm = distrib_.Sample_wm(wo, u);
     float R = FrDielectric(Dot(wo, wm), eta_), T = 1 - R;
@@ -100,7 +100,7 @@ std::optional<BSDFSample> DielectricBxDF::Sample(const Vector3f &wo, float uc, c
         if (!SameHemisphere(wo, wi)) return std::nullopt;
         float pdf = distrib_.PDF(wo, wm) / (4 * AbsDot(wo, wm)) * pr / (pr + pt);
         float f = distrib_.D(wm) * distrib_.G(wo, wi) * R / std::abs(4 * CosTheta(wi) * CosTheta(wo));
-        return BSDFSample{RGB(f), wi, pdf};
+        return BSDFSample{SampledSpectrum(f), wi, pdf};
     }
     float etap;
     Vector3f wi;
@@ -111,7 +111,7 @@ std::optional<BSDFSample> DielectricBxDF::Sample(const Vector3f &wo, float uc, c
     float ft = T * distrib_.D(wm) * distrib_.G(wo, wi) *
                std::abs(Dot(wi, wm) * Dot(wo, wm) / (CosTheta(wi) * CosTheta(wo) * denom));
     if (mode == TransportMode::Radiance) ft /= Sqr(etap);
-    return BSDFSample{RGB(ft), wi, pdf, false, true, etap};
+    return BSDFSample{SampledSpectrum(ft), wi, pdf, false, true, etap};
 }
 
 // The generalized half vector for wo, wi, or nullopt when the pair cannot come from a
@@ -129,20 +129,20 @@ static std::optional<Vector3f> HalfVector(const Vector3f &wo, const Vector3f &wi
     return wm;
 }
 
-RGB DielectricBxDF::Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const {
-    if (eta_ == 1 || distrib_.EffectivelySmooth()) return RGB(0.f);
+SampledSpectrum DielectricBxDF::Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const {
+    if (eta_ == 1 || distrib_.EffectivelySmooth()) return SampledSpectrum(0.f);
     bool reflect;
     float etap;
     auto wmo = HalfVector(wo, wi, eta_, &reflect, &etap);
-    if (!wmo) return RGB(0.f);
+    if (!wmo) return SampledSpectrum(0.f);
     Vector3f wm = *wmo;
     float F = FrDielectric(Dot(wo, wm), eta_);
     if (reflect)
-        return RGB(distrib_.D(wm) * distrib_.G(wo, wi) * F / std::abs(4 * CosTheta(wi) * CosTheta(wo)));
+        return SampledSpectrum(distrib_.D(wm) * distrib_.G(wo, wi) * F / std::abs(4 * CosTheta(wi) * CosTheta(wo)));
     float denom = Sqr(Dot(wi, wm) + Dot(wo, wm) / etap) * CosTheta(wi) * CosTheta(wo);
     float ft = distrib_.D(wm) * (1 - F) * distrib_.G(wo, wi) * std::abs(Dot(wi, wm) * Dot(wo, wm) / denom);
     if (mode == TransportMode::Radiance) ft /= Sqr(etap);
-    return RGB(ft);
+    return SampledSpectrum(ft);
 }
 
 float DielectricBxDF::Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode, ReflTrans lobes) const {

@@ -14,7 +14,7 @@ class DielectricBxDF final : public BxDF {
     std::string ToString() const override;
 
   private:
-    RGB Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
+    SampledSpectrum Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
     std::optional<BSDFSample> Sample(const Vector3f &wo, float uc, const Point2f &u, TransportMode mode,
                                      ReflTrans lobes) const override;
     float Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode mode, ReflTrans lobes) const override;

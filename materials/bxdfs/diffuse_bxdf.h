@@ -7,12 +7,12 @@ namespace bendrt {
 
 class DiffuseBxDF final : public BxDF {
   public:
-    explicit DiffuseBxDF(const RGB &R) : R_(R) {}
+    explicit DiffuseBxDF(const SampledSpectrum &R) : R_(R) {}
     std::string ToString() const override;
 
   private:
-    RGB Eval(const Vector3f &wo, const Vector3f &wi, TransportMode) const override {
-        return SameHemisphere(wo, wi) ? R_ * InvPi : RGB(0.f);
+    SampledSpectrum Eval(const Vector3f &wo, const Vector3f &wi, TransportMode) const override {
+        return SameHemisphere(wo, wi) ? R_ * InvPi : SampledSpectrum(0.f);
     }
     std::optional<BSDFSample> Sample(const Vector3f &wo, float, const Point2f &u, TransportMode,
                                      ReflTrans lobes) const override {
@@ -28,7 +28,7 @@ class DiffuseBxDF final : public BxDF {
         return SameHemisphere(wo, wi) ? CosineHemispherePDF(std::abs(wi.z)) : 0.f;
     }
 
-    RGB R_;
+    SampledSpectrum R_;
 };
 
 }  // namespace bendrt

@@ -9,11 +9,11 @@ namespace bendrt {
 
 class DiffuseTransmissionBxDF final : public BxDF {
   public:
-    DiffuseTransmissionBxDF(const RGB &R, const RGB &T) : R_(R), T_(T) {}
+    DiffuseTransmissionBxDF(const SampledSpectrum &R, const SampledSpectrum &T) : R_(R), T_(T) {}
     std::string ToString() const override;
 
   private:
-    RGB Eval(const Vector3f &wo, const Vector3f &wi, TransportMode) const override {
+    SampledSpectrum Eval(const Vector3f &wo, const Vector3f &wi, TransportMode) const override {
         return (SameHemisphere(wo, wi) ? R_ : T_) * InvPi;
     }
     // The probabilities of sampling each side, restricted to `lobes`; false if neither.
@@ -41,7 +41,7 @@ class DiffuseTransmissionBxDF final : public BxDF {
         return CosineHemispherePDF(std::abs(wi.z)) * (SameHemisphere(wo, wi) ? pr : pt) / (pr + pt);
     }
 
-    RGB R_, T_;
+    SampledSpectrum R_, T_;
 };
 
 }  // namespace bendrt

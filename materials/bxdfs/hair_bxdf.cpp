@@ -58,7 +58,7 @@ template <int n> float Pow(float x) {
 }
 }  // namespace
 
-HairBxDF::HairBxDF(float h, float eta, const RGB &sigma_a, float beta_m, float beta_n, float alphaDeg)
+HairBxDF::HairBxDF(float h, float eta, const SampledSpectrum &sigma_a, float beta_m, float beta_n, float alphaDeg)
     : h_(std::clamp(h, -1.f, 1.f)), gamma_o_(SafeASin(h_)), eta_(eta), sigma_a_(sigma_a), beta_m_(beta_m),
       beta_n_(beta_n) {
     // Longitudinal variances and the azimuthal logistic scale from the roughnesses (Chiang's fits).
@@ -75,15 +75,15 @@ HairBxDF::HairBxDF(float h, float eta, const RGB &sigma_a, float beta_m, float b
     }
 }
 
-std::array<RGB, HairBxDF::pMax + 1> HairBxDF::Ap(float cosTheta_o, const RGB &T) const {
-    std::array<RGB, pMax + 1> ap;
+std::array<SampledSpectrum, HairBxDF::pMax + 1> HairBxDF::Ap(float cosTheta_o, const SampledSpectrum &T) const {
+    std::array<SampledSpectrum, pMax + 1> ap;
     float cosGamma_o = SafeSqrt(1 - Sqr(h_));
     float f = FrDielectric(cosTheta_o * cosGamma_o, eta_);
-    ap[0] = RGB(f);
+    ap[0] = SampledSpectrum(f);
     ap[1] = T * Sqr(1 - f);
     for (size_t p = 2; p < pMax; ++p) ap[p] = ap[p - 1] * T * f;
-    RGB tf = T * f;
-    for (int c = 0; c < 3; ++c) ap[pMax][c] = tf[c] < 1 ? ap[pMax - 1][c] * tf[c] / (1 - tf[c]) : 0.f;
+    SampledSpectrum tf = T * f;
+    for (int c = 0; c < kSpectrumSamples; ++c) ap[pMax][c] = tf[c] < 1 ? ap[pMax - 1][c] * tf[c] / (1 - tf[c]) : 0.f;
     return ap;
 }
 
@@ -105,16 +105,16 @@ void HairBxDF::TiltedThetaO(int p, float sinTheta_o, float cosTheta_o, float *s,
     *c = std::abs(*c);
 }
 
-RGB HairBxDF::Eval(const Vector3f &wo, const Vector3f &wi, TransportMode) const {
+SampledSpectrum HairBxDF::Eval(const Vector3f &wo, const Vector3f &wi, TransportMode) const {
     float sinTheta_o = wo.x, cosTheta_o = SafeSqrt(1 - Sqr(sinTheta_o)), phi_o = std::atan2(wo.z, wo.y);
     float sinTheta_i = wi.x, cosTheta_i = SafeSqrt(1 - Sqr(sinTheta_i)), phi_i = std::atan2(wi.z, wi.y);
     float sinTheta_t = sinTheta_o / eta_, cosTheta_t = SafeSqrt(1 - Sqr(sinTheta_t));
     float etap = SafeSqrt(Sqr(eta_) - Sqr(sinTheta_o)) / cosTheta_o;
     float sinGamma_t = h_ / etap, cosGamma_t = SafeSqrt(1 - Sqr(sinGamma_t)), gamma_t = SafeASin(sinGamma_t);
-    RGB T = Exp(sigma_a_ * (-2 * cosGamma_t / cosTheta_t));
+    SampledSpectrum T = Exp(sigma_a_ * (-2 * cosGamma_t / cosTheta_t));
     float phi = phi_i - phi_o;
     auto ap = Ap(cosTheta_o, T);
-    RGB fsum(0.f);
+    SampledSpectrum fsum(0.f);
     for (int p = 0; p < pMax; ++p) {
         float sp, cp;
         TiltedThetaO(p, sinTheta_o, cosTheta_o, &sp, &cp);
@@ -130,11 +130,11 @@ std::array<float, HairBxDF::pMax + 1> HairBxDF::ApPdf(float cosTheta_o) const {
     float sinTheta_t = sinTheta_o / eta_, cosTheta_t = SafeSqrt(1 - Sqr(sinTheta_t));
     float etap = SafeSqrt(Sqr(eta_) - Sqr(sinTheta_o)) / cosTheta_o;
     float sinGamma_t = h_ / etap, cosGamma_t = SafeSqrt(1 - Sqr(sinGamma_t));
-    RGB T = Exp(sigma_a_ * (-2 * cosGamma_t / cosTheta_t));
+    SampledSpectrum T = Exp(sigma_a_ * (-2 * cosGamma_t / cosTheta_t));
     auto ap = Ap(cosTheta_o, T);
     std::array<float, pMax + 1> pdf;
     float sum = 0;
-    for (const RGB &a : ap) sum += a.Average();
+    for (const SampledSpectrum &a : ap) sum += a.Average();
     for (size_t i = 0; i <= pMax; ++i) pdf[i] = sum > 0 ? ap[i].Average() / sum : 1.f / (pMax + 1);
     return pdf;
 }
@@ -206,8 +206,8 @@ RGB HairBxDF::SigmaAFromReflectance(const RGB &c, float beta_n) {
 
 std::string HairBxDF::ToString() const {
     std::ostringstream s;
-    s << "HairBxDF h=" << h_ << " eta=" << eta_ << " sigma_a=[" << sigma_a_.r << " " << sigma_a_.g << " "
-      << sigma_a_.b << "] beta_m=" << beta_m_ << " beta_n=" << beta_n_;
+    s << "HairBxDF h=" << h_ << " eta=" << eta_ << " sigma_a=[" << sigma_a_[0] << " " << sigma_a_[1] << " "
+      << sigma_a_[2] << " " << sigma_a_[3] << "] beta_m=" << beta_m_ << " beta_n=" << beta_n_;
     return s.str();
 }
 

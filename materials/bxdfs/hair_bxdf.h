@@ -14,7 +14,7 @@ namespace bendrt {
 class HairBxDF final : public BxDF {
   public:
     static constexpr int pMax = 3;
-    HairBxDF(float h, float eta, const RGB &sigma_a, float beta_m, float beta_n, float alphaDeg);
+    HairBxDF(float h, float eta, const SampledSpectrum &sigma_a, float beta_m, float beta_n, float alphaDeg);
     std::string ToString() const override;
 
     // sigma_a of a hair with eumelanin / pheomelanin concentrations (Donner & Jensen's
@@ -23,12 +23,12 @@ class HairBxDF final : public BxDF {
     static RGB SigmaAFromReflectance(const RGB &c, float beta_n);
 
   private:
-    RGB Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
+    SampledSpectrum Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
     std::optional<BSDFSample> Sample(const Vector3f &wo, float uc, const Point2f &u, TransportMode mode,
                                      ReflTrans lobes) const override;
     float Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode mode, ReflTrans lobes) const override;
 
-    std::array<RGB, pMax + 1> Ap(float cosTheta_o, const RGB &T) const;
+    std::array<SampledSpectrum, pMax + 1> Ap(float cosTheta_o, const SampledSpectrum &T) const;
     std::array<float, pMax + 1> ApPdf(float cosTheta_o) const;
     // sin/cos of theta_o for lobe p, tilted by the scales.
     void TiltedThetaO(int p, float sinTheta_o, float cosTheta_o, float *sinThetap, float *cosThetap) const;
@@ -37,7 +37,7 @@ class HairBxDF final : public BxDF {
                 const std::array<float, pMax + 1> &apPdf) const;
 
     float h_, gamma_o_, eta_;
-    RGB sigma_a_;
+    SampledSpectrum sigma_a_;
     float beta_m_, beta_n_;
     std::array<float, pMax + 1> v_;
     float s_;

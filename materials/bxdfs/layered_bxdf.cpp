@@ -16,7 +16,7 @@ struct Interface {
     const BxDF *bxdf;
     bool bottom;
     Vector3f In(const Vector3f &w) const { return bottom ? -w : w; }
-    RGB f(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const {
+    SampledSpectrum f(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const {
         return bxdf->f(In(wo), In(wi), mode);
     }
     std::optional<BSDFSample> Sample_f(const Vector3f &wo, float uc, const Point2f &u, TransportMode mode,
@@ -59,7 +59,7 @@ LayeredBxDF::LayeredBxDF(const BxDF *top, const BxDF *bottom, const LayerSlab &s
     slab_.maxDepth = std::max(slab_.maxDepth, 1);
 }
 
-RGB LayeredBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode mode) const {
+SampledSpectrum LayeredBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode mode) const {
     Vector3f wo = woIn, wi = wiIn;
     if (twoSided_ && wo.z < 0) {
         wo = -wo;
@@ -76,7 +76,7 @@ RGB LayeredBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode 
     const float exitZ = exitBottom ? 0 : thickness;
     const int n = slab_.nSamples;
 
-    RGB f(0.f);
+    SampledSpectrum f(0.f);
     if (SameHemisphere(wo, wi)) f = enter.f(wo, wi, mode) * float(n);
 
     Walk r(Hash(wo), Hash(wi));
@@ -89,7 +89,7 @@ RGB LayeredBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode 
         auto wis = exit.Sample_f(wi, r(), {r(), r()}, !mode, ReflTrans::Transmission);
         if (!Usable(wis)) continue;
 
-        RGB beta = wos->f * (AbsCosTheta(wos->wi) / wos->pdf);
+        SampledSpectrum beta = wos->f * (AbsCosTheta(wos->wi) / wos->pdf);
         float z = enteredTop ? thickness : 0;
         Vector3f w = wos->wi;
         for (int depth = 0; depth < slab_.maxDepth; ++depth) {
@@ -118,7 +118,7 @@ RGB LayeredBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode 
                     z = zp;
                     // The phase sample itself may leave through a non-specular exit.
                     if (((z < exitZ && w.z > 0) || (z > exitZ && w.z < 0)) && !exit.IsSpecular()) {
-                        RGB fExit = exit.f(-w, wi, mode);
+                        SampledSpectrum fExit = exit.f(-w, wi, mode);
                         if (!fExit.IsBlack()) {
                             // MIS against the wis strategy: its density for this direction, i.e.
                             // sampled from wi's side (pbrt-v4 uses exit.PDF(-w, wi), a density
@@ -151,7 +151,7 @@ RGB LayeredBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode 
                 beta *= bs->f * (AbsCosTheta(bs->wi) / bs->pdf);
                 w = bs->wi;
                 if (!exit.IsSpecular()) {
-                    RGB fExit = exit.f(-w, wi, mode);
+                    SampledSpectrum fExit = exit.f(-w, wi, mode);
                     if (!fExit.IsBlack()) {
                         float wt = 1;
                         if (!nonExit.IsSpecular()) {
@@ -191,7 +191,7 @@ std::optional<BSDFSample> LayeredBxDF::Sample(const Vector3f &woIn, float uc, co
     Vector3f w = bs->wi;
     bool specularPath = bs->specular;
     Walk r(Hash(wo), Hash(uc, u));
-    RGB f = bs->f * AbsCosTheta(bs->wi);
+    SampledSpectrum f = bs->f * AbsCosTheta(bs->wi);
     float pdf = bs->pdf;
     const float thickness = slab_.thickness;
     float z = enteredTop ? thickness : 0;
@@ -303,8 +303,8 @@ float LayeredBxDF::Pdf(const Vector3f &woIn, const Vector3f &wiIn, TransportMode
 std::string LayeredBxDF::ToString() const {
     std::ostringstream s;
     s << "LayeredBxDF top=[" << top_->ToString() << "] bottom=[" << bottom_->ToString()
-      << "] thickness=" << slab_.thickness << " albedo=[" << slab_.albedo.r << " " << slab_.albedo.g << " "
-      << slab_.albedo.b << "] g=" << slab_.g << " maxdepth=" << slab_.maxDepth << " nsamples=" << slab_.nSamples;
+      << "] thickness=" << slab_.thickness << " albedo=[" << slab_.albedo[0] << " " << slab_.albedo[1] << " "
+      << slab_.albedo[2] << "] g=" << slab_.g << " maxdepth=" << slab_.maxDepth << " nsamples=" << slab_.nSamples;
     return s.str();
 }
 

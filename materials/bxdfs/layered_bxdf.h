@@ -14,7 +14,7 @@ namespace bendrt {
 
 struct LayerSlab {
     float thickness = 0.01f;
-    RGB albedo{0.f};
+    SampledSpectrum albedo{0.f};
     float g = 0;
     int maxDepth = 10;
     int nSamples = 1;
@@ -28,7 +28,7 @@ class LayeredBxDF : public BxDF {
     std::string ToString() const override;
 
   private:
-    RGB Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
+    SampledSpectrum Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
     std::optional<BSDFSample> Sample(const Vector3f &wo, float uc, const Point2f &u, TransportMode mode,
                                      ReflTrans lobes) const override;
     float Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode mode, ReflTrans lobes) const override;

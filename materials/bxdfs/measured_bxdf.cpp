@@ -31,12 +31,13 @@ std::optional<MeasuredBxDF::HalfVector> MeasuredBxDF::Locate(const Vector3f &woI
     return h;
 }
 
-RGB MeasuredBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode) const {
+SampledSpectrum MeasuredBxDF::Eval(const Vector3f &woIn, const Vector3f &wiIn, TransportMode) const {
     auto h = Locate(woIn, wiIn);
-    if (!h) return RGB(0.f);
+    if (!h) return SampledSpectrum(0.f);
     float denom = 4 * brdf_->sigma.Evaluate(Point2f(ThetaToU(h->params[1]), PhiToU(h->params[0]))) * AbsCosTheta(h->wi);
-    if (!(denom > 0)) return RGB(0.f);
-    return Reflectance(h->sample.p, h->params) * (brdf_->ndf.Evaluate(h->um) / denom);
+    if (!(denom > 0)) return SampledSpectrum(0.f);
+    return LiftRGB(Reflectance(h->sample.p, h->params) * (brdf_->ndf.Evaluate(h->um) / denom), SpectrumKind::Unbounded,
+                   lambda_);
 }
 
 std::optional<BSDFSample> MeasuredBxDF::Sample(const Vector3f &woIn, float, const Point2f &u, TransportMode,
@@ -59,7 +60,7 @@ std::optional<BSDFSample> MeasuredBxDF::Sample(const Vector3f &woIn, float, cons
     float pdf = vn.pdf * lum.pdf / jacobian;
     if (!(denom > 0) || !(pdf > 0)) return std::nullopt;
     RGB f = Reflectance(lum.p, params) * (brdf_->ndf.Evaluate(um) / denom);
-    return BSDFSample{f, flip ? -wi : wi, pdf};
+    return BSDFSample{LiftRGB(f, SpectrumKind::Unbounded, lambda_), flip ? -wi : wi, pdf};
 }
 
 float MeasuredBxDF::Pdf(const Vector3f &woIn, const Vector3f &wiIn, TransportMode, ReflTrans lobes) const {

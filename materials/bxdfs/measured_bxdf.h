@@ -14,11 +14,12 @@ namespace bendrt {
 
 class MeasuredBxDF final : public BxDF {
   public:
-    explicit MeasuredBxDF(const MeasuredBrdf *brdf) : brdf_(brdf) {}
+    // The RGB data are lifted to `lambda` per evaluation.
+    MeasuredBxDF(const MeasuredBrdf *brdf, const SampledWavelengths &lambda) : brdf_(brdf), lambda_(lambda) {}
     std::string ToString() const override { return "MeasuredBxDF"; }
 
   private:
-    RGB Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
+    SampledSpectrum Eval(const Vector3f &wo, const Vector3f &wi, TransportMode mode) const override;
     std::optional<BSDFSample> Sample(const Vector3f &wo, float uc, const Point2f &u, TransportMode mode,
                                      ReflTrans lobes) const override;
     float Pdf(const Vector3f &wo, const Vector3f &wi, TransportMode mode, ReflTrans lobes) const override;
@@ -39,6 +40,7 @@ class MeasuredBxDF final : public BxDF {
     std::optional<HalfVector> Locate(const Vector3f &wo, const Vector3f &wi) const;
 
     const MeasuredBrdf *brdf_;
+    SampledWavelengths lambda_;
 };
 
 }  // namespace bendrt

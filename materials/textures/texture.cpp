@@ -64,7 +64,12 @@ std::shared_ptr<const Texture> GetSpectrumTexture(const ParameterDictionary &par
                                                   std::optional<RGB> def, const NamedTextures &textures,
                                                   bool albedo) {
     if (auto t = FindTexture(params, name, textures.spectra, "spectrum")) return t;
-    if (params.HasRGB(name)) return std::make_shared<ConstantTexture>(params.GetOneRGB(name, RGB(), albedo));
+    if (params.HasRGB(name)) {
+        RGB rgb = params.GetOneRGB(name, RGB(), albedo);
+        if (auto spectrum = params.GetOneSpectrum(name))
+            return std::make_shared<ConstantTexture>(SpectralValue{spectrum, rgb});
+        return std::make_shared<ConstantTexture>(rgb);
+    }
     if (const ParsedParameter *p = params.Find(name); p && p->type == "float") {
         float v = params.GetOneFloat(name, 0);
         if (albedo && (v < 0 || v > 1))

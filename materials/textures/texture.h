@@ -8,6 +8,7 @@
 #include "materials/editable_data.h"
 #include "core/color.h"
 #include "core/paramdict.h"
+#include "core/spectra.h"
 #include "core/transform.h"
 
 namespace bendrt {
@@ -25,6 +26,13 @@ class Texture {
     virtual ~Texture() = default;
     virtual RGB Evaluate(const TextureEvalContext &ctx) const = 0;
     float EvaluateFloat(const TextureEvalContext &ctx) const { return Evaluate(ctx).Average(); }
+    // The value at the path's wavelengths: the RGB lifted as `kind` says (pbrt-v4's
+    // RGBAlbedoSpectrum / RGBUnboundedSpectrum / RGBIlluminantSpectrum), or a spectrum the
+    // scene file gave.
+    virtual SampledSpectrum EvaluateSpectrum(const TextureEvalContext &ctx, SpectrumKind kind,
+                                             const SampledWavelengths &lambda) const {
+        return LiftRGB(Evaluate(ctx), kind, lambda);
+    }
     virtual std::string ToString() const = 0;
     // The texture's uv mapping, where it has one (image-like textures), else nullptr.
     virtual const TextureMapping2D *Mapping() const { return nullptr; }
@@ -81,12 +89,20 @@ std::shared_ptr<const Texture> GetFloatTexture(const ParameterDictionary &params
 class ConstantTexture final : public Texture {
   public:
     explicit ConstantTexture(const RGB &value) : value_(value) {}
+    // A spectrum from the scene file (named, blackbody, pairs); `value` is its RGB.
+    explicit ConstantTexture(const SpectralValue &value) : value_(value.rgb), spectrum_(value.spectrum) {}
     RGB Evaluate(const TextureEvalContext &) const override { return value_; }
+    SampledSpectrum EvaluateSpectrum(const TextureEvalContext &ctx, SpectrumKind kind,
+                                     const SampledWavelengths &lambda) const override {
+        if (spectrum_ && !lambda.IsRGB()) return spectrum_->Sample(lambda);
+        return LiftRGB(value_, kind, lambda);
+    }
     std::string ToString() const override;
     static std::shared_ptr<Texture> Create(const TextureCreateContext &ctx);
 
   private:
     RGB value_;
+    std::shared_ptr<const Spectrum> spectrum_;
 };
 
 }  // namespace bendrt

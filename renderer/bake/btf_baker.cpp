@@ -118,7 +118,8 @@ uint64_t ShadeTexel(const TiledHeightField &scene, const SvbrdfMaps &maps, const
         Point2f st(si.uv.x - std::floor(si.uv.x), 1 - si.uv.y);
         st.y -= std::floor(st.y);
         AsParameters a = maps.Lookup(st);
-        AshikhminShirleyBxDF bxdf(a.Rd, a.Rs, a.nu, a.nv, a.specularWeight);
+        // The BTF stores RGB: the BxDF is evaluated in the RGB basis.
+        AshikhminShirleyBxDF bxdf(FromRGB(a.Rd), FromRGB(a.Rs), a.nu, a.nv, a.specularWeight);
         Frame frame = Frame::FromNormalTangent(si.n, si.dpdu);
         Vector3f wo = frame.ToLocal(wv);
         for (size_t l = 0; l < dirs.size(); ++l) {
@@ -129,7 +130,7 @@ uint64_t ShadeTexel(const TiledHeightField &scene, const SvbrdfMaps &maps, const
             Ray shadow(OffsetRayOrigin(p, si.n, wl), wl);
             if (scene.accel.Occluded(shadow, Infinity)) continue;
             // Unit irradiance from l: reflected radiance f cos(theta_local).
-            acc[l] += bxdf.f(wo, frame.ToLocal(wl)) * cosL;
+            acc[l] += ToRGB(bxdf.f(wo, frame.ToLocal(wl))) * cosL;
         }
     }
     return rays;

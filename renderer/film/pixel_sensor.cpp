@@ -2,23 +2,14 @@
 
 #include <cmath>
 
+#include "core/color_space.h"
+#include "core/spectra.h"
 #include "core/spectrum.h"
 
 namespace bendrt {
 
 namespace {
-using Mat3 = std::array<double, 9>;
-Mat3 Mul(const Mat3 &a, const Mat3 &b) {
-    Mat3 r{};
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            for (int k = 0; k < 3; ++k) r[3 * i + j] += a[3 * i + k] * b[3 * k + j];
-    return r;
-}
-std::array<double, 3> Apply(const Mat3 &m, const std::array<double, 3> &v) {
-    return {m[0] * v[0] + m[1] * v[1] + m[2] * v[2], m[3] * v[0] + m[4] * v[1] + m[5] * v[2],
-            m[6] * v[0] + m[7] * v[1] + m[8] * v[2]};
-}
+using Mat3 = Matrix3d;
 // Linear Rec. 709 / sRGB (D65) and Bradford's cone space (the matrices pbrt-v4 uses).
 const Mat3 kXYZFromRGB{0.4123908, 0.3575843, 0.1804808, 0.2126390, 0.7151687,
                        0.0721923, 0.0193308, 0.1191948, 0.9505322};
@@ -34,10 +25,9 @@ std::array<double, 2> IlluminantChromaticity(double kelvin) {
     // pbrt-v4 corrects the temperature for the revised radiation constant c2 first.
     const double cct = kelvin * 1.4388 / 1.4380;
     if (cct < 4000) {
-        RGB bb = BlackbodyToRGB(float(cct));
-        auto xyz = Apply(kXYZFromRGB, {bb.r, bb.g, bb.b});
-        double s = xyz[0] + xyz[1] + xyz[2];
-        return {xyz[0] / s, xyz[1] / s};
+        auto xyz = SpectrumToXYZ(BlackbodySpectrum(float(cct)));
+        double sum = xyz[0] + xyz[1] + xyz[2];
+        return {xyz[0] / sum, xyz[1] / sum};
     }
     // The CIE daylight locus (CIE 015, for 4000 K to 25000 K).
     const double t = cct, t2 = t * t, t3 = t2 * t;
@@ -45,6 +35,20 @@ std::array<double, 2> IlluminantChromaticity(double kelvin) {
                          : -2.0064e9 / t3 + 1.9018e6 / t2 + 0.24748e3 / t + 0.237040;
     double y = -3 * x * x + 2.870 * x - 0.275;
     return {x, y};
+}
+
+RGB PixelSensor::ToRGB(const SampledSpectrum &L, const SampledWavelengths &lambda) const {
+    if (lambda.IsRGB()) return Apply(bendrt::ToRGB(L));
+    SampledSpectrum v = L / lambda.PDF();
+    std::array<double, 3> xyz{0, 0, 0};
+    for (int i = 0; i < kSpectrumSamples; ++i) {
+        xyz[0] += CieX(lambda[i]) * v[i];
+        xyz[1] += CieY(lambda[i]) * v[i];
+        xyz[2] += CieZ(lambda[i]) * v[i];
+    }
+    const double norm = 1 / (kSpectrumSamples * CieYIntegral());
+    for (double &c : xyz) c *= norm;
+    return Apply(RGBColorSpace::SRGB().ToRGB(xyz));
 }
 
 PixelSensor CreatePixelSensor(const ParameterDictionary &film, float exposureTime, const FileLoc &loc) {
@@ -65,7 +69,7 @@ PixelSensor CreatePixelSensor(const ParameterDictionary &film, float exposureTim
     auto [sx, sy] = IlluminantChromaticity(whiteBalance);
     auto src = Apply(kLMSFromXYZ, XYZFromxy(sx, sy)), dst = Apply(kLMSFromXYZ, XYZFromxy(0.3127, 0.3290));
     Mat3 diag{dst[0] / src[0], 0, 0, 0, dst[1] / src[1], 0, 0, 0, dst[2] / src[2]};
-    Mat3 m = Mul(kRGBFromXYZ, Mul(kXYZFromLMS, Mul(diag, Mul(kLMSFromXYZ, kXYZFromRGB))));
+    Mat3 m = Multiply(kRGBFromXYZ, Multiply(kXYZFromLMS, Multiply(diag, Multiply(kLMSFromXYZ, kXYZFromRGB))));
     for (int i = 0; i < 9; ++i) s.balance[size_t(i)] = float(m[size_t(i)]);
     return s;
 }

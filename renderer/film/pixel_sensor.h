@@ -1,12 +1,14 @@
-// pbrt-v4's pixel sensor for its default "cie1931" sensor, in bendrt's RGB pipeline: the
-// imaging ratio (exposure time x ISO / 100, so 1 by default) and white balancing, a von Kries
-// adaptation in Bradford LMS from the white of a CIE illuminant of the given temperature (D
-// series, a blackbody below 4000 K, pbrt-v4's Spectra::D) to the output's D65 white.
+// pbrt-v4's pixel sensor for its default "cie1931" sensor: a path's spectral radiance to XYZ
+// by the CIE 1931 observer (a Monte Carlo estimate over its wavelengths), to linear sRGB, then
+// the imaging ratio (exposure time x ISO / 100, so 1 by default) and white balancing, a von
+// Kries adaptation in Bradford LMS from the white of a CIE illuminant of the given temperature
+// (D series, a blackbody below 4000 K, pbrt-v4's Spectra::D) to the output's D65 white.
 #pragma once
 #include <array>
 
 #include "core/color.h"
 #include "core/paramdict.h"
+#include "core/sampled_spectrum.h"
 
 namespace bendrt {
 
@@ -19,6 +21,8 @@ struct PixelSensor {
                    m[6] * c.r + m[7] * c.g + m[8] * c.b) *
                imagingRatio;
     }
+    // A sample's value at its wavelengths to output RGB (the RGB basis: the value itself).
+    RGB ToRGB(const SampledSpectrum &L, const SampledWavelengths &lambda) const;
 };
 
 // From the film's "iso" (100), "whitebalance" (0: none) and "sensor" ("cie1931"; other sensors

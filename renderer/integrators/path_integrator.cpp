@@ -6,25 +6,25 @@ namespace bendrt {
 
 namespace {
 
-RGB SampleLd(const RenderScene &scene, const SurfaceInteraction &si, const BSDF &bsdf, Sampler &sampler,
-             RayCounter &counter) {
-    LightSampleContext ctx{si.p, si.n, si.ns};
+SampledSpectrum SampleLd(const RenderScene &scene, const SurfaceInteraction &si, const BSDF &bsdf,
+                         const SampledWavelengths &lambda, Sampler &sampler, RayCounter &counter) {
+    LightSampleContext ctx{si.p, si.n, si.ns, lambda};
     // Sample dimensions are drawn in pairs (one Sobol' index computation per pair):
     // (light choice, point choice on the light) and the 2D position on the light.
     Point2f uChoice = sampler.Get2D();
     Point2f uLight = sampler.Get2D();
     std::optional<SampledLight> sampled = scene.SampleLight(ctx, uChoice.x);
-    if (!sampled || sampled->p == 0) return RGB(0.f);
+    if (!sampled || sampled->p == 0) return SampledSpectrum(0.f);
     const Light *light = sampled->light;
     float pmf = sampled->p;
     auto ls = light->SampleLi(ctx, uLight, uChoice.y);
-    if (!ls || ls->L.IsBlack() || ls->pdf == 0) return RGB(0.f);
-    RGB f = bsdf.f(si.wo, ls->wi) * AbsDot(ls->wi, bsdf.ShadingFrame().z);
-    if (f.IsBlack()) return RGB(0.f);
+    if (!ls || ls->L.IsBlack() || ls->pdf == 0) return SampledSpectrum(0.f);
+    SampledSpectrum f = bsdf.f(si.wo, ls->wi) * AbsDot(ls->wi, bsdf.ShadingFrame().z);
+    if (f.IsBlack()) return SampledSpectrum(0.f);
     Ray shadow = ls->nLight == Normal3f() ? Ray(OffsetRayOrigin(si.p, si.n, ls->wi), ls->pLight - si.p)
                                           : si.SpawnRayTo(ls->pLight, ls->nLight);
     ++counter.shadow;
-    if (scene.Occluded(shadow, 1 - 1e-4f)) return RGB(0.f);
+    if (scene.Occluded(shadow, 1 - 1e-4f)) return SampledSpectrum(0.f);
     float p_l = pmf * ls->pdf;
     if (light->IsDelta()) return ls->L * f / p_l;
     float p_b = bsdf.PDF(si.wo, ls->wi);
@@ -34,8 +34,9 @@ RGB SampleLd(const RenderScene &scene, const SurfaceInteraction &si, const BSDF 
 
 }  // namespace
 
-RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &scratch, RayCounter &counter) {
-    RGB L(0.f), beta(1.f);
+SampledSpectrum PathLi(const RenderScene &scene, Ray ray, SampledWavelengths &lambda, Sampler &sampler,
+                       ScratchBuffer &scratch, RayCounter &counter) {
+    SampledSpectrum L(0.f), beta(1.f);
     int depth = 0, skips = 0;
     bool specularBounce = false;
     float p_b = 1, etaScale = 1;
@@ -47,7 +48,7 @@ RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &s
         auto si = scene.Intersect(ray);
         if (!si) {
             for (const Light *light : scene.InfiniteLights()) {
-                RGB Le = light->Le(ray);
+                SampledSpectrum Le = light->Le(ray, lambda);
                 if (Le.IsBlack()) continue;
                 if (depth == 0 || specularBounce) {
                     L += beta * Le;
@@ -59,7 +60,7 @@ RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &s
             break;
         }
         if (si->areaLight) {
-            RGB Le = si->areaLight->L(si->p, si->n, si->uv, si->wo);
+            SampledSpectrum Le = si->areaLight->L(si->p, si->n, si->uv, si->wo, lambda);
             if (!Le.IsBlack()) {
                 if (depth == 0 || specularBounce) {
                     L += beta * Le;
@@ -72,7 +73,11 @@ RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &s
         }
         const BxDF *bxdf = nullptr;
         MaterialEvalContext mctx = MaterialContextAt(*si, si->ns);
-        if (si->material) bxdf = si->material->GetBxDF(mctx, scratch);
+        mctx.lambda = lambda;
+        if (si->material) {
+            bxdf = si->material->GetBxDF(mctx, scratch);
+            lambda = mctx.lambda;  // a dispersive material may have terminated the secondary wavelengths
+        }
         if (!bxdf) {
             // "interface" material: continue straight through without a vertex.
             if (++skips > 256) break;
@@ -81,7 +86,7 @@ RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &s
         }
         if (depth++ == maxDepth) break;
         BSDF bsdf(mctx.shading, bxdf);
-        if (!bsdf.IsSpecular()) L += beta * SampleLd(scene, *si, bsdf, sampler, counter);
+        if (!bsdf.IsSpecular()) L += beta * SampleLd(scene, *si, bsdf, lambda, sampler, counter);
 
         Point2f uLobeAndRoulette = sampler.Get2D();
         Point2f u = sampler.Get2D();
@@ -92,10 +97,10 @@ RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &s
         p_b = bs->pdfIsProportional ? bsdf.PDF(si->wo, bs->wi) : bs->pdf;
         specularBounce = bs->specular;
         if (bs->transmission) etaScale *= Sqr(bs->eta);
-        prevCtx = LightSampleContext{si->p, si->n, si->ns};
+        prevCtx = LightSampleContext{si->p, si->n, si->ns, lambda};
         ray = si->SpawnRay(bs->wi);
 
-        RGB rrBeta = beta * etaScale;
+        SampledSpectrum rrBeta = beta * etaScale;
         if (rrBeta.MaxComponent() < 1 && depth > 1) {
             float q = std::max(0.f, 1 - rrBeta.MaxComponent());
             if (uLobeAndRoulette.y < q) break;

@@ -14,7 +14,11 @@ struct RayCounter {
     uint64_t closest = 0, shadow = 0;
 };
 
-// Radiance along `ray`; consumes sampler dimensions in a fixed order per vertex.
-RGB PathLi(const RenderScene &scene, Ray ray, Sampler &sampler, ScratchBuffer &scratch, RayCounter &counter);
+// Radiance along `ray` at the wavelengths `lambda` (spectral transport, pbrt-v4's
+// SampledSpectrum; the RGB basis works too); consumes sampler dimensions in a fixed order per
+// vertex. A dispersive interface terminates the secondary wavelengths in `lambda`, which the
+// caller must then use to weight the result (the film's sensor divides by lambda.PDF()).
+SampledSpectrum PathLi(const RenderScene &scene, Ray ray, SampledWavelengths &lambda, Sampler &sampler,
+                       ScratchBuffer &scratch, RayCounter &counter);
 
 }  // namespace bendrt

@@ -9,7 +9,7 @@ std::optional<LightLiSample> DiffuseAreaLight::SampleLi(const LightSampleContext
     std::optional<ShapeSample> ss = shape_->SampleSeenFrom(ctx.p, u0, u);
     if (!ss) return std::nullopt;
     Vector3f wi = Normalize(ss->p - ctx.p);
-    RGB Le = L(ss->p, ss->n, ss->uv, -wi);
+    SampledSpectrum Le = L(ss->p, ss->n, ss->uv, -wi, ctx.lambda);
     if (Le.IsBlack()) return std::nullopt;
     return LightLiSample{Le, wi, ss->pdf, ss->p, ss->n};
 }
@@ -27,13 +27,13 @@ std::optional<LightBounds> DiffuseAreaLight::Bounds() const {
     b.cosTheta_o = normals.cosTheta;
     b.cosTheta_e = 0;  // a diffuse emitter: the hemisphere around each normal
     b.twoSided = twoSided_;
-    b.phi = L_.MaxComponent() * shape_->Area() * Pi * (twoSided_ ? 2 : 1);
+    b.phi = L_.rgb.MaxComponent() * shape_->Area() * Pi * (twoSided_ ? 2 : 1);
     return b;
 }
 
 std::string DiffuseAreaLight::ToString() const {
     std::ostringstream s;
-    s << "diffuse area light L=[" << L_.r << " " << L_.g << " " << L_.b << "] twosided=" << twoSided_ << " on "
+    s << "diffuse area light L=[" << L_.rgb.r << " " << L_.rgb.g << " " << L_.rgb.b << "] twosided=" << twoSided_ << " on "
       << shape_->ToString();
     return s.str();
 }

@@ -32,7 +32,7 @@ std::optional<LightLiSample> UniformInfiniteLight::SampleLi(const LightSampleCon
         wi = SampleUniformSphere(u);
         pdf = UniformSpherePDF();
     }
-    return LightLiSample{L_, wi, pdf, ctx.p + wi * (2 * std::max(radius_, 1.f) + Length(ctx.p - center_)), Normal3f()};
+    return LightLiSample{L_.At(ctx.lambda), wi, pdf, ctx.p + wi * (2 * std::max(radius_, 1.f) + Length(ctx.p - center_)), Normal3f()};
 }
 
 float UniformInfiniteLight::PDF_Li(const LightSampleContext &, const Vector3f &wi, const Point3f &,
@@ -43,7 +43,7 @@ float UniformInfiniteLight::PDF_Li(const LightSampleContext &, const Vector3f &w
 
 std::string UniformInfiniteLight::ToString() const {
     std::ostringstream s;
-    s << "infinite L=[" << L_.r << " " << L_.g << " " << L_.b << "]";
+    s << "infinite L=[" << L_.rgb.r << " " << L_.rgb.g << " " << L_.rgb.b << "]";
     return s.str();
 }
 
@@ -137,10 +137,10 @@ RGB ImageInfiniteLight::Lookup(const Point2f &uv) const {
     return ClampZero(v) * scale_;
 }
 
-RGB ImageInfiniteLight::Le(const Ray &ray) const {
-    if (portal_ && Dot(ray.d, *portal_) <= 0) return RGB(0.f);
+SampledSpectrum ImageInfiniteLight::Le(const Ray &ray, const SampledWavelengths &lambda) const {
+    if (portal_ && Dot(ray.d, *portal_) <= 0) return SampledSpectrum(0.f);
     Vector3f wl = Normalize(lightFromRender_.ApplyVector(ray.d));
-    return Lookup(DirectionToUV(wl));
+    return LiftRGB(Lookup(DirectionToUV(wl)), SpectrumKind::Illuminant, lambda);
 }
 
 std::optional<LightLiSample> ImageInfiniteLight::SampleLi(const LightSampleContext &ctx, const Point2f &u,
@@ -154,7 +154,7 @@ std::optional<LightLiSample> ImageInfiniteLight::SampleLi(const LightSampleConte
     if (portal_ && Dot(wi, *portal_) <= 0) return std::nullopt;  // no radiance behind the portal
     float pdf = mapPdf / jac;
     Point3f pOut = ctx.p + wi * (2 * std::max(radius_, 1.f) + Length(ctx.p - center_));
-    return LightLiSample{Lookup(uv), wi, pdf, pOut, Normal3f()};
+    return LightLiSample{LiftRGB(Lookup(uv), SpectrumKind::Illuminant, ctx.lambda), wi, pdf, pOut, Normal3f()};
 }
 
 float ImageInfiniteLight::PDF_Li(const LightSampleContext &, const Vector3f &wi, const Point3f &,

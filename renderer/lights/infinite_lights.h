@@ -26,17 +26,19 @@ Vector3f PortalNormal(std::span<const Point3f> corners);
 
 class UniformInfiniteLight final : public Light {
   public:
-    explicit UniformInfiniteLight(const RGB &L, std::optional<Vector3f> portalNormal = std::nullopt)
+    explicit UniformInfiniteLight(const SpectralValue &L, std::optional<Vector3f> portalNormal = std::nullopt)
         : Light(LightType::Infinite), L_(L), portal_(portalNormal) {}
     void Preprocess(const Bounds3f &b) override { b.BoundingSphere(&center_, &radius_); }
     std::optional<LightLiSample> SampleLi(const LightSampleContext &ctx, const Point2f &u, float u0) const override;
     float PDF_Li(const LightSampleContext &, const Vector3f &, const Point3f &, const Normal3f &) const override;
-    RGB Le(const Ray &ray) const override { return portal_ && Dot(ray.d, *portal_) <= 0 ? RGB(0.f) : L_; }
-    float Power() const override { return (portal_ ? 0.5f : 1.f) * 4 * Pi * Pi * Sqr(radius_) * L_.Average(); }
+    SampledSpectrum Le(const Ray &ray, const SampledWavelengths &lambda) const override {
+        return portal_ && Dot(ray.d, *portal_) <= 0 ? SampledSpectrum(0.f) : L_.At(lambda);
+    }
+    float Power() const override { return (portal_ ? 0.5f : 1.f) * 4 * Pi * Pi * Sqr(radius_) * L_.rgb.Average(); }
     std::string ToString() const override;
 
   private:
-    RGB L_;
+    SpectralValue L_;
     std::optional<Vector3f> portal_;
     Point3f center_;
     float radius_ = 0;
@@ -49,7 +51,7 @@ class ImageInfiniteLight final : public Light {
     void Preprocess(const Bounds3f &b) override { b.BoundingSphere(&center_, &radius_); }
     std::optional<LightLiSample> SampleLi(const LightSampleContext &ctx, const Point2f &u, float u0) const override;
     float PDF_Li(const LightSampleContext &, const Vector3f &wi, const Point3f &, const Normal3f &) const override;
-    RGB Le(const Ray &ray) const override;
+    SampledSpectrum Le(const Ray &ray, const SampledWavelengths &lambda) const override;
     float Power() const override;
     std::string ToString() const override { return "infinite \"" + filename_ + "\""; }
 

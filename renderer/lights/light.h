@@ -1,11 +1,13 @@
-// Light sources. Radiometry in linear RGB: "rgb L/I" values are used as given (pbrt-v4
-// divides out its illuminant, which gives the same numbers), "blackbody" has luminance 1.
+// Light sources, emitting spectra (core/spectra.h): "rgb L/I" as pbrt-v4's RGB illuminant (the
+// colour times the colour space's illuminant, so rgb (1, 1, 1) is D65 of luminance 1), other
+// spectra ("blackbody", named, pairs) normalised to luminance 1 as pbrt-v4 does, times "scale".
 #pragma once
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "core/color.h"
+#include "core/spectra.h"
 #include "core/transform.h"
 #include "renderer/lights/light_bounds.h"
 #include "renderer/shapes/interaction.h"
@@ -18,10 +20,11 @@ struct LightSampleContext {
     Point3f p;
     Normal3f n;   // zero when not on a surface
     Normal3f ns;  // the shading normal (the light BVH's importance uses it, as pbrt-v4)
+    SampledWavelengths lambda = SampledWavelengths::RGB();  // what SampleLi's L is for
 };
 
 struct LightLiSample {
-    RGB L;
+    SampledSpectrum L;
     Vector3f wi;   // unit, towards the light
     float pdf;     // solid angle (1 for delta lights)
     Point3f pLight;
@@ -43,9 +46,12 @@ class Light {
     virtual float PDF_Li(const LightSampleContext &ctx, const Vector3f &wi, const Point3f &pOnLight,
                          const Normal3f &nOnLight) const = 0;
     // Emitted radiance of an area light at a surface point towards w.
-    virtual RGB L(const Point3f &p, const Normal3f &n, const Point2f &uv, const Vector3f &w) const { return RGB(0.f); }
+    virtual SampledSpectrum L(const Point3f &p, const Normal3f &n, const Point2f &uv, const Vector3f &w,
+                              const SampledWavelengths &lambda) const {
+        return SampledSpectrum(0.f);
+    }
     // Radiance arriving along an escaped ray (infinite lights).
-    virtual RGB Le(const Ray &ray) const { return RGB(0.f); }
+    virtual SampledSpectrum Le(const Ray &ray, const SampledWavelengths &lambda) const { return SampledSpectrum(0.f); }
     // Total emitted power (scalar), for choosing lights in proportion to it.
     virtual float Power() const = 0;
     // Where the light is and which way it emits, for the light BVH; nullopt for lights at

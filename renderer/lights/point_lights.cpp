@@ -4,7 +4,8 @@
 
 namespace bendrt {
 
-static std::string Str(const RGB &c) {
+static std::string Str(const SpectralValue &v) {
+    const RGB &c = v.rgb;
     std::ostringstream s;
     s << "[" << c.r << " " << c.g << " " << c.b << "]";
     return s.str();
@@ -14,19 +15,19 @@ std::optional<LightLiSample> PointLight::SampleLi(const LightSampleContext &ctx,
     Vector3f d = p_ - ctx.p;
     float d2 = LengthSquared(d);
     if (d2 == 0) return std::nullopt;
-    return LightLiSample{I_ / d2, d / std::sqrt(d2), 1, p_, Normal3f()};
+    return LightLiSample{I_.At(ctx.lambda) / d2, d / std::sqrt(d2), 1, p_, Normal3f()};
 }
 std::optional<LightBounds> PointLight::Bounds() const {
     LightBounds b;
     b.bounds.Extend(p_);
-    b.phi = 4 * Pi * I_.MaxComponent();
+    b.phi = 4 * Pi * I_.rgb.MaxComponent();
     b.cosTheta_o = -1;  // every direction
     b.cosTheta_e = 0;
     return b;
 }
 std::string PointLight::ToString() const { return "point I=" + Str(I_); }
 
-SpotLight::SpotLight(const Point3f &p, const Vector3f &dir, const RGB &I, float coneAngleDeg, float coneDeltaDeg)
+SpotLight::SpotLight(const Point3f &p, const Vector3f &dir, const SpectralValue &I, float coneAngleDeg, float coneDeltaDeg)
     : Light(LightType::DeltaPosition), p_(p), dir_(Normalize(dir)), I_(I),
       cosFalloffStart_(std::cos(Radians(coneAngleDeg - coneDeltaDeg))), cosFalloffEnd_(std::cos(Radians(coneAngleDeg))) {}
 
@@ -43,7 +44,7 @@ std::optional<LightLiSample> SpotLight::SampleLi(const LightSampleContext &ctx, 
     Vector3f wi = d / std::sqrt(d2);
     float f = Falloff(Dot(-wi, dir_));
     if (f == 0) return std::nullopt;
-    return LightLiSample{I_ * (f / d2), wi, 1, p_, Normal3f()};
+    return LightLiSample{I_.At(ctx.lambda) * (f / d2), wi, 1, p_, Normal3f()};
 }
 
 std::optional<LightBounds> SpotLight::Bounds() const {
@@ -52,20 +53,20 @@ std::optional<LightBounds> SpotLight::Bounds() const {
     b.w = dir_;
     // pbrt-v4 bounds the spot by an isotropic point's power, its full-strength cone and the
     // fall-off band beyond it.
-    b.phi = 4 * Pi * I_.MaxComponent();
+    b.phi = 4 * Pi * I_.rgb.MaxComponent();
     b.cosTheta_o = cosFalloffStart_;
     b.cosTheta_e = std::cos(SafeACos(cosFalloffEnd_) - SafeACos(cosFalloffStart_));
     return b;
 }
 
 float SpotLight::Power() const {
-    return I_.Average() * 2 * Pi * ((1 - cosFalloffStart_) + (cosFalloffStart_ - cosFalloffEnd_) / 2);
+    return I_.rgb.Average() * 2 * Pi * ((1 - cosFalloffStart_) + (cosFalloffStart_ - cosFalloffEnd_) / 2);
 }
 std::string SpotLight::ToString() const { return "spot I=" + Str(I_); }
 
 std::optional<LightLiSample> DistantLight::SampleLi(const LightSampleContext &ctx, const Point2f &, float) const {
     Point3f pOutside = ctx.p + w_ * (2 * std::max(radius_, 1.f) + Length(ctx.p - center_));
-    return LightLiSample{L_, w_, 1, pOutside, Normal3f()};
+    return LightLiSample{L_.At(ctx.lambda), w_, 1, pOutside, Normal3f()};
 }
 std::string DistantLight::ToString() const { return "distant L=" + Str(L_); }
 

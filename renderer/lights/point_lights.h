@@ -6,21 +6,21 @@ namespace bendrt {
 
 class PointLight final : public Light {
   public:
-    PointLight(const Point3f &p, const RGB &I) : Light(LightType::DeltaPosition), p_(p), I_(I) {}
+    PointLight(const Point3f &p, const SpectralValue &I) : Light(LightType::DeltaPosition), p_(p), I_(I) {}
     std::optional<LightLiSample> SampleLi(const LightSampleContext &ctx, const Point2f &, float) const override;
     float PDF_Li(const LightSampleContext &, const Vector3f &, const Point3f &, const Normal3f &) const override { return 0; }
-    float Power() const override { return 4 * Pi * I_.Average(); }
+    float Power() const override { return 4 * Pi * I_.rgb.Average(); }
     std::optional<LightBounds> Bounds() const override;
     std::string ToString() const override;
 
   private:
     Point3f p_;
-    RGB I_;
+    SpectralValue I_;
 };
 
 class SpotLight final : public Light {
   public:
-    SpotLight(const Point3f &p, const Vector3f &dir, const RGB &I, float coneAngleDeg, float coneDeltaDeg);
+    SpotLight(const Point3f &p, const Vector3f &dir, const SpectralValue &I, float coneAngleDeg, float coneDeltaDeg);
     std::optional<LightLiSample> SampleLi(const LightSampleContext &ctx, const Point2f &, float) const override;
     float PDF_Li(const LightSampleContext &, const Vector3f &, const Point3f &, const Normal3f &) const override { return 0; }
     float Power() const override;
@@ -31,22 +31,22 @@ class SpotLight final : public Light {
   private:
     Point3f p_;
     Vector3f dir_;
-    RGB I_;
+    SpectralValue I_;
     float cosFalloffStart_, cosFalloffEnd_;
 };
 
 class DistantLight final : public Light {
   public:
-    DistantLight(const Vector3f &wLight, const RGB &L) : Light(LightType::DeltaDirection), w_(Normalize(wLight)), L_(L) {}
+    DistantLight(const Vector3f &wLight, const SpectralValue &L) : Light(LightType::DeltaDirection), w_(Normalize(wLight)), L_(L) {}
     void Preprocess(const Bounds3f &b) override { b.BoundingSphere(&center_, &radius_); }
     std::optional<LightLiSample> SampleLi(const LightSampleContext &ctx, const Point2f &, float) const override;
     float PDF_Li(const LightSampleContext &, const Vector3f &, const Point3f &, const Normal3f &) const override { return 0; }
-    float Power() const override { return Pi * Sqr(radius_) * L_.Average(); }
+    float Power() const override { return Pi * Sqr(radius_) * L_.rgb.Average(); }
     std::string ToString() const override;
 
   private:
     Vector3f w_;  // towards the light
-    RGB L_;
+    SpectralValue L_;
     Point3f center_;
     float radius_ = 0;
 };

@@ -92,7 +92,7 @@ GBuffer ComputeGBuffer(const RenderScene &scene, const PixelBounds &b, int threa
                     for (int k = 0; k < n; ++k) {
                         Point2f u((a + 0.5f) / n, (k + 0.5f) / n);
                         if (auto s = bxdf->Sample_f(wo, (a * n + k + 0.5f) / (n * n), u); s && s->pdf > 0)
-                            sum += s->f * (std::abs(s->wi.z) / s->pdf);
+                            sum += ToRGB(s->f) * (std::abs(s->wi.z) / s->pdf);  // the RGB basis
                     }
                 RGB albedo = sum / float(n * n);
                 set(AR, albedo.r), set(AG, albedo.g), set(AB, albedo.b);

@@ -10,6 +10,19 @@ namespace bendrt {
 
 namespace {
 
+// The emission parameter `name` times `scale`: pbrt-v4's RGB illuminant for an rgb value, any
+// other spectrum normalised to luminance 1 first (as pbrt-v4 divides light scales by the
+// spectrum's photometric value). Its RGB (for light selection by power) is the spectrum's sRGB.
+SpectralValue Emission(const ParameterDictionary &p, const std::string &name, float scale) {
+    RGB rgb = p.GetOneRGB(name, RGB(1.f));
+    if (auto s = p.GetOneSpectrum(name)) {
+        double y = SpectrumToY(*s);
+        auto scaled = std::make_shared<ScaledSpectrum>(s, y > 0 ? float(scale / y) : 0.f);
+        return {scaled, ClampZero(RGBColorSpace::SRGB().ToRGB(SpectrumToXYZ(*scaled)))};
+    }
+    return {std::make_shared<RGBIlluminantSpectrum>(RGBColorSpace::SRGB(), rgb * scale), rgb * scale};
+}
+
 const char kPointDoc[] = R"(### light `point`
 
 An isotropic point light. Parameters as pbrt-v4.
@@ -78,16 +91,14 @@ const char kDiffuseAreaDoc[] = R"(### area light `diffuse`
 
 std::unique_ptr<Light> CreatePoint(const LightCreateContext &c) {
     const auto &p = c.params;
-    RGB I = p.GetOneRGB("I", RGB(1.f));
     float scale = c.scale, power = p.GetOneFloat("power", -1);
     if (power > 0) scale *= power / (4 * Pi);
     Point3f from = p.GetOnePoint3f("from", Point3f(0, 0, 0));
-    return std::make_unique<PointLight>(c.renderFromLight.ApplyPoint(from), I * scale);
+    return std::make_unique<PointLight>(c.renderFromLight.ApplyPoint(from), Emission(p, "I", scale));
 }
 
 std::unique_ptr<Light> CreateSpot(const LightCreateContext &c) {
     const auto &p = c.params;
-    RGB I = p.GetOneRGB("I", RGB(1.f));
     float cone = p.GetOneFloat("coneangle", 30);
     float delta = p.Find("conedeltaangle") ? p.GetOneFloat("conedeltaangle", 5) : p.GetOneFloat("conedelta", 5);
     Point3f from = p.GetOnePoint3f("from", Point3f(0, 0, 0)), to = p.GetOnePoint3f("to", Point3f(0, 0, 1));
@@ -97,16 +108,16 @@ std::unique_ptr<Light> CreateSpot(const LightCreateContext &c) {
         scale *= power / (2 * Pi * ((1 - cosStart) + (cosStart - cosEnd) / 2));
     }
     Point3f pr = c.renderFromLight.ApplyPoint(from);
-    return std::make_unique<SpotLight>(pr, c.renderFromLight.ApplyPoint(to) - pr, I * scale, cone, delta);
+    return std::make_unique<SpotLight>(pr, c.renderFromLight.ApplyPoint(to) - pr, Emission(p, "I", scale), cone,
+                                       delta);
 }
 
 std::unique_ptr<Light> CreateDistant(const LightCreateContext &c) {
     const auto &p = c.params;
-    RGB L = p.GetOneRGB("L", RGB(1.f));
     Point3f from = p.GetOnePoint3f("from", Point3f(0, 0, 0)), to = p.GetOnePoint3f("to", Point3f(0, 0, 1));
     float scale = c.scale, power = p.GetOneFloat("power", -1);
     if (power > 0) scale *= power;  // pbrt-v4: "power" is the illuminance at normal incidence
-    return std::make_unique<DistantLight>(c.renderFromLight.ApplyVector(from - to), L * scale);
+    return std::make_unique<DistantLight>(c.renderFromLight.ApplyVector(from - to), Emission(p, "L", scale));
 }
 
 std::unique_ptr<Light> CreateInfinite(const LightCreateContext &c) {
@@ -122,7 +133,7 @@ std::unique_ptr<Light> CreateInfinite(const LightCreateContext &c) {
             throw UserError(pp->loc, std::string("\"portal\": ") + err.what());
         }
     }
-    if (filename.empty()) return std::make_unique<UniformInfiniteLight>(p.GetOneRGB("L", RGB(1.f)) * c.scale, portal);
+    if (filename.empty()) return std::make_unique<UniformInfiniteLight>(Emission(p, "L", c.scale), portal);
     if (p.Find("L")) throw UserError(c.loc, "infinite: give either \"L\" or \"filename\", not both");
     std::string path = ResolveFilePath(c.searchDirectory, filename);
     std::shared_ptr<const Image> img;
@@ -140,7 +151,7 @@ std::unique_ptr<Light> CreateDiffuseArea(const ParameterDictionary &p, const Fil
     bool twoSided = p.GetOneBool("twosided", false);
     float power = p.GetOneFloat("power", -1);
     if (power > 0) scale *= power / (Pi * (twoSided ? 2 : 1) * s->Area() * std::max(L.Average(), 1e-9f));
-    return std::make_unique<DiffuseAreaLight>(s, L * scale, twoSided);
+    return std::make_unique<DiffuseAreaLight>(s, Emission(p, "L", scale), twoSided);
 }
 
 const LightSourceType kLights[] = {

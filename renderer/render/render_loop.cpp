@@ -48,6 +48,10 @@ RenderStats RenderImage(const RenderScene &scene, Film &film, int threads, bool 
             for (int x = x0; x < x1; ++x)
                 for (int i = 0; i < spp; ++i) {
                     sampler.StartPixelSample({x, y}, i);
+                    // The path's wavelengths first, as pbrt-v4 draws them.
+                    const float lu = sampler.Get1D();
+                    SampledWavelengths lambda =
+                        scene.RgbBasis() ? SampledWavelengths::RGB() : SampledWavelengths::SampleVisibleHero(lu);
                     FilterSample fs = scene.GetFilter().Sample(sampler.GetPixel2D());
                     CameraSample cs{Point2f(x + 0.5f + fs.p.x, y + 0.5f + fs.p.y), sampler.Get2D()};
                     ++ts.samples;
@@ -56,13 +60,13 @@ RenderStats RenderImage(const RenderScene &scene, Film &film, int threads, bool 
                         film.AddSample(x, y, RGB(0.f), fs.weight);
                         continue;
                     }
-                    RGB L = PathLi(scene, ray->ray, sampler, *ts.scratch, ts.rays) * ray->weight;
+                    SampledSpectrum Ls = PathLi(scene, ray->ray, lambda, sampler, *ts.scratch, ts.rays) * ray->weight;
                     ts.scratch->Reset();
-                    if (!L.IsFinite()) {
+                    if (!Ls.IsFinite()) {
                         ++ts.nonFinite;
                         continue;
                     }
-                    L = sensor.Apply(L);
+                    RGB L = sensor.ToRGB(Ls, lambda);
                     float m = L.MaxComponent();
                     if (m > maxComponent) L *= maxComponent / m;
                     film.AddSample(x, y, L, fs.weight);

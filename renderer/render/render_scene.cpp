@@ -122,6 +122,7 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
                                resolution_, filmDiagonal, desc.searchDirectory);
     });
     Collect(errors, desc.sampler.loc, [&] { MakeSampler(desc, options.spp, options.seed); });
+    rgbBasis_ = options.rgbBasis;
     Collect(errors, desc.filter.loc,
             [&] { filter_ = CreateFilter(desc.filter.type, desc.filter.params, desc.filter.loc); });
     Collect(errors, desc.integrator.loc, [&] {

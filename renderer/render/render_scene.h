@@ -36,6 +36,10 @@ struct RenderOptions {
     std::optional<Point2i> resolution;
     std::string output;  // overrides Film "filename"
     bool quiet = false;
+    // Transport in the RGB basis (core/sampled_spectrum.h) instead of sampled wavelengths: the
+    // integrator's arithmetic without spectral noise and linear in the scene's RGB (the
+    // analytic tests; `bendrt compare --rgb-basis`).
+    bool rgbBasis = false;
 };
 
 // Throws a UserError naming `option` unless the NDC crop window x0 x1 y0 y1 lies in [0, 1] with
@@ -77,6 +81,7 @@ class RenderScene {
     const std::vector<const Light *> &InfiniteLights() const { return infiniteLights_; }
     size_t NumLights() const { return lights_.size(); }
 
+    bool RgbBasis() const { return rgbBasis_; }
     const EmbreeAccel &Accel() const { return accel_; }
     // A material made with MakeNamedMaterial, or nullptr; NamedMaterials() lists the names.
     const Material *FindNamedMaterial(const std::string &name) const;
@@ -211,6 +216,7 @@ class RenderScene {
     std::map<std::string, uint64_t> maskVersions_;                   // bumped by SetMask
     std::array<float, 4> filmCrop_{0, 1, 0, 1};                      // the Film's own cropwindow
     int spp_ = 0, seed_ = -1;                                        // the sampler's overrides
+    bool rgbBasis_ = false;                                          // RenderOptions::rgbBasis
 };
 
 }  // namespace bendrt
