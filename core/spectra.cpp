@@ -99,21 +99,6 @@ SampledSpectrum LiftRGB(const RGB &rgb, SpectrumKind kind, const SampledWaveleng
 }
 
 namespace {
-// Sellmeier's equation n^2 = 1 + sum B_i l^2 / (l^2 - C_i), l in micrometres.
-class SellmeierSpectrum final : public Spectrum {
-  public:
-    SellmeierSpectrum(std::array<double, 3> B, std::array<double, 3> C) : B_(B), C_(C) {}
-    float operator()(float lambdaNm) const override {
-        double l2 = double(lambdaNm) * lambdaNm * 1e-6, n2 = 1;
-        for (int i = 0; i < 3; ++i) n2 += B_[size_t(i)] * l2 / (l2 - C_[size_t(i)]);
-        return float(std::sqrt(n2));
-    }
-    float MaxValue() const override { return (*this)(kLambdaMin); }
-
-  private:
-    std::array<double, 3> B_, C_;
-};
-
 class FunctionSpectrum final : public Spectrum {
   public:
     FunctionSpectrum(float (*f)(float), float scale) : f_(f), scale_(scale) {}
@@ -131,9 +116,7 @@ class FunctionSpectrum final : public Spectrum {
 }  // namespace
 
 std::shared_ptr<const Spectrum> NamedSpectrum(const std::string &name) {
-    if (name == "glass-BK7")  // Schott N-BK7
-        return std::make_shared<SellmeierSpectrum>(std::array<double, 3>{1.03961212, 0.231792344, 1.01046945},
-                                                   std::array<double, 3>{0.00600069867, 0.0200179144, 103.560653});
+    if (auto measured = MeasuredNamedSpectrum(name)) return measured;
     if (name == "stdillum-D65") {
         FunctionSpectrum d65(&CieD65, 1);
         return std::make_shared<FunctionSpectrum>(&CieD65, float(1 / SpectrumToY(d65)));

@@ -124,10 +124,12 @@ struct SpectralValue {
     }
 };
 
-// pbrt-v4's named spectra that bendrt has spectral data for (the D65 and A illuminants, and
-// glass-BK7 from its Sellmeier equation); nullptr for the others, whose RGB (NamedSpectrumRGB)
-// is lifted instead.
+// pbrt-v4's named spectra that bendrt has spectral data for: the D65 and A illuminants, the
+// metals Ag, Al, Au, Cu (eta, k) and the seven glasses; nullptr for the others (metal-CuZn,
+// the other illuminants), whose RGB (NamedSpectrumRGB) is lifted instead.
 std::shared_ptr<const Spectrum> NamedSpectrum(const std::string &name);
+// The measured tables among them (core/named_spectra_data.cpp).
+std::shared_ptr<const Spectrum> MeasuredNamedSpectrum(const std::string &name);
 
 // The table of a colour space (only sRGB has one: other spaces are an error where used).
 const RGBToSpectrumTable &SpectrumTableOf(const RGBColorSpace &cs);

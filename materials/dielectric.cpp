@@ -13,7 +13,7 @@ A glass-like interface: smooth (specular reflection and refraction chosen by Fre
 
 | parameter | type | default | meaning |
 |---|---|---|---|
-| `eta` | float, spectrum or named spectrum | 1.5 | index of refraction inside / outside; a spectrum is averaged (no dispersion) |
+| `eta` | float, spectrum or named spectrum | 1.5 | index of refraction inside / outside; a spectrum that varies with wavelength disperses (pbrt-v4: the path keeps its hero wavelength only) |
 | `roughness` | float texture or float | 0 | sets both `uroughness` and `vroughness` |
 | `uroughness` | float texture or float | `roughness` | along the tangent dP/du |
 | `vroughness` | float texture or float | `roughness` | along the bitangent |
@@ -25,9 +25,17 @@ A glass-like interface: smooth (specular reflection and refraction chosen by Fre
 namespace {
 class DielectricMaterial final : public Material {
   public:
-    DielectricMaterial(float eta, MicrofacetRoughness roughness) : eta_(eta), roughness_(std::move(roughness)) {}
+    // `spectralEta`, where the file gave a spectrum, is used at the path's hero wavelength.
+    DielectricMaterial(float eta, std::shared_ptr<const Spectrum> spectralEta, MicrofacetRoughness roughness)
+        : eta_(eta), spectralEta_(std::move(spectralEta)), roughness_(std::move(roughness)) {}
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
-        return scratch.Alloc<DielectricBxDF>(eta_, roughness_.Evaluate(ctx.tex));
+        float eta = eta_;
+        if (spectralEta_ && !ctx.lambda.IsRGB()) {
+            // Dispersion: refraction separates the wavelengths, so only the hero one goes on.
+            eta = (*spectralEta_)(ctx.lambda[0]);
+            ctx.lambda.TerminateSecondary();
+        }
+        return scratch.Alloc<DielectricBxDF>(eta, roughness_.Evaluate(ctx.tex));
     }
     std::string ToString() const override {
         std::ostringstream s;
@@ -37,13 +45,21 @@ class DielectricMaterial final : public Material {
 
   private:
     float eta_;
+    std::shared_ptr<const Spectrum> spectralEta_;
     MicrofacetRoughness roughness_;
 };
 
 }  // namespace
 
 std::shared_ptr<Material> CreateDielectricMaterial(const MaterialCreateContext &ctx) {
-    return std::make_shared<DielectricMaterial>(GetScalarIOR(ctx.params, "eta", 1.5f),
+    std::shared_ptr<const Spectrum> spectral;
+    if (const ParsedParameter *p = ctx.params.Find("eta"); p && p->type == "spectrum") {
+        spectral = ctx.params.GetOneSpectrum("eta");
+        // A constant spectrum is no dispersion (pbrt-v4 tests for ConstantSpectrum the same way).
+        if (spectral && spectral->MaxValue() == (*spectral)(550.f) && (*spectral)(400.f) == (*spectral)(700.f))
+            spectral = nullptr;
+    }
+    return std::make_shared<DielectricMaterial>(GetScalarIOR(ctx.params, "eta", 1.5f), std::move(spectral),
                                                 GetMicrofacetRoughness(ctx.params, "", ctx.textures));
 }
 
