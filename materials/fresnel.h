@@ -24,15 +24,25 @@ inline float FrDielectric(float cosTheta_i, float eta) {
     return (Sqr(r_parl) + Sqr(r_perp)) / 2;
 }
 
+// The complex arithmetic is written out: std::complex's division and square root follow C99
+// Annex G (infinities, NaNs, rescaling) at several times the cost, and a conductor evaluates
+// this per wavelength at every vertex. |a / b|^2 = |a|^2 / |b|^2 needs no division at all.
 inline float FrComplex(float cosTheta_i, std::complex<float> eta) {
-    using C = std::complex<float>;
-    cosTheta_i = std::clamp(cosTheta_i, 0.f, 1.f);
-    float sin2Theta_i = 1 - Sqr(cosTheta_i);
-    C sin2Theta_t = sin2Theta_i / (eta * eta);
-    C cosTheta_t = std::sqrt(C(1) - sin2Theta_t);
-    C r_parl = (eta * cosTheta_i - cosTheta_t) / (eta * cosTheta_i + cosTheta_t);
-    C r_perp = (cosTheta_i - eta * cosTheta_t) / (cosTheta_i + eta * cosTheta_t);
-    return (std::norm(r_parl) + std::norm(r_perp)) / 2;
+    const float c = std::clamp(cosTheta_i, 0.f, 1.f), sin2Theta_i = 1 - Sqr(c);
+    const float er = eta.real(), ei = eta.imag();
+    // sin^2(theta_t) = sin^2(theta_i) / eta^2
+    const float e2r = er * er - ei * ei, e2i = 2 * er * ei, e2n = e2r * e2r + e2i * e2i;
+    const float sr = sin2Theta_i * e2r / e2n, si = -sin2Theta_i * e2i / e2n;
+    // cos(theta_t) = sqrt(1 - sin^2(theta_t)), the principal root
+    const float ur = 1 - sr, ui = -si, mod = std::sqrt(ur * ur + ui * ui);
+    const float tr = std::sqrt(std::max(0.f, (mod + ur) / 2)), ti = std::copysign(std::sqrt(std::max(0.f, (mod - ur) / 2)), ui);
+    // r_parl = (eta c - t) / (eta c + t), r_perp = (c - eta t) / (c + eta t)
+    const float ecr = er * c, eci = ei * c;
+    const float etr = er * tr - ei * ti, eti = er * ti + ei * tr;
+    auto norm = [](float a, float b) { return a * a + b * b; };
+    const float parl = norm(ecr - tr, eci - ti) / norm(ecr + tr, eci + ti);
+    const float perp = norm(c - etr, -eti) / norm(c + etr, eti);
+    return (parl + perp) / 2;
 }
 
 inline SampledSpectrum FrComplex(float cosTheta_i, const SampledSpectrum &eta, const SampledSpectrum &k) {

@@ -251,3 +251,24 @@ TEST(Chi2Harness, RejectsAWrongPdf) {
 
 }  // namespace
 }  // namespace bendrt
+
+namespace bendrt {
+namespace {
+// The conductor Fresnel term written out in real arithmetic against std::complex's evaluation of
+// the same formula, and at normal incidence against ((n-1)^2 + k^2) / ((n+1)^2 + k^2).
+TEST(Fresnel, ConductorMatchesTheComplexFormulaAndNormalIncidence) {
+    using C = std::complex<double>;
+    for (auto [n, k] : {std::pair{0.143, 3.98}, {0.2, 2.4}, {1.5, 0.0}, {1.1, 0.3}, {2.4, 1e-4}})
+        for (double cosI : {1.0, 0.9, 0.6, 0.3, 0.05, 0.0}) {
+            C eta(n, k);
+            double sin2I = 1 - cosI * cosI;
+            C cosT = std::sqrt(1.0 - sin2I / (eta * eta));
+            double ref = (std::norm((eta * cosI - cosT) / (eta * cosI + cosT)) +
+                          std::norm((cosI - eta * cosT) / (cosI + eta * cosT))) / 2;
+            EXPECT_NEAR(FrComplex(float(cosI), std::complex<float>(float(n), float(k))), ref, 2e-5) << n << " " << k << " " << cosI;
+        }
+    double n = 0.143, k = 3.98;
+    EXPECT_NEAR(FrComplex(1.f, std::complex<float>(float(n), float(k))), (Sqr(n - 1) + k * k) / (Sqr(n + 1) + k * k), 1e-6);
+}
+}  // namespace
+}  // namespace bendrt

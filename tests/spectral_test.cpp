@@ -9,6 +9,9 @@
 #include "core/color_space.h"
 #include "core/rng.h"
 #include "core/spectra.h"
+#include "materials/material_registry.h"
+#include "renderer/scene/parser.h"
+#include "tests/test_util.h"
 
 namespace bendrt {
 namespace {
@@ -164,6 +167,79 @@ TEST(SampledWavelengths, MonteCarloXyzConvergesToTheProjection) {
         }
     }
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(sum[c] / n / CieYIntegral(), exact[size_t(c)], 2e-3 * exact[1]) << c;
+}
+
+}  // namespace
+}  // namespace bendrt
+
+namespace bendrt {
+namespace {
+
+// A white diffuse plane seen head-on, lit by a distant light of the given spectrum.
+RGB LitPlane(const std::string &light) {
+    test::CaptureDiagnostics quiet;
+    auto img = test::RenderSceneText("LookAt 0 0 5 0 0 0 0 1 0\nCamera \"orthographic\"\nSampler \"halton\" "
+                                     "\"integer pixelsamples\" 64\nFilm \"rgb\" \"integer xresolution\" 16 "
+                                     "\"integer yresolution\" 16\nWorldBegin\nLightSource \"distant\" \"point3 from\" "
+                                     "[0 0 1] \"point3 to\" [0 0 0] " + light +
+                                     "\nMaterial \"diffuse\" \"rgb reflectance\" [1 1 1]\n"
+                                     "Shape \"trianglemesh\" \"integer indices\" [0 1 2 0 2 3] \"point3 P\" "
+                                     "[-9 -9 0 9 -9 0 9 9 0 -9 9 0]\n");
+    return img.Mean(0, 0, 16, 16);
+}
+
+TEST(SpectralRender, RgbWhiteIsNeutralAndABlackbodyIsWarmAtLuminanceOne) {
+    // pbrt-v4: "rgb L" [1 1 1] is the colour space's illuminant (D65): neutral in sRGB; a white
+    // Lambertian plane under a unit distant light reads 1 / pi.
+    RGB white = LitPlane("\"rgb L\" [1 1 1]");
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(white[c], InvPi, 0.01f * InvPi) << c;
+    // A 3000 K blackbody is normalised to luminance 1 and keeps its colour (no white division):
+    // its sRGB is that of Planck's spectrum, red over blue by ~2.6 (CIE 1931, D65 white).
+    RGB warm = LitPlane("\"blackbody L\" [3000]");
+    EXPECT_NEAR(warm.Luminance(), InvPi, 0.01f * InvPi);
+    auto xyz = SpectrumToXYZ(BlackbodySpectrum(3000));
+    RGB expected = RGBColorSpace::SRGB().ToRGB(xyz) * float(InvPi / xyz[1]);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(warm[c], expected[c], 0.015f * expected.MaxComponent()) << c;
+    EXPECT_GT(warm.r, 2 * warm.b);
+}
+
+TEST(SpectralRender, AGlassWithSpectralEtaDispersesOnTheHeroWavelength) {
+    NamedTextures textures;
+    std::string dir = ".";
+    ParameterDictionary params = ParseParameterList("\"spectrum eta\" \"glass-BK7\"", "m");
+    auto glass = CreateMaterial("dielectric", MaterialCreateContext{params, FileLoc{}, textures, dir});
+    ScratchBuffer scratch;
+    MaterialEvalContext ctx{TextureEvalContext{}, Vector3f(0, 0, 1), Frame()};
+    ctx.lambda = SampledWavelengths::SampleVisibleHero(0.3f);
+    const float hero = ctx.lambda[0];
+    const BxDF *bxdf = glass->GetBxDF(ctx, scratch);
+    ASSERT_TRUE(bxdf);
+    EXPECT_TRUE(ctx.lambda.SecondaryTerminated());
+    EXPECT_EQ(ctx.lambda[0], hero);
+    // The refracted direction follows BK7's index at the hero wavelength (Snell at 30 degrees).
+    Vector3f wo(0.5f, 0, std::sqrt(0.75f));
+    auto s = bxdf->Sample_f(wo, 0.99f, {0.5f, 0.5f});  // uc near 1: the transmitted lobe
+    ASSERT_TRUE(s && s->transmission);
+    float n = (*NamedSpectrum("glass-BK7"))(hero);
+    EXPECT_NEAR(std::sqrt(s->wi.x * s->wi.x + s->wi.y * s->wi.y), 0.5f / n, 1e-5f);
+    // A constant eta does not disperse; the RGB basis never does.
+    ParameterDictionary constant = ParseParameterList("\"float eta\" 1.5", "m");
+    auto plain = CreateMaterial("dielectric", MaterialCreateContext{constant, FileLoc{}, textures, dir});
+    MaterialEvalContext ctx2{TextureEvalContext{}, Vector3f(0, 0, 1), Frame()};
+    ctx2.lambda = SampledWavelengths::SampleVisibleHero(0.3f);
+    plain->GetBxDF(ctx2, scratch);
+    EXPECT_FALSE(ctx2.lambda.SecondaryTerminated());
+}
+
+TEST(NamedSpectra, MetalsReproducePbrtsRgbOfGold) {
+    // The RGB projection bendrt used before spectra (metal-Au-eta at 650/550/450 nm) against the
+    // tabulated spectrum at those wavelengths.
+    auto eta = NamedSpectrum("metal-Au-eta"), k = NamedSpectrum("metal-Au-k");
+    ASSERT_TRUE(eta && k);
+    EXPECT_NEAR((*eta)(650), 0.166f, 0.01f);
+    EXPECT_NEAR((*k)(650), 3.15f, 0.05f);
+    EXPECT_NEAR((*eta)(450), 1.50f, 0.02f);
+    EXPECT_EQ(NamedSpectrum("metal-CuZn-eta"), nullptr);  // no data: its RGB is lifted
 }
 
 }  // namespace
