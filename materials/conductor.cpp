@@ -9,8 +9,8 @@
 namespace bendrt {
 
 const char kConductorDoc[] = R"doc(### `conductor`
-Metal: Trowbridge-Reitz (GGX) microfacets with the complex Fresnel term per RGB channel, a
-perfect mirror when the roughness is (effectively) zero. Visible-normal sampling.
+Metal: Trowbridge-Reitz (GGX) microfacets with the complex Fresnel term at each of the path's
+wavelengths, a perfect mirror when the roughness is (effectively) zero. Visible-normal sampling.
 
 | parameter | type | default | meaning |
 |---|---|---|---|
@@ -22,7 +22,7 @@ perfect mirror when the roughness is (effectively) zero. Visible-normal sampling
 | `vroughness` | float texture or float | `roughness` | along the bitangent |
 | `remaproughness` | bool | true | alpha = sqrt(roughness), as pbrt-v4 |
 
-Named spectra: `metal-{Ag,Al,Au,Cu,CuZn}-{eta,k}`.
+Named spectra: `metal-{Ag,Al,Au,Cu}-{eta,k}` (measured tables), `metal-CuZn-{eta,k}` (RGB, lifted).
 
     Material "conductor" "spectrum eta" "metal-Au-eta" "spectrum k" "metal-Au-k" "float roughness" 0.05
 )doc";

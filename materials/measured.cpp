@@ -11,7 +11,8 @@ const char kMeasuredDoc[] = R"doc(### `measured`
 A measured isotropic or anisotropic BRDF in the tabulated format of Dupuy & Jakob, "An Adaptive
 Parameterization for Efficient Material Acquisition and Rendering" (SIGGRAPH Asia 2018): the
 `.bsdf` files of the RGL material database (rgl.epfl.ch/materials), as pbrt-v4 reads them.
-Spectral data is projected to linear RGB when the file is loaded; files are cached, so a scene
+Spectral data is projected to linear RGB when the file is loaded (and lifted back to the path's
+wavelengths per evaluation); files are cached, so a scene
 may name one many times. Reflection only, two-sided; importance sampling follows the data's own
 luminance-weighted warp.
 
