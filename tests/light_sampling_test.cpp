@@ -198,7 +198,7 @@ TEST(PathIntegrator, DiskAndDistantLightVarianceIsTheQuadratureOfItsEstimators) 
     const int n = 400000;
     double sum = 0, sum2 = 0;
     for (int i = 0; i < n; ++i) {
-        sampler.StartPixelSample(Point2i(0, 0), i, 0);
+        sampler.StartPixelSample(Point2i{0, 0}, i, 0);
         // The RGB basis: the scene is grey, so every channel is the quadrature's value.
         SampledWavelengths lambda = SampledWavelengths::RGB();
         RGB Lo = ToRGB(PathLi(scene, Ray(from, Normalize(Point3f(0, 0, 0) - from)), lambda, sampler, scratch, counter));
