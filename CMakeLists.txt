@@ -117,7 +117,9 @@ add_custom_command(OUTPUT ${SRGB_SPECTRUM_TABLE}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/generated
     COMMAND bendrt_make_rgb_spectrum_tables ${SRGB_SPECTRUM_TABLE}
     DEPENDS bendrt_make_rgb_spectrum_tables COMMENT "Fitting the sRGB-to-spectrum table")
-file(WRITE ${CMAKE_BINARY_DIR}/generated/rgb_spectrum_tables.S
+# file(CONFIGURE) rewrites the file only when its text changes, so a re-configure (every
+# scripts/build.sh) does not rebuild the core library and re-bake the assets.
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/rgb_spectrum_tables.S CONTENT
 "    .section .rodata
     .balign 16
     .global bendrt_srgb_spectrum_table
@@ -126,7 +128,7 @@ bendrt_srgb_spectrum_table:
     .global bendrt_srgb_spectrum_table_end
 bendrt_srgb_spectrum_table_end:
     .section .note.GNU-stack,\"\",@progbits
-")
+" @ONLY)
 set_source_files_properties(${CMAKE_BINARY_DIR}/generated/rgb_spectrum_tables.S PROPERTIES OBJECT_DEPENDS ${SRGB_SPECTRUM_TABLE})
 target_sources(bendrt_core PRIVATE ${CMAKE_BINARY_DIR}/generated/rgb_spectrum_tables.S)
 
