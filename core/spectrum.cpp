@@ -1,41 +1,25 @@
 #include "core/spectrum.h"
 
-#include "core/spectra.h"
-
+#include <array>
 #include <cmath>
 #include <map>
 #include <stdexcept>
 
+#include "core/spectra.h"
+
 namespace bendrt {
 
 namespace {
-// Multi-lobe Gaussian fit to the CIE 1931 colour matching functions
-// (Wyman, Sloan and Shirley, JCGT 2013); accurate to a few per mille for our purposes.
-double Lobe(double l, double mu, double s1, double s2) {
-    double t = (l - mu) / (l < mu ? s1 : s2);
-    return std::exp(-0.5 * t * t);
-}
-void CIE(double l, double *x, double *y, double *z) {
-    *x = 1.056 * Lobe(l, 599.8, 37.9, 31.0) + 0.362 * Lobe(l, 442.0, 16.0, 26.7) -
-         0.065 * Lobe(l, 501.1, 20.4, 26.2);
-    *y = 0.821 * Lobe(l, 568.8, 46.9, 40.5) + 0.286 * Lobe(l, 530.9, 16.3, 31.1);
-    *z = 1.217 * Lobe(l, 437.0, 11.8, 36.0) + 0.681 * Lobe(l, 459.0, 26.0, 13.8);
-}
-RGB XYZToLinearSRGB(double X, double Y, double Z) {
-    return {float(3.2404542 * X - 1.5371385 * Y - 0.4985314 * Z),
-            float(-0.9692660 * X + 1.8760108 * Y + 0.0415560 * Z),
-            float(0.0556434 * X - 0.2040259 * Y + 1.0572252 * Z)};
-}
+// Linear sRGB of a spectrum given as a function of nm: the CIE 1931 observer (core/cie_data), 1 nm sums.
 template <typename F> RGB Project(F spectrum) {
-    double X = 0, Y = 0, Z = 0;
-    for (double l = 360; l <= 830; l += 1) {
-        double x, y, z, s = spectrum(l);
-        CIE(l, &x, &y, &z);
-        X += s * x;
-        Y += s * y;
-        Z += s * z;
+    std::array<double, 3> xyz{0, 0, 0};
+    for (int l = int(kLambdaMin); l <= int(kLambdaMax); ++l) {
+        double s = spectrum(double(l));
+        xyz[0] += s * CieX(float(l));
+        xyz[1] += s * CieY(float(l));
+        xyz[2] += s * CieZ(float(l));
     }
-    return XYZToLinearSRGB(X, Y, Z);
+    return RGBColorSpace::SRGB().ToRGB(xyz);
 }
 RGB WhiteRGB() {
     static const RGB w = Project([](double) { return 1.0; });

@@ -1,5 +1,6 @@
-// Conversions from pbrt-v4's spectral parameter forms to our linear-RGB working space.
-// bendrt renders in RGB; spectra are projected once at load time.
+// The linear sRGB that stands for each of pbrt-v4's spectral parameter forms. Renders use the
+// spectra themselves (core/spectra.h); these RGB values serve the RGB basis (BSDF tools,
+// bakers), light selection by power, and parameters read as RGB.
 #pragma once
 #include <optional>
 #include <span>
