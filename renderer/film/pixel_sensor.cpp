@@ -10,13 +10,8 @@ namespace bendrt {
 
 namespace {
 using Mat3 = Matrix3d;
-// Linear Rec. 709 / sRGB (D65) and Bradford's cone space (the matrices pbrt-v4 uses).
-const Mat3 kXYZFromRGB{0.4123908, 0.3575843, 0.1804808, 0.2126390, 0.7151687,
-                       0.0721923, 0.0193308, 0.1191948, 0.9505322};
-const Mat3 kRGBFromXYZ{3.2409699, -1.5373832, -0.4986108, -0.9692436, 1.8759675,
-                       0.0415551, 0.0556301,  -0.2039770, 1.0569715};
+// Bradford's cone space (the matrix pbrt-v4 uses).
 const Mat3 kLMSFromXYZ{0.8951, 0.2664, -0.1614, -0.7502, 1.7135, 0.0367, 0.0389, -0.0685, 1.0296};
-const Mat3 kXYZFromLMS{0.986993, -0.147054, 0.159963, 0.432305, 0.51836, 0.0492912, -0.00852866, 0.0400428, 0.968487};
 
 std::array<double, 3> XYZFromxy(double x, double y) { return {x / y, 1, (1 - x - y) / y}; }
 }  // namespace
@@ -66,10 +61,13 @@ PixelSensor CreatePixelSensor(const ParameterDictionary &film, float exposureTim
     if (whiteBalance < 0) throw UserError(film.Find("whitebalance")->loc, "\"whitebalance\": must not be negative");
     (void)loc;
     if (whiteBalance == 0) return s;
+    // From the illuminant's white to the output's: sRGB's, the XYZ of RGB (1, 1, 1).
+    const RGBColorSpace &cs = RGBColorSpace::SRGB();
     auto [sx, sy] = IlluminantChromaticity(whiteBalance);
-    auto src = Apply(kLMSFromXYZ, XYZFromxy(sx, sy)), dst = Apply(kLMSFromXYZ, XYZFromxy(0.3127, 0.3290));
+    auto src = Apply(kLMSFromXYZ, XYZFromxy(sx, sy)), dst = Apply(kLMSFromXYZ, cs.ToXYZ(RGB(1.f)));
     Mat3 diag{dst[0] / src[0], 0, 0, 0, dst[1] / src[1], 0, 0, 0, dst[2] / src[2]};
-    Mat3 m = Multiply(kRGBFromXYZ, Multiply(kXYZFromLMS, Multiply(diag, Multiply(kLMSFromXYZ, kXYZFromRGB))));
+    Mat3 m = Multiply(cs.RGBFromXYZ(),
+                      Multiply(Inverse(kLMSFromXYZ), Multiply(diag, Multiply(kLMSFromXYZ, cs.XYZFromRGB()))));
     for (int i = 0; i < 9; ++i) s.balance[size_t(i)] = float(m[size_t(i)]);
     return s;
 }
