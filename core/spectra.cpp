@@ -54,18 +54,22 @@ const RGBToSpectrumTable &SpectrumTableOf(const RGBColorSpace &cs) {
 
 RGBAlbedoSpectrum::RGBAlbedoSpectrum(const RGBColorSpace &cs, const RGB &rgb) : rsp_(SpectrumTableOf(cs)(rgb)) {}
 
+namespace {
+// An unbounded colour as scale x albedo: twice the largest component maps it to a half-bright
+// albedo, where the table's spectra are smoothest (pbrt-v4). Negative components count as 0.
+void HalfBrightAlbedo(const RGBColorSpace &cs, const RGB &rgb, float *scale, RGBSigmoidPolynomial *rsp) {
+    RGB c = ClampZero(rgb);
+    *scale = 2 * std::max({c.r, c.g, c.b});
+    *rsp = SpectrumTableOf(cs)(*scale > 0 ? c / *scale : RGB(0.f));
+}
+}  // namespace
+
 RGBUnboundedSpectrum::RGBUnboundedSpectrum(const RGBColorSpace &cs, const RGB &rgb) {
-    // Twice the largest component maps the colour to a half-bright albedo, where the table's
-    // spectra are smoothest (pbrt-v4).
-    float m = std::max({rgb.r, rgb.g, rgb.b});
-    scale_ = 2 * m;
-    rsp_ = SpectrumTableOf(cs)(scale_ > 0 ? rgb / scale_ : RGB(0.f));
+    HalfBrightAlbedo(cs, rgb, &scale_, &rsp_);
 }
 
 RGBIlluminantSpectrum::RGBIlluminantSpectrum(const RGBColorSpace &cs, const RGB &rgb) : cs_(&cs) {
-    float m = std::max({rgb.r, rgb.g, rgb.b});
-    scale_ = 2 * m;
-    rsp_ = SpectrumTableOf(cs)(scale_ > 0 ? rgb / scale_ : RGB(0.f));
+    HalfBrightAlbedo(cs, rgb, &scale_, &rsp_);
 }
 
 float RGBIlluminantSpectrum::MaxValue() const {
@@ -80,22 +84,12 @@ SampledSpectrum LiftRGB(const RGB &rgb, SpectrumKind kind, const SampledWaveleng
         return FromRGB(RGB(std::clamp(rgb.r, 0.f, 1.f), std::clamp(rgb.g, 0.f, 1.f), std::clamp(rgb.b, 0.f, 1.f)));
     }
     const RGBColorSpace &cs = RGBColorSpace::SRGB();
-    const RGBToSpectrumTable &table = RGBToSpectrumTable::SRGB();
-    SampledSpectrum s;
-    if (kind == SpectrumKind::Albedo) {
-        RGBSigmoidPolynomial p = table(rgb);
-        for (int i = 0; i < kSpectrumSamples; ++i) s[i] = p(lambda[i]);
-        return s;
+    switch (kind) {
+    case SpectrumKind::Albedo: return RGBAlbedoSpectrum(cs, rgb).Sample(lambda);
+    case SpectrumKind::Unbounded: return RGBUnboundedSpectrum(cs, rgb).Sample(lambda);
+    case SpectrumKind::Illuminant: return RGBIlluminantSpectrum(cs, rgb).Sample(lambda);
     }
-    RGB c = ClampZero(rgb);
-    float m = std::max({c.r, c.g, c.b});
-    if (m == 0) return s;
-    RGBSigmoidPolynomial p = table(c / (2 * m));
-    for (int i = 0; i < kSpectrumSamples; ++i) {
-        s[i] = 2 * m * p(lambda[i]);
-        if (kind == SpectrumKind::Illuminant) s[i] *= float(cs.Illuminant(lambda[i]));
-    }
-    return s;
+    return SampledSpectrum(0.f);
 }
 
 namespace {
