@@ -64,7 +64,7 @@ target_link_libraries(bendrt_platform PUBLIC ${CMAKE_DL_LIBS})
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
 add_library(bendrt_core STATIC ${CORE_SOURCES})
 target_include_directories(bendrt_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(bendrt_core PUBLIC bendrt_platform ZLIB::ZLIB OpenEXR::OpenEXR PNG::PNG)
+target_link_libraries(bendrt_core PUBLIC bendrt_platform ZLIB::ZLIB OpenEXR::OpenEXR PNG::PNG Eigen3::Eigen)
 # The modules the binary links directly; the rest of OpenCV (optflow, ximgproc, quality, shape,
 # video, videoio, imgcodecs: ~250 libraries) and OpenImageIO load on demand from libbendrt_heavy.so.
 set(BENDRT_OPENCV_LIGHT opencv_core opencv_imgproc)
@@ -111,7 +111,7 @@ target_precompile_headers(bendrt_renderer PRIVATE ${BENDRT_PCH_STD} <embree3/rtc
 add_executable(bendrt_make_rgb_spectrum_tables tools/make_rgb_spectrum_tables.cpp core/rgb_to_spectrum_fit.cpp
     core/cie_data.cpp core/color_space.cpp)
 target_include_directories(bendrt_make_rgb_spectrum_tables PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(bendrt_make_rgb_spectrum_tables PRIVATE TBB::tbb)
+target_link_libraries(bendrt_make_rgb_spectrum_tables PRIVATE TBB::tbb Eigen3::Eigen)
 set(SRGB_SPECTRUM_TABLE ${CMAKE_BINARY_DIR}/generated/srgb_spectrum_table.bin)
 add_custom_command(OUTPUT ${SRGB_SPECTRUM_TABLE}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/generated

@@ -1,5 +1,7 @@
 #include "core/color_space.h"
 
+#include <Eigen/Dense>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -16,13 +18,12 @@ Matrix3d Multiply(const Matrix3d &a, const Matrix3d &b) {
 }
 
 Matrix3d Inverse(const Matrix3d &m) {
-    const double a = m[0], b = m[1], c = m[2], d = m[3], e = m[4], f = m[5], g = m[6], h = m[7], i = m[8];
-    const double A = e * i - f * h, B = -(d * i - f * g), C = d * h - e * g;
-    const double det = a * A + b * B + c * C;
-    if (det == 0) throw std::invalid_argument("singular colour matrix");
-    return {A / det, -(b * i - c * h) / det, (b * f - c * e) / det,
-            B / det, (a * i - c * g) / det,  -(a * f - c * d) / det,
-            C / det, -(a * h - b * g) / det, (a * e - b * d) / det};
+    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> a(m.data());
+    Eigen::FullPivLU<Eigen::Matrix3d> lu(a);
+    if (!lu.isInvertible()) throw std::invalid_argument("singular colour matrix");
+    Matrix3d r;
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r.data()) = lu.inverse();
+    return r;
 }
 
 std::array<double, 3> Apply(const Matrix3d &m, const std::array<double, 3> &v) {

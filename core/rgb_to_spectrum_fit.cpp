@@ -1,5 +1,7 @@
 // The build-time half of rgb_to_spectrum.h: Gauss-Newton fits of sigmoid polynomials and the
 // whole table. Compiled into the table generator as well as the core library (tests check fits).
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -67,48 +69,25 @@ std::array<double, 3> Residual(const FitTables &f, const std::array<double, 3> &
     return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
 }
 
-// Solves the 3x3 system J x = r by Gaussian elimination with partial pivoting; false if singular.
-bool Solve3(double J[3][3], std::array<double, 3> r, std::array<double, 3> *x) {
-    int p[3] = {0, 1, 2};
-    for (int col = 0; col < 3; ++col) {
-        int best = col;
-        for (int row = col + 1; row < 3; ++row)
-            if (std::abs(J[p[row]][col]) > std::abs(J[p[best]][col])) best = row;
-        std::swap(p[col], p[best]);
-        double piv = J[p[col]][col];
-        if (std::abs(piv) < 1e-15) return false;
-        for (int row = col + 1; row < 3; ++row) {
-            double m = J[p[row]][col] / piv;
-            for (int k = col; k < 3; ++k) J[p[row]][k] -= m * J[p[col]][k];
-            r[size_t(p[row])] -= m * r[size_t(p[col])];
-        }
-    }
-    for (int col = 2; col >= 0; --col) {
-        double s = r[size_t(p[col])];
-        for (int k = col + 1; k < 3; ++k) s -= J[p[col]][k] * (*x)[size_t(k)];
-        (*x)[size_t(col)] = s / J[p[col]][col];
-    }
-    return true;
-}
-
 double Fit(const FitTables &f, const std::array<double, 3> &rgb, std::array<double, 3> *c) {
     double norm = 0;
     for (int it = 0; it < 15; ++it) {
         std::array<double, 3> r = Residual(f, *c, rgb);
         norm = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
         if (norm < 1e-3) break;  // CIELAB units: far below a just-noticeable difference
-        double J[3][3];
+        Eigen::Matrix3d J;
         const double delta = 1e-4;
         for (int i = 0; i < 3; ++i) {
             std::array<double, 3> lo = *c, hi = *c;
             lo[size_t(i)] -= delta;
             hi[size_t(i)] += delta;
             auto r0 = Residual(f, lo, rgb), r1 = Residual(f, hi, rgb);
-            for (int j = 0; j < 3; ++j) J[j][i] = (r1[size_t(j)] - r0[size_t(j)]) / (2 * delta);
+            for (int j = 0; j < 3; ++j) J(j, i) = (r1[size_t(j)] - r0[size_t(j)]) / (2 * delta);
         }
-        std::array<double, 3> x{};
-        if (!Solve3(J, r, &x)) break;
-        for (int i = 0; i < 3; ++i) (*c)[size_t(i)] -= x[size_t(i)];
+        Eigen::FullPivLU<Eigen::Matrix3d> lu(J);
+        if (!lu.isInvertible()) break;
+        const Eigen::Vector3d x = lu.solve(Eigen::Vector3d(r[0], r[1], r[2]));
+        for (int i = 0; i < 3; ++i) (*c)[size_t(i)] -= x(i);
         // Keep the polynomial bounded (pbrt-v4's optimiser does the same): beyond this the
         // sigmoid is a step and the Jacobian vanishes.
         double m = std::max({std::abs((*c)[0]), std::abs((*c)[1]), std::abs((*c)[2])});
