@@ -1,6 +1,7 @@
 #include "renderer/lights/light_sampler.h"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <numeric>
 #include <unordered_map>
@@ -20,15 +21,17 @@ class UniformLightSampler final : public LightSampler {
         size_t i = std::min(size_t(u * lights_.size()), lights_.size() - 1);
         return SampledLight{lights_[i], 1.f / float(lights_.size())};
     }
-    float PMF(const LightSampleContext &, const Light *light) const override {
-        return std::find(lights_.begin(), lights_.end(), light) == lights_.end() ? 0.f : 1.f / float(lights_.size());
+    // Every light the integrator asks about is one of the scene's (pbrt-v4 does not look either).
+    float PMF(const LightSampleContext &, const Light *) const override {
+        return lights_.empty() ? 0.f : 1.f / float(lights_.size());
     }
 
   private:
     std::vector<const Light *> lights_;
 };
 
-// In proportion to each light's total power (uniform when all are zero).
+// In proportion to each light's total power (uniform when all are zero or one is not finite,
+// as degenerate scenes give).
 class PowerLightSampler final : public LightSampler {
   public:
     explicit PowerLightSampler(std::span<const Light *const> lights) : lights_(lights.begin(), lights.end()) {
@@ -38,7 +41,8 @@ class PowerLightSampler final : public LightSampler {
             power.push_back(std::max(0.f, lights_[i]->Power()));
             index_[lights_[i]] = int(i);
         }
-        if (std::accumulate(power.begin(), power.end(), 0.f) == 0) std::fill(power.begin(), power.end(), 1.f);
+        float sum = std::accumulate(power.begin(), power.end(), 0.f);
+        if (!(sum > 0) || !std::isfinite(sum)) std::fill(power.begin(), power.end(), 1.f);
         distribution_ = PiecewiseConstant1D(power);
     }
     std::optional<SampledLight> Sample(const LightSampleContext &, float u) const override {
