@@ -33,7 +33,7 @@ MaskMaterial MaskMaterialFromSvbrdf(const SvbrdfMaps &maps) {
     const TextureStack &s = maps.Stack();
     const int w = s.Width(), h = s.Height();
     const size_t n = size_t(w) * h;
-    MaskMaterial m{TextureStack(w, h, s.MmPerTexel()), {}, {}, {}, {}, 0};
+    MaskMaterial m{TextureStack(w, h, s.MmPerTexel()), {}, {}, {}, {}, 0, {}};
     auto plane = [&](const std::string &name) { return s.Plane(s.FindPlane(name)); };
     auto copy = [&](const std::string &name) {
         auto p = plane(name);
@@ -83,7 +83,7 @@ MaskMaterial MaskMaterialFromSvbrdf(const SvbrdfMaps &maps) {
 MaskMaterial MaskMaterialFromBtf(const DfmfBtf &btf) {
     const int w = btf.Width(), h = btf.Height();
     const size_t n = size_t(w) * h;
-    MaskMaterial m{TextureStack(w, h, btf.MmPerTexel()), {}, "the frontal slice (lit and viewed from the zenith)", {}, {}, 0};
+    MaskMaterial m{TextureStack(w, h, btf.MmPerTexel()), {}, "the frontal slice (lit and viewed from the zenith)", {}, {}, 0, {}};
     // Only the leading components are copied out (a UBO2014-size file has 202 planes of 400^2).
     const bool fmf = btf.File().format == BtfFormat::FMF;
     const std::pair<const char *, uint32_t> take[] = {{"Y", 6}, {"U", 2}, {"V", 2}};
