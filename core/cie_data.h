@@ -1,7 +1,7 @@
 // The CIE tables the spectral renderer is built on: the CIE 1931 2-degree standard observer
 // (x-bar, y-bar, z-bar at 5 nm, 360-830 nm: CIE 015's table, whose 1 nm table is its
-// interpolation) and CIE standard illuminant D65 (5 nm, 300-830 nm). Between the nodes the
-// functions are linear; outside the tables they are zero.
+// interpolation), CIE standard illuminant D65 and the daylight basis S0, S1, S2 (5 nm, 300-830
+// nm). Between the nodes the functions are linear; outside the tables they are zero.
 #pragma once
 #include <span>
 
@@ -16,5 +16,7 @@ float CieZ(float lambdaNm);
 double CieYIntegral();
 // D65's relative spectral power (100 at 560 nm).
 float CieD65(float lambdaNm);
+// The CIE daylight basis function S_i, i = 0, 1, 2.
+float CieDaylightBasis(int i, float lambdaNm);
 
 }  // namespace bendrt

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/camera_responses.h"
+
 namespace bendrt {
 
 PiecewiseLinearSpectrum::PiecewiseLinearSpectrum(std::span<const float> p, bool normalize) {
@@ -115,10 +117,35 @@ std::shared_ptr<const Spectrum> NamedSpectrum(const std::string &name) {
         FunctionSpectrum d65(&CieD65, 1);
         return std::make_shared<FunctionSpectrum>(&CieD65, float(1 / SpectrumToY(d65)));
     }
+    if (name == "stdillum-D50") {
+        auto d50 = CieIlluminantD(5000);
+        return std::make_shared<ScaledSpectrum>(d50, float(1 / SpectrumToY(*d50)));
+    }
+    if (auto camera = CameraResponseNamedSpectrum(name)) return camera;
     if (name == "stdillum-A") {
         return std::make_shared<BlackbodySpectrum>(2856);
     }
     return nullptr;
+}
+
+std::shared_ptr<const Spectrum> CieIlluminantD(float kelvin) {
+    const double cct = double(kelvin) * 1.4388 / 1.4380;
+    if (cct < 4000) return std::make_shared<BlackbodySpectrum>(float(cct));
+    // The daylight locus' chromaticity for this CCT, then the basis weights (CIE 015).
+    const double t = cct, t2 = t * t, t3 = t2 * t;
+    const double x = t <= 7000 ? -4.6070e9 / t3 + 2.9678e6 / t2 + 0.09911e3 / t + 0.244063
+                               : -2.0064e9 / t3 + 1.9018e6 / t2 + 0.24748e3 / t + 0.237040;
+    const double y = -3 * x * x + 2.870 * x - 0.275;
+    const double m = 0.0241 + 0.2562 * x - 0.7341 * y;
+    const double m1 = (-1.3515 - 1.7703 * x + 5.9114 * y) / m, m2 = (0.0300 - 31.4424 * x + 30.0717 * y) / m;
+    std::vector<float> pairs;
+    for (int l = 300; l <= 830; l += 5) {
+        const float fl = float(l);
+        pairs.push_back(fl);
+        pairs.push_back(float((CieDaylightBasis(0, fl) + m1 * CieDaylightBasis(1, fl) + m2 * CieDaylightBasis(2, fl)) /
+                              100));
+    }
+    return std::make_shared<PiecewiseLinearSpectrum>(pairs);
 }
 
 std::array<double, 3> SpectrumToXYZ(const Spectrum &s) {

@@ -124,12 +124,18 @@ struct SpectralValue {
     }
 };
 
-// pbrt-v4's named spectra that bendrt has spectral data for: the D65 and A illuminants, the
-// metals Ag, Al, Au, Cu (eta, k) and the seven glasses; nullptr for the others (metal-CuZn,
+// pbrt-v4's named spectra that bendrt has spectral data for: the D65, D50 and A illuminants, the
+// metals Ag, Al, Au, Cu (eta, k), the seven glasses and the camera sensors' responses; nullptr for the others (metal-CuZn,
 // the other illuminants), whose RGB (NamedSpectrumRGB) is lifted instead.
 std::shared_ptr<const Spectrum> NamedSpectrum(const std::string &name);
 // The measured tables among them (core/named_spectra_data.cpp).
 std::shared_ptr<const Spectrum> MeasuredNamedSpectrum(const std::string &name);
+
+// pbrt-v4's Spectra::D: the CIE D illuminant of correlated colour temperature T (kelvin, after
+// pbrt-v4's correction of T for the revised radiation constant c2, so D(6500) is D65 and D(5000)
+// D50), relative power (S0 + M1 S1 + M2 S2) / 100; below 4000 K, where the CIE daylight locus is
+// undefined, the blackbody of that temperature.
+std::shared_ptr<const Spectrum> CieIlluminantD(float kelvin);
 
 // The table of a colour space (only sRGB has one: other spaces are an error where used).
 const RGBToSpectrumTable &SpectrumTableOf(const RGBColorSpace &cs);

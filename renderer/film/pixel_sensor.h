@@ -1,36 +1,64 @@
-// pbrt-v4's pixel sensor for its default "cie1931" sensor: a path's spectral radiance to XYZ
-// by the CIE 1931 observer (a Monte Carlo estimate over its wavelengths), to linear sRGB, then
-// the imaging ratio (exposure time x ISO / 100, so 1 by default) and white balancing, a von
-// Kries adaptation in Bradford LMS from the white of a CIE illuminant of the given temperature
-// (D series, a blackbody below 4000 K, pbrt-v4's Spectra::D) to the output's D65 white.
+// pbrt-v4's pixel sensor: a path's spectral radiance to the output's linear sRGB. The sensor
+// integrates radiance against its three response curves (a Monte Carlo estimate over the
+// path's wavelengths): the CIE 1931 observer for "cie1931", a camera's measured r, g, b for
+// the others (core/camera_responses). A matrix takes the sensor's triple to XYZ:
+//   - cie1931: a von Kries adaptation in Bradford LMS from the white of the "whitebalance"
+//     illuminant (CIE D of that temperature, a blackbody below 4000 K) to the output's D65
+//     white, or none when "whitebalance" is 0 (its default);
+//   - a camera: the least-squares fit, over the 24 ColorChecker reflectances, of the camera's
+//     responses under the white-balance illuminant (6500 K by default) to the swatches' XYZ
+//     under the output's illuminant, so the fit both colour-corrects and white-balances.
+// Then the imaging ratio: exposure time x ISO / 100 (1 by default).
 #pragma once
 #include <array>
+#include <vector>
 
 #include "core/color.h"
+#include "core/color_space.h"
 #include "core/paramdict.h"
 #include "core/sampled_spectrum.h"
+#include "core/spectra.h"
 
 namespace bendrt {
 
-struct PixelSensor {
-    float imagingRatio = 1;
-    std::array<float, 9> balance{1, 0, 0, 0, 1, 0, 0, 0, 1};  // linear RGB -> linear RGB, row-major
-    RGB Apply(const RGB &c) const {
-        const auto &m = balance;
-        return RGB(m[0] * c.r + m[1] * c.g + m[2] * c.b, m[3] * c.r + m[4] * c.g + m[5] * c.b,
-                   m[6] * c.r + m[7] * c.g + m[8] * c.b) *
-               imagingRatio;
-    }
-    // A sample's value at its wavelengths to output RGB (the RGB basis: the value itself).
+class PixelSensor {
+  public:
+    // The CIE 1931 observer, unbalanced, imaging ratio 1.
+    PixelSensor() : PixelSensor(Cie1931(nullptr, 1)) {}
+    // `whiteIlluminant`: the illuminant balanced to the output's white; nullptr for none.
+    static PixelSensor Cie1931(const Spectrum *whiteIlluminant, float imagingRatio);
+    static PixelSensor Camera(const Spectrum &r, const Spectrum &g, const Spectrum &b,
+                              const Spectrum &whiteIlluminant, float imagingRatio);
+
+    // A sample's value at its wavelengths to output RGB. In the RGB basis the value is already
+    // linear sRGB: only the white balance (as a von Kries adaptation) and the imaging ratio apply.
     RGB ToRGB(const SampledSpectrum &L, const SampledWavelengths &lambda) const;
+
+    // The sensor's triple (its curves' integrals against a spectrum, divided by the y-bar
+    // integral, as the renderer's spectra are normalised) for a whole spectrum; and XYZ from it.
+    std::array<double, 3> SensorResponse(const Spectrum &s) const;
+    const Matrix3d &XYZFromSensor() const { return xyzFromSensor_; }
+    float ImagingRatio() const { return imagingRatio_; }
+
+  private:
+    PixelSensor(std::array<std::vector<float>, 3> curves, const Matrix3d &xyzFromSensor, const Matrix3d &rgbBasis,
+                float imagingRatio);
+    float Curve(int c, float lambda) const;
+
+    std::array<std::vector<float>, 3> curves_;  // 1 nm samples over kLambdaMin..kLambdaMax
+    Matrix3d xyzFromSensor_;
+    std::array<float, 9> outputFromSensor_;     // sensor triple -> linear sRGB, row-major
+    std::array<float, 9> rgbBasisBalance_;      // linear sRGB -> linear sRGB (the RGB basis)
+    float imagingRatio_ = 1;
 };
 
-// From the film's "iso" (100), "whitebalance" (0: none) and "sensor" ("cie1931"; other sensors
-// need their spectral responses, which bendrt lacks: a warning, treated as cie1931 with
-// pbrt-v4's 6500 K default balance), and the camera's shutter interval as the exposure time.
+// From the film's "iso" (100), "whitebalance" (0 for cie1931, 6500 for cameras; 0 is none)
+// and "sensor" ("cie1931" or a camera pbrt-v4 names), and the camera's shutter interval as the
+// exposure time. An unknown sensor is an error at its parameter.
 PixelSensor CreatePixelSensor(const ParameterDictionary &film, float exposureTime, const FileLoc &loc);
 
-// The chromaticity (x, y) of pbrt-v4's illuminant for temperature T (kelvin).
-std::array<double, 2> IlluminantChromaticity(double kelvin);
+// pbrt-v4's WhiteBalance: XYZ to XYZ, a von Kries scaling in Bradford LMS from the source white's
+// chromaticity to the target's.
+Matrix3d WhiteBalance(std::array<double, 2> sourceXy, std::array<double, 2> targetXy);
 
 }  // namespace bendrt
