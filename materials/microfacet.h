@@ -17,19 +17,21 @@ class TrowbridgeReitzDistribution {
     float alphaY() const { return ay_; }
     bool EffectivelySmooth() const { return std::max(ax_, ay_) < 1e-3f; }
 
+    // pbrt-v4's D and Lambda in Cartesian form: for a unit vector, tan^2(theta) cos^2(phi) is
+    // x^2 / z^2 and tan^2(theta) sin^2(phi) is y^2 / z^2, so no sin(theta), cos(phi), sin(phi)
+    // (two square roots and four divisions) are needed. Grazing directions give 0, as in pbrt-v4.
     float D(const Vector3f &wm) const {
-        float tan2Theta = Tan2Theta(wm);
-        if (std::isinf(tan2Theta)) return 0;
-        float cos4Theta = Sqr(Cos2Theta(wm));
-        if (cos4Theta < 1e-16f) return 0;
-        float e = tan2Theta * (Sqr(CosPhi(wm) / ax_) + Sqr(SinPhi(wm) / ay_));
-        return 1 / (Pi * ax_ * ay_ * cos4Theta * Sqr(1 + e));
+        const float z2 = Sqr(wm.z);
+        if (Sqr(z2) < 1e-16f) return 0;
+        const float s = Sqr(wm.x / ax_) + Sqr(wm.y / ay_) + z2;  // cos^2(theta) (1 + e)
+        return 1 / (Pi * ax_ * ay_ * Sqr(s));
     }
     float Lambda(const Vector3f &w) const {
-        float tan2Theta = Tan2Theta(w);
-        if (std::isinf(tan2Theta)) return 0;
-        float alpha2 = Sqr(CosPhi(w) * ax_) + Sqr(SinPhi(w) * ay_);
-        return (std::sqrt(1 + alpha2 * tan2Theta) - 1) / 2;
+        const float z2 = Sqr(w.z);
+        if (z2 == 0) return 0;
+        const float alpha2Tan2Theta = (Sqr(w.x * ax_) + Sqr(w.y * ay_)) / z2;
+        if (std::isinf(alpha2Tan2Theta)) return 0;
+        return (std::sqrt(1 + alpha2Tan2Theta) - 1) / 2;
     }
     float G1(const Vector3f &w) const { return 1 / (1 + Lambda(w)); }
     float G(const Vector3f &wo, const Vector3f &wi) const { return 1 / (1 + Lambda(wo) + Lambda(wi)); }

@@ -272,3 +272,35 @@ TEST(Fresnel, ConductorMatchesTheComplexFormulaAndNormalIncidence) {
 }
 }  // namespace
 }  // namespace bendrt
+
+namespace bendrt {
+namespace {
+
+// Analytic identities of the Trowbridge-Reitz distribution, by quadrature over the hemisphere of
+// microfacet normals: the projected normals cover the macro-surface once (the integral of
+// D cos(theta_m) is 1), and Smith's Lambda is consistent with D (the visible normals'
+// projected area from any w is w's own: the integral of G1(w) max(0, w.wm) D(wm) is cos(theta)).
+TEST(TrowbridgeReitz, ProjectedNormalsAndVisibleNormalsIntegrateToTheirAreas) {
+    const int nTheta = 4000, nPhi = 720;
+    for (auto [ax, ay] : {std::pair{0.3f, 0.3f}, std::pair{0.12f, 0.5f}, std::pair{0.8f, 0.25f}}) {
+        TrowbridgeReitzDistribution d(ax, ay);
+        const Vector3f w = Normalize(Vector3f(std::sin(1.05f) * std::cos(0.5f), std::sin(1.05f) * std::sin(0.5f), std::cos(1.05f)));
+        double projected = 0, visible = 0;
+        for (int i = 0; i < nTheta; ++i) {
+            const double theta = (i + 0.5) * (Pi / 2) / nTheta;
+            for (int j = 0; j < nPhi; ++j) {
+                const double phi = (j + 0.5) * 2 * Pi / nPhi;
+                const Vector3f wm(float(std::sin(theta) * std::cos(phi)), float(std::sin(theta) * std::sin(phi)),
+                                  float(std::cos(theta)));
+                const double dOmega = std::sin(theta) * (Pi / 2 / nTheta) * (2 * Pi / nPhi);
+                projected += d.D(wm) * wm.z * dOmega;
+                visible += d.G1(w) * std::max(0.f, Dot(w, wm)) * d.D(wm) * dOmega;
+            }
+        }
+        EXPECT_NEAR(projected, 1, 2e-3) << ax << " " << ay;
+        EXPECT_NEAR(visible / w.z, 1, 2e-3) << ax << " " << ay;
+    }
+}
+
+}  // namespace
+}  // namespace bendrt

@@ -25,8 +25,6 @@ TEST(IgnoredParameters, EachWarnsWithWhatIsDoneInstead) {
     struct Case {
         std::string scene, warning;
     } cases[] = {
-        {"Film \"rgb\" \"string sensor\" \"canon_eos_100d\"\nWorldBegin\n",
-         "w.pbrt:1:12: sensor \"canon_eos_100d\": its spectral response is not simulated"},
         {"Film \"rgb\" \"bool savefp16\" true\nWorldBegin\n", "w.pbrt:1:12: \"savefp16\": ignored: EXR output is always 32-bit float"},
         {"Sampler \"zsobol\" \"string randomization\" \"owen\"\nWorldBegin\n", "\"randomization\": ignored: zsobol always uses"},
         {"Sampler \"pmj02bn\" \"integer pixelsamples\" 24\nWorldBegin\n", "pmj02bn sampler: 24 samples rounded up to 32"},

@@ -87,21 +87,25 @@ HaltonSampler::HaltonSampler(int spp, Point2i resolution, HaltonRandomization r,
     }
     multInverse_[0] = MultiplicativeInverse(baseScales_[1], baseScales_[0]);
     multInverse_[1] = MultiplicativeInverse(baseScales_[0], baseScales_[1]);
-    if (r == HaltonRandomization::PermuteDigits) {
-        auto perms = std::make_shared<std::vector<std::vector<uint16_t>>>();
-        for (int i = 0; i < kPrimeTableSize; ++i) {
-            const int base = Prime(i), nDigits = DigitCount(base);
-            const uint64_t baseSeed = Hash(base, seed);
-            std::vector<uint16_t> p(size_t(nDigits) * size_t(base));
-            for (int d = 0; d < nDigits; ++d) {
-                uint64_t dseed = MixBits(Hash(d, baseSeed));
-                for (int v = 0; v < base; ++v)
-                    p[size_t(d) * size_t(base) + size_t(v)] = uint16_t(PermutationElement(uint32_t(v), uint32_t(base), uint32_t(dseed)));
-            }
-            perms->push_back(std::move(p));
+    if (r == HaltonRandomization::PermuteDigits) permutations_ = std::make_shared<const DigitPermutations>(seed);
+}
+
+HaltonSampler::DigitPermutations::DigitPermutations(int seed)
+    : seed_(seed), once_(new std::once_flag[kPrimeTableSize]), tables_(kPrimeTableSize) {}
+
+const std::vector<uint16_t> &HaltonSampler::DigitPermutations::For(int dimension) const {
+    std::call_once(once_[dimension], [&] {
+        const int base = Prime(dimension), nDigits = DigitCount(base);
+        const uint64_t baseSeed = Hash(base, seed_);
+        std::vector<uint16_t> p(size_t(nDigits) * size_t(base));
+        for (int d = 0; d < nDigits; ++d) {
+            uint64_t dseed = MixBits(Hash(d, baseSeed));
+            for (int v = 0; v < base; ++v)
+                p[size_t(d) * size_t(base) + size_t(v)] = uint16_t(PermutationElement(uint32_t(v), uint32_t(base), uint32_t(dseed)));
         }
-        permutations_ = perms;
-    }
+        tables_[size_t(dimension)] = std::move(p);
+    });
+    return tables_[size_t(dimension)];
 }
 
 void HaltonSampler::StartPixelSample(Point2i p, int sampleIndex, int dimension) {
@@ -127,10 +131,13 @@ float HaltonSampler::SampleDimension(int dimension) const {
     switch (randomization_) {
     case HaltonRandomization::None: return RadicalInverse(dimension, haltonIndex_);
     case HaltonRandomization::PermuteDigits: {
-        const auto &perm = (*permutations_)[size_t(dimension)];
+        const uint16_t *perm = permutations_->For(dimension).data();
+        // Every digit (zeros above the index's own included) is permuted, as pbrt-v4 does. The
+        // index fits 32 bits at any practical spp, and 32-bit division is the faster one.
+        const bool narrow = a <= UINT32_MAX;
         for (int d = 0; 1 - (base - 1) * invBaseM < 1; ++d) {
-            uint64_t next = a / uint64_t(base);
-            int digit = int(a - next * uint64_t(base));
+            const uint64_t next = narrow ? uint64_t(uint32_t(a) / uint32_t(base)) : a / uint64_t(base);
+            const int digit = int(a - next * uint64_t(base));
             reversed = reversed * uint64_t(base) + perm[size_t(d) * size_t(base) + size_t(digit)];
             invBaseM *= invBase;
             a = next;

@@ -3,6 +3,8 @@
 // dimensions the radical inverses in the following primes (1000 of them, then wrapping to
 // dimension 2), randomised by per-digit random permutations (default), Owen scrambling, or not.
 #pragma once
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "renderer/samplers/sampler.h"
@@ -36,8 +38,20 @@ class HaltonSampler final : public Sampler {
     int64_t multInverse_[2];
     uint64_t haltonIndex_ = 0;
     int dimension_ = 0;
-    // Shared by the clones: one table of digit permutations per prime base.
-    std::shared_ptr<const std::vector<std::vector<uint16_t>>> permutations_;
+    // Shared by the clones: one table of digit permutations per prime base, each made on the
+    // dimension's first use (a path uses tens of the 1000 dimensions; making all of them was a
+    // fifth of a small scene's start-up).
+    class DigitPermutations {
+      public:
+        explicit DigitPermutations(int seed);
+        const std::vector<uint16_t> &For(int dimension) const;
+
+      private:
+        int seed_;
+        mutable std::unique_ptr<std::once_flag[]> once_;
+        mutable std::vector<std::vector<uint16_t>> tables_;
+    };
+    std::shared_ptr<const DigitPermutations> permutations_;
 };
 
 }  // namespace bendrt
