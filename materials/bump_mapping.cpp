@@ -55,7 +55,11 @@ Frame BumpedFrame(const Texture &displacement, const MaterialEvalContext &ctx) {
     // The surface's tangents in the shading frame's tangent plane (keeping their lengths: the
     // displacement is in render-space units per unit of u and v).
     const Vector3f dpdu = g.dpdu - n * Dot(g.dpdu, n), dpdv = g.dpdv - n * Dot(g.dpdv, n);
-    const float du = 0.0005f, dv = 0.0005f;
+    // pbrt-v4's step: half the footprint in u (v), or 0.0005 where there is none.
+    float du = 0.5f * (std::abs(ctx.tex.dudx) + std::abs(ctx.tex.dudy)),
+          dv = 0.5f * (std::abs(ctx.tex.dvdx) + std::abs(ctx.tex.dvdy));
+    if (du == 0) du = 0.0005f;
+    if (dv == 0) dv = 0.0005f;
     TextureEvalContext shifted = ctx.tex;
     shifted.p = ctx.tex.p + dpdu * du;
     shifted.uv = Point2f(ctx.tex.uv.x + du, ctx.tex.uv.y);

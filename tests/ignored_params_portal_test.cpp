@@ -37,8 +37,8 @@ TEST(IgnoredParameters, EachWarnsWithWhatIsDoneInstead) {
         {"WorldBegin\nTexture \"t\" \"spectrum\" \"imagemap\" \"string filename\" \"i.exr\" \"string filter\" \"ewa\" "
          "\"float maxanisotropy\" 16\n",
          "\"maxanisotropy\": ignored: no EWA filtering"},
-        {"WorldBegin\nTexture \"t\" \"spectrum\" \"imagemap\" \"string filename\" \"i.exr\" \"string filter\" \"trilinear\"\n",
-         "\"filter\" \"trilinear\": no MIP map; bilinear lookups are used"},
+        {"WorldBegin\nTexture \"t\" \"spectrum\" \"imagemap\" \"string filename\" \"i.exr\" \"string filter\" \"ewa\"\n",
+         "\"filter\" \"ewa\": no anisotropic filtering; trilinear lookups are used"},
         {"WorldBegin\nShape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] \"integer indices\" [0 1 2] "
          "\"integer faceIndices\" [0]\n",
          "\"faceIndices\": ignored: per-face indices only select Ptex faces"},

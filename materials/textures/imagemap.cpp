@@ -1,21 +1,24 @@
-// Texture "imagemap": an image file, bilinearly filtered.
+// Texture "imagemap": an image file, MIP-mapped and filtered at the pixel footprint (pbrt-v4).
 #include <cmath>
 
 #include "materials/textures/image.h"
+#include "materials/textures/mipmap.h"
 #include "materials/textures/texture_registry.h"
 
 namespace bendrt {
 
 const char kImagemapTextureDoc[] = R"doc(### texture `imagemap`
-An image file (EXR and PNG read directly, HDR, TIFF, JPEG, ... through OpenImageIO), bilinearly filtered.
-As in pbrt-v4, t = 0 is the image's bottom row.
+An image file (EXR and PNG read directly, HDR, TIFF, JPEG, ... through OpenImageIO). As in
+pbrt-v4, t = 0 is the image's bottom row, and each lookup reads a MIP level chosen from the
+pixel's footprint on the surface (pbrt-v4's approximation from the camera, scaled by
+max(1/8, 1/√spp)): distant or grazing textures are prefiltered, not aliased.
 
 | parameter | type | default | meaning |
 |---|---|---|---|
 | `filename` | string | (required) | image path, relative to the scene file |
 | `encoding` | string | `sRGB` | `sRGB`, `linear` or `gamma G` for 8/16-bit files; float files are linear |
 | `wrap` | string | `repeat` | `repeat`, `clamp` or `black` |
-| `filter` | string | `bilinear` | `point` or `bilinear` (`trilinear`/`ewa` are filtered bilinearly) |
+| `filter` | string | `bilinear` | `point` or `bilinear` at the level the footprint selects; `trilinear` between the two nearest levels; `ewa` is read trilinearly (no anisotropic filter) |
 | `scale` | float | 1 | multiplies the value |
 | `invert` | bool | false | 1 − value |
 
@@ -28,16 +31,15 @@ Mapping parameters (all 2D textures): `mapping` = `uv` (with `uscale`, `vscale`,
 namespace {
 class ImageTexture final : public Texture {
   public:
-    ImageTexture(TextureMapping2D mapping, std::shared_ptr<const Image> image, WrapMode wrap, bool point,
+    ImageTexture(TextureMapping2D mapping, std::shared_ptr<const MIPMap> mipmap, WrapMode wrap, MIPFilter filter,
                  float scale, bool invert, std::string filename)
-        : mapping_(mapping), image_(std::move(image)), wrap_(wrap), point_(point), scale_(scale),
+        : mapping_(mapping), mipmap_(std::move(mipmap)), wrap_(wrap), filter_(filter), scale_(scale),
           invert_(invert), filename_(std::move(filename)) {}
 
     RGB Evaluate(const TextureEvalContext &ctx) const override {
         Point2f st = mapping_.Map(ctx);
         st.y = 1 - st.y;
-        float x = st.x * image_->Width(), y = st.y * image_->Height();
-        RGB v = point_ ? image_->Texel(int(std::floor(x)), int(std::floor(y)), wrap_) : image_->Bilerp(x, y, wrap_);
+        RGB v = mipmap_->Filter(st, mapping_.MapDifferentials(ctx), filter_, wrap_);
         v *= scale_;
         return invert_ ? ClampZero(RGB(1.f) - v) : v;
     }
@@ -45,9 +47,9 @@ class ImageTexture final : public Texture {
 
   private:
     TextureMapping2D mapping_;
-    std::shared_ptr<const Image> image_;
+    std::shared_ptr<const MIPMap> mipmap_;
     WrapMode wrap_;
-    bool point_;
+    MIPFilter filter_;
     float scale_;
     bool invert_;
     std::string filename_;
@@ -76,9 +78,9 @@ std::shared_ptr<Texture> CreateImageTexture(const TextureCreateContext &ctx) {
     std::string filter = p.GetOneString("filter", "bilinear");
     if (filter != "point" && filter != "bilinear" && filter != "trilinear" && filter != "ewa" && filter != "EWA")
         throw UserError(p.Find("filter")->loc, "\"" + filter + "\": unknown filter");
-    if (filter == "trilinear" || filter == "ewa" || filter == "EWA")
-        Warning(&p.Find("filter")->loc, "\"filter\" \"" + filter + "\": no MIP map; bilinear lookups are used");
-    p.Ignore("maxanisotropy", "no EWA filtering; bilinear lookups are used");
+    if (filter == "ewa" || filter == "EWA")
+        Warning(&p.Find("filter")->loc, "\"filter\" \"" + filter + "\": no anisotropic filtering; trilinear lookups are used");
+    p.Ignore("maxanisotropy", "no EWA filtering; trilinear lookups are used");
     float scale = p.GetOneFloat("scale", 1);
     bool invert = p.GetOneBool("invert", false);
     auto mapping = TextureMapping2D::Create(p, ctx.renderFromTexture, ctx.loc);
@@ -88,7 +90,10 @@ std::shared_ptr<Texture> CreateImageTexture(const TextureCreateContext &ctx) {
     } catch (const UserError &e) {
         throw e.At(ctx.loc);
     }
-    return std::make_shared<ImageTexture>(mapping, img, wrap, filter == "point", scale, invert, filename);
+    const MIPFilter mipFilter = filter == "point"      ? MIPFilter::Point
+                                : filter == "bilinear" ? MIPFilter::Bilinear
+                                                       : MIPFilter::Trilinear;
+    return std::make_shared<ImageTexture>(mapping, MIPMapOf(img), wrap, mipFilter, scale, invert, filename);
 }
 
 }  // namespace bendrt

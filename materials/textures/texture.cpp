@@ -48,6 +48,28 @@ Point2f TextureMapping2D::Map(const TextureEvalContext &ctx) const {
     return ctx.uv;
 }
 
+std::array<float, 4> TextureMapping2D::MapDifferentials(const TextureEvalContext &ctx) const {
+    switch (kind_) {
+    case Kind::UV: return {su_ * ctx.dudx, su_ * ctx.dudy, sv_ * ctx.dvdx, sv_ * ctx.dvdy};
+    case Kind::Planar: {
+        const Vector3f dx = textureFromRender_.ApplyVector(ctx.dpdx), dy = textureFromRender_.ApplyVector(ctx.dpdy);
+        return {Dot(dx, vs_), Dot(dy, vs_), Dot(dx, vt_), Dot(dy, vt_)};
+    }
+    default: {
+        // Spherical and cylindrical: the mapping at the footprint's ends. A step across the seam
+        // wraps to the short way round.
+        const Point2f st = Map(ctx);
+        TextureEvalContext x = ctx, y = ctx;
+        x.p = ctx.p + ctx.dpdx;
+        y.p = ctx.p + ctx.dpdy;
+        Point2f dx = Map(x) - st, dy = Map(y) - st;
+        auto wrap = [](float d) { return d > 0.5f ? d - 1 : d < -0.5f ? d + 1 : d; };
+        return {wrap(dx.x), wrap(dy.x), kind_ == Kind::Spherical ? wrap(dx.y) : dx.y,
+                kind_ == Kind::Spherical ? wrap(dy.y) : dy.y};
+    }
+    }
+}
+
 static std::shared_ptr<const Texture> FindTexture(const ParameterDictionary &params, const std::string &name,
                                                   const std::map<std::string, std::shared_ptr<const Texture>> &m,
                                                   const char *kind) {

@@ -1,6 +1,7 @@
 // Textures: functions of a surface point returning linear RGB. Float textures are the same
 // objects, read through EvaluateFloat (the channel average, as pbrt-v4 does for images).
 #pragma once
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -17,6 +18,11 @@ struct TextureEvalContext {
     Point3f p;  // render space
     Point2f uv;
     Normal3f n{};  // geometric normal (render space; zero where there is no surface, e.g. `bsdf`)
+    // A pixel's footprint (pbrt-v4's ray differentials, from Camera::Approximate_dp_dxy): how p
+    // and uv change per pixel step in x and y. Zero where unknown: image textures then read
+    // their full resolution, bump mapping differences over 0.0005 in uv.
+    Vector3f dpdx{}, dpdy{};
+    float dudx = 0, dudy = 0, dvdx = 0, dvdy = 0;
 };
 
 class TextureMapping2D;
@@ -50,6 +56,9 @@ class TextureMapping2D {
     static TextureMapping2D Create(const ParameterDictionary &params, const Transform &renderFromTexture,
                                    const FileLoc &loc);
     Point2f Map(const TextureEvalContext &ctx) const;
+    // The mapped coordinates' changes over the context's pixel footprint: {ds/dx, ds/dy, dt/dx,
+    // dt/dy} (analytic for uv and planar mappings, finite differences for the others).
+    std::array<float, 4> MapDifferentials(const TextureEvalContext &ctx) const;
     // (uscale, vscale) of a uv mapping: d(s, t) = (su du, sv dv). nullopt for the 3D mappings.
     std::optional<Vector2f> UvScale() const {
         if (kind_ != Kind::UV) return std::nullopt;

@@ -1,5 +1,6 @@
 #include "renderer/cameras/camera.h"
 
+#include <limits>
 #include <sstream>
 
 #include "renderer/cameras/realistic_camera.h"
@@ -11,7 +12,75 @@ namespace bendrt {
 Camera::Camera(const Transform &worldFromCamera, Point2i resolution, std::array<float, 4> screenWindow,
                float lensRadius, float focalDistance)
     : worldFromCamera_(worldFromCamera), resolution_(resolution), screen_(screenWindow), lensRadius_(lensRadius),
-      focalDistance_(focalDistance) {}
+      focalDistance_(focalDistance), cameraFromWorld_(Inverse(worldFromCamera)) {}
+
+void Camera::FindMinimumDifferentials() {
+    const float inf = std::numeric_limits<float>::infinity();
+    Vector3f pos[2] = {Vector3f(inf, inf, inf), Vector3f(inf, inf, inf)}, dir[2] = {pos[0], pos[1]};
+    const int n = 512;
+    for (int i = 0; i < n; ++i) {
+        const Point2f pFilm(float(i) / (n - 1) * float(resolution_.x), float(i) / (n - 1) * float(resolution_.y));
+        auto ray = GenerateRay(CameraSample{pFilm, Point2f(0.5f, 0.5f)});
+        if (!ray) continue;
+        const Vector3f o = Vector3f(cameraFromWorld_.ApplyPoint(ray->ray.o));
+        const Vector3f d = Normalize(cameraFromWorld_.ApplyVector(ray->ray.d));
+        const Frame f = Frame::FromZ(d);
+        for (int axis = 0; axis < 2; ++axis) {
+            auto shifted = GenerateRay(CameraSample{pFilm + (axis == 0 ? Vector2f(1, 0) : Vector2f(0, 1)), Point2f(0.5f, 0.5f)});
+            if (!shifted) continue;
+            const Vector3f dox = Vector3f(cameraFromWorld_.ApplyPoint(shifted->ray.o)) - o;
+            if (Length(dox) < Length(pos[axis])) pos[axis] = dox;
+            const Vector3f dd = Normalize(f.ToLocal(Normalize(cameraFromWorld_.ApplyVector(shifted->ray.d)))) -
+                                Vector3f(0, 0, 1);
+            if (Length(dd) < Length(dir[axis])) dir[axis] = dd;
+        }
+    }
+    auto finite = [](const Vector3f &v) { return IsFinite(v) ? v : Vector3f(0, 0, 0); };
+    minPosDifferentialX_ = finite(pos[0]);
+    minPosDifferentialY_ = finite(pos[1]);
+    minDirDifferentialX_ = finite(dir[0]);
+    minDirDifferentialY_ = finite(dir[1]);
+}
+
+static float RayDifferentialScale(int samplesPerPixel) {
+    return std::max(0.125f, 1 / std::sqrt(float(std::max(samplesPerPixel, 1))));
+}
+
+std::optional<RayDifferentials> Camera::GenerateDifferentials(const CameraSample &s, const Ray &main,
+                                                              int samplesPerPixel) const {
+    auto rx = GenerateRay(CameraSample{s.pFilm + Vector2f(1, 0), s.pLens});
+    auto ry = GenerateRay(CameraSample{s.pFilm + Vector2f(0, 1), s.pLens});
+    if (!rx || !ry) return std::nullopt;
+    const float k = RayDifferentialScale(samplesPerPixel);
+    return RayDifferentials{main.o + (rx->ray.o - main.o) * k, main.o + (ry->ray.o - main.o) * k,
+                            main.d + (rx->ray.d - main.d) * k, main.d + (ry->ray.d - main.d) * k};
+}
+
+void Camera::Approximate_dp_dxy(const Point3f &p, const Normal3f &n, int samplesPerPixel, Vector3f *dpdx,
+                                Vector3f *dpdy) const {
+    // In a camera frame turned so that p lies on its z axis, the two offset rays leave from the
+    // smallest position offsets along z plus the smallest direction offsets, and meet the plane
+    // of p and n.
+    const Vector3f pCamera(cameraFromWorld_.ApplyPoint(p));
+    const float dist = Length(pCamera);
+    *dpdx = *dpdy = Vector3f(0, 0, 0);
+    if (!(dist > 0)) return;
+    const Frame downZ = Frame::FromZ(pCamera / dist);
+    const Vector3f pDownZ = downZ.ToLocal(pCamera);
+    const Vector3f nDownZ = downZ.ToLocal(Normalize(cameraFromWorld_.ApplyVector(Vector3f(n))));
+    const float d = nDownZ.z * pDownZ.z;
+    const float sppScale = RayDifferentialScale(samplesPerPixel);
+    auto offset = [&](const Vector3f &o, const Vector3f &dir) {
+        const Vector3f rd = Vector3f(0, 0, 1) + dir;
+        const float denom = Dot(nDownZ, rd);
+        if (denom == 0) return Vector3f(0, 0, 0);
+        const float t = -(Dot(nDownZ, o) - d) / denom;
+        const Vector3f delta = downZ.FromLocal(o + rd * t - pDownZ) * sppScale;
+        return IsFinite(delta) ? worldFromCamera_.ApplyVector(delta) : Vector3f(0, 0, 0);
+    };
+    *dpdx = offset(minPosDifferentialX_, minDirDifferentialX_);
+    *dpdy = offset(minPosDifferentialY_, minDirDifferentialY_);
+}
 
 Point2f Camera::RasterToScreen(const Point2f &p) const {
     float sx = screen_[0] + (p.x / resolution_.x) * (screen_[1] - screen_[0]);
@@ -103,6 +172,7 @@ std::unique_ptr<Camera> CreateCamera(const std::string &type, const ParameterDic
     if (type == "realistic") {
         auto cam = CreateRealisticCamera(params, loc, worldFromCamera, res, filmDiagonalMm, searchDirectory);
         params.ReportUnused();
+        cam->FindMinimumDifferentials();
         return cam;
     }
     float frame = params.GetOneFloat("frameaspectratio", float(res.x) / float(res.y));
@@ -125,6 +195,7 @@ std::unique_ptr<Camera> CreateCamera(const std::string &type, const ParameterDic
         cam = std::make_unique<OrthographicCamera>(worldFromCamera, res, screen, lensRadius, focalDistance);
     }
     params.ReportUnused();
+    cam->FindMinimumDifferentials();
     return cam;
 }
 

@@ -25,6 +25,14 @@ struct CameraRay {
     float weight = 1;
 };
 
+// The camera rays through the film point one pixel over in x and in y (same lens point), moved
+// towards the main ray as pbrt-v4 scales ray differentials for the spp (max(1/8, 1/sqrt(spp))):
+// the first hit's footprint.
+struct RayDifferentials {
+    Point3f ox, oy;
+    Vector3f dx, dy;
+};
+
 class Camera {
   public:
     Camera(const Transform &worldFromCamera, Point2i resolution, std::array<float, 4> screenWindow,
@@ -37,6 +45,20 @@ class Camera {
     Point2i Resolution() const { return resolution_; }
     const Transform &WorldFromCamera() const { return worldFromCamera_; }
 
+    // pbrt-v4's ray footprint without ray differentials: how far a surface point p (normal n)
+    // moves per pixel step in x and y, from the smallest position and direction changes per
+    // pixel anywhere on the film, scaled as pbrt-v4 scales differentials for spp samples per
+    // pixel (max(1/8, 1/sqrt(spp))). Zero until FindMinimumDifferentials has run.
+    void Approximate_dp_dxy(const Point3f &p, const Normal3f &n, int samplesPerPixel, Vector3f *dpdx,
+                            Vector3f *dpdy) const;
+    // Those smallest changes, over 512 film points along the diagonal with the lens centre
+    // (pbrt-v4's FindMinimumDifferentials); CreateCamera calls it.
+    void FindMinimumDifferentials();
+    // The differentials of `main`, the ray GenerateRay made for `s`; nullopt where a neighbour
+    // ray does not leave the lens.
+    std::optional<RayDifferentials> GenerateDifferentials(const CameraSample &s, const Ray &main,
+                                                          int samplesPerPixel) const;
+
   protected:
     // Raster point -> screen-space (x, y).
     Point2f RasterToScreen(const Point2f &p) const;
@@ -44,6 +66,8 @@ class Camera {
     Point2i resolution_;
     std::array<float, 4> screen_;
     float lensRadius_, focalDistance_;
+    Transform cameraFromWorld_;
+    Vector3f minPosDifferentialX_{}, minPosDifferentialY_{}, minDirDifferentialX_{}, minDirDifferentialY_{};
 };
 
 class PerspectiveCamera final : public Camera {

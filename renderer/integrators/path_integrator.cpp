@@ -8,7 +8,7 @@ namespace {
 
 SampledSpectrum SampleLd(const RenderScene &scene, const SurfaceInteraction &si, const BSDF &bsdf,
                          const SampledWavelengths &lambda, Sampler &sampler, RayCounter &counter) {
-    LightSampleContext ctx{si.p, si.n, si.ns, lambda};
+    LightSampleContext ctx{si.p, si.n, si.ns, lambda, true};
     // Sample dimensions are drawn in pairs (one Sobol' index computation per pair):
     // (light choice, point choice on the light) and the 2D position on the light.
     Point2f uChoice = sampler.Get2D();
@@ -35,7 +35,7 @@ SampledSpectrum SampleLd(const RenderScene &scene, const SurfaceInteraction &si,
 }  // namespace
 
 SampledSpectrum PathLi(const RenderScene &scene, Ray ray, SampledWavelengths &lambda, Sampler &sampler,
-                       ScratchBuffer &scratch, RayCounter &counter) {
+                       ScratchBuffer &scratch, RayCounter &counter, const RayDifferentials *differentials) {
     SampledSpectrum L(0.f), beta(1.f);
     int depth = 0, skips = 0;
     bool specularBounce = false;
@@ -74,6 +74,25 @@ SampledSpectrum PathLi(const RenderScene &scene, Ray ray, SampledWavelengths &la
         const BxDF *bxdf = nullptr;
         MaterialEvalContext mctx = MaterialContextAt(*si, si->ns);
         mctx.lambda = lambda;
+        {
+            // The footprint: the camera ray's differentials met with the tangent plane at the first
+            // hit; after that (pbrt-v4 keeps differentials through specular bounces, bendrt does
+            // not) approximated from the camera.
+            Vector3f dpdx, dpdy;
+            bool exact = false;
+            if (differentials) {
+                const Vector3f n(si->n);
+                const float d = Dot(n, si->p);
+                const float tx = (d - Dot(n, differentials->ox)) / Dot(n, differentials->dx),
+                            ty = (d - Dot(n, differentials->oy)) / Dot(n, differentials->dy);
+                dpdx = differentials->ox + differentials->dx * tx - si->p;
+                dpdy = differentials->oy + differentials->dy * ty - si->p;
+                exact = IsFinite(dpdx) && IsFinite(dpdy);
+                differentials = nullptr;
+            }
+            if (!exact) scene.GetCamera().Approximate_dp_dxy(si->p, si->n, sampler.SamplesPerPixel(), &dpdx, &dpdy);
+            SetPixelFootprint(mctx, dpdx, dpdy);
+        }
         if (si->material) {
             bxdf = si->material->GetBxDF(mctx, scratch);
             lambda = mctx.lambda;  // a dispersive material may have terminated the secondary wavelengths
@@ -97,7 +116,7 @@ SampledSpectrum PathLi(const RenderScene &scene, Ray ray, SampledWavelengths &la
         p_b = bs->pdfIsProportional ? bsdf.PDF(si->wo, bs->wi) : bs->pdf;
         specularBounce = bs->specular;
         if (bs->transmission) etaScale *= Sqr(bs->eta);
-        prevCtx = LightSampleContext{si->p, si->n, si->ns, lambda};
+        prevCtx = LightSampleContext{si->p, si->n, si->ns, lambda, true};
         ray = si->SpawnRay(bs->wi);
 
         SampledSpectrum rrBeta = beta * etaScale;

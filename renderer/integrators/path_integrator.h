@@ -18,7 +18,9 @@ struct RayCounter {
 // SampledSpectrum; the RGB basis works too); consumes sampler dimensions in a fixed order per
 // vertex. A dispersive interface terminates the secondary wavelengths in `lambda`, which the
 // caller must then use to weight the result (the film's sensor divides by lambda.PDF()).
+// `differentials`: the camera ray's (Camera::GenerateDifferentials), for the first hit's
+// footprint; later hits, or all without them, approximate it from the camera as pbrt-v4 does.
 SampledSpectrum PathLi(const RenderScene &scene, Ray ray, SampledWavelengths &lambda, Sampler &sampler,
-                       ScratchBuffer &scratch, RayCounter &counter);
+                       ScratchBuffer &scratch, RayCounter &counter, const RayDifferentials *differentials = nullptr);
 
 }  // namespace bendrt

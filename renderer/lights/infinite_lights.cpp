@@ -1,8 +1,9 @@
-#include <stdexcept>
-
 #include "renderer/lights/infinite_lights.h"
 
+#include <algorithm>
+#include <numeric>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/sampling.h"
 
@@ -23,6 +24,7 @@ Vector3f PortalNormal(std::span<const Point3f> p) {
 
 std::optional<LightLiSample> UniformInfiniteLight::SampleLi(const LightSampleContext &ctx, const Point2f &u,
                                                             float) const {
+    if (ctx.allowIncompletePDF) return std::nullopt;  // BSDF sampling covers a constant sky better
     Vector3f wi;
     float pdf;
     if (portal_) {
@@ -35,8 +37,9 @@ std::optional<LightLiSample> UniformInfiniteLight::SampleLi(const LightSampleCon
     return LightLiSample{L_.At(ctx.lambda), wi, pdf, ctx.p + wi * (2 * std::max(radius_, 1.f) + Length(ctx.p - center_)), Normal3f()};
 }
 
-float UniformInfiniteLight::PDF_Li(const LightSampleContext &, const Vector3f &wi, const Point3f &,
+float UniformInfiniteLight::PDF_Li(const LightSampleContext &ctx, const Vector3f &wi, const Point3f &,
                                    const Normal3f &) const {
+    if (ctx.allowIncompletePDF) return 0;
     if (portal_) return Dot(wi, *portal_) > 0 ? UniformHemispherePDF() : 0.f;
     return UniformSpherePDF();
 }
@@ -100,6 +103,12 @@ ImageInfiniteLight::ImageInfiniteLight(const Transform &renderFromLight, std::sh
             f[size_t(y) * w + x] = (lum + 1e-6f) * (equalArea_ ? 1.f : std::sin(Pi * uv.y));
         }
     distribution_ = PiecewiseConstant2D(f, w, h);
+    // pbrt-v4's compensated distribution: only what exceeds the average, so that MIS with BSDF
+    // sampling, which covers the rest, is not spent on the dim sky.
+    const double average = std::accumulate(f.begin(), f.end(), 0.0) / double(f.size());
+    for (float &v : f) v = std::max(0.f, float(v - average));
+    if (std::all_of(f.begin(), f.end(), [](float v) { return v == 0; })) std::fill(f.begin(), f.end(), 1.f);
+    compensatedDistribution_ = PiecewiseConstant2D(f, w, h);
 }
 
 Point2f ImageInfiniteLight::DirectionToUV(const Vector3f &w) const {
@@ -115,7 +124,8 @@ Vector3f ImageInfiniteLight::UVToDirection(const Point2f &uv) const {
 
 float ImageInfiniteLight::UVToSolidAngle(const Point2f &uv) const {
     if (equalArea_) return 4 * Pi;
-    return 2 * Pi * Pi * std::sin(Pi * uv.y);
+    // sin(pi * 1) rounds to a tiny negative float at the south pole: never a negative Jacobian.
+    return 2 * Pi * Pi * std::max(0.f, std::sin(Pi * uv.y));
 }
 
 RGB ImageInfiniteLight::Lookup(const Point2f &uv) const {
@@ -146,7 +156,7 @@ SampledSpectrum ImageInfiniteLight::Le(const Ray &ray, const SampledWavelengths 
 std::optional<LightLiSample> ImageInfiniteLight::SampleLi(const LightSampleContext &ctx, const Point2f &u,
                                                           float) const {
     float mapPdf;
-    Point2f uv = distribution_.Sample(u, &mapPdf);
+    Point2f uv = (ctx.allowIncompletePDF ? compensatedDistribution_ : distribution_).Sample(u, &mapPdf);
     if (mapPdf == 0) return std::nullopt;
     float jac = UVToSolidAngle(uv);
     if (jac == 0) return std::nullopt;
@@ -157,13 +167,13 @@ std::optional<LightLiSample> ImageInfiniteLight::SampleLi(const LightSampleConte
     return LightLiSample{LiftRGB(Lookup(uv), SpectrumKind::Illuminant, ctx.lambda), wi, pdf, pOut, Normal3f()};
 }
 
-float ImageInfiniteLight::PDF_Li(const LightSampleContext &, const Vector3f &wi, const Point3f &,
+float ImageInfiniteLight::PDF_Li(const LightSampleContext &ctx, const Vector3f &wi, const Point3f &,
                                  const Normal3f &) const {
     Vector3f wl = Normalize(lightFromRender_.ApplyVector(wi));
     Point2f uv = DirectionToUV(wl);
     float jac = UVToSolidAngle(uv);
     if (jac == 0) return 0;
-    return distribution_.PDF(uv) / jac;
+    return (ctx.allowIncompletePDF ? compensatedDistribution_ : distribution_).PDF(uv) / jac;
 }
 
 float ImageInfiniteLight::Power() const {

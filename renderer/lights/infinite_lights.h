@@ -67,7 +67,7 @@ class ImageInfiniteLight final : public Light {
     std::shared_ptr<const Image> image_;
     float scale_;
     bool equalArea_;
-    PiecewiseConstant2D distribution_;
+    PiecewiseConstant2D distribution_, compensatedDistribution_;
     std::string filename_;
     std::optional<Vector3f> portal_;  // render space
     Point3f center_;

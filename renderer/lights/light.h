@@ -17,10 +17,15 @@ namespace bendrt {
 enum class LightType { DeltaPosition, DeltaDirection, Area, Infinite };
 
 struct LightSampleContext {
-    Point3f p;
-    Normal3f n;   // zero when not on a surface
-    Normal3f ns;  // the shading normal (the light BVH's importance uses it, as pbrt-v4)
+    Point3f p{};
+    Normal3f n{};   // zero when not on a surface
+    Normal3f ns{};  // the shading normal (the light BVH's importance uses it, as pbrt-v4)
     SampledWavelengths lambda = SampledWavelengths::RGB();  // what SampleLi's L is for
+    // pbrt-v4's allowIncompletePDF: the caller also samples the BSDF and weighs both by MIS, so
+    // a light may leave to BSDF sampling the directions it would sample no better: the uniform
+    // infinite light samples nothing (density 0), the image light only where it is brighter
+    // than its average (its compensated distribution). The path integrator sets it.
+    bool allowIncompletePDF = false;
 };
 
 struct LightLiSample {

@@ -60,7 +60,10 @@ RenderStats RenderImage(const RenderScene &scene, Film &film, int threads, bool 
                         film.AddSample(x, y, RGB(0.f), fs.weight);
                         continue;
                     }
-                    SampledSpectrum Ls = PathLi(scene, ray->ray, lambda, sampler, *ts.scratch, ts.rays) * ray->weight;
+                    const auto differentials = scene.GetCamera().GenerateDifferentials(cs, ray->ray, spp);
+                    SampledSpectrum Ls = PathLi(scene, ray->ray, lambda, sampler, *ts.scratch, ts.rays,
+                                                differentials ? &*differentials : nullptr) *
+                                         ray->weight;
                     ts.scratch->Reset();
                     if (!Ls.IsFinite()) {
                         ++ts.nonFinite;

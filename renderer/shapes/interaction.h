@@ -52,4 +52,22 @@ inline MaterialEvalContext MaterialContextAt(const SurfaceInteraction &si, const
                                SurfaceDifferentials{si.n, si.dpdu, si.dpdv, si.dndu, si.dndv}};
 }
 
+// pbrt-v4's SurfaceInteraction::ComputeDifferentials from a footprint dp/dx, dp/dy: the uv
+// changes by least squares on dp/du, dp/dv (zero where they are degenerate).
+inline void SetPixelFootprint(MaterialEvalContext &ctx, const Vector3f &dpdx, const Vector3f &dpdy) {
+    const Vector3f &dpdu = ctx.geometry.dpdu, &dpdv = ctx.geometry.dpdv;
+    const float a00 = Dot(dpdu, dpdu), a01 = Dot(dpdu, dpdv), a11 = Dot(dpdv, dpdv);
+    float invDet = 1 / (a00 * a11 - a01 * a01);
+    if (!std::isfinite(invDet)) invDet = 0;
+    const float bx0 = Dot(dpdu, dpdx), bx1 = Dot(dpdv, dpdx), by0 = Dot(dpdu, dpdy), by1 = Dot(dpdv, dpdy);
+    auto clamp = [](float v) { return std::isfinite(v) ? std::clamp(v, -1e8f, 1e8f) : 0.f; };
+    TextureEvalContext &t = ctx.tex;
+    t.dpdx = dpdx;
+    t.dpdy = dpdy;
+    t.dudx = clamp((a11 * bx0 - a01 * bx1) * invDet);
+    t.dvdx = clamp((a00 * bx1 - a01 * bx0) * invDet);
+    t.dudy = clamp((a11 * by0 - a01 * by1) * invDet);
+    t.dvdy = clamp((a00 * by1 - a01 * by0) * invDet);
+}
+
 }  // namespace bendrt
