@@ -14,6 +14,13 @@
 //                 noise ratio is bendrt's over pbrt-v4's
 //   time ratio    bendrt's wall time over pbrt-v4's (the mean of the two seeds' runs)
 // The block figures compare the two seeds' average of each renderer.
+//
+// The two-seed noise is only the per-pixel deviation when a renderer's seeds are independent.
+// pbrt-v4's are not (its Halton sampler keeps the pixel positions unscrambled: seed-to-seed
+// error correlation 0.17 to 0.5 measured), which understates its noise. With --reference-spp N,
+// pbrt-v4 also renders a reference at N spp (seed 99) and the noise is each renderer's RMS
+// difference from it (both seeds), relative to the mean, less the reference's own noise, which
+// is estimated as pbrt-v4's at this spp scaled by sqrt(spp / N).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -33,11 +40,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+double Sqr(double x) { return x * x; }
+
 struct Options {
     std::string pbrt = std::string(BENDRT_SOURCE_DIR) + "/../shared/peers/pbrt-v4/pbrt";
     std::string scenes = std::string(BENDRT_SOURCE_DIR) + "/../shared/peers/pbrt-v4-scenes";
     std::string bendrt = BENDRT_BINARY;
     std::string keep;  // directory to keep the images in; empty: a temporary one, removed
+    int referenceSpp = 0;  // > 0: noise against a pbrt-v4 reference at this spp
     int spp = 16, threads = 2;
     float crop[4] = {0.3f, 0.7f, 0.3f, 0.7f};
     bool markdown = false;
@@ -116,6 +126,12 @@ double Noise(const Plane &a, const Plane &b) {
     return std::sqrt(std::max(0.0, var) / 2) / ((MeanY(a) + MeanY(b)) / 2);
 }
 
+double RmsDifference(const Plane &a, const Plane &ref) {
+    double s2 = 0;
+    for (size_t i = 0; i < a.r.size(); ++i) s2 += (a.Y(i) - ref.Y(i)) * (a.Y(i) - ref.Y(i));
+    return std::sqrt(s2 / double(a.r.size())) / MeanY(ref);
+}
+
 struct Agreement {
     double median = 0, mean = 0, chroma = 0, meanRatio = 0;
 };
@@ -157,7 +173,7 @@ Agreement Compare(const Plane &b, const Plane &p) {
 
 int Usage() {
     std::cerr << "usage: bendrt_pbrt_agreement [--pbrt BIN] [--scenes DIR] [--bendrt BIN] [--spp N] [--threads N]\n"
-                 "         [--crop X0 X1 Y0 Y1] [--keep DIR] [--markdown] [SCENE.pbrt ...]\n"
+                 "         [--crop X0 X1 Y0 Y1] [--keep DIR] [--markdown] [--reference-spp N] [SCENE.pbrt ...]\n"
                  "SCENE paths are relative to --scenes (default: the six scenes of the spectral issue).\n";
     return 2;
 }
@@ -182,6 +198,7 @@ int main(int argc, char **argv) {
             else if (a == "--spp") o.spp = std::stoi(next());
             else if (a == "--threads") o.threads = std::stoi(next());
             else if (a == "--keep") o.keep = next();
+            else if (a == "--reference-spp") o.referenceSpp = std::stoi(next());
             else if (a == "--markdown") o.markdown = true;
             else if (a == "--crop")
                 for (float &c : o.crop) c = std::stof(next());
@@ -260,6 +277,26 @@ int main(int argc, char **argv) {
         }
         Agreement a = Compare(Average(images[0][0], images[0][1]), Average(images[1][0], images[1][1]));
         double nb = Noise(images[0][0], images[0][1]), np = Noise(images[1][0], images[1][1]);
+        if (o.referenceSpp > 0) {
+            const std::string outR = (work / (stem + ".reference.pbrt.exr")).string();
+            double tr = Run(file.parent_path().string(),
+                            Quote(o.pbrt) + " --spp " + std::to_string(o.referenceSpp) + " --nthreads " +
+                                std::to_string(o.threads) + " --seed 99 --cropwindow " + crop + " --outfile " +
+                                Quote(outR) + " " + Quote(file.string()),
+                            (work / (stem + ".reference.pbrt.log")).string());
+            if (tr < 0) {
+                std::printf("%-36s pbrt-v4 reference failed (log in %s)\n", scene.c_str(), work.c_str());
+                ++failures;
+                continue;
+            }
+            const Plane ref = ReadPlane(outR);
+            auto rms = [&](int r) {
+                return std::sqrt((Sqr(RmsDifference(images[r][0], ref)) + Sqr(RmsDifference(images[r][1], ref))) / 2);
+            };
+            const double refNoise2 = Sqr(np) * o.spp / o.referenceSpp;
+            nb = std::sqrt(std::max(0.0, Sqr(rms(0)) - refNoise2));
+            np = std::sqrt(std::max(0.0, Sqr(rms(1)) - refNoise2));
+        }
         if (o.markdown)
             std::printf("| %s | %.1f%% / %.1f%% | %.3f | %.3f | %.2f | %.2f |\n", scene.c_str(), 100 * a.median,
                         100 * a.mean, a.chroma, a.meanRatio, nb / np, seconds[0] / seconds[1]);
