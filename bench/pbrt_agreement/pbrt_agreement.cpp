@@ -20,7 +20,8 @@
 // error correlation 0.17 to 0.5 measured), which understates its noise. With --reference-spp N,
 // pbrt-v4 also renders a reference at N spp (seed 99) and the noise is each renderer's RMS
 // difference from it (both seeds), relative to the mean, less the reference's own noise, which
-// is estimated as pbrt-v4's at this spp scaled by sqrt(spp / N).
+// is estimated as pbrt-v4's at this spp scaled by sqrt(spp / N). Where the images differ (the
+// crown's gems) that difference counts as bendrt's noise. --markdown then prints both ratios.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -228,8 +229,9 @@ int main(int argc, char **argv) {
     std::snprintf(cropArgs, sizeof cropArgs, "%g %g %g %g", o.crop[0], o.crop[1], o.crop[2], o.crop[3]);
     std::printf("pbrt-v4 agreement at %d spp, crop %s, %d threads\n", o.spp, crop, o.threads);
     if (o.markdown)
-        std::printf("| scene | block error median / mean | chroma | mean ratio | noise ratio | time ratio |\n"
-                    "|---|---|---|---|---|---|\n");
+        std::printf("| scene | block error median / mean | chroma | mean ratio | noise ratio%s | time ratio |\n"
+                    "|---|---|---|---|---|---|\n",
+                    o.referenceSpp > 0 ? " (two seeds / reference)" : "");
     else
         std::printf("%-36s %8s %8s %7s %7s %7s %7s %7s %7s\n", "scene", "median", "mean", "chroma", "Y b/p",
                     "noise b", "noise p", "ratio", "time b/p");
@@ -277,6 +279,7 @@ int main(int argc, char **argv) {
         }
         Agreement a = Compare(Average(images[0][0], images[0][1]), Average(images[1][0], images[1][1]));
         double nb = Noise(images[0][0], images[0][1]), np = Noise(images[1][0], images[1][1]);
+        const double seedRatio = nb / np;
         if (o.referenceSpp > 0) {
             const std::string outR = (work / (stem + ".reference.pbrt.exr")).string();
             double tr = Run(file.parent_path().string(),
@@ -297,7 +300,10 @@ int main(int argc, char **argv) {
             nb = std::sqrt(std::max(0.0, Sqr(rms(0)) - refNoise2));
             np = std::sqrt(std::max(0.0, Sqr(rms(1)) - refNoise2));
         }
-        if (o.markdown)
+        if (o.markdown && o.referenceSpp > 0)
+            std::printf("| %s | %.1f%% / %.1f%% | %.3f | %.3f | %.2f / %.2f | %.2f |\n", scene.c_str(), 100 * a.median,
+                        100 * a.mean, a.chroma, a.meanRatio, seedRatio, nb / np, seconds[0] / seconds[1]);
+        else if (o.markdown)
             std::printf("| %s | %.1f%% / %.1f%% | %.3f | %.3f | %.2f | %.2f |\n", scene.c_str(), 100 * a.median,
                         100 * a.mean, a.chroma, a.meanRatio, nb / np, seconds[0] / seconds[1]);
         else

@@ -9,6 +9,10 @@
 
 namespace bendrt {
 
+static float RayDifferentialScale(int samplesPerPixel) {
+    return std::max(0.125f, 1 / std::sqrt(float(std::max(samplesPerPixel, 1))));
+}
+
 Camera::Camera(const Transform &worldFromCamera, Point2i resolution, std::array<float, 4> screenWindow,
                float lensRadius, float focalDistance)
     : worldFromCamera_(worldFromCamera), resolution_(resolution), screen_(screenWindow), lensRadius_(lensRadius),
@@ -40,10 +44,6 @@ void Camera::FindMinimumDifferentials() {
     minPosDifferentialY_ = finite(pos[1]);
     minDirDifferentialX_ = finite(dir[0]);
     minDirDifferentialY_ = finite(dir[1]);
-}
-
-static float RayDifferentialScale(int samplesPerPixel) {
-    return std::max(0.125f, 1 / std::sqrt(float(std::max(samplesPerPixel, 1))));
 }
 
 std::optional<RayDifferentials> Camera::GenerateDifferentials(const CameraSample &s, const Ray &main,
@@ -104,6 +104,20 @@ std::optional<CameraRay> PerspectiveCamera::GenerateRay(const CameraSample &s) c
         dir = Normalize(pFocus - o);
     }
     return CameraRay{Ray(worldFromCamera_.ApplyPoint(o), Normalize(worldFromCamera_.ApplyVector(dir)))};
+}
+
+std::optional<RayDifferentials> PerspectiveCamera::GenerateDifferentials(const CameraSample &s, const Ray &main,
+                                                                         int samplesPerPixel) const {
+    if (lensRadius_ > 0) return Camera::GenerateDifferentials(s, main, samplesPerPixel);
+    const Point2f sp = RasterToScreen(s.pFilm);
+    const Vector3f d(sp.x * tanHalfFov_, sp.y * tanHalfFov_, 1);
+    // One pixel in raster x (y) moves the screen point by this much (y runs down the raster).
+    const float sx = (screen_[1] - screen_[0]) / float(resolution_.x) * tanHalfFov_,
+                sy = -(screen_[3] - screen_[2]) / float(resolution_.y) * tanHalfFov_;
+    const float k = RayDifferentialScale(samplesPerPixel);
+    const Vector3f dx = Normalize(worldFromCamera_.ApplyVector(Normalize(d + Vector3f(sx, 0, 0)))),
+                   dy = Normalize(worldFromCamera_.ApplyVector(Normalize(d + Vector3f(0, sy, 0))));
+    return RayDifferentials{main.o, main.o, main.d + (dx - main.d) * k, main.d + (dy - main.d) * k};
 }
 
 std::string PerspectiveCamera::ToString() const {

@@ -56,8 +56,8 @@ class Camera {
     void FindMinimumDifferentials();
     // The differentials of `main`, the ray GenerateRay made for `s`; nullopt where a neighbour
     // ray does not leave the lens.
-    std::optional<RayDifferentials> GenerateDifferentials(const CameraSample &s, const Ray &main,
-                                                          int samplesPerPixel) const;
+    virtual std::optional<RayDifferentials> GenerateDifferentials(const CameraSample &s, const Ray &main,
+                                                                  int samplesPerPixel) const;
 
   protected:
     // Raster point -> screen-space (x, y).
@@ -75,6 +75,10 @@ class PerspectiveCamera final : public Camera {
     PerspectiveCamera(const Transform &worldFromCamera, Point2i res, std::array<float, 4> screen, float fovDeg,
                       float lensRadius, float focalDistance);
     std::optional<CameraRay> GenerateRay(const CameraSample &s) const override;
+    // A pinhole's neighbour rays in closed form (the directions to the film points one pixel
+    // over); with a lens, the generic two extra rays.
+    std::optional<RayDifferentials> GenerateDifferentials(const CameraSample &s, const Ray &main,
+                                                          int samplesPerPixel) const override;
     std::string ToString() const override;
 
   private:
