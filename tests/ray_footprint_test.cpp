@@ -18,7 +18,7 @@ namespace {
 
 TEST(RayFootprint, OrthographicFootprintIsThePixelScaledForSpp) {
     // Screen window [-1, 1]^2 over 100 pixels: 0.02 per pixel; 16 spp scale it by 1/4.
-    auto cam = CreateCamera("orthographic", ParameterDictionary{}, FileLoc{}, Transform(), Point2i(100, 100));
+    auto cam = CreateCamera("orthographic", ParameterDictionary{}, FileLoc{}, Transform(), Point2i{100, 100});
     Vector3f dpdx, dpdy;
     cam->Approximate_dp_dxy(Point3f(0, 0, 5), Normal3f(0, 0, -1), 1, &dpdx, &dpdy);
     EXPECT_NEAR(Length(dpdx), 0.02f, 1e-5f);
@@ -41,7 +41,7 @@ TEST(RayFootprint, PerspectiveDifferentialsSpanOnePixelOverTheSpp) {
     // fov 90 over 100 pixels: at the image centre a pixel spans 0.02 of the tangent, 0.2 units at
     // distance 10; the neighbour rays of GenerateDifferentials, scaled for 4 spp, half of it.
     ParameterDictionary p = ParseParameterList("\"float fov\" 90", "c");
-    auto cam = CreateCamera("perspective", p, FileLoc{}, Transform(), Point2i(100, 100));
+    auto cam = CreateCamera("perspective", p, FileLoc{}, Transform(), Point2i{100, 100});
     CameraSample s{Point2f(50, 50), Point2f(0.5f, 0.5f)};
     auto ray = cam->GenerateRay(s);
     ASSERT_TRUE(ray);
@@ -144,7 +144,7 @@ TEST(MIPMap, AFineCheckerboardRendersAsItsAverageNotAliased) {
 TEST(InfiniteLights, IncompletePdfLeavesTheDimSkyToBsdfSampling) {
     const SpectralValue white{nullptr, RGB(1.f)};
     UniformInfiniteLight sky(white);
-    sky.Preprocess(Bounds3f(Point3f(-1, -1, -1), Point3f(1, 1, 1)));
+    sky.Preprocess(Bounds3f{Point3f(-1, -1, -1), Point3f(1, 1, 1)});
     LightSampleContext ctx;
     EXPECT_TRUE(sky.SampleLi(ctx, Point2f(0.3f, 0.6f), 0.5f));
     EXPECT_GT(sky.PDF_Li(ctx, Vector3f(0, 0, 1), Point3f(), Normal3f()), 0);
@@ -159,7 +159,7 @@ TEST(InfiniteLights, IncompletePdfLeavesTheDimSkyToBsdfSampling) {
         for (int x = 10; x < 12; ++x)
             for (int c = 0; c < 3; ++c) img->Data()[(y * 32 + x) * 3 + c] = 50;
     ImageInfiniteLight env(Transform(), img, 1, "test");
-    env.Preprocess(Bounds3f(Point3f(-1, -1, -1), Point3f(1, 1, 1)));
+    env.Preprocess(Bounds3f{Point3f(-1, -1, -1), Point3f(1, 1, 1)});
     LightSampleContext inc;
     inc.allowIncompletePDF = true;
     const Vector3f dim(0.6f, 0, -0.8f);

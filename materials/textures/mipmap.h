@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/vecmath.h"
 #include "materials/textures/image.h"
 
 namespace bendrt {

@@ -74,7 +74,7 @@ float HaltonSampler::RadicalInverse(int baseIndex, uint64_t a) {
 }
 
 HaltonSampler::HaltonSampler(int spp, Point2i resolution, HaltonRandomization r, int seed)
-    : spp_(spp), randomization_(r), seed_(seed) {
+    : spp_(spp), randomization_(r) {
     const int maxResolution = 128;  // pbrt-v4: the image repeats its sample pattern beyond this
     for (int i = 0; i < 2; ++i) {
         int base = i == 0 ? 2 : 3, scale = 1, exp = 0;

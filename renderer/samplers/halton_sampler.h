@@ -33,7 +33,6 @@ class HaltonSampler final : public Sampler {
     float SampleDimension(int dimension) const;
     int spp_;
     HaltonRandomization randomization_;
-    int seed_;
     int baseScales_[2], baseExponents_[2];
     int64_t multInverse_[2];
     uint64_t haltonIndex_ = 0;
