@@ -28,13 +28,16 @@ void Camera::FindMinimumDifferentials() {
         if (!ray) continue;
         const Vector3f o = Vector3f(cameraFromWorld_.ApplyPoint(ray->ray.o));
         const Vector3f d = Normalize(cameraFromWorld_.ApplyVector(ray->ray.d));
+        // The neighbour rays themselves: differentials at 1 spp are not scaled.
+        const auto diff = GenerateDifferentials(CameraSample{pFilm, Point2f(0.5f, 0.5f)}, ray->ray, 1);
+        if (!diff) continue;
         const Frame f = Frame::FromZ(d);
+        const Point3f origin[2] = {diff->ox, diff->oy};
+        const Vector3f direction[2] = {diff->dx, diff->dy};
         for (int axis = 0; axis < 2; ++axis) {
-            auto shifted = GenerateRay(CameraSample{pFilm + (axis == 0 ? Vector2f(1, 0) : Vector2f(0, 1)), Point2f(0.5f, 0.5f)});
-            if (!shifted) continue;
-            const Vector3f dox = Vector3f(cameraFromWorld_.ApplyPoint(shifted->ray.o)) - o;
+            const Vector3f dox = Vector3f(cameraFromWorld_.ApplyPoint(origin[axis])) - o;
             if (Length(dox) < Length(pos[axis])) pos[axis] = dox;
-            const Vector3f dd = Normalize(f.ToLocal(Normalize(cameraFromWorld_.ApplyVector(shifted->ray.d)))) -
+            const Vector3f dd = Normalize(f.ToLocal(Normalize(cameraFromWorld_.ApplyVector(direction[axis])))) -
                                 Vector3f(0, 0, 1);
             if (Length(dd) < Length(dir[axis])) dir[axis] = dd;
         }

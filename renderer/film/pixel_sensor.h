@@ -38,7 +38,6 @@ class PixelSensor {
     // integral, as the renderer's spectra are normalised) for a whole spectrum; and XYZ from it.
     std::array<double, 3> SensorResponse(const Spectrum &s) const;
     const Matrix3d &XYZFromSensor() const { return xyzFromSensor_; }
-    float ImagingRatio() const { return imagingRatio_; }
 
   private:
     PixelSensor(std::array<std::vector<float>, 3> curves, const Matrix3d &xyzFromSensor, const Matrix3d &rgbBasis,
