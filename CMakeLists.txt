@@ -86,7 +86,7 @@ target_link_libraries(bendrt_materials PUBLIC bendrt_core bendrt_editops TBB::tb
 file(GLOB_RECURSE RENDERER_SOURCES CONFIGURE_DEPENDS
      renderer/scene/*.cpp renderer/shapes/*.cpp renderer/accel/*.cpp renderer/lights/*.cpp
      renderer/cameras/*.cpp renderer/film/*.cpp renderer/samplers/*.cpp
-     renderer/integrators/*.cpp renderer/render/*.cpp renderer/edits/*.cpp renderer/bake/*.cpp)
+     renderer/integrators/*.cpp renderer/media/*.cpp renderer/render/*.cpp renderer/edits/*.cpp renderer/bake/*.cpp)
 add_library(bendrt_renderer STATIC ${RENDERER_SOURCES})
 target_link_libraries(bendrt_renderer PUBLIC bendrt_core bendrt_materials bendrt_editops
     embree TBB::tbb TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json Boost::headers ${BENDRT_OPENCV_LIGHT} ${LIBSVM_LIB})

@@ -248,6 +248,12 @@ std::vector<Vector3f> ParameterDictionary::GetVector3fArray(const std::string &n
     return Triples(Numbers(name, "vector3", 3));
 }
 
+std::vector<RGB> ParameterDictionary::GetRGBArray(const std::string &name) const {
+    std::vector<RGB> r;
+    for (const Vector3f &v : Triples(Numbers(name, "rgb", 3))) r.emplace_back(v.x, v.y, v.z);
+    return r;
+}
+
 void ParameterDictionary::AddDefaults(const ParameterDictionary &defaults) {
     for (const auto &p : defaults.params_)
         if (!Find(p.name)) params_.push_back(p);

@@ -61,6 +61,8 @@ class ParameterDictionary {
     std::vector<Point3f> GetPoint3fArray(const std::string &name) const;
     std::vector<Normal3f> GetNormal3fArray(const std::string &name) const;
     std::vector<Vector3f> GetVector3fArray(const std::string &name) const;
+    // "rgb" values in threes (pbrt-v4's rgbgrid medium); empty when absent.
+    std::vector<RGB> GetRGBArray(const std::string &name) const;
     // The texture name of a "texture NAME" parameter, or "" when absent.
     std::string GetTexture(const std::string &name) const;
 

@@ -13,6 +13,7 @@ class InterfaceMaterial final : public Material {
   public:
     const BxDF *GetBxDF(MaterialEvalContext &, ScratchBuffer &) const override { return nullptr; }
     std::string ToString() const override { return "interface"; }
+    bool IsInterface() const override { return true; }
 };
 }  // namespace
 

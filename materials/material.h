@@ -39,6 +39,9 @@ class Material {
     // that rays pass through).
     virtual const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const = 0;
     virtual std::string ToString() const = 0;
+    // pbrt-v4's "interface": no surface, only a boundary between media (volpath passes through
+    // it, shadow rays included).
+    virtual bool IsInterface() const { return false; }
     // The measured texture (svbrdf, btf) the material reads, for the G-buffer's footprint in mm
     // and for `bendrt compare`; nullptr for analytic materials.
     virtual const Texture *MeasuredTexture() const { return nullptr; }

@@ -31,7 +31,7 @@ TEST(IgnoredParameters, EachWarnsWithWhatIsDoneInstead) {
         {"Camera \"perspective\" \"float shutteropen\" 0 \"float shutterclose\" 0.5\nWorldBegin\n",
          "\"shutterclose\": ignored: no motion blur"},
         {"Integrator \"bdpt\" \"integer maxdepth\" 7 \"bool visualizestrategies\" false\nWorldBegin\n",
-         "integrator \"bdpt\" is rendered as \"path\""},
+         "integrator \"bdpt\" is rendered as \"volpath\""},
         {"Integrator \"sppm\" \"integer iterations\" 64 \"float radius\" 0.1\nWorldBegin\n",
          "\"radius\": ignored: a parameter of \"sppm\"'s own estimator"},
         {"WorldBegin\nTexture \"t\" \"spectrum\" \"imagemap\" \"string filename\" \"i.exr\" \"string filter\" \"ewa\" "

@@ -1,6 +1,7 @@
 #include "renderer/integrators/path_integrator.h"
 
 #include "core/sampling.h"
+#include "renderer/integrators/surface_vertex.h"
 
 namespace bendrt {
 
@@ -71,32 +72,8 @@ SampledSpectrum PathLi(const RenderScene &scene, Ray ray, SampledWavelengths &la
                 }
             }
         }
-        const BxDF *bxdf = nullptr;
-        MaterialEvalContext mctx = MaterialContextAt(*si, si->ns);
-        mctx.lambda = lambda;
-        {
-            // The footprint: the camera ray's differentials met with the tangent plane at the first
-            // hit; after that (pbrt-v4 keeps differentials through specular bounces, bendrt does
-            // not) approximated from the camera.
-            Vector3f dpdx, dpdy;
-            bool exact = false;
-            if (differentials) {
-                const Vector3f n(si->n);
-                const float d = Dot(n, si->p);
-                const float tx = (d - Dot(n, differentials->ox)) / Dot(n, differentials->dx),
-                            ty = (d - Dot(n, differentials->oy)) / Dot(n, differentials->dy);
-                dpdx = differentials->ox + differentials->dx * tx - si->p;
-                dpdy = differentials->oy + differentials->dy * ty - si->p;
-                exact = IsFinite(dpdx) && IsFinite(dpdy);
-                differentials = nullptr;
-            }
-            if (!exact) scene.GetCamera().Approximate_dp_dxy(si->p, si->n, sampler.SamplesPerPixel(), &dpdx, &dpdy);
-            SetPixelFootprint(mctx, dpdx, dpdy);
-        }
-        if (si->material) {
-            bxdf = si->material->GetBxDF(mctx, scratch);
-            lambda = mctx.lambda;  // a dispersive material may have terminated the secondary wavelengths
-        }
+        MaterialEvalContext mctx;
+        const BxDF *bxdf = SurfaceBxDF(scene, *si, lambda, sampler.SamplesPerPixel(), differentials, scratch, &mctx);
         if (!bxdf) {
             // "interface" material: continue straight through without a vertex.
             if (++skips > 256) break;

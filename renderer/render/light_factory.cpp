@@ -8,12 +8,7 @@
 
 namespace bendrt {
 
-namespace {
-
-// The emission parameter `name` times `scale`: pbrt-v4's RGB illuminant for an rgb value, any
-// other spectrum normalised to luminance 1 first (as pbrt-v4 divides light scales by the
-// spectrum's photometric value). Its RGB (for light selection by power) is the spectrum's sRGB.
-SpectralValue Emission(const ParameterDictionary &p, const std::string &name, float scale) {
+SpectralValue EmissionSpectrum(const ParameterDictionary &p, const std::string &name, float scale) {
     RGB rgb = p.GetOneRGB(name, RGB(1.f));
     if (auto s = p.GetOneSpectrum(name)) {
         double y = SpectrumToY(*s);
@@ -22,6 +17,8 @@ SpectralValue Emission(const ParameterDictionary &p, const std::string &name, fl
     }
     return {std::make_shared<RGBIlluminantSpectrum>(RGBColorSpace::SRGB(), rgb * scale), rgb * scale};
 }
+
+namespace {
 
 const char kPointDoc[] = R"(### light `point`
 
@@ -94,7 +91,7 @@ std::unique_ptr<Light> CreatePoint(const LightCreateContext &c) {
     float scale = c.scale, power = p.GetOneFloat("power", -1);
     if (power > 0) scale *= power / (4 * Pi);
     Point3f from = p.GetOnePoint3f("from", Point3f(0, 0, 0));
-    return std::make_unique<PointLight>(c.renderFromLight.ApplyPoint(from), Emission(p, "I", scale));
+    return std::make_unique<PointLight>(c.renderFromLight.ApplyPoint(from), EmissionSpectrum(p, "I", scale));
 }
 
 std::unique_ptr<Light> CreateSpot(const LightCreateContext &c) {
@@ -108,7 +105,7 @@ std::unique_ptr<Light> CreateSpot(const LightCreateContext &c) {
         scale *= power / (2 * Pi * ((1 - cosStart) + (cosStart - cosEnd) / 2));
     }
     Point3f pr = c.renderFromLight.ApplyPoint(from);
-    return std::make_unique<SpotLight>(pr, c.renderFromLight.ApplyPoint(to) - pr, Emission(p, "I", scale), cone,
+    return std::make_unique<SpotLight>(pr, c.renderFromLight.ApplyPoint(to) - pr, EmissionSpectrum(p, "I", scale), cone,
                                        delta);
 }
 
@@ -117,7 +114,7 @@ std::unique_ptr<Light> CreateDistant(const LightCreateContext &c) {
     Point3f from = p.GetOnePoint3f("from", Point3f(0, 0, 0)), to = p.GetOnePoint3f("to", Point3f(0, 0, 1));
     float scale = c.scale, power = p.GetOneFloat("power", -1);
     if (power > 0) scale *= power;  // pbrt-v4: "power" is the illuminance at normal incidence
-    return std::make_unique<DistantLight>(c.renderFromLight.ApplyVector(from - to), Emission(p, "L", scale));
+    return std::make_unique<DistantLight>(c.renderFromLight.ApplyVector(from - to), EmissionSpectrum(p, "L", scale));
 }
 
 std::unique_ptr<Light> CreateInfinite(const LightCreateContext &c) {
@@ -133,7 +130,7 @@ std::unique_ptr<Light> CreateInfinite(const LightCreateContext &c) {
             throw UserError(pp->loc, std::string("\"portal\": ") + err.what());
         }
     }
-    if (filename.empty()) return std::make_unique<UniformInfiniteLight>(Emission(p, "L", c.scale), portal);
+    if (filename.empty()) return std::make_unique<UniformInfiniteLight>(EmissionSpectrum(p, "L", c.scale), portal);
     if (p.Find("L")) throw UserError(c.loc, "infinite: give either \"L\" or \"filename\", not both");
     std::string path = ResolveFilePath(c.searchDirectory, filename);
     std::shared_ptr<const Image> img;
@@ -151,7 +148,7 @@ std::unique_ptr<Light> CreateDiffuseArea(const ParameterDictionary &p, const Fil
     bool twoSided = p.GetOneBool("twosided", false);
     float power = p.GetOneFloat("power", -1);
     if (power > 0) scale *= power / (Pi * (twoSided ? 2 : 1) * s->Area() * std::max(L.Average(), 1e-9f));
-    return std::make_unique<DiffuseAreaLight>(s, Emission(p, "L", scale), twoSided);
+    return std::make_unique<DiffuseAreaLight>(s, EmissionSpectrum(p, "L", scale), twoSided);
 }
 
 const LightSourceType kLights[] = {

@@ -36,6 +36,12 @@ struct AreaLightType {
 const Registry<LightSourceType> &LightRegistry();
 const Registry<AreaLightType> &AreaLightRegistry();
 
+// The emission parameter `name` times `scale`, as pbrt-v4 reads an illuminant: an rgb value is
+// the colour space's RGB illuminant, any other spectrum is first normalised to luminance 1 (pbrt-v4
+// divides light scales by the spectrum's photometric value); RGB(1) when absent. Its RGB is the
+// spectrum's sRGB (light selection by power, the RGB basis). Lights and emissive media read it.
+SpectralValue EmissionSpectrum(const ParameterDictionary &p, const std::string &name, float scale);
+
 // Unknown types, bad and unused parameters are UserErrors.
 std::unique_ptr<Light> CreateLight(const TransformedEntity &e, const std::string &searchDirectory);
 std::unique_ptr<Light> CreateAreaLight(const SceneEntity &e, const Shape *shape);

@@ -4,6 +4,8 @@
 #include "materials/textures/texture_registry.h"
 #include "renderer/edits/edit_registry.h"
 #include "renderer/edits/mask_registry.h"
+#include "renderer/integrators/integrator.h"
+#include "renderer/media/medium_registry.h"
 #include "renderer/render/light_factory.h"
 #include "renderer/render/shape_factory.h"
 
@@ -21,6 +23,8 @@ const Topic kTopics[] = {
     {"lights", [] { return LightRegistry().Reference() + "\n" + AreaLightRegistry().Reference(); }},
     {"edits", [] { return std::string(kEditCommonDoc) + "\n" + EditOperatorRegistry().Reference(); }},
     {"masks", [] { return MaskTypeRegistry().Reference(); }},
+    {"media", [] { return MediumRegistry().Reference() + "\nNamed measured media for `preset`: " + MeasuredMediumNames() + ".\n"; }},
+    {"integrators", [] { return IntegratorRegistry().Reference(); }},
 };
 }  // namespace
 

@@ -61,8 +61,9 @@ RenderStats RenderImage(const RenderScene &scene, Film &film, int threads, bool 
                         continue;
                     }
                     const auto differentials = scene.GetCamera().GenerateDifferentials(cs, ray->ray, spp);
-                    SampledSpectrum Ls = PathLi(scene, ray->ray, lambda, sampler, *ts.scratch, ts.rays,
-                                                differentials ? &*differentials : nullptr) *
+                    ray->ray.medium = scene.CameraMedium();
+                    SampledSpectrum Ls = scene.Integrator().li(scene, ray->ray, lambda, sampler, *ts.scratch, ts.rays,
+                                                               differentials ? &*differentials : nullptr) *
                                          ray->weight;
                     ts.scratch->Reset();
                     if (!Ls.IsFinite()) {

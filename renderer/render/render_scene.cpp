@@ -9,6 +9,7 @@
 #include "materials/material_registry.h"
 #include "renderer/edits/edit_registry.h"
 #include "renderer/edits/mask_registry.h"
+#include "renderer/media/medium_registry.h"
 #include "materials/textures/texture_registry.h"
 #include "renderer/render/collect_errors.h"
 #include "renderer/render/light_factory.h"
@@ -43,10 +44,14 @@ RenderScene::RenderScene(const SceneDescription &desc, const RenderOptions &opti
     ErrorCollector errors;
     CreateFilmCameraSampler(desc, options, &errors);
     CreateMaterials(desc, &errors);
+    CreateMedia(desc, &errors);
     CreateShapes(desc, &errors);
     CreateInstances(desc, &errors);
     CreateLights(desc, &errors);
     errors.ThrowIfAny();
+    FindInterfaces();
+    if (!media_.empty() && integrator_.type == "path")
+        Warning(&desc.integrator.loc, "the scene has participating media, which the \"path\" integrator ignores (\"volpath\" renders them)");
     accel_.Commit();
     Bounds3f bounds;
     for (const auto &s : topShapes_)
@@ -128,20 +133,23 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
     Collect(errors, desc.integrator.loc, [&] {
         const auto &ip = desc.integrator.params;
         std::string type = desc.integrator.type;
-        if (type == "volpath") {
-            // pbrt-v4's default when the file has no Integrator: no warning for that.
-            if (!desc.integrator.loc.filename.empty())
-                Warning(&desc.integrator.loc, "integrator \"volpath\" is rendered as \"path\" (no participating media)");
-        } else if (type == "bdpt" || type == "sppm") {
-            // Both are consistent estimators of the same light transport: the converged image is
-            // path's (sppm's caustics converge more slowly under path tracing).
-            Warning(&desc.integrator.loc, "integrator \"" + type + "\" is rendered as \"path\" (the same converged image)");
+        if (type == "bdpt" || type == "sppm") {
+            // Consistent estimators of the same light transport: the converged image is volpath's
+            // (bdpt traces media) or path's (sppm ignores them); sppm's caustics converge more
+            // slowly under path tracing.
+            const char *as = type == "bdpt" ? "volpath" : "path";
+            Warning(&desc.integrator.loc, "integrator \"" + type + "\" is rendered as \"" + as + "\" (the same converged image)");
             for (const char *name : {"visualizestrategies", "visualizeweights", "iterations", "photonsperiteration",
                                      "radius", "seed"})
                 ip.Ignore(name, std::string("a parameter of \"") + type + "\"'s own estimator");
-        } else if (type != "path") {
-            throw UnknownType(desc.integrator.loc, "integrator type", type, " (\"path\" is supported; \"volpath\", \"bdpt\", \"sppm\" render as \"path\").");
+            type = as;
         }
+        const IntegratorType *it = IntegratorRegistry().Find(type);
+        if (!it)
+            throw UnknownType(desc.integrator.loc, "integrator type", type,
+                              " (" + IntegratorRegistry().NameList() + "; \"bdpt\", \"sppm\" render as \"volpath\", \"path\").");
+        integrator_.type = type;
+        integrator_.li = it->li;
         integrator_.maxDepth = ip.GetOneInt("maxdepth", 5);
         if (integrator_.maxDepth < 0) throw UserError(desc.integrator.loc, "\"maxdepth\" must be non-negative");
         integrator_.lightSampler = ip.GetOneString("lightsampler", "bvh");
@@ -267,6 +275,30 @@ const Material *RenderScene::ResolveMaterial(const MaterialRef &ref, const Scene
     throw UserError(ref.loc, "\"" + ref.named + "\": no named material defined.");
 }
 
+void RenderScene::FindInterfaces() {
+    hasInterfaces_ = std::any_of(shapes_.begin(), shapes_.end(),
+                                 [](const auto &s) { return s->material && s->material->IsInterface(); });
+}
+
+void RenderScene::CreateMedia(const SceneDescription &desc, ErrorCollector *errors) {
+    for (const auto &[name, e] : desc.media)
+        Collect(errors, e.loc, [&] {
+            media_[name] = CreateMedium(e.type, MediumCreateContext{e.params, e.loc, e.renderFromObject, desc.searchDirectory});
+        });
+    Collect(errors, desc.camera.loc, [&] {
+        cameraMedium_ = ResolveMedia(MediumNames{desc.camera.medium, desc.camera.medium, desc.camera.loc}).outside;
+    });
+}
+
+MediumInterface RenderScene::ResolveMedia(const MediumNames &names) const {
+    auto find = [&](const std::string &name) -> const Medium * {
+        if (name.empty()) return nullptr;
+        if (auto it = media_.find(name); it != media_.end()) return it->second.get();
+        throw UserError(names.loc, "\"" + name + "\": medium not defined (MakeNamedMedium)");
+    };
+    return MediumInterface{find(names.inside), find(names.outside)};
+}
+
 void RenderScene::CreateShapes(const SceneDescription &desc, ErrorCollector *errors) {
     for (const auto &e : desc.shapes) {
         Collect(errors, e.loc, [&] {
@@ -274,6 +306,7 @@ void RenderScene::CreateShapes(const SceneDescription &desc, ErrorCollector *err
             for (auto &c : created) {
                 Shape *s = c.shape.get();
                 s->material = ResolveMaterial(e.material, desc);
+                s->mediumInterface = ResolveMedia(e.media);
                 if (c.baseColor) {
                     std::vector<ParsedParameter> pp(1);
                     pp[0].type = "rgb";
@@ -313,6 +346,7 @@ void RenderScene::CreateInstances(const SceneDescription &desc, ErrorCollector *
                     for (auto &c : bendrt::CreateShapes(e, desc.searchDirectory, textures_)) {
                         Shape *s = c.shape.get();
                         s->material = ResolveMaterial(e.material, desc);
+                        s->mediumInterface = ResolveMedia(e.media);
                         unsigned id = s->AddToEmbree(accel_.Device(), child);
                         if (byId.size() <= id) byId.resize(id + 1, nullptr);
                         byId[id] = s;
@@ -350,6 +384,15 @@ void RenderScene::CreateLights(const SceneDescription &desc, ErrorCollector *err
     }
 }
 
+namespace {
+// pbrt-v4's GeometricPrimitive: a shape between two media hands the hit its interface; any other
+// hit is in the medium the ray travelled in.
+void SetMedia(SurfaceInteraction *si, const Shape &shape, const Ray &ray) {
+    if (shape.mediumInterface.IsTransition()) si->mediumInterface = &shape.mediumInterface;
+    else si->medium = ray.medium;
+}
+}  // namespace
+
 std::optional<SurfaceInteraction> RenderScene::Intersect(const Ray &ray, float tMax) const {
     RayHit hit;
     if (!accel_.Intersect(ray, tMax, &hit)) return std::nullopt;
@@ -366,9 +409,13 @@ std::optional<SurfaceInteraction> RenderScene::Intersect(const Ray &ray, float t
         si.dndu = x.ApplyNormal(si.dndu);
         si.dndv = x.ApplyNormal(si.dndv);
         si.wo = -Normalize(ray.d);
+        SetMedia(&si, *inst.shapes[hit.geomID], ray);
         return si;
     }
-    return topShapes_[hit.geomID]->Interaction(ray, hit.t, hit.primID, hit.u, hit.v);
+    const Shape &shape = *topShapes_[hit.geomID];
+    SurfaceInteraction si = shape.Interaction(ray, hit.t, hit.primID, hit.u, hit.v);
+    SetMedia(&si, shape, ray);
+    return si;
 }
 
 std::optional<SampledLight> RenderScene::SampleLight(const LightSampleContext &ctx, float u) const {
@@ -383,7 +430,7 @@ std::string RenderScene::ToString() const {
     std::ostringstream s;
     s << "camera: " << camera_->ToString() << "\nsampler: " << sampler_->ToString() << "\nfilter: "
       << filter_->ToString() << "\nfilm: " << resolution_.x << "x" << resolution_.y << " -> " << outputFilename_
-      << "\nintegrator: path maxdepth=" << integrator_.maxDepth << "\n";
+      << "\nintegrator: " << integrator_.type << " maxdepth=" << integrator_.maxDepth << "\n";
     for (size_t i = 0; i < materials_.size(); ++i)
         if (materials_[i]) s << "material[" << i << "]: " << materials_[i]->ToString() << "\n";
     for (const auto &[n, m] : namedMaterials_) s << "material \"" << n << "\": " << m->ToString() << "\n";

@@ -16,8 +16,10 @@
 #include "renderer/cameras/camera.h"
 #include "core/distribution.h"
 #include "renderer/film/filter.h"
+#include "renderer/integrators/integrator.h"
 #include "renderer/lights/light.h"
 #include "renderer/lights/light_sampler.h"
+#include "renderer/media/medium.h"
 #include "renderer/edits/mask_registry.h"
 #include "renderer/samplers/sampler.h"
 #include "renderer/scene/scene_description.h"
@@ -53,6 +55,8 @@ struct IntegratorSettings {
     float maxComponentValue = Infinity;  // film clamp of each sample's RGB
     PixelSensor sensor;                  // exposure and white balance, applied to each sample first
     std::string lightSampler = "bvh";    // "lightsampler": bvh, power or uniform
+    std::string type = "volpath";        // the Integrator's (bdpt renders as volpath, sppm as path)
+    RadianceEstimator li = nullptr;      // its radiance estimator
 };
 
 // One editable texture's edit stack: the texture as its `Texture` directive made it, its edits
@@ -80,6 +84,13 @@ class RenderScene {
     float LightPMF(const LightSampleContext &ctx, const Light *light) const;
     const std::vector<const Light *> &InfiniteLights() const { return infiniteLights_; }
     size_t NumLights() const { return lights_.size(); }
+
+    // The medium camera rays start in (the Camera directive's MediumInterface), or nullptr.
+    const Medium *CameraMedium() const { return cameraMedium_; }
+    bool HasMedia() const { return !media_.empty(); }
+    // Whether volpath's shadow rays must be traced through surfaces (media or "interface"
+    // materials exist); otherwise an occlusion test answers.
+    bool ShadowsCrossInterfaces() const { return !media_.empty() || hasInterfaces_; }
 
     bool RgbBasis() const { return rgbBasis_; }
     const EmbreeAccel &Accel() const { return accel_; }
@@ -153,6 +164,9 @@ class RenderScene {
     };
     void CreateFilmCameraSampler(const SceneDescription &desc, const RenderOptions &options, ErrorCollector *errors);
     void CreateMaterials(const SceneDescription &desc, ErrorCollector *errors);
+    void CreateMedia(const SceneDescription &desc, ErrorCollector *errors);
+    // The media a MediumInterface names; a UserError at its directive for an undefined one.
+    MediumInterface ResolveMedia(const MediumNames &names) const;
     void ApplyEdits(const SceneDescription &desc, ErrorCollector *errors);
     void CreateShapes(const SceneDescription &desc, ErrorCollector *errors);
     void CreateInstances(const SceneDescription &desc, ErrorCollector *errors);
@@ -204,6 +218,10 @@ class RenderScene {
     std::vector<const Shape *> topShapes_;  // by top-level geometry ID (nullptr: instance)
     std::vector<std::unique_ptr<Instance>> instancesByGeom_;
     std::vector<std::unique_ptr<Light>> lights_;
+    std::map<std::string, std::unique_ptr<Medium>> media_;
+    const Medium *cameraMedium_ = nullptr;
+    bool hasInterfaces_ = false;  // some shape's material is an "interface"
+    void FindInterfaces();
     std::vector<const Light *> infiniteLights_;
     std::unique_ptr<LightSampler> lightSampler_;
 

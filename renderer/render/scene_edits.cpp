@@ -318,6 +318,7 @@ void RenderScene::RebindMaterials(const std::map<const Material *, const Materia
     if (replaced.empty()) return;
     for (auto &s : shapes_)
         if (auto it = replaced.find(s->material); it != replaced.end()) s->material = it->second;
+    FindInterfaces();
     std::map<const Material *, int> ids;
     for (auto &[m, id] : materialIds_) {
         auto it = replaced.find(m);

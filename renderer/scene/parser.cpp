@@ -371,13 +371,13 @@ void Parser::Dispatch(const Token &tok) {
     } else if (d == "Include") Include(tok, false);
     else if (d == "Import") Include(tok, true);
     else if (d == "MakeNamedMedium") {
-        ExpectString(loc);
-        ParseParameters();  // media are not supported: the parameters are read and dropped
-        builder_.MediumDirective("MakeNamedMedium", loc);
+        std::string name = ExpectString(loc);
+        builder_.MakeNamedMedium(name, ParseParameters(), loc);
     } else if (d == "MediumInterface") {
-        ExpectString(loc);
-        if (tokens_.Peek() && tokens_.Peek()->IsQuoted()) ExpectString(loc);
-        builder_.MediumDirective("MediumInterface", loc);
+        // One name is both sides (pbrt-v4).
+        std::string inside = ExpectString(loc), outside = inside;
+        if (tokens_.Peek() && tokens_.Peek()->IsQuoted()) outside = ExpectString(loc);
+        builder_.MediumInterface(inside, outside, loc);
     } else {
         throw UserError(loc, "Unknown directive: " + std::string(d));
     }

@@ -128,6 +128,7 @@ void SceneBuilder::Camera(const std::string &type, ParameterDictionary params, c
     scene_->camera.params = std::move(params);
     scene_->camera.loc = loc;
     scene_->camera.cameraFromWorld = state_.ctm;
+    scene_->camera.medium = state_.media.outside;
     namedCoordinateSystems_["camera"] = bendrt::Inverse(state_.ctm);
     cameraSet_ = true;
 }
@@ -161,9 +162,21 @@ void SceneBuilder::ColorSpace(const std::string &name, const FileLoc &loc) {
 void SceneBuilder::Option(const std::string &name, const std::string &value, const FileLoc &loc) {
     Warning(&loc, "Option \"" + name + "\" is ignored by bendrt");
 }
-void SceneBuilder::MediumDirective(const std::string &what, const FileLoc &loc) {
-    if (warnedOnce_.insert("medium").second)
-        Warning(&loc, what + ": participating media are not supported; ignored");
+void SceneBuilder::MakeNamedMedium(const std::string &name, ParameterDictionary params, const FileLoc &loc) {
+    ApplyAttributes("medium", &params);
+    if (scene_->media.count(name)) throw UserError(loc, "\"" + name + "\": named medium redefined.");
+    std::string type = params.GetOneString("type", "");
+    if (type.empty()) throw UserError(loc, "\"string type\" not provided in named medium's parameters.");
+    TransformedEntity e;
+    e.type = type;
+    e.params = std::move(params);
+    e.loc = loc;
+    e.renderFromObject = state_.ctm;
+    scene_->media[name] = std::move(e);
+}
+
+void SceneBuilder::MediumInterface(const std::string &inside, const std::string &outside, const FileLoc &loc) {
+    state_.media = MediumNames{inside, outside, loc};
 }
 
 void SceneBuilder::Shape(const std::string &type, ParameterDictionary params, const FileLoc &loc) {
@@ -177,6 +190,7 @@ void SceneBuilder::Shape(const std::string &type, ParameterDictionary params, co
     e.reverseOrientation = state_.reverseOrientation;
     e.material = state_.material;
     e.areaLight = state_.areaLight;
+    e.media = state_.media;
     if (currentInstance_) {
         if (e.areaLight >= 0) {
             Warning(&loc, "Area lights not supported with object instancing; shape is not emissive");

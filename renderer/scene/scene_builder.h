@@ -59,7 +59,8 @@ class SceneBuilder {
     void NamedMaterial(const std::string &name, const FileLoc &loc);
     void Texture(const std::string &name, const std::string &kind, const std::string &type,
                  ParameterDictionary params, const FileLoc &loc);
-    void MediumDirective(const std::string &what, const FileLoc &loc);
+    void MakeNamedMedium(const std::string &name, ParameterDictionary params, const FileLoc &loc);
+    void MediumInterface(const std::string &inside, const std::string &outside, const FileLoc &loc);
     void Mask(const std::string &name, const std::string &type, ParameterDictionary params, const FileLoc &loc);
     void Edit(const std::string &texture, const std::string &op, ParameterDictionary params, const FileLoc &loc);
 
@@ -73,6 +74,7 @@ class SceneBuilder {
         bool reverseOrientation = false;
         MaterialRef material;
         int areaLight = -1;
+        MediumNames media;
         std::map<std::string, ParameterDictionary> attributes;  // target -> defaults
     };
     void VerifyOptions(const char *directive, const FileLoc &loc) const;
@@ -88,7 +90,6 @@ class SceneBuilder {
     bool inWorld_ = false;
     bool cameraSet_ = false;
     InstanceDefinition *currentInstance_ = nullptr;
-    std::set<std::string> warnedOnce_;
 };
 
 }  // namespace bendrt

@@ -18,6 +18,7 @@ struct SceneEntity {
 
 struct CameraEntity : SceneEntity {
     Transform cameraFromWorld;
+    std::string medium;  // the outside medium of the MediumInterface in force at Camera ("": none)
 };
 
 struct TransformedEntity : SceneEntity {
@@ -36,10 +37,17 @@ struct MaterialRef {
     FileLoc loc;        // of the NamedMaterial directive
 };
 
+// The MediumInterface directive in force: media names ("": none) and where it was given.
+struct MediumNames {
+    std::string inside, outside;
+    FileLoc loc;
+};
+
 struct ShapeEntity : TransformedEntity {
     bool reverseOrientation = false;
     MaterialRef material;
     int areaLight = -1;  // into SceneDescription::areaLights
+    MediumNames media;
 };
 
 struct InstanceDefinition {
@@ -73,6 +81,7 @@ struct SceneDescription {
     std::vector<TransformedEntity> lights;
     std::vector<SceneEntity> areaLights;
     std::vector<ShapeEntity> shapes;
+    std::map<std::string, TransformedEntity> media;  // MakeNamedMedium, by name
     std::map<std::string, InstanceDefinition> instances;
     std::vector<InstanceUse> instanceUses;
     std::vector<MaskEntity> masks;

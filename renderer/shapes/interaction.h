@@ -7,12 +7,21 @@ namespace bendrt {
 
 class Material;
 class Light;
+class Medium;
+
+// Media on either side of a surface (pbrt-v4's MediumInterface): "outside" is the side the
+// geometric normal points to.
+struct MediumInterface {
+    const Medium *inside = nullptr, *outside = nullptr;
+    bool IsTransition() const { return inside != outside; }
+};
 
 struct Ray {
     Point3f o;
     Vector3f d;
+    const Medium *medium = nullptr;  // the medium the ray travels in (volpath; nullptr: vacuum)
     Ray() = default;
-    Ray(const Point3f &o, const Vector3f &d) : o(o), d(d) {}
+    Ray(const Point3f &o, const Vector3f &d, const Medium *medium = nullptr) : o(o), d(d), medium(medium) {}
     Point3f operator()(float t) const { return o + d * t; }
 };
 
@@ -35,14 +44,23 @@ struct SurfaceInteraction {
     Vector3f wo;     // towards the ray origin, unit length
     const Material *material = nullptr;
     const Light *areaLight = nullptr;
+    // pbrt-v4's media at a hit: the shape's interface where it separates two media, else the
+    // medium the ray arrived in (`medium`).
+    const MediumInterface *mediumInterface = nullptr;
+    const Medium *medium = nullptr;
 
-    Ray SpawnRay(const Vector3f &d) const { return Ray(OffsetRayOrigin(p, n, d), d); }
+    // The medium a ray leaving in direction w travels in.
+    const Medium *GetMedium(const Vector3f &w) const {
+        if (!mediumInterface) return medium;
+        return Dot(w, n) > 0 ? mediumInterface->outside : mediumInterface->inside;
+    }
+    Ray SpawnRay(const Vector3f &d) const { return Ray(OffsetRayOrigin(p, n, d), d, GetMedium(d)); }
     // A ray towards p2 with the segment's far end just short of it: returns the ray whose
     // d spans the whole segment (t in [0, 1 - shadowEpsilon]).
     Ray SpawnRayTo(const Point3f &p2, const Normal3f &n2) const {
         Point3f o = OffsetRayOrigin(p, n, p2 - p);
         Point3f target = OffsetRayOrigin(p2, n2, o - p2);
-        return Ray(o, target - o);
+        return Ray(o, target - o, GetMedium(target - o));
     }
 };
 

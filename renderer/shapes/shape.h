@@ -52,6 +52,9 @@ class Shape {
 
     const Material *material = nullptr;
     const Light *areaLight = nullptr;
+    // The media on either side (MediumInterface); a hit on a shape that is no transition keeps
+    // the ray's medium.
+    MediumInterface mediumInterface;
     // pbrt-v4's alpha cut-out ("float alpha" < 1 or "texture alpha"); nullptr: opaque.
     std::shared_ptr<const Texture> alpha;
     // Whether the alpha test discards the hit at t of `ray` (in the space Embree traced it):

@@ -1,0 +1,31 @@
+#include "renderer/integrators/surface_vertex.h"
+
+#include "renderer/shapes/interaction.h"
+
+namespace bendrt {
+
+const BxDF *SurfaceBxDF(const RenderScene &scene, const SurfaceInteraction &si, SampledWavelengths &lambda, int spp,
+                        const RayDifferentials *&differentials, ScratchBuffer &scratch, MaterialEvalContext *ctx) {
+    *ctx = MaterialContextAt(si, si.ns);
+    ctx->lambda = lambda;
+    Vector3f dpdx, dpdy;
+    bool exact = false;
+    if (differentials) {
+        const Vector3f n(si.n);
+        const float d = Dot(n, si.p);
+        const float tx = (d - Dot(n, differentials->ox)) / Dot(n, differentials->dx),
+                    ty = (d - Dot(n, differentials->oy)) / Dot(n, differentials->dy);
+        dpdx = differentials->ox + differentials->dx * tx - si.p;
+        dpdy = differentials->oy + differentials->dy * ty - si.p;
+        exact = IsFinite(dpdx) && IsFinite(dpdy);
+        differentials = nullptr;
+    }
+    if (!exact) scene.GetCamera().Approximate_dp_dxy(si.p, si.n, spp, &dpdx, &dpdy);
+    SetPixelFootprint(*ctx, dpdx, dpdy);
+    if (!si.material) return nullptr;
+    const BxDF *bxdf = si.material->GetBxDF(*ctx, scratch);
+    lambda = ctx->lambda;
+    return bxdf;
+}
+
+}  // namespace bendrt
