@@ -28,8 +28,6 @@ TEST(IgnoredParameters, EachWarnsWithWhatIsDoneInstead) {
         {"Film \"rgb\" \"bool savefp16\" true\nWorldBegin\n", "w.pbrt:1:12: \"savefp16\": ignored: EXR output is always 32-bit float"},
         {"Sampler \"zsobol\" \"string randomization\" \"owen\"\nWorldBegin\n", "\"randomization\": ignored: zsobol always uses"},
         {"Sampler \"pmj02bn\" \"integer pixelsamples\" 24\nWorldBegin\n", "pmj02bn sampler: 24 samples rounded up to 32"},
-        {"Camera \"perspective\" \"float shutteropen\" 0 \"float shutterclose\" 0.5\nWorldBegin\n",
-         "\"shutterclose\": ignored: no motion blur"},
         {"Integrator \"bdpt\" \"integer maxdepth\" 7 \"bool visualizestrategies\" false\nWorldBegin\n",
          "integrator \"bdpt\" is rendered as \"volpath\""},
         {"Integrator \"sppm\" \"integer iterations\" 64 \"float radius\" 0.1\nWorldBegin\n",

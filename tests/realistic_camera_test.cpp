@@ -92,13 +92,15 @@ TEST(RealisticCamera, OnAxisIrradianceIsPiSinSquaredOfTheStop) {
     std::string dir = test::TempDir("lens_render");
     test::WriteFile(dir + "/biconvex.dat", kBiconvex);
     auto img = test::RenderSceneText(R"(Film "rgb" "integer xresolution" 32 "integer yresolution" 32 "float diagonal" 35
-Sampler "independent" "integer pixelsamples" 256
+Sampler "zsobol" "integer pixelsamples" 1024
 Camera "realistic" "string lensfile" "biconvex.dat" "float aperturediameter" 10 "float focusdistance" 1
 WorldBegin
 LightSource "infinite" "rgb L" [1 1 1]
 )", 2, 0, dir);
     RealisticCamera cam = MakeCamera(1.f, 10);
     float a = 0.005f, d = cam.FilmDistance();
+    // Stratified lens samples (zsobol, 16 x 1024 of them): the independent sampler's 2% standard
+    // error at that count would make the tolerance one sigma.
     EXPECT_NEAR(img.Mean(14, 14, 18, 18).g, Pi * a * a / (a * a + d * d), 0.02 * Pi * a * a / (a * a + d * d));
     // The corners see the stop at an angle, partly hidden by the lens: darker.
     EXPECT_LT(img.Mean(0, 0, 3, 3).g, 0.9f * img.Mean(14, 14, 18, 18).g);

@@ -21,6 +21,8 @@ EmbreeAccel::EmbreeAccel(bool robust) : robust_(robust) {
 }
 
 EmbreeAccel::~EmbreeAccel() {
+    for (RTCGeometry g : motionById_)
+        if (g) rtcReleaseGeometry(g);
     for (RTCScene s : children_) rtcReleaseScene(s);
     rtcReleaseScene(top_);
     rtcReleaseDevice(device_);
@@ -48,6 +50,37 @@ unsigned EmbreeAccel::AddInstance(RTCScene child, const Transform &renderFromIns
     return id;
 }
 
+unsigned EmbreeAccel::AddMotionInstance(RTCScene child, const std::vector<Transform> &steps) {
+    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(g, child);
+    rtcSetGeometryTimeStepCount(g, unsigned(steps.size()));
+    for (size_t i = 0; i < steps.size(); ++i) {
+        float xfm[12];  // 3x4 column-major
+        const auto &m = steps[i].Matrix().m;
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 3; ++r) xfm[c * 3 + r] = float(m[r][c]);
+        rtcSetGeometryTransform(g, unsigned(i), RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+    }
+    rtcCommitGeometry(g);
+    unsigned id = rtcAttachGeometry(top_, g);
+    if (motionById_.size() <= id) motionById_.resize(id + 1, nullptr);
+    motionById_[id] = g;
+    return id;
+}
+
+Transform EmbreeAccel::MotionInstanceTransform(unsigned geomID, float time) const {
+    if (geomID < motionById_.size() && motionById_[geomID]) {
+        float xfm[12];
+        RTCGeometry g = motionById_[geomID];
+        rtcGetGeometryTransform(g, EmbreeTime(time), RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+        Matrix4 m = Matrix4::Identity();
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 3; ++r) m.m[r][c] = xfm[c * 3 + r];
+        return Transform(m);
+    }
+    return Transform();
+}
+
 void EmbreeAccel::CommitScene(RTCScene scene) {
     rtcCommitScene(scene);
     CheckErrors();
@@ -67,7 +100,7 @@ bool EmbreeAccel::Intersect(const Ray &ray, float tMax, RayHit *hit) const {
     rh.ray.dir_x = ray.d.x; rh.ray.dir_y = ray.d.y; rh.ray.dir_z = ray.d.z;
     rh.ray.tnear = 0;
     rh.ray.tfar = tMax;
-    rh.ray.time = 0;
+    rh.ray.time = EmbreeTime(ray.time);
     rh.ray.mask = ~0u;
     rh.ray.id = 0;
     rh.ray.flags = 0;
@@ -87,7 +120,7 @@ bool EmbreeAccel::Occluded(const Ray &ray, float tMax) const {
     r.dir_x = ray.d.x; r.dir_y = ray.d.y; r.dir_z = ray.d.z;
     r.tnear = 0;
     r.tfar = tMax;
-    r.time = 0;
+    r.time = EmbreeTime(ray.time);
     r.mask = ~0u;
     r.id = 0;
     r.flags = 0;

@@ -180,9 +180,9 @@ std::unique_ptr<Camera> CreateCamera(const std::string &type, const ParameterDic
                                      const std::string &searchDirectory) {
     if (type != "perspective" && type != "orthographic" && type != "realistic")
         throw UnknownType(loc, "camera type", type, " (perspective, orthographic and realistic are supported).");
-    // Read by the film as the exposure time; there is no motion blur.
-    params.Ignore("shutteropen", "no motion blur: every ray is traced at one instant (the interval sets the exposure)");
-    params.Ignore("shutterclose", "no motion blur: every ray is traced at one instant (the interval sets the exposure)");
+    // The shutter interval (ray times, the film's exposure) is the render scene's.
+    params.GetOneFloat("shutteropen", 0);
+    params.GetOneFloat("shutterclose", 1);
     if (cameraFromWorld.IsSingular())
         throw UserError(loc, "the camera's transformation (the CTM at \"Camera\") is singular");
     Transform worldFromCamera = Inverse(cameraFromWorld);

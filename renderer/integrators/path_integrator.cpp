@@ -22,7 +22,7 @@ SampledSpectrum SampleLd(const RenderScene &scene, const SurfaceInteraction &si,
     if (!ls || ls->L.IsBlack() || ls->pdf == 0) return SampledSpectrum(0.f);
     SampledSpectrum f = bsdf.f(si.wo, ls->wi) * AbsDot(ls->wi, bsdf.ShadingFrame().z);
     if (f.IsBlack()) return SampledSpectrum(0.f);
-    Ray shadow = ls->nLight == Normal3f() ? Ray(OffsetRayOrigin(si.p, si.n, ls->wi), ls->pLight - si.p)
+    Ray shadow = ls->nLight == Normal3f() ? si.Timed(Ray(OffsetRayOrigin(si.p, si.n, ls->wi), ls->pLight - si.p))
                                           : si.SpawnRayTo(ls->pLight, ls->nLight);
     ++counter.shadow;
     if (scene.Occluded(shadow, 1 - 1e-4f)) return SampledSpectrum(0.f);

@@ -65,7 +65,7 @@ SampledSpectrum ShadowTransmittance(const RenderScene &scene, Ray r, const Point
         }
         if (T_ray.IsBlack() || !T_ray.IsFinite()) return SampledSpectrum(0.f);
         if (!hit) return T_ray;
-        r = nLight == Normal3f() ? Ray(OffsetRayOrigin(hit->p, hit->n, r.d), pLight - hit->p, hit->GetMedium(r.d))
+        r = nLight == Normal3f() ? hit->Timed(Ray(OffsetRayOrigin(hit->p, hit->n, r.d), pLight - hit->p, hit->GetMedium(r.d)))
                                  : hit->SpawnRayTo(pLight, nLight);
     }
     return SampledSpectrum(0.f);
@@ -81,6 +81,7 @@ struct Vertex {
     const HGPhaseFunction *phase = nullptr;
     const Medium *medium = nullptr;          // in a medium: the one it is in
     Vector3f wo;
+    float time = 0;
 };
 
 SampledSpectrum SampleLd(const RenderScene &scene, const Vertex &v, const SampledWavelengths &lambda, Sampler &sampler,
@@ -107,11 +108,12 @@ SampledSpectrum SampleLd(const RenderScene &scene, const Vertex &v, const Sample
     if (f_hat.IsBlack()) return SampledSpectrum(0.f);
     Ray shadow;
     if (v.si) {
-        shadow = ls->nLight == Normal3f() ? Ray(OffsetRayOrigin(v.p, v.n, ls->wi), ls->pLight - v.p, v.si->GetMedium(ls->wi))
+        shadow = ls->nLight == Normal3f() ? v.si->Timed(Ray(OffsetRayOrigin(v.p, v.n, ls->wi), ls->pLight - v.p, v.si->GetMedium(ls->wi)))
                                           : v.si->SpawnRayTo(ls->pLight, ls->nLight);
     } else {
         const Point3f target = ls->nLight == Normal3f() ? ls->pLight : OffsetRayOrigin(ls->pLight, ls->nLight, v.p - ls->pLight);
         shadow = Ray(v.p, target - v.p, v.medium);
+        shadow.time = v.time;
     }
     SampledSpectrum r_l, r_u;
     const SampledSpectrum T_ray = ShadowTransmittance(scene, shadow, ls->pLight, ls->nLight, lambda, ch, counter, &r_l, &r_u);
@@ -178,7 +180,7 @@ SampledSpectrum VolPathLi(const RenderScene &scene, Ray ray, SampledWavelengths 
                     beta *= T_m * mp.sigma_s / pdf;
                     r_u *= T_m * mp.sigma_s / pdf;
                     if (!beta.IsBlack() && !r_u.IsBlack()) {
-                        Vertex v{p, Normal3f(), Normal3f(), nullptr, nullptr, mp.phase, ray.medium, wo};
+                        Vertex v{p, Normal3f(), Normal3f(), nullptr, nullptr, mp.phase, ray.medium, wo, ray.time};
                         L += SampleLd(scene, v, lambda, sampler, beta, r_u, ch, counter);
                         auto ps = mp.phase->Sample_p(wo, sampler.Get2D());
                         if (!ps || ps->pdf == 0) {
@@ -188,7 +190,9 @@ SampledSpectrum VolPathLi(const RenderScene &scene, Ray ray, SampledWavelengths 
                             r_l = r_u / ps->pdf;
                             prevCtx = LightSampleContext{p, Normal3f(), Normal3f(), lambda, true};
                             scattered = true;
+                            const float time = ray.time;
                             ray = Ray(p, ps->wi, ray.medium);
+                            ray.time = time;
                             specularBounce = false;
                         }
                     }
@@ -251,7 +255,7 @@ SampledSpectrum VolPathLi(const RenderScene &scene, Ray ray, SampledWavelengths 
         if (depth++ >= maxDepth) break;
         BSDF bsdf(mctx.shading, bxdf);
         if (!bsdf.IsSpecular()) {
-            Vertex v{si->p, si->n, si->ns, &*si, &bsdf, nullptr, nullptr, si->wo};
+            Vertex v{si->p, si->n, si->ns, &*si, &bsdf, nullptr, nullptr, si->wo, si->time};
             L += SampleLd(scene, v, lambda, sampler, beta, r_u, ch, counter);
         }
         prevCtx = LightSampleContext{si->p, si->n, si->ns, lambda, true};

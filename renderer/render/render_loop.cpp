@@ -53,6 +53,8 @@ RenderStats RenderImage(const RenderScene &scene, Film &film, int threads, bool 
                     SampledWavelengths lambda =
                         scene.RgbBasis() ? SampledWavelengths::RGB() : SampledWavelengths::SampleVisibleHero(lu);
                     FilterSample fs = scene.GetFilter().Sample(sampler.GetPixel2D());
+                    // pbrt-v4's order: the film position, the time, the lens.
+                    const float time = scene.SampleTime(sampler.Get1D());
                     CameraSample cs{Point2f(x + 0.5f + fs.p.x, y + 0.5f + fs.p.y), sampler.Get2D()};
                     ++ts.samples;
                     auto ray = scene.GetCamera().GenerateRay(cs);
@@ -60,8 +62,10 @@ RenderStats RenderImage(const RenderScene &scene, Film &film, int threads, bool 
                         film.AddSample(x, y, RGB(0.f), fs.weight);
                         continue;
                     }
-                    const auto differentials = scene.GetCamera().GenerateDifferentials(cs, ray->ray, spp);
+                    auto differentials = scene.GetCamera().GenerateDifferentials(cs, ray->ray, spp);
                     ray->ray.medium = scene.CameraMedium();
+                    ray->ray.time = time;
+                    scene.MoveCameraRay(&ray->ray, differentials ? &*differentials : nullptr);
                     SampledSpectrum Ls = scene.Integrator().li(scene, ray->ray, lambda, sampler, *ts.scratch, ts.rays,
                                                                differentials ? &*differentials : nullptr) *
                                          ray->weight;

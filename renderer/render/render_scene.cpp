@@ -58,8 +58,11 @@ RenderScene::RenderScene(const SceneDescription &desc, const RenderOptions &opti
         if (s) bounds.Extend(s->Bounds());
     for (const auto &inst : instancesByGeom_)
         if (inst)
-            for (const Shape *s : inst->shapes)
-                if (s) bounds.Extend(inst->renderFromInstance.ApplyBounds(s->Bounds()));
+            for (const Shape *s : inst->shapes) {
+                if (!s) continue;
+                bounds.Extend(inst->renderFromInstance.ApplyBounds(s->Bounds()));
+                for (const Transform &t : inst->motionSteps) bounds.Extend(t.ApplyBounds(s->Bounds()));
+            }
     if (bounds.Empty()) bounds.Extend(Point3f(0, 0, 0));
     worldBounds_ = bounds;
     auto label = [&](const std::shared_ptr<Material> &m, const std::string &what) {
@@ -111,7 +114,9 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
         integrator_.maxComponentValue = fp.GetOneFloat("maxcomponentvalue", Infinity);
         // pbrt-v4's exposure time is the camera's shutter interval.
         const auto &cp = desc.camera.params;
-        const float exposure = cp.GetOneFloat("shutterclose", 1) - cp.GetOneFloat("shutteropen", 0);
+        shutterOpen_ = cp.GetOneFloat("shutteropen", 0);
+        shutterClose_ = cp.GetOneFloat("shutterclose", 1);
+        const float exposure = shutterClose_ - shutterOpen_;
         if (!(exposure > 0))
             throw UserError(cp.Find("shutterclose") ? cp.Find("shutterclose")->loc : desc.camera.loc,
                             "the exposure time (\"shutterclose\" - \"shutteropen\") must be positive");
@@ -122,7 +127,14 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
         fp.Ignore("savefp16", "EXR output is always 32-bit float");
         fp.ReportUnused();
     });
+    accel_.SetTimeRange(desc.transformStartTime, desc.transformEndTime);
     Collect(errors, desc.camera.loc, [&] {
+        if (!(desc.camera.cameraFromWorld.Matrix() == desc.camera.cameraFromWorldEnd.Matrix())) {
+            if (desc.camera.cameraFromWorldEnd.IsSingular())
+                throw UserError(desc.camera.loc, "the camera's end-time transformation is singular");
+            worldFromCamera_ = AnimatedTransform(Inverse(desc.camera.cameraFromWorld), desc.transformStartTime,
+                                                 Inverse(desc.camera.cameraFromWorldEnd), desc.transformEndTime);
+        }
         camera_ = CreateCamera(desc.camera.type, desc.camera.params, desc.camera.loc, desc.camera.cameraFromWorld,
                                resolution_, filmDiagonal, desc.searchDirectory);
     });
@@ -302,7 +314,15 @@ MediumInterface RenderScene::ResolveMedia(const MediumNames &names) const {
 void RenderScene::CreateShapes(const SceneDescription &desc, ErrorCollector *errors) {
     for (const auto &e : desc.shapes) {
         Collect(errors, e.loc, [&] {
-            auto created = bendrt::CreateShapes(e, desc.searchDirectory, textures_);
+            // A moving shape is made in its object space and placed by a moving instance.
+            ShapeEntity local;
+            if (e.Animated()) {
+                local = e;
+                local.renderFromObject = local.renderFromObjectEnd = Transform();
+            }
+            auto created = bendrt::CreateShapes(e.Animated() ? local : e, desc.searchDirectory, textures_);
+            RTCScene scene = e.Animated() ? accel_.NewChildScene() : accel_.TopScene();
+            std::vector<const Shape *> byId;
             for (auto &c : created) {
                 Shape *s = c.shape.get();
                 s->material = ResolveMaterial(e.material, desc);
@@ -318,17 +338,63 @@ void RenderScene::CreateShapes(const SceneDescription &desc, ErrorCollector *err
                     extraMaterials_.push_back(mat);
                     s->material = mat.get();
                 }
-                if (e.areaLight >= 0) {
+                if (e.areaLight >= 0) {  // never animated (the builder keeps emitters still)
                     auto light = CreateAreaLight(desc.areaLights[e.areaLight], s);
                     s->areaLight = light.get();
                     lights_.push_back(std::move(light));
                 }
-                unsigned id = s->AddToEmbree(accel_.Device(), accel_.TopScene());
-                if (topShapes_.size() <= id) topShapes_.resize(id + 1, nullptr);
-                topShapes_[id] = s;
+                unsigned id = s->AddToEmbree(accel_.Device(), scene);
+                auto &table = e.Animated() ? byId : topShapes_;
+                if (table.size() <= id) table.resize(id + 1, nullptr);
+                table[id] = s;
                 shapes_.push_back(std::move(c.shape));
             }
+            if (e.Animated()) {
+                accel_.CommitScene(scene);
+                AddMovingInstance(scene, std::move(byId),
+                                  AnimatedTransform(e.renderFromObject, desc.transformStartTime, e.renderFromObjectEnd,
+                                                    desc.transformEndTime));
+            }
         });
+    }
+}
+
+std::vector<Transform> RenderScene::MotionSteps(const AnimatedTransform &motion) const {
+    const int n = motion.RotationIsConstant() ? 2 : 32;
+    std::vector<Transform> steps;
+    for (int i = 0; i < n; ++i)
+        steps.push_back(motion.Interpolate(motion.StartTime() + (motion.EndTime() - motion.StartTime()) * float(i) / float(n - 1)));
+    return steps;
+}
+
+void RenderScene::AddMovingInstance(RTCScene child, std::vector<const Shape *> shapes, const AnimatedTransform &motion) {
+    auto inst = std::make_unique<Instance>();
+    inst->motionSteps = MotionSteps(motion);
+    for (const Transform &t : inst->motionSteps)
+        if (t.IsSingular()) {
+            Warning(nullptr, "a moving shape or instance has a singular transformation during the shutter; it is invisible");
+            return;
+        }
+    unsigned id = accel_.AddMotionInstance(child, inst->motionSteps);
+    inst->shapes = std::move(shapes);
+    inst->renderFromInstance = inst->motionSteps.front();
+    inst->instanceFromRender = Inverse(inst->renderFromInstance);
+    if (instancesByGeom_.size() <= id) instancesByGeom_.resize(id + 1);
+    if (topShapes_.size() <= id) topShapes_.resize(id + 1, nullptr);
+    instancesByGeom_[id] = std::move(inst);
+}
+
+void RenderScene::MoveCameraRay(Ray *ray, RayDifferentials *differentials) const {
+    if (!worldFromCamera_.IsAnimated()) return;
+    // From the start-time placement the camera made the ray in to the placement at ray.time.
+    const Transform move = worldFromCamera_.Interpolate(ray->time) * Inverse(worldFromCamera_.Start());
+    ray->o = move.ApplyPoint(ray->o);
+    ray->d = Normalize(move.ApplyVector(ray->d));
+    if (differentials) {
+        differentials->ox = move.ApplyPoint(differentials->ox);
+        differentials->oy = move.ApplyPoint(differentials->oy);
+        differentials->dx = move.ApplyVector(differentials->dx);
+        differentials->dy = move.ApplyVector(differentials->dy);
     }
 }
 
@@ -357,6 +423,12 @@ void RenderScene::CreateInstances(const SceneDescription &desc, ErrorCollector *
                 it = built.emplace(use.name, std::make_pair(child, byId)).first;
             }
             if (it->second.second.empty()) return;  // an empty definition
+            if (!(use.renderFromInstance.Matrix() == use.renderFromInstanceEnd.Matrix())) {
+                AddMovingInstance(it->second.first, it->second.second,
+                                  AnimatedTransform(use.renderFromInstance, desc.transformStartTime,
+                                                    use.renderFromInstanceEnd, desc.transformEndTime));
+                return;
+            }
             if (use.renderFromInstance.IsSingular()) {
                 // pbrt-v4 traces NaN rays into it: it is never hit.
                 Warning(&use.loc, "ObjectInstance \"" + use.name + "\": singular transformation; the instance is invisible");
@@ -398,9 +470,15 @@ std::optional<SurfaceInteraction> RenderScene::Intersect(const Ray &ray, float t
     if (!accel_.Intersect(ray, tMax, &hit)) return std::nullopt;
     if (hit.instID != RTC_INVALID_GEOMETRY_ID) {
         const Instance &inst = *instancesByGeom_[hit.instID];
-        Ray local(inst.instanceFromRender.ApplyPoint(ray.o), inst.instanceFromRender.ApplyVector(ray.d));
+        Transform moved, movedInverse;
+        if (!inst.motionSteps.empty()) {
+            moved = accel_.MotionInstanceTransform(hit.instID, ray.time);
+            movedInverse = Inverse(moved);
+        }
+        const Transform &x = inst.motionSteps.empty() ? inst.renderFromInstance : moved;
+        const Transform &xi = inst.motionSteps.empty() ? inst.instanceFromRender : movedInverse;
+        Ray local(xi.ApplyPoint(ray.o), xi.ApplyVector(ray.d));
         SurfaceInteraction si = inst.shapes[hit.geomID]->Interaction(local, hit.t, hit.primID, hit.u, hit.v);
-        const Transform &x = inst.renderFromInstance;
         si.p = x.ApplyPoint(si.p);
         si.n = Normalize(x.ApplyNormal(si.n));
         si.ns = Normalize(x.ApplyNormal(si.ns));
@@ -409,11 +487,13 @@ std::optional<SurfaceInteraction> RenderScene::Intersect(const Ray &ray, float t
         si.dndu = x.ApplyNormal(si.dndu);
         si.dndv = x.ApplyNormal(si.dndv);
         si.wo = -Normalize(ray.d);
+        si.time = ray.time;
         SetMedia(&si, *inst.shapes[hit.geomID], ray);
         return si;
     }
     const Shape &shape = *topShapes_[hit.geomID];
     SurfaceInteraction si = shape.Interaction(ray, hit.t, hit.primID, hit.u, hit.v);
+    si.time = ray.time;
     SetMedia(&si, shape, ray);
     return si;
 }

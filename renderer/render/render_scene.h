@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/animated_transform.h"
 #include "renderer/film/pixel_sensor.h"
 #include "materials/material.h"
 #include "renderer/accel/embree_accel.h"
@@ -98,6 +99,12 @@ class RenderScene {
     const Material *FindNamedMaterial(const std::string &name) const;
     std::vector<std::string> NamedMaterials() const;
     const Camera &GetCamera() const { return *camera_; }
+    // A camera ray's time for the sample u in [0, 1): in the shutter interval (pbrt-v4's
+    // shutteropen, shutterclose).
+    float SampleTime(float u) const { return shutterOpen_ + u * (shutterClose_ - shutterOpen_); }
+    // Moves a camera ray (made by the camera at its start-time placement) and its
+    // differentials to where the camera is at ray.time; nothing for a camera that does not move.
+    void MoveCameraRay(Ray *ray, RayDifferentials *differentials) const;
     const Sampler &GetSampler() const { return *sampler_; }
     const Filter &GetFilter() const { return *filter_; }
     Point2i Resolution() const { return resolution_; }
@@ -161,7 +168,15 @@ class RenderScene {
     struct Instance {
         std::vector<const Shape *> shapes;  // by child geometry ID
         Transform renderFromInstance, instanceFromRender;
+        // A moving instance (an animated shape or ObjectInstance): Embree's motion steps, its
+        // transform at a ray's time comes from Embree.
+        std::vector<Transform> motionSteps;
     };
+    // The motion steps of `motion` over the scene's time range: two where linear interpolation
+    // of the matrices is the decomposed interpolation (no change of rotation), else 32.
+    std::vector<Transform> MotionSteps(const AnimatedTransform &motion) const;
+    // Adds `child` (its shapes by geometry ID) as an instance moving along `motion`.
+    void AddMovingInstance(RTCScene child, std::vector<const Shape *> shapes, const AnimatedTransform &motion);
     void CreateFilmCameraSampler(const SceneDescription &desc, const RenderOptions &options, ErrorCollector *errors);
     void CreateMaterials(const SceneDescription &desc, ErrorCollector *errors);
     void CreateMedia(const SceneDescription &desc, ErrorCollector *errors);
@@ -195,6 +210,8 @@ class RenderScene {
 
     EmbreeAccel accel_;
     std::unique_ptr<Camera> camera_;
+    float shutterOpen_ = 0, shutterClose_ = 1;
+    AnimatedTransform worldFromCamera_;  // animated when the camera moves
     std::unique_ptr<Sampler> sampler_;
     std::unique_ptr<Filter> filter_;
     Point2i resolution_{1280, 720};

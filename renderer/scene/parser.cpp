@@ -312,14 +312,14 @@ bool Parser::DispatchTransform(std::string_view d, const FileLoc &loc) {
     else if (d == "CoordSysTransform") builder_.CoordSysTransform(ExpectString(loc), loc);
     else if (d == "ReverseOrientation") builder_.ReverseOrientation();
     else if (d == "TransformTimes") {
-        ExpectNumber(loc);
-        ExpectNumber(loc);
-        Warning(&loc, "TransformTimes: motion blur is not supported; ignored");
+        const double start = ExpectNumber(loc), end = ExpectNumber(loc);
+        builder_.TransformTimes(float(start), float(end), loc);
     } else if (d == "ActiveTransform") {
         Token which = Expect(loc);
-        if (which.text != "StartTime" && which.text != "EndTime" && which.text != "All")
-            throw UserError(which.loc, "Unknown ActiveTransform type \"" + std::string(which.text) + "\"");
-        if (which.text != "All") Warning(&loc, "ActiveTransform: motion blur is not supported");
+        if (which.text == "StartTime") builder_.ActiveTransform(SceneBuilder::kStart);
+        else if (which.text == "EndTime") builder_.ActiveTransform(SceneBuilder::kEnd);
+        else if (which.text == "All") builder_.ActiveTransform(SceneBuilder::kAll);
+        else throw UserError(which.loc, "Unknown ActiveTransform type \"" + std::string(which.text) + "\"");
     } else {
         return false;
     }

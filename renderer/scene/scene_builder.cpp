@@ -25,15 +25,21 @@ void SceneBuilder::VerifyWorld(const char *directive, const FileLoc &loc) const 
                                  directive + "\" not allowed.");
 }
 
-void SceneBuilder::Identity() { state_.ctm = bendrt::Transform(); }
-void SceneBuilder::Translate(const Vector3f &d) { state_.ctm = state_.ctm * bendrt::Translate(d); }
-void SceneBuilder::Scale(const Vector3f &s) { state_.ctm = state_.ctm * bendrt::Scale(s.x, s.y, s.z); }
+void SceneBuilder::Identity() {
+    ForActive([](bendrt::Transform &t) { t = bendrt::Transform(); });
+}
+void SceneBuilder::Translate(const Vector3f &d) {
+    ForActive([&](bendrt::Transform &t) { t = t * bendrt::Translate(d); });
+}
+void SceneBuilder::Scale(const Vector3f &s) {
+    ForActive([&](bendrt::Transform &t) { t = t * bendrt::Scale(s.x, s.y, s.z); });
+}
 void SceneBuilder::Rotate(float angle, const Vector3f &axis) {
     if (Length(axis) == 0) throw UserError("Rotate: zero-length axis");
-    state_.ctm = state_.ctm * bendrt::Rotate(angle, axis);
+    ForActive([&](bendrt::Transform &t) { t = t * bendrt::Rotate(angle, axis); });
 }
 void SceneBuilder::LookAt(const Point3f &eye, const Point3f &look, const Vector3f &up) {
-    state_.ctm = state_.ctm * bendrt::LookAt(eye, look, up);
+    ForActive([&](bendrt::Transform &t) { t = t * bendrt::LookAt(eye, look, up); });
 }
 
 static Matrix4 ColumnMajor(const double m[16]) {
@@ -43,23 +49,37 @@ static Matrix4 ColumnMajor(const double m[16]) {
         for (int j = 0; j < 4; ++j) r.m[j][i] = m[i * 4 + j];
     return r;
 }
-void SceneBuilder::Transform(const double m[16]) { state_.ctm = bendrt::Transform(ColumnMajor(m)); }
-void SceneBuilder::ConcatTransform(const double m[16]) {
-    state_.ctm = state_.ctm * bendrt::Transform(ColumnMajor(m));
+void SceneBuilder::Transform(const double m[16]) {
+    ForActive([&](bendrt::Transform &t) { t = bendrt::Transform(ColumnMajor(m)); });
 }
-void SceneBuilder::CoordinateSystem(const std::string &name) { namedCoordinateSystems_[name] = state_.ctm; }
+void SceneBuilder::ConcatTransform(const double m[16]) {
+    ForActive([&](bendrt::Transform &t) { t = t * bendrt::Transform(ColumnMajor(m)); });
+}
+void SceneBuilder::CoordinateSystem(const std::string &name) { namedCoordinateSystems_[name] = {state_.ctm, state_.ctmEnd}; }
 void SceneBuilder::CoordSysTransform(const std::string &name, const FileLoc &loc) {
     auto it = namedCoordinateSystems_.find(name);
     if (it == namedCoordinateSystems_.end())
         throw UserError(loc, "Couldn't find named coordinate system \"" + name + "\"");
-    state_.ctm = it->second;
+    state_.ctm = it->second.first;
+    state_.ctmEnd = it->second.second;
+}
+void SceneBuilder::TransformTimes(float start, float end, const FileLoc &loc) {
+    VerifyOptions("TransformTimes", loc);
+    if (!(end >= start)) throw UserError(loc, "TransformTimes: the end time must not precede the start time");
+    scene_->transformStartTime = start;
+    scene_->transformEndTime = end;
+}
+void SceneBuilder::WarnIfAnimated(const char *what, const FileLoc &loc) {
+    if (state_.ctm.Matrix() == state_.ctmEnd.Matrix()) return;
+    if (warnedAnimated_.insert(what).second)
+        Warning(&loc, std::string(what) + ": an animated transform is not supported here; the start time's is used");
 }
 
 void SceneBuilder::WorldBegin(const FileLoc &loc) {
     VerifyOptions("WorldBegin", loc);
     inWorld_ = true;
-    state_.ctm = bendrt::Transform();
-    namedCoordinateSystems_["world"] = state_.ctm;
+    state_.ctm = state_.ctmEnd = bendrt::Transform();
+    namedCoordinateSystems_["world"] = {state_.ctm, state_.ctmEnd};
 }
 
 void SceneBuilder::AttributeBegin(const FileLoc &loc) { stack_.emplace_back(state_, loc); }
@@ -119,7 +139,7 @@ void SceneBuilder::ObjectEnd(const FileLoc &loc) {
 void SceneBuilder::ObjectInstance(const std::string &name, const FileLoc &loc) {
     VerifyWorld("ObjectInstance", loc);
     if (currentInstance_) throw UserError(loc, "ObjectInstance can't be called inside instance definition");
-    scene_->instanceUses.push_back(InstanceUse{name, loc, state_.ctm});
+    scene_->instanceUses.push_back(InstanceUse{name, loc, state_.ctm, state_.ctmEnd});
 }
 
 void SceneBuilder::Camera(const std::string &type, ParameterDictionary params, const FileLoc &loc) {
@@ -128,8 +148,9 @@ void SceneBuilder::Camera(const std::string &type, ParameterDictionary params, c
     scene_->camera.params = std::move(params);
     scene_->camera.loc = loc;
     scene_->camera.cameraFromWorld = state_.ctm;
+    scene_->camera.cameraFromWorldEnd = state_.ctmEnd;
     scene_->camera.medium = state_.media.outside;
-    namedCoordinateSystems_["camera"] = bendrt::Inverse(state_.ctm);
+    namedCoordinateSystems_["camera"] = {bendrt::Inverse(state_.ctm), bendrt::Inverse(state_.ctmEnd)};
     cameraSet_ = true;
 }
 
@@ -187,10 +208,17 @@ void SceneBuilder::Shape(const std::string &type, ParameterDictionary params, co
     e.params = std::move(params);
     e.loc = loc;
     e.renderFromObject = state_.ctm;
+    e.renderFromObjectEnd = state_.ctmEnd;
     e.reverseOrientation = state_.reverseOrientation;
     e.material = state_.material;
     e.areaLight = state_.areaLight;
     e.media = state_.media;
+    if (e.Animated() && (currentInstance_ || e.areaLight >= 0)) {
+        // pbrt-v4 moves neither an emitter nor a shape inside an object definition (the instance's
+        // own transform moves).
+        WarnIfAnimated(currentInstance_ ? "a Shape in an object definition" : "an emitting Shape", loc);
+        e.renderFromObjectEnd = e.renderFromObject;
+    }
     if (currentInstance_) {
         if (e.areaLight >= 0) {
             Warning(&loc, "Area lights not supported with object instancing; shape is not emissive");
@@ -210,6 +238,7 @@ void SceneBuilder::LightSource(const std::string &type, ParameterDictionary para
     e.params = std::move(params);
     e.loc = loc;
     e.renderFromObject = state_.ctm;
+    WarnIfAnimated("LightSource", loc);
     scene_->lights.push_back(std::move(e));
 }
 

@@ -26,6 +26,11 @@ class SceneBuilder {
     void ConcatTransform(const double m[16]);
     void CoordinateSystem(const std::string &name);
     void CoordSysTransform(const std::string &name, const FileLoc &loc);
+    // Motion: which of the two transforms (start, end time) later transform directives change,
+    // and the times they stand for (pbrt-v4's ActiveTransform and TransformTimes).
+    enum ActiveBits { kStart = 1, kEnd = 2, kAll = 3 };
+    void ActiveTransform(int bits) { state_.activeBits = bits; }
+    void TransformTimes(float start, float end, const FileLoc &loc);
     void ReverseOrientation() { state_.reverseOrientation = !state_.reverseOrientation; }
 
     // Blocks.
@@ -70,7 +75,8 @@ class SceneBuilder {
 
   private:
     struct GraphicsState {
-        bendrt::Transform ctm;
+        bendrt::Transform ctm, ctmEnd;  // at the start and end times
+        int activeBits = kAll;
         bool reverseOrientation = false;
         MaterialRef material;
         int areaLight = -1;
@@ -86,10 +92,18 @@ class SceneBuilder {
     std::vector<std::pair<GraphicsState, FileLoc>> stack_;
     std::vector<size_t> importStackDepth_;
     std::vector<GraphicsState> importSaved_;
-    std::map<std::string, bendrt::Transform> namedCoordinateSystems_;
+    std::map<std::string, std::pair<bendrt::Transform, bendrt::Transform>> namedCoordinateSystems_;
+    // Applies f to each active transform of the CTM.
+    template <typename F> void ForActive(F f) {
+        if (state_.activeBits & kStart) f(state_.ctm);
+        if (state_.activeBits & kEnd) f(state_.ctmEnd);
+    }
+    // Warns (once per directive kind) when the CTM moves where bendrt uses its start only.
+    void WarnIfAnimated(const char *what, const FileLoc &loc);
     bool inWorld_ = false;
     bool cameraSet_ = false;
     InstanceDefinition *currentInstance_ = nullptr;
+    std::set<std::string> warnedAnimated_;
 };
 
 }  // namespace bendrt

@@ -18,6 +18,7 @@ struct SceneEntity {
 
 struct CameraEntity : SceneEntity {
     Transform cameraFromWorld;
+    Transform cameraFromWorldEnd;  // at the end time (motion blur; the same when the camera is still)
     std::string medium;  // the outside medium of the MediumInterface in force at Camera ("": none)
 };
 
@@ -48,6 +49,8 @@ struct ShapeEntity : TransformedEntity {
     MaterialRef material;
     int areaLight = -1;  // into SceneDescription::areaLights
     MediumNames media;
+    Transform renderFromObjectEnd;  // at the end time (ActiveTransform)
+    bool Animated() const { return !(renderFromObject.Matrix() == renderFromObjectEnd.Matrix()); }
 };
 
 struct InstanceDefinition {
@@ -60,6 +63,7 @@ struct InstanceUse {
     std::string name;
     FileLoc loc;
     Transform renderFromInstance;
+    Transform renderFromInstanceEnd;  // at the end time
 };
 
 // `Edit "texture" "op" params` and `Mask "name" "type" params`, in file order.
@@ -72,6 +76,7 @@ struct MaskEntity : SceneEntity {
 
 struct SceneDescription {
     std::string filename;         // the scene named on the command line
+    float transformStartTime = 0, transformEndTime = 1;  // TransformTimes
     std::string searchDirectory;  // where relative file parameters resolve
     CameraEntity camera;
     SceneEntity film, sampler, filter, integrator;

@@ -20,6 +20,7 @@ struct Ray {
     Point3f o;
     Vector3f d;
     const Medium *medium = nullptr;  // the medium the ray travels in (volpath; nullptr: vacuum)
+    float time = 0;                  // within the camera's shutter interval (motion blur)
     Ray() = default;
     Ray(const Point3f &o, const Vector3f &d, const Medium *medium = nullptr) : o(o), d(d), medium(medium) {}
     Point3f operator()(float t) const { return o + d * t; }
@@ -48,19 +49,24 @@ struct SurfaceInteraction {
     // medium the ray arrived in (`medium`).
     const MediumInterface *mediumInterface = nullptr;
     const Medium *medium = nullptr;
+    float time = 0;  // the arriving ray's: rays spawned here keep it
 
     // The medium a ray leaving in direction w travels in.
     const Medium *GetMedium(const Vector3f &w) const {
         if (!mediumInterface) return medium;
         return Dot(w, n) > 0 ? mediumInterface->outside : mediumInterface->inside;
     }
-    Ray SpawnRay(const Vector3f &d) const { return Ray(OffsetRayOrigin(p, n, d), d, GetMedium(d)); }
+    Ray SpawnRay(const Vector3f &d) const { return Timed(Ray(OffsetRayOrigin(p, n, d), d, GetMedium(d))); }
     // A ray towards p2 with the segment's far end just short of it: returns the ray whose
     // d spans the whole segment (t in [0, 1 - shadowEpsilon]).
     Ray SpawnRayTo(const Point3f &p2, const Normal3f &n2) const {
         Point3f o = OffsetRayOrigin(p, n, p2 - p);
         Point3f target = OffsetRayOrigin(p2, n2, o - p2);
-        return Ray(o, target - o, GetMedium(target - o));
+        return Timed(Ray(o, target - o, GetMedium(target - o)));
+    }
+    Ray Timed(Ray r) const {
+        r.time = time;
+        return r;
     }
 };
 
