@@ -5,6 +5,7 @@
 #include "renderer/shapes/cylinder.h"
 #include "renderer/shapes/gltf_reader.h"
 #include "renderer/shapes/loop_subdivision.h"
+#include "renderer/shapes/mesh_displacement.h"
 #include "renderer/shapes/ply_reader.h"
 #include "renderer/shapes/disk.h"
 #include "renderer/shapes/sphere.h"
@@ -60,6 +61,21 @@ MeshData BilinearToTriangles(const std::vector<Point3f> &P, const std::vector<in
 }
 using Created = std::vector<CreatedShape>;
 
+// pbrt-v4's "texture displacement" with "edgelength" on a mesh: refined and displaced at load.
+MeshData Displaced(const ShapeEntity &e, MeshData m, const NamedTextures &textures) {
+    const auto &p = e.params;
+    if (!p.Find("displacement")) return m;
+    std::shared_ptr<const Texture> d = GetFloatTexture(p, "displacement", std::nullopt, textures);
+    const float edgeLength = p.GetOneFloat("edgelength", 1);
+    try {
+        return DisplaceMesh(std::move(m), e.renderFromObject, edgeLength, [&](const Point3f &pos, const Normal3f &n, const Point2f &uv) {
+            return d->EvaluateFloat(TextureEvalContext{pos, uv, n});
+        });
+    } catch (const std::invalid_argument &err) {
+        throw UserError(e.loc, e.type + ": " + err.what());
+    }
+}
+
 const char kTriangleMeshDoc[] = R"(### shape `trianglemesh`
 
 Triangles given inline, as pbrt-v4.
@@ -72,6 +88,8 @@ Triangles given inline, as pbrt-v4.
 | `uv` | point2[] | — | per-vertex texture coordinates |
 | `S` | vector3[] | — | per-vertex tangents (the shading frame's x axis) |
 | `faceIndices` | integer[] | — | accepted with a warning (only Ptex uses them) |
+| `displacement` | float texture | — | pbrt-v4's displacement: the mesh is refined until every edge is shorter than `edgelength` (render space), each vertex moved along its normal by the texture at its uv (uvs required), and the normals recomputed |
+| `edgelength` | float | 1 | with `displacement` |
 )";
 
 const char kPlyMeshDoc[] = R"(### shape `plymesh`
@@ -81,6 +99,7 @@ A PLY file (ASCII or binary; triangles and quads; `x y z`, optional `nx ny nz`, 
 | parameter | type | default | meaning |
 |---|---|---|---|
 | `filename` | string | — (required) | the PLY file, relative to the scene |
+| `displacement`, `edgelength` | float texture, float | —, 1 | as for `trianglemesh` |
 )";
 
 const char kSphereDoc[] = R"(### shape `sphere`
@@ -179,7 +198,7 @@ Malformed files are one-line errors naming the file.
 | `usematerials` | bool | false | use the file's base colours instead of the current material |
 )";
 
-Created CreateTriangleMesh(const ShapeEntity &e, const std::string &) {
+Created CreateTriangleMesh(const ShapeEntity &e, const std::string &, const NamedTextures &textures) {
     const auto &p = e.params;
     MeshData m;
     m.p = p.GetPoint3fArray("P");
@@ -191,11 +210,11 @@ Created CreateTriangleMesh(const ShapeEntity &e, const std::string &) {
     m.s = p.GetVector3fArray("S");
     p.Ignore("faceIndices", "per-face indices only select Ptex faces, and bendrt has no Ptex textures");
     Created out;
-    out.push_back({MakeMesh(e, std::move(m), e.renderFromObject), std::nullopt});
+    out.push_back({MakeMesh(e, Displaced(e, std::move(m), textures), e.renderFromObject), std::nullopt});
     return out;
 }
 
-Created CreatePlyMesh(const ShapeEntity &e, const std::string &searchDir) {
+Created CreatePlyMesh(const ShapeEntity &e, const std::string &searchDir, const NamedTextures &textures) {
     std::string filename = e.params.GetOneString("filename", "");
     if (filename.empty()) throw UserError(e.loc, "plymesh: \"filename\" must be provided");
     MeshData m;
@@ -205,11 +224,11 @@ Created CreatePlyMesh(const ShapeEntity &e, const std::string &searchDir) {
         throw err.At(e.loc);
     }
     Created out;
-    out.push_back({MakeMesh(e, std::move(m), e.renderFromObject), std::nullopt});
+    out.push_back({MakeMesh(e, Displaced(e, std::move(m), textures), e.renderFromObject), std::nullopt});
     return out;
 }
 
-Created CreateSphere(const ShapeEntity &e, const std::string &) {
+Created CreateSphere(const ShapeEntity &e, const std::string &, const NamedTextures &) {
     const auto &p = e.params;
     float r = p.GetOneFloat("radius", 1);
     if (!(r > 0)) throw UserError(p.Find("radius") ? p.Find("radius")->loc : e.loc, "\"radius\": must be positive");
@@ -219,7 +238,7 @@ Created CreateSphere(const ShapeEntity &e, const std::string &) {
     return out;
 }
 
-Created CreateDisk(const ShapeEntity &e, const std::string &) {
+Created CreateDisk(const ShapeEntity &e, const std::string &, const NamedTextures &) {
     const auto &p = e.params;
     float r = p.GetOneFloat("radius", 1), ri = p.GetOneFloat("innerradius", 0);
     if (!(r > 0) || ri < 0 || ri >= r) throw UserError(e.loc, "disk: need 0 <= innerradius < radius");
@@ -230,7 +249,7 @@ Created CreateDisk(const ShapeEntity &e, const std::string &) {
     return out;
 }
 
-Created CreateCylinder(const ShapeEntity &e, const std::string &) {
+Created CreateCylinder(const ShapeEntity &e, const std::string &, const NamedTextures &) {
     const auto &p = e.params;
     float r = p.GetOneFloat("radius", 1);
     if (!(r > 0)) throw UserError(p.Find("radius") ? p.Find("radius")->loc : e.loc, "\"radius\": must be positive");
@@ -243,7 +262,7 @@ Created CreateCylinder(const ShapeEntity &e, const std::string &) {
     return out;
 }
 
-Created CreateBilinearMesh(const ShapeEntity &e, const std::string &) {
+Created CreateBilinearMesh(const ShapeEntity &e, const std::string &, const NamedTextures &) {
     const auto &p = e.params;
     auto P = p.GetPoint3fArray("P");
     auto idx = p.GetIntArray("indices");
@@ -261,7 +280,7 @@ Created CreateBilinearMesh(const ShapeEntity &e, const std::string &) {
     return out;
 }
 
-Created CreateGltf(const ShapeEntity &e, const std::string &searchDir) {
+Created CreateGltf(const ShapeEntity &e, const std::string &searchDir, const NamedTextures &) {
     const auto &p = e.params;
     std::string filename = p.GetOneString("filename", "");
     if (filename.empty()) throw UserError(e.loc, "gltf: \"filename\" must be provided");
@@ -279,7 +298,7 @@ Created CreateGltf(const ShapeEntity &e, const std::string &searchDir) {
     return out;
 }
 
-Created CreateCurves(const ShapeEntity &e, const std::string &) {
+Created CreateCurves(const ShapeEntity &e, const std::string &, const NamedTextures &) {
     const auto &p = e.params;
     auto at = [&](const char *name) { return p.Find(name) ? p.Find(name)->loc : e.loc; };
     if (e.areaLight >= 0) throw UserError(e.loc, "a curve cannot be an area light (as in pbrt-v4)");
@@ -345,7 +364,7 @@ Created CreateCurves(const ShapeEntity &e, const std::string &) {
     return out;
 }
 
-Created CreateLoopSubdiv(const ShapeEntity &e, const std::string &) {
+Created CreateLoopSubdiv(const ShapeEntity &e, const std::string &, const NamedTextures &) {
     const auto &p = e.params;
     const int levels = p.GetOneInt("levels", 3);
     if (levels < 0 || levels > 8)
@@ -389,7 +408,7 @@ std::vector<CreatedShape> CreateShapes(const ShapeEntity &e, const std::string &
         if (a->type == "float" && p.GetOneFloat("alpha", 1) >= 1) a->lookedUp = true;  // opaque: no test
         else alpha = GetFloatTexture(p, "alpha", std::nullopt, textures);
     }
-    auto out = t.create(e, searchDir);
+    auto out = t.create(e, searchDir, textures);
     for (auto &c : out) c.shape->alpha = alpha;
     p.ReportUnused();
     return out;

@@ -19,7 +19,8 @@ struct CreatedShape {
 
 struct ShapeType {
     const char *name;
-    std::vector<CreatedShape> (*create)(const ShapeEntity &entity, const std::string &searchDir);
+    std::vector<CreatedShape> (*create)(const ShapeEntity &entity, const std::string &searchDir,
+                                        const NamedTextures &textures);
     const char *doc;
 };
 const Registry<ShapeType> &ShapeRegistry();
