@@ -39,6 +39,9 @@ class BumpMappedMaterial final : public Material {
                                             : " displacement=" + displacement_->ToString());
     }
     const Texture *MeasuredTexture() const override { return m_->MeasuredTexture(); }
+    const TabulatedBSSRDF *GetBSSRDF(const MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
+        return m_->GetBSSRDF(ctx, scratch);
+    }
 
   private:
     std::shared_ptr<Material> m_;

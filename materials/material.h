@@ -31,6 +31,8 @@ struct MaterialEvalContext {
     SampledWavelengths lambda = SampledWavelengths::RGB();
 };
 
+class TabulatedBSSRDF;
+
 class Material {
   public:
     virtual ~Material() = default;
@@ -42,6 +44,11 @@ class Material {
     // pbrt-v4's "interface": no surface, only a boundary between media (volpath passes through
     // it, shadow rays included).
     virtual bool IsInterface() const { return false; }
+    // The BSSRDF at this point (subsurface scattering; allocated in scratch), or nullptr. `ctx` is
+    // as GetBxDF left it (its shading frame bumped), so call GetBxDF first.
+    virtual const TabulatedBSSRDF *GetBSSRDF(const MaterialEvalContext &ctx, ScratchBuffer &scratch) const {
+        return nullptr;
+    }
     // The measured texture (svbrdf, btf) the material reads, for the G-buffer's footprint in mm
     // and for `bendrt compare`; nullptr for analytic materials.
     virtual const Texture *MeasuredTexture() const { return nullptr; }

@@ -18,6 +18,7 @@ const MaterialType kMaterials[] = {
     {"diffusetransmission", CreateDiffuseTransmissionMaterial, kDiffuseTransmissionDoc},
     {"hair", CreateHairMaterial, kHairDoc},
     {"measured", CreateMeasuredMaterial, kMeasuredDoc},
+    {"subsurface", CreateSubsurfaceMaterial, kSubsurfaceDoc},
 };
 }  // namespace
 
@@ -27,12 +28,6 @@ const Registry<MaterialType> &MaterialRegistry() {
 }
 
 std::shared_ptr<Material> CreateMaterial(const std::string &type, const MaterialCreateContext &ctx) {
-    // pbrt-v4 materials bendrt knows of but does not render: said in one line, not "unknown".
-    if (type == "subsurface")
-        throw UserError(ctx.loc, "\"subsurface\": material type not supported (pbrt-v4's subsurface scattering "
-                                 "needs BSSRDF sampling, which bendrt does not have; \"coateddiffuse\" with an "
-                                 "albedo is the nearest)",
-                        {ErrorKind::UnknownType, "material \"subsurface\""});
     const MaterialType &t = MaterialRegistry().Get(type, ctx.loc);
     ctx.params.GetOneString("type", "");  // MakeNamedMaterial's own parameter
     auto m = WithBumpMapping(t.create(ctx), ctx);

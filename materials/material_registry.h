@@ -21,7 +21,7 @@ std::shared_ptr<Material> CreateMaterial(const std::string &type, const Material
 
 // Documentation blocks; each opens its material's file.
 extern const char kDiffuseDoc[], kConductorDoc[], kDielectricDoc[], kInterfaceDoc[], kSvbrdfDoc[], kBtfDoc[], kMixDoc[],
-    kCoatedDiffuseDoc[], kCoatedConductorDoc[], kDiffuseTransmissionDoc[], kHairDoc[], kMeasuredDoc[];
+    kCoatedDiffuseDoc[], kCoatedConductorDoc[], kDiffuseTransmissionDoc[], kHairDoc[], kMeasuredDoc[], kSubsurfaceDoc[];
 
 std::shared_ptr<Material> CreateDiffuseMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateConductorMaterial(const MaterialCreateContext &ctx);
@@ -35,5 +35,6 @@ std::shared_ptr<Material> CreateCoatedConductorMaterial(const MaterialCreateCont
 std::shared_ptr<Material> CreateDiffuseTransmissionMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateHairMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateMeasuredMaterial(const MaterialCreateContext &ctx);
+std::shared_ptr<Material> CreateSubsurfaceMaterial(const MaterialCreateContext &ctx);
 
 }  // namespace bendrt

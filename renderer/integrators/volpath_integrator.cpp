@@ -1,6 +1,7 @@
 #include "renderer/integrators/volpath_integrator.h"
 
 #include "renderer/integrators/surface_vertex.h"
+#include "materials/bssrdf/tabulated_bssrdf.h"
 #include "renderer/media/medium.h"
 
 namespace bendrt {
@@ -122,6 +123,62 @@ SampledSpectrum SampleLd(const RenderScene &scene, const Vertex &v, const Sample
     r_u *= r_p * scatterPdf;
     if (light->IsDelta()) return beta * f_hat * T_ray * ls->L / ch.Average(r_l);
     return beta * f_hat * T_ray * ls->L / ch.Average(r_l + r_u);
+}
+
+// pbrt-v4's subsurface step, after a transmission into a material with a BSSRDF: a probe segment
+// through the surface, one of its hits on the same material chosen uniformly (a reservoir), the
+// BSSRDF's spatial factor divided by the hero channel's density (the other channels' densities
+// go into r_u), then next-event estimation and a new direction at the exit through the
+// normalised-Fresnel lobe. False where the path ends.
+struct PathState {
+    SampledSpectrum *L, *beta, *r_u, *r_l;
+    Ray *ray;
+    LightSampleContext *prevCtx;
+    bool *specularBounce;
+};
+bool SubsurfaceStep(const RenderScene &scene, const SurfaceInteraction &entry, const TabulatedBSSRDF &bssrdf,
+                    const SampledWavelengths &lambda, Sampler &sampler, const Channels &ch, RayCounter &counter,
+                    const PathState &s) {
+    const int h = ch.hero;
+    const float uc = sampler.Get1D();
+    const Point2f up = sampler.Get2D();
+    const std::optional<BSSRDFProbeSegment> seg = bssrdf.SampleSp(uc, up, h);
+    if (!seg) return false;
+    RNG rng(MixBits(uint64_t(sampler.Get1D() * 0x1p32f)));
+    std::optional<SurfaceInteraction> chosen;
+    int count = 0;
+    Ray probe(seg->p0, seg->p1 - seg->p0);
+    probe.time = entry.time;
+    for (int crossings = 0; crossings < 64; ++crossings) {
+        ++counter.closest;
+        auto hit = scene.Intersect(probe, 1);
+        if (!hit) break;
+        if (hit->material == entry.material && rng.Uniform() * float(++count) < 1) chosen = *hit;
+        const Point3f o = OffsetRayOrigin(hit->p, hit->n, seg->p1 - hit->p);
+        probe = hit->Timed(Ray(o, seg->p1 - o));
+    }
+    if (!chosen) return false;
+    const SampledSpectrum Sp = bssrdf.Sp(chosen->p), pdf = bssrdf.PdfSp(chosen->p, chosen->n);
+    const float p = pdf[h] / float(count);
+    if (Sp.IsBlack() || !(p > 0)) return false;
+    *s.beta *= Sp / p;
+    *s.r_u *= pdf / pdf[h];
+
+    SurfaceInteraction pi = *chosen;
+    pi.wo = pi.ns;
+    const NormalizedFresnelBxDF exitLobe(bssrdf.Eta());
+    const BSDF Sw(Frame::FromNormalTangent(pi.ns, pi.dpdu), &exitLobe);
+    *s.prevCtx = LightSampleContext{pi.p, pi.n, pi.ns, lambda, true};
+    *s.L += SampleLd(scene, Vertex{pi.p, pi.n, pi.ns, &pi, &Sw, nullptr, nullptr, pi.wo, pi.time}, lambda, sampler, *s.beta,
+                     *s.r_u, ch, counter);
+    const Point2f uLobe = sampler.Get2D(), u = sampler.Get2D();
+    const auto bs = Sw.Sample_f(pi.wo, uLobe.x, u);
+    if (!bs) return false;
+    *s.beta *= bs->f * (AbsDot(bs->wi, pi.ns) / bs->pdf);
+    *s.r_l = *s.r_u / bs->pdf;
+    *s.specularBounce = false;
+    *s.ray = pi.SpawnRay(bs->wi);
+    return !s.beta->IsBlack();
 }
 
 }  // namespace
@@ -271,6 +328,11 @@ SampledSpectrum VolPathLi(const RenderScene &scene, Ray ray, SampledWavelengths 
         if (bs->transmission) etaScale *= Sqr(bs->eta);
         ray = si->SpawnRay(bs->wi);
         if (beta.IsBlack()) break;
+        if (bs->transmission && si->material)
+            if (const TabulatedBSSRDF *bssrdf = si->material->GetBSSRDF(mctx, scratch))
+                if (!SubsurfaceStep(scene, *si, *bssrdf, lambda, sampler, ch, counter,
+                                    PathState{&L, &beta, &r_u, &r_l, &ray, &prevCtx, &specularBounce}))
+                    break;
 
         const SampledSpectrum rrBeta = beta * etaScale / ch.Average(r_u);
         if (rrBeta.MaxComponent() < 1 && depth > 1) {

@@ -11,6 +11,7 @@
 #include "core/registry.h"
 #include "core/spectra.h"
 #include "core/transform.h"
+#include "materials/measured_media.h"
 #include "renderer/media/medium.h"
 
 namespace bendrt {
@@ -46,15 +47,6 @@ std::optional<SpectralValue> MediumEmission(const ParameterDictionary &p, float 
 // render as pbrt-v4 renders them.
 inline float UnnormalisedEmissionScale() { return float(CieYIntegral()); }
 
-// Measured scattering coefficients (mm^-1, sRGB) of pbrt-v4's named media: Jensen et al. 2001
-// ("Apple", "Skin1", "Wholemilk", ...) and Narasimhan et al. 2006 ("Espresso", "Merlot", ...).
-// False for an unknown name.
-struct MeasuredMediumCoefficients {
-    RGB sigma_a, sigma_s;  // sigma_s is the reduced scattering coefficient the papers measured
-};
-std::optional<MeasuredMediumCoefficients> MeasuredMedium(const std::string &name);
-// Their names, for messages.
-std::string MeasuredMediumNames();
 
 // A grid medium's "nx", "ny", "nz" (each >= 1; UserError at `loc` otherwise).
 void CheckGridSize(const ParameterDictionary &p, const FileLoc &loc, int *nx, int *ny, int *nz);

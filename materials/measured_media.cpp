@@ -2,7 +2,7 @@
 // Jensen, Marschner, Levoy & Hanrahan, "A Practical Model for Subsurface Light Transport"
 // (SIGGRAPH 2001), and Narasimhan, Gupta, Donner, Ramamoorthi, Nayar & Jensen, "Acquiring
 // Scattering Properties of Participating Media by Dilution" (SIGGRAPH 2006). Published data.
-#include "renderer/media/medium_registry.h"
+#include "materials/measured_media.h"
 
 namespace bendrt {
 
