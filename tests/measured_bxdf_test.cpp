@@ -296,9 +296,9 @@ TEST(MeasuredMaterial, SceneErrorsNameTheDirective) {
     auto missing = errorsOf("Material \"measured\" \"string filename\" \"/nonexistent/x.bsdf\"");
     ASSERT_EQ(missing.size(), 1u);
     EXPECT_EQ(missing[0].rfind("test.pbrt:2:1: /nonexistent/x.bsdf: cannot open", 0), 0u) << missing[0];
-    auto subsurface = errorsOf("Material \"subsurface\"");
-    ASSERT_EQ(subsurface.size(), 1u);
-    EXPECT_EQ(subsurface[0].rfind("test.pbrt:2:1: \"subsurface\": material type not supported", 0), 0u) << subsurface[0];
+    auto unknown = errorsOf("Material \"velvet\"");
+    ASSERT_EQ(unknown.size(), 1u);
+    EXPECT_EQ(unknown[0].rfind("test.pbrt:2:1: \"velvet\": material type unknown", 0), 0u) << unknown[0];
 }
 
 }  // namespace
