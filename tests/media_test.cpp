@@ -9,6 +9,7 @@
 
 #include "core/rng.h"
 #include "renderer/media/medium_registry.h"
+#include "core/perlin_noise.h"
 #include "renderer/media/sampled_grid.h"
 #include "tests/test_util.h"
 
@@ -266,6 +267,59 @@ Shape "disk" "float height" 0 "float radius" 50
     test::WriteFile(dir + "/v.pbrt", std::string(kOrthoHead) + body);
     img = test::RenderSceneFile(dir + "/v.pbrt", 2, 64, true);
     EXPECT_NEAR(img.Mean(0, 0, 16, 16).g, std::exp(-2 * 1.8f), 0.01f);
+}
+
+}  // namespace
+}  // namespace bendrt
+
+namespace bendrt {
+namespace {
+
+TEST(PerlinNoise, VanishesOnTheLatticeIsBoundedAndSmooth) {
+    for (int x = -3; x <= 3; ++x)
+        for (int y = 0; y <= 2; ++y) EXPECT_EQ(PerlinNoise(Point3f(float(x), float(y), 5.f)), 0.f);
+    RNG rng(17);
+    double sum = 0, sum2 = 0;
+    const int n = 20000;
+    for (int i = 0; i < n; ++i) {
+        const Point3f p(100 * rng.Uniform(), 100 * rng.Uniform(), 100 * rng.Uniform());
+        const float v = PerlinNoise(p);
+        EXPECT_LE(std::abs(v), 1.1f);
+        sum += v, sum2 += v * v;
+        // Continuous: a tiny step changes it by at most the largest gradient times the step.
+        EXPECT_NEAR(PerlinNoise(p + Vector3f(1e-3f, 0, 0)), v, 0.01f);
+    }
+    EXPECT_NEAR(sum / n, 0, 0.01);
+    EXPECT_GT(sum2 / n, 0.01);  // not constant
+    // The gradient is the forward difference it claims to be, and matches a central difference.
+    const Point3f p(3.3f, 1.7f, 8.2f);
+    const Vector3f g = PerlinNoiseGradient(p);
+    const float h = 1e-3f;
+    EXPECT_NEAR(g.y, (PerlinNoise(p + Vector3f(0, h, 0)) - PerlinNoise(p - Vector3f(0, h, 0))) / (2 * h), 0.1f);
+}
+
+TEST(CloudMedium, DensityStaysUnderItsMajorantAndIsSolidAtTheBottom) {
+    ParameterDictionary params(ParseParameterList("\"rgb sigma_a\" [ 0.5 0.5 0.5 ] \"rgb sigma_s\" [ 2 2 2 ] \"float density\" 3", "t"));
+    Transform identity;
+    std::string dir = ".";
+    auto cloud = CreateMedium("cloud", MediumCreateContext{params, FileLoc{}, identity, dir});
+    const SampledWavelengths lambda = SampledWavelengths::RGB();
+    auto seg = cloud->SampleRay(Ray(Point3f(-1, 0.5f, 0.5f), Vector3f(1, 0, 0)), 10, lambda).Next();
+    ASSERT_TRUE(seg);
+    EXPECT_NEAR(seg->tMin, 1, 1e-5f);  // the box's faces
+    EXPECT_NEAR(seg->tMax, 2, 1e-5f);
+    RNG rng(2);
+    int thin = 0;
+    for (int i = 0; i < 5000; ++i) {
+        const Point3f p(rng.Uniform(), rng.Uniform(), rng.Uniform());
+        const MediumProperties mp = cloud->SamplePoint(p, lambda);
+        EXPECT_LE(mp.sigma_a[0] + mp.sigma_s[0], seg->sigma_maj[0] + 1e-5f);
+        thin += mp.sigma_s[0] < 1;
+    }
+    EXPECT_GT(thin, 100);  // it is a cloud, not a block
+    // Towards the bottom the density is at least 2 (0.5 - y), whatever the noise.
+    for (float x : {0.1f, 0.3f, 0.7f})
+        EXPECT_GE(cloud->SamplePoint(Point3f(x, 0.01f, 0.6f), lambda).sigma_s[0], 2.f * 2 * (0.5f - 0.01f) - 1e-5f);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@ const MediumType kMedia[] = {
     {"homogeneous", CreateHomogeneousMedium, kHomogeneousMediumDoc},
     {"uniformgrid", CreateGridMedium, kGridMediumDoc},
     {"rgbgrid", CreateRGBGridMedium, kRGBGridMediumDoc},
+    {"cloud", CreateCloudMedium, kCloudMediumDoc},
 };
 }  // namespace
 
