@@ -29,12 +29,8 @@ class DielectricMaterial final : public Material {
     DielectricMaterial(float eta, std::shared_ptr<const Spectrum> spectralEta, MicrofacetRoughness roughness)
         : eta_(eta), spectralEta_(std::move(spectralEta)), roughness_(std::move(roughness)) {}
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
-        float eta = eta_;
-        if (spectralEta_ && !ctx.lambda.IsRGB()) {
-            // Dispersion: refraction separates the wavelengths, so only the hero one goes on.
-            eta = (*spectralEta_)(ctx.lambda[0]);
-            ctx.lambda.TerminateSecondary();
-        }
+        // Dispersion: refraction separates the wavelengths, so only the hero one goes on.
+        const float eta = IORAt(eta_, spectralEta_.get(), ctx.lambda);
         return scratch.Alloc<DielectricBxDF>(eta, roughness_.Evaluate(ctx.tex));
     }
     std::string ToString() const override {
@@ -52,14 +48,7 @@ class DielectricMaterial final : public Material {
 }  // namespace
 
 std::shared_ptr<Material> CreateDielectricMaterial(const MaterialCreateContext &ctx) {
-    std::shared_ptr<const Spectrum> spectral;
-    if (const ParsedParameter *p = ctx.params.Find("eta"); p && p->type == "spectrum") {
-        spectral = ctx.params.GetOneSpectrum("eta");
-        // A constant spectrum is no dispersion (pbrt-v4 tests for ConstantSpectrum the same way).
-        if (spectral && spectral->MaxValue() == (*spectral)(550.f) && (*spectral)(400.f) == (*spectral)(700.f))
-            spectral = nullptr;
-    }
-    return std::make_shared<DielectricMaterial>(GetScalarIOR(ctx.params, "eta", 1.5f), std::move(spectral),
+    return std::make_shared<DielectricMaterial>(GetScalarIOR(ctx.params, "eta", 1.5f), GetDispersiveIOR(ctx.params, "eta"),
                                                 GetMicrofacetRoughness(ctx.params, "", ctx.textures));
 }
 

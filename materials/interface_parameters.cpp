@@ -14,6 +14,21 @@ float GetScalarIOR(const ParameterDictionary &params, const std::string &name, f
     return eta;
 }
 
+std::shared_ptr<const Spectrum> GetDispersiveIOR(const ParameterDictionary &params, const std::string &name) {
+    const ParsedParameter *p = params.Find(name);
+    if (!p || p->type != "spectrum") return nullptr;
+    std::shared_ptr<const Spectrum> s = params.GetOneSpectrum(name);
+    // A constant spectrum is no dispersion (pbrt-v4 tests for ConstantSpectrum the same way).
+    if (s && s->MaxValue() == (*s)(550.f) && (*s)(400.f) == (*s)(700.f)) return nullptr;
+    return s;
+}
+
+float IORAt(float eta, const Spectrum *spectral, SampledWavelengths &lambda) {
+    if (!spectral || lambda.IsRGB()) return eta;
+    lambda.TerminateSecondary();
+    return (*spectral)(lambda[0]);
+}
+
 TrowbridgeReitzDistribution MicrofacetRoughness::Evaluate(const TextureEvalContext &ctx) const {
     float au = u->EvaluateFloat(ctx), av = v->EvaluateFloat(ctx);
     if (remap) {

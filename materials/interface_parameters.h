@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "core/spectra.h"
 #include "materials/bxdfs/layered_bxdf.h"
 #include "materials/microfacet.h"
 #include "materials/textures/texture.h"
@@ -13,6 +14,13 @@ namespace bendrt {
 
 // "float NAME" or a spectrum (rgb, named, blackbody…) averaged: no dispersion. Must be positive.
 float GetScalarIOR(const ParameterDictionary &params, const std::string &name, float def);
+
+// An IOR that varies with wavelength ("spectrum NAME" not constant): refraction through it
+// disperses, so the path keeps its hero wavelength only. nullptr for a constant IOR.
+std::shared_ptr<const Spectrum> GetDispersiveIOR(const ParameterDictionary &params, const std::string &name);
+// The IOR at the path's wavelengths: `spectral`'s at the hero wavelength (terminating the
+// others in ctx.lambda), else `eta`.
+float IORAt(float eta, const Spectrum *spectral, SampledWavelengths &lambda);
 
 struct MicrofacetRoughness {
     std::shared_ptr<const Texture> u, v;  // along dP/du and the bitangent

@@ -19,6 +19,7 @@ const MaterialType kMaterials[] = {
     {"hair", CreateHairMaterial, kHairDoc},
     {"measured", CreateMeasuredMaterial, kMeasuredDoc},
     {"subsurface", CreateSubsurfaceMaterial, kSubsurfaceDoc},
+    {"thindielectric", CreateThinDielectricMaterial, kThinDielectricDoc},
 };
 }  // namespace
 

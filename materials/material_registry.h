@@ -21,7 +21,7 @@ std::shared_ptr<Material> CreateMaterial(const std::string &type, const Material
 
 // Documentation blocks; each opens its material's file.
 extern const char kDiffuseDoc[], kConductorDoc[], kDielectricDoc[], kInterfaceDoc[], kSvbrdfDoc[], kBtfDoc[], kMixDoc[],
-    kCoatedDiffuseDoc[], kCoatedConductorDoc[], kDiffuseTransmissionDoc[], kHairDoc[], kMeasuredDoc[], kSubsurfaceDoc[];
+    kCoatedDiffuseDoc[], kCoatedConductorDoc[], kDiffuseTransmissionDoc[], kHairDoc[], kMeasuredDoc[], kSubsurfaceDoc[], kThinDielectricDoc[];
 
 std::shared_ptr<Material> CreateDiffuseMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateConductorMaterial(const MaterialCreateContext &ctx);
@@ -36,5 +36,6 @@ std::shared_ptr<Material> CreateDiffuseTransmissionMaterial(const MaterialCreate
 std::shared_ptr<Material> CreateHairMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateMeasuredMaterial(const MaterialCreateContext &ctx);
 std::shared_ptr<Material> CreateSubsurfaceMaterial(const MaterialCreateContext &ctx);
+std::shared_ptr<Material> CreateThinDielectricMaterial(const MaterialCreateContext &ctx);
 
 }  // namespace bendrt

@@ -282,7 +282,7 @@ TEST(ParserErrors, BlockAndStructureErrors) {
 TEST(ParserErrors, UnknownShapeAndMaterialTypes) {
     auto desc = Parse("WorldBegin\nMaterial \"velvet\"\nShape \"spheer\"\n");
     auto e = ErrorsOf([&] { RenderScene scene(desc, RenderOptions{}); });
-    EXPECT_EQ(e, (std::vector<std::string>{"t.pbrt:2:1: \"velvet\": material type unknown (diffuse, conductor, dielectric, interface, svbrdf, btf, mix, coateddiffuse, coatedconductor, diffusetransmission, hair, measured, subsurface)",
+    EXPECT_EQ(e, (std::vector<std::string>{"t.pbrt:2:1: \"velvet\": material type unknown (diffuse, conductor, dielectric, interface, svbrdf, btf, mix, coateddiffuse, coatedconductor, diffusetransmission, hair, measured, subsurface, thindielectric)",
                                            "t.pbrt:3:1: \"spheer\": shape type unknown (trianglemesh, plymesh, sphere, disk, cylinder, curve, loopsubdiv, bilinearmesh, gltf)"}));
 }
 
