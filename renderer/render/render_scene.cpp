@@ -293,10 +293,14 @@ void RenderScene::FindInterfaces() {
 }
 
 void RenderScene::CreateMedia(const SceneDescription &desc, ErrorCollector *errors) {
-    for (const auto &[name, e] : desc.media)
+    for (const auto &entry : desc.media) {
+        // (Named, not a structured binding: clang 14 cannot capture those in a lambda.)
+        const std::string &name = entry.first;
+        const TransformedEntity &e = entry.second;
         Collect(errors, e.loc, [&] {
             media_[name] = CreateMedium(e.type, MediumCreateContext{e.params, e.loc, e.renderFromObject, desc.searchDirectory});
         });
+    }
     Collect(errors, desc.camera.loc, [&] {
         cameraMedium_ = ResolveMedia(MediumNames{desc.camera.medium, desc.camera.medium, desc.camera.loc}).outside;
     });
