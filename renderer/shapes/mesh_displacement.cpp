@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <stdexcept>
+#include <string>
 #include <unordered_map>
 
 namespace bendrt {
@@ -23,6 +24,8 @@ std::vector<Normal3f> VertexNormals(const std::vector<Point3f> &p, const std::ve
 }
 
 namespace {
+
+constexpr size_t kMaxTriangles = size_t(1) << 26;
 
 struct Refiner {
     MeshData &mesh;
@@ -51,6 +54,10 @@ struct Refiner {
         const float d01 = Distance(v0, v1), d12 = Distance(v1, v2), d20 = Distance(v2, v0);
         // Depth 48 halves an edge 2^24 times: float positions stop changing long before.
         if ((d01 < maxDistance && d12 < maxDistance && d20 < maxDistance) || depth > 48) {
+            // A clear error instead of exhausting memory on a tiny edge length.
+            if (out.size() >= 3 * kMaxTriangles)
+                throw std::invalid_argument("displacement would refine the mesh past " + std::to_string(kMaxTriangles) +
+                                            " triangles; raise \"edgelength\"");
             out.insert(out.end(), {v0, v1, v2});
             return;
         }

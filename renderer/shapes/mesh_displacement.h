@@ -14,7 +14,8 @@ namespace bendrt {
 // The displacement (object-space distance along the normal) at a vertex.
 using DisplacementFunction = std::function<float(const Point3f &p, const Normal3f &n, const Point2f &uv)>;
 
-// Throws std::invalid_argument when the mesh has no uvs (pbrt-v4 requires them). Missing normals
+// Throws std::invalid_argument when the mesh has no uvs (pbrt-v4 requires them) or the refinement
+// would pass 2^26 triangles (an edge length far too small for the mesh). Missing normals
 // are computed first (pbrt-v4's ComputeNormals); tangents are dropped.
 MeshData DisplaceMesh(MeshData mesh, const Transform &renderFromObject, float edgeLength,
                       const DisplacementFunction &displacement);
