@@ -10,6 +10,8 @@
 #include "materials/textures/texture_registry.h"
 #include "renderer/edits/edit_registry.h"
 #include "renderer/edits/mask_registry.h"
+#include "renderer/integrators/integrator.h"
+#include "renderer/media/medium_registry.h"
 #include "renderer/render/light_factory.h"
 #include "renderer/render/reference.h"
 #include "renderer/render/shape_factory.h"
@@ -37,6 +39,8 @@ TEST(Docs, EveryRegisteredPluginHasADocumentationBlock) {
     ExpectBlocks(ShapeRegistry(), "### shape ");
     ExpectBlocks(LightRegistry(), "### light ");
     ExpectBlocks(AreaLightRegistry(), "### area light ");
+    ExpectBlocks(MediumRegistry(), "### medium ");
+    ExpectBlocks(IntegratorRegistry(), "### integrator ");
 }
 
 // The "| `type name` |" rows of a markdown block's parameter table.
