@@ -43,8 +43,8 @@ class CoatedConductorMaterial final : public Material {
         // The metal borders the coat, not the outside.
         eta /= interfaceEta_;
         k /= interfaceEta_;
-        const BxDF *top = scratch.Alloc<DielectricBxDF>(interfaceEta_, interfaceRoughness_.Evaluate(ctx.tex));
-        const BxDF *bottom = scratch.Alloc<ConductorBxDF>(metalRoughness_.Evaluate(ctx.tex), eta, k);
+        const BxDF *top = scratch.Alloc<DielectricBxDF>(interfaceEta_, interfaceRoughness_.Evaluate(ctx));
+        const BxDF *bottom = scratch.Alloc<ConductorBxDF>(metalRoughness_.Evaluate(ctx), eta, k);
         return scratch.Alloc<LayeredBxDF>(top, bottom, slab_.Evaluate(ctx.tex, ctx.lambda));
     }
     std::string ToString() const override {

@@ -41,7 +41,7 @@ class CoatedDiffuseMaterial final : public Material {
         : reflectance_(std::move(reflectance)), eta_(eta), roughness_(std::move(roughness)), slab_(std::move(slab)) {}
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
         SampledSpectrum r = ClampZero(reflectance_->EvaluateSpectrum(ctx.tex, SpectrumKind::Albedo, ctx.lambda));
-        const BxDF *top = scratch.Alloc<DielectricBxDF>(eta_, roughness_.Evaluate(ctx.tex));
+        const BxDF *top = scratch.Alloc<DielectricBxDF>(eta_, roughness_.Evaluate(ctx));
         const BxDF *bottom = scratch.Alloc<DiffuseBxDF>(Map(r, [](float x) { return std::min(x, 1.f); }));
         return scratch.Alloc<LayeredBxDF>(top, bottom, slab_.Evaluate(ctx.tex, ctx.lambda));
     }

@@ -36,7 +36,7 @@ class ConductorMaterial final : public Material {
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
         SampledSpectrum eta, k;
         spectra_.Evaluate(ctx.tex, ctx.lambda, &eta, &k);
-        return scratch.Alloc<ConductorBxDF>(roughness_.Evaluate(ctx.tex), eta, k);
+        return scratch.Alloc<ConductorBxDF>(roughness_.Evaluate(ctx), eta, k);
     }
     std::string ToString() const override { return "conductor " + roughness_.ToString() + " " + spectra_.ToString(); }
 

@@ -31,7 +31,7 @@ class DielectricMaterial final : public Material {
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
         // Dispersion: refraction separates the wavelengths, so only the hero one goes on.
         const float eta = IORAt(eta_, spectralEta_.get(), ctx.lambda);
-        return scratch.Alloc<DielectricBxDF>(eta, roughness_.Evaluate(ctx.tex));
+        return scratch.Alloc<DielectricBxDF>(eta, roughness_.Evaluate(ctx));
     }
     std::string ToString() const override {
         std::ostringstream s;

@@ -29,13 +29,16 @@ float IORAt(float eta, const Spectrum *spectral, SampledWavelengths &lambda) {
     return (*spectral)(lambda[0]);
 }
 
-TrowbridgeReitzDistribution MicrofacetRoughness::Evaluate(const TextureEvalContext &ctx) const {
+TrowbridgeReitzDistribution MicrofacetRoughness::Evaluate(const MaterialEvalContext &mctx) const {
+    const TextureEvalContext &ctx = mctx.tex;
     float au = u->EvaluateFloat(ctx), av = v->EvaluateFloat(ctx);
     if (remap) {
         au = TrowbridgeReitzDistribution::RoughnessToAlpha(au);
         av = TrowbridgeReitzDistribution::RoughnessToAlpha(av);
     }
-    return TrowbridgeReitzDistribution(au, av);
+    TrowbridgeReitzDistribution d(au, av);
+    if (mctx.regularize) d.Regularize();
+    return d;
 }
 
 std::string MicrofacetRoughness::ToString() const {

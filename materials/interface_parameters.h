@@ -7,6 +7,7 @@
 
 #include "core/spectra.h"
 #include "materials/bxdfs/layered_bxdf.h"
+#include "materials/material.h"
 #include "materials/microfacet.h"
 #include "materials/textures/texture.h"
 
@@ -25,7 +26,8 @@ float IORAt(float eta, const Spectrum *spectral, SampledWavelengths &lambda);
 struct MicrofacetRoughness {
     std::shared_ptr<const Texture> u, v;  // along dP/du and the bitangent
     bool remap = true;                    // alpha = sqrt(roughness), as pbrt-v4
-    TrowbridgeReitzDistribution Evaluate(const TextureEvalContext &ctx) const;
+    // At a shading point; regularized where the path asks for it (MaterialEvalContext::regularize).
+    TrowbridgeReitzDistribution Evaluate(const MaterialEvalContext &ctx) const;
     std::string ToString() const;
 };
 

@@ -29,6 +29,9 @@ struct MaterialEvalContext {
     // refraction varies with wavelength terminates the secondary ones here (pbrt-v4's
     // dispersion); the integrator carries that on.
     SampledWavelengths lambda = SampledWavelengths::RGB();
+    // pbrt-v4's "regularize": the path has bounced off a non-specular surface, so microfacet
+    // lobes are widened (TrowbridgeReitzDistribution::Regularize).
+    bool regularize = false;
 };
 
 class TabulatedBSSRDF;

@@ -16,6 +16,12 @@ class TrowbridgeReitzDistribution {
     float alphaX() const { return ax_; }
     float alphaY() const { return ay_; }
     bool EffectivelySmooth() const { return std::max(ax_, ay_) < 1e-3f; }
+    // pbrt-v4's path regularization: near-specular lobes widened (alpha doubled into [0.1, 0.3])
+    // after a non-specular bounce, trading a little bias for far less noise in caustics.
+    void Regularize() {
+        if (ax_ < 0.3f) ax_ = std::clamp(2 * ax_, 0.1f, 0.3f);
+        if (ay_ < 0.3f) ay_ = std::clamp(2 * ay_, 0.1f, 0.3f);
+    }
 
     // pbrt-v4's D and Lambda in Cartesian form: for a unit vector, tan^2(theta) cos^2(phi) is
     // x^2 / z^2 and tan^2(theta) sin^2(phi) is y^2 / z^2, so no sin(theta), cos(phi), sin(phi)

@@ -41,7 +41,7 @@ class SubsurfaceMaterial final : public Material {
           table_(ComputeBeamDiffusionBSSRDF(g, eta)) {}
 
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
-        return scratch.Alloc<DielectricBxDF>(eta_, roughness_.Evaluate(ctx.tex));
+        return scratch.Alloc<DielectricBxDF>(eta_, roughness_.Evaluate(ctx));
     }
     const TabulatedBSSRDF *GetBSSRDF(const MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
         SampledSpectrum sig_a, sig_s;

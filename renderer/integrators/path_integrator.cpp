@@ -39,7 +39,8 @@ SampledSpectrum PathLi(const RenderScene &scene, Ray ray, SampledWavelengths &la
                        ScratchBuffer &scratch, RayCounter &counter, const RayDifferentials *differentials) {
     SampledSpectrum L(0.f), beta(1.f);
     int depth = 0, skips = 0;
-    bool specularBounce = false;
+    bool specularBounce = false, anyNonSpecularBounces = false;
+    const bool regularize = scene.Integrator().regularize;
     float p_b = 1, etaScale = 1;
     LightSampleContext prevCtx;
     const int maxDepth = scene.Integrator().maxDepth;
@@ -73,7 +74,8 @@ SampledSpectrum PathLi(const RenderScene &scene, Ray ray, SampledWavelengths &la
             }
         }
         MaterialEvalContext mctx;
-        const BxDF *bxdf = SurfaceBxDF(scene, *si, lambda, sampler.SamplesPerPixel(), differentials, scratch, &mctx);
+        const BxDF *bxdf = SurfaceBxDF(scene, *si, lambda, sampler.SamplesPerPixel(), differentials, scratch, &mctx,
+                                       regularize && anyNonSpecularBounces);
         if (!bxdf) {
             // "interface" material: continue straight through without a vertex.
             if (++skips > 256) break;
@@ -92,6 +94,7 @@ SampledSpectrum PathLi(const RenderScene &scene, Ray ray, SampledWavelengths &la
         // A layered BSDF's sample pdf is a path product: MIS needs the density itself.
         p_b = bs->pdfIsProportional ? bsdf.PDF(si->wo, bs->wi) : bs->pdf;
         specularBounce = bs->specular;
+        anyNonSpecularBounces |= !bs->specular;
         if (bs->transmission) etaScale *= Sqr(bs->eta);
         prevCtx = LightSampleContext{si->p, si->n, si->ns, lambda, true};
         ray = si->SpawnRay(bs->wi);

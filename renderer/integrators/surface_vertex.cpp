@@ -5,9 +5,11 @@
 namespace bendrt {
 
 const BxDF *SurfaceBxDF(const RenderScene &scene, const SurfaceInteraction &si, SampledWavelengths &lambda, int spp,
-                        const RayDifferentials *&differentials, ScratchBuffer &scratch, MaterialEvalContext *ctx) {
+                        const RayDifferentials *&differentials, ScratchBuffer &scratch, MaterialEvalContext *ctx,
+                        bool regularize) {
     *ctx = MaterialContextAt(si, si.ns);
     ctx->lambda = lambda;
+    ctx->regularize = regularize;
     Vector3f dpdx, dpdy;
     bool exact = false;
     if (differentials) {

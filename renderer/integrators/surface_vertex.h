@@ -13,8 +13,10 @@ namespace bendrt {
 // ray's differentials met with the tangent plane at the first hit (*differentials, which this
 // consumes: set to nullptr) and the camera's approximation after (pbrt-v4 keeps differentials
 // through specular bounces, bendrt does not). A dispersive material may terminate the secondary
-// wavelengths in `lambda`.
+// wavelengths in `lambda`. `regularize`: widen near-specular lobes (the Integrator's "regularize"
+// once the path has bounced off a non-specular surface).
 const BxDF *SurfaceBxDF(const RenderScene &scene, const SurfaceInteraction &si, SampledWavelengths &lambda, int spp,
-                        const RayDifferentials *&differentials, ScratchBuffer &scratch, MaterialEvalContext *ctx);
+                        const RayDifferentials *&differentials, ScratchBuffer &scratch, MaterialEvalContext *ctx,
+                        bool regularize = false);
 
 }  // namespace bendrt

@@ -186,7 +186,8 @@ bool SubsurfaceStep(const RenderScene &scene, const SurfaceInteraction &entry, c
 SampledSpectrum VolPathLi(const RenderScene &scene, Ray ray, SampledWavelengths &lambda, Sampler &sampler,
                           ScratchBuffer &scratch, RayCounter &counter, const RayDifferentials *differentials) {
     SampledSpectrum L(0.f), beta(1.f), r_u(1.f), r_l(1.f);
-    bool specularBounce = false;
+    bool specularBounce = false, anyNonSpecularBounces = false;
+    const bool regularize = scene.Integrator().regularize;
     int depth = 0, skips = 0;
     float etaScale = 1;
     LightSampleContext prevCtx;
@@ -247,6 +248,7 @@ SampledSpectrum VolPathLi(const RenderScene &scene, Ray ray, SampledWavelengths 
                             r_l = r_u / ps->pdf;
                             prevCtx = LightSampleContext{p, Normal3f(), Normal3f(), lambda, true};
                             scattered = true;
+                            anyNonSpecularBounces = true;
                             const float time = ray.time;
                             ray = Ray(p, ps->wi, ray.medium);
                             ray.time = time;
@@ -302,7 +304,8 @@ SampledSpectrum VolPathLi(const RenderScene &scene, Ray ray, SampledWavelengths 
             }
         }
         MaterialEvalContext mctx;
-        const BxDF *bxdf = SurfaceBxDF(scene, *si, lambda, sampler.SamplesPerPixel(), differentials, scratch, &mctx);
+        const BxDF *bxdf = SurfaceBxDF(scene, *si, lambda, sampler.SamplesPerPixel(), differentials, scratch, &mctx,
+                                       regularize && anyNonSpecularBounces);
         if (!bxdf) {
             // An interface: on through it, into the medium on its other side.
             if (++skips > 256) break;
@@ -325,14 +328,17 @@ SampledSpectrum VolPathLi(const RenderScene &scene, Ray ray, SampledWavelengths 
         // A layered BSDF's sample pdf is a path product: MIS needs the density itself.
         r_l = r_u / (bs->pdfIsProportional ? bsdf.PDF(si->wo, bs->wi) : bs->pdf);
         specularBounce = bs->specular;
+        anyNonSpecularBounces |= !bs->specular;
         if (bs->transmission) etaScale *= Sqr(bs->eta);
         ray = si->SpawnRay(bs->wi);
         if (beta.IsBlack()) break;
         if (bs->transmission && si->material)
-            if (const TabulatedBSSRDF *bssrdf = si->material->GetBSSRDF(mctx, scratch))
+            if (const TabulatedBSSRDF *bssrdf = si->material->GetBSSRDF(mctx, scratch)) {
                 if (!SubsurfaceStep(scene, *si, *bssrdf, lambda, sampler, ch, counter,
                                     PathState{&L, &beta, &r_u, &r_l, &ray, &prevCtx, &specularBounce}))
                     break;
+                anyNonSpecularBounces = true;
+            }
 
         const SampledSpectrum rrBeta = beta * etaScale / ch.Average(r_u);
         if (rrBeta.MaxComponent() < 1 && depth > 1) {

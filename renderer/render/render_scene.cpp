@@ -172,7 +172,7 @@ void RenderScene::CreateFilmCameraSampler(const SceneDescription &desc, const Re
             throw UserError(ip.Find("lightsampler")->loc,
                             "\"" + integrator_.lightSampler + "\": unknown light sampler (" + known + ")");
         }
-        if (ip.GetOneBool("regularize", false)) Warning(&desc.integrator.loc, "\"regularize\" is not implemented");
+        integrator_.regularize = ip.GetOneBool("regularize", false);
         ip.ReportUnused();
     });
 }

@@ -57,6 +57,7 @@ struct IntegratorSettings {
     PixelSensor sensor;                  // exposure and white balance, applied to each sample first
     std::string lightSampler = "bvh";    // "lightsampler": bvh, power or uniform
     std::string type = "volpath";        // the Integrator's (bdpt renders as volpath, sppm as path)
+    bool regularize = false;             // pbrt-v4's: widen near-specular lobes after a non-specular bounce
     RadianceEstimator li = nullptr;      // its radiance estimator
 };
 
