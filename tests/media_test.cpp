@@ -135,10 +135,8 @@ TEST(SampleTMaj, FreeFlightsAreExponentialWithTheMajorant) {
 
 // Renders `text` in the RGB basis and returns the mean of the central 8x8 pixels.
 RGB RenderRgbBasis(const std::string &text) {
-    const std::string dir = test::TempDir("media");
-    test::WriteFile(dir + "/s.pbrt", text);
     test::CaptureDiagnostics quiet;
-    auto img = test::RenderSceneFile(dir + "/s.pbrt", 2, 0, true);
+    auto img = test::RenderSceneText(text, 2, 0, ".", true);
     EXPECT_EQ(img.stats.nonFiniteSamples, 0u);
     return img.Mean(4, 4, 12, 12);
 }
@@ -150,9 +148,10 @@ PixelFilter "box"
 Film "rgb" "integer xresolution" 16 "integer yresolution" 16 "string filename" "m.exr"
 )";
 
-// A slab between interfaces in front of an emitter of radiance 1.
-std::string SlabScene(const std::string &medium) {
-    return std::string(kOrthoHead) + "Integrator \"volpath\"\nWorldBegin\nMakeNamedMedium \"m\" " + medium + R"(
+// A slab between interfaces (1.8 thick) in front of an emitter of radiance 1; `integrator`: its
+// Integrator directive ("": none, pbrt-v4's default).
+std::string SlabScene(const std::string &medium, const std::string &integrator = "Integrator \"volpath\"\n") {
+    return std::string(kOrthoHead) + integrator + "WorldBegin\nMakeNamedMedium \"m\" " + medium + R"(
 AttributeBegin
   Material "interface"
   MediumInterface "m" ""
@@ -243,37 +242,16 @@ TEST(MediaErrors, NameTheDirectiveAndTheParameter) {
 }
 
 TEST(MediaScenes, PathIgnoresMediaAndSaysSoWhileVolpathRendersThem) {
-    const std::string dir = test::TempDir("media-path");
-    const std::string body = R"(WorldBegin
-MakeNamedMedium "m" "string type" "homogeneous" "rgb sigma_a" [ 2 2 2 ] "rgb sigma_s" [ 0 0 0 ]
-AttributeBegin
-  Material "interface"
-  MediumInterface "m" ""
-  Shape "disk" "float height" 2 "float radius" 50
-  MediumInterface "" "m"
-  Shape "disk" "float height" 0.2 "float radius" 50
-AttributeEnd
-Material "diffuse" "rgb reflectance" [ 0 0 0 ]
-AreaLightSource "diffuse" "rgb L" [ 1 1 1 ]
-Shape "disk" "float height" 0 "float radius" 50
-)";
-    test::WriteFile(dir + "/p.pbrt", std::string(kOrthoHead) + "Integrator \"path\"\n" + body);
+    const std::string absorber = "\"string type\" \"homogeneous\" \"rgb sigma_a\" [ 2 2 2 ] \"rgb sigma_s\" [ 0 0 0 ]";
     test::CaptureDiagnostics diagnostics;
-    auto img = test::RenderSceneFile(dir + "/p.pbrt", 2, 16, true);
+    auto img = test::RenderSceneText(SlabScene(absorber, "Integrator \"path\"\n"), 2, 16, ".", true);
     EXPECT_NEAR(img.Mean(0, 0, 16, 16).g, 1.f, 1e-4f);  // straight through
     EXPECT_TRUE(Contains(diagnostics.lines, "participating media, which the \"path\" integrator ignores"))
         << ::testing::PrintToString(diagnostics.lines);
     // pbrt-v4's default integrator is volpath: no Integrator directive renders the medium.
-    test::WriteFile(dir + "/v.pbrt", std::string(kOrthoHead) + body);
-    img = test::RenderSceneFile(dir + "/v.pbrt", 2, 64, true);
+    img = test::RenderSceneText(SlabScene(absorber, ""), 2, 64, ".", true);
     EXPECT_NEAR(img.Mean(0, 0, 16, 16).g, std::exp(-2 * 1.8f), 0.01f);
 }
-
-}  // namespace
-}  // namespace bendrt
-
-namespace bendrt {
-namespace {
 
 TEST(PerlinNoise, VanishesOnTheLatticeIsBoundedAndSmooth) {
     for (int x = -3; x <= 3; ++x)

@@ -68,10 +68,8 @@ std::string Scene(const std::string &options, const std::string &camera, const s
 // film scales by the exposure time, the shutter interval).
 void ExpectProfile(const std::string &scene, const std::function<float(float)> &coverage, const char *what,
                    float exposure = 1) {
-    const std::string dir = test::TempDir("motion");
-    test::WriteFile(dir + "/m.pbrt", scene);
     test::CaptureDiagnostics quiet;
-    auto img = test::RenderSceneFile(dir + "/m.pbrt", 2, 0, true);
+    auto img = test::RenderSceneText(scene, 2, 0, ".", true);
     float worst = 0;
     for (int i = 0; i < 64; ++i) {
         const float x = 2 - (float(i) + 0.5f) / 16;

@@ -144,10 +144,8 @@ LightSource "infinite" "rgb L" [1 1 1]
 }
 
 float Render(const std::string &text) {
-    const std::string dir = test::TempDir("sss");
-    test::WriteFile(dir + "/s.pbrt", text);
     test::CaptureDiagnostics quiet;
-    auto img = test::RenderSceneFile(dir + "/s.pbrt", 2, 64, true);
+    auto img = test::RenderSceneText(text, 2, 64, ".", true);
     EXPECT_EQ(img.stats.nonFiniteSamples, 0u);
     return img.Mean(0, 0, 8, 8).g;
 }

@@ -126,8 +126,8 @@ static RenderedImage Render(const SceneDescription &desc, int threads, int spp, 
     return img;
 }
 
-RenderedImage RenderSceneText(const std::string &text, int threads, int spp, const std::string &dir) {
-    return Render(ParseSceneString(text, "test.pbrt", dir), threads, spp);
+RenderedImage RenderSceneText(const std::string &text, int threads, int spp, const std::string &dir, bool rgbBasis) {
+    return Render(ParseSceneString(text, "test.pbrt", dir), threads, spp, rgbBasis);
 }
 
 RenderedImage RenderSceneFile(const std::string &path, int threads, int spp, bool rgbBasis) {

@@ -59,8 +59,9 @@ struct RenderedImage {
 };
 
 // Parses and renders a scene (text or file) on `threads` threads.
-RenderedImage RenderSceneText(const std::string &text, int threads = 2, int spp = 0, const std::string &dir = ".");
 // rgbBasis: transport in the RGB basis (RenderOptions::rgbBasis), exact where spectra are not.
+RenderedImage RenderSceneText(const std::string &text, int threads = 2, int spp = 0, const std::string &dir = ".",
+                              bool rgbBasis = false);
 RenderedImage RenderSceneFile(const std::string &path, int threads = 2, int spp = 0, bool rgbBasis = false);
 
 struct CommandResult {

@@ -35,24 +35,32 @@ TabulatedBSSRDF::TabulatedBSSRDF(const Point3f &po, const Normal3f &ns, float et
                                  const SampledSpectrum &sigma_s, const BSSRDFTable *table)
     : po_(po), ns_(ns), eta_(eta), sigma_t_(sigma_a + sigma_s), rho_(sigma_s / (sigma_a + sigma_s)), table_(table) {}
 
+std::optional<float> TabulatedBSSRDF::Profile(int i, float r, float *rhoEff) const {
+    const float rOptical = r * sigma_t_[i];
+    int rhoOffset, radiusOffset;
+    float rhoWeights[4], radiusWeights[4];
+    if (!CatmullRomWeights(table_->rhoSamples, rho_[i], &rhoOffset, rhoWeights) ||
+        !CatmullRomWeights(table_->radiusSamples, rOptical, &radiusOffset, radiusWeights))
+        return std::nullopt;
+    float sr = 0;
+    *rhoEff = 0;
+    for (int j = 0; j < 4; ++j) {
+        if (rhoWeights[j] == 0) continue;
+        *rhoEff += table_->rhoEff[size_t(rhoOffset + j)] * rhoWeights[j];
+        for (int k = 0; k < 4; ++k)
+            if (radiusWeights[k] != 0) sr += table_->Profile(rhoOffset + j, radiusOffset + k) * rhoWeights[j] * radiusWeights[k];
+    }
+    // The table holds 2 pi r Sr (the radial density): undo the 2 pi r; then optical units to
+    // scene units.
+    if (rOptical != 0) sr /= 2 * Pi * rOptical;
+    return sr * sigma_t_[i] * sigma_t_[i];
+}
+
 SampledSpectrum TabulatedBSSRDF::Sr(float r) const {
     SampledSpectrum out(0.f);
-    for (int i = 0; i < kSpectrumSamples; ++i) {
-        const float rOptical = r * sigma_t_[i];
-        int rhoOffset, radiusOffset;
-        float rhoWeights[4], radiusWeights[4];
-        if (!CatmullRomWeights(table_->rhoSamples, rho_[i], &rhoOffset, rhoWeights) ||
-            !CatmullRomWeights(table_->radiusSamples, rOptical, &radiusOffset, radiusWeights))
-            continue;
-        float sr = 0;
-        for (int j = 0; j < 4; ++j)
-            for (int k = 0; k < 4; ++k)
-                if (const float w = rhoWeights[j] * radiusWeights[k]; w != 0)
-                    sr += w * table_->Profile(rhoOffset + j, radiusOffset + k);
-        // The table holds 2 pi r Sr (the radial density): undo the 2 pi r.
-        if (rOptical != 0) sr /= 2 * Pi * rOptical;
-        out[i] = sr * sigma_t_[i] * sigma_t_[i];  // optical units to scene units
-    }
+    float rhoEff;
+    for (int i = 0; i < kSpectrumSamples; ++i)
+        if (auto sr = Profile(i, r, &rhoEff)) out[i] = *sr;
     return ClampZero(out);
 }
 
@@ -64,23 +72,9 @@ std::optional<float> TabulatedBSSRDF::SampleSr(float u, int hero) const {
 
 SampledSpectrum TabulatedBSSRDF::PdfSr(float r) const {
     SampledSpectrum pdf(0.f);
-    for (int i = 0; i < kSpectrumSamples; ++i) {
-        const float rOptical = r * sigma_t_[i];
-        int rhoOffset, radiusOffset;
-        float rhoWeights[4], radiusWeights[4];
-        if (!CatmullRomWeights(table_->rhoSamples, rho_[i], &rhoOffset, rhoWeights) ||
-            !CatmullRomWeights(table_->radiusSamples, rOptical, &radiusOffset, radiusWeights))
-            continue;
-        float sr = 0, rhoEff = 0;
-        for (int j = 0; j < 4; ++j) {
-            if (rhoWeights[j] == 0) continue;
-            rhoEff += table_->rhoEff[size_t(rhoOffset + j)] * rhoWeights[j];
-            for (int k = 0; k < 4; ++k)
-                if (radiusWeights[k] != 0) sr += table_->Profile(rhoOffset + j, radiusOffset + k) * rhoWeights[j] * radiusWeights[k];
-        }
-        if (rOptical != 0) sr /= 2 * Pi * rOptical;
-        pdf[i] = sr * sigma_t_[i] * sigma_t_[i] / rhoEff;
-    }
+    float rhoEff;
+    for (int i = 0; i < kSpectrumSamples; ++i)
+        if (auto sr = Profile(i, r, &rhoEff)) pdf[i] = *sr / rhoEff;
     return ClampZero(pdf);
 }
 

@@ -52,6 +52,9 @@ class TabulatedBSSRDF {
     float Eta() const { return eta_; }
 
   private:
+    // Channel i's profile at distance r (scene units) and the effective albedo it integrates to;
+    // nullopt outside the table.
+    std::optional<float> Profile(int i, float r, float *rhoEff) const;
     Point3f po_;
     Normal3f ns_;
     float eta_;

@@ -29,19 +29,19 @@ namespace {
 
 class CloudMedium final : public Medium {
   public:
-    CloudMedium(const Bounds3f &bounds, const Transform &renderFromMedium, SpectralValue sigma_a, SpectralValue sigma_s,
-                float g, float density, float wispiness, float frequency)
-        : bounds_(bounds), mediumFromRender_(Inverse(renderFromMedium)), sigma_a_(std::move(sigma_a)),
+    CloudMedium(const MediumBox &box, SpectralValue sigma_a, SpectralValue sigma_s, float g, float density, float wispiness,
+                float frequency)
+        : box_(box), sigma_a_(std::move(sigma_a)),
           sigma_s_(std::move(sigma_s)), phase_(g), density_(density), wispiness_(wispiness), frequency_(frequency) {}
     bool IsEmissive() const override { return false; }
     MediumProperties SamplePoint(const Point3f &p, const SampledWavelengths &lambda) const override {
-        const float d = Density(mediumFromRender_.ApplyPoint(p));
+        const float d = Density(box_.ToMedium(p));
         return MediumProperties{sigma_a_.At(lambda) * d, sigma_s_.At(lambda) * d, &phase_, SampledSpectrum(0.f)};
     }
     MajorantIterator SampleRay(const Ray &ray, float tMax, const SampledWavelengths &lambda) const override {
-        const Ray r(mediumFromRender_.ApplyPoint(ray.o), mediumFromRender_.ApplyVector(ray.d));
+        Ray r;
         float t0, t1;
-        if (!IntersectBounds(bounds_, r, tMax, &t0, &t1)) return {};
+        if (!box_.Overlap(ray, tMax, &r, &t0, &t1)) return {};
         return MajorantIterator::Single(t0, t1, sigma_a_.At(lambda) + sigma_s_.At(lambda));
     }
     std::string ToString() const override {
@@ -71,8 +71,7 @@ class CloudMedium final : public Medium {
         d += 2 * std::max(0.f, 0.5f - p.y);
         return std::clamp(d, 0.f, 1.f);
     }
-    Bounds3f bounds_;
-    Transform mediumFromRender_;
+    MediumBox box_;
     SpectralValue sigma_a_, sigma_s_;
     HGPhaseFunction phase_;
     float density_, wispiness_, frequency_;
@@ -84,12 +83,8 @@ std::unique_ptr<Medium> CreateCloudMedium(const MediumCreateContext &ctx) {
     const ParameterDictionary &p = ctx.params;
     const float density = p.GetOneFloat("density", 1), wispiness = p.GetOneFloat("wispiness", 1),
                 frequency = p.GetOneFloat("frequency", 5);
-    const float g = p.GetOneFloat("g", 0);
-    if (!(g > -1 && g < 1)) throw UserError(p.Find("g")->loc, "\"g\" must lie in (-1, 1)");
-    const Point3f p0 = p.GetOnePoint3f("p0", Point3f(0, 0, 0)), p1 = p.GetOnePoint3f("p1", Point3f(1, 1, 1));
-    if (!(p0.x < p1.x && p0.y < p1.y && p0.z < p1.z))
-        throw UserError(ctx.loc, "cloud medium: \"p0\" must be below \"p1\" on every axis");
-    return std::make_unique<CloudMedium>(Bounds3f{p0, p1}, ctx.renderFromMedium, MediumCoefficient(p, "sigma_a", 1),
+    const float g = ReadAsymmetry(p);
+    return std::make_unique<CloudMedium>(ReadMediumBox(ctx, "cloud"), MediumCoefficient(p, "sigma_a", 1),
                                          MediumCoefficient(p, "sigma_s", 1), g, density, wispiness, frequency);
 }
 

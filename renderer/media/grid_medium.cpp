@@ -1,8 +1,6 @@
 // pbrt-v4's "uniformgrid" medium: a density grid scaling constant sigma_a / sigma_s, optionally
 // emitting (a constant spectrum scaled by an "Lescale" grid, or a blackbody from a temperature
 // grid), with a 16^3 majorant grid for delta tracking.
-#include <sstream>
-
 #include "renderer/media/medium_registry.h"
 #include "renderer/media/sampled_grid.h"
 
@@ -32,21 +30,21 @@ namespace {
 
 class GridMedium final : public Medium {
   public:
-    GridMedium(const Bounds3f &bounds, const Transform &renderFromMedium, SpectralValue sigma_a, SpectralValue sigma_s,
+    GridMedium(const MediumBox &box, SpectralValue sigma_a, SpectralValue sigma_s,
                float scale, float g, SampledGrid<float> density, std::optional<SampledGrid<float>> temperature,
                float temperatureOffset, float temperatureScale, std::optional<SpectralValue> Le, SampledGrid<float> LeScale)
-        : bounds_(bounds), mediumFromRender_(Inverse(renderFromMedium)), sigma_a_(std::move(sigma_a)),
+        : box_(box), sigma_a_(std::move(sigma_a)),
           sigma_s_(std::move(sigma_s)), scale_(scale), phase_(g), density_(std::move(density)),
           temperature_(std::move(temperature)), temperatureOffset_(temperatureOffset),
           temperatureScale_(temperatureScale), Le_(std::move(Le)), LeScale_(std::move(LeScale)),
-          majorants_(bounds, 16, 16, 16) {
+          majorants_(box.bounds, 16, 16, 16) {
         for (int z = 0; z < 16; ++z)
             for (int y = 0; y < 16; ++y)
                 for (int x = 0; x < 16; ++x) majorants_.Set(x, y, z, density_.MaxValue(majorants_.VoxelBounds(x, y, z)));
     }
     bool IsEmissive() const override { return temperature_.has_value() || Le_.has_value(); }
     MediumProperties SamplePoint(const Point3f &pRender, const SampledWavelengths &lambda) const override {
-        const Point3f p = UnitCube(mediumFromRender_.ApplyPoint(pRender));
+        const Point3f p = box_.ToUnitCube(pRender);
         const float d = density_.Lookup(p) * scale_;
         SampledSpectrum Le(0.f);
         if (IsEmissive()) {
@@ -62,32 +60,23 @@ class GridMedium final : public Medium {
         return MediumProperties{sigma_a_.At(lambda) * d, sigma_s_.At(lambda) * d, &phase_, Le};
     }
     MajorantIterator SampleRay(const Ray &ray, float tMax, const SampledWavelengths &lambda) const override {
-        const Ray r(mediumFromRender_.ApplyPoint(ray.o), mediumFromRender_.ApplyVector(ray.d));
+        Ray r;
         float t0, t1;
-        if (!IntersectBounds(bounds_, r, tMax, &t0, &t1)) return {};
+        if (!box_.Overlap(ray, tMax, &r, &t0, &t1)) return {};
         return MajorantIterator(r, t0, t1, &majorants_, (sigma_a_.At(lambda) + sigma_s_.At(lambda)) * scale_);
     }
     std::string ToString() const override {
-        std::ostringstream s;
-        s << "uniformgrid medium [" << bounds_.pMin.x << " " << bounds_.pMin.y << " " << bounds_.pMin.z << "]-["
-          << bounds_.pMax.x << " " << bounds_.pMax.y << " " << bounds_.pMax.z << "]" << (IsEmissive() ? " emissive" : "");
-        return s.str();
+        return "uniformgrid medium " + box_.ToString() + (IsEmissive() ? " emissive" : "");
     }
 
   private:
-    Point3f UnitCube(const Point3f &p) const {
-        return Point3f((p.x - bounds_.pMin.x) / (bounds_.pMax.x - bounds_.pMin.x),
-                       (p.y - bounds_.pMin.y) / (bounds_.pMax.y - bounds_.pMin.y),
-                       (p.z - bounds_.pMin.z) / (bounds_.pMax.z - bounds_.pMin.z));
-    }
     // pbrt-v4's BlackbodySpectrum (peak 1) at the path's wavelengths; in the RGB basis its sRGB.
     static SampledSpectrum Blackbody(float T, const SampledWavelengths &lambda) {
         BlackbodySpectrum b(T);
         if (!lambda.IsRGB()) return b.Sample(lambda);
         return FromRGB(ClampZero(RGBColorSpace::SRGB().ToRGB(SpectrumToXYZ(b))));
     }
-    Bounds3f bounds_;
-    Transform mediumFromRender_;
+    MediumBox box_;
     SpectralValue sigma_a_, sigma_s_;
     float scale_;
     HGPhaseFunction phase_;
@@ -122,21 +111,18 @@ std::unique_ptr<Medium> CreateGridMedium(const MediumCreateContext &ctx) {
     std::optional<SpectralValue> Le = MediumEmission(p, 1);
     if (Le && temperature) throw UserError(p.Find("Le")->loc, "\"Le\" and \"temperature\" cannot both be given");
     SampledGrid<float> LeScale({1.f}, 1, 1, 1);
-    if (std::vector<float> s = p.GetFloatArray("Lescale"); s.size() == 1 && n != 1) {
+    if (std::vector<float> s = p.GetFloatArray("Lescale"); s.size() == 1) {  // one value: everywhere
         LeScale = SampledGrid<float>({s[0]}, 1, 1, 1);
     } else if (!s.empty()) {
         LeScale = *grid("Lescale", false);
     }
-    const Point3f p0 = p.GetOnePoint3f("p0", Point3f(0, 0, 0)), p1 = p.GetOnePoint3f("p1", Point3f(1, 1, 1));
-    if (!(p0.x < p1.x && p0.y < p1.y && p0.z < p1.z))
-        throw UserError(ctx.loc, "uniformgrid medium: \"p0\" must be below \"p1\" on every axis");
-    const float g = p.GetOneFloat("g", 0);
-    if (!(g > -1 && g < 1)) throw UserError(p.Find("g")->loc, "\"g\" must lie in (-1, 1)");
+    const MediumBox box = ReadMediumBox(ctx, "uniformgrid");
+    const float g = ReadAsymmetry(p);
     SpectralValue sigma_a = MediumCoefficient(p, "sigma_a", 1), sigma_s = MediumCoefficient(p, "sigma_s", 1);
     const float scale = p.GetOneFloat("scale", 1);
     const float offset = p.GetOneFloat("temperatureoffset", p.GetOneFloat("temperaturecutoff", 0));
     const float tscale = p.GetOneFloat("temperaturescale", 1);
-    return std::make_unique<GridMedium>(Bounds3f{p0, p1}, ctx.renderFromMedium, std::move(sigma_a), std::move(sigma_s),
+    return std::make_unique<GridMedium>(box, std::move(sigma_a), std::move(sigma_s),
                                         scale, g, std::move(density), std::move(temperature), offset, tscale,
                                         std::move(Le), std::move(LeScale));
 }

@@ -70,8 +70,7 @@ std::unique_ptr<Medium> CreateHomogeneousMedium(const MediumCreateContext &ctx) 
     }
     const float scale = p.GetOneFloat("scale", 1);
     if (!(scale >= 0)) throw UserError(p.Find("scale")->loc, "\"scale\" must be non-negative");
-    const float g = p.GetOneFloat("g", 0);
-    if (!(g > -1 && g < 1)) throw UserError(p.Find("g")->loc, "\"g\" must lie in (-1, 1)");
+    const float g = ReadAsymmetry(p);
     return std::make_unique<HomogeneousMedium>(*sigma_a, *sigma_s, scale, MediumEmission(p, p.GetOneFloat("Lescale", 1)), g);
 }
 

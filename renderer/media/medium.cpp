@@ -1,6 +1,7 @@
 #include "renderer/media/medium.h"
 
 #include <algorithm>
+#include <sstream>
 
 namespace bendrt {
 
@@ -23,6 +24,13 @@ bool IntersectBounds(const Bounds3f &b, const Ray &ray, float tMax, float *t0, f
     *t0 = lo;
     *t1 = hi;
     return true;
+}
+
+std::string MediumBox::ToString() const {
+    std::ostringstream s;
+    s << "[" << bounds.pMin.x << " " << bounds.pMin.y << " " << bounds.pMin.z << "]-[" << bounds.pMax.x << " "
+      << bounds.pMax.y << " " << bounds.pMax.z << "]";
+    return s.str();
 }
 
 MajorantIterator::MajorantIterator(const Ray &ray, float tMin, float tMax, const MajorantGrid *grid,

@@ -146,4 +146,25 @@ SampledSpectrum SampleT_maj(Ray ray, float tMax, float u, RNG &rng, const Sample
 // The overlap [*t0, *t1] of ray(t), t in [0, tMax], with box b; false when there is none.
 bool IntersectBounds(const Bounds3f &b, const Ray &ray, float tMax, float *t0, float *t1);
 
+// Where a medium confined to a box of its own space (the grids, the cloud) is: the box, the
+// transform into that space, a ray's overlap with the box and a point's place in its unit cube.
+struct MediumBox {
+    Bounds3f bounds;
+    Transform mediumFromRender;
+    // `ray` in medium space (same t) and its overlap [*t0, *t1] with the box, t in [0, tMax];
+    // false when it misses.
+    bool Overlap(const Ray &ray, float tMax, Ray *local, float *t0, float *t1) const {
+        *local = Ray(mediumFromRender.ApplyPoint(ray.o), mediumFromRender.ApplyVector(ray.d));
+        return IntersectBounds(bounds, *local, tMax, t0, t1);
+    }
+    Point3f ToMedium(const Point3f &pRender) const { return mediumFromRender.ApplyPoint(pRender); }
+    // A render-space point in the box's unit cube (a grid's lookup coordinates).
+    Point3f ToUnitCube(const Point3f &pRender) const {
+        const Point3f p = ToMedium(pRender);
+        return Point3f((p.x - bounds.pMin.x) / (bounds.pMax.x - bounds.pMin.x), (p.y - bounds.pMin.y) / (bounds.pMax.y - bounds.pMin.y),
+                       (p.z - bounds.pMin.z) / (bounds.pMax.z - bounds.pMin.z));
+    }
+    std::string ToString() const;  // "[x y z]-[x y z]"
+};
+
 }  // namespace bendrt

@@ -41,6 +41,19 @@ SpectralValue MediumCoefficient(const ParameterDictionary &p, const std::string 
     return {std::make_shared<RGBUnboundedSpectrum>(RGBColorSpace::SRGB(), rgb), rgb};
 }
 
+MediumBox ReadMediumBox(const MediumCreateContext &ctx, const char *type) {
+    const Point3f p0 = ctx.params.GetOnePoint3f("p0", Point3f(0, 0, 0)), p1 = ctx.params.GetOnePoint3f("p1", Point3f(1, 1, 1));
+    if (!(p0.x < p1.x && p0.y < p1.y && p0.z < p1.z))
+        throw UserError(ctx.loc, std::string(type) + " medium: \"p0\" must be below \"p1\" on every axis");
+    return MediumBox{Bounds3f{p0, p1}, Inverse(ctx.renderFromMedium)};
+}
+
+float ReadAsymmetry(const ParameterDictionary &p) {
+    const float g = p.GetOneFloat("g", 0);
+    if (!(g > -1 && g < 1)) throw UserError(p.Find("g")->loc, "\"g\" must lie in (-1, 1)");
+    return g;
+}
+
 std::optional<SpectralValue> MediumEmission(const ParameterDictionary &p, float scale) {
     if (!p.HasRGB("Le")) return std::nullopt;
     SpectralValue Le = EmissionSpectrum(p, "Le", scale);

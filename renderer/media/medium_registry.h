@@ -48,6 +48,12 @@ std::optional<SpectralValue> MediumEmission(const ParameterDictionary &p, float 
 inline float UnnormalisedEmissionScale() { return float(CieYIntegral()); }
 
 
+// The box "p0"-"p1" of a grid or cloud medium (default the unit cube; a UserError naming `type`
+// unless p0 < p1 on every axis), with the transform into the medium's space.
+MediumBox ReadMediumBox(const MediumCreateContext &ctx, const char *type);
+// "g", the Henyey-Greenstein asymmetry (default 0; a UserError outside (-1, 1)).
+float ReadAsymmetry(const ParameterDictionary &p);
+
 // A grid medium's "nx", "ny", "nz" (each >= 1; UserError at `loc` otherwise).
 void CheckGridSize(const ParameterDictionary &p, const FileLoc &loc, int *nx, int *ny, int *nz);
 

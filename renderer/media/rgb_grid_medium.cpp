@@ -1,7 +1,5 @@
 // pbrt-v4's "rgbgrid" medium: per-sample RGB absorption, scattering and emission, each sample
 // lifted to a spectrum once (sigmoid polynomials) and interpolated at the path's wavelengths.
-#include <sstream>
-
 #include "renderer/media/medium_registry.h"
 #include "renderer/media/sampled_grid.h"
 
@@ -58,12 +56,12 @@ struct LiftedGrid {
 
 class RGBGridMedium final : public Medium {
   public:
-    RGBGridMedium(const Bounds3f &bounds, const Transform &renderFromMedium, float g,
+    RGBGridMedium(const MediumBox &box, float g,
                   std::optional<LiftedGrid<RGBUnboundedSpectrum>> sigma_a,
                   std::optional<LiftedGrid<RGBUnboundedSpectrum>> sigma_s, float scale,
                   std::optional<LiftedGrid<RGBIlluminantSpectrum>> Le, float LeScale)
-        : bounds_(bounds), mediumFromRender_(Inverse(renderFromMedium)), phase_(g), sigma_a_(std::move(sigma_a)),
-          sigma_s_(std::move(sigma_s)), scale_(scale), Le_(std::move(Le)), LeScale_(LeScale), majorants_(bounds, 16, 16, 16) {
+        : box_(box), phase_(g), sigma_a_(std::move(sigma_a)), sigma_s_(std::move(sigma_s)), scale_(scale), Le_(std::move(Le)),
+          LeScale_(LeScale), majorants_(box.bounds, 16, 16, 16) {
         for (int z = 0; z < 16; ++z)
             for (int y = 0; y < 16; ++y)
                 for (int x = 0; x < 16; ++x) {
@@ -74,10 +72,7 @@ class RGBGridMedium final : public Medium {
     }
     bool IsEmissive() const override { return Le_ && LeScale_ > 0; }
     MediumProperties SamplePoint(const Point3f &pRender, const SampledWavelengths &lambda) const override {
-        const Point3f q = mediumFromRender_.ApplyPoint(pRender);
-        const Point3f p((q.x - bounds_.pMin.x) / (bounds_.pMax.x - bounds_.pMin.x),
-                        (q.y - bounds_.pMin.y) / (bounds_.pMax.y - bounds_.pMin.y),
-                        (q.z - bounds_.pMin.z) / (bounds_.pMax.z - bounds_.pMin.z));
+        const Point3f p = box_.ToUnitCube(pRender);
         const SampledSpectrum sa = sigma_a_ ? sigma_a_->Lookup(p, lambda) : SampledSpectrum(1.f);
         const SampledSpectrum ss = sigma_s_ ? sigma_s_->Lookup(p, lambda) : SampledSpectrum(1.f);
         SampledSpectrum Le(0.f);
@@ -85,21 +80,15 @@ class RGBGridMedium final : public Medium {
         return MediumProperties{sa * scale_, ss * scale_, &phase_, Le};
     }
     MajorantIterator SampleRay(const Ray &ray, float tMax, const SampledWavelengths &) const override {
-        const Ray r(mediumFromRender_.ApplyPoint(ray.o), mediumFromRender_.ApplyVector(ray.d));
+        Ray r;
         float t0, t1;
-        if (!IntersectBounds(bounds_, r, tMax, &t0, &t1)) return {};
+        if (!box_.Overlap(ray, tMax, &r, &t0, &t1)) return {};
         return MajorantIterator(r, t0, t1, &majorants_, SampledSpectrum(1.f));
     }
-    std::string ToString() const override {
-        std::ostringstream s;
-        s << "rgbgrid medium [" << bounds_.pMin.x << " " << bounds_.pMin.y << " " << bounds_.pMin.z << "]-["
-          << bounds_.pMax.x << " " << bounds_.pMax.y << " " << bounds_.pMax.z << "]" << (IsEmissive() ? " emissive" : "");
-        return s.str();
-    }
+    std::string ToString() const override { return "rgbgrid medium " + box_.ToString() + (IsEmissive() ? " emissive" : ""); }
 
   private:
-    Bounds3f bounds_;
-    Transform mediumFromRender_;
+    MediumBox box_;
     HGPhaseFunction phase_;
     std::optional<LiftedGrid<RGBUnboundedSpectrum>> sigma_a_, sigma_s_;
     float scale_;
@@ -132,12 +121,8 @@ std::unique_ptr<Medium> CreateRGBGridMedium(const MediumCreateContext &ctx) {
     if (!sa.empty()) gridA.emplace(sa, nx, ny, nz);
     if (!ss.empty()) gridS.emplace(ss, nx, ny, nz);
     if (!Le.empty()) gridLe.emplace(Le, nx, ny, nz);
-    const Point3f p0 = p.GetOnePoint3f("p0", Point3f(0, 0, 0)), p1 = p.GetOnePoint3f("p1", Point3f(1, 1, 1));
-    if (!(p0.x < p1.x && p0.y < p1.y && p0.z < p1.z))
-        throw UserError(ctx.loc, "rgbgrid medium: \"p0\" must be below \"p1\" on every axis");
-    const float g = p.GetOneFloat("g", 0);
-    if (!(g > -1 && g < 1)) throw UserError(p.Find("g")->loc, "\"g\" must lie in (-1, 1)");
-    return std::make_unique<RGBGridMedium>(Bounds3f{p0, p1}, ctx.renderFromMedium, g, std::move(gridA), std::move(gridS),
+    const MediumBox box = ReadMediumBox(ctx, "rgbgrid");
+    return std::make_unique<RGBGridMedium>(box, ReadAsymmetry(p), std::move(gridA), std::move(gridS),
                                            p.GetOneFloat("scale", 1), std::move(gridLe), p.GetOneFloat("Lescale", 1) * UnnormalisedEmissionScale());
 }
 
