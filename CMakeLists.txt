@@ -112,24 +112,24 @@ add_executable(bendrt_make_rgb_spectrum_tables tools/make_rgb_spectrum_tables.cp
     core/cie_data.cpp core/color_space.cpp)
 target_include_directories(bendrt_make_rgb_spectrum_tables PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(bendrt_make_rgb_spectrum_tables PRIVATE TBB::tbb Eigen3::Eigen)
-set(SRGB_SPECTRUM_TABLE ${CMAKE_BINARY_DIR}/generated/srgb_spectrum_table.bin)
-add_custom_command(OUTPUT ${SRGB_SPECTRUM_TABLE}
+set(RGB_SPECTRUM_TABLES ${CMAKE_BINARY_DIR}/generated/rgb_spectrum_tables.bin)
+add_custom_command(OUTPUT ${RGB_SPECTRUM_TABLES}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/generated
-    COMMAND bendrt_make_rgb_spectrum_tables ${SRGB_SPECTRUM_TABLE}
-    DEPENDS bendrt_make_rgb_spectrum_tables COMMENT "Fitting the sRGB-to-spectrum table")
+    COMMAND bendrt_make_rgb_spectrum_tables ${RGB_SPECTRUM_TABLES}
+    DEPENDS bendrt_make_rgb_spectrum_tables COMMENT "Fitting the RGB-to-spectrum tables (sRGB, DCI-P3, Rec.2020, ACES2065-1)")
 # file(CONFIGURE) rewrites the file only when its text changes, so a re-configure (every
 # scripts/build.sh) does not rebuild the core library and re-bake the assets.
 file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/rgb_spectrum_tables.S CONTENT
 "    .section .rodata
     .balign 16
-    .global bendrt_srgb_spectrum_table
-bendrt_srgb_spectrum_table:
-    .incbin \"${SRGB_SPECTRUM_TABLE}\"
-    .global bendrt_srgb_spectrum_table_end
-bendrt_srgb_spectrum_table_end:
+    .global bendrt_rgb_spectrum_tables
+bendrt_rgb_spectrum_tables:
+    .incbin \"${RGB_SPECTRUM_TABLES}\"
+    .global bendrt_rgb_spectrum_tables_end
+bendrt_rgb_spectrum_tables_end:
     .section .note.GNU-stack,\"\",@progbits
 " @ONLY)
-set_source_files_properties(${CMAKE_BINARY_DIR}/generated/rgb_spectrum_tables.S PROPERTIES OBJECT_DEPENDS ${SRGB_SPECTRUM_TABLE})
+set_source_files_properties(${CMAKE_BINARY_DIR}/generated/rgb_spectrum_tables.S PROPERTIES OBJECT_DEPENDS ${RGB_SPECTRUM_TABLES})
 target_sources(bendrt_core PRIVATE ${CMAKE_BINARY_DIR}/generated/rgb_spectrum_tables.S)
 
 # The pmj02bn sampler's point sets and blue-noise textures, generated at build time.

@@ -107,6 +107,12 @@ float CieZ(float l) { return Lookup(kZ, 95, 360, l); }
 float CieD65(float l) { return Lookup(kD65, 107, 300, l); }
 float CieDaylightBasis(int i, float l) { return Lookup(kDaylightBasis[i], 107, 300, l); }
 
+double CieDaylight(double x, double y, float l) {
+    const double m = 0.0241 + 0.2562 * x - 0.7341 * y;
+    const double m1 = (-1.3515 - 1.7703 * x + 5.9114 * y) / m, m2 = (0.0300 - 31.4424 * x + 30.0717 * y) / m;
+    return (CieDaylightBasis(0, l) + m1 * CieDaylightBasis(1, l) + m2 * CieDaylightBasis(2, l)) / 100;
+}
+
 double CieYIntegral() {
     static const double integral = [] {
         double s = 0;

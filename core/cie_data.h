@@ -18,5 +18,8 @@ double CieYIntegral();
 float CieD65(float lambdaNm);
 // The CIE daylight basis function S_i, i = 0, 1, 2.
 float CieDaylightBasis(int i, float lambdaNm);
+// CIE daylight of chromaticity (x, y) on the daylight locus: (S0 + M1 S1 + M2 S2) / 100, with
+// M1, M2 from CIE 015's formula.
+double CieDaylight(double x, double y, float lambdaNm);
 
 }  // namespace bendrt

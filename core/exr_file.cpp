@@ -8,6 +8,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
 
 #include <algorithm>
@@ -120,6 +121,11 @@ ImageFile ReadExrFile(const std::string &path) {
             else if (auto *d = dynamic_cast<const Imf::DoubleAttribute *>(&a.attribute())) img.floats[name] = float(d->value());
             else if (auto *i = dynamic_cast<const Imf::IntAttribute *>(&a.attribute())) img.floats[name] = float(i->value());
         }
+        if (Imf::hasChromaticities(h)) {
+            const Imf::Chromaticities &c = Imf::chromaticities(h);
+            img.chromaticities = std::array<float, 8>{c.red.x, c.red.y, c.green.x, c.green.y,
+                                                      c.blue.x, c.blue.y, c.white.x, c.white.y};
+        }
         return img;
     } catch (const UserError &) {
         throw;
@@ -143,6 +149,9 @@ void WriteExrFile(const std::string &path, const ImageFile &img) {
         for (const auto &n : names) h.channels().insert(n, Imf::Channel(Imf::FLOAT));
         for (const auto &[k, v] : img.strings) h.insert(k, Imf::StringAttribute(v));
         for (const auto &[k, v] : img.floats) h.insert(k, Imf::FloatAttribute(v));
+        if (const auto &c = img.chromaticities)
+            Imf::addChromaticities(h, Imf::Chromaticities({(*c)[0], (*c)[1]}, {(*c)[2], (*c)[3]}, {(*c)[4], (*c)[5]},
+                                                          {(*c)[6], (*c)[7]}));
         const size_t xs = sizeof(float) * img.channels, ys = xs * img.width;
         const char *base = reinterpret_cast<const char *>(img.pixels.data()) - ptrdiff_t(img.x) * ptrdiff_t(xs) -
                            ptrdiff_t(img.y) * ptrdiff_t(ys);

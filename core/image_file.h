@@ -7,8 +7,10 @@
 // compares the two): 8- and 16-bit values scaled to [0, 1], no colour conversion, EXR channels
 // in OpenImageIO's order (R G B A first, then by layer), PNG alpha as stored (unassociated).
 #pragma once
+#include <array>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,8 @@ struct ImageFile {
     StoredPixels stored = StoredPixels::Float;
     std::map<std::string, std::string> strings;  // string attributes
     std::map<std::string, float> floats;         // numeric attributes (e.g. mmPerTexel)
+    // EXR's chromaticities (red, green, blue, white; x, y each): the colour space of the values.
+    std::optional<std::array<float, 8>> chromaticities;
     float At(int px, int py, int c) const { return pixels[(size_t(py) * width + px) * channels + c]; }
     bool EightOrSixteenBit() const { return stored == StoredPixels::UInt8 || stored == StoredPixels::UInt16; }
     // An attribute, or "" / `otherwise` when the file has none.

@@ -1,5 +1,7 @@
 #include "core/paramdict.h"
 
+#include "core/color_space.h"
+
 #include "core/spectra.h"
 
 #include <cmath>
@@ -54,6 +56,10 @@ std::string ParsedParameter::ToSceneText() const {
 
 ParameterDictionary::ParameterDictionary(std::vector<ParsedParameter> params)
     : params_(std::move(params)) {}
+
+const RGBColorSpace &ParameterDictionary::ColorSpace() const {
+    return colorSpace_ ? *colorSpace_ : RGBColorSpace::SRGB();
+}
 
 const ParsedParameter *ParameterDictionary::Find(const std::string &name) const {
     for (const auto &p : params_)

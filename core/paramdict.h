@@ -12,6 +12,8 @@
 
 namespace bendrt {
 
+class RGBColorSpace;
+
 // `s` as a quoted string of scene text ("a \"b\""), which the tokenizer reads back as `s`.
 std::string SceneQuoted(const std::string &s);
 
@@ -78,12 +80,17 @@ class ParameterDictionary {
     void ReportUnused() const;
     const std::vector<ParsedParameter> &Parameters() const { return params_; }
     std::string ToString() const;
+    // The colour space the directive's RGB values are in (the scene's ColorSpace when it was
+    // read, as pbrt-v4's graphics state); sRGB unless set.
+    const RGBColorSpace &ColorSpace() const;
+    void SetColorSpace(const RGBColorSpace &cs) { colorSpace_ = &cs; }
 
   private:
     const ParsedParameter *Lookup(const std::string &name, std::initializer_list<const char *> types,
                                   const char *wanted) const;
     std::vector<double> Numbers(const std::string &name, const char *type, int groupSize) const;
     std::vector<ParsedParameter> params_;
+    const RGBColorSpace *colorSpace_ = nullptr;
 };
 
 }  // namespace bendrt

@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <array>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "core/vecmath.h"
 
-// The sRGB table, fitted at build time (tools/make_rgb_spectrum_tables.cpp) and embedded by
-// the generated rgb_spectrum_tables.S.
-extern "C" const float bendrt_srgb_spectrum_table[];
-extern "C" const float bendrt_srgb_spectrum_table_end[];
+// The colour spaces' tables, one after another in RGBColorSpace::All()'s order, fitted at build
+// time (tools/make_rgb_spectrum_tables.cpp) and embedded by the generated rgb_spectrum_tables.S.
+extern "C" const float bendrt_rgb_spectrum_tables[];
+extern "C" const float bendrt_rgb_spectrum_tables_end[];
 
 namespace bendrt {
 
@@ -24,8 +26,7 @@ float RGBSigmoidPolynomial::MaxValue() const {
 }
 
 RGBToSpectrumTable::RGBToSpectrumTable(std::span<const float> data) : data_(data) {
-    const size_t res = kRGBToSpectrumRes;
-    if (data.size() != 3 * res * res * res * 3) throw std::invalid_argument("RGB-to-spectrum table of the wrong size");
+    if (data.size() != kRGBToSpectrumTableFloats) throw std::invalid_argument("RGB-to-spectrum table of the wrong size");
 }
 
 RGBSigmoidPolynomial RGBToSpectrumTable::operator()(RGB rgb) const {
@@ -61,10 +62,18 @@ RGBSigmoidPolynomial RGBToSpectrumTable::operator()(RGB rgb) const {
     return {c[0], c[1], c[2]};
 }
 
-const RGBToSpectrumTable &RGBToSpectrumTable::SRGB() {
-    static const RGBToSpectrumTable table(
-        std::span<const float>(bendrt_srgb_spectrum_table, bendrt_srgb_spectrum_table_end));
-    return table;
+const RGBToSpectrumTable &RGBToSpectrumTable::Embedded(int index) {
+    static const std::vector<RGBToSpectrumTable> tables = [] {
+        const size_t size = kRGBToSpectrumTableFloats;
+        const std::span<const float> all(bendrt_rgb_spectrum_tables, bendrt_rgb_spectrum_tables_end);
+        if (all.size() % size != 0) throw std::logic_error("embedded RGB-to-spectrum tables of the wrong size");
+        std::vector<RGBToSpectrumTable> t;
+        for (size_t i = 0; i < all.size() / size; ++i) t.emplace_back(all.subspan(i * size, size));
+        return t;
+    }();
+    if (index < 0 || size_t(index) >= tables.size())
+        throw std::invalid_argument("no embedded RGB-to-spectrum table " + std::to_string(index));
+    return tables[size_t(index)];
 }
 
 }  // namespace bendrt

@@ -43,6 +43,7 @@ RGBSigmoidPolynomial ToNanometres(const std::array<double, 3> &c);
 
 // The table: res^3 entries for each of the three "largest component" slabs (res = kTableRes).
 inline constexpr int kRGBToSpectrumRes = 64;
+inline constexpr size_t kRGBToSpectrumTableFloats = size_t(3) * kRGBToSpectrumRes * kRGBToSpectrumRes * kRGBToSpectrumRes * 3;
 class RGBToSpectrumTable {
   public:
     // z nodes: smoothstep(smoothstep(k / (res - 1))) (denser near black and white).
@@ -51,8 +52,8 @@ class RGBToSpectrumTable {
     explicit RGBToSpectrumTable(std::span<const float> data);
     // The spectrum for a linear RGB in [0, 1]^3 (values outside are clamped).
     RGBSigmoidPolynomial operator()(RGB rgb) const;
-    // The sRGB table embedded at build time.
-    static const RGBToSpectrumTable &SRGB();
+    // The table of RGBColorSpace::All()[index], embedded at build time.
+    static const RGBToSpectrumTable &Embedded(int index);
 
   private:
     std::span<const float> data_;

@@ -44,7 +44,6 @@ FitTables Prepare(const SpectrumFitTarget &t) {
     return f;
 }
 
-double Sigmoid(double x) { return 0.5 + x / (2 * std::sqrt(1 + x * x)); }
 
 std::array<double, 3> Lab(const FitTables &f, const std::array<double, 3> &rgb) {
     const auto &m = f.xyzFromRGB;
@@ -58,32 +57,46 @@ std::array<double, 3> Lab(const FitTables &f, const std::array<double, 3> &rgb) 
     return {116 * fy - 16, 500 * (fx - fy), 200 * (fy - fz)};
 }
 
-std::array<double, 3> Residual(const FitTables &f, const std::array<double, 3> &c, const std::array<double, 3> &target) {
+// The spectrum's linear RGB and its derivatives in the three coefficients, in one pass over
+// the quadrature (the sigmoid's derivative is 1 / (2 (1 + x^2)^(3/2))).
+std::array<double, 3> SpectrumRGB(const FitTables &f, const std::array<double, 3> &c, Eigen::Matrix3d *dRGB) {
     std::array<double, 3> out{0, 0, 0};
+    dRGB->setZero();
     for (size_t i = 0; i < f.lambda01.size(); ++i) {
-        double l = f.lambda01[i];
-        double s = Sigmoid((c[0] * l + c[1]) * l + c[2]);
-        for (int j = 0; j < 3; ++j) out[size_t(j)] += f.rgb[i][size_t(j)] * s;
+        const double l = f.lambda01[i], x = (c[0] * l + c[1]) * l + c[2];
+        const double q = 1 / std::sqrt(1 + x * x), s = 0.5 + 0.5 * x * q, ds = 0.5 * q * q * q;
+        const double dx[3] = {l * l, l, 1};
+        for (int j = 0; j < 3; ++j) {
+            const double w = f.rgb[i][size_t(j)];
+            out[size_t(j)] += w * s;
+            for (int k = 0; k < 3; ++k) (*dRGB)(j, k) += w * ds * dx[k];
+        }
     }
-    auto a = Lab(f, target), b = Lab(f, out);
-    return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+    return out;
 }
 
 double Fit(const FitTables &f, const std::array<double, 3> &rgb, std::array<double, 3> *c) {
     double norm = 0;
+    const auto target = Lab(f, rgb);
     for (int it = 0; it < 15; ++it) {
-        std::array<double, 3> r = Residual(f, *c, rgb);
+        Eigen::Matrix3d dRGB;
+        const std::array<double, 3> now = SpectrumRGB(f, *c, &dRGB);
+        const auto lab = Lab(f, now);
+        const std::array<double, 3> r{target[0] - lab[0], target[1] - lab[1], target[2] - lab[2]};
         norm = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
         if (norm < 1e-3) break;  // CIELAB units: far below a just-noticeable difference
-        Eigen::Matrix3d J;
-        const double delta = 1e-4;
-        for (int i = 0; i < 3; ++i) {
-            std::array<double, 3> lo = *c, hi = *c;
-            lo[size_t(i)] -= delta;
-            hi[size_t(i)] += delta;
-            auto r0 = Residual(f, lo, rgb), r1 = Residual(f, hi, rgb);
-            for (int j = 0; j < 3; ++j) J(j, i) = (r1[size_t(j)] - r0[size_t(j)]) / (2 * delta);
+        // d residual / d c = -(d Lab / d RGB)(d RGB / d c); Lab's derivative by central
+        // differences (cheap: no quadrature), the spectrum's analytically.
+        Eigen::Matrix3d dLab;
+        const double delta = 1e-6;
+        for (int k = 0; k < 3; ++k) {
+            std::array<double, 3> lo = now, hi = now;
+            lo[size_t(k)] -= delta;
+            hi[size_t(k)] += delta;
+            const auto a = Lab(f, lo), b = Lab(f, hi);
+            for (int j = 0; j < 3; ++j) dLab(j, k) = (b[size_t(j)] - a[size_t(j)]) / (2 * delta);
         }
+        const Eigen::Matrix3d J = -dLab * dRGB;
         Eigen::FullPivLU<Eigen::Matrix3d> lu(J);
         if (!lu.isInvertible()) break;
         const Eigen::Vector3d x = lu.solve(Eigen::Vector3d(r[0], r[1], r[2]));

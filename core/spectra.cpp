@@ -50,8 +50,8 @@ BlackbodySpectrum::BlackbodySpectrum(float kelvin) : T_(kelvin) {
 float BlackbodySpectrum::operator()(float lambda) const { return float(Planck(lambda, T_)) * normalization_; }
 
 const RGBToSpectrumTable &SpectrumTableOf(const RGBColorSpace &cs) {
-    if (&cs != &RGBColorSpace::SRGB()) throw std::invalid_argument("colour space \"" + cs.Name() + "\" has no spectrum table");
-    return RGBToSpectrumTable::SRGB();
+    if (cs.Index() < 0) throw std::invalid_argument("colour space \"" + cs.Name() + "\" has no spectrum table");
+    return RGBToSpectrumTable::Embedded(cs.Index());
 }
 
 RGBAlbedoSpectrum::RGBAlbedoSpectrum(const RGBColorSpace &cs, const RGB &rgb) : rsp_(SpectrumTableOf(cs)(rgb)) {}
@@ -80,12 +80,13 @@ float RGBIlluminantSpectrum::MaxValue() const {
     return m;
 }
 
-SampledSpectrum LiftRGB(const RGB &rgb, SpectrumKind kind, const SampledWavelengths &lambda) {
+SampledSpectrum LiftRGB(const RGB &rgb, SpectrumKind kind, const SampledWavelengths &lambda, const RGBColorSpace &cs) {
     if (lambda.IsRGB()) {
-        if (kind != SpectrumKind::Albedo) return FromRGB(rgb);
-        return FromRGB(RGB(std::clamp(rgb.r, 0.f, 1.f), std::clamp(rgb.g, 0.f, 1.f), std::clamp(rgb.b, 0.f, 1.f)));
+        const RGBColorSpace &srgb = RGBColorSpace::SRGB();
+        if (kind != SpectrumKind::Albedo) return FromRGB(cs.Convert(rgb, srgb));
+        const RGB clamped(std::clamp(rgb.r, 0.f, 1.f), std::clamp(rgb.g, 0.f, 1.f), std::clamp(rgb.b, 0.f, 1.f));
+        return FromRGB(cs.Convert(clamped, srgb));
     }
-    const RGBColorSpace &cs = RGBColorSpace::SRGB();
     switch (kind) {
     case SpectrumKind::Albedo: return RGBAlbedoSpectrum(cs, rgb).Sample(lambda);
     case SpectrumKind::Unbounded: return RGBUnboundedSpectrum(cs, rgb).Sample(lambda);
@@ -136,14 +137,10 @@ std::shared_ptr<const Spectrum> CieIlluminantD(float kelvin) {
     const double x = t <= 7000 ? -4.6070e9 / t3 + 2.9678e6 / t2 + 0.09911e3 / t + 0.244063
                                : -2.0064e9 / t3 + 1.9018e6 / t2 + 0.24748e3 / t + 0.237040;
     const double y = -3 * x * x + 2.870 * x - 0.275;
-    const double m = 0.0241 + 0.2562 * x - 0.7341 * y;
-    const double m1 = (-1.3515 - 1.7703 * x + 5.9114 * y) / m, m2 = (0.0300 - 31.4424 * x + 30.0717 * y) / m;
     std::vector<float> pairs;
     for (int l = 300; l <= 830; l += 5) {
-        const float fl = float(l);
-        pairs.push_back(fl);
-        pairs.push_back(float((CieDaylightBasis(0, fl) + m1 * CieDaylightBasis(1, fl) + m2 * CieDaylightBasis(2, fl)) /
-                              100));
+        pairs.push_back(float(l));
+        pairs.push_back(float(CieDaylight(x, y, float(l))));
     }
     return std::make_shared<PiecewiseLinearSpectrum>(pairs);
 }

@@ -110,9 +110,10 @@ class ScaledSpectrum final : public Spectrum {
 // How an RGB value becomes a spectrum: a reflectance in [0, 1] (clamped), an unbounded
 // non-negative value (an IOR, an absorption), or an illuminant (times the colour space's own).
 enum class SpectrumKind { Albedo, Unbounded, Illuminant };
-// The RGB value at the path's wavelengths (sRGB); in the RGB basis, FromRGB(rgb) (clamped for
-// albedos).
-SampledSpectrum LiftRGB(const RGB &rgb, SpectrumKind kind, const SampledWavelengths &lambda);
+// The RGB value (of colour space `cs`) at the path's wavelengths, by cs's table; in the RGB
+// basis, FromRGB of it in linear sRGB, the basis' primaries (clamped for albedos, in cs).
+SampledSpectrum LiftRGB(const RGB &rgb, SpectrumKind kind, const SampledWavelengths &lambda,
+                        const RGBColorSpace &cs = RGBColorSpace::SRGB());
 
 // A spectrum given in the scene file (named, blackbody, wavelength-value pairs) together with
 // its RGB, which the RGB basis uses.

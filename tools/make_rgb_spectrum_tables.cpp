@@ -14,12 +14,17 @@ int main(int argc, char **argv) {
         return 2;
     }
     using namespace bendrt;
-    const int res = kRGBToSpectrumRes;
-    std::vector<float> table(size_t(3) * res * res * res * 3);
-    double worst = ComputeRGBToSpectrumTable(RGBColorSpace::SRGB().FitTarget(), table.data(),
-                                             [](int n, const std::function<void(int)> &body) {
-                                                 tbb::parallel_for(0, n, [&](int i) { body(i); });
-                                             });
+    // Every named space's table, one after another in RGBColorSpace::All()'s order.
+    std::vector<float> table;
+    std::vector<double> worst;
+    for (const RGBColorSpace *cs : RGBColorSpace::All()) {
+        const size_t at = table.size();
+        table.resize(at + kRGBToSpectrumTableFloats);
+        worst.push_back(ComputeRGBToSpectrumTable(cs->FitTarget(), table.data() + at,
+                                                  [](int n, const std::function<void(int)> &body) {
+                                                      tbb::parallel_for(0, n, [&](int i) { body(i); });
+                                                  }));
+    }
     std::string tmp = std::string(argv[1]) + ".tmp";
     FILE *f = std::fopen(tmp.c_str(), "wb");
     if (!f || std::fwrite(table.data(), sizeof(float), table.size(), f) != table.size() || std::fclose(f) != 0) {
@@ -30,6 +35,8 @@ int main(int argc, char **argv) {
         std::fprintf(stderr, "%s: cannot rename\n", argv[1]);
         return 1;
     }
-    std::printf("srgb: %d^3 x 3 entries, worst CIELAB residual %.3g\n", res, worst);
+    for (size_t i = 0; i < worst.size(); ++i)
+        std::printf("%s: %d^3 x 3 entries, worst CIELAB residual %.3g\n", RGBColorSpace::All()[i]->Name().c_str(),
+                    kRGBToSpectrumRes, worst[i]);
     return 0;
 }

@@ -23,7 +23,9 @@ std::string ConstantTexture::ToString() const {
 
 std::shared_ptr<Texture> ConstantTexture::Create(const TextureCreateContext &ctx) {
     if (ctx.isFloat) return std::make_shared<ConstantTexture>(RGB(ctx.params.GetOneFloat("value", 1)));
-    return std::make_shared<ConstantTexture>(ctx.params.GetOneRGB("value", RGB(1.f)));
+    const RGB rgb = ctx.params.GetOneRGB("value", RGB(1.f));
+    if (auto spectrum = ctx.params.GetOneSpectrum("value")) return std::make_shared<ConstantTexture>(SpectralValue{spectrum, rgb});
+    return std::make_shared<ConstantTexture>(rgb, ctx.params.ColorSpace());
 }
 
 }  // namespace bendrt

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/color_space.h"
 #include "core/file_cache.h"
 #include "core/error.h"
 #include "core/file_path.h"
@@ -25,6 +26,15 @@ static std::shared_ptr<Image> ReadImage(const std::string &path, ColorEncoding e
                 v = encoding == ColorEncoding::SRGB ? SRGBToLinear(v) : std::pow(v, gamma);
             }
     }
+    // An EXR in another named colour space (pbrt-v4 writes its film's): its colours as linear
+    // sRGB, which textures evaluate to.
+    if (const RGBColorSpace *cs = file.chromaticities ? RGBColorSpace::WithChromaticities(*file.chromaticities) : nullptr;
+        cs && cs != &RGBColorSpace::SRGB() && channels >= 3)
+        for (size_t i = 0; i < n; ++i) {
+            float *p = img->Data() + i * channels;
+            const RGB c = cs->Convert(RGB(p[0], p[1], p[2]), RGBColorSpace::SRGB());
+            for (int k = 0; k < 3; ++k) p[k] = c[k];
+        }
     const float *d = img->Data();
     for (size_t i = 0; i < n * channels; ++i)
         if (!std::isfinite(d[i]))

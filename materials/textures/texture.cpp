@@ -90,7 +90,7 @@ std::shared_ptr<const Texture> GetSpectrumTexture(const ParameterDictionary &par
         RGB rgb = params.GetOneRGB(name, RGB(), albedo);
         if (auto spectrum = params.GetOneSpectrum(name))
             return std::make_shared<ConstantTexture>(SpectralValue{spectrum, rgb});
-        return std::make_shared<ConstantTexture>(rgb);
+        return std::make_shared<ConstantTexture>(rgb, params.ColorSpace());
     }
     if (const ParsedParameter *p = params.Find(name); p && p->type == "float") {
         float v = params.GetOneFloat(name, 0);

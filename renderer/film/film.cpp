@@ -55,6 +55,7 @@ void Film::WriteEXR(const std::string &path, const std::map<std::string, std::st
     for (const auto &n : aovNames_) img.channelNames.push_back(n);
     img.pixels = std::move(pixels);
     img.strings = metadata;
+    img.chromaticities = colorSpace_->Chromaticities();
     WriteImageFile(path, img);  // the format the name asks for
 }
 

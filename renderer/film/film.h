@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/color.h"
+#include "core/color_space.h"
 #include "core/image_file.h"
 #include "core/vecmath.h"
 
@@ -53,8 +54,11 @@ class Film {
     // Extra float channels written after R G B (the G-buffer's AOVs), one plane per name over Bounds().
     void SetAovs(std::vector<std::string> names, std::vector<std::vector<float>> planes);
     void WritePNG(const std::string &path) const;
+    // The colour space of the pixels (the sensor's output), written into the EXR header.
+    void SetColorSpace(const RGBColorSpace &cs) { colorSpace_ = &cs; }
 
   private:
+    const RGBColorSpace *colorSpace_ = &RGBColorSpace::SRGB();
     Point2i resolution_;
     PixelBounds bounds_;
     std::vector<RGB> sum_;

@@ -28,7 +28,6 @@ std::array<double, 2> Chromaticity(const std::array<double, 3> &xyz) {
     return {xyz[0] / sum, xyz[1] / sum};
 }
 
-std::array<double, 2> OutputWhite() { return Chromaticity(RGBColorSpace::SRGB().ToXYZ(RGB(1.f))); }
 
 std::array<float, 9> ToFloat(const Matrix3d &m) {
     std::array<float, 9> f;
@@ -36,12 +35,12 @@ std::array<float, 9> ToFloat(const Matrix3d &m) {
     return f;
 }
 
-// The white balance for the RGB basis, whose values are linear sRGB already.
-Matrix3d RGBBasisBalance(const Spectrum *white) {
-    if (!white) return kIdentity;
-    const RGBColorSpace &cs = RGBColorSpace::SRGB();
-    return Multiply(cs.RGBFromXYZ(),
-                    Multiply(WhiteBalance(Chromaticity(SpectrumToXYZ(*white)), OutputWhite()), cs.XYZFromRGB()));
+std::array<double, 2> WhiteOf(const RGBColorSpace &cs) { return Chromaticity(cs.ToXYZ(RGB(1.f))); }
+
+// The RGB basis' values are linear sRGB: balanced in XYZ, then to the output space.
+Matrix3d RGBBasisBalance(const Spectrum *white, const RGBColorSpace &output) {
+    const Matrix3d balance = white ? WhiteBalance(Chromaticity(SpectrumToXYZ(*white)), WhiteOf(output)) : kIdentity;
+    return Multiply(output.RGBFromXYZ(), Multiply(balance, RGBColorSpace::SRGB().XYZFromRGB()));
 }
 
 // pbrt-v4's ProjectReflectance: a reflectance under an illuminant seen through three curves,
@@ -79,24 +78,25 @@ Matrix3d WhiteBalance(std::array<double, 2> src, std::array<double, 2> dst) {
 }
 
 PixelSensor::PixelSensor(std::array<std::vector<float>, 3> curves, const Matrix3d &xyzFromSensor,
-                         const Matrix3d &rgbBasis, float imagingRatio)
+                         const Matrix3d &rgbBasis, float imagingRatio, const RGBColorSpace &output)
     : curves_(std::move(curves)),
       xyzFromSensor_(xyzFromSensor),
-      outputFromSensor_(ToFloat(Multiply(RGBColorSpace::SRGB().RGBFromXYZ(), xyzFromSensor))),
+      outputFromSensor_(ToFloat(Multiply(output.RGBFromXYZ(), xyzFromSensor))),
       rgbBasisBalance_(ToFloat(rgbBasis)),
-      imagingRatio_(imagingRatio) {}
+      imagingRatio_(imagingRatio),
+      output_(&output) {}
 
-PixelSensor PixelSensor::Cie1931(const Spectrum *white, float imagingRatio) {
-    const Matrix3d balance = white ? WhiteBalance(Chromaticity(SpectrumToXYZ(*white)), OutputWhite()) : kIdentity;
-    return PixelSensor(CieCurves(), balance, RGBBasisBalance(white), imagingRatio);
+PixelSensor PixelSensor::Cie1931(const Spectrum *white, float imagingRatio, const RGBColorSpace &output) {
+    const Matrix3d balance = white ? WhiteBalance(Chromaticity(SpectrumToXYZ(*white)), WhiteOf(output)) : kIdentity;
+    return PixelSensor(CieCurves(), balance, RGBBasisBalance(white, output), imagingRatio, output);
 }
 
 PixelSensor PixelSensor::Camera(const Spectrum &r, const Spectrum &g, const Spectrum &b, const Spectrum &white,
-                                float imagingRatio) {
+                                float imagingRatio, const RGBColorSpace &output) {
     auto eval = [](const Spectrum &s) { return [&s](float l) { return s(l); }; };
     std::array<std::vector<float>, 3> camera{Dense(eval(r)), Dense(eval(g)), Dense(eval(b))};
     const auto cie = CieCurves();
-    const RGBColorSpace &cs = RGBColorSpace::SRGB();
+    const RGBColorSpace &cs = output;
     // The swatches' XYZ under the output's illuminant, scaled as pbrt-v4 does so that the camera's
     // green and the observer's Y agree on the white illuminant.
     const double whiteScale = InnerProduct(white, cie[1]) / InnerProduct(white, camera[1]);
@@ -115,7 +115,7 @@ PixelSensor PixelSensor::Camera(const Spectrum &r, const Spectrum &g, const Spec
     Matrix3d m;
     for (int row = 0; row < 3; ++row)
         for (int col = 0; col < 3; ++col) m[size_t(3 * row + col)] = mt(col, row);
-    return PixelSensor(std::move(camera), m, RGBBasisBalance(&white), imagingRatio);
+    return PixelSensor(std::move(camera), m, RGBBasisBalance(&white, output), imagingRatio, output);
 }
 
 float PixelSensor::Curve(int c, float lambda) const {
@@ -159,14 +159,15 @@ PixelSensor CreatePixelSensor(const ParameterDictionary &film, float exposureTim
     const std::string sensor = film.GetOneString("sensor", "cie1931");
     if (sensor != "cie1931" && whiteBalance == 0) whiteBalance = 6500;  // pbrt-v4's default for cameras
     const auto white = whiteBalance > 0 ? CieIlluminantD(whiteBalance) : nullptr;
-    if (sensor == "cie1931") return PixelSensor::Cie1931(white.get(), imagingRatio);
+    if (sensor == "cie1931") return PixelSensor::Cie1931(white.get(), imagingRatio, film.ColorSpace());
     const CameraResponse *camera = FindCameraResponse(sensor);
     if (!camera) {
         std::string names = "cie1931";
         for (const auto &n : CameraSensorNames()) names += ", " + n;
         throw UserError(film.Find("sensor")->loc, "\"sensor\": unknown sensor \"" + sensor + "\" (known: " + names + ")");
     }
-    return PixelSensor::Camera(*camera->rgb[0], *camera->rgb[1], *camera->rgb[2], *white, imagingRatio);
+    return PixelSensor::Camera(*camera->rgb[0], *camera->rgb[1], *camera->rgb[2], *white, imagingRatio,
+                               film.ColorSpace());
 }
 
 }  // namespace bendrt

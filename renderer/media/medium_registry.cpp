@@ -38,7 +38,8 @@ SpectralValue MediumCoefficient(const ParameterDictionary &p, const std::string 
     RGB rgb = p.GetOneRGB(name, RGB(def));
     if (auto s = p.GetOneSpectrum(name)) return {s, rgb};
     if (rgb.r < 0 || rgb.g < 0 || rgb.b < 0) throw UserError(p.Find(name)->loc, "\"" + name + "\": must be non-negative");
-    return {std::make_shared<RGBUnboundedSpectrum>(RGBColorSpace::SRGB(), rgb), rgb};
+    const RGBColorSpace &cs = p.ColorSpace();
+    return {std::make_shared<RGBUnboundedSpectrum>(cs, rgb), cs.Convert(rgb, RGBColorSpace::SRGB())};
 }
 
 MediumBox ReadMediumBox(const MediumCreateContext &ctx, const char *type) {

@@ -36,11 +36,11 @@ struct LiftedGrid {
     std::vector<S> spectra;  // kept whole: the samples point into it
     SampledGrid<LiftedSample<S>> grid;
 
-    LiftedGrid(const std::vector<RGB> &rgb, int nx, int ny, int nz) {
+    LiftedGrid(const std::vector<RGB> &rgb, const RGBColorSpace &cs, int nx, int ny, int nz) {
         spectra.reserve(rgb.size());
-        for (const RGB &c : rgb) spectra.emplace_back(RGBColorSpace::SRGB(), c);
+        for (const RGB &c : rgb) spectra.emplace_back(cs, c);
         std::vector<LiftedSample<S>> samples;
-        for (size_t i = 0; i < rgb.size(); ++i) samples.push_back({&spectra[i], rgb[i]});
+        for (size_t i = 0; i < rgb.size(); ++i) samples.push_back({&spectra[i], cs.Convert(rgb[i], RGBColorSpace::SRGB())});
         grid = SampledGrid<LiftedSample<S>>(std::move(samples), nx, ny, nz);
     }
     SampledSpectrum Lookup(const Point3f &p, const SampledWavelengths &lambda) const {
@@ -118,9 +118,9 @@ std::unique_ptr<Medium> CreateRGBGridMedium(const MediumCreateContext &ctx) {
     }
     std::optional<LiftedGrid<RGBUnboundedSpectrum>> gridA, gridS;
     std::optional<LiftedGrid<RGBIlluminantSpectrum>> gridLe;
-    if (!sa.empty()) gridA.emplace(sa, nx, ny, nz);
-    if (!ss.empty()) gridS.emplace(ss, nx, ny, nz);
-    if (!Le.empty()) gridLe.emplace(Le, nx, ny, nz);
+    if (!sa.empty()) gridA.emplace(sa, ctx.params.ColorSpace(), nx, ny, nz);
+    if (!ss.empty()) gridS.emplace(ss, ctx.params.ColorSpace(), nx, ny, nz);
+    if (!Le.empty()) gridLe.emplace(Le, ctx.params.ColorSpace(), nx, ny, nz);
     const MediumBox box = ReadMediumBox(ctx, "rgbgrid");
     return std::make_unique<RGBGridMedium>(box, ReadAsymmetry(p), std::move(gridA), std::move(gridS),
                                            p.GetOneFloat("scale", 1), std::move(gridLe), p.GetOneFloat("Lescale", 1) * UnnormalisedEmissionScale());

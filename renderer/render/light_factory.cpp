@@ -15,7 +15,8 @@ SpectralValue EmissionSpectrum(const ParameterDictionary &p, const std::string &
         auto scaled = std::make_shared<ScaledSpectrum>(s, y > 0 ? float(scale / y) : 0.f);
         return {scaled, ClampZero(RGBColorSpace::SRGB().ToRGB(SpectrumToXYZ(*scaled)))};
     }
-    return {std::make_shared<RGBIlluminantSpectrum>(RGBColorSpace::SRGB(), rgb * scale), rgb * scale};
+    const RGBColorSpace &cs = p.ColorSpace();
+    return {std::make_shared<RGBIlluminantSpectrum>(cs, rgb * scale), cs.Convert(rgb * scale, RGBColorSpace::SRGB())};
 }
 
 namespace {

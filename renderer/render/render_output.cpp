@@ -8,6 +8,7 @@ RenderedImageFiles RenderFilm(const RenderScene &scene, int threads, bool quiet,
     const float crop[4] = {scene.CropWindow()[0], scene.CropWindow()[1], scene.CropWindow()[2], scene.CropWindow()[3]};
     RenderedImageFiles r;
     r.film = std::make_unique<Film>(scene.Resolution(), crop);
+    r.film->SetColorSpace(scene.Integrator().sensor.Output());
     r.stats = RenderImage(scene, *r.film, threads, quiet, cancel);
     if (scene.WantsGBuffer()) {
         r.gbuffer = ComputeGBuffer(scene, r.film->Bounds(), threads);

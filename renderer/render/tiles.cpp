@@ -94,6 +94,7 @@ void AssembleTiles(const std::string &dir, const std::string &out) {
     full.channelNames = ref.channelNames;
     full.strings = ref.strings;
     full.floats = ref.floats;
+    full.chromaticities = ref.chromaticities;
     full.strings.erase("bendrt:tile");
     full.strings.erase("bendrt:tiles");
     full.strings["bendrt:assembledFrom"] = std::to_string(g.nx) + "x" + std::to_string(g.ny) + " tiles";

@@ -220,7 +220,9 @@ ParameterDictionary Parser::ParseParameters() {
             ReadSpectrumFile(&params[i]);
         kept.push_back(std::move(params[i]));
     }
-    return ParameterDictionary(std::move(kept));
+    ParameterDictionary dict(std::move(kept));
+    dict.SetColorSpace(builder_.CurrentColorSpace());
+    return dict;
 }
 
 // "spectrum NAME" "file.spd": not a named spectrum, so a file of wavelength/value pairs (nm;

@@ -177,8 +177,13 @@ void SceneBuilder::Accelerator(const std::string &type, ParameterDictionary para
     for (const auto &p : params.Parameters()) p.lookedUp = true;
 }
 void SceneBuilder::ColorSpace(const std::string &name, const FileLoc &loc) {
-    if (name != "srgb")
-        throw UserError(loc, "\"" + name + "\": only the \"srgb\" colour space is supported");
+    const RGBColorSpace *cs = RGBColorSpace::Named(name);
+    if (!cs) {
+        std::string names;
+        for (const RGBColorSpace *c : RGBColorSpace::All()) names += (names.empty() ? "\"" : ", \"") + c->Name() + "\"";
+        throw UserError(loc, "\"" + name + "\": unknown colour space (known: " + names + ")");
+    }
+    state_.colorSpace = cs;
 }
 void SceneBuilder::Option(const std::string &name, const std::string &value, const FileLoc &loc) {
     Warning(&loc, "Option \"" + name + "\" is ignored by bendrt");

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/color_space.h"
 #include "renderer/scene/scene_description.h"
 
 namespace bendrt {
@@ -53,6 +54,8 @@ class SceneBuilder {
     void Integrator(const std::string &type, ParameterDictionary params, const FileLoc &loc);
     void Accelerator(const std::string &type, ParameterDictionary params, const FileLoc &loc);
     void ColorSpace(const std::string &name, const FileLoc &loc);
+    // The colour space a directive's RGB values are in now (ColorSpace, scoped by attributes).
+    const RGBColorSpace &CurrentColorSpace() const { return *state_.colorSpace; }
     void Option(const std::string &name, const std::string &value, const FileLoc &loc);
 
     // World-block entities.
@@ -82,6 +85,7 @@ class SceneBuilder {
         int areaLight = -1;
         MediumNames media;
         std::map<std::string, ParameterDictionary> attributes;  // target -> defaults
+        const RGBColorSpace *colorSpace = &RGBColorSpace::SRGB();  // of the RGB values that follow
     };
     void VerifyOptions(const char *directive, const FileLoc &loc) const;
     void VerifyWorld(const char *directive, const FileLoc &loc) const;
