@@ -193,12 +193,13 @@ int main(int argc, char **argv) {
             return argv[++i];
         };
         try {
-            if (a == "--pbrt") o.pbrt = next();
-            else if (a == "--scenes") o.scenes = next();
-            else if (a == "--bendrt") o.bendrt = next();
+            // Paths made absolute: the renderers run in the scene's directory.
+            if (a == "--pbrt") o.pbrt = std::filesystem::absolute(next()).string();
+            else if (a == "--scenes") o.scenes = std::filesystem::absolute(next()).string();
+            else if (a == "--bendrt") o.bendrt = std::filesystem::absolute(next()).string();
             else if (a == "--spp") o.spp = std::stoi(next());
             else if (a == "--threads") o.threads = std::stoi(next());
-            else if (a == "--keep") o.keep = next();
+            else if (a == "--keep") o.keep = std::filesystem::absolute(next()).string();
             else if (a == "--reference-spp") o.referenceSpp = std::stoi(next());
             else if (a == "--markdown") o.markdown = true;
             else if (a == "--crop")
