@@ -258,6 +258,12 @@ foreach(spec "knit;32" "leather;64")
     DEPENDS ${ASSET_CODE} cli/btf_command.cpp ${ASSET_DIR}/${pattern}.exr COMMENT "btf bake ${pattern}")
   list(APPEND SCENE_ASSETS ${ASSET_DIR}/${pattern}.btf)
 endforeach()
+# A NanoVDB smoke plume for scenes/pbrt-nanovdb.pbrt, converted from its uniformgrid source.
+add_custom_command(OUTPUT ${ASSET_DIR}/plume.nvdb
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ASSET_DIR}
+  COMMAND bendrt nanovdb convert ${CMAKE_SOURCE_DIR}/scenes/nanovdb/plume-grid.pbrt --medium plume -o ${ASSET_DIR}/plume.nvdb
+  DEPENDS ${ASSET_CODE} cli/nanovdb_command.cpp scenes/nanovdb/plume-grid.pbrt COMMENT "nanovdb plume")
+list(APPEND SCENE_ASSETS ${ASSET_DIR}/plume.nvdb)
 add_custom_command(OUTPUT ${ASSET_DIR}/sky.exr
   COMMAND ${CMAKE_COMMAND} -E make_directory ${ASSET_DIR}
   COMMAND ${CMAKE_COMMAND}

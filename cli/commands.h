@@ -21,6 +21,7 @@ void AddCompareCommand(CLI::App &app, int *exitCode);
 void AddCortexCommand(CLI::App &app, int *exitCode);
 void AddMaskCommand(CLI::App &app, int *exitCode);
 void AddStudioCommand(CLI::App &app, int *exitCode);
+void AddNanoVdbCommand(CLI::App &app, int *exitCode);
 
 struct SlurmOptions;
 // --slurm, --submit, --partition, --time, --cpus-per-task, --sbatch-prologue (render, turntable).

@@ -24,7 +24,8 @@ int main(int argc, char **argv) {
     using namespace bendrt;
     const CommandRegistrar commands[] = {AddRenderCommand, AddBsdfCommand, AddMatgenCommand, AddEnvmapCommand,
                                           AddEditCommand, AddBtfCommand, AddTurntableCommand,
-                                          AddCompareCommand, AddCortexCommand, AddMaskCommand, AddStudioCommand};
+                                          AddCompareCommand, AddCortexCommand, AddMaskCommand, AddStudioCommand,
+                                          AddNanoVdbCommand};
 
     CLI::App app{"bendrt " BENDRT_VERSION " - a pbrt-v4-compatible path tracer for measured, editable materials"};
     app.set_version_flag("--version", "bendrt " BENDRT_VERSION);

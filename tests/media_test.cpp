@@ -229,7 +229,7 @@ TEST(MediaErrors, NameTheDirectiveAndTheParameter) {
     e = SceneErrors("MakeNamedMedium \"a\" \"string type\" \"smoke\"\n");
     EXPECT_TRUE(Contains(e, "\"smoke\": medium type unknown (homogeneous, uniformgrid, rgbgrid")) << ::testing::PrintToString(e);
     e = SceneErrors("MakeNamedMedium \"a\" \"string type\" \"nanovdb\" \"string filename\" \"x.nvdb\"\n");
-    EXPECT_TRUE(Contains(e, "\"nanovdb\": medium type not supported")) << ::testing::PrintToString(e);
+    EXPECT_TRUE(Contains(e, "x.nvdb: cannot open NanoVDB file")) << ::testing::PrintToString(e);
     e = SceneErrors("MakeNamedMedium \"a\" \"string type\" \"uniformgrid\" \"integer nx\" 2 \"float density\" [ 1 2 3 ]\n");
     EXPECT_TRUE(Contains(e, "\"density\": 3 values; expected nx*ny*nz = 2")) << ::testing::PrintToString(e);
     EXPECT_TRUE(Contains(e, "e.pbrt:7:")) << ::testing::PrintToString(e);

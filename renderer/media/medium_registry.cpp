@@ -10,6 +10,7 @@ const MediumType kMedia[] = {
     {"uniformgrid", CreateGridMedium, kGridMediumDoc},
     {"rgbgrid", CreateRGBGridMedium, kRGBGridMediumDoc},
     {"cloud", CreateCloudMedium, kCloudMediumDoc},
+    {"nanovdb", CreateNanoVdbMedium, kNanoVdbMediumDoc},
 };
 }  // namespace
 
@@ -19,10 +20,6 @@ const Registry<MediumType> &MediumRegistry() {
 }
 
 std::unique_ptr<Medium> CreateMedium(const std::string &type, const MediumCreateContext &ctx) {
-    if (type == "nanovdb")
-        throw UserError(ctx.loc, "\"nanovdb\": medium type not supported (Debian 12 packages no NanoVDB headers; "
-                                 "convert the grid to a \"uniformgrid\" medium's \"density\" values)",
-                        {ErrorKind::UnknownType, "medium \"nanovdb\""});
     const MediumType &t = MediumRegistry().Get(type, ctx.loc);
     ctx.params.GetOneString("type", "");  // MakeNamedMedium's own parameter
     auto m = t.create(ctx);

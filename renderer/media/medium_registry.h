@@ -61,6 +61,7 @@ std::unique_ptr<Medium> CreateHomogeneousMedium(const MediumCreateContext &ctx);
 std::unique_ptr<Medium> CreateGridMedium(const MediumCreateContext &ctx);
 std::unique_ptr<Medium> CreateRGBGridMedium(const MediumCreateContext &ctx);
 std::unique_ptr<Medium> CreateCloudMedium(const MediumCreateContext &ctx);
-extern const char kHomogeneousMediumDoc[], kGridMediumDoc[], kRGBGridMediumDoc[], kCloudMediumDoc[];
+std::unique_ptr<Medium> CreateNanoVdbMedium(const MediumCreateContext &ctx);
+extern const char kHomogeneousMediumDoc[], kGridMediumDoc[], kRGBGridMediumDoc[], kCloudMediumDoc[], kNanoVdbMediumDoc[];
 
 }  // namespace bendrt
