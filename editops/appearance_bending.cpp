@@ -68,7 +68,25 @@ void EditPlane(std::span<float> v, int rows, int cols, const BendSettings &s, co
 
 std::span<const BendPreset> BendPresets() { return kPresets; }
 
-std::vector<int> OctavesForBand(double lo, double hi, int maxOctave) {
+namespace {
+// The octave holding frequency f (cycles per texel): 2^-(j+1) < f <= 2^-j.
+int HoldingOctave(double f, int maxOctave) { return std::clamp(int(std::floor(-std::log2(f))), 1, maxOctave); }
+
+// Hold: finest..coarsest octave, the coarsest kept finer than `below` (the finest octave of the
+// preset below, or 0 for none); a band left empty by that takes the next finer octave alone.
+std::vector<int> HoldOctaves(double lo, double hi, int maxOctave, int below) {
+    const int finest = HoldingOctave(hi, maxOctave);
+    int coarsest = HoldingOctave(lo, maxOctave);
+    if (below > 0) coarsest = std::min(coarsest, below - 1);
+    std::vector<int> r;
+    for (int j = finest; j <= coarsest; ++j) r.push_back(j);
+    if (r.empty()) r.push_back(std::max(1, std::min(finest, coarsest)));
+    return r;
+}
+}  // namespace
+
+std::vector<int> OctavesForBand(double lo, double hi, int maxOctave, OctaveRule rule) {
+    if (rule == OctaveRule::Hold) return HoldOctaves(lo, hi, maxOctave, 0);
     std::vector<int> r;
     double a = std::log2(lo), b = std::log2(hi);  // octave j spans [-(j+1), -j] in log2(cpt)
     for (int j = 1; j <= maxOctave; ++j) {
@@ -131,8 +149,16 @@ ResolvedBend ResolveBend(const BendSettings &s, int rows, int cols, float mmPerT
                                                         std::to_string(maxOctave) + " for a " + std::to_string(rows) +
                                                         "x" + std::to_string(cols) + " plane");
             r.octaves = s.octaves;
+        } else if (preset && s.octaveRule == OctaveRule::Hold) {
+            // The presets below this one, in order, each starting finer than the one below.
+            int below = 0;
+            for (const BendPreset &p : kPresets) {
+                r.octaves = HoldOctaves(p.loCpmm * mmPerTexel, p.hiCpmm * mmPerTexel, maxOctave, below);
+                below = r.octaves.front();
+                if (&p == preset) break;
+            }
         } else {
-            r.octaves = OctavesForBand(r.loCpt, r.hiCpt, maxOctave);
+            r.octaves = OctavesForBand(r.loCpt, r.hiCpt, maxOctave, s.octaveRule);
         }
         r.waveletOrder = s.waveletOrder > 0 ? s.waveletOrder : (preset ? preset->waveletOrder : 6);
         r.gain = s.gain;
@@ -143,6 +169,8 @@ ResolvedBend ResolveBend(const BendSettings &s, int rows, int cols, float mmPerT
             ex << "gain: Fourier gain " << *s.fourierGain << " -> wavelet gain " << r.gain << " (W-1 = "
                << preset->fourierToWavelet << " (F-1))\n";
         }
+        if (s.octaves.empty())
+            ex << "octave rule: " << (s.octaveRule == OctaveRule::Hold ? "hold (the octaves holding the cut-offs)" : "cover (octaves covered by more than half)") << "\n";
         ex << "basis: db" << r.waveletOrder << " wavelet, octaves";
         for (int j : r.octaves)
             ex << " " << j << " (" << std::pow(2.0, -(j + 1)) << " - " << std::pow(2.0, -j) << " cycles/texel)";

@@ -6,10 +6,17 @@
 //
 // Bands: presets in cycles per mm (thesis Table 4.3; sparkle from Table 4.1 at 12.211 mm per
 // degree), or explicit cycles per mm / per texel, or (wavelet) explicit octaves. Octave j covers
-// (2^-(j+1), 2^-j] cycles per texel, j = 1 finest (periods of 2-4 texels). A band selects the
-// octaves it covers for more than half of their width on a log-frequency axis (the thesis' "round
-// the cut-offs to the nearest octave"; disjoint bands never share an octave); a band narrower
-// than that selects the octave holding its log-centre.
+// (2^-(j+1), 2^-j] cycles per texel, j = 1 finest (periods of 2-4 texels). Which octaves a band
+// selects (OctaveRule):
+//   - Hold (the default: the thesis' text, Sec. 4.2.1, "we round the given cutoff frequencies
+//     upwards to the nearest octave, avoiding that the resulting bands overlap"): from the octave
+//     holding the lower cut-off to the one holding the upper; a preset whose coarsest octave the
+//     preset below it already holds starts at the next finer one, so presets never share one.
+//     For the thesis' 256^2 at 6.92 px/mm this gives Table 4.2's undulate (coarse-first octaves
+//     1-3), thicken 4 and roughen 5-6, where the printed table has 4-5 and 5 (two rows sharing
+//     octave 5, which the text rules out).
+//   - Cover (bendrt's earlier rule): the octaves the band covers for more than half their width on
+//     a log-frequency axis, or the octave holding a narrower band's log-centre.
 #pragma once
 #include <optional>
 #include <span>
@@ -33,6 +40,8 @@ struct BendPreset {
 // undulate, thicken, roughen, sparkle.
 std::span<const BendPreset> BendPresets();
 
+enum class OctaveRule { Hold, Cover };
+
 struct BendSettings : EditOpSettings {
     BendBasis basis = BendBasis::Fourier;
     int waveletOrder = 0;  // 0: the preset's recommendation, else db6
@@ -40,6 +49,7 @@ struct BendSettings : EditOpSettings {
     std::string preset;                       // one of the band forms below
     std::optional<std::pair<double, double>> cpmm, cyclesPerTexel;
     std::vector<int> octaves;                 // wavelet only
+    OctaveRule octaveRule = OctaveRule::Hold;  // wavelet only: how a band selects octaves
     double gain = 1;
     std::optional<double> fourierGain;        // wavelet only, with undulate/thicken/roughen
     double transition = 0;                    // Fourier: raised-cosine edge width in octaves
@@ -60,8 +70,9 @@ struct ResolvedBend {
 // octaves beyond the plane's depth, fourier_gain without a matching preset.
 ResolvedBend ResolveBend(const BendSettings &s, int rows, int cols, float mmPerTexel);
 
-// The octaves a band [lo, hi] (cycles per texel) selects by the rule above.
-std::vector<int> OctavesForBand(double loCpt, double hiCpt, int maxOctave);
+// The octaves a band [lo, hi] (cycles per texel) selects by `rule` (Hold without a preset below
+// it), ascending, within [1, maxOctave].
+std::vector<int> OctavesForBand(double loCpt, double hiCpt, int maxOctave, OctaveRule rule);
 
 // M^-1 o D o M on every plane (range domain), one band resolution and one gain table for all,
 // planes in parallel (TBB).

@@ -23,6 +23,7 @@ Linear in the range domain, so it is exact on a BTF's eigen-textures.
 | `float cpmm` | — | [lo hi] cycles per mm (needs the texture's `mmPerTexel`) |
 | `float cycles_per_texel` | — | [lo hi] within (0, 0.5] |
 | `integer octaves` | — | wavelet only: octaves j, 1 = finest (periods 2–4 texels); octave j covers (2^-(j+1), 2^-j] cycles/texel |
+| `string octave_rule` | `hold` | wavelet only: how a band or preset selects octaves — `hold` (the thesis' rule) or `cover` (see below) |
 | `float gain` | 1 | k ≥ 0: the band's coefficients are multiplied by k |
 | `float fourier_gain` | — | wavelet only, instead of `gain`: converted with W−1 = 0.66/0.77/0.31 (F−1) for undulate/thicken/roughen |
 | `float transition` | 0 | Fourier: raised-cosine edges of the ring, in octaves |
@@ -30,9 +31,14 @@ Linear in the range domain, so it is exact on a BTF's eigen-textures.
 Exactly one band form is given. Fourier semantics: bin (ky, kx) of an H×W plane has
 ν = (kx′/W, ky′/H) (kx′ = kx − W above W/2); the plane is multiplied by k where ν_lo < |ν| < ν_hi
 and the output is real. Wavelet semantics: all three detail sub-bands (horizontal, vertical,
-diagonal) of each selected octave are multiplied by k. A cpmm band or preset selects the octaves
-it covers for more than half their width on a log-frequency axis (bands that do not overlap never
-share an octave); `--explain` prints the resolution.
+diagonal) of each selected octave are multiplied by k. A cpmm band or preset selects, by the
+thesis' rule (`hold`, Sec. 4.2.1: cut-offs rounded up to the octave holding them, presets never
+sharing an octave), the octaves from the one holding its lower cut-off to the one holding its
+upper; a preset whose coarsest octave the preset below already holds starts one finer. At the
+thesis' 256² and 6.92 px/mm that is undulate, thicken, roughen = coarse-first octaves 1–3, 4, 5–6
+(Table 4.2 prints 1–3, 4–5, 5: its last two rows share octave 5, which its text rules out).
+`cover` selects the octaves a band covers for more than half their width on a log-frequency axis
+(2–3, 4, 5–6 there). `--explain` prints the resolution.
 
 ```
 Edit "leather" "bend" "string band" "roughen" "float gain" 2
@@ -49,6 +55,7 @@ const EditParamSpec kBendParams[] = {
     {"float", "cpmm", 2, "", 0, 0, "", "instead of band: [lo hi] cycles per mm"},
     {"float", "cycles_per_texel", 2, "", 0, 0.5, "", "instead of band: [lo hi] within (0, 0.5]"},
     {"integer", "octaves", 0, "", 1, 8, "", "wavelet only, instead of band: octaves, 1 = finest"},
+    {"string", "octave_rule", 1, "hold", 0, 0, "hold|cover", "wavelet only: how a band selects octaves"},
     {"float", "fourier_gain", 1, "", 0, 4, "", "wavelet only, instead of gain: the Fourier gain it matches"},
     {"float", "transition", 1, "", 0, 2, "", "Fourier: raised-cosine ring edges, in octaves"},
 };
@@ -83,6 +90,12 @@ std::shared_ptr<const EditOpSettings> ParseBend(const EditParams &p) {
     if (p.Has("cpmm")) s->cpmm = Pair(p, "cpmm");
     if (p.Has("cycles_per_texel")) s->cyclesPerTexel = Pair(p, "cycles_per_texel");
     s->octaves = p.Ints("octaves");
+    if (auto rule = p.String("octave_rule")) {
+        if (*rule == "cover") s->octaveRule = OctaveRule::Cover;
+        else if (*rule != "hold") p.Fail("octave_rule", "\"" + *rule + "\" unknown (hold, cover)");
+        if (s->basis != BendBasis::Wavelet) p.Fail("octave_rule", "only with \"string basis\" \"wavelet\"");
+        if (!s->octaves.empty()) p.Fail("octave_rule", "not with explicit \"octaves\"");
+    }
     s->gain = p.Float("gain").value_or(1);
     if (!(s->gain >= 0) || !std::isfinite(s->gain)) p.Fail("gain", "must be a finite number >= 0");
     s->fourierGain = p.Float("fourier_gain");

@@ -2,6 +2,8 @@
 // scaled exactly by the gain (against the analytic output), wavelet octave gains, chroma-preserving RGB edits, masks, band resolution.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "editops/appearance_bending.h"
@@ -146,8 +148,12 @@ TEST(Bend, BandResolutionAndItsErrors) {
     for (size_t a = 0; a < sets.size(); ++a)
         for (size_t c = a + 1; c < sets.size(); ++c)
             for (int j : sets[a]) EXPECT_EQ(std::count(sets[c].begin(), sets[c].end(), j), 0) << "shared octave " << j;
-    EXPECT_EQ(OctavesForBand(0.1, 0.3, 8), std::vector<int>({2}));
-    EXPECT_EQ(OctavesForBand(0.0625, 0.5, 8), std::vector<int>({1, 2, 3}));
+    EXPECT_EQ(OctavesForBand(0.1, 0.3, 8, OctaveRule::Cover), std::vector<int>({2}));
+    EXPECT_EQ(OctavesForBand(0.0625, 0.5, 8, OctaveRule::Cover), std::vector<int>({1, 2, 3}));
+    // Hold: 0.1 lies in octave 3 (1/16, 1/8], 0.3 in octave 1; 0.0625 = 2^-4 in octave 4.
+    EXPECT_EQ(OctavesForBand(0.1, 0.3, 8, OctaveRule::Hold), std::vector<int>({1, 2, 3}));
+    EXPECT_EQ(OctavesForBand(0.0625, 0.5, 8, OctaveRule::Hold), std::vector<int>({1, 2, 3, 4}));
+    EXPECT_EQ(OctavesForBand(0.001, 0.002, 6, OctaveRule::Hold), std::vector<int>({6}));  // clamped to the plane
     auto err = [](BendSettings b, float mm = 0.1f) {
         try {
             ResolveBend(b, 64, 64, mm);
@@ -185,6 +191,39 @@ TEST(Bend, BandResolutionAndItsErrors) {
     conv.preset = "roughen";
     conv.fourierGain = 2;
     EXPECT_NEAR(ResolveBend(conv, 64, 64, 0.1f).gain, 1.31, 1e-12);  // W - 1 = 0.31 (F - 1)
+}
+
+// Thesis Table 4.2 (Sec. 4.2.1): 256^2 texels over 3.7 cm (0.1445 mm/texel), octaves numbered
+// coarse-first from the (1, 2] cycles-per-image octave, i.e. bendrt's octave 8 - k. The thesis'
+// rule (hold) gives its printed undulate row exactly; thicken and roughen by the same rule are 4
+// and 5-6, where the table prints 4-5 and 5, sharing octave 5 against its own text. The earlier
+// rule (cover) misses undulate's coarsest octave.
+TEST(Bend, OctaveRulesAgainstTheThesisTable) {
+    auto coarseFirst = [](const char *preset, OctaveRule rule) {
+        BendSettings b;
+        b.basis = BendBasis::Wavelet;
+        b.preset = preset;
+        b.octaveRule = rule;
+        std::vector<int> k;
+        for (int j : ResolveBend(b, 256, 256, 0.1445f).octaves) k.push_back(8 - j);
+        std::sort(k.begin(), k.end());
+        return k;
+    };
+    EXPECT_EQ(coarseFirst("undulate", OctaveRule::Hold), std::vector<int>({1, 2, 3}));  // Table 4.2: 1-3
+    EXPECT_EQ(coarseFirst("thicken", OctaveRule::Hold), std::vector<int>({4}));         // printed: 4-5
+    EXPECT_EQ(coarseFirst("roughen", OctaveRule::Hold), std::vector<int>({5, 6}));      // printed: 5
+    EXPECT_EQ(coarseFirst("undulate", OctaveRule::Cover), std::vector<int>({2, 3}));
+    EXPECT_EQ(coarseFirst("thicken", OctaveRule::Cover), std::vector<int>({4}));
+    EXPECT_EQ(coarseFirst("roughen", OctaveRule::Cover), std::vector<int>({5, 6}));
+    // Without the preset below it, thicken would start in undulate's octave 3 (6.93 cycles per
+    // image lies in (4, 8]): the hold rule's shift to the next octave is what keeps them apart.
+    EXPECT_EQ(OctavesForBand(0.1874 * 0.1445, 0.3503 * 0.1445, 8, OctaveRule::Hold), std::vector<int>({4, 5}));
+    // Sparkle lies inside roughen's finest octave: it takes the next finer one alone.
+    BendSettings sparkle;
+    sparkle.basis = BendBasis::Wavelet;
+    sparkle.preset = "sparkle";
+    EXPECT_EQ(ResolveBend(sparkle, 256, 256, 0.1445f).octaves, std::vector<int>({1}));
+    EXPECT_EQ(BendSettings().octaveRule, OctaveRule::Hold);  // the thesis' rule is the default
 }
 
 }  // namespace
