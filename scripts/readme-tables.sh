@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# scripts/readme-tables.sh — writes the README's stroke-mask evaluation table (between the
-# mask-evaluation markers) from what the code measures: it runs the evaluation cases of
-# tests/stroke_mask_eval_test.cpp, which then check that the README matches them. Also writes
+# scripts/readme-tables.sh — writes the README's measured tables (the stroke-mask evaluation,
+# pattern sources and BTF masks; the cortex operators' figures) from what the code measures: it
+# runs the tests that measure them (stroke_mask_eval_test.cpp, stroke_mask_btf_test.cpp,
+# cortex_identity_test.cpp, cortex_operators_test.cpp), which then check that the README matches. Also writes
 # docs/images/brick-truth.png (the photograph's constructed mask, to check by eye). Needs a
 # built tree (scripts/build.sh); takes a few minutes.
 set -euo pipefail
@@ -9,7 +10,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 # The cases fail their README check while the README is out of date: that is what this fixes.
-BENDRT_README_TABLE_DIR="$tmp" "$ROOT/build/bendrt_tests" --gtest_filter='*StrokeMaskEvaluation.*:*PatternSourceEvaluation.*:*StrokeMaskBtf.*' \
+BENDRT_README_TABLE_DIR="$tmp" "$ROOT/build/bendrt_tests" --gtest_filter='*StrokeMaskEvaluation.*:*PatternSourceEvaluation.*:*StrokeMaskBtf.*:CortexIdentity.*:CortexOperators.*:CortexSpotlight.*' \
   >"$tmp/log" 2>&1 || true
 ls "$tmp"/mask-*.md >/dev/null 2>&1 || { cat "$tmp/log" >&2; echo "readme-tables: no rows measured" >&2; exit 1; }
 /usr/bin/python3 - "$ROOT/README.md" "$tmp" <<'PY'
@@ -29,6 +30,7 @@ text = splice(text, "pattern-sources", "pattern",
               ["| pattern source | lattices found | mean pushpins IoU |", "|---|---|---|"])
 text = splice(text, "mask-btf", "btf",
               ["| material | pushpins IoU / MAE | svm | appprop |", "|---|---|---|---|"])
+text = splice(text, "cortex-measured", "cortex-measured", ["| target | measured |", "|---|---|"])
 open(readme + ".tmp", "w").write(text)
 os.replace(readme + ".tmp", readme)
 PY

@@ -38,6 +38,7 @@ TEST(CortexIdentity, LearnedOperatorReproducesHeldOutPhotographs) {
     std::vector<std::complex<double>> leeTransfer(lee.transfer.begin(), lee.transfer.end());
     std::printf("Lee frame: %d wavelets x translations at stride 0.5, bounds A %.4g B %.4g, epsilon (B-A)/A %.3g\n",
                 lee.wavelets, lee.lower, lee.upper, (lee.upper - lee.lower) / lee.lower);
+    double lo = 1e9, hi = 0, leeLo = 1e9, leeHi = 0;
     for (const char *name : {"coins.png", "rocket.jpg", "hubble_deep_field.jpg", "motorcycle_left.png", "ihc.png", "cell.png"}) {
         auto t = ReadTrainingTexture(Skimage(name), 256);
         auto g = ApplyCortexTransfer(t, 256, 256, k);
@@ -47,7 +48,16 @@ TEST(CortexIdentity, LearnedOperatorReproducesHeldOutPhotographs) {
         EXPECT_LE(err, 2e-3) << name;
         EXPECT_LT(leeErr, 0.5) << name;
         EXPECT_GT(leeErr, err) << name;
+        lo = std::min(lo, err), hi = std::max(hi, err), leeLo = std::min(leeLo, leeErr), leeHi = std::max(leeHi, leeErr);
     }
+    // The README's table of cortex figures is what this measures.
+    char cell[160];
+    std::snprintf(cell, sizeof cell, "%.2g – %.3g", lo, hi);
+    CheckReadmeRow("cortex-measured", "1", "identity, max \\|T − G_I T\\| on 6 held-out 256² photographs, 10-texel border cut (≤ 2e-3; thesis 6.9e-3)",
+                   cell, 0.25, 5e-5);
+    std::snprintf(cell, sizeof cell, "%.2f – %.2f (ε = (B − A)/A = %.2g)", leeLo, leeHi, (lee.upper - lee.lower) / lee.lower);
+    CheckReadmeRow("cortex-measured", "2", "Lee's tight frame (16 orientations, 3 per octave, stride 0.5, 1.5 octaves), same images",
+                   cell, 0.05, 0.01);
 }
 
 }  // namespace

@@ -88,6 +88,12 @@ TEST(CortexOperators, EdgeKernelIsTheMeanEnhancementASignInvertedLaplacian) {
                 "training residual %.3g of the edit\n", vsMean, vsLaplacian, g.editResidual);
     EXPECT_GT(vsMean, 0.95);
     EXPECT_GT(vsLaplacian, 0.7);
+    char cell[160];
+    std::snprintf(cell, sizeof cell, "r = %.3f / %.3f", vsMean, vsLaplacian);
+    CheckReadmeRow("cortex-measured", "3",
+                   "edge: (G − G_I)δ vs the mean example edit / vs the sign-inverted Laplacian with diagonals (8 photographs, 128²)",
+                   cell, 0, 0.01);
+    double lo = 1e9, hi = 0;
     // Held out: G reproduces a new random edge enhancement's average effect better than doing nothing.
     for (const auto &path : HeldOut()) {
         auto t = ReadTrainingTexture(path, n);
@@ -97,7 +103,11 @@ TEST(CortexOperators, EdgeKernelIsTheMeanEnhancementASignInvertedLaplacian) {
         const double rel = Rms(got, want) / Rms(t, want);
         std::printf("edge on %s: |G T - mean edit T| / |mean edit T - T| = %.3f\n", path.c_str(), rel);
         EXPECT_LT(rel, kEdgeHeldOutLimit) << path;
+        lo = std::min(lo, rel), hi = std::max(hi, rel);
     }
+    std::snprintf(cell, sizeof cell, "%.2f – %.2f", lo, hi);
+    CheckReadmeRow("cortex-measured", "4", "edge on 3 held-out photographs: \\|G T − mean edit T\\| / \\|mean edit T − T\\|", cell, 0.05,
+                   0.01);
 }
 
 TEST(CortexOperators, BandpassLearnsBendOnHeldOutTextures) {
@@ -105,12 +115,13 @@ TEST(CortexOperators, BandpassLearnsBendOnHeldOutTextures) {
     auto bank = GaborBank::Create();
     // Limits about 25 % above what is measured (worst held-out image): roughen 0.277, undulate 0.065.
     const std::map<std::string, double> limit = {{"roughen", 0.35}, {"undulate", 0.085}};
+    std::string cell;
     for (const char *band : {"roughen", "undulate"}) {
         const std::string params = std::string("\"string band\" \"") + band + "\" \"float gain\" 2";
         TextureEdit bend = OperatorEdit("bend", params);
         CortexLearned g = LearnCortexOperator(*bank, ImageTrainingSet(Train(), n, bend));
         auto k = CortexTransfer(*bank, g.coefficients, n, n, GaborBank::kRetinaTexelsPerDegree);
-        double worst = 0;
+        double worst = 0, best = 1e9;
         for (const auto &path : HeldOut()) {
             auto t = ReadTrainingTexture(path, n);
             auto want = t;
@@ -118,9 +129,15 @@ TEST(CortexOperators, BandpassLearnsBendOnHeldOutTextures) {
             const double rel = Rms(ApplyCortexTransfer(t, n, n, k), want) / Rms(t, want);
             std::printf("bandpass %s gain 2 on %s: |G T - bend T| / |bend T - T| = %.3f\n", band, path.c_str(), rel);
             worst = std::max(worst, rel);
+            best = std::min(best, rel);
         }
         EXPECT_LT(worst, limit.at(band)) << band;
+        char part[64];
+        std::snprintf(part, sizeof part, "%s%s %.2f – %.2f", cell.empty() ? "" : ", ", band, best, worst);
+        cell += part;
     }
+    CheckReadmeRow("cortex-measured", "5", "bandpass: \\|G T − bend T\\| / \\|bend T − T\\| on 3 held-out textures, gain 2 (retina sampling)",
+                   cell, 0.05, 0.01);
 }
 
 // Leathers of four matgen seeds baked to 64² BTFs: three to learn from, one held out. Seed 1 is
@@ -152,6 +169,7 @@ std::string *CortexSpotlight::dir_ = nullptr;
 
 TEST_F(CortexSpotlight, MovesTheLightOnAHeldOutBtfBetterThanTheIdentity) {
     auto bank = GaborBank::Create();
+    double below[2] = {1e9, -1e9}, editBelow[2] = {1e9, -1e9};  // min, max % below the baseline
     for (double degrees : {15.0, -15.0}) {
         CortexTrainingSet train = SpotlightTrainingSet({Btf(1), Btf(2), Btf(3)}, degrees);
         CortexLearned g = LearnCortexOperator(*bank, train);
@@ -171,7 +189,15 @@ TEST_F(CortexSpotlight, MovesTheLightOnAHeldOutBtfBetterThanTheIdentity) {
                     "%.4f, identity baseline %.4f (%.0f%% / %.0f%% below)\n",
                     degrees, degrees, err, degrees, editErr, baseline, 100 * (1 - err / baseline), 100 * (1 - editErr / baseline));
         EXPECT_LE(editErr, kSpotlightLimit * baseline) << degrees;
+        const double b = 100 * (1 - err / baseline), e = 100 * (1 - editErr / baseline);
+        below[0] = std::min(below[0], b), below[1] = std::max(below[1], b);
+        editBelow[0] = std::min(editBelow[0], e), editBelow[1] = std::max(editBelow[1], e);
     }
+    char cell[160];
+    std::snprintf(cell, sizeof cell, "%.0f – %.0f %% / %.0f – %.0f %% below", below[0], below[1], editBelow[0], editBelow[1]);
+    CheckReadmeRow("cortex-measured", "6",
+                   "spotlight ±15° on a held-out baked leather: error vs the identity baseline (≥ 30 % below), G and the Edit x + (G − G_I)x",
+                   cell, 0, 1.5);
 }
 
 TEST(CortexCli, LearnBankEditAndErrors) {

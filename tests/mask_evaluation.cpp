@@ -180,27 +180,6 @@ std::string MarkdownRow(const MaskEvalCase &c, const MaskEvalRow &r) {
     return buf;
 }
 
-// The README's rows between <!-- NAME:begin and <!-- NAME:end, as cells.
-std::vector<std::vector<std::string>> ReadmeTable(const std::string &name) {
-    std::ifstream in(std::string(BENDRT_SOURCE_DIR) + "/README.md");
-    std::vector<std::vector<std::string>> rows;
-    std::string line;
-    bool inTable = false;
-    while (std::getline(in, line)) {
-        if (line.find("<!-- " + name + ":begin") != std::string::npos) inTable = true;
-        if (line.find("<!-- " + name + ":end") != std::string::npos) break;
-        if (!inTable || line.rfind("| ", 0) != 0) continue;
-        std::vector<std::string> cells;
-        for (size_t b = 2, e; b < line.size(); b = e + 3) {
-            e = line.find(" |", b);
-            if (e == std::string::npos) break;
-            cells.push_back(line.substr(b, e - b));
-        }
-        rows.push_back(cells);
-    }
-    return rows;
-}
-
 std::pair<double, double> IouMaePair(const std::string &cell) {
     double a = -1, b = -1;
     std::sscanf(cell.c_str(), "%lf / %lf", &a, &b);

@@ -45,9 +45,7 @@ MaskEvalMaterial MakeEvalMaterial(const MaskEvalCase &c);
 MaskEvalRow EvaluateMasks(const MaskEvalMaterial &m, bool areaShare);
 std::string MarkdownRow(const MaskEvalCase &c, const MaskEvalRow &r);
 
-// The README's rows between <!-- NAME:begin and <!-- NAME:end (scripts/readme-tables.sh writes
-// them), each as its cells; and a cell "0.9967 / 0.0036" as {IoU, MAE}.
-std::vector<std::vector<std::string>> ReadmeTable(const std::string &name);
+// A README cell "0.9967 / 0.0036" as {IoU, MAE} (the tables: test::ReadmeTable, test_util.h).
 std::pair<double, double> IouMaePair(const std::string &cell);
 
 // The photograph (grey, linear, 512^2) and the brick mask constructed from it (1 = brick).

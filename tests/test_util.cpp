@@ -4,6 +4,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -146,6 +149,62 @@ CommandResult RunBendrt(const std::string &args) {
     r.out = ReadFile(out);
     r.err = ReadFile(err);
     return r;
+}
+
+std::vector<std::vector<std::string>> ReadmeTable(const std::string &name) {
+    std::ifstream in(std::string(BENDRT_SOURCE_DIR) + "/README.md");
+    std::vector<std::vector<std::string>> rows;
+    std::string line;
+    bool inTable = false;
+    while (std::getline(in, line)) {
+        if (line.find("<!-- " + name + ":begin") != std::string::npos) inTable = true;
+        if (line.find("<!-- " + name + ":end") != std::string::npos) break;
+        if (!inTable || line.rfind("| ", 0) != 0) continue;
+        std::vector<std::string> cells;
+        for (size_t b = 2, e; b < line.size(); b = e + 3) {
+            e = line.find(" |", b);
+            if (e == std::string::npos) break;
+            cells.push_back(line.substr(b, e - b));
+        }
+        rows.push_back(cells);
+    }
+    return rows;
+}
+
+std::vector<double> CellNumbers(const std::string &cell) {
+    std::vector<double> v;
+    const char *p = cell.c_str();
+    while (*p) {
+        const bool number = std::isdigit((unsigned char)*p) || ((*p == '-' || *p == '.') && std::isdigit((unsigned char)p[1]));
+        if (!number) {
+            ++p;
+            continue;
+        }
+        char *end = nullptr;
+        v.push_back(std::strtod(p, &end));
+        p = end;
+    }
+    return v;
+}
+
+void CheckReadmeRow(const std::string &table, const std::string &order, const std::string &key,
+                    const std::string &measured, double rel, double abs) {
+    const std::string row = "| " + key + " | " + measured + " |";
+    std::printf("%s\n", row.c_str());
+    if (const char *dir = std::getenv("BENDRT_README_TABLE_DIR"))
+        std::ofstream(std::string(dir) + "/" + table + "-" + order + ".md") << row << "\n";
+    const std::vector<double> want = CellNumbers(measured);
+    for (const auto &cells : ReadmeTable(table))
+        if (cells.size() == 2 && cells[0] == key) {
+            const std::vector<double> got = CellNumbers(cells[1]);
+            ASSERT_EQ(got.size(), want.size()) << "README: " << cells[1] << "\n  measured: " << measured;
+            for (size_t i = 0; i < got.size(); ++i)
+                EXPECT_NEAR(got[i], want[i], rel * std::abs(want[i]) + abs)
+                    << "README.md's " << table << " row \"" << key << "\": " << cells[1] << "\n  measured: " << measured
+                    << "\n  (run scripts/readme-tables.sh)";
+            return;
+        }
+    ADD_FAILURE() << "README.md's " << table << " table has no row \"" << key << "\": run scripts/readme-tables.sh\n  measured: " << measured;
 }
 
 }  // namespace bendrt::test

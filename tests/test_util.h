@@ -75,4 +75,16 @@ std::string SourceDir();
 // A generated scene asset of this build (<build>/scenes/assets/NAME).
 std::string Asset(const std::string &name);
 
+// README tables of measured figures, which scripts/readme-tables.sh writes from the tests' own
+// rows: the rows between <!-- NAME:begin and <!-- NAME:end, each as its cells.
+std::vector<std::vector<std::string>> ReadmeTable(const std::string &name);
+// The numbers in a cell, in order ("0.22–0.28 (ε = 2.5)" -> 0.22, 0.28, 2.5; '–' separates, a
+// '-' before a digit is a sign).
+std::vector<double> CellNumbers(const std::string &cell);
+// A two-column measured row "| key | measured |" of README table `table`: written to
+// $BENDRT_README_TABLE_DIR/<table>-<order>.md when that is set, and checked: the README's row
+// with that key must hold measured's numbers, each within rel x |value| + abs.
+void CheckReadmeRow(const std::string &table, const std::string &order, const std::string &key,
+                    const std::string &measured, double rel, double abs);
+
 }  // namespace bendrt::test
