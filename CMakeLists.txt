@@ -113,10 +113,19 @@ add_executable(bendrt_make_rgb_spectrum_tables tools/make_rgb_spectrum_tables.cp
 target_include_directories(bendrt_make_rgb_spectrum_tables PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(bendrt_make_rgb_spectrum_tables PRIVATE TBB::tbb Eigen3::Eigen)
 set(RGB_SPECTRUM_TABLES ${CMAKE_BINARY_DIR}/generated/rgb_spectrum_tables.bin)
-add_custom_command(OUTPUT ${RGB_SPECTRUM_TABLES}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/generated
-    COMMAND bendrt_make_rgb_spectrum_tables ${RGB_SPECTRUM_TABLES}
-    DEPENDS bendrt_make_rgb_spectrum_tables COMMENT "Fitting the RGB-to-spectrum tables (sRGB, DCI-P3, Rec.2020, ACES2065-1)")
+# The sanitizer trees (scripts/common.sh) take the Release tree's tables: the fit is deterministic,
+# and under a sanitizer it takes minutes (its own tests run there all the same).
+set(BENDRT_FITTED_SPECTRUM_TABLES "" CACHE FILEPATH "Tables fitted by another build tree, copied instead of fitting")
+if(BENDRT_FITTED_SPECTRUM_TABLES AND EXISTS ${BENDRT_FITTED_SPECTRUM_TABLES})
+  add_custom_command(OUTPUT ${RGB_SPECTRUM_TABLES}
+      COMMAND ${CMAKE_COMMAND} -E copy ${BENDRT_FITTED_SPECTRUM_TABLES} ${RGB_SPECTRUM_TABLES}
+      DEPENDS ${BENDRT_FITTED_SPECTRUM_TABLES} COMMENT "Copying the RGB-to-spectrum tables")
+else()
+  add_custom_command(OUTPUT ${RGB_SPECTRUM_TABLES}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/generated
+      COMMAND bendrt_make_rgb_spectrum_tables ${RGB_SPECTRUM_TABLES}
+      DEPENDS bendrt_make_rgb_spectrum_tables COMMENT "Fitting the RGB-to-spectrum tables (sRGB, DCI-P3, Rec.2020, ACES2065-1)")
+endif()
 # file(CONFIGURE) rewrites the file only when its text changes, so a re-configure (every
 # scripts/build.sh) does not rebuild the core library and re-bake the assets.
 file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/rgb_spectrum_tables.S CONTENT

@@ -41,14 +41,16 @@ print_slowest() {
 }
 
 # sanitizer_configure BUILD_DIR COMPILE_FLAGS LINK_FLAGS [CMAKE_ARGS...]: a clang-14 build at -O1
-# with line tables, linking executables with LINK_FLAGS, no asset generation (copy_assets).
+# with line tables, linking executables with LINK_FLAGS, no asset generation (copy_assets), and the
+# main build's RGB-to-spectrum tables when it has them (fitting them under a sanitizer takes minutes).
 sanitizer_configure() {
   local dir="$1" compile="$2" link="$3"
   shift 3
   cmake_configure "$dir" -DBENDRT_ASSETS=OFF -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_CXX_FLAGS_RELEASE="-O1 -gline-tables-only -DNDEBUG" \
     -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-    -DCMAKE_CXX_FLAGS="$compile" -DCMAKE_EXE_LINKER_FLAGS="$link" -DBENDRT_PYTHON=OFF "$@"
+    -DCMAKE_CXX_FLAGS="$compile" -DCMAKE_EXE_LINKER_FLAGS="$link" -DBENDRT_PYTHON=OFF \
+    -DBENDRT_FITTED_SPECTRUM_TABLES="$ROOT/build/generated/rgb_spectrum_tables.bin" "$@"
 }
 
 # copy_assets BUILD_DIR: the main build's scene assets into BUILD_DIR/scenes/assets, made by the
