@@ -211,14 +211,14 @@ TEST(NanoVdb, DamagedFilesAreErrorsNamingTheFile) {
     for (size_t at : {tree + 24, tile + 8}) {
         for (int trial = 0; trial < 20; ++trial) {
             std::string bad = bytes;
-            for (int b = 0; b < 8; ++b) bad[at + size_t(b)] = char(rng.Uniform() * 256);
+            for (int b = 0; b < 8; ++b) bad[at + size_t(b)] = char(uint8_t(rng.Uniform() * 256));
             EXPECT_TRUE(expectError(bad, "offset at " + std::to_string(at)));  // random offsets lead outside
         }
     }
     for (int trial = 0; trial < 200; ++trial) {
         std::string bad = bytes;
         const size_t at = trial < 100 ? size_t(rng.Uniform() * float(tile + 32)) : tile + 32 + 8256 + size_t(rng.Uniform() * 4096);
-        bad[at] = char(rng.Uniform() * 256);
+        bad[at] = char(uint8_t(rng.Uniform() * 256));
         expectError(bad, "byte " + std::to_string(at));
     }
     // As a scene's medium: the error is at the filename parameter.
