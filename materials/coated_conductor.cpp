@@ -15,7 +15,7 @@ taken relative to the coat (divided by `interface.eta`), as pbrt-v4. Two-sided.
 
 | parameter | type | default | meaning |
 |---|---|---|---|
-| `interface.eta` | float or spectrum | 1.5 | the coat's index of refraction (a spectrum is averaged) |
+| `interface.eta` | float or spectrum | 1.5 | the coat's index of refraction; a spectrum that varies disperses (the path keeps its hero wavelength, as pbrt-v4) |
 | `interface.roughness` | float texture or float | 0 | the coat's; sets `interface.uroughness` and `interface.vroughness` |
 | `interface.uroughness`, `interface.vroughness` | float texture or float | `interface.roughness` | |
 | `conductor.eta` | spectrum texture, rgb or named spectrum | `metal-Cu-eta` | the metal's IOR (real part) |
@@ -33,17 +33,21 @@ taken relative to the coat (divided by `interface.eta`), as pbrt-v4. Two-sided.
 namespace {
 class CoatedConductorMaterial final : public Material {
   public:
-    CoatedConductorMaterial(float interfaceEta, MicrofacetRoughness interfaceRoughness, ConductorSpectra metal,
+    CoatedConductorMaterial(float interfaceEta, std::shared_ptr<const Spectrum> spectralEta,
+                            MicrofacetRoughness interfaceRoughness, ConductorSpectra metal,
                             MicrofacetRoughness metalRoughness, CoatingSlab slab)
-        : interfaceEta_(interfaceEta), interfaceRoughness_(std::move(interfaceRoughness)), metal_(std::move(metal)),
+        : interfaceEta_(interfaceEta), spectralEta_(std::move(spectralEta)),
+          interfaceRoughness_(std::move(interfaceRoughness)), metal_(std::move(metal)),
           metalRoughness_(std::move(metalRoughness)), slab_(std::move(slab)) {}
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
+        // A dispersive coat first: it may terminate the secondary wavelengths the metal then sees.
+        const float coatEta = IORAt(interfaceEta_, spectralEta_.get(), ctx.lambda);
         SampledSpectrum eta, k;
         metal_.Evaluate(ctx.tex, ctx.lambda, &eta, &k);
         // The metal borders the coat, not the outside.
-        eta /= interfaceEta_;
-        k /= interfaceEta_;
-        const BxDF *top = scratch.Alloc<DielectricBxDF>(interfaceEta_, interfaceRoughness_.Evaluate(ctx));
+        eta /= coatEta;
+        k /= coatEta;
+        const BxDF *top = scratch.Alloc<DielectricBxDF>(coatEta, interfaceRoughness_.Evaluate(ctx));
         const BxDF *bottom = scratch.Alloc<ConductorBxDF>(metalRoughness_.Evaluate(ctx), eta, k);
         return scratch.Alloc<LayeredBxDF>(top, bottom, slab_.Evaluate(ctx.tex, ctx.lambda));
     }
@@ -55,6 +59,7 @@ class CoatedConductorMaterial final : public Material {
 
   private:
     float interfaceEta_;
+    std::shared_ptr<const Spectrum> spectralEta_;  // nullptr: no dispersion
     MicrofacetRoughness interfaceRoughness_;
     ConductorSpectra metal_;
     MicrofacetRoughness metalRoughness_;
@@ -64,7 +69,8 @@ class CoatedConductorMaterial final : public Material {
 
 std::shared_ptr<Material> CreateCoatedConductorMaterial(const MaterialCreateContext &ctx) {
     return std::make_shared<CoatedConductorMaterial>(
-        GetScalarIOR(ctx.params, "interface.eta", 1.5f), GetMicrofacetRoughness(ctx.params, "interface.", ctx.textures),
+        GetScalarIOR(ctx.params, "interface.eta", 1.5f), GetDispersiveIOR(ctx.params, "interface.eta"),
+        GetMicrofacetRoughness(ctx.params, "interface.", ctx.textures),
         GetConductorSpectra(ctx, "conductor."), GetMicrofacetRoughness(ctx.params, "conductor.", ctx.textures),
         GetCoatingSlab(ctx));
 }

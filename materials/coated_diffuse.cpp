@@ -20,7 +20,7 @@ Fresnel probability. Renders converge to the image of Sample_f's random walk.
 | parameter | type | default | meaning |
 |---|---|---|---|
 | `reflectance` | spectrum texture, rgb or float | 0.5 | the base's albedo |
-| `eta` | float or spectrum | 1.5 | the coat's index of refraction (a spectrum is averaged) |
+| `eta` | float or spectrum | 1.5 | the coat's index of refraction; a spectrum that varies disperses (the path keeps its hero wavelength, as pbrt-v4) |
 | `roughness` | float texture or float | 0 | the coat's; sets `uroughness` and `vroughness` |
 | `uroughness`, `vroughness` | float texture or float | `roughness` | along dP/du and the bitangent |
 | `remaproughness` | bool | true | alpha = sqrt(roughness) |
@@ -36,12 +36,13 @@ Fresnel probability. Renders converge to the image of Sample_f's random walk.
 namespace {
 class CoatedDiffuseMaterial final : public Material {
   public:
-    CoatedDiffuseMaterial(std::shared_ptr<const Texture> reflectance, float eta, MicrofacetRoughness roughness,
-                          CoatingSlab slab)
-        : reflectance_(std::move(reflectance)), eta_(eta), roughness_(std::move(roughness)), slab_(std::move(slab)) {}
+    CoatedDiffuseMaterial(std::shared_ptr<const Texture> reflectance, float eta, std::shared_ptr<const Spectrum> spectralEta,
+                          MicrofacetRoughness roughness, CoatingSlab slab)
+        : reflectance_(std::move(reflectance)), eta_(eta), spectralEta_(std::move(spectralEta)),
+          roughness_(std::move(roughness)), slab_(std::move(slab)) {}
     const BxDF *GetBxDF(MaterialEvalContext &ctx, ScratchBuffer &scratch) const override {
         SampledSpectrum r = ClampZero(reflectance_->EvaluateSpectrum(ctx.tex, SpectrumKind::Albedo, ctx.lambda));
-        const BxDF *top = scratch.Alloc<DielectricBxDF>(eta_, roughness_.Evaluate(ctx));
+        const BxDF *top = scratch.Alloc<DielectricBxDF>(IORAt(eta_, spectralEta_.get(), ctx.lambda), roughness_.Evaluate(ctx));
         const BxDF *bottom = scratch.Alloc<DiffuseBxDF>(Map(r, [](float x) { return std::min(x, 1.f); }));
         return scratch.Alloc<LayeredBxDF>(top, bottom, slab_.Evaluate(ctx.tex, ctx.lambda));
     }
@@ -53,6 +54,7 @@ class CoatedDiffuseMaterial final : public Material {
   private:
     std::shared_ptr<const Texture> reflectance_;
     float eta_;
+    std::shared_ptr<const Spectrum> spectralEta_;  // nullptr: no dispersion
     MicrofacetRoughness roughness_;
     CoatingSlab slab_;
 };
@@ -61,7 +63,7 @@ class CoatedDiffuseMaterial final : public Material {
 std::shared_ptr<Material> CreateCoatedDiffuseMaterial(const MaterialCreateContext &ctx) {
     return std::make_shared<CoatedDiffuseMaterial>(
         GetSpectrumTexture(ctx.params, "reflectance", RGB(0.5f), ctx.textures, true),
-        GetScalarIOR(ctx.params, "eta", 1.5f), GetMicrofacetRoughness(ctx.params, "", ctx.textures),
+        GetScalarIOR(ctx.params, "eta", 1.5f), GetDispersiveIOR(ctx.params, "eta"), GetMicrofacetRoughness(ctx.params, "", ctx.textures),
         GetCoatingSlab(ctx));
 }
 

@@ -26,7 +26,8 @@ std::shared_ptr<const Spectrum> GetDispersiveIOR(const ParameterDictionary &para
 float IORAt(float eta, const Spectrum *spectral, SampledWavelengths &lambda) {
     if (!spectral || lambda.IsRGB()) return eta;
     lambda.TerminateSecondary();
-    return (*spectral)(lambda[0]);
+    const float e = (*spectral)(lambda[0]);
+    return e > 0 ? e : 1.f;  // outside the spectrum's data: no interface, as pbrt-v4
 }
 
 TrowbridgeReitzDistribution MicrofacetRoughness::Evaluate(const MaterialEvalContext &mctx) const {

@@ -229,6 +229,22 @@ TEST(SpectralRender, AGlassWithSpectralEtaDispersesOnTheHeroWavelength) {
     ctx2.lambda = SampledWavelengths::SampleVisibleHero(0.3f);
     plain->GetBxDF(ctx2, scratch);
     EXPECT_FALSE(ctx2.lambda.SecondaryTerminated());
+    // The coats disperse the same way: coateddiffuse's eta, coatedconductor's interface.eta.
+    for (const auto &[type, param] : {std::pair<std::string, std::string>{"coateddiffuse", "eta"},
+                                      std::pair<std::string, std::string>{"coatedconductor", "interface.eta"}}) {
+        ParameterDictionary p = ParseParameterList("\"spectrum " + param + "\" \"glass-BK7\"", "m");
+        auto coat = CreateMaterial(type, MaterialCreateContext{p, FileLoc{}, textures, dir});
+        MaterialEvalContext c{TextureEvalContext{}, Vector3f(0, 0, 1), Frame()};
+        c.lambda = SampledWavelengths::SampleVisibleHero(0.3f);
+        ASSERT_TRUE(coat->GetBxDF(c, scratch)) << type;
+        EXPECT_TRUE(c.lambda.SecondaryTerminated()) << type;
+        ParameterDictionary q = ParseParameterList("\"float " + param + "\" 1.5", "m");
+        auto still = CreateMaterial(type, MaterialCreateContext{q, FileLoc{}, textures, dir});
+        MaterialEvalContext c2{TextureEvalContext{}, Vector3f(0, 0, 1), Frame()};
+        c2.lambda = SampledWavelengths::SampleVisibleHero(0.3f);
+        still->GetBxDF(c2, scratch);
+        EXPECT_FALSE(c2.lambda.SecondaryTerminated()) << type;
+    }
 }
 
 TEST(NamedSpectra, MetalsReproducePbrtsRgbOfGold) {
