@@ -11,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "renderer/media/medium_registry.h"
 #include "renderer/media/nanovdb_grid.h"
 #include "renderer/scene/parser.h"
 
@@ -50,7 +51,8 @@ int RunConvert(const NanoVdbArgs &a) {
     if (m.type != "uniformgrid")
         throw UserError(m.loc, "\"" + a.medium + "\": a \"" + m.type + "\" medium; only \"uniformgrid\" media convert");
     const ParameterDictionary &p = m.params;
-    const int nx = p.GetOneInt("nx", 1), ny = p.GetOneInt("ny", 1), nz = p.GetOneInt("nz", 1);
+    int nx, ny, nz;
+    CheckGridSize(p, m.loc, &nx, &ny, &nz);
     const Point3f p0 = p.GetOnePoint3f("p0", Point3f(0, 0, 0)), p1 = p.GetOnePoint3f("p1", Point3f(1, 1, 1));
     const float cx = (p1.x - p0.x) / float(nx), cy = (p1.y - p0.y) / float(ny), cz = (p1.z - p0.z) / float(nz);
     if (!(cx > 0 && cy > 0 && cz > 0) || std::abs(cx - cy) > 1e-4f * cx || std::abs(cx - cz) > 1e-4f * cx)
@@ -58,11 +60,8 @@ int RunConvert(const NanoVdbArgs &a) {
                                    std::to_string(cz) + "; NanoVDB's uniform map needs cubic cells");
     std::vector<NanoVdbDenseGrid> grids;
     for (const char *name : {"density", "temperature"}) {
-        std::vector<float> v = p.GetFloatArray(name);
+        std::vector<float> v = GridValues(p, name, size_t(nx) * ny * nz);
         if (v.empty()) continue;
-        if (v.size() != size_t(nx) * ny * nz)
-            throw UserError(p.Find(name)->loc, "\"" + std::string(name) + "\": " + std::to_string(v.size()) +
-                                                   " values; expected nx*ny*nz = " + std::to_string(size_t(nx) * ny * nz));
         grids.push_back({name, nx, ny, nz, std::move(v), p0 + Vector3f(cx, cx, cx) * 0.5f, cx});
     }
     if (grids.empty()) throw UserError(m.loc, "\"" + a.medium + "\": no \"density\" values");

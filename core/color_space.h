@@ -32,6 +32,8 @@ class RGBColorSpace {
     // The fit target of this space's RGB-to-spectrum table.
     SpectrumFitTarget FitTarget() const;
 
+    // The white point's chromaticity (x, y): the illuminant's.
+    const std::array<double, 2> &White() const { return white_; }
     // The primaries' and white's chromaticities: r, g, b, white (x, y each), as OpenEXR stores them.
     std::array<float, 8> Chromaticities() const;
     // This space's place in All(), which is also its table's place in the embedded tables.

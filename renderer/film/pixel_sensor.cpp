@@ -35,12 +35,14 @@ std::array<float, 9> ToFloat(const Matrix3d &m) {
     return f;
 }
 
-std::array<double, 2> WhiteOf(const RGBColorSpace &cs) { return Chromaticity(cs.ToXYZ(RGB(1.f))); }
+// XYZ to XYZ: the white illuminant's chromaticity to the output's white (none: identity).
+Matrix3d BalanceTo(const Spectrum *white, const RGBColorSpace &output) {
+    return white ? WhiteBalance(Chromaticity(SpectrumToXYZ(*white)), output.White()) : kIdentity;
+}
 
 // The RGB basis' values are linear sRGB: balanced in XYZ, then to the output space.
 Matrix3d RGBBasisBalance(const Spectrum *white, const RGBColorSpace &output) {
-    const Matrix3d balance = white ? WhiteBalance(Chromaticity(SpectrumToXYZ(*white)), WhiteOf(output)) : kIdentity;
-    return Multiply(output.RGBFromXYZ(), Multiply(balance, RGBColorSpace::SRGB().XYZFromRGB()));
+    return Multiply(output.RGBFromXYZ(), Multiply(BalanceTo(white, output), RGBColorSpace::SRGB().XYZFromRGB()));
 }
 
 // pbrt-v4's ProjectReflectance: a reflectance under an illuminant seen through three curves,
@@ -87,8 +89,7 @@ PixelSensor::PixelSensor(std::array<std::vector<float>, 3> curves, const Matrix3
       output_(&output) {}
 
 PixelSensor PixelSensor::Cie1931(const Spectrum *white, float imagingRatio, const RGBColorSpace &output) {
-    const Matrix3d balance = white ? WhiteBalance(Chromaticity(SpectrumToXYZ(*white)), WhiteOf(output)) : kIdentity;
-    return PixelSensor(CieCurves(), balance, RGBBasisBalance(white, output), imagingRatio, output);
+    return PixelSensor(CieCurves(), BalanceTo(white, output), RGBBasisBalance(white, output), imagingRatio, output);
 }
 
 PixelSensor PixelSensor::Camera(const Spectrum &r, const Spectrum &g, const Spectrum &b, const Spectrum &white,

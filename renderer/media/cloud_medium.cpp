@@ -39,10 +39,7 @@ class CloudMedium final : public Medium {
         return MediumProperties{sigma_a_.At(lambda) * d, sigma_s_.At(lambda) * d, &phase_, SampledSpectrum(0.f)};
     }
     MajorantIterator SampleRay(const Ray &ray, float tMax, const SampledWavelengths &lambda) const override {
-        Ray r;
-        float t0, t1;
-        if (!box_.Overlap(ray, tMax, &r, &t0, &t1)) return {};
-        return MajorantIterator::Single(t0, t1, sigma_a_.At(lambda) + sigma_s_.At(lambda));
+        return box_.Majorants(ray, tMax, nullptr, sigma_a_.At(lambda) + sigma_s_.At(lambda));
     }
     std::string ToString() const override {
         std::ostringstream s;

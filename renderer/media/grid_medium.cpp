@@ -50,8 +50,7 @@ class GridMedium final : public Medium {
         if (IsEmissive()) {
             if (const float s = LeScale_.Lookup(p); s > 0) {
                 if (temperature_) {
-                    const float T = (temperature_->Lookup(p) - temperatureOffset_) * temperatureScale_;
-                    if (T > 100) Le = Blackbody(T, lambda) * (s * UnnormalisedEmissionScale());
+                    Le = TemperatureEmission((temperature_->Lookup(p) - temperatureOffset_) * temperatureScale_, lambda) * s;
                 } else {
                     Le = Le_->At(lambda) * s;
                 }
@@ -60,22 +59,13 @@ class GridMedium final : public Medium {
         return MediumProperties{sigma_a_.At(lambda) * d, sigma_s_.At(lambda) * d, &phase_, Le};
     }
     MajorantIterator SampleRay(const Ray &ray, float tMax, const SampledWavelengths &lambda) const override {
-        Ray r;
-        float t0, t1;
-        if (!box_.Overlap(ray, tMax, &r, &t0, &t1)) return {};
-        return MajorantIterator(r, t0, t1, &majorants_, (sigma_a_.At(lambda) + sigma_s_.At(lambda)) * scale_);
+        return box_.Majorants(ray, tMax, &majorants_, (sigma_a_.At(lambda) + sigma_s_.At(lambda)) * scale_);
     }
     std::string ToString() const override {
         return "uniformgrid medium " + box_.ToString() + (IsEmissive() ? " emissive" : "");
     }
 
   private:
-    // pbrt-v4's BlackbodySpectrum (peak 1) at the path's wavelengths; in the RGB basis its sRGB.
-    static SampledSpectrum Blackbody(float T, const SampledWavelengths &lambda) {
-        BlackbodySpectrum b(T);
-        if (!lambda.IsRGB()) return b.Sample(lambda);
-        return FromRGB(ClampZero(RGBColorSpace::SRGB().ToRGB(SpectrumToXYZ(b))));
-    }
     MediumBox box_;
     SpectralValue sigma_a_, sigma_s_;
     float scale_;
@@ -96,14 +86,11 @@ std::unique_ptr<Medium> CreateGridMedium(const MediumCreateContext &ctx) {
     CheckGridSize(p, ctx.loc, &nx, &ny, &nz);
     const size_t n = size_t(nx) * ny * nz;
     auto grid = [&](const char *name, bool required) -> std::optional<SampledGrid<float>> {
-        std::vector<float> v = p.GetFloatArray(name);
+        std::vector<float> v = GridValues(p, name, n);
         if (v.empty()) {
             if (required) throw UserError(ctx.loc, std::string("uniformgrid medium: no \"") + name + "\" values");
             return std::nullopt;
         }
-        if (v.size() != n)
-            throw UserError(p.Find(name)->loc, "\"" + std::string(name) + "\": " + std::to_string(v.size()) +
-                                                   " values; expected nx*ny*nz = " + std::to_string(n));
         return SampledGrid<float>(std::move(v), nx, ny, nz);
     };
     SampledGrid<float> density = *grid("density", true);
@@ -125,6 +112,14 @@ std::unique_ptr<Medium> CreateGridMedium(const MediumCreateContext &ctx) {
     return std::make_unique<GridMedium>(box, std::move(sigma_a), std::move(sigma_s),
                                         scale, g, std::move(density), std::move(temperature), offset, tscale,
                                         std::move(Le), std::move(LeScale));
+}
+
+std::vector<float> GridValues(const ParameterDictionary &p, const std::string &name, size_t count) {
+    std::vector<float> v = p.GetFloatArray(name);
+    if (!v.empty() && v.size() != count)
+        throw UserError(p.Find(name)->loc, "\"" + name + "\": " + std::to_string(v.size()) +
+                                               " values; expected nx*ny*nz = " + std::to_string(count));
+    return v;
 }
 
 void CheckGridSize(const ParameterDictionary &p, const FileLoc &loc, int *nx, int *ny, int *nz) {

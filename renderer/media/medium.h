@@ -157,6 +157,14 @@ struct MediumBox {
         *local = Ray(mediumFromRender.ApplyPoint(ray.o), mediumFromRender.ApplyVector(ray.d));
         return IntersectBounds(bounds, *local, tMax, t0, t1);
     }
+    // The majorant segments of a render-space ray inside the box: a DDA through `grid` (over the
+    // box, in medium space) scaling sigma_t, or one segment of sigma_t when grid is null.
+    MajorantIterator Majorants(const Ray &ray, float tMax, const MajorantGrid *grid, const SampledSpectrum &sigma_t) const {
+        Ray local;
+        float t0, t1;
+        if (!Overlap(ray, tMax, &local, &t0, &t1)) return {};
+        return grid ? MajorantIterator(local, t0, t1, grid, sigma_t) : MajorantIterator::Single(t0, t1, sigma_t);
+    }
     Point3f ToMedium(const Point3f &pRender) const { return mediumFromRender.ApplyPoint(pRender); }
     // A render-space point in the box's unit cube (a grid's lookup coordinates).
     Point3f ToUnitCube(const Point3f &pRender) const {

@@ -52,6 +52,13 @@ float ReadAsymmetry(const ParameterDictionary &p) {
     return g;
 }
 
+SampledSpectrum TemperatureEmission(float kelvin, const SampledWavelengths &lambda) {
+    if (!(kelvin > 100)) return SampledSpectrum(0.f);
+    const BlackbodySpectrum b(kelvin);
+    if (!lambda.IsRGB()) return b.Sample(lambda) * UnnormalisedEmissionScale();
+    return FromRGB(ClampZero(RGBColorSpace::SRGB().ToRGB(SpectrumToXYZ(b)))) * UnnormalisedEmissionScale();
+}
+
 std::optional<SpectralValue> MediumEmission(const ParameterDictionary &p, float scale) {
     if (!p.HasRGB("Le")) return std::nullopt;
     SpectralValue Le = EmissionSpectrum(p, "Le", scale);

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/cie_data.h"
 #include "core/paramdict.h"
@@ -46,6 +47,10 @@ std::optional<SpectralValue> MediumEmission(const ParameterDictionary &p, float 
 // y-bar. bendrt's film divides by the y-bar integral, so those two are scaled by it (106.857) to
 // render as pbrt-v4 renders them.
 inline float UnnormalisedEmissionScale() { return float(CieYIntegral()); }
+// A temperature grid's emission at `kelvin` (after its offset and scale), as pbrt-v4's grid and
+// NanoVDB media: none at or below 100 K, else BlackbodySpectrum (peak 1), unnormalised as above;
+// in the RGB basis its sRGB.
+SampledSpectrum TemperatureEmission(float kelvin, const SampledWavelengths &lambda);
 
 
 // The box "p0"-"p1" of a grid or cloud medium (default the unit cube; a UserError naming `type`
@@ -56,6 +61,9 @@ float ReadAsymmetry(const ParameterDictionary &p);
 
 // A grid medium's "nx", "ny", "nz" (each >= 1; UserError at `loc` otherwise).
 void CheckGridSize(const ParameterDictionary &p, const FileLoc &loc, int *nx, int *ny, int *nz);
+// A grid medium's per-sample values `name` (x fastest), empty when absent; a UserError at the
+// parameter unless there are `count` (nx*ny*nz) of them.
+std::vector<float> GridValues(const ParameterDictionary &p, const std::string &name, size_t count);
 
 std::unique_ptr<Medium> CreateHomogeneousMedium(const MediumCreateContext &ctx);
 std::unique_ptr<Medium> CreateGridMedium(const MediumCreateContext &ctx);

@@ -48,28 +48,18 @@ class NanoVdbMedium final : public Medium {
         const Point3f p = box_.ToMedium(pRender);
         const float d = density_.Sample(density_.WorldToIndex(p)) * scale_;
         SampledSpectrum Le(0.f);
-        if (IsEmissive()) {
-            const float T = (temperature_->Sample(temperature_->WorldToIndex(p)) - offset_) * tscale_;
-            if (T > 100) Le = Blackbody(T, lambda) * (LeScale_ * UnnormalisedEmissionScale());
-        }
+        if (IsEmissive())
+            Le = TemperatureEmission((temperature_->Sample(temperature_->WorldToIndex(p)) - offset_) * tscale_, lambda) * LeScale_;
         return MediumProperties{sigma_a_.At(lambda) * d, sigma_s_.At(lambda) * d, &phase_, Le};
     }
     MajorantIterator SampleRay(const Ray &ray, float tMax, const SampledWavelengths &lambda) const override {
-        Ray r;
-        float t0, t1;
-        if (!box_.Overlap(ray, tMax, &r, &t0, &t1)) return {};
-        return MajorantIterator(r, t0, t1, &majorants_, (sigma_a_.At(lambda) + sigma_s_.At(lambda)) * scale_);
+        return box_.Majorants(ray, tMax, &majorants_, (sigma_a_.At(lambda) + sigma_s_.At(lambda)) * scale_);
     }
     std::string ToString() const override {
         return "nanovdb medium \"" + density_.Name() + "\" " + box_.ToString() + (IsEmissive() ? " emissive" : "");
     }
 
   private:
-    static SampledSpectrum Blackbody(float T, const SampledWavelengths &lambda) {
-        BlackbodySpectrum b(T);
-        if (!lambda.IsRGB()) return b.Sample(lambda);
-        return FromRGB(ClampZero(RGBColorSpace::SRGB().ToRGB(SpectrumToXYZ(b))));
-    }
     // pbrt-v4's: each cell's largest voxel value over the index range its world box covers,
     // widened by one voxel for the trilinear filter and clipped to the active index bounds.
     void BuildMajorants() {

@@ -61,13 +61,17 @@ struct NodeStats {
         count += o.count;
         for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], o.lo[a]), hi[a] = std::max(hi[a], o.hi[a]);
     }
-    // min, max, average, standard deviation at `at`; bbox (6 int32) at `bbox` (none: origin).
-    void Write(Buffer &b, uint64_t at, uint64_t bbox, const int origin[3]) const {
+    // min, max, average, standard deviation at `at` (zeros for no active value).
+    void WriteStats(Buffer &b, uint64_t at) const {
         const double avg = count ? sum / double(count) : 0, var = count ? std::max(0.0, sumSq / double(count) - avg * avg) : 0;
         b.Put<float>(at, count ? min : 0.f);
         b.Put<float>(at + 4, count ? max : 0.f);
         b.Put<float>(at + 8, float(avg));
         b.Put<float>(at + 12, float(std::sqrt(var)));
+    }
+    // The statistics at `at` and the bbox (6 int32: min, max) at `bbox` (none: origin).
+    void Write(Buffer &b, uint64_t at, uint64_t bbox, const int origin[3]) const {
+        WriteStats(b, at);
         for (int a = 0; a < 3; ++a) {
             b.Put<int32_t>(bbox + 4 * uint64_t(a), count ? lo[a] : origin[a]);
             b.Put<int32_t>(bbox + 12 + 4 * uint64_t(a), count ? hi[a] : origin[a]);
@@ -109,9 +113,13 @@ BuiltGrid BuildGrid(const NanoVdbDenseGrid &g) {
     BuiltGrid out;
     // Leaves: every voxel of the dense grid inside them, active where non-zero.
     std::vector<NodeStats> leafStats(leaves.size()), lowerStats(lowers.size()), upperStats(uppers.size());
+    // Child `child` of the internal node at `parent`: its child-mask bit and its offset from the parent.
+    auto link = [&](uint64_t parent, uint64_t childMask, uint64_t table, uint32_t entry, uint64_t child) {
+        b.SetBit(parent + childMask, entry);
+        b.Put<int64_t>(parent + table + 8 * uint64_t(entry), int64_t(child) - int64_t(parent));
+    };
     for (const auto &[o, n] : leaves) {
         const uint64_t at = leaf0 + kLeafSize * uint64_t(n);
-        for (int a = 0; a < 3; ++a) b.Put<int32_t>(at + 4 * uint64_t(a), o[size_t(a)]);
         for (int di = 0; di < 8; ++di)
             for (int dj = 0; dj < 8; ++dj)
                 for (int dk = 0; dk < 8; ++dk) {
@@ -131,17 +139,9 @@ BuiltGrid BuildGrid(const NanoVdbDenseGrid &g) {
             b.Put<uint8_t>(at + 12 + uint64_t(a), uint8_t(s.hi[a] - s.lo[a]));
         }
         b.Put<uint8_t>(at + 15, 2);  // has a bounding box
-        const double avg = s.sum / double(s.count);
-        b.Put<float>(at + kLeafStats, s.min);
-        b.Put<float>(at + kLeafStats + 4, s.max);
-        b.Put<float>(at + kLeafStats + 8, float(avg));
-        b.Put<float>(at + kLeafStats + 12, float(std::sqrt(std::max(0.0, s.sumSq / double(s.count) - avg * avg))));
-        const std::array<int, 3> lo{o[0] & ~127, o[1] & ~127, o[2] & ~127};
-        const int parent = lowers.at(lo);
-        const uint64_t pAt = lower0 + kLowerSize * uint64_t(parent);
-        const uint32_t e = LowerEntry(o[0], o[1], o[2]);
-        b.SetBit(pAt + kLowerChildMask, e);
-        b.Put<int64_t>(pAt + kLowerTable + 8 * uint64_t(e), int64_t(at) - int64_t(pAt));
+        s.WriteStats(b, at + kLeafStats);
+        const int parent = lowers.at({o[0] & ~127, o[1] & ~127, o[2] & ~127});
+        link(lower0 + kLowerSize * uint64_t(parent), kLowerChildMask, kLowerTable, LowerEntry(o[0], o[1], o[2]), at);
         lowerStats[size_t(parent)].Merge(s);
     }
     for (const auto &[o, n] : lowers) {
@@ -149,12 +149,8 @@ BuiltGrid BuildGrid(const NanoVdbDenseGrid &g) {
         const NodeStats &s = lowerStats[size_t(n)];
         s.Write(b, at + kLowerStats, at, o.data());
         b.Put<uint64_t>(at + 24, 2);
-        const std::array<int, 3> up{o[0] & ~4095, o[1] & ~4095, o[2] & ~4095};
-        const int parent = uppers.at(up);
-        const uint64_t pAt = upper0 + kUpperSize * uint64_t(parent);
-        const uint32_t e = UpperEntry(o[0], o[1], o[2]);
-        b.SetBit(pAt + kUpperChildMask, e);
-        b.Put<int64_t>(pAt + kUpperTable + 8 * uint64_t(e), int64_t(at) - int64_t(pAt));
+        const int parent = uppers.at({o[0] & ~4095, o[1] & ~4095, o[2] & ~4095});
+        link(upper0 + kUpperSize * uint64_t(parent), kUpperChildMask, kUpperTable, UpperEntry(o[0], o[1], o[2]), at);
         upperStats[size_t(parent)].Merge(s);
     }
     NodeStats all;

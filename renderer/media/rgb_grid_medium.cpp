@@ -80,10 +80,7 @@ class RGBGridMedium final : public Medium {
         return MediumProperties{sa * scale_, ss * scale_, &phase_, Le};
     }
     MajorantIterator SampleRay(const Ray &ray, float tMax, const SampledWavelengths &) const override {
-        Ray r;
-        float t0, t1;
-        if (!box_.Overlap(ray, tMax, &r, &t0, &t1)) return {};
-        return MajorantIterator(r, t0, t1, &majorants_, SampledSpectrum(1.f));
+        return box_.Majorants(ray, tMax, &majorants_, SampledSpectrum(1.f));
     }
     std::string ToString() const override { return "rgbgrid medium " + box_.ToString() + (IsEmissive() ? " emissive" : ""); }
 
