@@ -105,8 +105,12 @@ class SampledWavelengths {
         for (int i = 0; i < kSpectrumSamples; ++i) {
             float up = u + float(i) / kSpectrumSamples;
             if (up > 1) up -= 1;
-            w.lambda_[size_t(i)] = SampleVisible(up);
-            w.pdf_[size_t(i)] = VisiblePdf(w.lambda_[size_t(i)]);
+            // SampleVisible inverts the CDF at x; as 0.0072 * 138.888889 = 1, the density there is
+            // 0.0039398042 / cosh^2(atanh x) = 0.0039398042 (1 - x^2), without the cosh (which
+            // took 3% of a simple scene's time).
+            const float x = 0.85691062f - 1.82750197f * up, lambda = 538 - 138.888889f * std::atanh(x);
+            w.lambda_[size_t(i)] = lambda;
+            w.pdf_[size_t(i)] = lambda < kLambdaMin || lambda > kLambdaMax ? 0 : 0.0039398042f * (1 - x * x);
         }
         return w;
     }

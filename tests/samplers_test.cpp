@@ -55,6 +55,27 @@ TEST(HaltonSampler, IndicesLandInTheirPixelAndDimensionsAreUniform) {
     }
 }
 
+// The digit-permuted radical inverses as the plain per-digit loop (pbrt-v4's) computed them before
+// the sampler's table-driven version replaced it: indices below and above 2^32 (the two
+// division paths), small bases (every one of 24 digits permuted, zeros above the index's own
+// included) and large ones. Exact equality: a path's samples must not change with the speed-up.
+TEST(HaltonSampler, PermutedDigitsMatchThePerDigitLoop) {
+    struct Case {
+        Point2i res;
+        int sampleIndex, dimension;
+        float expected;
+    };
+    const Case cases[] = {
+#include "tests/golden/halton_permuted.inc"
+    };
+    for (const Case &c : cases) {
+        HaltonSampler s(16, c.res, HaltonRandomization::PermuteDigits, 7);
+        s.StartPixelSample(Point2i{0, 0}, c.sampleIndex, c.dimension);
+        const float v = s.Get1D();
+        EXPECT_EQ(v, c.expected) << "sample " << c.sampleIndex << " dimension " << c.dimension;
+    }
+}
+
 // Every elementary interval of volume 1/n (shapes 1xn ... nx1) holds exactly one point.
 template <typename P> void ExpectZeroTwoNet(const std::vector<P> &pts) {
     const int n = int(pts.size());

@@ -24,15 +24,25 @@ const std::vector<int> &Primes() {
     return primes;
 }
 
-// The number of base-b digits a float radical inverse resolves (pbrt-v4's loop bound).
-int DigitCount(int base) {
-    float invBase = 1.f / base, invBaseM = 1;
-    int n = 0;
-    while (1 - (base - 1) * invBaseM < 1) {
-        ++n;
-        invBaseM *= invBase;
-    }
-    return n;
+// Every prime base's constants, made once. A 32-bit division is ~25 cycles and a float
+// radical inverse in a small base takes up to 24 of them: multiplying by the reciprocal
+// instead made the sampler a third as costly.
+const HaltonSampler::Base *Bases() {
+    static const std::vector<HaltonSampler::Base> bases = [] {
+        std::vector<HaltonSampler::Base> b;
+        for (int base : Primes()) {
+            HaltonSampler::Base c{uint32_t(base), 0, 1, UINT64_MAX / uint64_t(base) + 1};
+            // pbrt-v4's loop bound and its rounding of base^-n.
+            const float invBase = 1.f / float(base);
+            while (1 - float(base - 1) * c.scale < 1) {
+                ++c.nDigits;
+                c.scale *= invBase;
+            }
+            b.push_back(c);
+        }
+        return b;
+    }();
+    return bases.data();
 }
 
 // The digit-reversed index whose radical inverse is `inverse` / base^nDigits.
@@ -60,13 +70,14 @@ int64_t MultiplicativeInverse(int64_t a, int64_t n) {
 int HaltonSampler::Prime(int i) { return Primes()[size_t(i)]; }
 
 float HaltonSampler::RadicalInverse(int baseIndex, uint64_t a) {
-    const int base = Prime(baseIndex);
-    const float invBase = 1.f / base;
+    const Base &b = Bases()[baseIndex];
+    const uint64_t base = b.base;
+    const float invBase = 1.f / float(base);
     uint64_t reversed = 0;
     float invBaseM = 1;
     while (a) {
-        uint64_t next = a / uint64_t(base);
-        reversed = reversed * uint64_t(base) + (a - next * uint64_t(base));
+        const uint64_t next = b.Quotient(a);
+        reversed = reversed * base + (a - next * base);
         invBaseM *= invBase;
         a = next;
     }
@@ -74,7 +85,7 @@ float HaltonSampler::RadicalInverse(int baseIndex, uint64_t a) {
 }
 
 HaltonSampler::HaltonSampler(int spp, Point2i resolution, HaltonRandomization r, int seed)
-    : spp_(spp), randomization_(r) {
+    : bases_(Bases()), spp_(spp), randomization_(r) {
     const int maxResolution = 128;  // pbrt-v4: the image repeats its sample pattern beyond this
     for (int i = 0; i < 2; ++i) {
         int base = i == 0 ? 2 : 3, scale = 1, exp = 0;
@@ -91,21 +102,32 @@ HaltonSampler::HaltonSampler(int spp, Point2i resolution, HaltonRandomization r,
 }
 
 HaltonSampler::DigitPermutations::DigitPermutations(int seed)
-    : seed_(seed), once_(new std::once_flag[kPrimeTableSize]), tables_(kPrimeTableSize) {}
+    : seed_(seed), made_(new std::atomic<const PermutedDigits *>[kPrimeTableSize]), tables_(kPrimeTableSize) {
+    for (int i = 0; i < kPrimeTableSize; ++i) made_[size_t(i)].store(nullptr, std::memory_order_relaxed);
+}
 
-const std::vector<uint16_t> &HaltonSampler::DigitPermutations::For(int dimension) const {
-    std::call_once(once_[dimension], [&] {
-        const int base = Prime(dimension), nDigits = DigitCount(base);
-        const uint64_t baseSeed = Hash(base, seed_);
-        std::vector<uint16_t> p(size_t(nDigits) * size_t(base));
-        for (int d = 0; d < nDigits; ++d) {
-            uint64_t dseed = MixBits(Hash(d, baseSeed));
-            for (int v = 0; v < base; ++v)
-                p[size_t(d) * size_t(base) + size_t(v)] = uint16_t(PermutationElement(uint32_t(v), uint32_t(base), uint32_t(dseed)));
-        }
-        tables_[size_t(dimension)] = std::move(p);
-    });
-    return tables_[size_t(dimension)];
+const HaltonSampler::PermutedDigits &HaltonSampler::DigitPermutations::Make(int dimension) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (const PermutedDigits *t = made_[size_t(dimension)].load(std::memory_order_acquire)) return *t;
+    const Base &b = Bases()[dimension];
+    const uint64_t base = b.base, baseSeed = Hash(int(base), seed_);
+    const size_t n = size_t(b.nDigits);
+    auto t = std::make_unique<PermutedDigits>();
+    t->perm.resize(n * base);
+    for (size_t d = 0; d < n; ++d) {
+        const uint64_t dseed = MixBits(Hash(int(d), baseSeed));
+        for (uint64_t v = 0; v < base; ++v)
+            t->perm[d * base + v] = uint16_t(PermutationElement(uint32_t(v), uint32_t(base), uint32_t(dseed)));
+    }
+    t->power.assign(n + 1, 1);
+    t->zeroTail.assign(n + 1, 0);
+    for (size_t d = n; d-- > 0;) {
+        t->power[d] = t->power[d + 1] * base;
+        t->zeroTail[d] = uint64_t(t->perm[d * base]) * t->power[d + 1] + t->zeroTail[d + 1];
+    }
+    made_[size_t(dimension)].store(t.get(), std::memory_order_release);
+    tables_[size_t(dimension)] = std::move(t);
+    return *tables_[size_t(dimension)];
 }
 
 void HaltonSampler::StartPixelSample(Point2i p, int sampleIndex, int dimension) {
@@ -124,41 +146,41 @@ void HaltonSampler::StartPixelSample(Point2i p, int sampleIndex, int dimension) 
 }
 
 float HaltonSampler::SampleDimension(int dimension) const {
-    const int base = Prime(dimension);
-    const float invBase = 1.f / base;
+    const Base &b = bases_[dimension];
+    const uint64_t base = b.base;
     uint64_t a = haltonIndex_, reversed = 0;
-    float invBaseM = 1;
     switch (randomization_) {
     case HaltonRandomization::None: return RadicalInverse(dimension, haltonIndex_);
     case HaltonRandomization::PermuteDigits: {
-        const uint16_t *perm = permutations_->For(dimension).data();
-        // Every digit (zeros above the index's own included) is permuted, as pbrt-v4 does. The
-        // index fits 32 bits at any practical spp, and 32-bit division is the faster one.
-        const bool narrow = a <= UINT32_MAX;
-        for (int d = 0; 1 - (base - 1) * invBaseM < 1; ++d) {
-            const uint64_t next = narrow ? uint64_t(uint32_t(a) / uint32_t(base)) : a / uint64_t(base);
-            const int digit = int(a - next * uint64_t(base));
-            reversed = reversed * uint64_t(base) + perm[size_t(d) * size_t(base) + size_t(digit)];
-            invBaseM *= invBase;
+        // Every digit (zeros above the index's own included) is permuted, as pbrt-v4 does; the
+        // zeros' share is tabulated.
+        const PermutedDigits &t = permutations_->For(dimension);
+        int d = 0;
+        for (; a != 0 && d < b.nDigits; ++d) {
+            const uint64_t next = b.Quotient(a);
+            reversed = reversed * base + t.perm[size_t(d) * base + (a - next * base)];
             a = next;
         }
-        break;
+        reversed = reversed * t.power[size_t(d)] + t.zeroTail[size_t(d)];
+        return std::min(b.scale * float(reversed), OneMinusEpsilon);
     }
     case HaltonRandomization::Owen: {
+        const float invBase = 1.f / float(base);
+        float invBaseM = 1;
         const uint64_t hash = MixBits(1 + (uint64_t(dimension) << 4));
         while (1 - invBaseM < 1) {
-            uint64_t next = a / uint64_t(base);
-            int digit = int(a - next * uint64_t(base));
+            const uint64_t next = b.Quotient(a);
+            int digit = int(a - next * base);
             // Each digit permuted by a hash of the digits above it: nested (Owen) scrambling.
             digit = PermutationElement(uint32_t(digit), uint32_t(base), uint32_t(MixBits(hash ^ reversed)));
-            reversed = reversed * uint64_t(base) + uint64_t(digit);
+            reversed = reversed * base + uint64_t(digit);
             invBaseM *= invBase;
             a = next;
         }
-        break;
+        return std::min(invBaseM * float(reversed), OneMinusEpsilon);
     }
     }
-    return std::min(invBaseM * float(reversed), OneMinusEpsilon);
+    return 0;
 }
 
 float HaltonSampler::Get1D() {

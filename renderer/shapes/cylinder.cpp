@@ -34,7 +34,7 @@ void Cylinder::SurfaceAt(Point3f p, SurfaceInteraction *si) const {
         p.x *= radius_ / r;
         p.y *= radius_ / r;
     }
-    const float phi = float(PhiOf(p.x, p.y));
+    const float phi = PhiOf(p.x, p.y);
     const Point2f uv(phi / phiMax_, (p.z - zMin_) / (zMax_ - zMin_));
     const Vector3f dpdu(-phiMax_ * p.y, phiMax_ * p.x, 0), dpdv(0, 0, zMax_ - zMin_);
     ToRender(p, Normalize(Cross(dpdu, dpdv)), dpdu, dpdv, Normal3f(dpdu / radius_), Normal3f(), uv, si);

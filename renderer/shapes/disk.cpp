@@ -26,7 +26,7 @@ bool Disk::IntersectObject(const double o[3], const double d[3], double tMin, do
 void Disk::SurfaceAt(Point3f p, SurfaceInteraction *si) const {
     p.z = height_;
     float rHit = std::sqrt(Sqr(p.x) + Sqr(p.y));
-    float phi = float(PhiOf(p.x, p.y));
+    float phi = PhiOf(p.x, p.y);
     Point2f uv(phi / phiMax_, (radius_ - rHit) / (radius_ - innerRadius_));
     Vector3f dpdu(-phiMax_ * p.y, phiMax_ * p.x, 0);
     Vector3f dpdv = rHit > 0 ? Vector3f(p.x, p.y, 0) * ((innerRadius_ - radius_) / rHit) : Vector3f(innerRadius_ - radius_, 0, 0);

@@ -13,10 +13,16 @@
 
 namespace bendrt {
 
-// The azimuth of (x, y) in [0, 2 pi): pbrt-v4's phi for phimax clipping and u.
+// The azimuth of (x, y) in [0, 2 pi): pbrt-v4's phi for phimax clipping (in double, with the
+// hit test) and for u (in float: a light sample's uv needs no more, and atan2 in double was 2%
+// of a sphere-lit scene's time).
 inline double PhiOf(double x, double y) {
     double phi = std::atan2(y, x);
     return phi < 0 ? phi + 2 * M_PI : phi;
+}
+inline float PhiOf(float x, float y) {
+    float phi = std::atan2(y, x);
+    return phi < 0 ? phi + 2 * Pi : phi;
 }
 
 // The roots t0 <= t1 of a t^2 + b t + c = 0 in the numerically stable form (no cancellation

@@ -88,7 +88,7 @@ bool Sphere::IntersectObject(const double o[3], const double d[3], double tMin, 
 void Sphere::SurfaceAt(Point3f pHit, SurfaceInteraction *si) const {
     pHit *= radius_ / Length(pHit);
     if (pHit.x == 0 && pHit.y == 0) pHit.x = 1e-5f * radius_;
-    float phi = float(PhiOf(pHit.x, pHit.y));
+    float phi = PhiOf(pHit.x, pHit.y);
     float cosTheta = std::clamp(pHit.z / radius_, -1.f, 1.f);
     float theta = SafeACos(cosTheta);
     float u = phi / phiMax_, v = (theta - thetaZMin_) / (thetaZMax_ - thetaZMin_);
