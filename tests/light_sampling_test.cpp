@@ -153,6 +153,30 @@ TEST(SphereLight, ConeSamplingSeesOnlyTheNearSideWithAnalyticVariance) {
     EXPECT_NEAR(Length(inside->p - Point3f(0, 0, 4)), 1.f, 1e-4f);
 }
 
+// Cone samples carry only the point, normal and uv; they must be what the general path (the
+// surface frame at a ray's hit) gives there, under every orientation: reversed, mirrored by
+// a handedness-swapping scale, both.
+TEST(SphereLight, ConeSamplesHaveTheSurfaceNormalAndUvOfARayHit) {
+    const Transform base = Translate(Vector3f(1, -2, 6)) * Rotate(30, Vector3f(1, 1, 0));
+    for (bool reverse : {false, true})
+        for (float mirror : {1.f, -1.f}) {
+            Sphere sphere(base * Scale(1.5f * mirror, 1.5f, 1.5f), reverse, 1, -1, 1, 360);
+            const Point3f ref(0.5f, 0.2f, -1);
+            RNG rng(11);
+            for (int i = 0; i < 200; ++i) {
+                Point2f u(rng.Uniform(), rng.Uniform());
+                auto ss = sphere.SampleSeenFrom(ref, 0.5f, u);
+                ASSERT_TRUE(ss.has_value());
+                Ray ray(ref, ss->p - ref);
+                SurfaceInteraction si = sphere.Interaction(ray, 1, 0, 0, 0);
+                ASSERT_NEAR(Distance(si.p, ss->p), 0.f, 1e-4f);
+                ASSERT_GT(Dot(Vector3f(si.n), Vector3f(ss->n)), 0.9999f) << "reverse " << reverse << " mirror " << mirror;
+                ASSERT_NEAR(si.uv.x, ss->uv.x, 1e-4f);
+                ASSERT_NEAR(si.uv.y, ss->uv.y, 1e-4f);
+            }
+        }
+}
+
 // The scene: a diffuse plane (reflectance 0.5) at z = 0; a one-sided disk light (L = 10,
 // radius 1) facing down from z = 2; a distant light (L = 1) from (0.6, 0, 0.8). One bounce.
 const char *kDiskAndDistant = R"(Integrator "path" "integer maxdepth" 1

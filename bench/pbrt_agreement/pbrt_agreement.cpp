@@ -22,6 +22,11 @@
 // difference from it (both seeds), relative to the mean, less the reference's own noise, which
 // is estimated as pbrt-v4's at this spp scaled by sqrt(spp / N). Where the images differ (the
 // crown's gems) that difference counts as bendrt's noise. --markdown then prints both ratios.
+//
+// At 16 spp a block error is partly noise: pbrt-v4's own two-seed average misses its reference
+// by ~1.5% median on the crown. With --reference-spp, both renderers' two-seed averages are
+// also compared with the reference (block error median / mean): where bendrt's figure is near
+// pbrt-v4's, what is left of the block error is the noise of 2 x spp samples, not a difference.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -229,10 +234,16 @@ int main(int argc, char **argv) {
     char cropArgs[128];
     std::snprintf(cropArgs, sizeof cropArgs, "%g %g %g %g", o.crop[0], o.crop[1], o.crop[2], o.crop[3]);
     std::printf("pbrt-v4 agreement at %d spp, crop %s, %d threads\n", o.spp, crop, o.threads);
+    if (o.referenceSpp > 0)
+        std::printf("against the reference (pbrt-v4 at %d spp): the block error of each renderer's two-seed average, "
+                    "bendrt | pbrt-v4\n",
+                    o.referenceSpp);
     if (o.markdown)
-        std::printf("| scene | block error median / mean | chroma | mean ratio | noise ratio%s | time ratio |\n"
-                    "|---|---|---|---|---|---|\n",
-                    o.referenceSpp > 0 ? " (two seeds / reference)" : "");
+        std::printf("| scene | block error median / mean | chroma | mean ratio | noise ratio%s | time ratio |%s\n"
+                    "|---|---|---|---|---|---|%s\n",
+                    o.referenceSpp > 0 ? " (two seeds / reference)" : "",
+                    o.referenceSpp > 0 ? " against the reference: bendrt \\| pbrt-v4 |" : "",
+                    o.referenceSpp > 0 ? "---|" : "");
     else
         std::printf("%-36s %8s %8s %7s %7s %7s %7s %7s %7s\n", "scene", "median", "mean", "chroma", "Y b/p",
                     "noise b", "noise p", "ratio", "time b/p");
@@ -281,6 +292,7 @@ int main(int argc, char **argv) {
         Agreement a = Compare(Average(images[0][0], images[0][1]), Average(images[1][0], images[1][1]));
         double nb = Noise(images[0][0], images[0][1]), np = Noise(images[1][0], images[1][1]);
         const double seedRatio = nb / np;
+        Agreement vsRef[2];  // [renderer], against the reference
         if (o.referenceSpp > 0) {
             const std::string outR = (work / (stem + ".reference.pbrt.exr")).string();
             double tr = Run(file.parent_path().string(),
@@ -298,18 +310,25 @@ int main(int argc, char **argv) {
                 return std::sqrt((Sqr(RmsDifference(images[r][0], ref)) + Sqr(RmsDifference(images[r][1], ref))) / 2);
             };
             const double refNoise2 = Sqr(np) * o.spp / o.referenceSpp;
+            for (int r = 0; r < 2; ++r) vsRef[r] = Compare(Average(images[r][0], images[r][1]), ref);
             nb = std::sqrt(std::max(0.0, Sqr(rms(0)) - refNoise2));
             np = std::sqrt(std::max(0.0, Sqr(rms(1)) - refNoise2));
         }
         if (o.markdown && o.referenceSpp > 0)
-            std::printf("| %s | %.1f%% / %.1f%% | %.3f | %.3f | %.2f / %.2f | %.2f |\n", scene.c_str(), 100 * a.median,
-                        100 * a.mean, a.chroma, a.meanRatio, seedRatio, nb / np, seconds[0] / seconds[1]);
+            std::printf("| %s | %.1f%% / %.1f%% | %.3f | %.3f | %.2f / %.2f | %.2f | %.1f%% / %.1f%% \\| %.1f%% / %.1f%% |\n",
+                        scene.c_str(), 100 * a.median, 100 * a.mean, a.chroma, a.meanRatio, seedRatio, nb / np,
+                        seconds[0] / seconds[1], 100 * vsRef[0].median, 100 * vsRef[0].mean, 100 * vsRef[1].median,
+                        100 * vsRef[1].mean);
         else if (o.markdown)
             std::printf("| %s | %.1f%% / %.1f%% | %.3f | %.3f | %.2f | %.2f |\n", scene.c_str(), 100 * a.median,
                         100 * a.mean, a.chroma, a.meanRatio, nb / np, seconds[0] / seconds[1]);
-        else
+        else {
             std::printf("%-36s %7.2f%% %7.2f%% %7.4f %7.3f %7.3f %7.3f %7.2f %7.2f\n", scene.c_str(), 100 * a.median,
                         100 * a.mean, a.chroma, a.meanRatio, nb, np, nb / np, seconds[0] / seconds[1]);
+            if (o.referenceSpp > 0)
+                std::printf("%-36s %7.2f%% %7.2f%% | %.2f%% %.2f%% against the reference\n", "", 100 * vsRef[0].median,
+                            100 * vsRef[0].mean, 100 * vsRef[1].median, 100 * vsRef[1].mean);
+        }
         std::fflush(stdout);
     }
     if (o.keep.empty()) fs::remove_all(work);

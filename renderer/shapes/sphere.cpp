@@ -22,6 +22,13 @@ Sphere::Sphere(const Transform &renderFromObject, bool reverseOrientation, float
     coneSampling_ = similarity && zMin_ <= -radius_ && zMax_ >= radius_ && phiMax_ >= 2 * Pi;
     centerRender_ = renderFromObject.ApplyPoint(Point3f(0, 0, 0));
     radiusRender_ = radius_ * s;
+    if (coneSampling_) {
+        // The cone samples' normals, without the surface frame: the general path's orientation
+        // (reverse orientation, handedness) taken once, at a point where it is well defined.
+        SurfaceInteraction si;
+        SurfaceAt(Point3f(radius_, 0, 0), &si);
+        normalSign_ = Dot(Vector3f(si.n), renderFromObject.ApplyPoint(Point3f(radius_, 0, 0)) - centerRender_) < 0 ? -1.f : 1.f;
+    }
 }
 
 bool Sphere::SubtendedCone(const Point3f &ref, float *cosThetaMax, float *sin2ThetaMax) const {
@@ -54,10 +61,10 @@ std::optional<ShapeSample> Sphere::SampleSeenFrom(const Point3f &ref, float u0, 
     Frame frame = Frame::FromZ(Normalize(centerRender_ - ref));
     Vector3f w = frame.FromLocal(SphericalDirection(sinAlpha, cosAlpha, 2 * Pi * u.y));
     Point3f p = centerRender_ - w * radiusRender_;
-    SurfaceInteraction si;
-    SurfaceAt(objectFromRender_.ApplyPoint(p), &si);
+    // Only the point, its normal and uv: SurfaceAt's whole frame (dp/du, dp/dv, dn/du, dn/dv,
+    // transformed) was a quarter of the sampling's cost.
     float pdf = 1 / (2 * Pi * OneMinusCos(cosThetaMax, sin2ThetaMax));
-    return ShapeSample{p, si.n, si.uv, pdf};
+    return ShapeSample{p, Normal3f(-w * normalSign_), UvAt(objectFromRender_.ApplyPoint(p)), pdf};
 }
 
 float Sphere::PdfSeenFrom(const Point3f &ref, const Vector3f &wi, const Point3f &pHit, const Normal3f &nHit) const {
@@ -85,13 +92,18 @@ bool Sphere::IntersectObject(const double o[3], const double d[3], double tMin, 
     return false;
 }
 
+Point2f Sphere::UvAt(Point3f pHit) const {
+    pHit *= radius_ / Length(pHit);
+    if (pHit.x == 0 && pHit.y == 0) pHit.x = 1e-5f * radius_;
+    const float theta = SafeACos(std::clamp(pHit.z / radius_, -1.f, 1.f));
+    return {PhiOf(pHit.x, pHit.y) / phiMax_, (theta - thetaZMin_) / (thetaZMax_ - thetaZMin_)};
+}
+
 void Sphere::SurfaceAt(Point3f pHit, SurfaceInteraction *si) const {
     pHit *= radius_ / Length(pHit);
     if (pHit.x == 0 && pHit.y == 0) pHit.x = 1e-5f * radius_;
-    float phi = PhiOf(pHit.x, pHit.y);
+    const Point2f uv = UvAt(pHit);
     float cosTheta = std::clamp(pHit.z / radius_, -1.f, 1.f);
-    float theta = SafeACos(cosTheta);
-    float u = phi / phiMax_, v = (theta - thetaZMin_) / (thetaZMax_ - thetaZMin_);
     float zRadius = std::sqrt(Sqr(pHit.x) + Sqr(pHit.y));
     float cosPhi = pHit.x / zRadius, sinPhi = pHit.y / zRadius;
     float sinTheta = SafeSqrt(1 - Sqr(cosTheta));
@@ -99,7 +111,7 @@ void Sphere::SurfaceAt(Point3f pHit, SurfaceInteraction *si) const {
     Vector3f dpdv = Vector3f(pHit.z * cosPhi, pHit.z * sinPhi, -radius_ * sinTheta) * (thetaZMax_ - thetaZMin_);
     // n = p / r, so the normal changes along the surface as p does (Weingarten, for a sphere).
     ToRender(pHit, Normalize(Cross(dpdu, dpdv)), dpdu, dpdv, Normal3f(dpdu / radius_), Normal3f(dpdv / radius_),
-             Point2f(u, v), si);
+             uv, si);
 }
 
 float Sphere::Area() const { return phiMax_ * radius_ * (zMax_ - zMin_) * AreaScale(); }

@@ -23,11 +23,14 @@ class Sphere final : public Quadric {
     // The cone from ref that the sphere subtends, when it is a whole sphere under a similarity
     // transform and ref lies outside: cos of its half-angle and sin^2; false otherwise.
     bool SubtendedCone(const Point3f &ref, float *cosThetaMax, float *sin2ThetaMax) const;
+    // (u, v) of an object-space point on the sphere.
+    Point2f UvAt(Point3f pObj) const;
 
     float radius_, zMin_, zMax_, thetaZMin_, thetaZMax_, phiMax_;
     bool coneSampling_ = false;  // whole sphere, similarity transform
     Point3f centerRender_;
     float radiusRender_ = 0;
+    float normalSign_ = 1;  // SurfaceAt's normal is normalSign_ (p - centre) / radius in render space
 };
 
 }  // namespace bendrt
