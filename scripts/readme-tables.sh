@@ -5,10 +5,19 @@
 # cortex_identity_test.cpp, cortex_operators_test.cpp), which then check that the README matches. Also writes
 # docs/images/brick-truth.png (the photograph's constructed mask, to check by eye). Needs a
 # built tree (scripts/build.sh); takes a few minutes.
+#
+# --bench: instead, the measured-BTF figures (timings, memory): runs the benchmarks that
+# bench/btf_figures.py reads (a few minutes; on a quiet machine) and splices its table.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
+if [ "${1:-}" = "--bench" ]; then
+  filter="^($(/usr/bin/python3 "$ROOT/bench/btf_figures.py" --benchmarks | sed 's|/.*||' | sort -u | paste -sd'|'))(/|$)"
+  "$ROOT/build/bendrt_bench" --benchmark_filter="$filter" --benchmark_out="$tmp/bench.json" --benchmark_out_format=json
+  /usr/bin/python3 "$ROOT/bench/btf_figures.py" "$tmp/bench.json" "$ROOT/README.md"
+  exit 0
+fi
 # The cases fail their README check while the README is out of date: that is what this fixes.
 BENDRT_README_TABLE_DIR="$tmp" "$ROOT/build/bendrt_tests" --gtest_filter='*StrokeMaskEvaluation.*:*PatternSourceEvaluation.*:*StrokeMaskBtf.*:CortexIdentity.*:CortexOperators.*:CortexSpotlight.*' \
   >"$tmp/log" 2>&1 || true

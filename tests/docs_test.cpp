@@ -3,7 +3,10 @@
 // (scripts/update-docs.sh), so docs cannot drift.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <set>
+#include <unistd.h>
 #include <sstream>
 
 #include "materials/material_registry.h"
@@ -94,6 +97,45 @@ TEST(Docs, HelpTopicsPrintTheRegistries) {
     // Operator lists in --help come from the table too.
     for (const char *cmd : {"edit --help", "btf edit --help"})
         EXPECT_NE(test::RunBendrt(cmd).out.find("operator: " + EditOperatorRegistry().NameList()), std::string::npos) << cmd;
+}
+
+}  // namespace
+}  // namespace bendrt
+
+namespace bendrt {
+namespace {
+
+std::vector<std::string> Lines(const std::string &text) {
+    std::vector<std::string> v;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);)
+        if (!l.empty()) v.push_back(l);
+    return v;
+}
+
+// The measured-BTF table is timings, which no test may assert; but its generator
+// (bench/btf_figures.py) must read benchmarks that exist, and the README's rows must be its rows,
+// so that renaming a benchmark or hand-editing the table shows here.
+TEST(Docs, BtfFiguresComeFromBenchmarksThatExist) {
+    const std::string bench = (std::filesystem::path(BENDRT_BINARY).parent_path() / "bendrt_bench").string();
+    if (access(bench.c_str(), X_OK) != 0) GTEST_SKIP() << "no " << bench << " in this tree";
+    auto listed = test::RunCommand(bench + " --benchmark_list_tests");
+    ASSERT_EQ(listed.exitCode, 0) << listed.err;
+    const std::vector<std::string> existing = Lines(listed.out);
+    const std::string script = "/usr/bin/python3 " + std::string(BENDRT_SOURCE_DIR) + "/bench/btf_figures.py";
+    auto used = test::RunCommand(script + " --benchmarks");
+    ASSERT_EQ(used.exitCode, 0) << used.err;
+    ASSERT_FALSE(Lines(used.out).empty());
+    for (const std::string &name : Lines(used.out))
+        EXPECT_NE(std::find(existing.begin(), existing.end(), name), existing.end())
+            << "bench/btf_figures.py reads " << name << ", which bendrt_bench does not have";
+    auto labels = test::RunCommand(script + " --labels");
+    ASSERT_EQ(labels.exitCode, 0) << labels.err;
+    std::vector<std::string> readme;  // the first cells, the header's left out
+    const auto table = test::ReadmeTable("btf-figures");
+    for (size_t i = 1; i < table.size(); ++i)
+        if (!table[i].empty()) readme.push_back(table[i][0]);
+    EXPECT_EQ(readme, Lines(labels.out)) << "README.md's btf-figures rows: run scripts/readme-tables.sh --bench";
 }
 
 }  // namespace

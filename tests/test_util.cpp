@@ -137,10 +137,10 @@ RenderedImage RenderSceneFile(const std::string &path, int threads, int spp, boo
     return Render(ParseSceneFile(path), threads, spp, rgbBasis);
 }
 
-CommandResult RunBendrt(const std::string &args) {
+CommandResult RunCommand(const std::string &command) {
     std::string dir = TempDir("cli-run");
     std::string out = dir + "/stdout", err = dir + "/stderr";
-    std::string cmd = std::string("'") + BENDRT_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
+    std::string cmd = command + " >'" + out + "' 2>'" + err + "' </dev/null";
     int status = std::system(cmd.c_str());
     CommandResult r;
     if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
@@ -150,6 +150,8 @@ CommandResult RunBendrt(const std::string &args) {
     r.err = ReadFile(err);
     return r;
 }
+
+CommandResult RunBendrt(const std::string &args) { return RunCommand(std::string("'") + BENDRT_BINARY + "' " + args); }
 
 std::vector<std::vector<std::string>> ReadmeTable(const std::string &name) {
     std::ifstream in(std::string(BENDRT_SOURCE_DIR) + "/README.md");

@@ -68,6 +68,8 @@ struct CommandResult {
     int exitCode;      // the process's exit status, or 128 + signal
     std::string out, err;
 };
+// Runs a shell command line, its output captured.
+CommandResult RunCommand(const std::string &command);
 // Runs the bendrt binary with the given shell-quoted argument string.
 CommandResult RunBendrt(const std::string &args);
 
