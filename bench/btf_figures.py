@@ -81,7 +81,12 @@ def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     out = json.load(open(sys.argv[1]))
+    # With --benchmark_repetitions, each benchmark's median (run_name is then the plain name);
+    # else its one run. A single run of a process-level timing varies by ~10%.
     results = {b["name"]: b for b in out["benchmarks"] if b.get("run_type", "iteration") == "iteration"}
+    for b in out["benchmarks"]:
+        if b.get("run_type") == "aggregate" and b.get("aggregate_name") == "median":
+            results[b["run_name"]] = b
     ctx = out.get("context", {})
     table = rows(results)
     table.insert(0, f"Measured {ctx.get('date', '?')[:10]} on {ctx.get('num_cpus', '?')} CPUs "

@@ -7,14 +7,16 @@
 # built tree (scripts/build.sh); takes a few minutes.
 #
 # --bench: instead, the measured-BTF figures (timings, memory): runs the benchmarks that
-# bench/btf_figures.py reads (a few minutes; on a quiet machine) and splices its table.
+# bench/btf_figures.py reads, three times each (a minute; on a quiet machine), and splices the
+# medians' table.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 if [ "${1:-}" = "--bench" ]; then
   filter="^($(/usr/bin/python3 "$ROOT/bench/btf_figures.py" --benchmarks | sed 's|/.*||' | sort -u | paste -sd'|'))(/|$)"
-  "$ROOT/build/bendrt_bench" --benchmark_filter="$filter" --benchmark_out="$tmp/bench.json" --benchmark_out_format=json
+  "$ROOT/build/bendrt_bench" --benchmark_filter="$filter" --benchmark_repetitions=3 \
+    --benchmark_out="$tmp/bench.json" --benchmark_out_format=json
   /usr/bin/python3 "$ROOT/bench/btf_figures.py" "$tmp/bench.json" "$ROOT/README.md"
   exit 0
 fi
