@@ -98,7 +98,7 @@ class SampledWavelengths {
         if (lambda < kLambdaMin || lambda > kLambdaMax) return 0;
         return 0.0039398042f / Sqr(std::cosh(0.0072f * (lambda - 538)));
     }
-    static float SampleVisible(float u) { return 538 - 138.888889f * std::atanh(0.85691062f - 1.82750197f * u); }
+    static float SampleVisible(float u) { return VisibleAt(VisibleCdfArgument(u)); }
     // The hero wavelength from u and three more from u + k/4 (mod 1).
     static SampledWavelengths SampleVisibleHero(float u) {
         SampledWavelengths w;
@@ -108,7 +108,7 @@ class SampledWavelengths {
             // SampleVisible inverts the CDF at x; as 0.0072 * 138.888889 = 1, the density there is
             // 0.0039398042 / cosh^2(atanh x) = 0.0039398042 (1 - x^2), without the cosh (which
             // took 3% of a simple scene's time).
-            const float x = 0.85691062f - 1.82750197f * up, lambda = 538 - 138.888889f * std::atanh(x);
+            const float x = VisibleCdfArgument(up), lambda = VisibleAt(x);
             w.lambda_[size_t(i)] = lambda;
             w.pdf_[size_t(i)] = lambda < kLambdaMin || lambda > kLambdaMax ? 0 : 0.0039398042f * (1 - x * x);
         }
@@ -150,6 +150,10 @@ class SampledWavelengths {
 
   private:
     static float Sqr(float x) { return x * x; }
+    // SampleVisible(u) = VisibleAt(VisibleCdfArgument(u)): pbrt-v4's inverted CDF, in two steps
+    // so that SampleVisibleHero keeps x for the density.
+    static float VisibleCdfArgument(float u) { return 0.85691062f - 1.82750197f * u; }
+    static float VisibleAt(float x) { return 538 - 138.888889f * std::atanh(x); }
     std::array<float, kSpectrumSamples> lambda_{}, pdf_{};
 };
 

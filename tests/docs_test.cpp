@@ -6,8 +6,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <set>
-#include <unistd.h>
 #include <sstream>
+
+#include <unistd.h>
 
 #include "materials/material_registry.h"
 #include "materials/textures/texture_registry.h"
@@ -98,12 +99,6 @@ TEST(Docs, HelpTopicsPrintTheRegistries) {
     for (const char *cmd : {"edit --help", "btf edit --help"})
         EXPECT_NE(test::RunBendrt(cmd).out.find("operator: " + EditOperatorRegistry().NameList()), std::string::npos) << cmd;
 }
-
-}  // namespace
-}  // namespace bendrt
-
-namespace bendrt {
-namespace {
 
 std::vector<std::string> Lines(const std::string &text) {
     std::vector<std::string> v;

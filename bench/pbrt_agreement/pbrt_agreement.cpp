@@ -24,7 +24,7 @@
 // crown's gems) that difference counts as bendrt's noise. --markdown then prints both ratios.
 //
 // At 16 spp a block error is partly noise: pbrt-v4's own two-seed average misses its reference
-// by ~1.5% median on the crown. With --reference-spp, both renderers' two-seed averages are
+// by 2.0% median on the crown at 16 spp. With --reference-spp, both renderers' two-seed averages are
 // also compared with the reference (block error median / mean): where bendrt's figure is near
 // pbrt-v4's, what is left of the block error is the noise of 2 x spp samples, not a difference.
 #include <algorithm>

@@ -64,7 +64,7 @@ std::optional<ShapeSample> Sphere::SampleSeenFrom(const Point3f &ref, float u0, 
     // Only the point, its normal and uv: SurfaceAt's whole frame (dp/du, dp/dv, dn/du, dn/dv,
     // transformed) was a quarter of the sampling's cost.
     float pdf = 1 / (2 * Pi * OneMinusCos(cosThetaMax, sin2ThetaMax));
-    return ShapeSample{p, Normal3f(-w * normalSign_), UvAt(objectFromRender_.ApplyPoint(p)), pdf};
+    return ShapeSample{p, Normal3f(-w * normalSign_), UvAt(OnSphere(objectFromRender_.ApplyPoint(p))), pdf};
 }
 
 float Sphere::PdfSeenFrom(const Point3f &ref, const Vector3f &wi, const Point3f &pHit, const Normal3f &nHit) const {
@@ -92,16 +92,19 @@ bool Sphere::IntersectObject(const double o[3], const double d[3], double tMin, 
     return false;
 }
 
-Point2f Sphere::UvAt(Point3f pHit) const {
-    pHit *= radius_ / Length(pHit);
-    if (pHit.x == 0 && pHit.y == 0) pHit.x = 1e-5f * radius_;
-    const float theta = SafeACos(std::clamp(pHit.z / radius_, -1.f, 1.f));
-    return {PhiOf(pHit.x, pHit.y) / phiMax_, (theta - thetaZMin_) / (thetaZMax_ - thetaZMin_)};
+Point3f Sphere::OnSphere(Point3f p) const {
+    p *= radius_ / Length(p);
+    if (p.x == 0 && p.y == 0) p.x = 1e-5f * radius_;  // off the pole, so phi and dp/du are defined
+    return p;
+}
+
+Point2f Sphere::UvAt(const Point3f &p) const {
+    const float theta = SafeACos(std::clamp(p.z / radius_, -1.f, 1.f));
+    return {PhiOf(p.x, p.y) / phiMax_, (theta - thetaZMin_) / (thetaZMax_ - thetaZMin_)};
 }
 
 void Sphere::SurfaceAt(Point3f pHit, SurfaceInteraction *si) const {
-    pHit *= radius_ / Length(pHit);
-    if (pHit.x == 0 && pHit.y == 0) pHit.x = 1e-5f * radius_;
+    pHit = OnSphere(pHit);
     const Point2f uv = UvAt(pHit);
     float cosTheta = std::clamp(pHit.z / radius_, -1.f, 1.f);
     float zRadius = std::sqrt(Sqr(pHit.x) + Sqr(pHit.y));
