@@ -80,17 +80,35 @@ float RGBIlluminantSpectrum::MaxValue() const {
     return m;
 }
 
+namespace {
+// LiftRGB in the RGB basis: the basis' primaries are linear sRGB's.
+SampledSpectrum LiftToRGBBasis(const RGB &rgb, SpectrumKind kind, const RGBColorSpace &cs) {
+    const RGBColorSpace &srgb = RGBColorSpace::SRGB();
+    if (kind != SpectrumKind::Albedo) return FromRGB(cs.Convert(rgb, srgb));
+    const RGB clamped(std::clamp(rgb.r, 0.f, 1.f), std::clamp(rgb.g, 0.f, 1.f), std::clamp(rgb.b, 0.f, 1.f));
+    return FromRGB(cs.Convert(clamped, srgb));
+}
+}  // namespace
+
 SampledSpectrum LiftRGB(const RGB &rgb, SpectrumKind kind, const SampledWavelengths &lambda, const RGBColorSpace &cs) {
-    if (lambda.IsRGB()) {
-        const RGBColorSpace &srgb = RGBColorSpace::SRGB();
-        if (kind != SpectrumKind::Albedo) return FromRGB(cs.Convert(rgb, srgb));
-        const RGB clamped(std::clamp(rgb.r, 0.f, 1.f), std::clamp(rgb.g, 0.f, 1.f), std::clamp(rgb.b, 0.f, 1.f));
-        return FromRGB(cs.Convert(clamped, srgb));
-    }
+    if (lambda.IsRGB()) return LiftToRGBBasis(rgb, kind, cs);
     switch (kind) {
     case SpectrumKind::Albedo: return RGBAlbedoSpectrum(cs, rgb).Sample(lambda);
     case SpectrumKind::Unbounded: return RGBUnboundedSpectrum(cs, rgb).Sample(lambda);
     case SpectrumKind::Illuminant: return RGBIlluminantSpectrum(cs, rgb).Sample(lambda);
+    }
+    return SampledSpectrum(0.f);
+}
+
+LiftedRGB::LiftedRGB(const RGB &rgb, const RGBColorSpace &cs)
+    : rgb_(rgb), cs_(&cs), albedo_(cs, rgb), unbounded_(cs, rgb), illuminant_(cs, rgb) {}
+
+SampledSpectrum LiftedRGB::Sample(SpectrumKind kind, const SampledWavelengths &lambda) const {
+    if (lambda.IsRGB()) return LiftToRGBBasis(rgb_, kind, *cs_);
+    switch (kind) {
+    case SpectrumKind::Albedo: return albedo_.Sample(lambda);
+    case SpectrumKind::Unbounded: return unbounded_.Sample(lambda);
+    case SpectrumKind::Illuminant: return illuminant_.Sample(lambda);
     }
     return SampledSpectrum(0.f);
 }

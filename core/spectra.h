@@ -115,6 +115,22 @@ enum class SpectrumKind { Albedo, Unbounded, Illuminant };
 SampledSpectrum LiftRGB(const RGB &rgb, SpectrumKind kind, const SampledWavelengths &lambda,
                         const RGBColorSpace &cs = RGBColorSpace::SRGB());
 
+// LiftRGB of one fixed colour, its three sigmoid polynomials looked up once: a constant
+// texture's reflectance is lifted at every hit, and the table lookup was 3% of a render.
+class LiftedRGB {
+  public:
+    LiftedRGB(const RGB &rgb, const RGBColorSpace &cs);
+    // The same values as LiftRGB(rgb, kind, lambda, cs).
+    SampledSpectrum Sample(SpectrumKind kind, const SampledWavelengths &lambda) const;
+
+  private:
+    RGB rgb_;
+    const RGBColorSpace *cs_;
+    RGBAlbedoSpectrum albedo_;
+    RGBUnboundedSpectrum unbounded_;
+    RGBIlluminantSpectrum illuminant_;
+};
+
 // A spectrum given in the scene file (named, blackbody, wavelength-value pairs) together with
 // its RGB, which the RGB basis uses.
 struct SpectralValue {

@@ -153,10 +153,10 @@ TEST(SphereLight, ConeSamplingSeesOnlyTheNearSideWithAnalyticVariance) {
     EXPECT_NEAR(Length(inside->p - Point3f(0, 0, 4)), 1.f, 1e-4f);
 }
 
-// Cone samples carry only the point, normal and uv; they must be what the general path (the
+// Cone samples carry only the point and normal; they must be what the general path (the
 // surface frame at a ray's hit) gives there, under every orientation: reversed, mirrored by
 // a handedness-swapping scale, both.
-TEST(SphereLight, ConeSamplesHaveTheSurfaceNormalAndUvOfARayHit) {
+TEST(SphereLight, ConeSamplesHaveTheSurfaceNormalOfARayHit) {
     const Transform base = Translate(Vector3f(1, -2, 6)) * Rotate(30, Vector3f(1, 1, 0));
     for (bool reverse : {false, true})
         for (float mirror : {1.f, -1.f}) {
@@ -171,8 +171,6 @@ TEST(SphereLight, ConeSamplesHaveTheSurfaceNormalAndUvOfARayHit) {
                 SurfaceInteraction si = sphere.Interaction(ray, 1, 0, 0, 0);
                 ASSERT_NEAR(Distance(si.p, ss->p), 0.f, 1e-4f);
                 ASSERT_GT(Dot(Vector3f(si.n), Vector3f(ss->n)), 0.9999f) << "reverse " << reverse << " mirror " << mirror;
-                ASSERT_NEAR(si.uv.x, ss->uv.x, 1e-4f);
-                ASSERT_NEAR(si.uv.y, ss->uv.y, 1e-4f);
             }
         }
 }

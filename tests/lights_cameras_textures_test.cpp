@@ -100,8 +100,8 @@ TEST(Lights, AreaLightPdfAgreesWithItsSamples) {
     }
     DiffuseAreaLight back(&quad, SpectralValue{nullptr, RGB(1.f)}, false);
     const SampledWavelengths rgb = SampledWavelengths::RGB();
-    EXPECT_TRUE(back.L(Point3f(), Normal3f(0, 0, -1), {}, Vector3f(0, 0, 1), rgb).IsBlack());
-    EXPECT_FALSE(back.L(Point3f(), Normal3f(0, 0, -1), {}, Vector3f(0, 0, -1), rgb).IsBlack());
+    EXPECT_TRUE(back.L(Point3f(), Normal3f(0, 0, -1), Vector3f(0, 0, 1), rgb).IsBlack());
+    EXPECT_FALSE(back.L(Point3f(), Normal3f(0, 0, -1), Vector3f(0, 0, -1), rgb).IsBlack());
 }
 
 TEST(Cameras, FovSpansTheShorterAxisAndWorldXIsImageRight) {

@@ -149,6 +149,35 @@ TEST(Distributions, PiecewiseConstant1DSamplesItsFunction) {
     EXPECT_GT(test::GammaQ(dof / 2.0, chsq / 2.0), 1e-3);
 }
 
+// The inversion against one done in double precision here, at every table size from 1 to 70
+// (the bisection's odd and even halvings) with zero cells among the others: the sample is
+// the inverse CDF at u, so it rises with u and never lands in a zero cell.
+TEST(Distributions, PiecewiseConstant1DInvertsItsCdfAtEverySize) {
+    RNG rng(3);
+    for (int n = 1; n <= 70; ++n) {
+        std::vector<float> f(static_cast<size_t>(n));
+        for (float &v : f) v = rng.Uniform() < 0.3f ? 0.f : rng.Uniform();
+        f[size_t(rng.Uniform() * n)] = 1;
+        std::vector<double> cdf(size_t(n) + 1, 0.0);
+        for (int i = 0; i < n; ++i) cdf[size_t(i) + 1] = cdf[size_t(i)] + f[size_t(i)];
+        PiecewiseConstant1D d(f);
+        float last = 0;
+        for (int k = 0; k <= 4096; ++k) {
+            const float u = std::min(k / 4096.f, OneMinusEpsilon);
+            int off;
+            const float x = d.Sample(u, nullptr, &off);
+            ASSERT_GT(f[size_t(off)], 0) << "n " << n << " u " << u;
+            ASSERT_GE(x, last) << "n " << n << " u " << u;
+            last = x;
+            const double target = u * cdf[size_t(n)];
+            int cell = 0;
+            while (cell < n - 1 && (cdf[size_t(cell) + 1] <= target || f[size_t(cell)] == 0)) ++cell;
+            const double want = (cell + (target - cdf[size_t(cell)]) / f[size_t(cell)]) / n;
+            ASSERT_NEAR(x, want, 2e-5) << "n " << n << " u " << u;
+        }
+    }
+}
+
 TEST(Distributions, PiecewiseConstant2DMatchesHistogramAndIntegratesToOne) {
     const int nu = 12, nv = 7;
     std::vector<float> f(nu * nv);

@@ -114,6 +114,27 @@ TEST(RGBToSpectrum, IlluminantsAndUnboundedValuesKeepTheirRGB) {
     }
 }
 
+// A constant texture lifts its colour once (LiftedRGB); every kind, colour space and basis
+// must give what the per-evaluation LiftRGB gives, greys, out-of-gamut and unbounded values too.
+TEST(RGBToSpectrum, ALiftedColourIsLiftRGBOfIt) {
+    RNG rng(7);
+    std::vector<RGB> colours{RGB(0.f), RGB(0.5f), RGB(1.f), RGB(2000.f), RGB(0.4f, 0.2f, 0.2f), RGB(5, 2, 1),
+                             RGB(-0.1f, 0.3f, 1.2f)};
+    for (int i = 0; i < 20; ++i)
+        colours.push_back(RGB(3 * rng.Uniform(), rng.Uniform(), rng.Uniform()));
+    for (const RGBColorSpace *cs : RGBColorSpace::All())
+        for (const RGB &c : colours) {
+            const LiftedRGB lifted(c, *cs);
+            for (SpectrumKind kind : {SpectrumKind::Albedo, SpectrumKind::Unbounded, SpectrumKind::Illuminant})
+                for (const SampledWavelengths &lambda :
+                     {SampledWavelengths::SampleVisibleHero(rng.Uniform()), SampledWavelengths::RGB()}) {
+                    const SampledSpectrum want = LiftRGB(c, kind, lambda, *cs), got = lifted.Sample(kind, lambda);
+                    for (int k = 0; k < kSpectrumSamples; ++k)
+                        ASSERT_EQ(got[k], want[k]) << cs->Name() << " kind " << int(kind) << " sample " << k;
+                }
+        }
+}
+
 TEST(Blackbody, PeakIsOneAndColourIsOnPlancksLocus) {
     BlackbodySpectrum b(6500);
     float peak = 0;

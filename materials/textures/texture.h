@@ -97,25 +97,26 @@ std::shared_ptr<const Texture> GetFloatTexture(const ParameterDictionary &params
 
 class ConstantTexture final : public Texture {
   public:
-    explicit ConstantTexture(const RGB &value) : value_(value), source_(value) {}
+    explicit ConstantTexture(const RGB &value) : ConstantTexture(value, RGBColorSpace::SRGB()) {}
     // An RGB of colour space `cs` (the scene's ColorSpace): Evaluate gives it in linear sRGB, the
     // spectrum is lifted by cs's table.
     ConstantTexture(const RGB &value, const RGBColorSpace &cs)
-        : value_(cs.Convert(value, RGBColorSpace::SRGB())), source_(value), cs_(&cs) {}
+        : value_(cs.Convert(value, RGBColorSpace::SRGB())), lifted_(value, cs) {}
     // A spectrum from the scene file (named, blackbody, pairs); `value` is its RGB.
-    explicit ConstantTexture(const SpectralValue &value) : value_(value.rgb), source_(value.rgb), spectrum_(value.spectrum) {}
+    explicit ConstantTexture(const SpectralValue &value)
+        : value_(value.rgb), lifted_(value.rgb, RGBColorSpace::SRGB()), spectrum_(value.spectrum) {}
     RGB Evaluate(const TextureEvalContext &) const override { return value_; }
     SampledSpectrum EvaluateSpectrum(const TextureEvalContext &ctx, SpectrumKind kind,
                                      const SampledWavelengths &lambda) const override {
         if (spectrum_ && !lambda.IsRGB()) return spectrum_->Sample(lambda);
-        return LiftRGB(source_, kind, lambda, *cs_);
+        return lifted_.Sample(kind, lambda);
     }
     std::string ToString() const override;
     static std::shared_ptr<Texture> Create(const TextureCreateContext &ctx);
 
   private:
-    RGB value_, source_;  // linear sRGB; as given, in cs_
-    const RGBColorSpace *cs_ = &RGBColorSpace::SRGB();
+    RGB value_;  // linear sRGB
+    LiftedRGB lifted_;
     std::shared_ptr<const Spectrum> spectrum_;
 };
 

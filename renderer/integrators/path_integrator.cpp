@@ -62,7 +62,7 @@ SampledSpectrum PathLi(const RenderScene &scene, Ray ray, SampledWavelengths &la
             break;
         }
         if (si->areaLight) {
-            SampledSpectrum Le = si->areaLight->L(si->p, si->n, si->uv, si->wo, lambda);
+            SampledSpectrum Le = si->areaLight->L(si->p, si->n, si->wo, lambda);
             if (!Le.IsBlack()) {
                 if (depth == 0 || specularBounce) {
                     L += beta * Le;

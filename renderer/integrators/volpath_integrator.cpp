@@ -292,7 +292,7 @@ SampledSpectrum VolPathLi(const RenderScene &scene, Ray ray, SampledWavelengths 
             break;
         }
         if (si->areaLight) {
-            SampledSpectrum Le = si->areaLight->L(si->p, si->n, si->uv, si->wo, lambda);
+            SampledSpectrum Le = si->areaLight->L(si->p, si->n, si->wo, lambda);
             if (!Le.IsBlack()) {
                 if (depth == 0 || specularBounce) {
                     L += beta * Le / ch.Average(r_u);

@@ -9,7 +9,7 @@ std::optional<LightLiSample> DiffuseAreaLight::SampleLi(const LightSampleContext
     std::optional<ShapeSample> ss = shape_->SampleSeenFrom(ctx.p, u0, u);
     if (!ss) return std::nullopt;
     Vector3f wi = Normalize(ss->p - ctx.p);
-    SampledSpectrum Le = L(ss->p, ss->n, ss->uv, -wi, ctx.lambda);
+    SampledSpectrum Le = L(ss->p, ss->n, -wi, ctx.lambda);
     if (Le.IsBlack()) return std::nullopt;
     return LightLiSample{Le, wi, ss->pdf, ss->p, ss->n};
 }

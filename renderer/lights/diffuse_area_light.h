@@ -13,7 +13,7 @@ class DiffuseAreaLight final : public Light {
     std::optional<LightLiSample> SampleLi(const LightSampleContext &ctx, const Point2f &u, float u0) const override;
     float PDF_Li(const LightSampleContext &ctx, const Vector3f &wi, const Point3f &pOnLight,
                  const Normal3f &nOnLight) const override;
-    SampledSpectrum L(const Point3f &p, const Normal3f &n, const Point2f &uv, const Vector3f &w,
+    SampledSpectrum L(const Point3f &p, const Normal3f &n, const Vector3f &w,
                       const SampledWavelengths &lambda) const override {
         if (!twoSided_ && Dot(n, w) < 0) return SampledSpectrum(0.f);
         return L_.At(lambda);

@@ -50,8 +50,9 @@ class Light {
     // and `nOnLight` are where the ray along wi hit the light.
     virtual float PDF_Li(const LightSampleContext &ctx, const Vector3f &wi, const Point3f &pOnLight,
                          const Normal3f &nOnLight) const = 0;
-    // Emitted radiance of an area light at a surface point towards w.
-    virtual SampledSpectrum L(const Point3f &p, const Normal3f &n, const Point2f &uv, const Vector3f &w,
+    // Emitted radiance of an area light at a surface point towards w. (No emission texture
+    // reads uv yet; light samples carry none.)
+    virtual SampledSpectrum L(const Point3f &p, const Normal3f &n, const Vector3f &w,
                               const SampledWavelengths &lambda) const {
         return SampledSpectrum(0.f);
     }

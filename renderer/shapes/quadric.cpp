@@ -118,7 +118,7 @@ float Quadric::AreaScale() const {
 ShapeSample Quadric::SampleArea(float, const Point2f &u) const {
     SurfaceInteraction si;
     SurfaceAt(AreaSamplePoint(u), &si);
-    return ShapeSample{si.p, si.n, si.uv, 1 / Area()};
+    return ShapeSample{si.p, si.n, 1 / Area()};
 }
 
 DirectionCone Quadric::NormalBounds() const {

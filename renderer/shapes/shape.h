@@ -16,7 +16,6 @@ namespace bendrt {
 struct ShapeSample {
     Point3f p;
     Normal3f n;  // oriented like SurfaceInteraction::n
-    Point2f uv;
     float pdf;   // per unit area (SampleArea) or per unit solid angle at the reference point (SampleSeenFrom)
 };
 

@@ -61,10 +61,10 @@ std::optional<ShapeSample> Sphere::SampleSeenFrom(const Point3f &ref, float u0, 
     Frame frame = Frame::FromZ(Normalize(centerRender_ - ref));
     Vector3f w = frame.FromLocal(SphericalDirection(sinAlpha, cosAlpha, 2 * Pi * u.y));
     Point3f p = centerRender_ - w * radiusRender_;
-    // Only the point, its normal and uv: SurfaceAt's whole frame (dp/du, dp/dv, dn/du, dn/dv,
+    // Only the point and its normal: SurfaceAt's whole frame (dp/du, dp/dv, dn/du, dn/dv,
     // transformed) was a quarter of the sampling's cost.
     float pdf = 1 / (2 * Pi * OneMinusCos(cosThetaMax, sin2ThetaMax));
-    return ShapeSample{p, Normal3f(-w * normalSign_), UvAt(OnSphere(objectFromRender_.ApplyPoint(p))), pdf};
+    return ShapeSample{p, Normal3f(-w * normalSign_), pdf};
 }
 
 float Sphere::PdfSeenFrom(const Point3f &ref, const Vector3f &wi, const Point3f &pHit, const Normal3f &nHit) const {

@@ -150,8 +150,7 @@ ShapeSample TriangleMesh::SampleArea(float u0, const Point2f &u) const {
     float b[3];
     SampleUniformTriangle(u, b);
     Point3f p = p_[indices_[3 * tri]] * b[0] + p_[indices_[3 * tri + 1]] * b[1] + p_[indices_[3 * tri + 2]] * b[2];
-    return ShapeSample{p, OrientedNormal(tri, b[0], b[1], b[2], nullptr), UV(tri, b[0], b[1], b[2]),
-                       area_ > 0 ? 1 / area_ : 0.f};
+    return ShapeSample{p, OrientedNormal(tri, b[0], b[1], b[2], nullptr), area_ > 0 ? 1 / area_ : 0.f};
 }
 
 Bounds3f TriangleMesh::Bounds() const {
