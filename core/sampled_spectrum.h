@@ -153,7 +153,10 @@ class SampledWavelengths {
     // SampleVisible(u) = VisibleAt(VisibleCdfArgument(u)): pbrt-v4's inverted CDF, in two steps
     // so that SampleVisibleHero keeps x for the density.
     static float VisibleCdfArgument(float u) { return 0.85691062f - 1.82750197f * u; }
-    static float VisibleAt(float x) { return 538 - 138.888889f * std::atanh(x); }
+    // atanh x as log((1 + x) / (1 - x)) / 2: glibc's atanhf goes through log1pf at three times
+    // logf's cost, four times per camera sample. x lies in [-0.971, 0.857], where neither
+    // quotient term cancels.
+    static float VisibleAt(float x) { return 538 - 69.4444444f * std::log((1 + x) / (1 - x)); }
     std::array<float, kSpectrumSamples> lambda_{}, pdf_{};
 };
 

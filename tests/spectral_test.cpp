@@ -161,6 +161,12 @@ TEST(SampledWavelengths, TheVisibleDensityIsADensityAndItsInverseCdf) {
         for (double x = 360; x < l; x += 0.01) cdf += SampledWavelengths::VisiblePdf(float(x + 0.005)) * 0.01;
         EXPECT_NEAR(cdf, u, 3e-3) << u;
     }
+    // pbrt-v4's closed form in double precision, over the whole of [0, 1).
+    for (int k = 0; k < 1000; ++k) {
+        const double u = k / 1000.0;
+        const double want = 538 - 138.888889 * std::atanh(0.85691062 - 1.82750197 * u);
+        ASSERT_NEAR(SampledWavelengths::SampleVisible(float(u)), want, 2e-3) << u;
+    }
     SampledWavelengths w = SampledWavelengths::SampleVisibleHero(0.1f);
     for (int i = 0; i < kSpectrumSamples; ++i) {
         EXPECT_GE(w[i], 360.f);
