@@ -9,6 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# No code reads errno after a maths call; without it sqrt needs no library fallback and the
+# maths builtins inline (1.3% of a render).
+add_compile_options(-fno-math-errno)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -71,8 +71,8 @@ PiecewiseConstant2D::PiecewiseConstant2D(std::span<const float> f, int nu, int n
 Point2f PiecewiseConstant2D::Sample(Point2f u, float *pdf) const {
     float pdfs[2];
     int v;
-    float d1 = marginal_.Sample(u.y, &pdfs[1], &v);
-    float d0 = conditional_[v].Sample(u.x, &pdfs[0]);
+    float d1 = marginal_.Sample(u.y, pdf ? &pdfs[1] : nullptr, &v);
+    float d0 = conditional_[v].Sample(u.x, pdf ? &pdfs[0] : nullptr);
     if (pdf) *pdf = pdfs[0] * pdfs[1];
     return {d0, d1};
 }

@@ -37,8 +37,7 @@ void TabulatedFilter::Tabulate() {
 
 FilterSample TabulatedFilter::Sample(const Point2f &u) const {
     Vector2f r = Radius();
-    float pdf;
-    Point2f s = distrib_.Sample(u, &pdf);
+    Point2f s = distrib_.Sample(u);  // the density is not needed: the weight is the integral
     int x = std::clamp(int(s.x * nx_), 0, nx_ - 1), y = std::clamp(int(s.y * ny_), 0, ny_ - 1);
     float f = f_[size_t(y) * nx_ + x];
     // pdf is over [0,1)^2; the sign carries negative lobes, the magnitude is the integral.
