@@ -141,6 +141,33 @@ TEST(MIPMap, AFineCheckerboardRendersAsItsAverageNotAliased) {
     EXPECT_LT(std::sqrt(var / (r.width * r.height)), 0.02) << "pixels differ: the texture aliases";
 }
 
+// A scene without named textures skips the ray differentials and each hit's footprint
+// (RenderScene::ReadsPixelFootprints), because nothing can read them: its image must be the
+// same, bit for bit, as the same scene's with a named constant texture, which computes them.
+// (The checkerboard above is the case where they are read.)
+TEST(RayFootprint, SkippingUnreadFootprintsChangesNoPixel) {
+    const std::string rest = "Shape \"sphere\" \"float radius\" 1\n"
+                             "AttributeBegin Translate 0 -1 0 Material \"conductor\" \"float roughness\" 0.2\n"
+                             "Shape \"trianglemesh\" \"point3 P\" [-3 0 -3 3 0 -3 3 0 3 -3 0 3] "
+                             "\"integer indices\" [0 1 2 0 2 3] AttributeEnd\n";
+    test::CaptureDiagnostics quiet;
+    const auto inline_ = test::RenderSceneText(
+        test::SmallLitSceneHead() + "Material \"coateddiffuse\" \"rgb reflectance\" [0.6 0.3 0.2]\n" + rest, 2);
+    const auto named = test::RenderSceneText(test::SmallLitSceneHead() +
+                                                 "Texture \"c\" \"spectrum\" \"constant\" \"rgb value\" [0.6 0.3 0.2]\n"
+                                                 "Material \"coateddiffuse\" \"texture reflectance\" \"c\"\n" + rest,
+                                             2);
+    ASSERT_EQ(inline_.pixels.size(), named.pixels.size());
+    double sum = 0;
+    for (size_t i = 0; i < named.pixels.size(); ++i) {
+        sum += named.pixels[i].g;
+        ASSERT_EQ(inline_.pixels[i].r, named.pixels[i].r) << "pixel " << i;
+        ASSERT_EQ(inline_.pixels[i].g, named.pixels[i].g) << "pixel " << i;
+        ASSERT_EQ(inline_.pixels[i].b, named.pixels[i].b) << "pixel " << i;
+    }
+    EXPECT_GT(sum, 0);  // something was rendered
+}
+
 TEST(InfiniteLights, IncompletePdfLeavesTheDimSkyToBsdfSampling) {
     const SpectralValue white{nullptr, RGB(1.f)};
     UniformInfiniteLight sky(white);

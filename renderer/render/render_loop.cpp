@@ -27,6 +27,7 @@ RenderStats RenderImage(const RenderScene &scene, Film &film, int threads, bool 
     const int spp = scene.GetSampler().SamplesPerPixel();
     const float maxComponent = scene.Integrator().maxComponentValue;
     const PixelSensor &sensor = scene.Integrator().sensor;
+    const bool footprints = scene.ReadsPixelFootprints();
     ProgressReporter progress(nTiles, "Rendering", quiet);
     tbb::enumerable_thread_specific<ThreadState> states([&] {
         ThreadState s;
@@ -62,7 +63,8 @@ RenderStats RenderImage(const RenderScene &scene, Film &film, int threads, bool 
                         film.AddSample(x, y, RGB(0.f), fs.weight);
                         continue;
                     }
-                    auto differentials = scene.GetCamera().GenerateDifferentials(cs, ray->ray, spp);
+                    auto differentials = footprints ? scene.GetCamera().GenerateDifferentials(cs, ray->ray, spp)
+                                                    : std::nullopt;
                     ray->ray.medium = scene.CameraMedium();
                     ray->ray.time = time;
                     scene.MoveCameraRay(&ray->ray, differentials ? &*differentials : nullptr);

@@ -115,6 +115,12 @@ class RenderScene {
     static std::string OutputFilenameOf(const SceneDescription &desc, const RenderOptions &options);
     // `Film "gbuffer"`: write the AOVs (renderer/render/gbuffer.h) beside RGB.
     bool WantsGBuffer() const { return gbuffer_; }
+    // Whether anything reads a pixel's footprint (TextureEvalContext's dpdx ... dvdy): an image
+    // texture's MIP level and bump mapping's step, both only through named textures (an
+    // inline displacement is a constant, whose differences are 0 at any step). Without one,
+    // neither the camera's ray differentials nor each hit's footprint is computed (3% of a
+    // render).
+    bool ReadsPixelFootprints() const { return !textures_.floats.empty() || !textures_.spectra.empty(); }
     const IntegratorSettings &Integrator() const { return integrator_; }
     const std::string &SceneFile() const { return sceneFile_; }
     // Material ids for the G-buffer: 1..n in creation order (anonymous, named, then glTF
