@@ -15,10 +15,38 @@ namespace {
 
 enum class Format { Ascii, BinaryLE, BinaryBE };
 
+// A property's scalar type, resolved from its header name once: the body reads one value per
+// type, and comparing type names per value was most of a PLY mesh's load time.
+enum class PlyType : uint8_t { None, Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
+
+PlyType ParseType(const std::string &t) {
+    if (t == "char" || t == "int8") return PlyType::Int8;
+    if (t == "uchar" || t == "uint8") return PlyType::UInt8;
+    if (t == "short" || t == "int16") return PlyType::Int16;
+    if (t == "ushort" || t == "uint16") return PlyType::UInt16;
+    if (t == "int" || t == "int32") return PlyType::Int32;
+    if (t == "uint" || t == "uint32") return PlyType::UInt32;
+    if (t == "float" || t == "float32") return PlyType::Float32;
+    if (t == "double" || t == "float64") return PlyType::Float64;
+    return PlyType::None;
+}
+
+int TypeSize(PlyType t) {
+    switch (t) {
+    case PlyType::Int8: case PlyType::UInt8: return 1;
+    case PlyType::Int16: case PlyType::UInt16: return 2;
+    case PlyType::Int32: case PlyType::UInt32: case PlyType::Float32: return 4;
+    case PlyType::Float64: return 8;
+    case PlyType::None: break;
+    }
+    return 0;
+}
+
 struct Property {
     std::string name;
-    std::string type;       // scalar type, or the item type of a list
-    std::string countType;  // non-empty for lists
+    PlyType type = PlyType::None;       // scalar type, or the item type of a list
+    PlyType countType = PlyType::None;  // set for lists
+    bool IsList() const { return countType != PlyType::None; }
 };
 
 struct Element {
@@ -27,44 +55,38 @@ struct Element {
     std::vector<Property> props;
 };
 
-int TypeSize(const std::string &t) {
-    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
-    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-    if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
-    if (t == "double" || t == "float64") return 8;
-    return 0;
-}
-
 class Reader {
   public:
     Reader(const std::string &path, std::string data, size_t pos, Format f)
         : path_(path), data_(std::move(data)), pos_(pos), format_(f) {}
 
-    double Read(const std::string &type) {
+    double Read(PlyType type) {
         if (format_ == Format::Ascii) return ReadAscii();
-        int size = TypeSize(type);
+        const int size = TypeSize(type);
         if (pos_ + size > data_.size()) Fail("unexpected end of file");
         unsigned char b[8];
         std::memcpy(b, data_.data() + pos_, size);
         pos_ += size;
-        bool swap = (format_ == Format::BinaryBE) == (std::endian::native == std::endian::little);
-        if (swap) std::reverse(b, b + size);
-        if (type == "char" || type == "int8") return double(int8_t(b[0]));
-        if (type == "uchar" || type == "uint8") return double(b[0]);
-        if (type == "short" || type == "int16") { int16_t v; std::memcpy(&v, b, 2); return v; }
-        if (type == "ushort" || type == "uint16") { uint16_t v; std::memcpy(&v, b, 2); return v; }
-        if (type == "int" || type == "int32") { int32_t v; std::memcpy(&v, b, 4); return v; }
-        if (type == "uint" || type == "uint32") { uint32_t v; std::memcpy(&v, b, 4); return v; }
-        if (type == "float" || type == "float32") { float v; std::memcpy(&v, b, 4); return v; }
-        double v;
-        std::memcpy(&v, b, 8);
-        return v;
+        if (swap_) std::reverse(b, b + size);
+        switch (type) {
+        case PlyType::Int8: return double(int8_t(b[0]));
+        case PlyType::UInt8: return double(b[0]);
+        case PlyType::Int16: return Load<int16_t>(b);
+        case PlyType::UInt16: return Load<uint16_t>(b);
+        case PlyType::Int32: return Load<int32_t>(b);
+        case PlyType::UInt32: return Load<uint32_t>(b);
+        case PlyType::Float32: return Load<float>(b);
+        case PlyType::Float64: return Load<double>(b);
+        case PlyType::None: break;
+        }
+        Fail("property of no type");
     }
     // A count or an index: converting an out-of-range double to int is undefined, so the range is
-    // checked first (a fuzzed index of 1e300 must be an error, not UB).
-    int ReadInt(const std::string &type, const std::string &what, double lo, double hi) {
+    // checked first (a fuzzed index of 1e300 must be an error, not UB). `what()` names it in the
+    // error, made only then.
+    template <typename What> int ReadInt(PlyType type, double lo, double hi, What &&what) {
         double v = Read(type);
-        if (!(v >= lo && v <= hi)) Fail(what + " " + std::to_string(v) + " is out of range");
+        if (!(v >= lo && v <= hi)) Fail(what() + " " + std::to_string(v) + " is out of range");
         return int(v);
     }
     [[noreturn]] void Fail(const std::string &msg) const {
@@ -72,6 +94,11 @@ class Reader {
     }
 
   private:
+    template <typename T> static double Load(const unsigned char *b) {
+        T v;
+        std::memcpy(&v, b, sizeof(T));
+        return double(v);
+    }
     double ReadAscii() {
         while (pos_ < data_.size() && std::isspace((unsigned char)data_[pos_])) ++pos_;
         if (pos_ >= data_.size()) Fail("unexpected end of file");
@@ -86,6 +113,7 @@ class Reader {
     std::string data_;
     size_t pos_;
     Format format_;
+    bool swap_ = (format_ == Format::BinaryBE) == (std::endian::native == std::endian::little);
 };
 
 struct PlyHeader {
@@ -143,10 +171,13 @@ PlyHeader ParsePlyHeader(const std::string &path, const std::string &data) {
             std::string t;
             ls >> t;
             if (t == "list") {
-                ls >> p.countType >> p.type >> p.name;
+                std::string countType, itemType;
+                ls >> countType >> itemType >> p.name;
+                p.countType = ParseType(countType);
+                p.type = ParseType(itemType);
                 if (!TypeSize(p.countType) || !TypeSize(p.type)) headerError("unknown list property type");
             } else {
-                p.type = t;
+                p.type = ParseType(t);
                 ls >> p.name;
                 if (!TypeSize(p.type)) headerError("unknown property type \"" + t + "\"");
             }
@@ -168,7 +199,7 @@ void CheckElementCounts(const std::string &path, const PlyHeader &h, size_t file
     for (const auto &e : h.elements) {
         size_t minBytes = 0;
         for (const auto &p : e.props)
-            minBytes += h.format == Format::Ascii ? 2 : size_t(TypeSize(p.countType.empty() ? p.type : p.countType));
+            minBytes += h.format == Format::Ascii ? 2 : size_t(TypeSize(p.IsList() ? p.countType : p.type));
         if (minBytes > 0 && e.count > remaining / minBytes)
             throw UserError(path + ": element \"" + e.name + "\" claims " + std::to_string(e.count) +
                             " entries, more than the file can hold");
@@ -178,7 +209,7 @@ void CheckElementCounts(const std::string &path, const PlyHeader &h, size_t file
 
 // Reads a list property's entries and drops them.
 void SkipList(Reader &r, const Property &p) {
-    int c = r.ReadInt(p.countType, "list length", 0, 1e6);
+    int c = r.ReadInt(p.countType, 0, 1e6, [] { return std::string("list length"); });
     for (int j = 0; j < c; ++j) r.Read(p.type);
 }
 
@@ -197,7 +228,7 @@ void ReadVertices(const std::string &path, Reader &r, const Element &e, MeshData
     std::vector<double> vals(e.props.size());
     for (size_t k = 0; k < e.count; ++k) {
         for (size_t i = 0; i < e.props.size(); ++i) {
-            if (!e.props[i].countType.empty()) SkipList(r, e.props[i]);
+            if (e.props[i].IsList()) SkipList(r, e.props[i]);
             else vals[i] = r.Read(e.props[i].type);
         }
         mesh->p.emplace_back(float(vals[ix]), float(vals[iy]), float(vals[iz]));
@@ -208,17 +239,22 @@ void ReadVertices(const std::string &path, Reader &r, const Element &e, MeshData
 
 // Faces as triangle fans of their vertex_indices (vertex_index) lists; other properties skipped.
 void ReadFaces(Reader &r, const Element &e, MeshData *mesh) {
+    std::vector<bool> isIndices;
+    for (const auto &p : e.props) isIndices.push_back(p.name == "vertex_indices" || p.name == "vertex_index");
+    std::vector<int> idx;
     for (size_t k = 0; k < e.count; ++k) {
-        for (const auto &p : e.props) {
-            bool isIndices = p.name == "vertex_indices" || p.name == "vertex_index";
-            if (p.countType.empty()) {
+        for (size_t i = 0; i < e.props.size(); ++i) {
+            const Property &p = e.props[i];
+            if (!p.IsList()) {
                 r.Read(p.type);
                 continue;
             }
-            int c = r.ReadInt(p.countType, "face " + std::to_string(k) + ": vertex count", 0, 1e6);
-            std::vector<int> idx(c);
-            for (int j = 0; j < c; ++j) idx[j] = r.ReadInt(p.type, "face " + std::to_string(k) + ": index", -2147483648.0, 2147483647.0);
-            if (!isIndices) continue;
+            int c = r.ReadInt(p.countType, 0, 1e6, [k] { return "face " + std::to_string(k) + ": vertex count"; });
+            idx.resize(size_t(c));
+            for (int j = 0; j < c; ++j)
+                idx[size_t(j)] = r.ReadInt(p.type, -2147483648.0, 2147483647.0,
+                                           [k] { return "face " + std::to_string(k) + ": index"; });
+            if (!isIndices[i]) continue;
             if (c < 3) r.Fail("face " + std::to_string(k) + " has fewer than 3 vertices");
             for (int j = 1; j + 1 < c; ++j) {
                 mesh->indices.push_back(idx[0]);
@@ -247,7 +283,7 @@ MeshData ReadPlyMesh(const std::string &path) {
         } else {
             for (size_t k = 0; k < e.count; ++k)
                 for (const auto &p : e.props) {
-                    if (p.countType.empty()) r.Read(p.type);
+                    if (!p.IsList()) r.Read(p.type);
                     else SkipList(r, p);
                 }
         }
