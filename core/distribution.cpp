@@ -20,17 +20,10 @@ PiecewiseConstant1D::PiecewiseConstant1D(std::span<const float> f)
 }
 
 static int FindInterval(const std::vector<float> &cdf, float u) {
-    // Largest index i with cdf[i] <= u, clamped to a valid cell: std::upper_bound's answer less
-    // one, by a bisection whose step is a conditional move. The uniform u makes upper_bound's
-    // branch a coin toss at every level; the filter's two lookups per camera sample were 3.7%
-    // of a render.
-    size_t lo = 0, n = cdf.size();
-    while (n > 1) {
-        const size_t half = n / 2;
-        lo = cdf[lo + half] <= u ? lo + half : lo;
-        n -= half;
-    }
-    return std::clamp(int(lo), 0, int(cdf.size()) - 2);
+    // Largest index i with cdf[i] <= u, clamped to a valid cell.
+    auto it = std::upper_bound(cdf.begin(), cdf.end(), u);
+    int i = int(it - cdf.begin()) - 1;
+    return std::clamp(i, 0, int(cdf.size()) - 2);
 }
 
 float PiecewiseConstant1D::Sample(float u, float *pdf, int *offset) const {

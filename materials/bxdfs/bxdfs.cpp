@@ -95,15 +95,11 @@ std::optional<BSDFSample> DielectricBxDF::Sample(const Vector3f &wo, float uc, c
     Vector3f wm = distrib_.Sample_wm(wo, u);
     float R = FrDielectric(Dot(wo, wm), eta_), T = 1 - R;
     if (!LobeProbabilities(R, lobes, &pr, &pt)) return std::nullopt;
-    // D(wm) and Lambda(wo) serve both the density of visible normals, G1(wo) D(wm) |wo.wm| /
-    // |cos wo|, and the value's D G: a coat is sampled up to four times per layered evaluation.
-    const float D = distrib_.D(wm), lambdaO = distrib_.Lambda(wo);
-    const float visiblePdf = D * AbsDot(wo, wm) / ((1 + lambdaO) * AbsCosTheta(wo));
     if (uc < pr / (pr + pt)) {
         Vector3f wi = Reflect(wo, wm);
         if (!SameHemisphere(wo, wi)) return std::nullopt;
-        float pdf = visiblePdf / (4 * AbsDot(wo, wm)) * pr / (pr + pt);
-        float f = D / (1 + lambdaO + distrib_.Lambda(wi)) * R / std::abs(4 * CosTheta(wi) * CosTheta(wo));
+        float pdf = distrib_.PDF(wo, wm) / (4 * AbsDot(wo, wm)) * pr / (pr + pt);
+        float f = distrib_.D(wm) * distrib_.G(wo, wi) * R / std::abs(4 * CosTheta(wi) * CosTheta(wo));
         return BSDFSample{SampledSpectrum(f), wi, pdf};
     }
     float etap;
@@ -111,8 +107,8 @@ std::optional<BSDFSample> DielectricBxDF::Sample(const Vector3f &wo, float uc, c
     if (!Refract(wo, wm, eta_, &etap, &wi) || SameHemisphere(wo, wi) || wi.z == 0) return std::nullopt;
     float denom = Sqr(Dot(wi, wm) + Dot(wo, wm) / etap);
     float dwm_dwi = AbsDot(wi, wm) / denom;
-    float pdf = visiblePdf * dwm_dwi * pt / (pr + pt);
-    float ft = T * D / (1 + lambdaO + distrib_.Lambda(wi)) *
+    float pdf = distrib_.PDF(wo, wm) * dwm_dwi * pt / (pr + pt);
+    float ft = T * distrib_.D(wm) * distrib_.G(wo, wi) *
                std::abs(Dot(wi, wm) * Dot(wo, wm) / (CosTheta(wi) * CosTheta(wo) * denom));
     if (mode == TransportMode::Radiance) ft /= Sqr(etap);
     return BSDFSample{SampledSpectrum(ft), wi, pdf, false, true, etap};

@@ -92,21 +92,11 @@ bool Sphere::IntersectObject(const double o[3], const double d[3], double tMin, 
     return false;
 }
 
-Point3f Sphere::OnSphere(Point3f p) const {
-    p *= radius_ / Length(p);
-    if (p.x == 0 && p.y == 0) p.x = 1e-5f * radius_;  // off the pole, so phi and dp/du are defined
-    return p;
-}
-
-Point2f Sphere::UvAt(const Point3f &p) const {
-    const float theta = SafeACos(std::clamp(p.z / radius_, -1.f, 1.f));
-    return {PhiOf(p.x, p.y) / phiMax_, (theta - thetaZMin_) / (thetaZMax_ - thetaZMin_)};
-}
-
 void Sphere::SurfaceAt(Point3f pHit, SurfaceInteraction *si) const {
-    pHit = OnSphere(pHit);
-    const Point2f uv = UvAt(pHit);
+    pHit *= radius_ / Length(pHit);
+    if (pHit.x == 0 && pHit.y == 0) pHit.x = 1e-5f * radius_;  // off the pole, so phi and dp/du are defined
     float cosTheta = std::clamp(pHit.z / radius_, -1.f, 1.f);
+    const Point2f uv(PhiOf(pHit.x, pHit.y) / phiMax_, (SafeACos(cosTheta) - thetaZMin_) / (thetaZMax_ - thetaZMin_));
     float zRadius = std::sqrt(Sqr(pHit.x) + Sqr(pHit.y));
     float cosPhi = pHit.x / zRadius, sinPhi = pHit.y / zRadius;
     float sinTheta = SafeSqrt(1 - Sqr(cosTheta));

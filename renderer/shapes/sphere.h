@@ -23,10 +23,6 @@ class Sphere final : public Quadric {
     // The cone from ref that the sphere subtends, when it is a whole sphere under a similarity
     // transform and ref lies outside: cos of its half-angle and sin^2; false otherwise.
     bool SubtendedCone(const Point3f &ref, float *cosThetaMax, float *sin2ThetaMax) const;
-    // An object-space point moved onto the sphere (along its radius) and off the poles.
-    Point3f OnSphere(Point3f pObj) const;
-    // (u, v) of an object-space point on the sphere (OnSphere's).
-    Point2f UvAt(const Point3f &pObj) const;
 
     float radius_, zMin_, zMax_, thetaZMin_, thetaZMax_, phiMax_;
     bool coneSampling_ = false;  // whole sphere, similarity transform
